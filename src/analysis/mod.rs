@@ -1,0 +1,2 @@
+//! Modal analysis of a discretised span and the Wickert-Mote closed-form
+//! solution (MODEL.md §4, §10).

@@ -1,0 +1,1 @@
+//! MODEL.md §5: speed regulation by computed torque.

@@ -1,0 +1,1 @@
+//! MODEL.md §4: vibration energy, first natural frequency, dimensionless speed.

@@ -1,0 +1,1 @@
+//! MODEL.md §3: span tension, Kelvin-Voigt damping, slack, upwind transport.
