@@ -8,6 +8,8 @@
 //! [`analysis`] holds the span eigen-analysis and the Wickert-Mote solution.
 
 pub mod analysis;
+pub mod description;
+pub mod fmi2;
 pub mod machine;
 pub mod model;
 pub mod simulation;
