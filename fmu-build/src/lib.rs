@@ -1,0 +1,241 @@
+//! Packing of FMUs: one machine description plus the release cdylib become
+//! `r2r_<name>.fmu` with the layout of FMU.md ("Files").
+//!
+//! Kept apart from `main.rs` (argument handling, running cargo) so the
+//! packing itself is testable without building a release library.
+
+use r2r_web::description::{documentation_html, model_description_xml};
+use r2r_web::{Machine, MachineError};
+use std::fmt;
+use std::fs;
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use zip::write::SimpleFileOptions;
+use zip::{CompressionMethod, ZipWriter};
+
+/// A machine description read from disk, validated, with the file it came from.
+#[derive(Debug, Clone)]
+pub struct MachineSource {
+    pub path: PathBuf,
+    /// The file's name, kept for `resources/` (the runtime loads the single *.toml there).
+    pub file_name: String,
+    /// The exact text of the file: the FMU carries what the user wrote.
+    pub text: String,
+    pub machine: Machine,
+}
+
+/// Why an FMU could not be built; every message names the file concerned.
+#[derive(Debug)]
+pub enum BuildError {
+    /// The machine description could not be read.
+    Read { path: PathBuf, reason: String },
+    /// TOML syntax or shape error.
+    Parse { path: PathBuf, reason: String },
+    /// The machine is invalid: every offending field with its reason.
+    Invalid {
+        path: PathBuf,
+        errors: Vec<r2r_web::FieldError>,
+    },
+    /// The generated description is unusable (e.g. empty, wrong identifier).
+    Description { machine: String, reason: String },
+    /// The shared library to pack is missing or unreadable.
+    Library { path: PathBuf, reason: String },
+    /// Writing the .fmu failed.
+    Write { path: PathBuf, reason: String },
+}
+
+impl fmt::Display for BuildError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            BuildError::Read { path, reason } => {
+                write!(
+                    f,
+                    "{}: cannot read machine description: {reason}",
+                    path.display()
+                )
+            }
+            BuildError::Parse { path, reason } => {
+                write!(
+                    f,
+                    "{}: not a valid machine description: {reason}",
+                    path.display()
+                )
+            }
+            BuildError::Invalid { path, errors } => {
+                writeln!(
+                    f,
+                    "{}: invalid machine description ({} error{}):",
+                    path.display(),
+                    errors.len(),
+                    if errors.len() == 1 { "" } else { "s" }
+                )?;
+                for e in errors {
+                    writeln!(f, "  {}: {}", e.field, e.reason)?;
+                }
+                Ok(())
+            }
+            BuildError::Description { machine, reason } => {
+                write!(f, "machine '{machine}': {reason}")
+            }
+            BuildError::Library { path, reason } => {
+                write!(f, "{}: cannot pack the library: {reason}", path.display())
+            }
+            BuildError::Write { path, reason } => {
+                write!(f, "{}: cannot write the FMU: {reason}", path.display())
+            }
+        }
+    }
+}
+
+impl std::error::Error for BuildError {}
+
+/// Reads and validates one machine description.
+pub fn load_machine(path: &Path) -> Result<MachineSource, BuildError> {
+    let text = fs::read_to_string(path).map_err(|e| BuildError::Read {
+        path: path.to_path_buf(),
+        reason: e.to_string(),
+    })?;
+    let machine = Machine::from_toml(&text).map_err(|e| match e {
+        MachineError::Parse(reason) => BuildError::Parse {
+            path: path.to_path_buf(),
+            reason,
+        },
+        MachineError::Invalid(errors) => BuildError::Invalid {
+            path: path.to_path_buf(),
+            errors,
+        },
+    })?;
+    let file_name = path
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_else(|| format!("{}.toml", machine.name));
+    if !file_name.ends_with(".toml") {
+        // The runtime looks for the single *.toml in resources/.
+        return Err(BuildError::Read {
+            path: path.to_path_buf(),
+            reason: "the machine description's file name must end in .toml".into(),
+        });
+    }
+    Ok(MachineSource {
+        path: path.to_path_buf(),
+        file_name,
+        text,
+        machine,
+    })
+}
+
+/// The four generated or copied parts of an FMU, checked before writing.
+struct FmuParts {
+    model_identifier: String,
+    model_description: String,
+    documentation: String,
+}
+
+fn generate(machine: &Machine) -> Result<FmuParts, BuildError> {
+    let model_identifier = machine.model_identifier();
+    let model_description = model_description_xml(machine);
+    let documentation = documentation_html(machine);
+    let bad = |reason: String| BuildError::Description {
+        machine: machine.name.clone(),
+        reason,
+    };
+    if model_description.trim().is_empty() {
+        return Err(bad(
+            "the description generator returned an empty modelDescription.xml".into(),
+        ));
+    }
+    if !model_description.contains(&format!("modelIdentifier=\"{model_identifier}\"")) {
+        return Err(bad(format!(
+            "modelDescription.xml does not declare modelIdentifier=\"{model_identifier}\""
+        )));
+    }
+    if documentation.trim().is_empty() {
+        return Err(bad(
+            "the description generator returned an empty documentation/index.html".into(),
+        ));
+    }
+    Ok(FmuParts {
+        model_identifier,
+        model_description,
+        documentation,
+    })
+}
+
+/// Writes `<out_dir>/r2r_<name>.fmu` from `source` and the cdylib at `library`;
+/// returns the path written. The file appears complete or not at all
+/// (written beside it, then renamed), so a failed build never leaves a
+/// half-written FMU for an importer to pick up.
+pub fn write_fmu(
+    source: &MachineSource,
+    library: &Path,
+    out_dir: &Path,
+) -> Result<PathBuf, BuildError> {
+    let parts = generate(&source.machine)?;
+    let lib_bytes = fs::read(library).map_err(|e| BuildError::Library {
+        path: library.to_path_buf(),
+        reason: e.to_string(),
+    })?;
+    if lib_bytes.is_empty() {
+        return Err(BuildError::Library {
+            path: library.to_path_buf(),
+            reason: "the file is empty".into(),
+        });
+    }
+    fs::create_dir_all(out_dir).map_err(|e| BuildError::Write {
+        path: out_dir.to_path_buf(),
+        reason: e.to_string(),
+    })?;
+    let target = out_dir.join(format!("{}.fmu", parts.model_identifier));
+    let partial = out_dir.join(format!(".{}.fmu.partial", parts.model_identifier));
+    let write_err = |e: String| BuildError::Write {
+        path: target.clone(),
+        reason: e,
+    };
+
+    let entries: [(String, &[u8], u32); 4] = [
+        (
+            "modelDescription.xml".into(),
+            parts.model_description.as_bytes(),
+            0o644,
+        ),
+        (
+            format!("binaries/linux64/{}.so", parts.model_identifier),
+            &lib_bytes,
+            0o755,
+        ),
+        (
+            format!("resources/{}", source.file_name),
+            source.text.as_bytes(),
+            0o644,
+        ),
+        (
+            "documentation/index.html".into(),
+            parts.documentation.as_bytes(),
+            0o644,
+        ),
+    ];
+
+    let file = fs::File::create(&partial).map_err(|e| write_err(e.to_string()))?;
+    let mut zip = ZipWriter::new(file);
+    for (name, bytes, mode) in entries {
+        let options = SimpleFileOptions::default()
+            .compression_method(CompressionMethod::Deflated)
+            .unix_permissions(mode);
+        zip.start_file(name.as_str(), options)
+            .map_err(|e| write_err(format!("{name}: {e}")))?;
+        zip.write_all(bytes)
+            .map_err(|e| write_err(format!("{name}: {e}")))?;
+    }
+    zip.finish().map_err(|e| write_err(e.to_string()))?;
+    fs::rename(&partial, &target).map_err(|e| write_err(e.to_string()))?;
+    Ok(target)
+}
+
+/// File name of the cdylib cargo produces for r2r-web on this platform.
+pub fn library_file_name() -> String {
+    format!(
+        "{}r2r_web{}",
+        std::env::consts::DLL_PREFIX,
+        std::env::consts::DLL_SUFFIX
+    )
+}
