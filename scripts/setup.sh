@@ -1,0 +1,68 @@
+# Sourced by main.sh and test.sh: installs what the build and the tests need
+# on a fresh Debian machine (Rust and Python 3.11 present, run as root), and
+# does nothing that is already done, so both commands can be rerun freely.
+
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+VENV="$ROOT/.venv"
+PY_PACKAGES=(fmpy numpy matplotlib pytest)
+export DEBIAN_FRONTEND=noninteractive
+
+log() { echo "[setup] $*"; }
+
+as_root() {
+    if [ "$(id -u)" = 0 ]; then "$@"; elif command -v sudo >/dev/null; then sudo "$@"; else
+        echo "[setup] need root for: $*" >&2; return 1; fi
+}
+
+APT_UPDATED=0
+apt_install() {
+    if [ "$APT_UPDATED" = 0 ]; then
+        log "apt-get update"
+        as_root apt-get update -qq
+        APT_UPDATED=1
+    fi
+    log "apt-get install $*"
+    as_root apt-get install -y -qq --no-install-recommends "$@"
+}
+
+# fmi-sys runs bindgen, which needs libclang.
+ensure_libclang() {
+    if dpkg-query -W -f='${Status}' libclang-dev 2>/dev/null | grep -q "install ok installed"; then
+        return 0
+    fi
+    apt_install libclang-dev
+}
+
+ensure_cargo() {
+    if ! command -v cargo >/dev/null; then
+        [ -f "$HOME/.cargo/env" ] && . "$HOME/.cargo/env"
+    fi
+    command -v cargo >/dev/null || { echo "[setup] cargo not found: install Rust first" >&2; return 1; }
+}
+
+ensure_venv() {
+    if [ ! -x "$VENV/bin/python" ] || ! "$VENV/bin/python" -c "import sys" 2>/dev/null; then
+        rm -rf "$VENV"
+        log "python3 -m venv .venv"
+        if ! python3 -m venv "$VENV" 2>/dev/null; then
+            # Debian's python3 ships venv/ensurepip separately.
+            rm -rf "$VENV"
+            apt_install python3-venv
+            python3 -m venv "$VENV"
+        fi
+    fi
+    if ! "$VENV/bin/python" -c "import fmpy, numpy, matplotlib, pytest" 2>/dev/null; then
+        log "pip install ${PY_PACKAGES[*]}"
+        "$VENV/bin/python" -m pip install -q --disable-pip-version-check "${PY_PACKAGES[@]}"
+    fi
+}
+
+setup_all() {
+    ensure_cargo
+    ensure_libclang
+    ensure_venv
+    # Matplotlib needs no display; keep its cache inside the repo's target/.
+    export MPLBACKEND=Agg
+    export MPLCONFIGDIR="$ROOT/target/mplconfig"
+    mkdir -p "$MPLCONFIGDIR"
+}
