@@ -159,6 +159,13 @@ impl Model {
         let _ = y;
         f64::INFINITY
     }
+
+    /// The winder (0-based roll index) whose radius is at or below its end
+    /// of run, if any (MODEL.md §8).
+    pub fn winder_at_core(&self, y: &[f64]) -> Option<usize> {
+        let _ = y;
+        None
+    }
 }
 
 impl System for Model {

@@ -1,0 +1,96 @@
+//! The stepping core's snapshot: restoring and repeating an interval
+//! reproduces it bit for bit, also through the byte format (issue 2 item 3).
+
+use r2r_web::model::InputValues;
+use r2r_web::simulation::{Simulation, Snapshot};
+use r2r_web::Machine;
+
+fn ramp_machine() -> Simulation {
+    let mut m = Machine::preset("uflex").expect("preset");
+    m.parameters.control_mode = 1;
+    m.spans[0].b0 = 0.1;
+    Simulation::new(m, 0.0, 1e-6).expect("valid machine")
+}
+
+/// v_ref ramping at 0.5 m/s^2, given as value + rate at each step.
+fn advance(sim: &mut Simulation, steps: usize, h: f64) -> Vec<u64> {
+    let (rolls, spans) = {
+        let m = sim.model().machine();
+        (m.rolls.len(), m.spans.len())
+    };
+    let mut trace = Vec::new();
+    for _ in 0..steps {
+        let t = sim.time();
+        let mut value = InputValues::zeros(rolls, spans);
+        let mut rate = InputValues::zeros(rolls, spans);
+        value.v_ref = 0.5 * t;
+        rate.v_ref = 0.5;
+        value.disturbance[1] = 1e-3 * (40.0 * t).sin();
+        rate.disturbance[1] = 40e-3 * (40.0 * t).cos();
+        sim.set_inputs(value, rate);
+        sim.do_step(h).expect("step");
+        trace.extend(sim.state().iter().map(|v| v.to_bits()));
+        let out = sim.outputs();
+        trace.extend(out.spans.iter().map(|s| s.T.to_bits()));
+    }
+    trace
+}
+
+#[test]
+fn restore_replays_bit_for_bit() {
+    let mut sim = ramp_machine();
+    advance(&mut sim, 20, 0.01);
+    let snap = sim.snapshot();
+    let first = advance(&mut sim, 10, 0.01);
+    let stats_first = sim.stats();
+    sim.restore(&snap).expect("same machine");
+    let second = advance(&mut sim, 10, 0.01);
+    assert_eq!(first, second);
+    assert_eq!(stats_first, sim.stats());
+}
+
+#[test]
+fn byte_format_round_trips_and_refuses_damage() {
+    let mut sim = ramp_machine();
+    advance(&mut sim, 5, 0.01);
+    let snap = sim.snapshot();
+    let bytes = snap.to_bytes();
+    let back = Snapshot::from_bytes(&bytes).expect("round trip");
+    assert_eq!(back, snap);
+    assert_eq!(back.to_bytes(), bytes);
+
+    let first = advance(&mut sim, 5, 0.01);
+    sim.restore(&back).expect("same machine");
+    assert_eq!(first, advance(&mut sim, 5, 0.01));
+
+    for cut in [0, 7, bytes.len() / 2, bytes.len() - 1] {
+        assert!(
+            Snapshot::from_bytes(&bytes[..cut]).is_err(),
+            "truncated at {cut}"
+        );
+    }
+    let mut longer = bytes.clone();
+    longer.push(0);
+    assert!(Snapshot::from_bytes(&longer).is_err());
+    let mut bad_version = bytes.clone();
+    bad_version[0] ^= 0xff;
+    assert!(Snapshot::from_bytes(&bad_version).is_err());
+}
+
+#[test]
+fn snapshot_of_another_layout_is_refused() {
+    let mut sim = ramp_machine();
+    let mut other = Machine::preset("uflex").expect("preset");
+    other.parameters.n = 20;
+    let other = Simulation::new(other, 0.0, 1e-6).expect("valid");
+    assert!(sim.restore(&other.snapshot()).is_err());
+}
+
+#[test]
+fn invalid_steps_are_refused() {
+    let mut sim = ramp_machine();
+    for h in [0.0, -1e-3, f64::NAN, f64::INFINITY] {
+        assert!(sim.do_step(h).is_err(), "h = {h}");
+    }
+    assert_eq!(sim.time(), 0.0);
+}
