@@ -1,0 +1,72 @@
+"""End of the run (fmi2Discard at the core radius) and the warnings for
+slack and supercritical episodes."""
+
+import math
+
+import pytest
+
+import r2r
+
+
+def test_unwinder_runs_empty(slaves):
+    """Prescribed transport at 40 m/s, T_init = T_unwind = 2000 N (one_span):
+    the run stops when the unwinder reaches its core, at pi*(R0^2-Rc^2)/(h*v)."""
+    s = slaves("one_span")
+    v = 40.0
+    s.initialize(params={"r2r_coupled": False, "v0": v, "T_init": 2000.0, "T_unwind": 2000.0},
+                 inputs={"v_ref": v}, tolerance=1e-6)
+    r0, rc, h = (s.get_real(n) for n in ("unwinder.R0", "unwinder.Rc", "web.h"))
+    t_core = math.pi * (r0**2 - rc**2) / (h * v)
+    step, status, k = 0.01, r2r.OK, 0
+    while status in (r2r.OK, r2r.WARNING) and k * step < 2 * t_core:
+        status = s.do_step(step, k * step)
+        k += 1
+    assert status == r2r.DISCARD, f"no fmi2Discard before {k * step} s (expected at {t_core:.4f} s)"
+    assert s.boolean_status(r2r.TERMINATED)
+    t_end = s.real_status(r2r.LAST_SUCCESSFUL_TIME)
+    print(f"end of web at {t_end:.6f} s, expected {t_core:.6f} s")
+    assert abs(t_end - t_core) < 1e-3
+    assert (k - 1) * step <= t_end <= k * step
+    assert s.get_real("unwinder.R") == pytest.approx(rc, abs=1e-5)
+    # The run is over: another step is refused.
+    assert s.do_step(step, t_end) >= r2r.DISCARD
+
+
+def _run_until_warning(s, steps, h, inputs=None, rates=None):
+    for k in range(steps):
+        if inputs:
+            s.set(inputs(k * h))
+        if rates:
+            s.set_derivatives(rates)
+        status = s.do_step(h, k * h)
+        assert status in (r2r.OK, r2r.WARNING), s.messages()
+        if status == r2r.WARNING:
+            return k * h + h
+    return None
+
+
+def test_slack_web_gives_a_warning_and_a_log_line(slaves):
+    """External torques: the unwinder driven forward feeds web faster than
+    the rewinder takes it, so span 1 goes slack."""
+    s = slaves("one_span")
+    s.initialize(inputs={"unwinder.tau": 2.0}, tolerance=1e-6)
+    t = _run_until_warning(s, 300, 1e-2)
+    assert t is not None, f"no fmi2Warning in 3 s; log:\n{s.messages()}"
+    assert s.get_real("span[1].T") == 0.0
+    assert s.get(["span[1].slack"])[0] == 1
+    assert any(c in ("logStatusWarning", "logEvents") and "slack" in m.lower() for _, c, m in s.log), s.messages()
+
+
+def test_supercritical_gives_a_warning_and_a_log_line(slaves):
+    """Prescribed transport accelerating past the wave speed c = sqrt(T/m)."""
+    s = slaves("one_span")
+    s.initialize(params={"r2r_coupled": False}, tolerance=1e-6, rates={"v_ref": 10.0})
+    rho, h, b, t_init = (s.get_real(n) for n in ("web.rho", "web.h", "web.b", "T_init"))
+    c = math.sqrt(t_init / (rho * h * b))
+    t = _run_until_warning(s, 300, 1e-2, inputs=lambda t: {"v_ref": 10.0 * t}, rates={"v_ref": 10.0})
+    assert t is not None, f"no fmi2Warning up to {3 * 10.0} m/s (c = {c:.2f} m/s); log:\n{s.messages()}"
+    # v* uses the current tension, which moves little from T_init here.
+    assert 0.8 * c <= 10.0 * t <= 1.25 * c, (t, c)
+    assert s.get_real("span[1].v_star") >= 1.0
+    assert any(c_ in ("logStatusWarning", "logEvents") and ("supercritical" in m.lower() or "v*" in m)
+               for _, c_, m in s.log), s.messages()
