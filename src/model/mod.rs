@@ -15,8 +15,9 @@ pub mod tension;
 
 pub use layout::{StateKind, StateLayout};
 
-use crate::machine::{FieldError, Machine};
+use crate::machine::{FieldError, Machine, CORE_RADIUS_MARGIN};
 use crate::solver::System;
+use string::EndNodes;
 
 /// Values of every input, or their rates (same shape).
 #[derive(Debug, Clone, PartialEq, Default)]
@@ -82,6 +83,77 @@ pub struct Outputs {
     pub rolls: Vec<RollOutputs>,
 }
 
+/// Scales of the per-kind absolute tolerances (`atol = rtol*scale`), taken
+/// from the machine's own magnitudes so that results do not depend on units.
+/// docs/model.md states the formulas.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ToleranceScales {
+    /// Tension (N): `max(|T_init|, T_unwind, 1e-6*EA)`.
+    pub tension: f64,
+    /// Surface speed (m/s): `tension/sqrt(EA*m)`, the speed jump of an axial
+    /// wave carrying a tension jump of `tension`.
+    pub surface_speed: f64,
+    /// Angular speed per roll (rad/s): `surface_speed/R0_k`.
+    pub omega: Vec<f64>,
+    /// Angle per roll (rad): `displacement/R0_k`, the turn that moves the
+    /// surface by one displacement scale.
+    pub angle: Vec<f64>,
+    /// Transverse displacement (m): the web thickness `h`.
+    pub displacement: f64,
+    /// Transverse velocity (m/s): `displacement*sqrt(tension/m)/min_i L_i`,
+    /// the rate of the first string mode at that amplitude.
+    pub velocity: f64,
+}
+
+/// Everything one evaluation derives from (t, y), before the string grids:
+/// the right-hand side and the outputs both read it. Sized once in
+/// [`Model::new`], so evaluating allocates nothing.
+#[derive(Debug, Clone, Default)]
+struct Scratch {
+    // per roll
+    r: Vec<f64>,
+    dr: Vec<f64>,
+    j: Vec<f64>,
+    dj: Vec<f64>,
+    /// Angular speed in effect (the state, or v_ref/R under prescribed transport).
+    omega: Vec<f64>,
+    domega: Vec<f64>,
+    /// Surface speed and its rate.
+    v: Vec<f64>,
+    dv: Vec<f64>,
+    /// Motor torque applied (0 for idlers and under prescribed transport).
+    tau: Vec<f64>,
+    // per span
+    tension: Vec<f64>,
+    dtension: Vec<f64>,
+    speed: Vec<f64>,
+    dspeed: Vec<f64>,
+    ends: Vec<EndNodes>,
+}
+
+impl Scratch {
+    fn new(rolls: usize, spans: usize) -> Scratch {
+        let r = vec![0.0; rolls];
+        let s = vec![0.0; spans];
+        Scratch {
+            r: r.clone(),
+            dr: r.clone(),
+            j: r.clone(),
+            dj: r.clone(),
+            omega: r.clone(),
+            domega: r.clone(),
+            v: r.clone(),
+            dv: r.clone(),
+            tau: r,
+            tension: s.clone(),
+            dtension: s.clone(),
+            speed: s.clone(),
+            dspeed: s,
+            ends: vec![EndNodes::default(); spans],
+        }
+    }
+}
+
 /// The model of one machine: parameters, state layout, current inputs and
 /// the scratch buffers the right-hand side works in (it allocates nothing).
 #[derive(Debug, Clone)]
@@ -89,6 +161,14 @@ pub struct Model {
     machine: Machine,
     layout: StateLayout,
     inputs: InputRamp,
+    scratch: Scratch,
+}
+
+/// Value at `t` of input `k` of a ramp: `value + rate*(t - t0)`, and its rate.
+fn ramp(values: &[f64], rates: &[f64], k: usize, dt: f64) -> (f64, f64) {
+    let v = values.get(k).copied().unwrap_or(0.0);
+    let r = rates.get(k).copied().unwrap_or(0.0);
+    (v + r * dt, r)
 }
 
 impl Model {
@@ -96,15 +176,17 @@ impl Model {
     pub fn new(machine: Machine) -> Result<Model, Vec<FieldError>> {
         machine.validate()?;
         let layout = StateLayout::new(&machine);
+        let (nr, ns) = (machine.rolls.len(), machine.spans.len());
         let inputs = InputRamp {
             t0: 0.0,
-            value: InputValues::zeros(machine.rolls.len(), machine.spans.len()),
-            rate: InputValues::zeros(machine.rolls.len(), machine.spans.len()),
+            value: InputValues::zeros(nr, ns),
+            rate: InputValues::zeros(nr, ns),
         };
         Ok(Model {
             machine,
             layout,
             inputs,
+            scratch: Scratch::new(nr, ns),
         })
     }
 
@@ -128,15 +210,89 @@ impl Model {
         self.layout.len()
     }
 
-    /// MODEL.md §7 and §4 initial shape.
+    /// MODEL.md §7 and §4 initial shape: `theta = 0`, `Omega = v0/R0`,
+    /// `T~ = T_init`, `w = a0*sin(a0_mode*pi*x/L)`,
+    /// `wdot = b0*exp(x/L)*sin(pi*x/L)`, and a controlled end node `w_n`
+    /// starting at its fixed-end value 0.
     pub fn initial_state(&self, y: &mut [f64]) {
-        let _ = y;
+        let p = &self.machine.parameters;
+        y.fill(0.0);
+        for (k, roll) in self.machine.rolls.iter().enumerate() {
+            y[self.layout.theta(k)] = 0.0;
+            y[self.layout.omega(k)] = p.v0 / roll.R0;
+        }
+        let n = self.layout.n;
+        for (i, span) in self.machine.spans.iter().enumerate() {
+            y[self.layout.tension(i)] = p.T_init;
+            let b = self.layout.strings[i];
+            for j in 1..n {
+                let s = j as f64 / n as f64;
+                y[b.w + j - 1] = string::initial_displacement(span.a0, span.a0_mode, s);
+                y[b.wdot + j - 1] = string::initial_velocity(span.b0, s);
+            }
+            if let Some(e) = b.w_end {
+                y[e] = 0.0;
+            }
+        }
+    }
+
+    /// The scales behind [`Model::abs_tolerances`].
+    pub fn tolerance_scales(&self) -> ToleranceScales {
+        let p = &self.machine.parameters;
+        let ea = self.machine.web.ea();
+        let m = self.machine.web.mass_per_length();
+        let tension = p.T_init.abs().max(p.T_unwind).max(1e-6 * ea);
+        let surface_speed = tension / (ea * m).sqrt();
+        let displacement = self.machine.web.h;
+        let l_min = self
+            .machine
+            .spans
+            .iter()
+            .map(|s| s.L)
+            .fold(f64::INFINITY, f64::min);
+        let velocity = displacement * (tension / m).sqrt() / l_min;
+        ToleranceScales {
+            tension,
+            surface_speed,
+            omega: self
+                .machine
+                .rolls
+                .iter()
+                .map(|r| surface_speed / r.R0)
+                .collect(),
+            angle: self
+                .machine
+                .rolls
+                .iter()
+                .map(|r| displacement / r.R0)
+                .collect(),
+            displacement,
+            velocity,
+        }
     }
 
     /// Absolute tolerance of every state for relative tolerance `rtol`,
     /// per kind of state and scaled by the machine's own magnitudes.
     pub fn abs_tolerances(&self, rtol: f64) -> Vec<f64> {
-        vec![rtol; self.state_len()]
+        let s = self.tolerance_scales();
+        let mut atol: Vec<f64> = self
+            .layout
+            .kinds()
+            .into_iter()
+            .map(|kind| match kind {
+                StateKind::Tension => s.tension,
+                StateKind::Displacement => s.displacement,
+                StateKind::Velocity => s.velocity,
+                // per roll below
+                StateKind::Angle | StateKind::Speed => 0.0,
+            })
+            .collect();
+        for k in 0..self.layout.rolls {
+            atol[self.layout.theta(k)] = s.angle[k];
+            atol[self.layout.omega(k)] = s.omega[k];
+        }
+        atol.iter_mut().for_each(|a| *a *= rtol);
+        atol
     }
 
     pub fn inputs(&self) -> &InputRamp {
@@ -147,17 +303,301 @@ impl Model {
         self.inputs = ramp;
     }
 
+    /// `v_ref` at time `t` and its rate.
+    pub fn v_ref(&self, t: f64) -> (f64, f64) {
+        let i = &self.inputs;
+        (i.value.v_ref + i.rate.v_ref * (t - i.t0), i.rate.v_ref)
+    }
+
+    /// Surface speed of roll `k` at (t, y).
+    fn surface_speed(&self, t: f64, k: usize, y: &[f64]) -> f64 {
+        if self.machine.parameters.r2r_coupled {
+            let r = roll::radius(
+                &self.machine.rolls[k],
+                self.machine.web.h,
+                y[self.layout.theta(k)],
+            );
+            r * y[self.layout.omega(k)]
+        } else {
+            self.v_ref(t).0
+        }
+    }
+
+    /// Transmitted tension of span `i` (MODEL.md §3) at (t, y).
+    pub fn span_tension(&self, t: f64, i: usize, y: &[f64]) -> f64 {
+        let (v_up, v_down) = (self.surface_speed(t, i, y), self.surface_speed(t, i + 1, y));
+        tension::transmitted(
+            y[self.layout.tension(i)],
+            self.machine.web.D,
+            v_up,
+            v_down,
+            self.machine.spans[i].L,
+        )
+    }
+
+    /// Span `i` carries no tension at (t, y).
+    pub fn is_slack(&self, t: f64, i: usize, y: &[f64]) -> bool {
+        self.span_tension(t, i, y) <= 0.0
+    }
+
+    /// Transport speed of span `i`: `(V_i + V_{i+1})/2`, or `v_ref` under
+    /// prescribed transport.
+    pub fn span_speed(&self, t: f64, i: usize, y: &[f64]) -> f64 {
+        0.5 * (self.surface_speed(t, i, y) + self.surface_speed(t, i + 1, y))
+    }
+
+    /// `v* = |v|/max(c, 1e-9 m/s)` of span `i` at (t, y).
+    pub fn v_star(&self, t: f64, i: usize, y: &[f64]) -> f64 {
+        let c = (self.span_tension(t, i, y) / self.machine.web.mass_per_length()).sqrt();
+        energy::v_star(self.span_speed(t, i, y), c)
+    }
+
+    /// Fills the scratch with everything but the string accelerations:
+    /// rolls, tensions, roll accelerations, span speeds and end nodes, in the
+    /// order of MODEL.md (each quantity from the ones before it).
+    fn evaluate(&mut self, t: f64, y: &[f64]) {
+        let machine = &self.machine;
+        let lay = &self.layout;
+        let sc = &mut self.scratch;
+        let p = &machine.parameters;
+        let web = &machine.web;
+        let (h, rho_w, ea, m) = (web.h, web.rho, web.ea(), web.mass_per_length());
+        let dt = t - self.inputs.t0;
+        let (v_ref, v_ref_rate) = (
+            self.inputs.value.v_ref + self.inputs.rate.v_ref * dt,
+            self.inputs.rate.v_ref,
+        );
+        let nr = machine.rolls.len();
+        let ns = machine.spans.len();
+
+        // Rolls: radius, inertia and their rates, surface speed (§2).
+        for (k, roll) in machine.rolls.iter().enumerate() {
+            let theta = y[lay.theta(k)];
+            let r = roll::radius(roll, h, theta);
+            let omega = if p.r2r_coupled {
+                y[lay.omega(k)]
+            } else {
+                v_ref / r
+            };
+            let dr = roll::radius_rate(roll, h, omega);
+            sc.r[k] = r;
+            sc.dr[k] = dr;
+            sc.j[k] = roll::inertia(roll, rho_w, r);
+            sc.dj[k] = roll::inertia_rate(roll, rho_w, r, dr);
+            sc.omega[k] = omega;
+            sc.v[k] = r * omega;
+        }
+
+        if p.r2r_coupled {
+            // Transmitted tensions (§3).
+            for (i, span) in machine.spans.iter().enumerate() {
+                sc.tension[i] =
+                    tension::transmitted(y[lay.tension(i)], web.D, sc.v[i], sc.v[i + 1], span.L);
+            }
+            // Roll accelerations (§2), torque from §5 or the input.
+            for (k, roll) in machine.rolls.iter().enumerate() {
+                let t_down = if k < ns { sc.tension[k] } else { 0.0 };
+                let t_up = if k > 0 { sc.tension[k - 1] } else { 0.0 };
+                let friction = roll::friction_torque(roll, sc.omega[k], p.friction_eps);
+                let tau = if !roll.kind.has_motor() {
+                    0.0
+                } else if p.control_mode == 1 {
+                    control::computed_torque(
+                        &control::RollDynamics {
+                            r: sc.r[k],
+                            dr: sc.dr[k],
+                            j: sc.j[k],
+                            dj: sc.dj[k],
+                            v: sc.v[k],
+                            t_down,
+                            t_up,
+                            friction,
+                        },
+                        v_ref,
+                        v_ref_rate,
+                        p.lambda,
+                        p.inertia_rate_term,
+                    )
+                } else {
+                    ramp(&self.inputs.value.tau, &self.inputs.rate.tau, k, dt).0
+                };
+                sc.tau[k] = tau;
+                sc.domega[k] = roll::acceleration(
+                    sc.j[k],
+                    sc.r[k],
+                    t_down,
+                    t_up,
+                    tau,
+                    friction,
+                    sc.dj[k],
+                    sc.omega[k],
+                    p.inertia_rate_term,
+                );
+                sc.dv[k] = sc.r[k] * sc.domega[k] + sc.omega[k] * sc.dr[k];
+            }
+            // Span tension rates with upwind transport (§3).
+            for (i, span) in machine.spans.iter().enumerate() {
+                let t_in = if i == 0 {
+                    p.T_unwind
+                } else {
+                    sc.tension[i - 1]
+                };
+                // Web unwound from the rewinder carries the last span's tension.
+                let t_next = if i + 1 < ns {
+                    sc.tension[i + 1]
+                } else {
+                    sc.tension[i]
+                };
+                let flux_in = tension::transport_flux(sc.v[i], t_in, sc.tension[i]);
+                let flux_out = tension::transport_flux(sc.v[i + 1], sc.tension[i], t_next);
+                sc.dtension[i] =
+                    tension::tension_rate(span.L, ea, sc.v[i], sc.v[i + 1], flux_in, flux_out);
+                sc.speed[i] = 0.5 * (sc.v[i] + sc.v[i + 1]);
+                sc.dspeed[i] = 0.5 * (sc.dv[i] + sc.dv[i + 1]);
+            }
+        } else {
+            // Prescribed transport (§6): kinematics only, tensions held.
+            for k in 0..nr {
+                sc.tau[k] = 0.0;
+                sc.dv[k] = v_ref_rate;
+                sc.domega[k] = v_ref_rate / sc.r[k] - v_ref * sc.dr[k] / (sc.r[k] * sc.r[k]);
+            }
+            for (i, span) in machine.spans.iter().enumerate() {
+                sc.tension[i] =
+                    tension::transmitted(y[lay.tension(i)], web.D, sc.v[i], sc.v[i + 1], span.L);
+                sc.dtension[i] = 0.0;
+                sc.speed[i] = v_ref;
+                sc.dspeed[i] = v_ref_rate;
+            }
+        }
+
+        // End nodes of every string (§4): roll-borne sources, the
+        // disturbance input upstream, boundary control downstream.
+        let n = lay.n;
+        for (i, span) in machine.spans.iter().enumerate() {
+            let (up, down) = (&machine.rolls[i], &machine.rolls[i + 1]);
+            let (mut w0, mut w0_rate) = string::roll_boundary(
+                up.kind.is_winder(),
+                p.radius_coupling,
+                sc.r[i],
+                up.R0,
+                sc.dr[i],
+                up.e,
+                y[lay.theta(i)],
+                sc.omega[i],
+            );
+            let (dist, dist_rate) = ramp(
+                &self.inputs.value.disturbance,
+                &self.inputs.rate.disturbance,
+                i,
+                dt,
+            );
+            w0 += dist;
+            w0_rate += dist_rate;
+            let b = lay.strings[i];
+            let (wn, wn_rate) = match b.w_end {
+                Some(e) => {
+                    let wn = y[e];
+                    let rate = if sc.tension[i] > 0.0 {
+                        let c = (sc.tension[i] / m).sqrt();
+                        string::boundary_control_rate(
+                            span.g_v,
+                            span.g_c,
+                            sc.speed[i],
+                            c,
+                            wn,
+                            y[b.w + n - 2],
+                            span.L / n as f64,
+                        )
+                    } else {
+                        0.0
+                    };
+                    (wn, rate)
+                }
+                None => string::roll_boundary(
+                    down.kind.is_winder(),
+                    p.radius_coupling,
+                    sc.r[i + 1],
+                    down.R0,
+                    sc.dr[i + 1],
+                    down.e,
+                    y[lay.theta(i + 1)],
+                    sc.omega[i + 1],
+                ),
+            };
+            sc.ends[i] = EndNodes {
+                w0,
+                w0_rate,
+                wn,
+                wn_rate,
+            };
+        }
+    }
+
     /// Every output at time `t` for state `y`.
     pub fn outputs(&mut self, t: f64, y: &[f64], out: &mut Outputs) {
-        let _ = (t, y, out);
+        self.evaluate(t, y);
+        let (nr, ns) = (self.machine.rolls.len(), self.machine.spans.len());
+        if out.rolls.len() != nr {
+            out.rolls = vec![RollOutputs::default(); nr];
+        }
+        if out.spans.len() != ns {
+            out.spans = vec![SpanOutputs::default(); ns];
+        }
+        let sc = &self.scratch;
+        let m = self.machine.web.mass_per_length();
+        let n = self.layout.n;
+        for (k, o) in out.rolls.iter_mut().enumerate() {
+            *o = RollOutputs {
+                omega: sc.omega[k],
+                theta: y[self.layout.theta(k)],
+                R: sc.r[k],
+                J: sc.j[k],
+                V: sc.v[k],
+                tau_motor: sc.tau[k],
+            };
+        }
+        for (i, o) in out.spans.iter_mut().enumerate() {
+            let span = &self.machine.spans[i];
+            let b = self.layout.strings[i];
+            let w = &y[b.w..b.w + n - 1];
+            let wdot = &y[b.wdot..b.wdot + n - 1];
+            let ends = &sc.ends[i];
+            let tension = sc.tension[i];
+            let c = (tension / m).sqrt();
+            let v = sc.speed[i];
+            let at = |s: f64| string::interpolate(w, ends.w0, ends.wn, s);
+            *o = SpanOutputs {
+                T: tension,
+                v,
+                v_star: energy::v_star(v, c),
+                w_25: at(0.25),
+                w_50: at(0.5),
+                w_75: at(0.75),
+                w_probe: at(span.x_probe),
+                w_50_rel: at(0.5) - 0.5 * (ends.w0 + ends.wn),
+                E: energy::span_energy(m, tension, v, span.L / n as f64, w, wdot, ends),
+                f1: energy::first_frequency(v, c, span.L, tension),
+                slack: tension <= 0.0,
+            };
+        }
     }
 
     /// Distance of the nearest winder from the end of the run (m):
     /// `R - (Rc - CORE_RADIUS_MARGIN)`, minimum over winders. The run ends
     /// when it reaches 0 (MODEL.md §8).
     pub fn end_of_web(&self, y: &[f64]) -> f64 {
-        let _ = y;
-        f64::INFINITY
+        let h = self.machine.web.h;
+        self.machine
+            .rolls
+            .iter()
+            .enumerate()
+            .filter_map(|(k, r)| {
+                r.Rc.filter(|_| r.kind.is_winder()).map(|rc| {
+                    roll::radius(r, h, y[self.layout.theta(k)]) - (rc - CORE_RADIUS_MARGIN)
+                })
+            })
+            .fold(f64::INFINITY, f64::min)
     }
 }
 
@@ -167,7 +607,50 @@ impl System for Model {
     }
 
     fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) {
-        let _ = (t, y);
-        dy.fill(0.0);
+        self.evaluate(t, y);
+        let sc = &self.scratch;
+        let lay = &self.layout;
+        for k in 0..lay.rolls {
+            dy[lay.theta(k)] = sc.omega[k];
+            dy[lay.omega(k)] = sc.domega[k];
+        }
+        for i in 0..lay.spans {
+            dy[lay.tension(i)] = sc.dtension[i];
+        }
+        let m = self.machine.web.mass_per_length();
+        let d_over_m = self.machine.web.d / m;
+        let n = lay.n;
+        for (i, span) in self.machine.spans.iter().enumerate() {
+            let b = lay.strings[i];
+            let ends = &sc.ends[i];
+            let tension = sc.tension[i];
+            if tension <= 0.0 {
+                // Slack web is no string: its transverse states are held.
+                dy[b.w..b.w + n - 1].fill(0.0);
+                dy[b.wdot..b.wdot + n - 1].fill(0.0);
+                if let Some(e) = b.w_end {
+                    dy[e] = 0.0;
+                }
+                continue;
+            }
+            dy[b.w..b.w + n - 1].copy_from_slice(&y[b.wdot..b.wdot + n - 1]);
+            let coef = string::StringCoefficients {
+                v: sc.speed[i],
+                dv: sc.dspeed[i],
+                c2: tension / m,
+                damping: d_over_m,
+                dx: span.L / n as f64,
+            };
+            string::accelerations(
+                &coef,
+                &y[b.w..b.w + n - 1],
+                &y[b.wdot..b.wdot + n - 1],
+                ends,
+                &mut dy[b.wdot..b.wdot + n - 1],
+            );
+            if let Some(e) = b.w_end {
+                dy[e] = ends.wn_rate;
+            }
+        }
     }
 }
