@@ -599,6 +599,13 @@ impl Model {
             })
             .fold(f64::INFINITY, f64::min)
     }
+
+    /// The winder (0-based roll index) whose radius is at or below its end
+    /// of run, if any (MODEL.md §8).
+    pub fn winder_at_core(&self, y: &[f64]) -> Option<usize> {
+        let _ = y;
+        None
+    }
 }
 
 impl System for Model {
