@@ -587,24 +587,29 @@ impl Model {
     /// `R - (Rc - CORE_RADIUS_MARGIN)`, minimum over winders. The run ends
     /// when it reaches 0 (MODEL.md §8).
     pub fn end_of_web(&self, y: &[f64]) -> f64 {
-        let h = self.machine.web.h;
-        self.machine
-            .rolls
-            .iter()
-            .enumerate()
-            .filter_map(|(k, r)| {
-                r.Rc.filter(|_| r.kind.is_winder()).map(|rc| {
-                    roll::radius(r, h, y[self.layout.theta(k)]) - (rc - CORE_RADIUS_MARGIN)
-                })
-            })
+        (0..self.machine.rolls.len())
+            .filter_map(|k| self.winder_margin(k, y))
             .fold(f64::INFINITY, f64::min)
     }
 
+    /// `R - (Rc - CORE_RADIUS_MARGIN)` of roll `k` if it is a winder.
+    fn winder_margin(&self, k: usize, y: &[f64]) -> Option<f64> {
+        let r = &self.machine.rolls[k];
+        let rc = r.Rc.filter(|_| r.kind.is_winder())?;
+        Some(
+            roll::radius(r, self.machine.web.h, y[self.layout.theta(k)])
+                - (rc - CORE_RADIUS_MARGIN),
+        )
+    }
+
     /// The winder (0-based roll index) whose radius is at or below its end
-    /// of run, if any (MODEL.md §8).
+    /// of run, if any (MODEL.md §8); the nearest one when several are.
     pub fn winder_at_core(&self, y: &[f64]) -> Option<usize> {
-        let _ = y;
-        None
+        (0..self.machine.rolls.len())
+            .filter_map(|k| self.winder_margin(k, y).map(|d| (k, d)))
+            .filter(|&(_, d)| d <= 0.0)
+            .min_by(|a, b| a.1.total_cmp(&b.1))
+            .map(|(k, _)| k)
     }
 }
 

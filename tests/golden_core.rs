@@ -1,0 +1,313 @@
+//! The three golden scenarios of ../shared/golden (an independent numpy/scipy
+//! implementation of MODEL.md at tolerance 1e-10), run through the Rust core
+//! directly: inputs applied per row as value + rate, every output column
+//! compared at every communication point. Tensions, speeds, angles (and the
+//! roll geometry) to 1e-6 of each signal's largest magnitude, displacements
+//! and energies to 1e-4, booleans exactly.
+
+use r2r_web::model::{InputValues, Outputs};
+use r2r_web::simulation::{Simulation, StepOutcome};
+use r2r_web::Machine;
+use std::path::PathBuf;
+
+/// `../shared/golden` beside the clone (as in CI); `R2R_GOLDEN_DIR`
+/// overrides it for a checkout elsewhere (e.g. a git worktree).
+fn golden_dir() -> PathBuf {
+    match std::env::var_os("R2R_GOLDEN_DIR") {
+        Some(dir) => PathBuf::from(dir),
+        None => PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../shared/golden"),
+    }
+}
+
+struct Table {
+    header: Vec<String>,
+    rows: Vec<Vec<f64>>,
+}
+
+fn read_csv(name: &str) -> Table {
+    let path = golden_dir().join(name);
+    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    let mut lines = text.lines().filter(|l| !l.trim().is_empty());
+    let header: Vec<String> = lines
+        .next()
+        .expect("header")
+        .split(',')
+        .map(|s| s.trim().to_string())
+        .collect();
+    let rows = lines
+        .map(|l| {
+            l.split(',')
+                .map(|s| {
+                    s.trim()
+                        .parse::<f64>()
+                        .unwrap_or_else(|e| panic!("{name}: {s}: {e}"))
+                })
+                .collect()
+        })
+        .collect();
+    Table { header, rows }
+}
+
+/// The scalar fields and the flat `parameters` object of a scenario file
+/// (the golden JSON files are flat: numbers, booleans and strings).
+struct Scenario {
+    parameters: Vec<(String, String)>,
+    fields: Vec<(String, String)>,
+}
+
+impl Scenario {
+    fn field(&self, key: &str) -> &str {
+        &self
+            .fields
+            .iter()
+            .find(|(k, _)| k == key)
+            .unwrap_or_else(|| panic!("scenario field {key}"))
+            .1
+    }
+    fn number(&self, key: &str) -> f64 {
+        self.field(key).parse().expect(key)
+    }
+}
+
+fn pairs(body: &str) -> Vec<(String, String)> {
+    body.split(',')
+        .filter_map(|kv| {
+            let (k, v) = kv.split_once(':')?;
+            Some((
+                k.trim().trim_matches('"').to_string(),
+                v.trim().trim_matches('"').to_string(),
+            ))
+        })
+        .collect()
+}
+
+fn read_scenario(name: &str) -> Scenario {
+    let text = std::fs::read_to_string(golden_dir().join(name)).expect(name);
+    let open = text.find("\"parameters\"").expect("parameters");
+    let start = open + text[open..].find('{').expect("{");
+    let end = start + text[start..].find('}').expect("}");
+    let parameters = pairs(&text[start + 1..end]);
+    let rest = format!("{}{}", &text[1..open], &text[end + 1..text.len() - 1]);
+    Scenario {
+        parameters,
+        fields: pairs(&rest),
+    }
+}
+
+/// Sets one parameter by its FMU name on a machine description.
+fn set_parameter(m: &mut Machine, name: &str, value: &str) {
+    let num = || {
+        value
+            .parse::<f64>()
+            .unwrap_or_else(|_| panic!("{name} = {value}"))
+    };
+    let flag = || value == "true";
+    if let Some(rest) = name.strip_prefix("span[") {
+        let (idx, field) = rest.split_once("].").expect(name);
+        let s = &mut m.spans[idx.parse::<usize>().expect(name) - 1];
+        match field {
+            "L" => s.L = num(),
+            "a0" => s.a0 = num(),
+            "a0_mode" => s.a0_mode = num() as i64,
+            "b0" => s.b0 = num(),
+            "g_v" => s.g_v = num(),
+            "g_c" => s.g_c = num(),
+            "x_probe" => s.x_probe = num(),
+            _ => panic!("unknown parameter {name}"),
+        }
+        return;
+    }
+    let p = &mut m.parameters;
+    match name {
+        "n" => p.n = num() as i64,
+        "T_unwind" => p.T_unwind = num(),
+        "T_init" => p.T_init = num(),
+        "v0" => p.v0 = num(),
+        "control_mode" => p.control_mode = num() as i64,
+        "lambda" => p.lambda = num(),
+        "r2r_coupled" => p.r2r_coupled = flag(),
+        "inertia_rate_term" => p.inertia_rate_term = flag(),
+        "radius_coupling" => p.radius_coupling = flag(),
+        "friction_eps" => p.friction_eps = num(),
+        "web.D" => m.web.D = num(),
+        "web.d" => m.web.d = num(),
+        _ => panic!("unknown parameter {name}"),
+    }
+}
+
+/// One output by its FMU name.
+fn output(m: &Machine, out: &Outputs, name: &str) -> Option<f64> {
+    let (owner, field) = name.rsplit_once('.')?;
+    if let Some(idx) = owner
+        .strip_prefix("span[")
+        .and_then(|r| r.strip_suffix(']'))
+    {
+        let s = &out.spans[idx.parse::<usize>().ok()? - 1];
+        return Some(match field {
+            "T" => s.T,
+            "v" => s.v,
+            "v_star" => s.v_star,
+            "w_25" => s.w_25,
+            "w_50" => s.w_50,
+            "w_75" => s.w_75,
+            "w_probe" => s.w_probe,
+            "w_50_rel" => s.w_50_rel,
+            "E" => s.E,
+            "f1" => s.f1,
+            "slack" => s.slack as u8 as f64,
+            _ => return None,
+        });
+    }
+    let k = m.rolls.iter().position(|r| r.name == owner)?;
+    let r = &out.rolls[k];
+    Some(match field {
+        "omega" => r.omega,
+        "theta" => r.theta,
+        "R" => r.R,
+        "J" => r.J,
+        "V" => r.V,
+        "tau_motor" => r.tau_motor,
+        _ => return None,
+    })
+}
+
+/// Sets `name` (FMU input name) in `values`.
+fn set_input(m: &Machine, values: &mut InputValues, name: &str, x: f64) {
+    if name == "v_ref" {
+        values.v_ref = x;
+    } else if let Some(idx) = name
+        .strip_prefix("span[")
+        .and_then(|r| r.strip_suffix("].disturbance"))
+    {
+        values.disturbance[idx.parse::<usize>().expect(name) - 1] = x;
+    } else if let Some(roll) = name.strip_suffix(".tau") {
+        let k = m.rolls.iter().position(|r| r.name == roll).expect(name);
+        values.tau[k] = x;
+    } else {
+        panic!("unknown input {name}");
+    }
+}
+
+/// Relative tolerance of a column, by the kind of signal.
+fn column_tolerance(name: &str) -> f64 {
+    let field = name.rsplit_once('.').map(|(_, f)| f).unwrap_or(name);
+    match field {
+        "w_25" | "w_50" | "w_75" | "w_probe" | "w_50_rel" | "E" => 1e-4,
+        "slack" => 0.0,
+        _ => 1e-6,
+    }
+}
+
+/// Runs scenario `stem` and returns the worst error of each column, relative
+/// to its tolerance (pass: every value <= 1).
+fn run(stem: &str) -> Vec<(String, f64, f64)> {
+    let sc = read_scenario(&format!("{stem}.json"));
+    let preset = sc
+        .field("fmu")
+        .trim_start_matches("r2r_")
+        .trim_end_matches(".fmu")
+        .to_string();
+    let mut m = Machine::preset(&preset).expect("preset");
+    for (k, v) in &sc.parameters {
+        set_parameter(&mut m, k, v);
+    }
+    let inputs = read_csv(sc.field("inputs"));
+    let golden = read_csv(sc.field("outputs"));
+    let rtol = sc.number("tolerance");
+    let mut sim = Simulation::new(m.clone(), 0.0, rtol).expect("valid machine");
+    let (nr, ns) = (m.rolls.len(), m.spans.len());
+
+    let columns: Vec<(usize, String)> = golden
+        .header
+        .iter()
+        .enumerate()
+        .skip(1)
+        .filter(|(_, h)| !h.starts_with("wickert_mote."))
+        .map(|(i, h)| (i, h.clone()))
+        .collect();
+    let mut worst = vec![0.0f64; columns.len()];
+    let scale: Vec<f64> = columns
+        .iter()
+        .map(|(c, _)| golden.rows.iter().map(|r| r[*c].abs()).fold(0.0, f64::max))
+        .collect();
+
+    for (row, g) in golden.rows.iter().enumerate() {
+        let t = g[0];
+        assert!(
+            (sim.time() - t).abs() <= 1e-12 * t.abs().max(1.0),
+            "{stem}: time {} vs golden {t}",
+            sim.time()
+        );
+        let out = sim.outputs().clone();
+        for (ci, (c, name)) in columns.iter().enumerate() {
+            let ours = output(&m, &out, name).unwrap_or_else(|| panic!("output {name}"));
+            let err = (ours - g[*c]).abs();
+            let tol = column_tolerance(name) * scale[ci];
+            let rel = if tol > 0.0 {
+                err / tol
+            } else if err == 0.0 {
+                0.0
+            } else {
+                f64::INFINITY
+            };
+            if rel > worst[ci] && rel > 1.0 {
+                eprintln!("{stem} t={t} {name}: ours {ours:e} golden {:e}", g[*c]);
+            }
+            worst[ci] = worst[ci].max(rel);
+        }
+        let Some(next) = golden.rows.get(row + 1).map(|r| r[0]) else {
+            break;
+        };
+        let mut value = InputValues::zeros(nr, ns);
+        let mut rate = InputValues::zeros(nr, ns);
+        value.v_ref = m.parameters.v0;
+        let inp = &inputs.rows[row];
+        assert!((inp[0] - t).abs() <= 1e-12 * t.abs().max(1.0), "input time");
+        for (i, h) in inputs.header.iter().enumerate().skip(1) {
+            match h.strip_suffix(":rate") {
+                Some(base) => set_input(&m, &mut rate, base, inp[i]),
+                None => set_input(&m, &mut value, h, inp[i]),
+            }
+        }
+        sim.set_inputs(value, rate);
+        let outcome = sim.do_step(next - sim.time()).expect("step");
+        assert!(
+            !matches!(outcome, StepOutcome::Discard(_)),
+            "{stem}: run ended at {}",
+            sim.time()
+        );
+    }
+    columns
+        .into_iter()
+        .zip(worst)
+        .zip(scale)
+        .map(|(((_, n), w), s)| (n, w, s))
+        .collect()
+}
+
+fn check(stem: &str) {
+    let result = run(stem);
+    for (name, w, s) in &result {
+        eprintln!("{stem} {name}: worst error {w:.3e} of tolerance (max |signal| {s:.4e})");
+    }
+    let failed: Vec<_> = result.iter().filter(|(_, w, _)| *w > 1.0).collect();
+    assert!(
+        failed.is_empty(),
+        "{stem}: columns out of tolerance: {failed:?}"
+    );
+}
+
+#[test]
+fn g1_one_span_ramp() {
+    check("g1_one_span_ramp");
+}
+
+#[test]
+fn g2_uflex_torques() {
+    check("g2_uflex_torques");
+}
+
+#[test]
+fn g3_prescribed_wm() {
+    check("g3_prescribed_wm");
+}
