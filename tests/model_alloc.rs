@@ -1,0 +1,73 @@
+//! The right-hand side allocates nothing (issue 2 item 3): a counting global
+//! allocator watches this thread across many evaluations of every preset,
+//! in every mode that takes a different path through the model.
+
+use r2r_web::model::{InputRamp, InputValues, Model};
+use r2r_web::solver::System;
+use r2r_web::Machine;
+use std::alloc::{GlobalAlloc, Layout, System as Heap};
+use std::cell::Cell;
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+struct Counting;
+
+static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
+thread_local! {
+    static WATCHED: Cell<bool> = const { Cell::new(false) };
+}
+
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        if WATCHED.with(|w| w.get()) {
+            ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
+        }
+        unsafe { Heap.alloc(layout) }
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        unsafe { Heap.dealloc(ptr, layout) }
+    }
+}
+
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+#[test]
+fn rhs_does_not_allocate() {
+    for name in ["one_span", "two_span", "uflex"] {
+        for (coupled, mode, gains) in [(true, 0, 0.0), (true, 1, 1.0), (false, 0, 1.0)] {
+            let mut m = Machine::preset(name).expect("preset");
+            m.parameters.r2r_coupled = coupled;
+            m.parameters.control_mode = mode;
+            m.rolls[0].e = 1e-4;
+            for s in &mut m.spans {
+                s.g_v = gains;
+                s.g_c = gains;
+                s.b0 = 0.1;
+            }
+            let mut model = Model::new(m.clone()).expect("valid");
+            let (nr, ns) = (m.rolls.len(), m.spans.len());
+            let mut rate = InputValues::zeros(nr, ns);
+            rate.v_ref = 0.5;
+            model.set_inputs(InputRamp {
+                t0: 0.0,
+                value: InputValues::zeros(nr, ns),
+                rate,
+            });
+            let mut y = vec![0.0; model.state_len()];
+            model.initial_state(&mut y);
+            let mut dy = vec![0.0; y.len()];
+            ALLOCATIONS.store(0, Ordering::Relaxed);
+            WATCHED.with(|w| w.set(true));
+            for step in 0..100 {
+                model.rhs(step as f64 * 1e-3, &y, &mut dy);
+                y[1] += 1e-3 * dy[1];
+            }
+            WATCHED.with(|w| w.set(false));
+            assert_eq!(
+                ALLOCATIONS.load(Ordering::Relaxed),
+                0,
+                "{name} coupled={coupled} mode={mode}: rhs allocated"
+            );
+        }
+    }
+}
