@@ -242,7 +242,7 @@ fn web_length_error(
         ));
         samples.push(flux(&mut sim));
     }
-    assert!(steps % 2 == 0);
+    assert!(steps.is_multiple_of(2));
     let simpson = |f: &dyn Fn(&(f64, f64)) -> f64| -> f64 {
         (0..steps / 2)
             .map(|k| {
