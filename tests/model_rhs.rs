@@ -98,40 +98,56 @@ fn hamiltonian_rate_vanishes_on_the_grid() {
 }
 
 /// Summed over the spans, the tension rates telescope to the web-length
-/// balance of MODEL.md §10 (forward transport).
+/// balance of MODEL.md §10, whatever the direction of each roll: the upwind
+/// flux at a roll leaves one span and enters the next (MODEL.md §3). At the
+/// ends the inflow is T_unwind*V_1 (V_1 >= 0) or T_1*V_1, the outflow
+/// T_{N-1}*V_N.
 #[test]
 fn tension_rates_telescope() {
     for name in ["one_span", "two_span", "uflex"] {
-        let mut m = Machine::preset(name).expect("preset");
-        m.parameters.T_unwind = 17.0;
-        let mut model = Model::new(m.clone()).expect("valid");
-        model.set_inputs(holding_inputs(&m));
-        let mut y = vec![0.0; model.state_len()];
-        model.initial_state(&mut y);
-        let mut noise = Noise(12345);
-        let lay = model.layout().clone();
-        for k in 0..m.rolls.len() {
-            y[lay.theta(k)] = 3.0 * (1.0 + noise.next());
-            y[lay.omega(k)] = (1.0 + 0.1 * noise.next()) / m.rolls[k].R0;
+        for pattern in 0..4u64 {
+            let mut m = Machine::preset(name).expect("preset");
+            m.parameters.T_unwind = 17.0;
+            let mut model = Model::new(m.clone()).expect("valid");
+            model.set_inputs(holding_inputs(&m));
+            let mut y = vec![0.0; model.state_len()];
+            model.initial_state(&mut y);
+            let mut noise = Noise(12345 + pattern);
+            let lay = model.layout().clone();
+            for k in 0..m.rolls.len() {
+                // 0: all forward, 1: all backward, 2-3: random directions
+                let sign = match pattern {
+                    0 => 1.0,
+                    1 => -1.0,
+                    _ => noise.next().signum(),
+                };
+                y[lay.theta(k)] = 3.0 * (1.0 + noise.next());
+                y[lay.omega(k)] = sign * (1.0 + 0.1 * noise.next()) / m.rolls[k].R0;
+            }
+            for i in 0..m.spans.len() {
+                y[lay.tension(i)] = 30.0 + 10.0 * noise.next();
+            }
+            let mut dy = vec![0.0; y.len()];
+            model.rhs(0.0, &y, &mut dy);
+            let mut out = Outputs::default();
+            model.outputs(0.0, &y, &mut out);
+            let ea = m.web.ea();
+            let lhs: f64 = (0..m.spans.len())
+                .map(|i| m.spans[i].L * dy[lay.tension(i)] / ea)
+                .sum();
+            let (v1, vn) = (out.rolls[0].V, out.rolls[m.rolls.len() - 1].V);
+            let t_in = if v1 >= 0.0 {
+                m.parameters.T_unwind
+            } else {
+                out.spans[0].T
+            };
+            let t_last = out.spans[m.spans.len() - 1].T;
+            let rhs = vn - v1 + (t_in * v1 - t_last * vn) / ea;
+            assert!(
+                (lhs - rhs).abs() <= 1e-12 * v1.abs(),
+                "{name} pattern {pattern}: sum L dT/dt/EA = {lhs:e}, balance {rhs:e}"
+            );
         }
-        for i in 0..m.spans.len() {
-            y[lay.tension(i)] = 30.0 + 10.0 * noise.next();
-        }
-        let mut dy = vec![0.0; y.len()];
-        model.rhs(0.0, &y, &mut dy);
-        let mut out = Outputs::default();
-        model.outputs(0.0, &y, &mut out);
-        let ea = m.web.ea();
-        let lhs: f64 = (0..m.spans.len())
-            .map(|i| m.spans[i].L * dy[lay.tension(i)] / ea)
-            .sum();
-        let (v1, vn) = (out.rolls[0].V, out.rolls[m.rolls.len() - 1].V);
-        let t_last = out.spans[m.spans.len() - 1].T;
-        let rhs = vn - v1 + (m.parameters.T_unwind * v1 - t_last * vn) / ea;
-        assert!(
-            (lhs - rhs).abs() <= 1e-12 * v1.abs(),
-            "{name}: sum L dT/dt/EA = {lhs:e}, balance {rhs:e}"
-        );
     }
 }
 
@@ -315,4 +331,100 @@ fn end_of_web_measures_the_nearest_winder() {
     assert!((model.end_of_web(&y) - 1e-6).abs() < 1e-12);
     y[lay.theta(0)] *= 1.0001;
     assert_eq!(model.winder_at_core(&y), Some(0));
+}
+
+/// Boundary sources (MODEL.md §4): radius term, eccentricity and the
+/// disturbance input, values and rates, recovered from the outputs and from
+/// the accelerations of the nodes next to the ends (prescribed transport at
+/// constant v, zero interior displacement and velocity).
+#[test]
+fn boundary_sources_and_their_rates() {
+    let mut m = Machine::preset("one_span").expect("preset");
+    m.parameters.r2r_coupled = false;
+    m.rolls[0].e = 2e-4;
+    m.rolls[1].e = 1e-4;
+    m.spans[0].x_probe = 0.0;
+    let v = 2.0;
+    let mut model = Model::new(m.clone()).expect("valid");
+    let mut ramp = holding_inputs(&m);
+    ramp.t0 = 1.0;
+    ramp.value.v_ref = v;
+    ramp.value.disturbance[0] = 3e-4;
+    ramp.rate.disturbance[0] = -0.02;
+    model.set_inputs(ramp);
+    let lay = model.layout().clone();
+    let mut y = vec![0.0; model.state_len()];
+    model.initial_state(&mut y);
+    let (th0, th1) = (70.0, 130.0);
+    y[lay.theta(0)] = th0;
+    y[lay.theta(1)] = th1;
+    let t = 1.5;
+    let mut dy = vec![0.0; y.len()];
+    model.rhs(t, &y, &mut dy);
+    let mut out = Outputs::default();
+    model.outputs(t, &y, &mut out);
+
+    let h = m.web.h;
+    let r_u = 0.15 - h * th0 / (2.0 * PI);
+    let r_r = 0.04 + h * th1 / (2.0 * PI);
+    let (om_u, om_r) = (v / r_u, v / r_r);
+    let w0 = (r_u - 0.15) + 2e-4 * th0.sin() + (3e-4 - 0.02 * 0.5);
+    let w0_rate = -h * om_u / (2.0 * PI) + 2e-4 * th0.cos() * om_u - 0.02;
+    let wn = (r_r - 0.04) + 1e-4 * th1.sin();
+    let wn_rate = h * om_r / (2.0 * PI) + 1e-4 * th1.cos() * om_r;
+    assert!((out.spans[0].w_probe - w0).abs() < 1e-15, "w_0");
+    assert!((out.rolls[0].omega - om_u).abs() < 1e-12 * om_u);
+    assert!((dy[lay.theta(1)] - om_r).abs() < 1e-12 * om_r);
+    model.machine_mut().spans[0].x_probe = 1.0; // tunable: read at each evaluation
+    model.outputs(t, &y, &mut out);
+    assert!((out.spans[0].w_probe - wn).abs() < 1e-15, "w_n");
+    assert!((out.spans[0].w_50_rel - (out.spans[0].w_50 - 0.5 * (w0 + wn))).abs() < 1e-18);
+
+    let n = lay.n;
+    let dx = m.spans[0].L / n as f64;
+    let c2 = 30.0 / m.web.mass_per_length();
+    let b = lay.strings[0];
+    // wdd_1 = v*w0_rate/dx - (v^2 - c^2)*w0/dx^2 with the interior at rest.
+    let got0 = (dy[b.wdot] + (v * v - c2) * w0 / (dx * dx)) * dx / v;
+    let gotn = -(dy[b.wdot + n - 2] + (v * v - c2) * wn / (dx * dx)) * dx / v;
+    assert!(
+        (got0 - w0_rate).abs() < 1e-9 * w0_rate.abs(),
+        "{got0} vs {w0_rate}"
+    );
+    assert!(
+        (gotn - wn_rate).abs() < 1e-9 * wn_rate.abs(),
+        "{gotn} vs {wn_rate}"
+    );
+}
+
+/// MODEL.md §2 erratum: an unwinding roll with no tension, no torque and no
+/// friction keeps its speed; the seed's d(J*Omega)/dt form spins it up by
+/// -(dJ/dt)*Omega/J.
+#[test]
+fn inertia_forms_of_a_free_unwinder() {
+    for seed_form in [false, true] {
+        let mut m = Machine::preset("one_span").expect("preset");
+        m.parameters.inertia_rate_term = seed_form;
+        m.rolls[0].C = 0.0;
+        let mut model = Model::new(m.clone()).expect("valid");
+        let lay = model.layout().clone();
+        let mut y = vec![0.0; model.state_len()];
+        model.initial_state(&mut y);
+        y[lay.tension(0)] = -1.0; // slack: no tension
+        y[lay.omega(0)] = 10.0;
+        let mut dy = vec![0.0; y.len()];
+        model.rhs(0.0, &y, &mut dy);
+        let r: f64 = 0.15;
+        let j = 0.5 * PI * 0.1 * (0.04f64.powi(4) * (8050.0 - 8190.0) + 8190.0 * r.powi(4));
+        let dj = 2.0 * PI * 0.1 * 8190.0 * r.powi(3) * (-m.web.h * 10.0 / (2.0 * PI));
+        let expected = if seed_form { -dj * 10.0 / j } else { 0.0 };
+        assert!(
+            (dy[lay.omega(0)] - expected).abs() <= 1e-12 * expected.abs().max(1.0),
+            "seed form {seed_form}: dOmega/dt {} vs {expected}",
+            dy[lay.omega(0)]
+        );
+        if seed_form {
+            assert!(expected > 0.0);
+        }
+    }
 }
