@@ -22,7 +22,7 @@ fn refused(preset: &str, change: impl Fn(&mut Machine), field: &str, reason: &st
     );
     let errs = Model::new(m.clone()).expect_err(field);
     assert!(has(&errs), "Model::new: {errs:?}");
-    let errs = Simulation::new(m.clone(), 0.0, 1e-6).err().expect(field);
+    let errs = Simulation::new(m.clone(), 0.0, 1e-6).expect_err(field);
     assert!(has(&errs), "Simulation::new: {errs:?}");
     match Machine::from_toml(&m.to_toml()) {
         Err(MachineError::Invalid(errs)) => assert!(has(&errs), "from_toml: {errs:?}"),
