@@ -12,7 +12,8 @@
 //! communication points, the last row ends the run. Inputs without a column
 //! keep FMU.md's start values. NAME=VALUE sets a parameter by its FMU.md name
 //! (`n=20`, `span[1].b0=0.1`, `unwinder.R0=0.2`, `web.h=1e-4`); `tolerance=`
-//! is the importer's tolerance (overrides `rtol`).
+//! is the importer's tolerance (overrides `rtol`); `stop=` adds a last
+//! communication point after the last row (the golden files' `stop_time`).
 
 use r2r_web::machine::RollKind;
 use r2r_web::model::{InputValues, Outputs};
@@ -40,12 +41,15 @@ fn run(args: Vec<String>) -> Result<(), String> {
     }
     let mut machine = load_machine(&args[0])?;
     let mut tolerance: Option<f64> = None;
+    let mut stop: Option<f64> = None;
     for assignment in &args[3..] {
         let (name, value) = assignment
             .split_once('=')
             .ok_or_else(|| format!("'{assignment}': expected NAME=VALUE"))?;
         if name == "tolerance" {
             tolerance = Some(parse_f64(name, value)?);
+        } else if name == "stop" {
+            stop = Some(parse_f64(name, value)?);
         } else {
             machine = set_parameter(&machine, name, value)?;
         }
@@ -57,7 +61,10 @@ fn run(args: Vec<String>) -> Result<(), String> {
             .join("; ")
     })?;
 
-    let table = InputTable::read(&args[1], &machine)?;
+    let mut table = InputTable::read(&args[1], &machine)?;
+    if let Some(stop) = stop {
+        table.extend_to(stop)?;
+    }
     let rtol = tolerance.unwrap_or(machine.parameters.rtol);
     let start = table.times[0];
     let mut sim = Simulation::new(machine.clone(), start, rtol).map_err(|errs| {
@@ -67,6 +74,9 @@ fn run(args: Vec<String>) -> Result<(), String> {
             .join("; ")
     })?;
 
+    if table.times.len() < 2 {
+        return Err("need at least two communication points (or stop=)".into());
+    }
     let mut out = header(&machine);
     let (value, rate) = table.row(0);
     sim.set_inputs(value, rate);
@@ -292,10 +302,24 @@ impl InputTable {
             table.times.push(t);
             table.rows.push((value, rate));
         }
-        if table.times.len() < 2 {
-            return Err(format!("{path}: need at least two communication points"));
+        if table.times.is_empty() {
+            return Err(format!("{path}: no communication point"));
         }
         Ok(table)
+    }
+
+    /// A last communication point at `stop`, the inputs of the last row held.
+    fn extend_to(&mut self, stop: f64) -> Result<(), String> {
+        let last = self.times[self.times.len() - 1];
+        if !(stop > last) {
+            return Err(format!(
+                "stop={stop} must be after the last row's time {last}"
+            ));
+        }
+        let row = self.rows[self.rows.len() - 1].clone();
+        self.times.push(stop);
+        self.rows.push(row);
+        Ok(())
     }
 
     fn row(&self, k: usize) -> (InputValues, InputValues) {

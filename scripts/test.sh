@@ -46,19 +46,21 @@ step pytest pytest_step
 # Summary: each step, then the tests counted from the runners' own lines.
 echo
 echo "==== summary"
-failed=0
+failed_steps=0
 for i in "${!STEPS[@]}"; do
-    if [ "${RESULTS[$i]}" = 0 ]; then s=ok; else s="FAILED (exit ${RESULTS[$i]})"; failed=1; fi
+    if [ "${RESULTS[$i]}" = 0 ]; then s=ok; else s="FAILED (exit ${RESULTS[$i]})"; failed_steps=$((failed_steps + 1)); fi
     printf '  %-12s %s\n' "${STEPS[$i]}" "$s"
 done
-cargo_passed=$(grep -hoE '^test result: .* ([0-9]+) passed' "$LOGS/cargo-test.log" 2>/dev/null \
-    | grep -oE '[0-9]+ passed' | awk '{s+=$1} END {print s+0}')
-cargo_failed=$(grep -hoE '^test result: .*; ([0-9]+) failed' "$LOGS/cargo-test.log" 2>/dev/null \
-    | grep -oE '[0-9]+ failed' | awk '{s+=$1} END {print s+0}')
-py_line=$(grep -E '^=*.* in [0-9.]+s' "$LOGS/pytest.log" 2>/dev/null | tail -1)
-py_passed=$(echo "$py_line" | grep -oE '[0-9]+ passed' | awk '{print $1+0}'); py_passed=${py_passed:-0}
-py_failed=$(echo "$py_line" | grep -oE '[0-9]+ (failed|error|errors)' | awk '{s+=$1} END {print s+0}')
-echo "  cargo test:  $cargo_passed passed, $cargo_failed failed"
-echo "  pytest:      ${py_line:-no summary line}"
-echo "total: $((cargo_passed + py_passed)) passed, $((cargo_failed + py_failed + failed * (cargo_failed + py_failed == 0 ? 1 : 0))) failed"
-exit "$failed"
+sum_of() { grep -oE "[0-9]+ $1" | awk '{s+=$1} END {print s+0}'; }
+cargo_passed=$(grep -hE '^test result:' "$LOGS/cargo-test.log" 2>/dev/null | sum_of passed)
+cargo_failed=$(grep -hE '^test result:' "$LOGS/cargo-test.log" 2>/dev/null | sum_of failed)
+py_line=$(grep -E '(passed|failed|error|no tests ran).* in [0-9.]+s' "$LOGS/pytest.log" 2>/dev/null | tail -1)
+py_passed=$(echo "$py_line" | sum_of passed)
+py_failed=$(echo "$py_line" | grep -oE '[0-9]+ (failed|errors?)' | awk '{s+=$1} END {print s+0}')
+echo "  cargo test: $cargo_passed passed, $cargo_failed failed"
+echo "  pytest:     ${py_line:-no summary line}"
+total_failed=$((cargo_failed + py_failed))
+# A failed step without a failed test (fmt, clippy, a build) still counts.
+if [ "$failed_steps" -gt 0 ] && [ "$total_failed" = 0 ]; then total_failed=$failed_steps; fi
+echo "total: $((cargo_passed + py_passed)) passed, $total_failed failed"
+[ "$failed_steps" = 0 ]

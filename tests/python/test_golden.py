@@ -26,8 +26,10 @@ def test_golden_scenario(scenario, slaves):
     spec, inputs, expected = r2r.load_golden(scenario)
     name = spec["fmu"].removeprefix("r2r_").removesuffix(".fmu")
     s = slaves(name)
-    times = inputs["time"]
-    assert np.allclose(expected["time"], times)
+    # Inputs at every communication point but the last; outputs at all of them.
+    times = expected["time"]
+    assert len(inputs["time"]) == len(times) - 1 and np.allclose(inputs["time"], times[:-1])
+    assert times[-1] == pytest.approx(spec["stop_time"])
     input_names = [c for c in inputs if c != "time" and not c.endswith(":rate")]
     values = {n: inputs[n] for n in input_names}
     rates = {n: inputs[f"{n}:rate"] for n in input_names if f"{n}:rate" in inputs}

@@ -1,0 +1,102 @@
+"""The main job: a chapter-6 style run of the thesis through the packaged FMU.
+
+The one_span line (or any preset, --machine) under speed regulation
+(control_mode = 1) ramps v_ref from 0 to 1 m/s in 2 s, with the span set
+vibrating at the start (b0 = 0.1 m/s). It runs twice: with fixed span ends,
+and with the non-reflecting boundary control g_v = g_c = 1 at the downstream
+end, which absorbs the outgoing transverse wave. The plot shows tension,
+speed, mid-span displacement and vibration energy of span 1 for both.
+
+    python examples/thesis_scenario.py [--fmu-dir target/fmu] [--out out] [--machine one_span] [--stop 5]
+"""
+
+import argparse
+import csv
+from pathlib import Path
+
+import numpy as np
+from fmpy import simulate_fmu
+
+RAMP_END, V_END = 2.0, 1.0
+
+
+def v_ref_signal(stop):
+    # fmpy holds the first sample with a zero derivative and gives a
+    # breakpoint the slope before it: start the line before t = 0 and repeat
+    # the ramp's end, so each step gets the ramp's own value and rate.
+    return np.array(
+        [(-RAMP_END, -V_END), (RAMP_END, V_END), (RAMP_END, V_END), (stop + 1.0, V_END)],
+        dtype=[("time", np.float64), ("v_ref", np.float64)],
+    )
+
+
+def run(fmu, stop, step, boundary_control):
+    gain = 1.0 if boundary_control else 0.0
+    start = {"control_mode": 1, "span[1].b0": 0.1, "span[1].g_v": gain, "span[1].g_c": gain}
+    outputs = ["span[1].T", "span[1].v", "span[1].w_50", "span[1].w_50_rel", "span[1].E"]
+    return simulate_fmu(
+        str(fmu), fmi_type="CoSimulation", stop_time=stop, output_interval=step,
+        relative_tolerance=1e-6, start_values=start, input=v_ref_signal(stop),
+        set_input_derivatives=True, output=outputs,
+    )
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--fmu-dir", default="target/fmu")
+    p.add_argument("--out", default="out")
+    p.add_argument("--machine", default="one_span")
+    p.add_argument("--stop", type=float, default=5.0)
+    p.add_argument("--step", type=float, default=1e-3)
+    a = p.parse_args()
+
+    fmu = Path(a.fmu_dir) / f"r2r_{a.machine}.fmu"
+    if not fmu.is_file():
+        raise SystemExit(f"{fmu} not found: build it with `cargo run --release -p fmu-build`")
+    out = Path(a.out)
+    out.mkdir(parents=True, exist_ok=True)
+
+    runs = {"fixed ends": run(fmu, a.stop, a.step, False),
+            "boundary control g_v = g_c = 1": run(fmu, a.stop, a.step, True)}
+
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(4, 1, figsize=(9, 11), sharex=True)
+    panels = [("span[1].T", "tension T (N)"), ("span[1].v", "speed v (m/s)"),
+              ("span[1].w_50_rel", "mid-span w (m)"), ("span[1].E", "energy E (J)")]
+    for label, r in runs.items():
+        for ax, (name, ylabel) in zip(axes, panels):
+            ax.plot(r["time"], r[name], label=label, lw=1)
+            ax.set_ylabel(ylabel)
+    axes[3].set_yscale("log")
+    axes[-1].set_xlabel("time (s)")
+    axes[0].legend(loc="best")
+    axes[0].set_title(f"r2r_{a.machine}: speed ramp to {V_END} m/s in {RAMP_END} s, b0 = 0.1 m/s on span 1")
+    for ax in axes:
+        ax.grid(alpha=0.3)
+    fig.tight_layout()
+    png = out / "thesis_scenario.png"
+    fig.savefig(png, dpi=110)
+
+    table = out / "thesis_scenario.csv"
+    with open(table, "w", newline="") as f:
+        w = csv.writer(f)
+        keys = list(runs)
+        names = [n for n, _ in panels]
+        w.writerow(["time"] + [f"{n} ({'bc' if i else 'fixed'})" for i in range(2) for n in names])
+        r0, r1 = runs[keys[0]], runs[keys[1]]
+        for k in range(len(r0)):
+            w.writerow([r0["time"][k]] + [r0[n][k] for n in names] + [r1[n][k] for n in names])
+
+    for label, r in runs.items():
+        e = r["span[1].E"]
+        print(f"{label:32s} T(end) = {r['span[1].T'][-1]:8.3f} N, v(end) = {r['span[1].v'][-1]:.4f} m/s, "
+              f"E(end)/E(0) = {e[-1] / e[0]:.3e}")
+    print(f"wrote {png} and {table}")
+
+
+if __name__ == "__main__":
+    main()
