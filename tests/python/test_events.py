@@ -46,12 +46,14 @@ def _run_until_warning(s, steps, h, inputs=None, rates=None):
 
 
 def test_slack_web_gives_a_warning_and_a_log_line(slaves):
-    """External torques: the unwinder driven forward feeds web faster than
-    the rewinder takes it, so span 1 goes slack."""
+    """Speed regulation with a step of v_ref from 0 to 1 m/s (no rate): the
+    rolls' speed errors decay at different rates and span 1 goes slack within
+    about 0.08 s (MODEL.md §5)."""
     s = slaves("one_span")
-    s.initialize(inputs={"unwinder.tau": 2.0}, tolerance=1e-6)
-    t = _run_until_warning(s, 300, 1e-2)
-    assert t is not None, f"no fmi2Warning in 3 s; log:\n{s.messages()}"
+    s.initialize(params={"control_mode": 1}, tolerance=1e-6)
+    t = _run_until_warning(s, 50, 1e-2, inputs=lambda t: {"v_ref": 1.0})
+    assert t is not None, f"no fmi2Warning in 0.5 s; log:\n{s.messages()}"
+    assert t <= 0.1, t
     assert s.get_real("span[1].T") == 0.0
     assert s.get(["span[1].slack"])[0] == 1
     assert any(c in ("logStatusWarning", "logEvents") and "slack" in m.lower() for _, c, m in s.log), s.messages()

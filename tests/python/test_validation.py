@@ -37,5 +37,5 @@ def test_capabilities(name):
     assert cs.canSerializeFMUstate
     assert not cs.needsExecutionTool
     assert not cs.canBeInstantiatedOnlyOncePerProcess
-    assert md.defaultExperiment.stepSize == pytest.approx(1e-3)
-    assert md.defaultExperiment.tolerance == pytest.approx(1e-6)
+    assert float(md.defaultExperiment.stepSize) == pytest.approx(1e-3)
+    assert float(md.defaultExperiment.tolerance) == pytest.approx(1e-6)
