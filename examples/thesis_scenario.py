@@ -96,6 +96,7 @@ def main():
         for ax, (name, ylabel) in zip(axes, panels):
             ax.plot(r["time"], r[name], label=label, lw=1)
             ax.set_ylabel(ylabel)
+    axes[0].ticklabel_format(axis="y", useOffset=False)
     axes[3].set_yscale("log")
     axes[-1].set_xlabel("time (s)")
     axes[0].legend(loc="best")

@@ -27,15 +27,7 @@ fn fmu_has_the_layout_of_fmu_md() {
     std::fs::write(&lib, b"\x7fELF not really").expect("write lib");
     let source = load_machine(&preset_path("two_span")).expect("preset");
     let out = dir.path().join("fmu");
-    let written = match write_fmu(&source, &lib, &out) {
-        Ok(p) => p,
-        // Until the description generator lands, packing refuses an empty description.
-        Err(BuildError::Description { reason, .. }) => {
-            assert!(reason.contains("modelDescription.xml"), "{reason}");
-            return;
-        }
-        Err(e) => panic!("{e}"),
-    };
+    let written = write_fmu(&source, &lib, &out).unwrap_or_else(|e| panic!("{e}"));
     assert_eq!(written, out.join("r2r_two_span.fmu"));
     let mut archive =
         zip::ZipArchive::new(std::fs::File::open(&written).expect("open")).expect("zip");
@@ -115,7 +107,6 @@ fn missing_library_is_named() {
     let lib = dir.path().join("absent.so");
     match write_fmu(&source, &lib, dir.path()) {
         Err(BuildError::Library { path, .. }) => assert_eq!(path, lib),
-        Err(BuildError::Description { .. }) => {} // generator not there yet
         other => panic!("expected a library error, got {other:?}"),
     }
 }
