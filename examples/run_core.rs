@@ -311,7 +311,7 @@ impl InputTable {
     /// A last communication point at `stop`, the inputs of the last row held.
     fn extend_to(&mut self, stop: f64) -> Result<(), String> {
         let last = self.times[self.times.len() - 1];
-        if !(stop > last) {
+        if stop.is_nan() || stop <= last {
             return Err(format!(
                 "stop={stop} must be after the last row's time {last}"
             ));
