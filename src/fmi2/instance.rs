@@ -1,0 +1,574 @@
+//! One FMU instance: parameters, inputs, the stepping core and the logger,
+//! with one method per FMI function. The exports check the state machine
+//! before calling a method and move to the error state after an fmi2Error;
+//! the methods only do the work. No `unsafe` here.
+
+use super::fmu_state::FmuState;
+use super::logger::{Category, Logger};
+use super::state_machine::FmiState;
+use super::variables::{
+    input_slot, read_input, read_output, read_parameter, start_inputs, write_parameter, Binding,
+    Causality, Value, VarType, Variability, Variable, VariableTable,
+};
+use crate::description;
+use crate::machine::Machine;
+use crate::model::{InputRamp, InputValues, Model, Outputs, RollOutputs, SpanOutputs};
+use crate::simulation::{EndReason, NoticeKind, SimError, Simulation, StepOutcome};
+use fmi_sys::fmi2::fmi2Status;
+
+pub const OK: fmi2Status = fmi_sys::fmi2::fmi2Status_fmi2OK;
+pub const WARNING: fmi2Status = fmi_sys::fmi2::fmi2Status_fmi2Warning;
+pub const DISCARD: fmi2Status = fmi_sys::fmi2::fmi2Status_fmi2Discard;
+pub const ERROR: fmi2Status = fmi_sys::fmi2::fmi2Status_fmi2Error;
+pub const FATAL: fmi2Status = fmi_sys::fmi2::fmi2Status_fmi2Fatal;
+
+/// Relative mismatch of `currentCommunicationPoint` accepted as round-off.
+pub const TIME_MATCH: f64 = 1e-9;
+
+pub struct Instance {
+    pub logger: Logger,
+    pub state: FmiState,
+    guid: String,
+    table: VariableTable,
+    /// The machine as loaded from the resources: the start values.
+    base: Machine,
+    /// The current parameters.
+    machine: Machine,
+    inputs: InputValues,
+    rates: InputValues,
+    start_time: f64,
+    tolerance: Option<f64>,
+    stop_time: Option<f64>,
+    sim: Option<Simulation>,
+    /// Relative tolerance `sim` was built with.
+    sim_rtol: f64,
+    terminated: bool,
+    last_successful_time: f64,
+    last_step_status: fmi2Status,
+    /// True when inputs or parameters changed since the core last computed
+    /// its outputs: they are then recomputed from the current state.
+    outputs_stale: bool,
+    preview: Option<Outputs>,
+}
+
+fn empty_outputs(m: &Machine) -> Outputs {
+    Outputs {
+        spans: vec![SpanOutputs::default(); m.spans.len()],
+        rolls: vec![RollOutputs::default(); m.rolls.len()],
+    }
+}
+
+impl Instance {
+    /// An instance of the FMU built from `machine`, in state Instantiated.
+    pub fn new(logger: Logger, machine: Machine) -> Instance {
+        let guid = description::guid(&machine);
+        let table = VariableTable::new(&machine);
+        let rates = InputValues::zeros(machine.rolls.len(), machine.spans.len());
+        Instance {
+            logger,
+            state: FmiState::Instantiated,
+            guid,
+            table,
+            inputs: start_inputs(&machine),
+            rates,
+            base: machine.clone(),
+            machine,
+            start_time: 0.0,
+            tolerance: None,
+            stop_time: None,
+            sim: None,
+            sim_rtol: 0.0,
+            terminated: false,
+            last_successful_time: 0.0,
+            last_step_status: OK,
+            outputs_stale: true,
+            preview: None,
+        }
+    }
+
+    pub fn guid(&self) -> &str {
+        &self.guid
+    }
+
+    /// Logs `msg` as an error and returns fmi2Error.
+    pub fn error(&self, msg: &str) -> fmi2Status {
+        self.logger.log(ERROR, Category::StatusError, msg);
+        ERROR
+    }
+
+    fn invalidate_outputs(&mut self) {
+        self.outputs_stale = true;
+        self.preview = None;
+    }
+
+    pub fn set_debug_logging(&mut self, on: bool, names: &[String]) -> fmi2Status {
+        match self.logger.set_debug_logging(on, names) {
+            Ok(()) => OK,
+            Err(unknown) => self.error(&format!(
+                "fmi2SetDebugLogging: unknown log categor{} {}; known: logEvents, logStatusWarning, logStatusDiscard, logStatusError, logStatusFatal, logAll",
+                if unknown.len() == 1 { "y" } else { "ies" },
+                unknown.join(", ")
+            )),
+        }
+    }
+
+    pub fn setup_experiment(&mut self, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> fmi2Status {
+        if let Some(tol) = tolerance {
+            if !(tol.is_finite() && tol > 0.0 && tol < 1.0) {
+                return self.error(&format!("fmi2SetupExperiment: tolerance = {tol} must be in (0, 1)"));
+            }
+        }
+        if !start.is_finite() {
+            return self.error(&format!("fmi2SetupExperiment: startTime = {start} is not finite"));
+        }
+        if let Some(stop) = stop {
+            if !(stop.is_finite() && stop >= start) {
+                return self.error(&format!(
+                    "fmi2SetupExperiment: stopTime = {stop} must be finite and >= startTime = {start}"
+                ));
+            }
+        }
+        self.tolerance = tolerance;
+        self.start_time = start;
+        self.stop_time = stop;
+        self.last_successful_time = start;
+        self.invalidate_outputs();
+        OK
+    }
+
+    pub fn enter_initialization_mode(&mut self) -> fmi2Status {
+        self.state = FmiState::InitializationMode;
+        self.invalidate_outputs();
+        OK
+    }
+
+    fn log_field_errors(&self, fname: &str, errs: &[crate::machine::FieldError]) -> fmi2Status {
+        for e in errs {
+            self.error(&format!("{fname}: invalid parameter {}: {}", e.field, e.reason));
+        }
+        ERROR
+    }
+
+    pub fn exit_initialization_mode(&mut self) -> fmi2Status {
+        const F: &str = "fmi2ExitInitializationMode";
+        if let Err(errs) = self.machine.validate() {
+            return self.log_field_errors(F, &errs);
+        }
+        let rtol = self.tolerance.unwrap_or(self.machine.parameters.rtol);
+        match Simulation::new(self.machine.clone(), self.start_time, rtol) {
+            Ok(sim) => {
+                self.sim = Some(sim);
+                self.sim_rtol = rtol;
+                self.state = FmiState::StepComplete;
+                self.last_successful_time = self.start_time;
+                self.invalidate_outputs();
+                OK
+            }
+            Err(errs) => self.log_field_errors(F, &errs),
+        }
+    }
+
+    pub fn terminate(&mut self) -> fmi2Status {
+        self.state = FmiState::Terminated;
+        OK
+    }
+
+    /// Back to Instantiated with the start values (logging settings kept).
+    pub fn reset(&mut self) -> fmi2Status {
+        self.state = FmiState::Instantiated;
+        self.machine = self.base.clone();
+        self.inputs = start_inputs(&self.base);
+        self.rates = InputValues::zeros(self.base.rolls.len(), self.base.spans.len());
+        self.start_time = 0.0;
+        self.tolerance = None;
+        self.stop_time = None;
+        self.sim = None;
+        self.sim_rtol = 0.0;
+        self.terminated = false;
+        self.last_successful_time = 0.0;
+        self.last_step_status = OK;
+        self.invalidate_outputs();
+        OK
+    }
+
+    fn lookup(&self, fname: &str, vr: u32, ty: VarType) -> Result<&Variable, String> {
+        let v = self
+            .table
+            .get(vr)
+            .ok_or_else(|| format!("{fname}: unknown value reference {vr}"))?;
+        if v.ty != ty {
+            return Err(format!(
+                "{fname}: value reference {vr} ({}) is a {}, not a {}",
+                v.name,
+                v.ty.xml_name(),
+                ty.xml_name()
+            ));
+        }
+        Ok(v)
+    }
+
+    /// Outputs at the current time for the current inputs and parameters:
+    /// from the core after a step, else computed from its (or, before the
+    /// core exists, the initial) state.
+    fn outputs(&mut self) -> Result<&Outputs, String> {
+        if !self.outputs_stale {
+            if let Some(sim) = &self.sim {
+                return Ok(sim.outputs());
+            }
+        }
+        if self.preview.is_none() {
+            let mut out = empty_outputs(&self.machine);
+            match &self.sim {
+                Some(sim) => {
+                    // A copy of the core's model, so that its own inputs are untouched.
+                    let mut model = sim.model().clone();
+                    let t = sim.time();
+                    model.set_inputs(InputRamp { t0: t, value: self.inputs.clone(), rate: self.rates.clone() });
+                    model.outputs(t, sim.state(), &mut out);
+                }
+                None => {
+                    let mut model = Model::new(self.machine.clone()).map_err(|errs| {
+                        let parts: Vec<String> = errs.iter().map(|e| e.to_string()).collect();
+                        format!("outputs cannot be computed: invalid parameters: {}", parts.join("; "))
+                    })?;
+                    let mut y = vec![0.0; model.state_len()];
+                    model.initial_state(&mut y);
+                    let t = self.start_time;
+                    model.set_inputs(InputRamp { t0: t, value: self.inputs.clone(), rate: self.rates.clone() });
+                    model.outputs(t, &y, &mut out);
+                }
+            }
+            self.preview = Some(out);
+        }
+        self.preview.as_ref().ok_or_else(|| "outputs unavailable".to_string())
+    }
+
+    /// Values of `vrs`, all of type `ty`.
+    pub fn get(&mut self, fname: &str, vrs: &[u32], ty: VarType) -> Result<Vec<Value>, fmi2Status> {
+        let mut bindings = Vec::with_capacity(vrs.len());
+        for &vr in vrs {
+            match self.lookup(fname, vr, ty) {
+                Ok(v) => bindings.push((v.causality, v.binding)),
+                Err(msg) => return Err(self.error(&msg)),
+            }
+        }
+        let mut values = Vec::with_capacity(vrs.len());
+        for (causality, binding) in bindings {
+            let value = match causality {
+                Causality::Parameter => read_parameter(&self.machine, binding),
+                Causality::Input => read_input(&self.inputs, binding).map(Value::Real),
+                Causality::Output => match self.outputs() {
+                    Ok(out) => read_output(out, binding),
+                    Err(msg) => return Err(self.error(&format!("{fname}: {msg}"))),
+                },
+            };
+            match value {
+                Some(v) => values.push(v),
+                None => return Err(self.error(&format!("{fname}: internal: no value for {binding:?}"))),
+            }
+        }
+        Ok(values)
+    }
+
+    /// Why `value` may not be written to `v` now, or None.
+    fn refuse_write(&self, fname: &str, v: &Variable, value: &Value) -> Option<String> {
+        let name = &v.name;
+        if v.causality == Causality::Output {
+            return Some(format!("{fname}: {name} is an output and cannot be set"));
+        }
+        let before_init = matches!(self.state, FmiState::Instantiated | FmiState::InitializationMode);
+        if v.variability == Variability::Fixed && !before_init {
+            return Some(format!(
+                "{fname}: {name} is a fixed parameter and cannot be set after fmi2ExitInitializationMode"
+            ));
+        }
+        let x = match *value {
+            Value::Real(x) => x,
+            Value::Integer(i) => i as f64,
+            Value::Boolean(_) => return None,
+        };
+        if !x.is_finite() {
+            return Some(format!("{fname}: {name} = {x} refused: the value is not finite"));
+        }
+        v.range
+            .violation(x)
+            .map(|why| format!("{fname}: {name} = {x} is out of range: {why}"))
+    }
+
+    /// Writes `values` to `vrs`: everything is checked first, and on any
+    /// refusal nothing is applied.
+    pub fn set(&mut self, fname: &str, vrs: &[u32], values: &[Value], ty: VarType) -> fmi2Status {
+        let mut refusals = Vec::new();
+        let mut targets = Vec::with_capacity(vrs.len());
+        for (&vr, value) in vrs.iter().zip(values) {
+            match self.lookup(fname, vr, ty) {
+                Ok(v) => match self.refuse_write(fname, v, value) {
+                    Some(msg) => refusals.push(msg),
+                    None => targets.push((v.causality, v.binding)),
+                },
+                Err(msg) => refusals.push(msg),
+            }
+        }
+        if !refusals.is_empty() {
+            for msg in &refusals {
+                self.error(msg);
+            }
+            if refusals.len() < vrs.len() {
+                self.error(&format!("{fname}: nothing of this call was applied"));
+            }
+            return ERROR;
+        }
+        for ((causality, binding), value) in targets.into_iter().zip(values) {
+            self.apply(causality, binding, *value);
+        }
+        self.invalidate_outputs();
+        OK
+    }
+
+    fn apply(&mut self, causality: Causality, binding: Binding, value: Value) {
+        match causality {
+            Causality::Parameter => {
+                write_parameter(&mut self.machine, binding, value);
+                // Tunable parameters take effect in the running core.
+                if let Some(sim) = &mut self.sim {
+                    write_parameter(sim.model_mut().machine_mut(), binding, value);
+                }
+            }
+            Causality::Input => {
+                if let (Some(slot), Value::Real(x)) = (input_slot(&mut self.inputs, binding), value) {
+                    *slot = x;
+                }
+            }
+            Causality::Output => {}
+        }
+    }
+
+    /// First derivatives of Real inputs for the next fmi2DoStep.
+    pub fn set_input_derivatives(&mut self, vrs: &[u32], orders: &[i32], values: &[f64]) -> fmi2Status {
+        const F: &str = "fmi2SetRealInputDerivatives";
+        let mut refusals = Vec::new();
+        let mut targets = Vec::new();
+        for ((&vr, &order), &x) in vrs.iter().zip(orders).zip(values) {
+            let v = match self.lookup(F, vr, VarType::Real) {
+                Ok(v) => v,
+                Err(msg) => {
+                    refusals.push(msg);
+                    continue;
+                }
+            };
+            if v.causality != Causality::Input {
+                refusals.push(format!("{F}: {} is not an input", v.name));
+            } else if order != 1 {
+                refusals.push(format!(
+                    "{F}: {}: derivative order {order} refused; this FMU interpolates inputs to first order only",
+                    v.name
+                ));
+            } else if !x.is_finite() {
+                refusals.push(format!("{F}: {} derivative = {x} refused: the value is not finite", v.name));
+            } else {
+                targets.push(v.binding);
+            }
+        }
+        if !refusals.is_empty() {
+            for msg in &refusals {
+                self.error(msg);
+            }
+            return ERROR;
+        }
+        for (binding, &x) in targets.into_iter().zip(values) {
+            if let Some(slot) = input_slot(&mut self.rates, binding) {
+                *slot = x;
+            }
+        }
+        self.invalidate_outputs();
+        OK
+    }
+
+    pub fn do_step(&mut self, t_c: f64, h: f64) -> fmi2Status {
+        const F: &str = "fmi2DoStep";
+        let Some(sim) = self.sim.as_mut() else {
+            return self.error(&format!("{F}: internal: no simulation"));
+        };
+        let t = sim.time();
+        if !(h.is_finite() && h > 0.0) {
+            return self.error(&format!("{F}: communicationStepSize = {h} must be finite and > 0"));
+        }
+        if !t_c.is_finite() || (t_c - t).abs() > TIME_MATCH * t.abs().max(1.0) {
+            return self.error(&format!(
+                "{F}: currentCommunicationPoint = {t_c} does not match the FMU's time {t}"
+            ));
+        }
+        // The derivatives hold for this step only.
+        let zero = InputValues::zeros(self.base.rolls.len(), self.base.spans.len());
+        let rates = std::mem::replace(&mut self.rates, zero);
+        sim.set_inputs(self.inputs.clone(), rates);
+        let outcome = sim.do_step(h);
+        let t_end = sim.time();
+        self.outputs_stale = false;
+        self.preview = None;
+        let status = match outcome {
+            Ok(StepOutcome::Ok) => {
+                self.last_successful_time = t_end;
+                OK
+            }
+            Ok(StepOutcome::Warning(notices)) => {
+                self.last_successful_time = t_end;
+                for n in notices {
+                    let what = match n.kind {
+                        NoticeKind::Slack => "went slack (it carries no tension)",
+                        NoticeKind::Supercritical => "became supercritical (v* >= 1)",
+                    };
+                    let msg = format!(
+                        "{F}: {} {what} in the step ending at t = {t_end} s",
+                        Machine::span_name(n.span)
+                    );
+                    let cat = if self.logger_category_on(Category::StatusWarning) {
+                        Category::StatusWarning
+                    } else {
+                        Category::Events
+                    };
+                    self.logger.log(WARNING, cat, &msg);
+                }
+                WARNING
+            }
+            Ok(StepOutcome::Discard(reason)) => {
+                self.last_successful_time = t_end;
+                self.terminated = true;
+                self.state = FmiState::StepFailed;
+                let why = match reason {
+                    EndReason::WinderAtCore { roll } => format!(
+                        "{} reached its core radius",
+                        self.base.rolls.get(roll).map(|r| r.name.as_str()).unwrap_or("a winder")
+                    ),
+                    EndReason::NonFinite => "a state became non-finite".to_string(),
+                };
+                self.logger.log(
+                    DISCARD,
+                    Category::StatusDiscard,
+                    &format!("{F}: the run ended at t = {t_end} s: {why}; fmi2Terminated is now true"),
+                );
+                DISCARD
+            }
+            Err(SimError::InvalidStep(msg)) => self.error(&format!("{F}: {msg}")),
+            Err(SimError::Terminated) => self.error(&format!("{F}: the run has already ended")),
+        };
+        self.last_step_status = status;
+        status
+    }
+
+    fn logger_category_on(&self, c: Category) -> bool {
+        self.logger.is_enabled(c)
+    }
+
+    pub fn get_fmu_state(&self) -> FmuState {
+        FmuState {
+            fmi_state: self.state,
+            machine: self.machine.clone(),
+            inputs: self.inputs.clone(),
+            rates: self.rates.clone(),
+            start_time: self.start_time,
+            tolerance: self.tolerance,
+            stop_time: self.stop_time,
+            terminated: self.terminated,
+            last_successful_time: self.last_successful_time,
+            last_step_status: self.last_step_status,
+            sim: self.sim.as_ref().map(|s| s.snapshot()),
+            outputs_stale: self.outputs_stale,
+        }
+    }
+
+    pub fn set_fmu_state(&mut self, s: &FmuState) -> fmi2Status {
+        const F: &str = "fmi2SetFMUstate";
+        if matches!(s.fmi_state, FmiState::Error | FmiState::Fatal) {
+            return self.error(&format!("{F}: the state was taken in state {:?}", s.fmi_state));
+        }
+        match &s.sim {
+            Some(snap) => {
+                let rtol = s.tolerance.unwrap_or(s.machine.parameters.rtol);
+                let reusable = self
+                    .sim
+                    .as_ref()
+                    .is_some_and(|sim| sim.model().machine() == &s.machine && self.sim_rtol == rtol);
+                if !reusable {
+                    match Simulation::new(s.machine.clone(), s.start_time, rtol) {
+                        Ok(sim) => {
+                            self.sim = Some(sim);
+                            self.sim_rtol = rtol;
+                        }
+                        Err(errs) => return self.log_field_errors(F, &errs),
+                    }
+                }
+                if let Some(sim) = &mut self.sim {
+                    if let Err(msg) = sim.restore(snap) {
+                        return self.error(&format!("{F}: {msg}"));
+                    }
+                }
+            }
+            None => self.sim = None,
+        }
+        self.state = s.fmi_state;
+        self.machine = s.machine.clone();
+        self.inputs = s.inputs.clone();
+        self.rates = s.rates.clone();
+        self.start_time = s.start_time;
+        self.tolerance = s.tolerance;
+        self.stop_time = s.stop_time;
+        self.terminated = s.terminated;
+        self.last_successful_time = s.last_successful_time;
+        self.last_step_status = s.last_step_status;
+        // Outputs as they were when the state was taken: the core's own
+        // unless inputs or parameters had changed since its last step.
+        self.preview = None;
+        self.outputs_stale = s.outputs_stale;
+        OK
+    }
+
+    pub fn serialize(&self, s: &FmuState) -> Vec<u8> {
+        s.to_bytes(&self.guid, &self.table)
+    }
+
+    pub fn deserialize(&self, bytes: &[u8]) -> Result<FmuState, fmi2Status> {
+        FmuState::from_bytes(bytes, &self.guid, &self.table, &self.base)
+            .map_err(|msg| self.error(&format!("fmi2DeSerializeFMUstate: {msg}")))
+    }
+
+    /// fmi2Get/SetString: this FMU has no String variables.
+    pub fn no_strings(&self, fname: &str, vrs: &[u32]) -> fmi2Status {
+        for &vr in vrs {
+            let msg = match self.table.get(vr) {
+                Some(v) => format!("{fname}: value reference {vr} ({}) is a {}, not a String", v.name, v.ty.xml_name()),
+                None => format!("{fname}: unknown value reference {vr}"),
+            };
+            return self.error(&msg);
+        }
+        OK
+    }
+
+    /// A status kind this FMU does not provide: fmi2Discard, as the
+    /// standard asks for a status that is not available.
+    pub fn status_unavailable(&self, fname: &str, kind: u32) -> fmi2Status {
+        self.logger.log(
+            DISCARD,
+            Category::StatusDiscard,
+            &format!("{fname}: status kind {kind} is not available from this FMU"),
+        );
+        DISCARD
+    }
+
+    pub fn last_step_status(&self) -> fmi2Status {
+        self.last_step_status
+    }
+
+    pub fn last_successful_time(&self) -> f64 {
+        self.last_successful_time
+    }
+
+    pub fn terminated(&self) -> bool {
+        self.terminated
+    }
+
+    /// The variable table (tests and the exports' diagnostics).
+    pub fn table(&self) -> &VariableTable {
+        &self.table
+    }
+}
