@@ -49,7 +49,11 @@ fn panic_text(payload: &(dyn std::any::Any + Send)) -> String {
 ///
 /// # Safety
 /// `c` is NULL or a pointer returned by `fmi2Instantiate` and not freed.
-unsafe fn dispatch(c: fmi2Component, call: Call, f: impl FnOnce(&mut Instance) -> fmi2Status) -> fmi2Status {
+unsafe fn dispatch(
+    c: fmi2Component,
+    call: Call,
+    f: impl FnOnce(&mut Instance) -> fmi2Status,
+) -> fmi2Status {
     // SAFETY: guaranteed by the caller (FMI: c comes from fmi2Instantiate).
     let Some(inst) = (unsafe { (c as *mut Instance).as_mut() }) else {
         return ERROR;
@@ -72,9 +76,15 @@ unsafe fn dispatch(c: fmi2Component, call: Call, f: impl FnOnce(&mut Instance) -
         }
         Err(payload) => {
             inst.state = FmiState::Fatal;
-            let msg = format!("{}: internal error: {}", sm::name(call), panic_text(&*payload));
+            let msg = format!(
+                "{}: internal error: {}",
+                sm::name(call),
+                panic_text(&*payload)
+            );
             // The logger itself could be what panicked: contain a second panic too.
-            let _ = catch_unwind(AssertUnwindSafe(|| inst.logger.log(FATAL, Category::StatusFatal, &msg)));
+            let _ = catch_unwind(AssertUnwindSafe(|| {
+                inst.logger.log(FATAL, Category::StatusFatal, &msg)
+            }));
             FATAL
         }
     }
@@ -181,11 +191,18 @@ unsafe fn set_values<T: Copy>(
 ///
 /// # Safety
 /// `s` is NULL or a pointer from fmi2GetFMUstate / fmi2DeSerializeFMUstate.
-unsafe fn state_ref<'a>(inst: &Instance, call: Call, s: fmi2FMUstate) -> Result<&'a mut StateBox, fmi2Status> {
+unsafe fn state_ref<'a>(
+    inst: &Instance,
+    call: Call,
+    s: fmi2FMUstate,
+) -> Result<&'a mut StateBox, fmi2Status> {
     // SAFETY: guaranteed by the caller.
     match unsafe { (s as *mut StateBox).as_mut() } {
         None => Err(null_arg(inst, call, "FMUstate")),
-        Some(b) if b.tag != STATE_TAG => Err(inst.error(&format!("{}: FMUstate is not a state of this FMU", sm::name(call)))),
+        Some(b) if b.tag != STATE_TAG => Err(inst.error(&format!(
+            "{}: FMUstate is not a state of this FMU",
+            sm::name(call)
+        ))),
         Some(b) if b.guid != inst.guid() => Err(inst.error(&format!(
             "{}: FMUstate belongs to another machine (GUID {})",
             sm::name(call),
@@ -199,13 +216,22 @@ unsafe fn state_ref<'a>(inst: &Instance, call: Call, s: fmi2FMUstate) -> Result<
 ///
 /// # Safety
 /// `slot` points to NULL or to a state of this FMU.
-unsafe fn store_state(inst: &Instance, call: Call, slot: *mut fmi2FMUstate, state: FmuState) -> fmi2Status {
+unsafe fn store_state(
+    inst: &Instance,
+    call: Call,
+    slot: *mut fmi2FMUstate,
+    state: FmuState,
+) -> fmi2Status {
     // SAFETY: guaranteed by the caller.
     let Some(slot) = (unsafe { slot.as_mut() }) else {
         return null_arg(inst, call, "FMUstate");
     };
     if slot.is_null() {
-        let b = Box::new(StateBox { tag: STATE_TAG, guid: inst.guid().to_string(), state });
+        let b = Box::new(StateBox {
+            tag: STATE_TAG,
+            guid: inst.guid().to_string(),
+            state,
+        });
         *slot = Box::into_raw(b) as fmi2FMUstate;
         return OK;
     }
@@ -270,19 +296,38 @@ pub unsafe extern "C" fn fmi2Instantiate(
     let result = catch_unwind(|| {
         // SAFETY: FMI contract: NULL or valid strings and callback struct.
         let (name, guid, location, callbacks) = unsafe {
-            (text(instanceName), text(fmuGUID), text(fmuResourceLocation), functions.as_ref().copied())
+            (
+                text(instanceName),
+                text(fmuGUID),
+                text(fmuResourceLocation),
+                functions.as_ref().copied(),
+            )
         };
         let name = name.unwrap_or_default();
-        let (logger_fn, env) = callbacks.map_or((None, ptr::null_mut()), |f| (f.logger, f.componentEnvironment));
+        let (logger_fn, env) = callbacks.map_or((None, ptr::null_mut()), |f| {
+            (f.logger, f.componentEnvironment)
+        });
         let fail = |msg: String| {
-            emit(logger_fn, env, &c_text(&name), ERROR, "logStatusError", &format!("fmi2Instantiate: {msg}"));
+            // SAFETY: the importer's own callback and environment.
+            unsafe {
+                emit(
+                    logger_fn,
+                    env,
+                    &c_text(&name),
+                    ERROR,
+                    "logStatusError",
+                    &format!("fmi2Instantiate: {msg}"),
+                )
+            };
             ptr::null_mut()
         };
         if callbacks.is_none() {
             return fail("functions (the callback functions) is NULL".into());
         }
         if fmuType != fmi2Type_fmi2CoSimulation {
-            return fail(format!("fmuType = {fmuType}: this FMU supports Co-Simulation only"));
+            return fail(format!(
+                "fmuType = {fmuType}: this FMU supports Co-Simulation only"
+            ));
         }
         let Some(location) = location else {
             return fail("fmuResourceLocation is NULL".into());
@@ -332,7 +377,11 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
     let tol = (toleranceDefined != 0).then_some(tolerance);
     let stop = (stopTimeDefined != 0).then_some(stopTime);
     // SAFETY: FMI contract.
-    unsafe { dispatch(c, Call::SetupExperiment, |inst| inst.setup_experiment(tol, startTime, stop)) }
+    unsafe {
+        dispatch(c, Call::SetupExperiment, |inst| {
+            inst.setup_experiment(tol, startTime, stop)
+        })
+    }
 }
 
 /// # Safety
@@ -340,7 +389,11 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
 #[no_mangle]
 pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
     // SAFETY: FMI contract.
-    unsafe { dispatch(c, Call::EnterInitializationMode, |inst| inst.enter_initialization_mode()) }
+    unsafe {
+        dispatch(c, Call::EnterInitializationMode, |inst| {
+            inst.enter_initialization_mode()
+        })
+    }
 }
 
 /// # Safety
@@ -348,7 +401,11 @@ pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2St
 #[no_mangle]
 pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
     // SAFETY: FMI contract.
-    unsafe { dispatch(c, Call::ExitInitializationMode, |inst| inst.exit_initialization_mode()) }
+    unsafe {
+        dispatch(c, Call::ExitInitializationMode, |inst| {
+            inst.exit_initialization_mode()
+        })
+    }
 }
 
 /// # Safety
@@ -435,9 +492,11 @@ pub unsafe extern "C" fn fmi2GetString(
 ) -> fmi2Status {
     // SAFETY: FMI contract.
     unsafe {
-        dispatch(c, Call::GetString, |inst| match (slice(vr, nvr), slice_mut(value, nvr)) {
-            (Some(vrs), Some(_)) => inst.no_strings("fmi2GetString", vrs),
-            _ => null_arg(inst, Call::GetString, "vr or value"),
+        dispatch(c, Call::GetString, |inst| {
+            match (slice(vr, nvr), slice_mut(value, nvr)) {
+                (Some(vrs), Some(_)) => inst.no_strings("fmi2GetString", vrs),
+                _ => null_arg(inst, Call::GetString, "vr or value"),
+            }
         })
     }
 }
@@ -465,7 +524,11 @@ pub unsafe extern "C" fn fmi2SetInteger(
     value: *const fmi2Integer,
 ) -> fmi2Status {
     // SAFETY: FMI contract.
-    unsafe { set_values(c, Call::SetInteger, VarType::Integer, vr, nvr, value, |i| Value::Integer(i64::from(i))) }
+    unsafe {
+        set_values(c, Call::SetInteger, VarType::Integer, vr, nvr, value, |i| {
+            Value::Integer(i64::from(i))
+        })
+    }
 }
 
 /// # Safety
@@ -478,7 +541,11 @@ pub unsafe extern "C" fn fmi2SetBoolean(
     value: *const fmi2Boolean,
 ) -> fmi2Status {
     // SAFETY: FMI contract.
-    unsafe { set_values(c, Call::SetBoolean, VarType::Boolean, vr, nvr, value, |b| Value::Boolean(b != 0)) }
+    unsafe {
+        set_values(c, Call::SetBoolean, VarType::Boolean, vr, nvr, value, |b| {
+            Value::Boolean(b != 0)
+        })
+    }
 }
 
 /// # Safety
@@ -492,9 +559,11 @@ pub unsafe extern "C" fn fmi2SetString(
 ) -> fmi2Status {
     // SAFETY: FMI contract.
     unsafe {
-        dispatch(c, Call::SetString, |inst| match (slice(vr, nvr), slice(value, nvr)) {
-            (Some(vrs), Some(_)) => inst.no_strings("fmi2SetString", vrs),
-            _ => null_arg(inst, Call::SetString, "vr or value"),
+        dispatch(c, Call::SetString, |inst| {
+            match (slice(vr, nvr), slice(value, nvr)) {
+                (Some(vrs), Some(_)) => inst.no_strings("fmi2SetString", vrs),
+                _ => null_arg(inst, Call::SetString, "vr or value"),
+            }
         })
     }
 }
@@ -506,7 +575,10 @@ pub unsafe extern "C" fn fmi2SetString(
 /// # Safety
 /// FMI 2.0 calling contract.
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetFMUstate(
+    c: fmi2Component,
+    FMUstate: *mut fmi2FMUstate,
+) -> fmi2Status {
     // SAFETY: FMI contract.
     unsafe {
         dispatch(c, Call::GetFMUstate, |inst| {
@@ -522,9 +594,11 @@ pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, FMUstate: *mut fmi2FM
 pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status {
     // SAFETY: FMI contract.
     unsafe {
-        dispatch(c, Call::SetFMUstate, |inst| match state_ref(inst, Call::SetFMUstate, FMUstate) {
-            Ok(b) => inst.set_fmu_state(&b.state),
-            Err(status) => status,
+        dispatch(c, Call::SetFMUstate, |inst| {
+            match state_ref(inst, Call::SetFMUstate, FMUstate) {
+                Ok(b) => inst.set_fmu_state(&b.state),
+                Err(status) => status,
+            }
         })
     }
 }
@@ -532,7 +606,10 @@ pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstat
 /// # Safety
 /// FMI 2.0 calling contract.
 #[no_mangle]
-pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
+pub unsafe extern "C" fn fmi2FreeFMUstate(
+    c: fmi2Component,
+    FMUstate: *mut fmi2FMUstate,
+) -> fmi2Status {
     // SAFETY: FMI contract.
     unsafe {
         dispatch(c, Call::FreeFMUstate, |inst| {
@@ -650,7 +727,14 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     dvKnown: *const fmi2Real,
     dvUnknown: *mut fmi2Real,
 ) -> fmi2Status {
-    let _ = (vUnknown_ref, nUnknown, vKnown_ref, nKnown, dvKnown, dvUnknown);
+    let _ = (
+        vUnknown_ref,
+        nUnknown,
+        vKnown_ref,
+        nKnown,
+        dvKnown,
+        dvUnknown,
+    );
     // SAFETY: FMI contract.
     unsafe {
         dispatch(c, Call::GetDirectionalDerivative, |inst| {
@@ -734,7 +818,11 @@ pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
 /// # Safety
 /// FMI 2.0 calling contract.
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Status) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetStatus(
+    c: fmi2Component,
+    s: fmi2StatusKind,
+    value: *mut fmi2Status,
+) -> fmi2Status {
     // SAFETY: FMI contract.
     unsafe {
         dispatch(c, Call::GetStatus, |inst| match (value.as_mut(), s) {
@@ -751,7 +839,11 @@ pub unsafe extern "C" fn fmi2GetStatus(c: fmi2Component, s: fmi2StatusKind, valu
 /// # Safety
 /// FMI 2.0 calling contract.
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetRealStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Real) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetRealStatus(
+    c: fmi2Component,
+    s: fmi2StatusKind,
+    value: *mut fmi2Real,
+) -> fmi2Status {
     // SAFETY: FMI contract.
     unsafe {
         dispatch(c, Call::GetRealStatus, |inst| match (value.as_mut(), s) {
@@ -775,7 +867,11 @@ pub unsafe extern "C" fn fmi2GetIntegerStatus(
 ) -> fmi2Status {
     let _ = value;
     // SAFETY: FMI contract.
-    unsafe { dispatch(c, Call::GetIntegerStatus, |inst| inst.status_unavailable("fmi2GetIntegerStatus", s)) }
+    unsafe {
+        dispatch(c, Call::GetIntegerStatus, |inst| {
+            inst.status_unavailable("fmi2GetIntegerStatus", s)
+        })
+    }
 }
 
 /// # Safety
@@ -788,13 +884,15 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(
 ) -> fmi2Status {
     // SAFETY: FMI contract.
     unsafe {
-        dispatch(c, Call::GetBooleanStatus, |inst| match (value.as_mut(), s) {
-            (None, _) => null_arg(inst, Call::GetBooleanStatus, "value"),
-            (Some(v), fmi2StatusKind_fmi2Terminated) => {
-                *v = fmi2Boolean::from(inst.terminated());
-                OK
+        dispatch(c, Call::GetBooleanStatus, |inst| {
+            match (value.as_mut(), s) {
+                (None, _) => null_arg(inst, Call::GetBooleanStatus, "value"),
+                (Some(v), fmi2StatusKind_fmi2Terminated) => {
+                    *v = fmi2Boolean::from(inst.terminated());
+                    OK
+                }
+                _ => inst.status_unavailable("fmi2GetBooleanStatus", s),
             }
-            _ => inst.status_unavailable("fmi2GetBooleanStatus", s),
         })
     }
 }
@@ -809,7 +907,11 @@ pub unsafe extern "C" fn fmi2GetStringStatus(
 ) -> fmi2Status {
     let _ = value;
     // SAFETY: FMI contract.
-    unsafe { dispatch(c, Call::GetStringStatus, |inst| inst.status_unavailable("fmi2GetStringStatus", s)) }
+    unsafe {
+        dispatch(c, Call::GetStringStatus, |inst| {
+            inst.status_unavailable("fmi2GetStringStatus", s)
+        })
+    }
 }
 
 // Every export has exactly the FMI 2.0 signature of fmi-sys.

@@ -19,7 +19,7 @@ pub const MAGIC: &[u8; 8] = b"R2RWSTAT";
 pub const FORMAT_VERSION: u32 = 1;
 
 /// Everything that decides what the instance does next.
-#[derive(Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct FmuState {
     pub fmi_state: FmiState,
     /// The current parameters.
@@ -33,10 +33,9 @@ pub struct FmuState {
     pub terminated: bool,
     pub last_successful_time: f64,
     pub last_step_status: u32,
-    /// The stepping core, once initialization has been left.
-    pub sim: Option<Snapshot>,
-    /// Inputs or parameters changed since the core's last step.
-    pub outputs_stale: bool,
+    /// The stepping core once initialization has been left: the machine
+    /// and relative tolerance it was built with, and its snapshot.
+    pub sim: Option<(Machine, f64, Snapshot)>,
 }
 
 struct Writer(Vec<u8>);
@@ -58,6 +57,31 @@ impl Writer {
         self.u8(u8::from(x.is_some()));
         self.f64(x.unwrap_or(0.0));
     }
+    /// Every parameter in table order: a type tag and 8 bytes.
+    fn parameters(&mut self, table: &VariableTable, m: &Machine) {
+        let params: Vec<Value> = table
+            .parameters()
+            .filter_map(|v| read_parameter(m, v.binding))
+            .collect();
+        self.u32(params.len() as u32);
+        for p in params {
+            match p {
+                Value::Real(x) => {
+                    self.u8(0);
+                    self.f64(x);
+                }
+                Value::Integer(i) => {
+                    self.u8(1);
+                    self.u64(i as u64);
+                }
+                Value::Boolean(b) => {
+                    self.u8(2);
+                    self.u64(u64::from(b));
+                }
+            }
+        }
+    }
+
     fn values(&mut self, u: &InputValues) {
         self.u32(u.tau.len() as u32);
         u.tau.iter().for_each(|&x| self.f64(x));
@@ -120,6 +144,32 @@ impl<'a> Reader<'a> {
         }
         (0..n).map(|_| self.f64()).collect()
     }
+    fn parameters(&mut self, table: &VariableTable, base: &Machine) -> Result<Machine, String> {
+        let np = self.u32()? as usize;
+        let params: Vec<_> = table.parameters().collect();
+        if np != params.len() {
+            return Err(format!(
+                "{np} parameters, this machine has {}",
+                params.len()
+            ));
+        }
+        let mut machine = base.clone();
+        for v in params {
+            let tag = self.u8()?;
+            let raw = self.array::<8>()?;
+            let value = match tag {
+                0 => Value::Real(f64::from_le_bytes(raw)),
+                1 => Value::Integer(u64::from_le_bytes(raw) as i64),
+                2 => Value::Boolean(u64::from_le_bytes(raw) != 0),
+                t => return Err(format!("invalid value tag {t}")),
+            };
+            if !write_parameter(&mut machine, v.binding, value) {
+                return Err(format!("cannot restore parameter {}", v.name));
+            }
+        }
+        Ok(machine)
+    }
+
     fn values(&mut self, rolls: usize, spans: usize) -> Result<InputValues, String> {
         Ok(InputValues {
             tau: self.f64s(rolls, "torques")?,
@@ -140,34 +190,15 @@ impl FmuState {
         w.u8(u8::from(self.terminated));
         w.f64(self.last_successful_time);
         w.u32(self.last_step_status);
-        w.u8(u8::from(self.outputs_stale));
-        let params: Vec<Value> = table
-            .parameters()
-            .filter_map(|v| read_parameter(&self.machine, v.binding))
-            .collect();
-        w.u32(params.len() as u32);
-        for p in params {
-            match p {
-                Value::Real(x) => {
-                    w.u8(0);
-                    w.f64(x);
-                }
-                Value::Integer(i) => {
-                    w.u8(1);
-                    w.u64(i as u64);
-                }
-                Value::Boolean(b) => {
-                    w.u8(2);
-                    w.u64(u64::from(b));
-                }
-            }
-        }
+        w.parameters(table, &self.machine);
         w.values(&self.inputs);
         w.values(&self.rates);
         match &self.sim {
-            Some(s) => {
-                let b = s.to_bytes();
+            Some((origin, rtol, s)) => {
                 w.u8(1);
+                w.parameters(table, origin);
+                w.f64(*rtol);
+                let b = s.to_bytes();
                 w.u64(b.len() as u64);
                 w.0.extend_from_slice(&b);
             }
@@ -189,14 +220,24 @@ impl FmuState {
     /// Reads a serialized state of the machine `base` (whose table and GUID
     /// are given), refusing other versions, other machines, truncated or
     /// corrupted buffers.
-    pub fn from_bytes(bytes: &[u8], guid: &str, table: &VariableTable, base: &Machine) -> Result<FmuState, String> {
+    pub fn from_bytes(
+        bytes: &[u8],
+        guid: &str,
+        table: &VariableTable,
+        base: &Machine,
+    ) -> Result<FmuState, String> {
         let mut r = Reader { bytes, at: 0 };
-        if r.take(MAGIC.len()).map_err(|_| "too short for a serialized FMU state".to_string())? != MAGIC {
+        if r.take(MAGIC.len())
+            .map_err(|_| "too short for a serialized FMU state".to_string())?
+            != MAGIC
+        {
             return Err("not a serialized state of this FMU (wrong magic number)".into());
         }
         let version = r.u32()?;
         if version != FORMAT_VERSION {
-            return Err(format!("format version {version}, this FMU reads version {FORMAT_VERSION}"));
+            return Err(format!(
+                "format version {version}, this FMU reads version {FORMAT_VERSION}"
+            ));
         }
         let glen = r.u32()? as usize;
         if glen > 256 {
@@ -224,7 +265,10 @@ impl FmuState {
             return Err("the serialized state is corrupted (checksum mismatch)".into());
         }
 
-        let mut p = Reader { bytes: payload, at: 0 };
+        let mut p = Reader {
+            bytes: payload,
+            at: 0,
+        };
         let fmi_state = FmiState::from_byte(p.u8()?).ok_or("invalid FMI state byte")?;
         let start_time = p.f64()?;
         let tolerance = p.opt_f64()?;
@@ -232,33 +276,15 @@ impl FmuState {
         let terminated = p.flag()?;
         let last_successful_time = p.f64()?;
         let last_step_status = p.u32()?;
-        let outputs_stale = p.flag()?;
-        let np = p.u32()? as usize;
-        let params: Vec<_> = table.parameters().collect();
-        if np != params.len() {
-            return Err(format!("{np} parameters, this machine has {}", params.len()));
-        }
-        let mut machine = base.clone();
-        for v in params {
-            let tag = p.u8()?;
-            let raw = p.array::<8>()?;
-            let value = match tag {
-                0 => Value::Real(f64::from_le_bytes(raw)),
-                1 => Value::Integer(u64::from_le_bytes(raw) as i64),
-                2 => Value::Boolean(u64::from_le_bytes(raw) != 0),
-                t => return Err(format!("invalid value tag {t}")),
-            };
-            if !write_parameter(&mut machine, v.binding, value) {
-                return Err(format!("cannot restore parameter {}", v.name));
-            }
-        }
+        let machine = p.parameters(table, base)?;
         let (nr, ns) = (base.rolls.len(), base.spans.len());
         let inputs = p.values(nr, ns)?;
         let rates = p.values(nr, ns)?;
         let sim = if p.flag()? {
-            let n = p.u64()?;
-            let n = usize::try_from(n).map_err(|_| "snapshot length".to_string())?;
-            Some(Snapshot::from_bytes(p.take(n)?)?)
+            let origin = p.parameters(table, base)?;
+            let rtol = p.f64()?;
+            let n = usize::try_from(p.u64()?).map_err(|_| "snapshot length".to_string())?;
+            Some((origin, rtol, Snapshot::from_bytes(p.take(n)?)?))
         } else {
             None
         };
@@ -277,7 +303,6 @@ impl FmuState {
             last_successful_time,
             last_step_status,
             sim,
-            outputs_stale,
         })
     }
 }
@@ -305,7 +330,6 @@ mod tests {
             last_successful_time: 0.5,
             last_step_status: 0,
             sim: None,
-            outputs_stale: true,
         };
         (m, t, s)
     }
@@ -316,16 +340,25 @@ mod tests {
         let b = s.to_bytes("{g}", &t);
         let back = FmuState::from_bytes(&b, "{g}", &t, &m).expect("round trip");
         assert!(back == s);
-        assert!(FmuState::from_bytes(&b, "{other}", &t, &m).unwrap_err().contains("another machine"));
+        assert!(FmuState::from_bytes(&b, "{other}", &t, &m)
+            .unwrap_err()
+            .contains("another machine"));
         for cut in [0, 5, 20, b.len() - 1] {
-            assert!(FmuState::from_bytes(&b[..cut], "{g}", &t, &m).is_err(), "cut {cut}");
+            assert!(
+                FmuState::from_bytes(&b[..cut], "{g}", &t, &m).is_err(),
+                "cut {cut}"
+            );
         }
         let mut bad = b.clone();
         let last = bad.len() - 3;
         bad[last] ^= 0x40;
-        assert!(FmuState::from_bytes(&bad, "{g}", &t, &m).unwrap_err().contains("checksum"));
+        assert!(FmuState::from_bytes(&bad, "{g}", &t, &m)
+            .unwrap_err()
+            .contains("checksum"));
         let mut v2 = b.clone();
         v2[8] = 2;
-        assert!(FmuState::from_bytes(&v2, "{g}", &t, &m).unwrap_err().contains("version"));
+        assert!(FmuState::from_bytes(&v2, "{g}", &t, &m)
+            .unwrap_err()
+            .contains("version"));
     }
 }

@@ -40,14 +40,14 @@ pub struct Instance {
     tolerance: Option<f64>,
     stop_time: Option<f64>,
     sim: Option<Simulation>,
-    /// Relative tolerance `sim` was built with.
-    sim_rtol: f64,
+    /// The machine and relative tolerance `sim` was built with (its
+    /// tolerances derive from them), to rebuild it for an FMU state.
+    sim_origin: Option<(Machine, f64)>,
     terminated: bool,
     last_successful_time: f64,
     last_step_status: fmi2Status,
-    /// True when inputs or parameters changed since the core last computed
-    /// its outputs: they are then recomputed from the current state.
-    outputs_stale: bool,
+    /// Outputs before the core exists (initialization mode), computed
+    /// from the initial state of the current parameters; None when stale.
     preview: Option<Outputs>,
 }
 
@@ -77,11 +77,10 @@ impl Instance {
             tolerance: None,
             stop_time: None,
             sim: None,
-            sim_rtol: 0.0,
+            sim_origin: None,
             terminated: false,
             last_successful_time: 0.0,
             last_step_status: OK,
-            outputs_stale: true,
             preview: None,
         }
     }
@@ -96,9 +95,13 @@ impl Instance {
         ERROR
     }
 
-    fn invalidate_outputs(&mut self) {
-        self.outputs_stale = true;
+    /// Inputs or parameters changed: the core's outputs follow at once (its
+    /// inputs are replaced, rates included), the preview is recomputed.
+    fn inputs_changed(&mut self) {
         self.preview = None;
+        if let Some(sim) = &mut self.sim {
+            sim.set_inputs(self.inputs.clone(), self.rates.clone());
+        }
     }
 
     pub fn set_debug_logging(&mut self, on: bool, names: &[String]) -> fmi2Status {
@@ -112,14 +115,23 @@ impl Instance {
         }
     }
 
-    pub fn setup_experiment(&mut self, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> fmi2Status {
+    pub fn setup_experiment(
+        &mut self,
+        tolerance: Option<f64>,
+        start: f64,
+        stop: Option<f64>,
+    ) -> fmi2Status {
         if let Some(tol) = tolerance {
             if !(tol.is_finite() && tol > 0.0 && tol < 1.0) {
-                return self.error(&format!("fmi2SetupExperiment: tolerance = {tol} must be in (0, 1)"));
+                return self.error(&format!(
+                    "fmi2SetupExperiment: tolerance = {tol} must be in (0, 1)"
+                ));
             }
         }
         if !start.is_finite() {
-            return self.error(&format!("fmi2SetupExperiment: startTime = {start} is not finite"));
+            return self.error(&format!(
+                "fmi2SetupExperiment: startTime = {start} is not finite"
+            ));
         }
         if let Some(stop) = stop {
             if !(stop.is_finite() && stop >= start) {
@@ -132,19 +144,22 @@ impl Instance {
         self.start_time = start;
         self.stop_time = stop;
         self.last_successful_time = start;
-        self.invalidate_outputs();
+        self.inputs_changed();
         OK
     }
 
     pub fn enter_initialization_mode(&mut self) -> fmi2Status {
         self.state = FmiState::InitializationMode;
-        self.invalidate_outputs();
+        self.inputs_changed();
         OK
     }
 
     fn log_field_errors(&self, fname: &str, errs: &[crate::machine::FieldError]) -> fmi2Status {
         for e in errs {
-            self.error(&format!("{fname}: invalid parameter {}: {}", e.field, e.reason));
+            self.error(&format!(
+                "{fname}: invalid parameter {}: {}",
+                e.field, e.reason
+            ));
         }
         ERROR
     }
@@ -158,10 +173,10 @@ impl Instance {
         match Simulation::new(self.machine.clone(), self.start_time, rtol) {
             Ok(sim) => {
                 self.sim = Some(sim);
-                self.sim_rtol = rtol;
+                self.sim_origin = Some((self.machine.clone(), rtol));
                 self.state = FmiState::StepComplete;
                 self.last_successful_time = self.start_time;
-                self.invalidate_outputs();
+                self.inputs_changed();
                 OK
             }
             Err(errs) => self.log_field_errors(F, &errs),
@@ -183,11 +198,11 @@ impl Instance {
         self.tolerance = None;
         self.stop_time = None;
         self.sim = None;
-        self.sim_rtol = 0.0;
+        self.sim_origin = None;
         self.terminated = false;
         self.last_successful_time = 0.0;
         self.last_step_status = OK;
-        self.invalidate_outputs();
+        self.inputs_changed();
         OK
     }
 
@@ -208,39 +223,34 @@ impl Instance {
     }
 
     /// Outputs at the current time for the current inputs and parameters:
-    /// from the core after a step, else computed from its (or, before the
-    /// core exists, the initial) state.
+    /// from the core, or before it exists from the initial state.
     fn outputs(&mut self) -> Result<&Outputs, String> {
-        if !self.outputs_stale {
-            if let Some(sim) = &self.sim {
-                return Ok(sim.outputs());
-            }
+        if let Some(sim) = &mut self.sim {
+            return Ok(sim.outputs());
         }
         if self.preview.is_none() {
+            let mut model = Model::new(self.machine.clone()).map_err(|errs| {
+                let parts: Vec<String> = errs.iter().map(|e| e.to_string()).collect();
+                format!(
+                    "outputs cannot be computed: invalid parameters: {}",
+                    parts.join("; ")
+                )
+            })?;
+            let mut y = vec![0.0; model.state_len()];
+            model.initial_state(&mut y);
+            let t = self.start_time;
+            model.set_inputs(InputRamp {
+                t0: t,
+                value: self.inputs.clone(),
+                rate: self.rates.clone(),
+            });
             let mut out = empty_outputs(&self.machine);
-            match &self.sim {
-                Some(sim) => {
-                    // A copy of the core's model, so that its own inputs are untouched.
-                    let mut model = sim.model().clone();
-                    let t = sim.time();
-                    model.set_inputs(InputRamp { t0: t, value: self.inputs.clone(), rate: self.rates.clone() });
-                    model.outputs(t, sim.state(), &mut out);
-                }
-                None => {
-                    let mut model = Model::new(self.machine.clone()).map_err(|errs| {
-                        let parts: Vec<String> = errs.iter().map(|e| e.to_string()).collect();
-                        format!("outputs cannot be computed: invalid parameters: {}", parts.join("; "))
-                    })?;
-                    let mut y = vec![0.0; model.state_len()];
-                    model.initial_state(&mut y);
-                    let t = self.start_time;
-                    model.set_inputs(InputRamp { t0: t, value: self.inputs.clone(), rate: self.rates.clone() });
-                    model.outputs(t, &y, &mut out);
-                }
-            }
+            model.outputs(t, &y, &mut out);
             self.preview = Some(out);
         }
-        self.preview.as_ref().ok_or_else(|| "outputs unavailable".to_string())
+        self.preview
+            .as_ref()
+            .ok_or_else(|| "outputs unavailable".to_string())
     }
 
     /// Values of `vrs`, all of type `ty`.
@@ -264,7 +274,9 @@ impl Instance {
             };
             match value {
                 Some(v) => values.push(v),
-                None => return Err(self.error(&format!("{fname}: internal: no value for {binding:?}"))),
+                None => {
+                    return Err(self.error(&format!("{fname}: internal: no value for {binding:?}")))
+                }
             }
         }
         Ok(values)
@@ -276,7 +288,10 @@ impl Instance {
         if v.causality == Causality::Output {
             return Some(format!("{fname}: {name} is an output and cannot be set"));
         }
-        let before_init = matches!(self.state, FmiState::Instantiated | FmiState::InitializationMode);
+        let before_init = matches!(
+            self.state,
+            FmiState::Instantiated | FmiState::InitializationMode
+        );
         if v.variability == Variability::Fixed && !before_init {
             return Some(format!(
                 "{fname}: {name} is a fixed parameter and cannot be set after fmi2ExitInitializationMode"
@@ -288,7 +303,9 @@ impl Instance {
             Value::Boolean(_) => return None,
         };
         if !x.is_finite() {
-            return Some(format!("{fname}: {name} = {x} refused: the value is not finite"));
+            return Some(format!(
+                "{fname}: {name} = {x} refused: the value is not finite"
+            ));
         }
         v.range
             .violation(x)
@@ -321,7 +338,7 @@ impl Instance {
         for ((causality, binding), value) in targets.into_iter().zip(values) {
             self.apply(causality, binding, *value);
         }
-        self.invalidate_outputs();
+        self.inputs_changed();
         OK
     }
 
@@ -335,7 +352,8 @@ impl Instance {
                 }
             }
             Causality::Input => {
-                if let (Some(slot), Value::Real(x)) = (input_slot(&mut self.inputs, binding), value) {
+                if let (Some(slot), Value::Real(x)) = (input_slot(&mut self.inputs, binding), value)
+                {
                     *slot = x;
                 }
             }
@@ -344,7 +362,12 @@ impl Instance {
     }
 
     /// First derivatives of Real inputs for the next fmi2DoStep.
-    pub fn set_input_derivatives(&mut self, vrs: &[u32], orders: &[i32], values: &[f64]) -> fmi2Status {
+    pub fn set_input_derivatives(
+        &mut self,
+        vrs: &[u32],
+        orders: &[i32],
+        values: &[f64],
+    ) -> fmi2Status {
         const F: &str = "fmi2SetRealInputDerivatives";
         let mut refusals = Vec::new();
         let mut targets = Vec::new();
@@ -364,7 +387,10 @@ impl Instance {
                     v.name
                 ));
             } else if !x.is_finite() {
-                refusals.push(format!("{F}: {} derivative = {x} refused: the value is not finite", v.name));
+                refusals.push(format!(
+                    "{F}: {} derivative = {x} refused: the value is not finite",
+                    v.name
+                ));
             } else {
                 targets.push(v.binding);
             }
@@ -380,7 +406,7 @@ impl Instance {
                 *slot = x;
             }
         }
-        self.invalidate_outputs();
+        self.inputs_changed();
         OK
     }
 
@@ -391,7 +417,9 @@ impl Instance {
         };
         let t = sim.time();
         if !(h.is_finite() && h > 0.0) {
-            return self.error(&format!("{F}: communicationStepSize = {h} must be finite and > 0"));
+            return self.error(&format!(
+                "{F}: communicationStepSize = {h} must be finite and > 0"
+            ));
         }
         if !t_c.is_finite() || (t_c - t).abs() > TIME_MATCH * t.abs().max(1.0) {
             return self.error(&format!(
@@ -404,8 +432,6 @@ impl Instance {
         sim.set_inputs(self.inputs.clone(), rates);
         let outcome = sim.do_step(h);
         let t_end = sim.time();
-        self.outputs_stale = false;
-        self.preview = None;
         let status = match outcome {
             Ok(StepOutcome::Ok) => {
                 self.last_successful_time = t_end;
@@ -438,14 +464,24 @@ impl Instance {
                 let why = match reason {
                     EndReason::WinderAtCore { roll } => format!(
                         "{} reached its core radius",
-                        self.base.rolls.get(roll).map(|r| r.name.as_str()).unwrap_or("a winder")
+                        self.base
+                            .rolls
+                            .get(roll)
+                            .map(|r| r.name.as_str())
+                            .unwrap_or("a winder")
                     ),
                     EndReason::NonFinite => "a state became non-finite".to_string(),
+                    EndReason::StepSizeUnderflow => {
+                        "the integrator could not make progress (step size at round-off)"
+                            .to_string()
+                    }
                 };
                 self.logger.log(
                     DISCARD,
                     Category::StatusDiscard,
-                    &format!("{F}: the run ended at t = {t_end} s: {why}; fmi2Terminated is now true"),
+                    &format!(
+                        "{F}: the run ended at t = {t_end} s: {why}; fmi2Terminated is now true"
+                    ),
                 );
                 DISCARD
             }
@@ -472,28 +508,33 @@ impl Instance {
             terminated: self.terminated,
             last_successful_time: self.last_successful_time,
             last_step_status: self.last_step_status,
-            sim: self.sim.as_ref().map(|s| s.snapshot()),
-            outputs_stale: self.outputs_stale,
+            sim: match (&self.sim, &self.sim_origin) {
+                (Some(sim), Some((origin, rtol))) => Some((origin.clone(), *rtol, sim.snapshot())),
+                _ => None,
+            },
         }
     }
 
     pub fn set_fmu_state(&mut self, s: &FmuState) -> fmi2Status {
         const F: &str = "fmi2SetFMUstate";
         if matches!(s.fmi_state, FmiState::Error | FmiState::Fatal) {
-            return self.error(&format!("{F}: the state was taken in state {:?}", s.fmi_state));
+            return self.error(&format!(
+                "{F}: the state was taken in state {:?}",
+                s.fmi_state
+            ));
         }
         match &s.sim {
-            Some(snap) => {
-                let rtol = s.tolerance.unwrap_or(s.machine.parameters.rtol);
-                let reusable = self
-                    .sim
-                    .as_ref()
-                    .is_some_and(|sim| sim.model().machine() == &s.machine && self.sim_rtol == rtol);
+            Some((origin, rtol, snap)) => {
+                let reusable = self.sim.is_some()
+                    && self
+                        .sim_origin
+                        .as_ref()
+                        .is_some_and(|(m, r)| m == origin && r == rtol);
                 if !reusable {
-                    match Simulation::new(s.machine.clone(), s.start_time, rtol) {
+                    match Simulation::new(origin.clone(), s.start_time, *rtol) {
                         Ok(sim) => {
                             self.sim = Some(sim);
-                            self.sim_rtol = rtol;
+                            self.sim_origin = Some((origin.clone(), *rtol));
                         }
                         Err(errs) => return self.log_field_errors(F, &errs),
                     }
@@ -504,7 +545,10 @@ impl Instance {
                     }
                 }
             }
-            None => self.sim = None,
+            None => {
+                self.sim = None;
+                self.sim_origin = None;
+            }
         }
         self.state = s.fmi_state;
         self.machine = s.machine.clone();
@@ -516,10 +560,9 @@ impl Instance {
         self.terminated = s.terminated;
         self.last_successful_time = s.last_successful_time;
         self.last_step_status = s.last_step_status;
-        // Outputs as they were when the state was taken: the core's own
-        // unless inputs or parameters had changed since its last step.
+        // The core's inputs are those of the snapshot (so its outputs are
+        // as they were when the state was taken).
         self.preview = None;
-        self.outputs_stale = s.outputs_stale;
         OK
     }
 
@@ -536,12 +579,20 @@ impl Instance {
     pub fn no_strings(&self, fname: &str, vrs: &[u32]) -> fmi2Status {
         for &vr in vrs {
             let msg = match self.table.get(vr) {
-                Some(v) => format!("{fname}: value reference {vr} ({}) is a {}, not a String", v.name, v.ty.xml_name()),
+                Some(v) => format!(
+                    "{fname}: value reference {vr} ({}) is a {}, not a String",
+                    v.name,
+                    v.ty.xml_name()
+                ),
                 None => format!("{fname}: unknown value reference {vr}"),
             };
-            return self.error(&msg);
+            self.error(&msg);
         }
-        OK
+        if vrs.is_empty() {
+            OK
+        } else {
+            ERROR
+        }
     }
 
     /// A status kind this FMU does not provide: fmi2Discard, as the

@@ -91,14 +91,27 @@ impl Logger {
     pub fn log(&self, status: fmi2Status, category: Category, message: &str) {
         let always = matches!(category, Category::StatusError | Category::StatusFatal);
         if always || self.is_enabled(category) {
-            emit(self.callback, self.env, &self.instance_name, status, category.name(), message);
+            // SAFETY: callback and env came together from fmi2Instantiate.
+            unsafe {
+                emit(
+                    self.callback,
+                    self.env,
+                    &self.instance_name,
+                    status,
+                    category.name(),
+                    message,
+                )
+            };
         }
     }
 }
 
 /// Calls the importer's logger with the message passed through "%s", so
 /// that a '%' in a variable name or path cannot be read as a format.
-pub fn emit(
+///
+/// # Safety
+/// `callback` and `env` are the importer's, given to fmi2Instantiate.
+pub unsafe fn emit(
     callback: fmi2CallbackLogger,
     env: fmi2ComponentEnvironment,
     instance_name: &CString,
@@ -109,8 +122,8 @@ pub fn emit(
     if let Some(f) = callback {
         let category = c_text(category);
         let message = c_text(message);
-        // SAFETY: the importer gave this callback for exactly this use; all
-        // strings are NUL-terminated and outlive the call.
+        // SAFETY: the caller's contract; all strings are NUL-terminated and
+        // outlive the call.
         unsafe {
             f(
                 env,

@@ -21,7 +21,9 @@ pub fn uri_to_path(uri: &str) -> Result<PathBuf, String> {
         }
     } else if let Some(r) = strip_prefix_ci(uri, "file:") {
         if !r.starts_with('/') {
-            return Err(format!("fmuResourceLocation {uri:?} is not an absolute file: URI"));
+            return Err(format!(
+                "fmuResourceLocation {uri:?} is not an absolute file: URI"
+            ));
         }
         r.to_string()
     } else if uri.starts_with('/') {
@@ -36,7 +38,8 @@ pub fn uri_to_path(uri: &str) -> Result<PathBuf, String> {
 
 fn strip_prefix_ci<'a>(s: &'a str, prefix: &str) -> Option<&'a str> {
     let head = s.get(..prefix.len())?;
-    head.eq_ignore_ascii_case(prefix).then(|| &s[prefix.len()..])
+    head.eq_ignore_ascii_case(prefix)
+        .then(|| &s[prefix.len()..])
 }
 
 fn percent_decode(s: &str) -> Result<String, String> {
@@ -49,7 +52,9 @@ fn percent_decode(s: &str) -> Result<String, String> {
                 .get(i + 1..i + 3)
                 .and_then(|h| std::str::from_utf8(h).ok())
                 .and_then(|h| u8::from_str_radix(h, 16).ok())
-                .ok_or_else(|| format!("invalid %-escape in fmuResourceLocation at {:?}", &s[i..]))?;
+                .ok_or_else(|| {
+                    format!("invalid %-escape in fmuResourceLocation at {:?}", &s[i..])
+                })?;
             out.push(hex);
             i += 3;
         } else {
@@ -57,7 +62,8 @@ fn percent_decode(s: &str) -> Result<String, String> {
             i += 1;
         }
     }
-    String::from_utf8(out).map_err(|_| "fmuResourceLocation is not valid UTF-8 after decoding".into())
+    String::from_utf8(out)
+        .map_err(|_| "fmuResourceLocation is not valid UTF-8 after decoding".into())
 }
 
 /// Loads the one `*.toml` machine description in `dir`.
@@ -84,7 +90,8 @@ pub fn load_machine(dir: &Path) -> Result<Machine, String> {
             ))
         }
     };
-    let text = std::fs::read_to_string(path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
     Machine::from_toml(&text).map_err(|e| format!("{}: {e}", path.display()))
 }
 
@@ -95,7 +102,10 @@ mod tests {
     #[test]
     fn uri_forms() {
         let p = |s: &str| uri_to_path(s).map(|p| p.to_string_lossy().into_owned());
-        assert_eq!(p("file:///tmp/a%20b/resources").as_deref(), Ok("/tmp/a b/resources"));
+        assert_eq!(
+            p("file:///tmp/a%20b/resources").as_deref(),
+            Ok("/tmp/a b/resources")
+        );
         assert_eq!(p("file:/tmp/x/").as_deref(), Ok("/tmp/x/"));
         assert_eq!(p("FILE://localhost/tmp/x").as_deref(), Ok("/tmp/x"));
         assert_eq!(p("/tmp/x").as_deref(), Ok("/tmp/x"));

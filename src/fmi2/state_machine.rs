@@ -31,9 +31,17 @@ impl FmiState {
 
     pub fn from_byte(b: u8) -> Option<FmiState> {
         use FmiState::*;
-        [Instantiated, InitializationMode, StepComplete, StepFailed, Terminated, Error, Fatal]
-            .get(b as usize)
-            .copied()
+        [
+            Instantiated,
+            InitializationMode,
+            StepComplete,
+            StepFailed,
+            Terminated,
+            Error,
+            Fatal,
+        ]
+        .get(b as usize)
+        .copied()
     }
 }
 
@@ -116,10 +124,22 @@ const STATUS: States = set(&[SC, SF, T, E]);
 /// the error state (FMU.md).
 pub const TABLE: [(Call, &str, States); 31] = [
     (Call::SetDebugLogging, "fmi2SetDebugLogging", ALIVE),
-    (Call::FreeInstance, "fmi2FreeInstance", set(&[I, IM, SC, SF, T, E, F])),
+    (
+        Call::FreeInstance,
+        "fmi2FreeInstance",
+        set(&[I, IM, SC, SF, T, E, F]),
+    ),
     (Call::SetupExperiment, "fmi2SetupExperiment", set(&[I])),
-    (Call::EnterInitializationMode, "fmi2EnterInitializationMode", set(&[I])),
-    (Call::ExitInitializationMode, "fmi2ExitInitializationMode", set(&[IM])),
+    (
+        Call::EnterInitializationMode,
+        "fmi2EnterInitializationMode",
+        set(&[I]),
+    ),
+    (
+        Call::ExitInitializationMode,
+        "fmi2ExitInitializationMode",
+        set(&[IM]),
+    ),
     (Call::Terminate, "fmi2Terminate", set(&[SC, SF])),
     (Call::Reset, "fmi2Reset", ALIVE),
     (Call::GetReal, "fmi2GetReal", READABLE),
@@ -130,15 +150,35 @@ pub const TABLE: [(Call, &str, States); 31] = [
     (Call::SetInteger, "fmi2SetInteger", WRITABLE),
     (Call::SetBoolean, "fmi2SetBoolean", WRITABLE),
     (Call::SetString, "fmi2SetString", WRITABLE),
-    (Call::GetFMUstate, "fmi2GetFMUstate", set(&[I, IM, SC, SF, T])),
+    (
+        Call::GetFMUstate,
+        "fmi2GetFMUstate",
+        set(&[I, IM, SC, SF, T]),
+    ),
     (Call::SetFMUstate, "fmi2SetFMUstate", ALIVE),
     (Call::FreeFMUstate, "fmi2FreeFMUstate", ALIVE),
-    (Call::SerializedFMUstateSize, "fmi2SerializedFMUstateSize", ALIVE),
+    (
+        Call::SerializedFMUstateSize,
+        "fmi2SerializedFMUstateSize",
+        ALIVE,
+    ),
     (Call::SerializeFMUstate, "fmi2SerializeFMUstate", ALIVE),
     (Call::DeSerializeFMUstate, "fmi2DeSerializeFMUstate", ALIVE),
-    (Call::GetDirectionalDerivative, "fmi2GetDirectionalDerivative", READABLE),
-    (Call::SetRealInputDerivatives, "fmi2SetRealInputDerivatives", WRITABLE),
-    (Call::GetRealOutputDerivatives, "fmi2GetRealOutputDerivatives", set(&[SC, SF, T, E])),
+    (
+        Call::GetDirectionalDerivative,
+        "fmi2GetDirectionalDerivative",
+        READABLE,
+    ),
+    (
+        Call::SetRealInputDerivatives,
+        "fmi2SetRealInputDerivatives",
+        WRITABLE,
+    ),
+    (
+        Call::GetRealOutputDerivatives,
+        "fmi2GetRealOutputDerivatives",
+        set(&[SC, SF, T, E]),
+    ),
     (Call::DoStep, "fmi2DoStep", set(&[SC])),
     (Call::CancelStep, "fmi2CancelStep", NONE),
     (Call::GetStatus, "fmi2GetStatus", STATUS),

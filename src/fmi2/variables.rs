@@ -156,8 +156,16 @@ impl Range {
                 b,
                 if self.max_exclusive { ")" } else { "]" }
             ),
-            (Some(a), None) => format!("must be {} {}", if self.min_exclusive { ">" } else { ">=" }, a),
-            (None, Some(b)) => format!("must be {} {}", if self.max_exclusive { "<" } else { "<=" }, b),
+            (Some(a), None) => format!(
+                "must be {} {}",
+                if self.min_exclusive { ">" } else { ">=" },
+                a
+            ),
+            (None, Some(b)) => format!(
+                "must be {} {}",
+                if self.max_exclusive { "<" } else { "<=" },
+                b
+            ),
             (None, None) => "any finite value".to_string(),
         }
     }
@@ -359,18 +367,51 @@ impl Builder {
         });
     }
 
-    fn param(&mut self, machine: &Machine, name: String, unit: Option<&'static str>, range: Range, description: &str, binding: Binding) {
+    fn param(
+        &mut self,
+        machine: &Machine,
+        name: String,
+        unit: Option<&'static str>,
+        range: Range,
+        description: &str,
+        binding: Binding,
+    ) {
         let start = read_parameter(machine, binding);
         let ty = match start {
             Some(Value::Integer(_)) => VarType::Integer,
             Some(Value::Boolean(_)) => VarType::Boolean,
             _ => VarType::Real,
         };
-        self.push(name, ty, Causality::Parameter, unit, start, range, description, binding);
+        self.push(
+            name,
+            ty,
+            Causality::Parameter,
+            unit,
+            start,
+            range,
+            description,
+            binding,
+        );
     }
 
-    fn output(&mut self, name: String, ty: VarType, unit: Option<&'static str>, description: &str, binding: Binding) {
-        self.push(name, ty, Causality::Output, unit, None, Range::NONE, description, binding);
+    fn output(
+        &mut self,
+        name: String,
+        ty: VarType,
+        unit: Option<&'static str>,
+        description: &str,
+        binding: Binding,
+    ) {
+        self.push(
+            name,
+            ty,
+            Causality::Output,
+            unit,
+            None,
+            Range::NONE,
+            description,
+            binding,
+        );
     }
 }
 
@@ -385,49 +426,273 @@ impl VariableTable {
         let p = Range::POSITIVE;
         let nn = Range::NON_NEGATIVE;
 
-        b.param(m, "n".into(), None, Range::closed(2.0, 5000.0), "grid intervals per span", B::Machine(MF::N));
-        b.param(m, "T_unwind".into(), Some("N"), nn, "wound-in tension of the unwind roll (tension of the web entering span 1)", B::Machine(MF::TUnwind));
-        b.param(m, "T_init".into(), Some("N"), Range::NONE, "initial elastic tension of every span", B::Machine(MF::TInit));
-        b.param(m, "v0".into(), Some("m/s"), Range::NONE, "initial surface speed of every roll", B::Machine(MF::V0));
-        b.param(m, "control_mode".into(), None, Range::closed(0.0, 1.0), "0: external motor torques <roll>.tau, 1: speed regulation to v_ref", B::Machine(MF::ControlMode));
-        b.param(m, "lambda".into(), Some("1/s"), nn, "speed-error decay rate of the speed regulation", B::Machine(MF::Lambda));
-        b.param(m, "r2r_coupled".into(), None, Range::NONE, "true: coupled roll/tension dynamics; false: prescribed transport at v_ref", B::Machine(MF::R2rCoupled));
-        b.param(m, "inertia_rate_term".into(), None, Range::NONE, "true keeps the seed's -(dJ/dt)*Omega term in the winder equations", B::Machine(MF::InertiaRateTerm));
-        b.param(m, "radius_coupling".into(), None, Range::NONE, "winder contact points move with the radius", B::Machine(MF::RadiusCoupling));
-        b.param(m, "friction_eps".into(), Some("rad/s"), p, "regularisation of sgn(Omega) in the Coulomb friction", B::Machine(MF::FrictionEps));
-        b.param(m, "rtol".into(), Some("1"), Range::OPEN_UNIT_INTERVAL, "integrator relative tolerance (the importer's tolerance replaces it when given)", B::Machine(MF::Rtol));
+        b.param(
+            m,
+            "n".into(),
+            None,
+            Range::closed(2.0, 5000.0),
+            "grid intervals per span",
+            B::Machine(MF::N),
+        );
+        b.param(
+            m,
+            "T_unwind".into(),
+            Some("N"),
+            nn,
+            "wound-in tension of the unwind roll (tension of the web entering span 1)",
+            B::Machine(MF::TUnwind),
+        );
+        b.param(
+            m,
+            "T_init".into(),
+            Some("N"),
+            Range::NONE,
+            "initial elastic tension of every span",
+            B::Machine(MF::TInit),
+        );
+        b.param(
+            m,
+            "v0".into(),
+            Some("m/s"),
+            Range::NONE,
+            "initial surface speed of every roll",
+            B::Machine(MF::V0),
+        );
+        b.param(
+            m,
+            "control_mode".into(),
+            None,
+            Range::closed(0.0, 1.0),
+            "0: external motor torques <roll>.tau, 1: speed regulation to v_ref",
+            B::Machine(MF::ControlMode),
+        );
+        b.param(
+            m,
+            "lambda".into(),
+            Some("1/s"),
+            nn,
+            "speed-error decay rate of the speed regulation",
+            B::Machine(MF::Lambda),
+        );
+        b.param(
+            m,
+            "r2r_coupled".into(),
+            None,
+            Range::NONE,
+            "true: coupled roll/tension dynamics; false: prescribed transport at v_ref",
+            B::Machine(MF::R2rCoupled),
+        );
+        b.param(
+            m,
+            "inertia_rate_term".into(),
+            None,
+            Range::NONE,
+            "true keeps the seed's -(dJ/dt)*Omega term in the winder equations",
+            B::Machine(MF::InertiaRateTerm),
+        );
+        b.param(
+            m,
+            "radius_coupling".into(),
+            None,
+            Range::NONE,
+            "winder contact points move with the radius",
+            B::Machine(MF::RadiusCoupling),
+        );
+        b.param(
+            m,
+            "friction_eps".into(),
+            Some("rad/s"),
+            p,
+            "regularisation of sgn(Omega) in the Coulomb friction",
+            B::Machine(MF::FrictionEps),
+        );
+        b.param(
+            m,
+            "rtol".into(),
+            Some("1"),
+            Range::OPEN_UNIT_INTERVAL,
+            "integrator relative tolerance (the importer's tolerance replaces it when given)",
+            B::Machine(MF::Rtol),
+        );
 
-        b.param(m, "web.E".into(), Some("Pa"), p, "Young's modulus of the web", B::Web(WebField::E));
-        b.param(m, "web.h".into(), Some("m"), p, "web thickness", B::Web(WebField::H));
-        b.param(m, "web.b".into(), Some("m"), p, "web width", B::Web(WebField::B));
-        b.param(m, "web.rho".into(), Some("kg/m3"), p, "web density", B::Web(WebField::Rho));
-        b.param(m, "web.D".into(), Some("N.s"), nn, "Kelvin-Voigt material damping of the web", B::Web(WebField::D));
-        b.param(m, "web.d".into(), Some("N.s/m2"), nn, "transverse air damping of the web", B::Web(WebField::AirD));
+        b.param(
+            m,
+            "web.E".into(),
+            Some("Pa"),
+            p,
+            "Young's modulus of the web",
+            B::Web(WebField::E),
+        );
+        b.param(
+            m,
+            "web.h".into(),
+            Some("m"),
+            p,
+            "web thickness",
+            B::Web(WebField::H),
+        );
+        b.param(
+            m,
+            "web.b".into(),
+            Some("m"),
+            p,
+            "web width",
+            B::Web(WebField::B),
+        );
+        b.param(
+            m,
+            "web.rho".into(),
+            Some("kg/m3"),
+            p,
+            "web density",
+            B::Web(WebField::Rho),
+        );
+        b.param(
+            m,
+            "web.D".into(),
+            Some("N.s"),
+            nn,
+            "Kelvin-Voigt material damping of the web",
+            B::Web(WebField::D),
+        );
+        b.param(
+            m,
+            "web.d".into(),
+            Some("N.s/m2"),
+            nn,
+            "transverse air damping of the web",
+            B::Web(WebField::AirD),
+        );
 
         for (k, r) in m.rolls.iter().enumerate() {
             let n = |f: &str| format!("{}.{}", r.name, f);
             let winder = r.kind.is_winder();
-            b.param(m, n("R0"), Some("m"), p, if winder { "initial radius" } else { "radius" }, B::Roll(k, RollField::R0));
-            b.param(m, n("e"), Some("m"), nn, "eccentricity (out-of-roundness) of the roll", B::Roll(k, RollField::E));
-            b.param(m, n("C"), Some("N.m"), nn, "Coulomb friction torque", B::Roll(k, RollField::C));
-            b.param(m, n("b_v"), Some("N.m.s/rad"), nn, "viscous friction coefficient", B::Roll(k, RollField::Bv));
+            b.param(
+                m,
+                n("R0"),
+                Some("m"),
+                p,
+                if winder { "initial radius" } else { "radius" },
+                B::Roll(k, RollField::R0),
+            );
+            b.param(
+                m,
+                n("e"),
+                Some("m"),
+                nn,
+                "eccentricity (out-of-roundness) of the roll",
+                B::Roll(k, RollField::E),
+            );
+            b.param(
+                m,
+                n("C"),
+                Some("N.m"),
+                nn,
+                "Coulomb friction torque",
+                B::Roll(k, RollField::C),
+            );
+            b.param(
+                m,
+                n("b_v"),
+                Some("N.m.s/rad"),
+                nn,
+                "viscous friction coefficient",
+                B::Roll(k, RollField::Bv),
+            );
             if winder {
-                b.param(m, n("Rc"), Some("m"), p, "core radius", B::Roll(k, RollField::Rc));
-                b.param(m, n("rho_r"), Some("kg/m3"), p, "core density", B::Roll(k, RollField::RhoR));
-                b.param(m, n("W"), Some("m"), p, "roll width", B::Roll(k, RollField::W));
+                b.param(
+                    m,
+                    n("Rc"),
+                    Some("m"),
+                    p,
+                    "core radius",
+                    B::Roll(k, RollField::Rc),
+                );
+                b.param(
+                    m,
+                    n("rho_r"),
+                    Some("kg/m3"),
+                    p,
+                    "core density",
+                    B::Roll(k, RollField::RhoR),
+                );
+                b.param(
+                    m,
+                    n("W"),
+                    Some("m"),
+                    p,
+                    "roll width",
+                    B::Roll(k, RollField::W),
+                );
             } else {
-                b.param(m, n("J_roll"), Some("kg.m2"), p, "moment of inertia", B::Roll(k, RollField::JRoll));
+                b.param(
+                    m,
+                    n("J_roll"),
+                    Some("kg.m2"),
+                    p,
+                    "moment of inertia",
+                    B::Roll(k, RollField::JRoll),
+                );
             }
         }
         for i in 0..m.spans.len() {
             let n = |f: &str| format!("{}.{}", Machine::span_name(i), f);
-            b.param(m, n("L"), Some("m"), p, "free length of the span", B::Span(i, SpanField::L));
-            b.param(m, n("a0"), Some("m"), Range::NONE, "initial displacement amplitude a0*sin(a0_mode*pi*x/L)", B::Span(i, SpanField::A0));
-            b.param(m, n("a0_mode"), None, Range::at_least(1.0), "mode number of the initial displacement", B::Span(i, SpanField::A0Mode));
-            b.param(m, n("b0"), Some("m/s"), Range::NONE, "initial velocity amplitude b0*exp(x/L)*sin(pi*x/L)", B::Span(i, SpanField::B0));
-            b.param(m, n("g_v"), Some("1"), nn, "boundary-control gain on the transport speed (downstream end)", B::Span(i, SpanField::Gv));
-            b.param(m, n("g_c"), Some("1"), nn, "boundary-control gain on the wave speed (downstream end)", B::Span(i, SpanField::Gc));
-            b.param(m, n("x_probe"), Some("1"), Range::UNIT_INTERVAL, "position of the movable displacement sensor, fraction of L", B::Span(i, SpanField::XProbe));
+            b.param(
+                m,
+                n("L"),
+                Some("m"),
+                p,
+                "free length of the span",
+                B::Span(i, SpanField::L),
+            );
+            b.param(
+                m,
+                n("a0"),
+                Some("m"),
+                Range::NONE,
+                "initial displacement amplitude a0*sin(a0_mode*pi*x/L)",
+                B::Span(i, SpanField::A0),
+            );
+            b.param(
+                m,
+                n("a0_mode"),
+                None,
+                Range::at_least(1.0),
+                "mode number of the initial displacement",
+                B::Span(i, SpanField::A0Mode),
+            );
+            b.param(
+                m,
+                n("b0"),
+                Some("m/s"),
+                Range::NONE,
+                "initial velocity amplitude b0*exp(x/L)*sin(pi*x/L)",
+                B::Span(i, SpanField::B0),
+            );
+            b.param(
+                m,
+                n("g_v"),
+                Some("1"),
+                nn,
+                "boundary-control gain on the transport speed (downstream end)",
+                B::Span(i, SpanField::Gv),
+            );
+            b.param(
+                m,
+                n("g_c"),
+                Some("1"),
+                nn,
+                "boundary-control gain on the wave speed (downstream end)",
+                B::Span(i, SpanField::Gc),
+            );
+            b.param(
+                m,
+                n("x_probe"),
+                Some("1"),
+                Range::UNIT_INTERVAL,
+                "position of the movable displacement sensor, fraction of L",
+                B::Span(i, SpanField::XProbe),
+            );
         }
 
         // Inputs.
@@ -435,41 +700,170 @@ impl VariableTable {
         for (k, r) in m.rolls.iter().enumerate() {
             if r.kind.has_motor() {
                 let start = holding_torque(m, k);
-                b.push(format!("{}.tau", r.name), VarType::Real, Causality::Input, Some("N.m"), Some(Value::Real(start)), Range::NONE, "motor torque (control_mode = 0; ignored with control_mode = 1)", B::Tau(k));
+                b.push(
+                    format!("{}.tau", r.name),
+                    VarType::Real,
+                    Causality::Input,
+                    Some("N.m"),
+                    Some(Value::Real(start)),
+                    Range::NONE,
+                    "motor torque (control_mode = 0; ignored with control_mode = 1)",
+                    B::Tau(k),
+                );
             }
         }
         for i in 0..m.spans.len() {
-            b.push(format!("{}.disturbance", Machine::span_name(i)), VarType::Real, Causality::Input, Some("m"), Some(Value::Real(0.0)), Range::NONE, "transverse displacement imposed at the span's upstream end", B::Disturbance(i));
+            b.push(
+                format!("{}.disturbance", Machine::span_name(i)),
+                VarType::Real,
+                Causality::Input,
+                Some("m"),
+                Some(Value::Real(0.0)),
+                Range::NONE,
+                "transverse displacement imposed at the span's upstream end",
+                B::Disturbance(i),
+            );
         }
-        b.push("v_ref".into(), VarType::Real, Causality::Input, Some("m/s"), Some(Value::Real(p0.v0)), Range::NONE, "speed set-point (control_mode = 1) or prescribed speed (r2r_coupled = false)", B::VRef);
+        b.push(
+            "v_ref".into(),
+            VarType::Real,
+            Causality::Input,
+            Some("m/s"),
+            Some(Value::Real(p0.v0)),
+            Range::NONE,
+            "speed set-point (control_mode = 1) or prescribed speed (r2r_coupled = false)",
+            B::VRef,
+        );
 
         // Outputs.
         use SpanOutput as SO;
         for i in 0..m.spans.len() {
             let n = |f: &str| format!("{}.{}", Machine::span_name(i), f);
             let r = VarType::Real;
-            b.output(n("T"), r, Some("N"), "transmitted tension", B::SpanOut(i, SO::T));
-            b.output(n("v"), r, Some("m/s"), "transport speed", B::SpanOut(i, SO::V));
-            b.output(n("v_star"), r, Some("1"), "dimensionless speed abs(v)/max(c, 1e-9 m/s); >= 1 is supercritical", B::SpanOut(i, SO::VStar));
-            b.output(n("w_25"), r, Some("m"), "transverse displacement at x = 0.25 L", B::SpanOut(i, SO::W25));
-            b.output(n("w_50"), r, Some("m"), "transverse displacement at x = 0.5 L", B::SpanOut(i, SO::W50));
-            b.output(n("w_75"), r, Some("m"), "transverse displacement at x = 0.75 L", B::SpanOut(i, SO::W75));
-            b.output(n("w_probe"), r, Some("m"), "transverse displacement at x = x_probe*L", B::SpanOut(i, SO::WProbe));
-            b.output(n("w_50_rel"), r, Some("m"), "mid-span displacement relative to the chord between the contact points", B::SpanOut(i, SO::W50Rel));
-            b.output(n("E"), r, Some("J"), "vibration energy of the span", B::SpanOut(i, SO::E));
-            b.output(n("f1"), r, Some("Hz"), "first natural frequency at the current v, T (0 when slack or supercritical)", B::SpanOut(i, SO::F1));
-            b.output(n("slack"), VarType::Boolean, None, "true while the span carries no tension", B::SpanOut(i, SO::Slack));
+            b.output(
+                n("T"),
+                r,
+                Some("N"),
+                "transmitted tension",
+                B::SpanOut(i, SO::T),
+            );
+            b.output(
+                n("v"),
+                r,
+                Some("m/s"),
+                "transport speed",
+                B::SpanOut(i, SO::V),
+            );
+            b.output(
+                n("v_star"),
+                r,
+                Some("1"),
+                "dimensionless speed abs(v)/max(c, 1e-9 m/s); >= 1 is supercritical",
+                B::SpanOut(i, SO::VStar),
+            );
+            b.output(
+                n("w_25"),
+                r,
+                Some("m"),
+                "transverse displacement at x = 0.25 L",
+                B::SpanOut(i, SO::W25),
+            );
+            b.output(
+                n("w_50"),
+                r,
+                Some("m"),
+                "transverse displacement at x = 0.5 L",
+                B::SpanOut(i, SO::W50),
+            );
+            b.output(
+                n("w_75"),
+                r,
+                Some("m"),
+                "transverse displacement at x = 0.75 L",
+                B::SpanOut(i, SO::W75),
+            );
+            b.output(
+                n("w_probe"),
+                r,
+                Some("m"),
+                "transverse displacement at x = x_probe*L",
+                B::SpanOut(i, SO::WProbe),
+            );
+            b.output(
+                n("w_50_rel"),
+                r,
+                Some("m"),
+                "mid-span displacement relative to the chord between the contact points",
+                B::SpanOut(i, SO::W50Rel),
+            );
+            b.output(
+                n("E"),
+                r,
+                Some("J"),
+                "vibration energy of the span",
+                B::SpanOut(i, SO::E),
+            );
+            b.output(
+                n("f1"),
+                r,
+                Some("Hz"),
+                "first natural frequency at the current v, T (0 when slack or supercritical)",
+                B::SpanOut(i, SO::F1),
+            );
+            b.output(
+                n("slack"),
+                VarType::Boolean,
+                None,
+                "true while the span carries no tension",
+                B::SpanOut(i, SO::Slack),
+            );
         }
         use RollOutput as RO;
         for (k, r) in m.rolls.iter().enumerate() {
             let n = |f: &str| format!("{}.{}", r.name, f);
-            b.output(n("omega"), VarType::Real, Some("rad/s"), "angular speed", B::RollOut(k, RO::Omega));
-            b.output(n("theta"), VarType::Real, Some("rad"), "angle turned since the start", B::RollOut(k, RO::Theta));
-            b.output(n("R"), VarType::Real, Some("m"), "radius", B::RollOut(k, RO::R));
-            b.output(n("J"), VarType::Real, Some("kg.m2"), "moment of inertia", B::RollOut(k, RO::J));
-            b.output(n("V"), VarType::Real, Some("m/s"), "surface speed R*omega", B::RollOut(k, RO::V));
+            b.output(
+                n("omega"),
+                VarType::Real,
+                Some("rad/s"),
+                "angular speed",
+                B::RollOut(k, RO::Omega),
+            );
+            b.output(
+                n("theta"),
+                VarType::Real,
+                Some("rad"),
+                "angle turned since the start",
+                B::RollOut(k, RO::Theta),
+            );
+            b.output(
+                n("R"),
+                VarType::Real,
+                Some("m"),
+                "radius",
+                B::RollOut(k, RO::R),
+            );
+            b.output(
+                n("J"),
+                VarType::Real,
+                Some("kg.m2"),
+                "moment of inertia",
+                B::RollOut(k, RO::J),
+            );
+            b.output(
+                n("V"),
+                VarType::Real,
+                Some("m/s"),
+                "surface speed R*omega",
+                B::RollOut(k, RO::V),
+            );
             if r.kind.has_motor() {
-                b.output(n("tau_motor"), VarType::Real, Some("N.m"), "motor torque actually applied", B::RollOut(k, RO::TauMotor));
+                b.output(
+                    n("tau_motor"),
+                    VarType::Real,
+                    Some("N.m"),
+                    "motor torque actually applied",
+                    B::RollOut(k, RO::TauMotor),
+                );
             }
         }
 
@@ -489,7 +883,8 @@ impl VariableTable {
     ///   0) and w_25 (inside the first cell when n <= 4) depend on it. w_50 and
     ///   w_75 lie at or beyond node 1 for every n >= 2.
     fn fill_dependencies(&mut self) {
-        let vr_of = |vars: &[Variable], b: Binding| vars.iter().find(|v| v.binding == b).map(|v| v.vr);
+        let vr_of =
+            |vars: &[Variable], b: Binding| vars.iter().find(|v| v.binding == b).map(|v| v.vr);
         let v_ref = vr_of(&self.vars, Binding::VRef);
         let mut deps: Vec<Vec<u32>> = Vec::with_capacity(self.vars.len());
         for v in &self.vars {
@@ -501,10 +896,16 @@ impl VariableTable {
                 }
                 Binding::RollOut(_, RollOutput::Omega | RollOutput::V) => d.extend(v_ref),
                 Binding::SpanOut(i, o) => {
-                    if matches!(o, SpanOutput::V | SpanOutput::VStar | SpanOutput::F1 | SpanOutput::E) {
+                    if matches!(
+                        o,
+                        SpanOutput::V | SpanOutput::VStar | SpanOutput::F1 | SpanOutput::E
+                    ) {
                         d.extend(v_ref);
                     }
-                    if matches!(o, SpanOutput::W25 | SpanOutput::WProbe | SpanOutput::W50Rel | SpanOutput::E) {
+                    if matches!(
+                        o,
+                        SpanOutput::W25 | SpanOutput::WProbe | SpanOutput::W50Rel | SpanOutput::E
+                    ) {
                         d.extend(vr_of(&self.vars, Binding::Disturbance(i)));
                     }
                 }
@@ -539,7 +940,9 @@ impl VariableTable {
 
     /// Every parameter, in table order.
     pub fn parameters(&self) -> impl Iterator<Item = &Variable> {
-        self.vars.iter().filter(|v| v.causality == Causality::Parameter)
+        self.vars
+            .iter()
+            .filter(|v| v.causality == Causality::Parameter)
     }
 }
 
@@ -797,10 +1200,22 @@ mod tests {
 
     #[test]
     fn ranges_describe_their_bounds() {
-        assert_eq!(Range::POSITIVE.violation(0.0).as_deref(), Some("must be > 0"));
+        assert_eq!(
+            Range::POSITIVE.violation(0.0).as_deref(),
+            Some("must be > 0")
+        );
         assert_eq!(Range::POSITIVE.violation(1e-300), None);
-        assert_eq!(Range::UNIT_INTERVAL.violation(1.5).as_deref(), Some("must be in [0, 1]"));
-        assert_eq!(Range::OPEN_UNIT_INTERVAL.violation(1.0).as_deref(), Some("must be in (0, 1)"));
-        assert_eq!(Range::closed(2.0, 5000.0).violation(1.0).as_deref(), Some("must be in [2, 5000]"));
+        assert_eq!(
+            Range::UNIT_INTERVAL.violation(1.5).as_deref(),
+            Some("must be in [0, 1]")
+        );
+        assert_eq!(
+            Range::OPEN_UNIT_INTERVAL.violation(1.0).as_deref(),
+            Some("must be in (0, 1)")
+        );
+        assert_eq!(
+            Range::closed(2.0, 5000.0).violation(1.0).as_deref(),
+            Some("must be in [2, 5000]")
+        );
     }
 }

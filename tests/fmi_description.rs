@@ -1,0 +1,93 @@
+//! The checked-in modelDescription/<preset>.xml files are exactly what the
+//! generator writes. After a deliberate change of the variable table,
+//! regenerate them with
+//!
+//!     REGENERATE=1 cargo test --test fmi_description
+//!
+//! and review the diff.
+
+use r2r_web::description::{documentation_html, guid, model_description_xml};
+use r2r_web::fmi2::variables::{Causality, VariableTable};
+use r2r_web::machine::{Machine, PRESETS};
+use std::path::PathBuf;
+
+fn xml_path(name: &str) -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("modelDescription")
+        .join(format!("{name}.xml"))
+}
+
+#[test]
+fn checked_in_model_descriptions_match_the_generator() {
+    let regenerate = std::env::var_os("REGENERATE").is_some();
+    let mut stale = Vec::new();
+    for (name, _) in PRESETS {
+        let m = Machine::preset(name).expect("preset");
+        let xml = model_description_xml(&m);
+        let path = xml_path(name);
+        if regenerate {
+            std::fs::write(&path, &xml).expect("write");
+            continue;
+        }
+        let on_disk = std::fs::read_to_string(&path).unwrap_or_default();
+        if on_disk != xml {
+            stale.push(path.display().to_string());
+        }
+    }
+    assert!(
+        stale.is_empty(),
+        "generated modelDescription differs from {stale:?}; regenerate with \
+         `REGENERATE=1 cargo test --test fmi_description` and review the diff"
+    );
+}
+
+/// Minimal structural checks of the XML (the full XSD check runs through
+/// fmpy in the Python tests).
+#[test]
+fn model_structure_lists_every_output_once_in_order() {
+    for (name, _) in PRESETS {
+        let m = Machine::preset(name).expect("preset");
+        let xml = model_description_xml(&m);
+        let table = VariableTable::new(&m);
+        assert!(xml.contains(&format!("guid=\"{}\"", guid(&m))));
+        assert!(xml.contains(&format!("modelIdentifier=\"r2r_{name}\"")));
+        let outputs: Vec<u32> = table
+            .variables()
+            .iter()
+            .filter(|v| v.causality == Causality::Output)
+            .map(|v| v.vr)
+            .collect();
+        let section = |tag: &str| {
+            let a = xml.find(&format!("<{tag}>")).expect(tag);
+            let b = xml.find(&format!("</{tag}>")).expect(tag);
+            xml[a..b].to_string()
+        };
+        for tag in ["Outputs", "InitialUnknowns"] {
+            let s = section(tag);
+            let idx: Vec<u32> = s
+                .split("index=\"")
+                .skip(1)
+                .map(|p| p.split('"').next().unwrap_or("").parse().expect("index"))
+                .collect();
+            assert_eq!(idx, outputs, "{name}: {tag}");
+        }
+        // tau_motor depends on its own torque and on v_ref.
+        let tm = table.by_name("unwinder.tau_motor").expect("tau_motor");
+        let tau = table.by_name("unwinder.tau").expect("tau");
+        let v_ref = table.by_name("v_ref").expect("v_ref");
+        assert_eq!(tm.depends_on, vec![tau.vr, v_ref.vr]);
+        assert!(xml.contains(&format!(
+            "<Unknown index=\"{}\" dependencies=\"{} {}\"/>",
+            tm.vr, tau.vr, v_ref.vr
+        )));
+        // Every variable is documented.
+        let html = documentation_html(&m);
+        for v in table.variables() {
+            assert!(
+                html.contains(&format!("<code>{}</code>", v.name)),
+                "{}",
+                v.name
+            );
+        }
+    }
+}
