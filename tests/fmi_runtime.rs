@@ -25,7 +25,11 @@ fn version_and_platform() {
 fn do_step_before_initialization_is_an_illegal_call() {
     let (_r, f) = one_span();
     assert_eq!(f.do_step(0.0, 1e-3), ERROR);
-    assert!(f.logged(&["Illegal call sequence", "fmi2DoStep"]), "{:?}", f.take_log());
+    assert!(
+        f.logged(&["Illegal call sequence", "fmi2DoStep"]),
+        "{:?}",
+        f.take_log()
+    );
     // The instance is now in the error state: a get is legal, a set is not.
     assert_eq!(f.get_reals(&[f.vr("v_ref")]).0, OK);
     assert_eq!(f.set_real("v_ref", 1.0), ERROR);
@@ -71,7 +75,11 @@ fn fixed_parameter_after_initialization_is_refused_by_name() {
     f.initialize();
     let before = f.get_real("web.E");
     assert_eq!(f.set_real("web.E", 1e9), ERROR);
-    assert!(f.logged(&["fmi2SetReal", "web.E", "fixed parameter"]), "{:?}", f.take_log());
+    assert!(
+        f.logged(&["fmi2SetReal", "web.E", "fixed parameter"]),
+        "{:?}",
+        f.take_log()
+    );
     assert_eq!(f.get_real("web.E"), before);
 }
 
@@ -101,15 +109,22 @@ fn output_cannot_be_set_and_wrong_type_or_unknown_vr_is_refused() {
     assert_eq!(f.set_reals(&[f.vr("n")], &[10.0]), ERROR);
     assert!(f.logged(&["fmi2SetReal", "(n)", "Integer"]));
     assert_eq!(f.reset(), OK);
+    f.initialize();
     let vr = [f.vr("span[1].slack")];
     let mut out = [0i32];
-    assert_eq!(unsafe { (api().fmi2GetInteger.unwrap())(f.c, vr.as_ptr(), 1, out.as_mut_ptr()) }, ERROR);
+    assert_eq!(
+        unsafe { (api().fmi2GetInteger.unwrap())(f.c, vr.as_ptr(), 1, out.as_mut_ptr()) },
+        ERROR
+    );
     assert!(f.logged(&["fmi2GetInteger", "span[1].slack", "Boolean"]));
     // No String variables.
     assert_eq!(f.reset(), OK);
     let s = CString::new("x").unwrap();
     let vr = [f.vr("v_ref")];
-    assert_eq!(unsafe { (api().fmi2SetString.unwrap())(f.c, vr.as_ptr(), 1, [s.as_ptr()].as_ptr()) }, ERROR);
+    assert_eq!(
+        unsafe { (api().fmi2SetString.unwrap())(f.c, vr.as_ptr(), 1, [s.as_ptr()].as_ptr()) },
+        ERROR
+    );
     assert!(f.logged(&["fmi2SetString", "v_ref", "not a String"]));
 }
 
@@ -125,7 +140,11 @@ fn non_finite_and_out_of_range_values_are_refused_and_nothing_is_applied() {
         // The good value first: it must not be applied either.
         let vrs = [f.vr("v_ref"), f.vr("span[1].disturbance")];
         assert_eq!(f.set_reals(&vrs, &[v_ref + 1.0, bad]), ERROR);
-        assert!(f.logged(&["fmi2SetReal", "span[1].disturbance", "not finite"]), "{:?}", f.take_log());
+        assert!(
+            f.logged(&["fmi2SetReal", "span[1].disturbance", "not finite"]),
+            "{:?}",
+            f.take_log()
+        );
         assert!(f.logged(&["nothing of this call was applied"]));
         assert_eq!(f.get_real("v_ref"), v_ref);
         assert_eq!(f.get_real("span[1].disturbance"), dist);
@@ -144,7 +163,11 @@ fn invalid_parameters_are_named_when_set_and_at_exit_initialization() {
     assert!(f.logged(&["span[1].L", "must be > 0"]));
     assert_eq!(f.reset(), OK);
     assert_eq!(f.set_integer("n", 1), ERROR);
-    assert!(f.logged(&["fmi2SetInteger", "n = 1", "[2, 5000]"]), "{:?}", f.take_log());
+    assert!(
+        f.logged(&["fmi2SetInteger", "n = 1", "[2, 5000]"]),
+        "{:?}",
+        f.take_log()
+    );
     assert_eq!(f.reset(), OK);
     // Consistency is checked at exit: core radius above the initial radius.
     assert_eq!(f.setup(None, 0.0), OK);
@@ -152,7 +175,15 @@ fn invalid_parameters_are_named_when_set_and_at_exit_initialization() {
     assert_eq!(f.set_real("unwinder.Rc", 0.2), OK);
     assert_eq!(f.set_real("rewinder.Rc", 0.05), OK);
     assert_eq!(f.exit_init(), ERROR);
-    assert!(f.logged(&["fmi2ExitInitializationMode", "unwinder.Rc", "below its initial radius"]), "{:?}", f.take_log());
+    assert!(
+        f.logged(&[
+            "fmi2ExitInitializationMode",
+            "unwinder.Rc",
+            "below its initial radius"
+        ]),
+        "{:?}",
+        f.take_log()
+    );
     assert!(f.logged(&["fmi2ExitInitializationMode", "rewinder.Rc"]));
     // Reset brings back the start values, and a normal run works.
     assert_eq!(f.reset(), OK);
@@ -168,7 +199,11 @@ fn wrong_communication_point_and_step_size_are_refused() {
     // Round-off of n*h is accepted.
     assert_eq!(f.do_step(0.01 + 1e-12, 0.01), OK);
     assert_eq!(f.do_step(0.03, 0.01), ERROR);
-    assert!(f.logged(&["fmi2DoStep", "currentCommunicationPoint"]), "{:?}", f.take_log());
+    assert!(
+        f.logged(&["fmi2DoStep", "currentCommunicationPoint"]),
+        "{:?}",
+        f.take_log()
+    );
     assert_eq!(f.reset(), OK);
     f.initialize();
     assert_eq!(f.do_step(0.0, 0.0), ERROR);
@@ -261,13 +296,32 @@ fn unsupported_functions_are_refused_with_a_log() {
     let known = [f.vr("v_ref")];
     let mut out = [0.0];
     let s = unsafe {
-        (api().fmi2GetDirectionalDerivative.unwrap())(f.c, vr.as_ptr(), 1, known.as_ptr(), 1, [1.0].as_ptr(), out.as_mut_ptr())
+        (api().fmi2GetDirectionalDerivative.unwrap())(
+            f.c,
+            vr.as_ptr(),
+            1,
+            known.as_ptr(),
+            1,
+            [1.0].as_ptr(),
+            out.as_mut_ptr(),
+        )
     };
     assert_eq!(s, ERROR);
-    assert!(f.logged(&["fmi2GetDirectionalDerivative", "providesDirectionalDerivative"]));
+    assert!(f.logged(&[
+        "fmi2GetDirectionalDerivative",
+        "providesDirectionalDerivative"
+    ]));
     assert_eq!(f.reset(), OK);
     f.initialize();
-    let s = unsafe { (api().fmi2GetRealOutputDerivatives.unwrap())(f.c, vr.as_ptr(), 1, [1].as_ptr(), out.as_mut_ptr()) };
+    let s = unsafe {
+        (api().fmi2GetRealOutputDerivatives.unwrap())(
+            f.c,
+            vr.as_ptr(),
+            1,
+            [1].as_ptr(),
+            out.as_mut_ptr(),
+        )
+    };
     assert_eq!(s, ERROR);
     assert!(f.logged(&["fmi2GetRealOutputDerivatives", "maxOutputDerivativeOrder"]));
 }
@@ -295,40 +349,75 @@ fn status_queries() {
     assert_eq!(f.terminated(), (OK, false));
     assert_eq!(f.last_successful_time(), (OK, 0.01));
     let mut st = 99;
-    assert_eq!(unsafe { (api().fmi2GetStatus.unwrap())(f.c, fmi2StatusKind_fmi2DoStepStatus, &mut st) }, OK);
+    assert_eq!(
+        unsafe { (api().fmi2GetStatus.unwrap())(f.c, fmi2StatusKind_fmi2DoStepStatus, &mut st) },
+        OK
+    );
     assert_eq!(st, OK);
     // Not available from this FMU: fmi2Discard, and the instance carries on.
-    assert_eq!(unsafe { (api().fmi2GetStatus.unwrap())(f.c, fmi2StatusKind_fmi2PendingStatus, &mut st) }, DISCARD);
+    assert_eq!(
+        unsafe { (api().fmi2GetStatus.unwrap())(f.c, fmi2StatusKind_fmi2PendingStatus, &mut st) },
+        DISCARD
+    );
     assert_eq!(f.do_step(0.01, 0.01), OK);
 }
 
 #[test]
 fn instantiate_refuses_unknown_guid_missing_resources_and_model_exchange() {
     let r = Resources::preset("one_span");
-    let (c, log, _l, _e) = try_instantiate(Some(&r.uri()), Some("{00000000-0000-0000-0000-000000000000}"), fmi2Type_fmi2CoSimulation);
+    let (c, log, _l, _e) = try_instantiate(
+        Some(&r.uri()),
+        Some("{00000000-0000-0000-0000-000000000000}"),
+        fmi2Type_fmi2CoSimulation,
+    );
     assert!(c.is_null());
-    assert!(log.iter().any(|l| l.message.contains("fmi2Instantiate") && l.message.contains("fmuGUID")), "{log:?}");
+    assert!(
+        log.iter()
+            .any(|l| l.message.contains("fmi2Instantiate") && l.message.contains("fmuGUID")),
+        "{log:?}"
+    );
 
-    let (c, log, _l, _e) = try_instantiate(Some("file:///nonexistent/r2r/resources"), Some(&r.guid()), fmi2Type_fmi2CoSimulation);
+    let (c, log, _l, _e) = try_instantiate(
+        Some("file:///nonexistent/r2r/resources"),
+        Some(&r.guid()),
+        fmi2Type_fmi2CoSimulation,
+    );
     assert!(c.is_null());
-    assert!(log.iter().any(|l| l.message.contains("fmi2Instantiate") && l.message.contains("/nonexistent/r2r/resources")), "{log:?}");
+    assert!(
+        log.iter().any(|l| l.message.contains("fmi2Instantiate")
+            && l.message.contains("/nonexistent/r2r/resources")),
+        "{log:?}"
+    );
 
     let (c, log, _l, _e) = try_instantiate(None, Some(&r.guid()), fmi2Type_fmi2CoSimulation);
     assert!(c.is_null());
-    assert!(log.iter().any(|l| l.message.contains("fmuResourceLocation is NULL")));
+    assert!(log
+        .iter()
+        .any(|l| l.message.contains("fmuResourceLocation is NULL")));
 
-    let (c, log, _l, _e) = try_instantiate(Some(&r.uri()), Some(&r.guid()), fmi2Type_fmi2ModelExchange);
+    let (c, log, _l, _e) =
+        try_instantiate(Some(&r.uri()), Some(&r.guid()), fmi2Type_fmi2ModelExchange);
     assert!(c.is_null());
     assert!(log.iter().any(|l| l.message.contains("Co-Simulation only")));
 
     // An empty resources folder.
     let empty = tempfile::tempdir().unwrap();
-    let (c, log, _l, _e) = try_instantiate(Some(&format!("file://{}", empty.path().display())), Some(&r.guid()), fmi2Type_fmi2CoSimulation);
+    let (c, log, _l, _e) = try_instantiate(
+        Some(&format!("file://{}", empty.path().display())),
+        Some(&r.guid()),
+        fmi2Type_fmi2CoSimulation,
+    );
     assert!(c.is_null());
-    assert!(log.iter().any(|l| l.message.contains("no machine description")));
+    assert!(log
+        .iter()
+        .any(|l| l.message.contains("no machine description")));
 
     // The file:/ form works.
-    let (c, _log, _l, _e) = try_instantiate(Some(&format!("file:{}", r.path().display()).replace(' ', "%20")), Some(&r.guid()), fmi2Type_fmi2CoSimulation);
+    let (c, _log, _l, _e) = try_instantiate(
+        Some(&format!("file:{}", r.path().display()).replace(' ', "%20")),
+        Some(&r.guid()),
+        fmi2Type_fmi2CoSimulation,
+    );
     assert!(!c.is_null());
     unsafe { (api().fmi2FreeInstance.unwrap())(c) };
 }

@@ -41,8 +41,11 @@ pub fn library_path() -> PathBuf {
 
 /// Compiles a C source of tests/c into a shared library in the target tmp dir.
 pub fn compile_c_shared(source: &str, name: &str) -> PathBuf {
-    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/c").join(source);
-    let out = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("lib{name}-{}.so", std::process::id()));
+    let src = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/c")
+        .join(source);
+    let out =
+        Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("lib{name}-{}.so", std::process::id()));
     let status = Command::new("gcc")
         .args(["-shared", "-fPIC", "-O1", "-o"])
         .arg(&out)
@@ -116,10 +119,12 @@ pub fn api() -> &'static Api {
     API.get_or_init(|| {
         // SAFETY: loading our own library and the test logger.
         let lib = unsafe { Library::new(library_path()) }.expect("load libr2r_web.so");
-        let logger_lib = unsafe { Library::new(compile_c_shared("log_capture.c", "log_capture")) }.expect("load logger");
+        let logger_lib = unsafe { Library::new(compile_c_shared("log_capture.c", "log_capture")) }
+            .expect("load logger");
         // SAFETY: capture_logger has the fmi2CallbackLogger signature.
         let logger: fmi2CallbackLogger =
-            *unsafe { logger_lib.get::<fmi2CallbackLogger>(b"capture_logger\0") }.expect("capture_logger");
+            *unsafe { logger_lib.get::<fmi2CallbackLogger>(b"capture_logger\0") }
+                .expect("capture_logger");
         api!(lib, logger_lib, logger,
             fmi2GetTypesPlatform: fmi2GetTypesPlatformTYPE,
             fmi2GetVersion: fmi2GetVersionTYPE,
@@ -176,13 +181,23 @@ pub struct CaptureEnv {
 
 pub type Log = Mutex<Vec<LogLine>>;
 
-extern "C" fn sink(ctx: *mut c_void, _inst: *const c_char, status: u32, cat: *const c_char, msg: *const c_char) {
+extern "C" fn sink(
+    ctx: *mut c_void,
+    _inst: *const c_char,
+    status: u32,
+    cat: *const c_char,
+    msg: *const c_char,
+) {
     // SAFETY: ctx is the Log of the CaptureEnv built in `Resources::instantiate`,
     // which outlives the instance; the strings are NUL-terminated.
     let log = unsafe { &*(ctx as *const Log) };
     let text = |p: *const c_char| unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned();
     if let Ok(mut l) = log.lock() {
-        l.push(LogLine { status, category: text(cat), message: text(msg) });
+        l.push(LogLine {
+            status,
+            category: text(cat),
+            message: text(msg),
+        });
     }
 }
 
@@ -197,8 +212,15 @@ impl Resources {
         let dir = tempfile::tempdir().expect("tempdir");
         let res = dir.path().join("resources dir");
         std::fs::create_dir_all(&res).expect("mkdir");
-        std::fs::write(res.join(format!("{}.toml", machine.name)), machine.to_toml()).expect("write toml");
-        Resources { dir, machine: machine.clone() }
+        std::fs::write(
+            res.join(format!("{}.toml", machine.name)),
+            machine.to_toml(),
+        )
+        .expect("write toml");
+        Resources {
+            dir,
+            machine: machine.clone(),
+        }
     }
 
     pub fn preset(name: &str) -> Resources {
@@ -219,7 +241,8 @@ impl Resources {
     }
 
     pub fn instantiate(&self) -> Fmu {
-        Fmu::instantiate(&self.uri(), &self.guid(), &self.machine).expect("fmi2Instantiate returned NULL")
+        Fmu::instantiate(&self.uri(), &self.guid(), &self.machine)
+            .expect("fmi2Instantiate returned NULL")
     }
 }
 
@@ -233,10 +256,17 @@ pub struct Fmu {
 }
 
 /// Instantiates with the capture logger; Err carries the log of a refusal.
-pub fn try_instantiate(uri: Option<&str>, guid_text: Option<&str>, fmu_type: fmi2Type) -> (fmi2Component, Vec<LogLine>, Box<Log>, Box<CaptureEnv>) {
+pub fn try_instantiate(
+    uri: Option<&str>,
+    guid_text: Option<&str>,
+    fmu_type: fmi2Type,
+) -> (fmi2Component, Vec<LogLine>, Box<Log>, Box<CaptureEnv>) {
     let a = api();
     let log: Box<Log> = Box::new(Mutex::new(Vec::new()));
-    let mut env = Box::new(CaptureEnv { sink, ctx: &*log as *const Log as *mut c_void });
+    let mut env = Box::new(CaptureEnv {
+        sink,
+        ctx: &*log as *const Log as *mut c_void,
+    });
     let callbacks = fmi2CallbackFunctions {
         logger: a.logger,
         allocateMemory: None,
@@ -265,33 +295,58 @@ pub fn try_instantiate(uri: Option<&str>, guid_text: Option<&str>, fmu_type: fmi
 
 impl Fmu {
     pub fn instantiate(uri: &str, guid_text: &str, machine: &Machine) -> Result<Fmu, Vec<LogLine>> {
-        let (c, lines, log, env) = try_instantiate(Some(uri), Some(guid_text), fmi2Type_fmi2CoSimulation);
+        let (c, lines, log, env) =
+            try_instantiate(Some(uri), Some(guid_text), fmi2Type_fmi2CoSimulation);
         if c.is_null() {
             return Err(lines);
         }
-        Ok(Fmu { c, log, env, table: VariableTable::new(machine), machine: machine.clone() })
+        Ok(Fmu {
+            c,
+            log,
+            env,
+            table: VariableTable::new(machine),
+            machine: machine.clone(),
+        })
     }
 
     pub fn vr(&self, name: &str) -> u32 {
-        self.table.by_name(name).unwrap_or_else(|| panic!("no variable {name}")).vr
+        self.table
+            .by_name(name)
+            .unwrap_or_else(|| panic!("no variable {name}"))
+            .vr
     }
 
     /// Every log line so far, and clears the log.
     pub fn take_log(&self) -> Vec<LogLine> {
-        self.log.lock().map(|mut l| std::mem::take(&mut *l)).unwrap_or_default()
+        self.log
+            .lock()
+            .map(|mut l| std::mem::take(&mut *l))
+            .unwrap_or_default()
     }
 
     /// True when some log line contains every one of `words`.
     pub fn logged(&self, words: &[&str]) -> bool {
         self.log
             .lock()
-            .map(|l| l.iter().any(|line| words.iter().all(|w| line.message.contains(w))))
+            .map(|l| {
+                l.iter()
+                    .any(|line| words.iter().all(|w| line.message.contains(w)))
+            })
             .unwrap_or(false)
     }
 
     pub fn setup(&self, tolerance: Option<f64>, start: f64) -> fmi2Status {
         // SAFETY: FMI contract.
-        unsafe { (api().fmi2SetupExperiment.unwrap())(self.c, tolerance.is_some() as i32, tolerance.unwrap_or(0.0), start, 0, 0.0) }
+        unsafe {
+            (api().fmi2SetupExperiment.unwrap())(
+                self.c,
+                tolerance.is_some() as i32,
+                tolerance.unwrap_or(0.0),
+                start,
+                0,
+                0.0,
+            )
+        }
     }
     pub fn enter_init(&self) -> fmi2Status {
         unsafe { (api().fmi2EnterInitializationMode.unwrap())(self.c) }
@@ -320,7 +375,9 @@ impl Fmu {
 
     pub fn get_reals(&self, vrs: &[u32]) -> (fmi2Status, Vec<f64>) {
         let mut v = vec![f64::NAN; vrs.len()];
-        let s = unsafe { (api().fmi2GetReal.unwrap())(self.c, vrs.as_ptr(), vrs.len(), v.as_mut_ptr()) };
+        let s = unsafe {
+            (api().fmi2GetReal.unwrap())(self.c, vrs.as_ptr(), vrs.len(), v.as_mut_ptr())
+        };
         (s, v)
     }
     pub fn get_real(&self, name: &str) -> f64 {
@@ -336,7 +393,9 @@ impl Fmu {
     }
     pub fn get_integers(&self, vrs: &[u32]) -> (fmi2Status, Vec<i32>) {
         let mut v = vec![0; vrs.len()];
-        let s = unsafe { (api().fmi2GetInteger.unwrap())(self.c, vrs.as_ptr(), vrs.len(), v.as_mut_ptr()) };
+        let s = unsafe {
+            (api().fmi2GetInteger.unwrap())(self.c, vrs.as_ptr(), vrs.len(), v.as_mut_ptr())
+        };
         (s, v)
     }
     pub fn set_integer(&self, name: &str, x: i32) -> fmi2Status {
@@ -345,7 +404,9 @@ impl Fmu {
     }
     pub fn get_booleans(&self, vrs: &[u32]) -> (fmi2Status, Vec<i32>) {
         let mut v = vec![-1; vrs.len()];
-        let s = unsafe { (api().fmi2GetBoolean.unwrap())(self.c, vrs.as_ptr(), vrs.len(), v.as_mut_ptr()) };
+        let s = unsafe {
+            (api().fmi2GetBoolean.unwrap())(self.c, vrs.as_ptr(), vrs.len(), v.as_mut_ptr())
+        };
         (s, v)
     }
     pub fn set_boolean(&self, name: &str, x: bool) -> fmi2Status {
@@ -354,16 +415,32 @@ impl Fmu {
     }
     pub fn set_derivative(&self, name: &str, order: i32, x: f64) -> fmi2Status {
         let vr = [self.vr(name)];
-        unsafe { (api().fmi2SetRealInputDerivatives.unwrap())(self.c, vr.as_ptr(), 1, [order].as_ptr(), [x].as_ptr()) }
+        unsafe {
+            (api().fmi2SetRealInputDerivatives.unwrap())(
+                self.c,
+                vr.as_ptr(),
+                1,
+                [order].as_ptr(),
+                [x].as_ptr(),
+            )
+        }
     }
     pub fn terminated(&self) -> (fmi2Status, bool) {
         let mut b = -1;
-        let s = unsafe { (api().fmi2GetBooleanStatus.unwrap())(self.c, fmi2StatusKind_fmi2Terminated, &mut b) };
+        let s = unsafe {
+            (api().fmi2GetBooleanStatus.unwrap())(self.c, fmi2StatusKind_fmi2Terminated, &mut b)
+        };
         (s, b != 0)
     }
     pub fn last_successful_time(&self) -> (fmi2Status, f64) {
         let mut t = f64::NAN;
-        let s = unsafe { (api().fmi2GetRealStatus.unwrap())(self.c, fmi2StatusKind_fmi2LastSuccessfulTime, &mut t) };
+        let s = unsafe {
+            (api().fmi2GetRealStatus.unwrap())(
+                self.c,
+                fmi2StatusKind_fmi2LastSuccessfulTime,
+                &mut t,
+            )
+        };
         (s, t)
     }
 
@@ -383,11 +460,20 @@ impl Fmu {
             return (st, Vec::new());
         }
         let mut buf = vec![0u8; n];
-        let st = unsafe { (api().fmi2SerializeFMUstate.unwrap())(self.c, s, buf.as_mut_ptr() as *mut c_char, n) };
+        let st = unsafe {
+            (api().fmi2SerializeFMUstate.unwrap())(self.c, s, buf.as_mut_ptr() as *mut c_char, n)
+        };
         (st, buf)
     }
     pub fn deserialize(&self, bytes: &[u8], slot: &mut fmi2FMUstate) -> fmi2Status {
-        unsafe { (api().fmi2DeSerializeFMUstate.unwrap())(self.c, bytes.as_ptr() as *const c_char, bytes.len(), slot) }
+        unsafe {
+            (api().fmi2DeSerializeFMUstate.unwrap())(
+                self.c,
+                bytes.as_ptr() as *const c_char,
+                bytes.len(),
+                slot,
+            )
+        }
     }
 
     /// Every Real variable that is an output, in table order.
@@ -409,7 +495,11 @@ impl Fmu {
         for k in 0..n {
             let t = t0 + k as f64 * h;
             let s = self.do_step(t, h);
-            assert!(s == OK || s == WARNING, "fmi2DoStep at t = {t}: {s} {:?}", self.take_log());
+            assert!(
+                s == OK || s == WARNING,
+                "fmi2DoStep at t = {t}: {s} {:?}",
+                self.take_log()
+            );
             bits.push(s as u64);
             let (s, v) = self.get_reals(&outs);
             assert_eq!(s, OK);
