@@ -880,7 +880,7 @@ impl VariableTable {
     ///   `v_ref`: omega, V, span v, v_star, f1 and E depend on it;
     /// - span i's upstream boundary node w_0 is its `disturbance`: w_50_rel
     ///   (chord), E (end-cell slope and boundary rate), w_probe (x_probe may be
-    ///   0) and w_25 (inside the first cell when n <= 4) depend on it. w_50 and
+    ///   0) and w_25 (inside the first cell when n < 4) depend on it. w_50 and
     ///   w_75 lie at or beyond node 1 for every n >= 2.
     fn fill_dependencies(&mut self) {
         let vr_of =
