@@ -53,7 +53,12 @@ fn checked_in_header_matches_cbindgen() {
         "include/r2r_web.h differs from cbindgen's output; regenerate with \
          `REGENERATE=1 cargo test --test fmi_header` and review the diff"
     );
-    for f in ["fmi2Instantiate", "fmi2DoStep", "fmi2DeSerializeFMUstate", "fmi2GetStringStatus"] {
+    for f in [
+        "fmi2Instantiate",
+        "fmi2DoStep",
+        "fmi2DeSerializeFMUstate",
+        "fmi2GetStringStatus",
+    ] {
         assert!(header.contains(&format!("{f}(")), "{f} missing");
     }
 }
@@ -112,7 +117,11 @@ fn a_c_program_runs_an_fmu_through_the_header() {
         .output()
         .expect("run smoke");
     let stdout = String::from_utf8_lossy(&out.stdout);
-    assert!(out.status.success(), "smoke failed: {stdout} {}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "smoke failed: {stdout} {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let mut words = stdout.split_whitespace();
     assert_eq!(words.next(), Some("2.0"));
     let radius: f64 = words.next().unwrap().parse().unwrap();

@@ -949,3 +949,34 @@ const _: fmi2GetRealStatusTYPE = Some(fmi2GetRealStatus);
 const _: fmi2GetIntegerStatusTYPE = Some(fmi2GetIntegerStatus);
 const _: fmi2GetBooleanStatusTYPE = Some(fmi2GetBooleanStatus);
 const _: fmi2GetStringStatusTYPE = Some(fmi2GetStringStatus);
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::machine::Machine;
+
+    #[test]
+    fn a_panic_becomes_fmi2_fatal_and_only_free_remains_legal() {
+        let m = Machine::preset("one_span").expect("preset");
+        let inst = Instance::new(Logger::new(None, ptr::null_mut(), "t", true), m);
+        let c = Box::into_raw(Box::new(inst)) as fmi2Component;
+        // SAFETY: c is a live instance pointer throughout.
+        unsafe {
+            let status = dispatch(c, Call::SetupExperiment, |_| panic!("boom"));
+            assert_eq!(status, FATAL);
+            assert_eq!((*(c as *mut Instance)).state, FmiState::Fatal);
+            assert_eq!(fmi2Reset(c), ERROR);
+            assert_eq!((*(c as *mut Instance)).state, FmiState::Fatal);
+            fmi2FreeInstance(c);
+        }
+    }
+
+    #[test]
+    fn null_instance_is_an_error_not_a_crash() {
+        // SAFETY: NULL is handled before any dereference.
+        unsafe {
+            assert_eq!(fmi2DoStep(ptr::null_mut(), 0.0, 1.0, 0), ERROR);
+            fmi2FreeInstance(ptr::null_mut());
+        }
+    }
+}
