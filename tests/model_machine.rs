@@ -110,8 +110,9 @@ fn each_idler_raises_the_downstream_tension_by_c_over_r() {
             let rise = out.spans[k].T - out.spans[k - 1].T;
             let expected = roll.C / roll.R0;
             eprintln!(
-                "{name} {}: T rise {rise:.6e} N, C/R {expected:.6e} N",
-                roll.name
+                "{name} {}: T rise {rise:.6e} N, C/R {expected:.6e} N, relative difference {:.2e}",
+                roll.name,
+                (rise - expected).abs() / expected
             );
             assert!(
                 (rise - expected).abs() < 1e-3 * expected,

@@ -84,15 +84,16 @@ pub fn accelerations(
     wdd: &mut [f64],
 ) {
     let m = w.len();
+    // The equation of the doc comment with its constant factors gathered
+    // once per span: wdd = slope*(w_{j+1} - w_{j-1}) + mixed*(wdot_{j+1} - wdot_{j-1})
+    //                      + curvature*(w_{j+1} - 2 w_j + w_{j-1}) - damping*wdot_j.
     let inv2dx = 0.5 / k.dx;
-    let invdx2 = 1.0 / (k.dx * k.dx);
-    let stiff = k.v * k.v - k.c2;
+    let slope = -(k.dv + k.damping * k.v) * inv2dx;
+    let mixed = -2.0 * k.v * inv2dx;
+    let curvature = -(k.v * k.v - k.c2) / (k.dx * k.dx);
+    let damping = k.damping;
     let node = |wl: f64, wc: f64, wr: f64, dl: f64, dc: f64, dr: f64| -> f64 {
-        let wx = (wr - wl) * inv2dx;
-        -2.0 * k.v * (dr - dl) * inv2dx
-            - stiff * (wr - 2.0 * wc + wl) * invdx2
-            - k.dv * wx
-            - k.damping * (dc + k.v * wx)
+        slope * (wr - wl) + mixed * (dr - dl) + curvature * (wr - 2.0 * wc + wl) - damping * dc
     };
     if m == 1 {
         wdd[0] = node(ends.w0, w[0], ends.wn, ends.w0_rate, wdot[0], ends.wn_rate);
