@@ -258,16 +258,14 @@ impl Simulation {
     }
 
     /// Slack and supercritical episodes that began since the last call.
+    /// Checked after every accepted step with the model's per-span queries
+    /// (a few flops each), not the full outputs.
     fn update_episodes(&mut self) -> Vec<Notice> {
         let mut notices = Vec::new();
-        let out = {
-            self.model.outputs(self.t, &self.y, &mut self.outputs);
-            self.outputs_current = true;
-            &self.outputs
-        };
-        for (i, s) in out.spans.iter().enumerate() {
-            let supercritical = !s.slack && s.v_star >= 1.0;
-            if s.slack && !self.slack[i] {
+        for i in 0..self.slack.len() {
+            let slack = self.model.is_slack(self.t, i, &self.y);
+            let supercritical = !slack && self.model.v_star(self.t, i, &self.y) >= 1.0;
+            if slack && !self.slack[i] {
                 notices.push(Notice {
                     span: i,
                     kind: NoticeKind::Slack,
@@ -279,7 +277,7 @@ impl Simulation {
                     kind: NoticeKind::Supercritical,
                 });
             }
-            self.slack[i] = s.slack;
+            self.slack[i] = slack;
             self.supercritical[i] = supercritical;
         }
         notices
