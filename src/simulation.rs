@@ -5,7 +5,7 @@
 use crate::machine::{FieldError, Machine};
 use crate::model::{InputRamp, InputValues, Model, Outputs};
 use crate::solver::{
-    DormandPrince, DormandPrinceCheckpoint, Integrator, SolverError, SolverStats, Tolerances,
+    Checkpoint, Integrator, Method, SolverError, SolverStats, Stepper, Tolerances,
 };
 
 /// The start of an episode the importer should hear about (FMU.md: logged
@@ -68,7 +68,7 @@ pub struct Snapshot {
     machine: Machine,
     t: f64,
     y: Vec<f64>,
-    solver: DormandPrinceCheckpoint,
+    solver: Checkpoint,
     inputs: InputRamp,
     slack: Vec<bool>,
     supercritical: Vec<bool>,
@@ -78,7 +78,7 @@ pub struct Snapshot {
 #[derive(Debug, Clone)]
 pub struct Simulation {
     model: Model,
-    solver: DormandPrince,
+    solver: Stepper,
     t: f64,
     y: Vec<f64>,
     /// Scratch for the event search.
@@ -98,6 +98,16 @@ impl Simulation {
         start_time: f64,
         rtol: f64,
     ) -> Result<Simulation, Vec<FieldError>> {
+        Simulation::with_method(machine, start_time, rtol, Method::default())
+    }
+
+    /// As [`Simulation::new`], with a chosen integration method.
+    pub fn with_method(
+        machine: Machine,
+        start_time: f64,
+        rtol: f64,
+        method: Method,
+    ) -> Result<Simulation, Vec<FieldError>> {
         if !start_time.is_finite() {
             return Err(vec![FieldError {
                 field: "startTime".into(),
@@ -114,10 +124,13 @@ impl Simulation {
         let len = model.state_len();
         let mut y = vec![0.0; len];
         model.initial_state(&mut y);
-        let solver = DormandPrince::new(Tolerances {
-            rtol,
-            atol: model.abs_tolerances(rtol),
-        });
+        let solver = Stepper::new(
+            method,
+            Tolerances {
+                rtol,
+                atol: model.abs_tolerances(rtol),
+            },
+        );
         let spans = model.machine().spans.len();
         let mut sim = Simulation {
             model,
@@ -459,7 +472,7 @@ impl Snapshot {
         let machine = Machine::from_toml(toml).map_err(|e| format!("snapshot corrupted: {e}"))?;
         let t = r.f64()?;
         let y = r.f64s()?;
-        let solver = DormandPrinceCheckpoint {
+        let solver = Checkpoint {
             h_next: r.f64()?,
             err_old: r.f64()?,
             last_rejected: r.bool()?,

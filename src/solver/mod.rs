@@ -1,0 +1,578 @@
+//! Error-controlled time integration: explicit embedded Runge-Kutta pairs
+//! behind one small interface ([`Integrator`]), with PI step-size control,
+//! exact stop times, continuous extensions and a checkpoint of the complete
+//! hidden state.
+//!
+//! Why this is written here rather than taken from a crate: the FMU must
+//! take and restore its complete state between communication steps and
+//! replay an interval bit for bit, which needs the integrator's hidden
+//! state (next trial step, the controller's error history, the FSAL
+//! derivative) to be readable and writable. `ode_solvers` integrates a whole
+//! interval into a result vector and keeps that state private; `diffsol`
+//! brings a matrix/BDF stack the coupled model does not need; neither offers
+//! per-state absolute tolerances with allocation-free steps on a plain
+//! `&[f64]`. The methods are textbook ones (Hairer, Norsett, Wanner,
+//! "Solving ODEs I", II.4-II.6) and their tests check the orders against
+//! theory.
+//!
+//! Two pairs are provided (docs/PERFORMANCE.md has the measurements):
+//! - [`Method::DormandPrince54`], the 5(4) pair: the default. On the coupled
+//!   model its steps are bounded by stability (|h*lambda| of about 1 on the
+//!   imaginary axis, where the grid string modes and the axial roll/tension
+//!   modes sit), and at n = 50 it is as cheap as RK4(3) at equal accuracy.
+//! - [`Method::Rk43`], classical RK4 with a 3rd-order FSAL error estimate:
+//!   stable on the imaginary axis up to |h*lambda| = 2.83 with 4 evaluations
+//!   a step, so 3-4x cheaper on fine grids (n = 200) where stability, not
+//!   accuracy, sets the step; at the same `rtol` its global error is larger.
+
+// The stage loops index several parallel buffers; iterators would hide the formulas.
+#![allow(clippy::needless_range_loop)]
+
+mod dormand_prince;
+mod rk43;
+
+pub use dormand_prince::DormandPrince54;
+pub use rk43::Rk43;
+
+/// A first-order system `dy/dt = f(t, y)`. `rhs` must not allocate.
+#[allow(clippy::len_without_is_empty)] // a system of no states is not a use case
+pub trait System {
+    fn len(&self) -> usize;
+    fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]);
+}
+
+/// Counters of the work done.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct SolverStats {
+    pub rhs_evals: u64,
+    pub accepted: u64,
+    pub rejected: u64,
+}
+
+/// Relative tolerance and one absolute tolerance per state.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Tolerances {
+    pub rtol: f64,
+    pub atol: Vec<f64>,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum SolverError {
+    /// The step size fell below round-off of `t` (the solution blows up or
+    /// the right-hand side is not finite).
+    StepSizeUnderflow { t: f64 },
+}
+
+/// One accepted step from `t_old` to `t_new`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StepInfo {
+    pub t_old: f64,
+    pub t_new: f64,
+}
+
+/// The integration method.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Method {
+    /// Dormand-Prince 5(4).
+    #[default]
+    DormandPrince54,
+    /// Classical RK4 with an embedded 3rd-order FSAL estimate.
+    Rk43,
+}
+
+/// What a method exposes to the stepping core.
+pub trait Integrator {
+    /// Steps never pass this time; the step that reaches it ends exactly on it.
+    fn set_stop_time(&mut self, t_stop: f64);
+    /// One accepted step of `sys` from `*t`, updating `t` and `y` in place.
+    fn step<S: System>(
+        &mut self,
+        sys: &mut S,
+        t: &mut f64,
+        y: &mut [f64],
+    ) -> Result<StepInfo, SolverError>;
+    /// The solution inside the last accepted step, at `t` in `[t_old, t_new]`.
+    fn interpolate(&self, t: f64, out: &mut [f64]);
+    /// The right-hand side changed discontinuously (new inputs): the stored
+    /// derivative at the current point is stale.
+    fn invalidate_derivative(&mut self);
+    fn checkpoint(&self) -> Checkpoint;
+    fn restore(&mut self, c: &Checkpoint);
+    fn stats(&self) -> SolverStats;
+    fn tolerances(&self) -> &Tolerances;
+}
+
+/// The integrator's complete hidden state (the same for every method).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Checkpoint {
+    pub h_next: f64,
+    pub err_old: f64,
+    pub last_rejected: bool,
+    pub derivative_valid: bool,
+    pub derivative: Vec<f64>,
+    pub t_stop: f64,
+    pub stats: SolverStats,
+}
+
+/// The interval of one attempt: from `t0`, step `h`, ending exactly at `t_new`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Interval {
+    pub t0: f64,
+    pub h: f64,
+    pub t_new: f64,
+}
+
+/// One method's stages: what differs between pairs. The driver
+/// ([`ExplicitRk`]) owns the controller, the FSAL derivative and the stop time.
+pub trait Scheme {
+    /// Order of the propagated solution.
+    const ORDER: i32;
+    /// Order of the embedded solution; the controller's exponent is 1/(this+1).
+    const ESTIMATE_ORDER: i32;
+    /// Right-hand-side evaluations of one attempt.
+    const EVALS: u64;
+    fn new(len: usize) -> Self;
+    /// One attempt from `(t0, y, f0)` with step `h` ending at `t_new`:
+    /// leaves the new solution in `y_new()` and its derivative in
+    /// `f_new()`, and returns the error estimate, weighted by `tol`.
+    fn attempt<S: System>(
+        &mut self,
+        sys: &mut S,
+        at: Interval,
+        y: &[f64],
+        f0: &[f64],
+        tol: &Tolerances,
+    ) -> f64;
+    fn y_new(&self) -> &[f64];
+    /// Derivative at the end of the attempt (first same as last).
+    fn f_new(&mut self) -> &mut Vec<f64>;
+    /// Keeps the continuous extension of the accepted attempt.
+    fn store_dense(&mut self, y: &[f64], f0: &[f64], h: f64);
+    /// The continuous extension at fraction `theta` of the stored step.
+    fn dense(&self, theta: f64, out: &mut [f64]);
+}
+
+// Step-size controller (Hairer's defaults).
+const SAFETY: f64 = 0.9;
+const FAC_MIN: f64 = 0.2; // the step shrinks at most 5x
+const FAC_MAX: f64 = 10.0; // and grows at most 10x
+const BETA: f64 = 0.04; // PI stabilisation
+
+/// An embedded explicit Runge-Kutta pair with PI step-size control.
+#[derive(Debug, Clone)]
+pub struct ExplicitRk<M: Scheme> {
+    tol: Tolerances,
+    h_max: f64,
+    scheme: M,
+    f0: Vec<f64>,
+    scratch: Vec<f64>,
+    scratch2: Vec<f64>,
+    dense_t_old: f64,
+    dense_h: f64,
+    h_next: f64,
+    err_old: f64,
+    last_rejected: bool,
+    derivative_valid: bool,
+    t_stop: f64,
+    stats: SolverStats,
+}
+
+/// Weighted RMS norm: `sqrt(mean((e_i/(atol_i + rtol*max(|a_i|, |b_i|)))^2))`.
+pub(crate) fn error_norm(tol: &Tolerances, e: impl Iterator<Item = (f64, f64, f64)>) -> f64 {
+    let mut sum = 0.0;
+    let mut count = 0usize;
+    for (i, (ei, a, b)) in e.enumerate() {
+        let w = tol.atol[i] + tol.rtol * a.abs().max(b.abs());
+        sum += (ei / w) * (ei / w);
+        count += 1;
+    }
+    (sum / count.max(1) as f64).sqrt()
+}
+
+impl<M: Scheme> ExplicitRk<M> {
+    pub fn new(tol: Tolerances) -> Self {
+        let n = tol.atol.len();
+        ExplicitRk {
+            scheme: M::new(n),
+            tol,
+            h_max: f64::INFINITY,
+            f0: vec![0.0; n],
+            scratch: vec![0.0; n],
+            scratch2: vec![0.0; n],
+            dense_t_old: 0.0,
+            dense_h: 0.0,
+            h_next: 0.0,
+            err_old: 1e-4,
+            last_rejected: false,
+            derivative_valid: false,
+            t_stop: f64::INFINITY,
+            stats: SolverStats::default(),
+        }
+    }
+
+    /// Largest step the controller may take.
+    pub fn set_max_step(&mut self, h_max: f64) {
+        self.h_max = if h_max > 0.0 { h_max } else { f64::INFINITY };
+    }
+
+    /// Sets the next trial step (tests of the local order).
+    pub fn set_next_step(&mut self, h: f64) {
+        self.h_next = h;
+    }
+
+    /// Initial step (Hairer's `hinit`): the step for which an Euler step's
+    /// change and the second derivative's contribution are both at tolerance.
+    fn initial_step<S: System>(&mut self, sys: &mut S, t: f64, y: &[f64], room: f64) -> f64 {
+        let d0 = error_norm(&self.tol, y.iter().map(|v| (*v, *v, *v)));
+        let d1 = error_norm(&self.tol, self.f0.iter().zip(y).map(|(f, v)| (*f, *v, *v)));
+        let mut h0 = if d0 < 1e-5 || d1 < 1e-5 {
+            1e-6
+        } else {
+            0.01 * d0 / d1
+        };
+        h0 = h0.min(room).min(self.h_max);
+        for i in 0..y.len() {
+            self.scratch[i] = y[i] + h0 * self.f0[i];
+        }
+        sys.rhs(t + h0, &self.scratch, &mut self.scratch2);
+        self.stats.rhs_evals += 1;
+        let d2 = error_norm(
+            &self.tol,
+            (0..y.len()).map(|i| ((self.scratch2[i] - self.f0[i]) / h0, y[i], y[i])),
+        );
+        let dmax = d1.max(d2);
+        let h1 = if dmax <= 1e-15 {
+            (h0 * 1e-3).max(1e-6)
+        } else {
+            (0.01 / dmax).powf(1.0 / (M::ORDER as f64 + 1.0))
+        };
+        (100.0 * h0).min(h1).min(room).min(self.h_max)
+    }
+}
+
+impl<M: Scheme> Integrator for ExplicitRk<M> {
+    fn set_stop_time(&mut self, t_stop: f64) {
+        self.t_stop = t_stop;
+    }
+
+    fn step<S: System>(
+        &mut self,
+        sys: &mut S,
+        t: &mut f64,
+        y: &mut [f64],
+    ) -> Result<StepInfo, SolverError> {
+        let t0 = *t;
+        if !self.derivative_valid {
+            sys.rhs(t0, y, &mut self.f0);
+            self.stats.rhs_evals += 1;
+            self.derivative_valid = true;
+        }
+        let room = self.t_stop - t0;
+        if self.h_next <= 0.0 {
+            self.h_next = self.initial_step(sys, t0, y, room);
+        }
+        let expo = 1.0 / (M::ESTIMATE_ORDER as f64 + 1.0) - 0.75 * BETA;
+        let mut h = self.h_next.min(self.h_max);
+        loop {
+            let h_proposed = h;
+            let reaches_stop = h >= room * (1.0 - 1e-12);
+            if reaches_stop {
+                h = room;
+            }
+            let t_new = if reaches_stop { self.t_stop } else { t0 + h };
+            if h <= 16.0 * f64::EPSILON * t0.abs().max(1e-300) || !h.is_finite() {
+                return Err(SolverError::StepSizeUnderflow { t: t0 });
+            }
+            let err = self
+                .scheme
+                .attempt(sys, Interval { t0, h, t_new }, y, &self.f0, &self.tol);
+            self.stats.rhs_evals += M::EVALS;
+
+            if err.is_finite() && err <= 1.0 {
+                self.scheme.store_dense(y, &self.f0, h);
+                self.dense_t_old = t0;
+                self.dense_h = h;
+                y.copy_from_slice(self.scheme.y_new());
+                // First same as last: the end derivative starts the next step.
+                std::mem::swap(&mut self.f0, self.scheme.f_new());
+                *t = t_new;
+                self.stats.accepted += 1;
+
+                let fac11 = err.max(1e-300).powf(expo);
+                let fac =
+                    (fac11 / self.err_old.powf(BETA) / SAFETY).clamp(1.0 / FAC_MAX, 1.0 / FAC_MIN);
+                let mut h_new = h / fac;
+                if self.last_rejected {
+                    h_new = h_new.min(h);
+                }
+                // A step shortened to land on the stop time says nothing
+                // against the step that was proposed.
+                if reaches_stop {
+                    h_new = h_new.max(h_proposed);
+                }
+                self.err_old = err.max(1e-4);
+                self.last_rejected = false;
+                self.h_next = h_new.min(self.h_max);
+                return Ok(StepInfo { t_old: t0, t_new });
+            }
+
+            // Reject: shrink and retry from the same point.
+            self.stats.rejected += 1;
+            self.last_rejected = true;
+            let shrink = if err.is_finite() {
+                (err.powf(expo) / SAFETY).min(1.0 / FAC_MIN)
+            } else {
+                1.0 / FAC_MIN
+            };
+            h /= shrink;
+        }
+    }
+
+    fn interpolate(&self, t: f64, out: &mut [f64]) {
+        let theta = if self.dense_h > 0.0 {
+            ((t - self.dense_t_old) / self.dense_h).clamp(0.0, 1.0)
+        } else {
+            1.0
+        };
+        self.scheme.dense(theta, out);
+    }
+
+    fn invalidate_derivative(&mut self) {
+        self.derivative_valid = false;
+    }
+
+    fn checkpoint(&self) -> Checkpoint {
+        Checkpoint {
+            h_next: self.h_next,
+            err_old: self.err_old,
+            last_rejected: self.last_rejected,
+            derivative_valid: self.derivative_valid,
+            derivative: self.f0.clone(),
+            t_stop: self.t_stop,
+            stats: self.stats,
+        }
+    }
+
+    fn restore(&mut self, c: &Checkpoint) {
+        self.h_next = c.h_next;
+        self.err_old = c.err_old;
+        self.last_rejected = c.last_rejected;
+        self.derivative_valid = c.derivative_valid && c.derivative.len() == self.f0.len();
+        if self.derivative_valid {
+            self.f0.copy_from_slice(&c.derivative);
+        }
+        self.t_stop = c.t_stop;
+        self.stats = c.stats;
+        // The continuous extension belongs to a step before the checkpoint.
+        self.dense_h = 0.0;
+    }
+
+    fn stats(&self) -> SolverStats {
+        self.stats
+    }
+
+    fn tolerances(&self) -> &Tolerances {
+        &self.tol
+    }
+}
+
+macro_rules! dispatch {
+    ($self:ident, $s:ident => $e:expr) => {
+        match $self {
+            Stepper::Rk43($s) => $e,
+            Stepper::DormandPrince54($s) => $e,
+        }
+    };
+}
+
+/// Either method, chosen at run time.
+#[derive(Debug, Clone)]
+pub enum Stepper {
+    Rk43(ExplicitRk<Rk43>),
+    DormandPrince54(ExplicitRk<DormandPrince54>),
+}
+
+impl Stepper {
+    pub fn new(method: Method, tol: Tolerances) -> Stepper {
+        match method {
+            Method::Rk43 => Stepper::Rk43(ExplicitRk::new(tol)),
+            Method::DormandPrince54 => Stepper::DormandPrince54(ExplicitRk::new(tol)),
+        }
+    }
+
+    /// Sets the next trial step (tests of stability and order).
+    pub fn set_next_step(&mut self, h: f64) {
+        dispatch!(self, s => s.set_next_step(h))
+    }
+
+    pub fn method(&self) -> Method {
+        match self {
+            Stepper::Rk43(_) => Method::Rk43,
+            Stepper::DormandPrince54(_) => Method::DormandPrince54,
+        }
+    }
+}
+
+impl Integrator for Stepper {
+    fn set_stop_time(&mut self, t_stop: f64) {
+        dispatch!(self, s => s.set_stop_time(t_stop))
+    }
+    fn step<S: System>(
+        &mut self,
+        sys: &mut S,
+        t: &mut f64,
+        y: &mut [f64],
+    ) -> Result<StepInfo, SolverError> {
+        dispatch!(self, s => s.step(sys, t, y))
+    }
+    fn interpolate(&self, t: f64, out: &mut [f64]) {
+        dispatch!(self, s => s.interpolate(t, out))
+    }
+    fn invalidate_derivative(&mut self) {
+        dispatch!(self, s => s.invalidate_derivative())
+    }
+    fn checkpoint(&self) -> Checkpoint {
+        dispatch!(self, s => s.checkpoint())
+    }
+    fn restore(&mut self, c: &Checkpoint) {
+        dispatch!(self, s => s.restore(c))
+    }
+    fn stats(&self) -> SolverStats {
+        dispatch!(self, s => s.stats())
+    }
+    fn tolerances(&self) -> &Tolerances {
+        dispatch!(self, s => s.tolerances())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    //! Both methods against theory on the harmonic oscillator y'' = -y.
+    use super::*;
+
+    struct Oscillator;
+    impl System for Oscillator {
+        fn len(&self) -> usize {
+            2
+        }
+        fn rhs(&mut self, _t: f64, y: &[f64], dy: &mut [f64]) {
+            dy[0] = y[1];
+            dy[1] = -y[0];
+        }
+    }
+
+    const METHODS: [Method; 2] = [Method::Rk43, Method::DormandPrince54];
+
+    fn tol(rtol: f64, atol: f64) -> Tolerances {
+        Tolerances {
+            rtol,
+            atol: vec![atol; 2],
+        }
+    }
+
+    fn error_at(y: &[f64], t: f64) -> f64 {
+        ((y[0] - t.cos()).powi(2) + (y[1] + t.sin()).powi(2)).sqrt()
+    }
+
+    #[test]
+    fn global_error_follows_tolerance_and_lands_on_stop_time() {
+        for method in METHODS {
+            for rtol in [1e-4, 1e-6, 1e-8, 1e-10] {
+                let mut s = Stepper::new(method, tol(rtol, rtol));
+                s.set_stop_time(10.0);
+                let (mut t, mut y) = (0.0, vec![1.0, 0.0]);
+                while t < 10.0 {
+                    s.step(&mut Oscillator, &mut t, &mut y).expect("step");
+                }
+                assert_eq!(t, 10.0);
+                let err = error_at(&y, 10.0);
+                assert!(err < 100.0 * rtol, "{method:?} rtol {rtol}: error {err}");
+            }
+        }
+    }
+
+    /// One step of size h: local error ~ h^(p+1), so halving h divides it
+    /// by 2^(p+1).
+    fn local_order<M: Scheme>() -> f64 {
+        let local = |h: f64| {
+            let mut s = ExplicitRk::<M>::new(tol(1.0, 1e3));
+            s.set_next_step(h);
+            s.set_stop_time(h);
+            let (mut t, mut y) = (0.0, vec![1.0, 0.0]);
+            s.step(&mut Oscillator, &mut t, &mut y).expect("step");
+            error_at(&y, h)
+        };
+        (local(0.2) / local(0.1)).log2() - 1.0
+    }
+
+    #[test]
+    fn local_orders_match_theory() {
+        let p5 = local_order::<DormandPrince54>();
+        assert!((p5 - 5.0).abs() < 0.3, "DP5 order {p5}");
+        let p4 = local_order::<Rk43>();
+        assert!((p4 - 4.0).abs() < 0.3, "RK4 order {p4}");
+    }
+
+    #[test]
+    fn rk4_is_stable_on_the_imaginary_axis_to_2_8() {
+        // Fixed steps h = 2.7 on y' = i*y (as the oscillator): RK4 damps,
+        // Dormand-Prince (stable only to about 1) grows.
+        let grow = |method: Method| {
+            let mut s = Stepper::new(method, tol(1e6, 1e6));
+            let (mut t, mut y) = (0.0, vec![1.0, 0.0]);
+            for k in 1..=50 {
+                s.set_next_step(2.7);
+                s.set_stop_time(2.7 * k as f64);
+                s.step(&mut Oscillator, &mut t, &mut y).expect("step");
+            }
+            (y[0] * y[0] + y[1] * y[1]).sqrt()
+        };
+        assert!(grow(Method::Rk43) < 1.0);
+        assert!(grow(Method::DormandPrince54) > 1e3);
+    }
+
+    #[test]
+    fn dense_output_accuracy() {
+        for (method, limit) in [(Method::Rk43, 1e-6), (Method::DormandPrince54, 1e-7)] {
+            let mut s = Stepper::new(method, tol(1e-9, 1e-9));
+            s.set_stop_time(5.0);
+            let (mut t, mut y) = (0.0, vec![1.0, 0.0]);
+            let mut out = [0.0; 2];
+            let mut worst: f64 = 0.0;
+            while t < 5.0 {
+                let info = s.step(&mut Oscillator, &mut t, &mut y).expect("step");
+                for q in 1..4 {
+                    let tq = info.t_old + (info.t_new - info.t_old) * q as f64 / 4.0;
+                    s.interpolate(tq, &mut out);
+                    worst = worst.max((out[0] - tq.cos()).abs());
+                }
+            }
+            assert!(worst < limit, "{method:?}: dense output error {worst}");
+        }
+    }
+
+    #[test]
+    fn checkpoint_replays_bit_for_bit() {
+        for method in METHODS {
+            let mut s = Stepper::new(method, tol(1e-7, 1e-7));
+            let (mut t, mut y) = (0.0, vec![1.0, 0.0]);
+            s.set_stop_time(1.0);
+            while t < 1.0 {
+                s.step(&mut Oscillator, &mut t, &mut y).expect("step");
+            }
+            let (c, t_c, y_c) = (s.checkpoint(), t, y.clone());
+            let run = |s: &mut Stepper, mut t: f64, mut y: Vec<f64>| {
+                s.set_stop_time(2.0);
+                while t < 2.0 {
+                    s.step(&mut Oscillator, &mut t, &mut y).expect("step");
+                }
+                y
+            };
+            let first = run(&mut s, t_c, y_c.clone());
+            s.restore(&c);
+            let second = run(&mut s, t_c, y_c);
+            assert_eq!(first[0].to_bits(), second[0].to_bits());
+            assert_eq!(first[1].to_bits(), second[1].to_bits());
+        }
+    }
+}
