@@ -2,3 +2,8 @@
 //! solution (MODEL.md §4, §10).
 
 pub mod modal;
+pub mod quadrature;
+pub mod wickert_mote;
+
+pub use modal::{ModalError, Mode, SpanParameters};
+pub use wickert_mote::{DimensionalWickertMote, WickertMote, WickertMoteError};
