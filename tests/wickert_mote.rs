@@ -4,7 +4,7 @@
 //! no disturbance, `g_v = g_c = 0`), `a0 = 0`, `b0 = 0.01*c`, constant
 //! `v_ref = v0 = v*c`; `w(0.5 L)` over 6 dimensionless time units `L/c`.
 
-use r2r_web::analysis::DimensionalWickertMote;
+use r2r_web::analysis::{DimensionalWickertMote, FreeResponse, SpanParameters};
 use r2r_web::simulation::{Simulation, StepOutcome};
 use r2r_web::Machine;
 use std::f64::consts::PI;
@@ -20,13 +20,12 @@ const RTOL: f64 = 1e-9;
 /// Modes of the reference: the series' truncation at 150 is below 1e-6 of the peak.
 const MODES: usize = 150;
 
-/// Max |grid - modal| over the run, relative to max |modal|.
-fn relative_error(v_star: f64, n: i64) -> f64 {
+/// one_span set up as above at `v_star`, grid `n`.
+fn machine(v_star: f64, n: i64) -> Machine {
     let mut machine = Machine::preset("one_span").unwrap();
     let m = machine.web.mass_per_length();
     let tension = machine.parameters.T_init;
     let c = (tension / m).sqrt();
-    let length = machine.spans[0].L;
     let v0 = v_star * c;
     let b0 = 0.01 * c;
     let p = &mut machine.parameters;
@@ -43,18 +42,17 @@ fn relative_error(v_star: f64, n: i64) -> f64 {
         span.g_v = 0.0;
         span.g_c = 0.0;
     }
+    machine
+}
 
-    let reference = DimensionalWickertMote::new(
-        v0,
-        tension,
-        m,
-        length,
-        MODES,
-        |_| 0.0,
-        |x| b0 * (x / length).exp() * (PI * x / length).sin(),
-    )
-    .unwrap();
-
+/// Runs the model and compares `w(0.5 L)` at every communication point with
+/// `reference(t)`; returns max |error| / max |reference|.
+fn run_against(v_star: f64, n: i64, reference: impl Fn(f64) -> f64) -> f64 {
+    let machine = machine(v_star, n);
+    let tension = machine.parameters.T_init;
+    let c = (tension / machine.web.mass_per_length()).sqrt();
+    let length = machine.spans[0].L;
+    let v0 = v_star * c;
     let mut sim = Simulation::new(machine, 0.0, RTOL).unwrap();
     let (rolls, spans) = (2, 1);
     let mut value = r2r_web::model::InputValues::zeros(rolls, spans);
@@ -73,7 +71,7 @@ fn relative_error(v_star: f64, n: i64) -> f64 {
             sim.time()
         );
         let t = sim.time();
-        let expected = reference.displacement(0.5 * length, t);
+        let expected = reference(t);
         let out = sim.outputs().spans[0];
         // prescribed transport keeps the tension and the speed
         assert!((out.T - tension).abs() < 1e-12 * tension, "T = {}", out.T);
@@ -89,6 +87,26 @@ fn relative_error(v_star: f64, n: i64) -> f64 {
         sim.stats().rhs_evals
     );
     rel
+}
+
+/// Max |grid - Wickert-Mote| over the run, relative to max |Wickert-Mote|.
+fn relative_error(v_star: f64, n: i64) -> f64 {
+    let m = machine(v_star, n);
+    let (tension, mass, length) = (m.parameters.T_init, m.web.mass_per_length(), m.spans[0].L);
+    let c = (tension / mass).sqrt();
+    let (v0, b0) = (v_star * c, 0.01 * c);
+    let reference = DimensionalWickertMote::new(
+        v0,
+        tension,
+        mass,
+        length,
+        MODES,
+        |_| 0.0,
+        |x| b0 * (x / length).exp() * (PI * x / length).sin(),
+    )
+    .unwrap();
+
+    run_against(v_star, n, |t| reference.displacement(0.5 * length, t))
 }
 
 #[test]
@@ -112,4 +130,36 @@ fn converges_to_wickert_mote_at_v_star_0_5() {
         "n=50 -> 200 falls only {:.2}x",
         coarse / fine
     );
+}
+
+#[test]
+fn remaining_error_is_the_grids_not_the_models() {
+    // The exact solution of the discretised span (every mode of the
+    // first-order system, from the modal analysis) at n = 50, v* = 0.5: the
+    // model must follow it to the time integration's accuracy, so the 1.9%
+    // from Wickert-Mote above is discretisation error alone.
+    let n = 50;
+    let m = machine(0.5, n);
+    let (tension, mass, length) = (m.parameters.T_init, m.web.mass_per_length(), m.spans[0].L);
+    let c = (tension / mass).sqrt();
+    let p = SpanParameters {
+        v: 0.5 * c,
+        T: tension,
+        m: mass,
+        L: length,
+        n: n as usize,
+        d: 0.0,
+    };
+    let dx = length / n as f64;
+    let w0 = vec![0.0; n as usize - 1];
+    let wdot0: Vec<f64> = (1..n)
+        .map(|j| {
+            let x = j as f64 * dx / length;
+            0.01 * c * x.exp() * (PI * x).sin()
+        })
+        .collect();
+    let exact = FreeResponse::new(&p, &w0, &wdot0).unwrap();
+    let mid = n as usize / 2 - 1; // w_25 is state index 24
+    let rel = run_against(0.5, n, |t| exact.state(t)[mid]);
+    assert!(rel < 1e-7, "{rel:e}");
 }

@@ -5,5 +5,5 @@ pub mod modal;
 pub mod quadrature;
 pub mod wickert_mote;
 
-pub use modal::{ModalError, Mode, SpanParameters};
+pub use modal::{FreeResponse, ModalError, Mode, SpanParameters};
 pub use wickert_mote::{DimensionalWickertMote, WickertMote, WickertMoteError};

@@ -224,10 +224,84 @@ pub fn modes(p: &SpanParameters, count: usize) -> Result<Vec<Mode>, ModalError> 
         .collect()
 }
 
+/// The exact solution of the discretised span (fixed ends, constant `v`,
+/// `T`) from an initial state, as a sum over every mode of the first-order
+/// system: `[w; wdot](t) = Re sum_j alpha_j * z_j * exp(lambda_j*t)`, with
+/// `z_j = [shape; lambda_j*shape]` and the conjugate modes. It separates the
+/// grid's discretisation error from the time integration's.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FreeResponse {
+    lambdas: Vec<Complex<f64>>,
+    vectors: Vec<DVector<Complex<f64>>>,
+    alpha: DVector<Complex<f64>>,
+}
+
+impl FreeResponse {
+    /// `w0`, `wdot0`: displacement and velocity at the `n-1` interior nodes.
+    pub fn new(p: &SpanParameters, w0: &[f64], wdot0: &[f64]) -> Result<FreeResponse, ModalError> {
+        p.validate()?;
+        let k = p.n - 1;
+        if w0.len() != k || wdot0.len() != k {
+            return Err(ModalError::InvalidParameter {
+                field: "w0, wdot0",
+                reason: format!("need {k} interior values each"),
+            });
+        }
+        let mut lambdas = Vec::with_capacity(2 * k);
+        let mut vectors = Vec::with_capacity(2 * k);
+        for mode in modes(p, usize::MAX)? {
+            let lambda = mode.eigenvalue;
+            let mut z = DVector::zeros(2 * k);
+            z.rows_mut(0, k).copy_from(&mode.shape);
+            z.rows_mut(k, k).copy_from(&(&mode.shape * lambda));
+            if lambda.im > 0.0 {
+                lambdas.push(lambda.conj());
+                vectors.push(z.map(|c| c.conj()));
+            }
+            lambdas.push(lambda);
+            vectors.push(z);
+        }
+        if vectors.len() != 2 * k {
+            // a defective (repeated, non-diagonalisable) spectrum
+            return Err(ModalError::NoConvergence);
+        }
+        let basis = DMatrix::from_columns(&vectors);
+        let y0 = DVector::from_iterator(2 * k, w0.iter().chain(wdot0).map(|&x| Complex::from(x)));
+        let alpha = basis
+            .lu()
+            .solve(&y0)
+            .ok_or(ModalError::SingularShift { mode: 0 })?;
+        Ok(FreeResponse {
+            lambdas,
+            vectors,
+            alpha,
+        })
+    }
+
+    /// `[w_1..w_{n-1}, wdot_1..wdot_{n-1}]` at time `t` after the start.
+    pub fn state(&self, t: f64) -> Vec<f64> {
+        let mut y = vec![0.0; self.vectors.first().map_or(0, |v| v.len())];
+        for ((lambda, z), a) in self
+            .lambdas
+            .iter()
+            .zip(&self.vectors)
+            .zip(self.alpha.iter())
+        {
+            let factor = a * (lambda * t).exp();
+            for (yi, zi) in y.iter_mut().zip(z.iter()) {
+                *yi += (factor * zi).re;
+            }
+        }
+        y
+    }
+}
+
 /// Null vector of `Q(lambda) = lambda^2*I + lambda*(C1 + dm*I) + C0` by
-/// three steps of inverse iteration with a shift a hair off `lambda` (an
-/// exactly singular factorisation could fail; the offset, 1e-10 of the
-/// spectrum's scale, is far below any gap between modes).
+/// inverse iteration at the shift `lambda` itself. (An offset shift would
+/// converge to the smallest singular vector of `Q(mu)`, which for a quadratic
+/// pencil differs from the mode by O(|mu - lambda|).) The factorisation of
+/// the numerically singular `Q(lambda)` is what inverse iteration wants; only
+/// if a pivot is exactly 0 is the shift moved, by 1e-14 of the spectrum.
 fn shape_by_inverse_iteration(
     lambda: Complex<f64>,
     scale: f64,
@@ -236,7 +310,22 @@ fn shape_by_inverse_iteration(
     dm: f64,
     k: usize,
 ) -> Option<DVector<Complex<f64>>> {
-    let mu = lambda + Complex::new(1e-10 * scale, 1e-10 * scale);
+    for offset in [0.0, 1e-14, 1e-12] {
+        let mu = lambda + Complex::new(0.0, offset * scale);
+        if let Some(x) = inverse_iteration_at(mu, c1, c0, dm, k) {
+            return Some(x);
+        }
+    }
+    None
+}
+
+fn inverse_iteration_at(
+    mu: Complex<f64>,
+    c1: &DMatrix<Complex<f64>>,
+    c0: &DMatrix<Complex<f64>>,
+    dm: f64,
+    k: usize,
+) -> Option<DVector<Complex<f64>>> {
     let mut q = c1 * mu + c0;
     for j in 0..k {
         q[(j, j)] += mu * mu + mu * dm;
@@ -298,6 +387,41 @@ mod tests {
             let k = (i + 1) as f64;
             let exact = 2.0 * c / dx * (k * std::f64::consts::PI * dx / 2.0).sin();
             assert!((mode.omega - exact).abs() < 1e-9 * exact, "{k}");
+        }
+    }
+
+    #[test]
+    fn free_response_starts_at_the_initial_state_and_conserves_h() {
+        let p = span(0.5, 16);
+        let k = p.n - 1;
+        let w0: Vec<f64> = (1..=k).map(|j| (j as f64 * 0.37).sin() * 1e-3).collect();
+        let wd0: Vec<f64> = (1..=k).map(|j| (j as f64 * 0.11).cos() * 1e-2).collect();
+        let r = FreeResponse::new(&p, &w0, &wd0).unwrap();
+        let y = r.state(0.0);
+        for j in 0..k {
+            assert!((y[j] - w0[j]).abs() < 1e-12 && (y[k + j] - wd0[j]).abs() < 1e-11);
+        }
+        // the discrete Hamiltonian of MODEL.md §10 is conserved exactly
+        let dx = p.L / p.n as f64;
+        let h = |y: &[f64]| {
+            let kin: f64 = y[k..].iter().map(|v| v * v).sum::<f64>() * dx;
+            let mut pot = 0.0;
+            for j in 0..=k {
+                let left = if j == 0 { 0.0 } else { y[j - 1] };
+                let right = if j == k { 0.0 } else { y[j] };
+                pot += ((right - left) / dx).powi(2) * dx;
+            }
+            kin + (p.T / p.m - p.v * p.v) * pot
+        };
+        let h0 = h(&y);
+        // every column is an eigenvector of the first-order system
+        let a = system_matrix(&p).unwrap().map(Complex::from);
+        for (l, z) in r.lambdas.iter().zip(&r.vectors) {
+            let res = (&a * z - z * *l).norm() / (z.norm() * l.norm());
+            assert!(res < 1e-12, "lambda {l}: residual {res:e}");
+        }
+        for t in [0.1, 1.0, 7.3] {
+            assert!((h(&r.state(t)) - h0).abs() < 1e-10 * h0, "t={t}");
         }
     }
 

@@ -1,0 +1,142 @@
+//! Benchmark of the physics core (issue 2 item 6; not a test):
+//!
+//!     cargo run --release --example benchmark
+//!
+//! For each preset at n = 50 and n = 200: 5 s of speed regulation
+//! (`control_mode = 1`), `v_ref` ramping from 0 to 1 m/s in 2 s (value and
+//! rate 0.5 m/s^2 given at every communication point, then constant),
+//! `b0 = 0.1` m/s on span 1, `rtol = 1e-6`, communication step 1 ms, as an
+//! importer would drive the FMU. Only the stepping is timed (`set_inputs` +
+//! `do_step`), best of a few repetitions; output: real-time factor (simulated
+//! time / wall time) and the work counters of `Simulation::stats`.
+//! Optional arguments: preset names and/or n values to run a subset, e.g.
+//! `cargo run --release --example benchmark -- uflex 50`.
+
+use r2r_web::model::InputValues;
+use r2r_web::simulation::{Simulation, StepOutcome};
+use r2r_web::Machine;
+use std::time::Instant;
+
+const DURATION: f64 = 5.0;
+const STEP: f64 = 1e-3;
+const RAMP_RATE: f64 = 0.5;
+const V_FINAL: f64 = 1.0;
+const RTOL: f64 = 1e-6;
+
+struct Run {
+    seconds: f64,
+    rhs: u64,
+    accepted: u64,
+    rejected: u64,
+    states: usize,
+    warnings: usize,
+    speed: f64,
+}
+
+fn run(preset: &str, n: i64) -> Result<Run, String> {
+    let mut machine = Machine::preset(preset).ok_or(format!("no preset {preset}"))?;
+    machine.parameters.n = n;
+    machine.parameters.control_mode = 1;
+    machine.spans[0].b0 = 0.1;
+    let rolls = machine.rolls.len();
+    let spans = machine.spans.len();
+    let mut sim = Simulation::new(machine, 0.0, RTOL).map_err(|e| format!("{e:?}"))?;
+    let states = sim.state().len();
+    let steps = (DURATION / STEP).round() as usize;
+    let mut value = InputValues::zeros(rolls, spans);
+    let mut rate = InputValues::zeros(rolls, spans);
+    let mut warnings = 0;
+
+    let start = Instant::now();
+    for k in 0..steps {
+        let t = k as f64 * STEP;
+        let ramping = t < V_FINAL / RAMP_RATE;
+        value.v_ref = (RAMP_RATE * t).min(V_FINAL);
+        rate.v_ref = if ramping { RAMP_RATE } else { 0.0 };
+        sim.set_inputs(value.clone(), rate.clone());
+        match sim.do_step(STEP).map_err(|e| e.to_string())? {
+            StepOutcome::Ok => {}
+            StepOutcome::Warning(w) => warnings += w.len(),
+            StepOutcome::Discard(why) => {
+                return Err(format!("run ended at t = {}: {why:?}", sim.time()))
+            }
+        }
+    }
+    let seconds = start.elapsed().as_secs_f64();
+    let stats = sim.stats();
+    let speed = sim.outputs().rolls.last().map_or(0.0, |r| r.V);
+    Ok(Run {
+        seconds,
+        rhs: stats.rhs_evals,
+        accepted: stats.accepted,
+        rejected: stats.rejected,
+        states,
+        warnings,
+        speed,
+    })
+}
+
+fn main() {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let presets: Vec<&str> = ["one_span", "two_span", "uflex"]
+        .into_iter()
+        .filter(|p| {
+            args.is_empty()
+                || args.iter().any(|a| a == p)
+                || args.iter().all(|a| a.parse::<i64>().is_ok())
+        })
+        .collect();
+    let mut grids: Vec<i64> = args.iter().filter_map(|a| a.parse().ok()).collect();
+    if grids.is_empty() {
+        grids = vec![50, 200];
+    }
+    let repeats = 3;
+    println!(
+        "{:<9} {:>4} {:>6} {:>10} {:>9} {:>9} {:>8} {:>8} {:>10} {:>5} {:>8}",
+        "preset",
+        "n",
+        "states",
+        "wall [s]",
+        "RT factor",
+        "rhs",
+        "accepted",
+        "rejected",
+        "us/rhs",
+        "warn",
+        "V_N"
+    );
+    for preset in &presets {
+        for &n in &grids {
+            let mut best: Option<Run> = None;
+            for _ in 0..repeats {
+                match run(preset, n) {
+                    Ok(r) => {
+                        if best.as_ref().is_none_or(|b| r.seconds < b.seconds) {
+                            best = Some(r);
+                        }
+                    }
+                    Err(e) => {
+                        println!("{preset:<9} {n:>4} failed: {e}");
+                        break;
+                    }
+                }
+            }
+            if let Some(r) = best {
+                println!(
+                    "{:<9} {:>4} {:>6} {:>10.4} {:>9.1} {:>9} {:>8} {:>8} {:>10.2} {:>5} {:>8.5}",
+                    preset,
+                    n,
+                    r.states,
+                    r.seconds,
+                    DURATION / r.seconds,
+                    r.rhs,
+                    r.accepted,
+                    r.rejected,
+                    1e6 * r.seconds / r.rhs as f64,
+                    r.warnings,
+                    r.speed
+                );
+            }
+        }
+    }
+}
