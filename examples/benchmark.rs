@@ -7,8 +7,11 @@
 //! rate 0.5 m/s^2 given at every communication point, then constant),
 //! `b0 = 0.1` m/s on span 1, `rtol = 1e-6`, communication step 1 ms, as an
 //! importer would drive the FMU. Only the stepping is timed (`set_inputs` +
-//! `do_step`), best of a few repetitions; output: real-time factor (simulated
-//! time / wall time) and the work counters of `Simulation::stats`.
+//! `do_step`), best of three repetitions; output: real-time factor (simulated
+//! time / CPU time of this thread, so that other load on a shared machine
+//! does not count; the wall-clock factor beside it) and the work counters of
+//! `Simulation::stats`. CPU time comes from /proc/thread-self/schedstat
+//! (Linux, nanoseconds); elsewhere the wall clock stands in.
 //! Optional arguments: preset names and/or n values to run a subset, e.g.
 //! `cargo run --release --example benchmark -- uflex 50`.
 
@@ -23,8 +26,17 @@ const RAMP_RATE: f64 = 0.5;
 const V_FINAL: f64 = 1.0;
 const RTOL: f64 = 1e-6;
 
+/// CPU time of the calling thread (s), if the kernel reports it.
+fn thread_cpu_seconds() -> Option<f64> {
+    let text = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
+    let ns: f64 = text.split_whitespace().next()?.parse().ok()?;
+    Some(ns * 1e-9)
+}
+
 struct Run {
+    /// CPU seconds (wall seconds where CPU time is unavailable).
     seconds: f64,
+    wall: f64,
     rhs: u64,
     accepted: u64,
     rejected: u64,
@@ -48,6 +60,7 @@ fn run(preset: &str, n: i64) -> Result<Run, String> {
     let mut warnings = 0;
 
     let start = Instant::now();
+    let cpu_start = thread_cpu_seconds();
     for k in 0..steps {
         let t = k as f64 * STEP;
         let ramping = t < V_FINAL / RAMP_RATE;
@@ -62,11 +75,16 @@ fn run(preset: &str, n: i64) -> Result<Run, String> {
             }
         }
     }
-    let seconds = start.elapsed().as_secs_f64();
+    let wall = start.elapsed().as_secs_f64();
+    let seconds = match (cpu_start, thread_cpu_seconds()) {
+        (Some(a), Some(b)) => b - a,
+        _ => wall,
+    };
     let stats = sim.stats();
     let speed = sim.outputs().rolls.last().map_or(0.0, |r| r.V);
     Ok(Run {
         seconds,
+        wall,
         rhs: stats.rhs_evals,
         accepted: stats.accepted,
         rejected: stats.rejected,
@@ -92,12 +110,13 @@ fn main() {
     }
     let repeats = 3;
     println!(
-        "{:<9} {:>4} {:>6} {:>10} {:>9} {:>9} {:>8} {:>8} {:>10} {:>5} {:>8}",
+        "{:<9} {:>4} {:>6} {:>9} {:>9} {:>9} {:>9} {:>8} {:>8} {:>8} {:>5} {:>8}",
         "preset",
         "n",
         "states",
-        "wall [s]",
-        "RT factor",
+        "CPU [s]",
+        "RT (CPU)",
+        "RT (wall)",
         "rhs",
         "accepted",
         "rejected",
@@ -123,12 +142,13 @@ fn main() {
             }
             if let Some(r) = best {
                 println!(
-                    "{:<9} {:>4} {:>6} {:>10.4} {:>9.1} {:>9} {:>8} {:>8} {:>10.2} {:>5} {:>8.5}",
+                    "{:<9} {:>4} {:>6} {:>9.4} {:>9.1} {:>9.1} {:>9} {:>8} {:>8} {:>8.2} {:>5} {:>8.5}",
                     preset,
                     n,
                     r.states,
                     r.seconds,
                     DURATION / r.seconds,
+                    DURATION / r.wall,
                     r.rhs,
                     r.accepted,
                     r.rejected,
