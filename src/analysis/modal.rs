@@ -19,6 +19,8 @@
 //! shape is found by inverse iteration on the quadratic pencil
 //! `Q(lambda) = lambda^2*I + lambda*(2*v*D1 + (d/m)*I) - (c^2-v^2)*D2 + (d/m)*v*D1`
 //! (same eigenvalues: `wdot = lambda*w`), with nalgebra's dense complex LU.
+//! Everything is dense, O(n^3): fine to n of a few hundred (n = 200: about
+//! a second for every mode shape), slow at the grid's limit of 5000.
 
 use nalgebra::{Complex, DMatrix, DVector};
 use std::fmt;
@@ -102,6 +104,9 @@ pub enum ModalError {
     },
     /// The Schur iteration did not converge.
     NoConvergence,
+    /// The modes do not span the state space (a repeated, defective
+    /// eigenvalue), so no modal expansion exists.
+    Defective,
     /// Inverse iteration could not factor `Q(mu)` for a mode shape.
     SingularShift {
         mode: usize,
@@ -116,6 +121,7 @@ impl fmt::Display for ModalError {
             ModalError::SingularShift { mode } => {
                 write!(f, "inverse iteration failed for mode {mode}")
             }
+            ModalError::Defective => write!(f, "the modes do not span the state space"),
         }
     }
 }
@@ -262,15 +268,11 @@ impl FreeResponse {
             vectors.push(z);
         }
         if vectors.len() != 2 * k {
-            // a defective (repeated, non-diagonalisable) spectrum
-            return Err(ModalError::NoConvergence);
+            return Err(ModalError::Defective);
         }
         let basis = DMatrix::from_columns(&vectors);
         let y0 = DVector::from_iterator(2 * k, w0.iter().chain(wdot0).map(|&x| Complex::from(x)));
-        let alpha = basis
-            .lu()
-            .solve(&y0)
-            .ok_or(ModalError::SingularShift { mode: 0 })?;
+        let alpha = basis.lu().solve(&y0).ok_or(ModalError::Defective)?;
         Ok(FreeResponse {
             lambdas,
             vectors,

@@ -152,14 +152,14 @@ impl WickertMote {
         self.omega.len()
     }
 
-    /// `omega_k`, `k = 1..=K`.
-    pub fn omega(&self, k: usize) -> f64 {
-        self.omega[k - 1]
+    /// `omega_k`, `k = 1..=K` (None outside).
+    pub fn omega(&self, k: usize) -> Option<f64> {
+        self.omega.get(k.checked_sub(1)?).copied()
     }
 
-    /// `c_k`, `k = 1..=K`.
-    pub fn coefficient(&self, k: usize) -> Complex<f64> {
-        self.coefficients[k - 1]
+    /// `c_k`, `k = 1..=K` (None outside).
+    pub fn coefficient(&self, k: usize) -> Option<Complex<f64>> {
+        self.coefficients.get(k.checked_sub(1)?).copied()
     }
 
     /// `sum_k 2*Re[c_k*phi_k(x)*(i*omega_k)^order*exp(i*omega_k*t)]`.
@@ -267,7 +267,9 @@ mod tests {
             let exact = (PI * t).cos() * (PI * x).sin();
             assert!((wm.displacement(x, t) - exact).abs() < 1e-13);
         }
-        assert!(wm.coefficient(2).norm() < 1e-14);
+        assert!(wm.coefficient(2).unwrap().norm() < 1e-14);
+        assert!((wm.omega(1).unwrap() - PI).abs() < 1e-15);
+        assert!(wm.omega(0).is_none() && wm.coefficient(6).is_none());
     }
 
     #[test]
