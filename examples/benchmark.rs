@@ -17,6 +17,7 @@
 
 use r2r_web::model::InputValues;
 use r2r_web::simulation::{Simulation, StepOutcome};
+use r2r_web::solver::Method;
 use r2r_web::Machine;
 use std::time::Instant;
 
@@ -45,14 +46,15 @@ struct Run {
     speed: f64,
 }
 
-fn run(preset: &str, n: i64) -> Result<Run, String> {
+fn run(preset: &str, n: i64, method: Method) -> Result<Run, String> {
     let mut machine = Machine::preset(preset).ok_or(format!("no preset {preset}"))?;
     machine.parameters.n = n;
     machine.parameters.control_mode = 1;
     machine.spans[0].b0 = 0.1;
     let rolls = machine.rolls.len();
     let spans = machine.spans.len();
-    let mut sim = Simulation::new(machine, 0.0, RTOL).map_err(|e| format!("{e:?}"))?;
+    let mut sim =
+        Simulation::with_method(machine, 0.0, RTOL, method).map_err(|e| format!("{e:?}"))?;
     let states = sim.state().len();
     let steps = (DURATION / STEP).round() as usize;
     let mut value = InputValues::zeros(rolls, spans);
@@ -95,7 +97,15 @@ fn run(preset: &str, n: i64) -> Result<Run, String> {
 }
 
 fn main() {
-    let args: Vec<String> = std::env::args().skip(1).collect();
+    // `rk43` selects the RK4(3) pair instead of the default Dormand-Prince 5(4).
+    let mut args: Vec<String> = std::env::args().skip(1).collect();
+    let method = if args.iter().any(|a| a == "rk43") {
+        Method::Rk43
+    } else {
+        Method::DormandPrince54
+    };
+    args.retain(|a| a != "rk43");
+    println!("method: {method:?}");
     let presets: Vec<&str> = ["one_span", "two_span", "uflex"]
         .into_iter()
         .filter(|p| {
@@ -128,7 +138,7 @@ fn main() {
         for &n in &grids {
             let mut best: Option<Run> = None;
             for _ in 0..repeats {
-                match run(preset, n) {
+                match run(preset, n, method) {
                     Ok(r) => {
                         if best.as_ref().is_none_or(|b| r.seconds < b.seconds) {
                             best = Some(r);
