@@ -73,11 +73,11 @@ pub struct StepInfo {
 /// The integration method.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum Method {
-    /// Dormand-Prince 5(4).
-    #[default]
-    DormandPrince54,
     /// Classical RK4 with an embedded 3rd-order FSAL estimate.
+    #[default]
     Rk43,
+    /// Dormand-Prince 5(4).
+    DormandPrince54,
 }
 
 /// What a method exposes to the stepping core.
@@ -177,16 +177,19 @@ pub struct ExplicitRk<M: Scheme> {
     stats: SolverStats,
 }
 
-/// Weighted RMS norm: `sqrt(mean((e_i/(atol_i + rtol*max(|a_i|, |b_i|)))^2))`.
+/// Weighted max norm: `max_i |e_i|/(atol_i + rtol*max(|a_i|, |b_i|))`.
+///
+/// Not the usual RMS: the coupled model has a handful of roll and tension
+/// states beside hundreds of string states, and an RMS would let the error
+/// of one tension grow with the square root of the state count. Every state
+/// is held to its own tolerance instead.
 pub(crate) fn error_norm(tol: &Tolerances, e: impl Iterator<Item = (f64, f64, f64)>) -> f64 {
-    let mut sum = 0.0;
-    let mut count = 0usize;
+    let mut worst: f64 = 0.0;
     for (i, (ei, a, b)) in e.enumerate() {
         let w = tol.atol[i] + tol.rtol * a.abs().max(b.abs());
-        sum += (ei / w) * (ei / w);
-        count += 1;
+        worst = worst.max((ei / w).abs());
     }
-    (sum / count.max(1) as f64).sqrt()
+    worst
 }
 
 impl<M: Scheme> ExplicitRk<M> {
