@@ -97,14 +97,14 @@ fn run(preset: &str, n: i64, method: Method) -> Result<Run, String> {
 }
 
 fn main() {
-    // `rk43` selects the RK4(3) pair instead of the default Dormand-Prince 5(4).
+    // `dp54` selects Dormand-Prince 5(4) instead of the default RK4(3).
     let mut args: Vec<String> = std::env::args().skip(1).collect();
-    let method = if args.iter().any(|a| a == "rk43") {
-        Method::Rk43
-    } else {
+    let method = if args.iter().any(|a| a == "dp54") {
         Method::DormandPrince54
+    } else {
+        Method::default()
     };
-    args.retain(|a| a != "rk43");
+    args.retain(|a| a != "dp54");
     println!("method: {method:?}");
     let presets: Vec<&str> = ["one_span", "two_span", "uflex"]
         .into_iter()

@@ -5,7 +5,7 @@
 use crate::machine::{FieldError, Machine};
 use crate::model::{InputRamp, InputValues, Model, Outputs};
 use crate::solver::{
-    Checkpoint, Integrator, Method, SolverError, SolverStats, Stepper, Tolerances,
+    Checkpoint, Integrator, Method, Norm, SolverError, SolverStats, Stepper, Tolerances,
 };
 
 /// The start of an episode the importer should hear about (FMU.md: logged
@@ -129,6 +129,10 @@ impl Simulation {
             Tolerances {
                 rtol,
                 atol: model.abs_tolerances(rtol),
+                // A handful of roll and tension states sit beside hundreds of
+                // string states: an RMS would let each drift with the
+                // communication step (docs/PERFORMANCE.md).
+                norm: Norm::Max,
             },
         );
         let spans = model.machine().spans.len();

@@ -100,8 +100,11 @@ pub fn accelerations(
         return;
     }
     wdd[0] = node(ends.w0, w[0], w[1], ends.w0_rate, wdot[0], wdot[1]);
-    for j in 1..m - 1 {
-        wdd[j] = node(w[j - 1], w[j], w[j + 1], wdot[j - 1], wdot[j], wdot[j + 1]);
+    // Three-node windows of equal-length slices: no bounds checks, so the
+    // interior loop (the hottest in the model) vectorises.
+    let (wdot, inner) = (&wdot[..m], &mut wdd[1..m - 1]);
+    for ((out, wl), dl) in inner.iter_mut().zip(w.windows(3)).zip(wdot.windows(3)) {
+        *out = node(wl[0], wl[1], wl[2], dl[0], dl[1], dl[2]);
     }
     wdd[m - 1] = node(
         w[m - 2],

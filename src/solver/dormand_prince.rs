@@ -83,25 +83,25 @@ impl Scheme for DormandPrince54 {
             ys[i] = y[i] + h * A21 * k1[i];
         }
         sys.rhs(t0 + C2 * h, ys, k2);
-        let k2 = &k2[..n];
+        let k2s = &k2[..n];
         for i in 0..n {
-            ys[i] = y[i] + h * (A31 * k1[i] + A32 * k2[i]);
+            ys[i] = y[i] + h * (A31 * k1[i] + A32 * k2s[i]);
         }
         sys.rhs(t0 + C3 * h, ys, k3);
         let k3 = &k3[..n];
         for i in 0..n {
-            ys[i] = y[i] + h * (A41 * k1[i] + A42 * k2[i] + A43 * k3[i]);
+            ys[i] = y[i] + h * (A41 * k1[i] + A42 * k2s[i] + A43 * k3[i]);
         }
         sys.rhs(t0 + C4 * h, ys, k4);
         let k4 = &k4[..n];
         for i in 0..n {
-            ys[i] = y[i] + h * (A51 * k1[i] + A52 * k2[i] + A53 * k3[i] + A54 * k4[i]);
+            ys[i] = y[i] + h * (A51 * k1[i] + A52 * k2s[i] + A53 * k3[i] + A54 * k4[i]);
         }
         sys.rhs(t0 + C5 * h, ys, k5);
         let k5 = &k5[..n];
         for i in 0..n {
             ys[i] =
-                y[i] + h * (A61 * k1[i] + A62 * k2[i] + A63 * k3[i] + A64 * k4[i] + A65 * k5[i]);
+                y[i] + h * (A61 * k1[i] + A62 * k2s[i] + A63 * k3[i] + A64 * k4[i] + A65 * k5[i]);
         }
         sys.rhs(t_new, ys, k6);
         let k6 = &k6[..n];
@@ -112,14 +112,14 @@ impl Scheme for DormandPrince54 {
         sys.rhs(t_new, ys, k7);
         let k7 = &k7[..n];
         // 5th-order minus embedded 4th-order solution, weighted by both ends.
-        super::error_norm(
-            tol,
-            (0..n).map(|i| {
-                let e = h
-                    * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i]);
-                (e, y[i], ys[i])
-            }),
-        )
+        // k2 is not needed after the stages (nor by the dense output): it
+        // takes the difference of the 5th- and embedded 4th-order solutions.
+        let e = &mut k2[..n];
+        for i in 0..n {
+            e[i] =
+                h * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i]);
+        }
+        super::error_norm(tol, e, y, &self.y_new)
     }
 
     fn y_new(&self) -> &[f64] {

@@ -16,14 +16,18 @@
 //! theory.
 //!
 //! Two pairs are provided (docs/PERFORMANCE.md has the measurements):
-//! - [`Method::DormandPrince54`], the 5(4) pair: the default. On the coupled
-//!   model its steps are bounded by stability (|h*lambda| of about 1 on the
-//!   imaginary axis, where the grid string modes and the axial roll/tension
-//!   modes sit), and at n = 50 it is as cheap as RK4(3) at equal accuracy.
 //! - [`Method::Rk43`], classical RK4 with a 3rd-order FSAL error estimate:
-//!   stable on the imaginary axis up to |h*lambda| = 2.83 with 4 evaluations
-//!   a step, so 3-4x cheaper on fine grids (n = 200) where stability, not
-//!   accuracy, sets the step; at the same `rtol` its global error is larger.
+//!   the default. The coupled model's fast modes (grid string modes, the
+//!   lightly damped axial roll/tension modes) sit on or near the imaginary
+//!   axis. RK4 is stable there up to |h*lambda| = 2.83, and damps inside
+//!   that interval, with 4 evaluations a step. Dormand-Prince is stable only
+//!   to about 1 and slightly amplifies beyond it, so with long communication
+//!   steps its axial modes ride at the edge of stability and the tensions
+//!   carry integration noise of some 20x rtol: results then depend on the
+//!   communication step beyond the tolerance. RK4(3) holds them to about
+//!   2x rtol at the same cost.
+//! - [`Method::DormandPrince54`], the 5(4) pair, for smooth problems at very
+//!   tight tolerances where accuracy, not stability, limits the step.
 
 // The stage loops index several parallel buffers; iterators would hide the formulas.
 #![allow(clippy::needless_range_loop)]
@@ -49,11 +53,33 @@ pub struct SolverStats {
     pub rejected: u64,
 }
 
-/// Relative tolerance and one absolute tolerance per state.
+/// How the weighted errors of the states combine into one number.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Norm {
+    /// Root mean square (Hairer's choice).
+    #[default]
+    Rms,
+    /// The largest: every state is held to its own tolerance.
+    Max,
+}
+
+/// Relative tolerance, one absolute tolerance per state, and the norm.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Tolerances {
     pub rtol: f64,
     pub atol: Vec<f64>,
+    pub norm: Norm,
+}
+
+impl Tolerances {
+    /// With the RMS norm.
+    pub fn new(rtol: f64, atol: Vec<f64>) -> Tolerances {
+        Tolerances {
+            rtol,
+            atol,
+            norm: Norm::Rms,
+        }
+    }
 }
 
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -177,19 +203,39 @@ pub struct ExplicitRk<M: Scheme> {
     stats: SolverStats,
 }
 
-/// Weighted max norm: `max_i |e_i|/(atol_i + rtol*max(|a_i|, |b_i|))`.
-///
-/// Not the usual RMS: the coupled model has a handful of roll and tension
-/// states beside hundreds of string states, and an RMS would let the error
-/// of one tension grow with the square root of the state count. Every state
-/// is held to its own tolerance instead.
-pub(crate) fn error_norm(tol: &Tolerances, e: impl Iterator<Item = (f64, f64, f64)>) -> f64 {
-    let mut worst: f64 = 0.0;
-    for (i, (ei, a, b)) in e.enumerate() {
-        let w = tol.atol[i] + tol.rtol * a.abs().max(b.abs());
-        worst = worst.max((ei / w).abs());
+/// The weighted error `e_i/(atol_i + rtol*max(|a_i|, |b_i|))` of every
+/// state, combined by `tol.norm`; non-finite errors give infinity, so the
+/// step is rejected.
+pub(crate) fn error_norm(tol: &Tolerances, e: &[f64], a: &[f64], b: &[f64]) -> f64 {
+    let n = e.len();
+    let rtol = tol.rtol;
+    // Zipped equal-length slices and comparisons instead of `f64::max` (whose
+    // NaN rule blocks vectorisation): NaN is caught by the sum below.
+    let ratios =
+        e.iter()
+            .zip(&a[..n])
+            .zip(&b[..n])
+            .zip(&tol.atol[..n])
+            .map(move |(((e, a), b), atol)| {
+                let (a, b) = (a.abs(), b.abs());
+                (e / (atol + rtol * if a > b { a } else { b })).abs()
+            });
+    let (mut worst, mut sum, mut sum2) = (0.0f64, 0.0f64, 0.0f64);
+    for r in ratios {
+        worst = if r > worst { r } else { worst };
+        sum += r;
+        sum2 += r * r;
     }
-    worst
+    let value = match tol.norm {
+        Norm::Rms => (sum2 / n.max(1) as f64).sqrt(),
+        Norm::Max if sum.is_finite() => worst,
+        Norm::Max => f64::NAN,
+    };
+    if value.is_finite() {
+        value
+    } else {
+        f64::INFINITY
+    }
 }
 
 impl<M: Scheme> ExplicitRk<M> {
@@ -226,8 +272,8 @@ impl<M: Scheme> ExplicitRk<M> {
     /// Initial step (Hairer's `hinit`): the step for which an Euler step's
     /// change and the second derivative's contribution are both at tolerance.
     fn initial_step<S: System>(&mut self, sys: &mut S, t: f64, y: &[f64], room: f64) -> f64 {
-        let d0 = error_norm(&self.tol, y.iter().map(|v| (*v, *v, *v)));
-        let d1 = error_norm(&self.tol, self.f0.iter().zip(y).map(|(f, v)| (*f, *v, *v)));
+        let d0 = error_norm(&self.tol, y, y, y);
+        let d1 = error_norm(&self.tol, &self.f0, y, y);
         let mut h0 = if d0 < 1e-5 || d1 < 1e-5 {
             1e-6
         } else {
@@ -239,10 +285,10 @@ impl<M: Scheme> ExplicitRk<M> {
         }
         sys.rhs(t + h0, &self.scratch, &mut self.scratch2);
         self.stats.rhs_evals += 1;
-        let d2 = error_norm(
-            &self.tol,
-            (0..y.len()).map(|i| ((self.scratch2[i] - self.f0[i]) / h0, y[i], y[i])),
-        );
+        for i in 0..y.len() {
+            self.scratch[i] = (self.scratch2[i] - self.f0[i]) / h0;
+        }
+        let d2 = error_norm(&self.tol, &self.scratch, y, y);
         let dmax = d1.max(d2);
         let h1 = if dmax <= 1e-15 {
             (h0 * 1e-3).max(1e-6)
@@ -467,9 +513,22 @@ mod tests {
     const METHODS: [Method; 2] = [Method::Rk43, Method::DormandPrince54];
 
     fn tol(rtol: f64, atol: f64) -> Tolerances {
-        Tolerances {
-            rtol,
-            atol: vec![atol; 2],
+        Tolerances::new(rtol, vec![atol; 2])
+    }
+
+    #[test]
+    fn norms_combine_as_documented_and_catch_nan() {
+        let mut t = Tolerances::new(0.0, vec![1.0; 2]);
+        let zero = [0.0; 2];
+        assert_eq!(error_norm(&t, &[3.0, 4.0], &zero, &zero), (12.5f64).sqrt());
+        t.norm = Norm::Max;
+        assert_eq!(error_norm(&t, &[3.0, -4.0], &zero, &zero), 4.0);
+        for norm in [Norm::Rms, Norm::Max] {
+            t.norm = norm;
+            assert_eq!(
+                error_norm(&t, &[1.0, f64::NAN], &zero, &zero),
+                f64::INFINITY
+            );
         }
     }
 

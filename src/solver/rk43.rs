@@ -69,7 +69,11 @@ impl Scheme for Rk43 {
         }
         sys.rhs(t_new, yn, k5);
         let k5 = &k5[..n];
-        super::error_norm(tol, (0..n).map(|i| (h6 * (k4[i] - k5[i]), y[i], yn[i])))
+        // The stage buffer is free again: it takes y4 - y3.
+        for i in 0..n {
+            st[i] = h6 * (k4[i] - k5[i]);
+        }
+        super::error_norm(tol, st, y, yn)
     }
 
     fn y_new(&self) -> &[f64] {
