@@ -233,7 +233,8 @@ impl Simulation {
                     return Ok(StepOutcome::Discard(EndReason::StepSizeUnderflow));
                 }
             };
-            if !self.y.iter().all(|v| v.is_finite()) {
+            // Branch-free (the loop vectorises): 0*inf and 0*NaN are NaN.
+            if !self.y.iter().fold(0.0, |acc, v| acc + v * 0.0).is_finite() {
                 // Back to the last finite state: that is the time reached.
                 self.solver.interpolate(info.t_old, &mut self.y);
                 self.t = info.t_old;

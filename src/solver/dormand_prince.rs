@@ -48,7 +48,7 @@ const D7: f64 = 69997945.0 / 29380423.0;
 pub struct DormandPrince54 {
     k: [Vec<f64>; 6], // k2..k7 (k1 is the driver's FSAL derivative)
     y_new: Vec<f64>,
-    dense: [Vec<f64>; 5],
+    y_start: Vec<f64>,
 }
 
 impl Scheme for DormandPrince54 {
@@ -61,7 +61,7 @@ impl Scheme for DormandPrince54 {
         DormandPrince54 {
             k: [v(), v(), v(), v(), v(), v()],
             y_new: v(),
-            dense: [v(), v(), v(), v(), v()],
+            y_start: v(),
         }
     }
 
@@ -130,36 +130,27 @@ impl Scheme for DormandPrince54 {
         &mut self.k[5]
     }
 
-    fn store_dense(&mut self, y: &[f64], f0: &[f64], h: f64) {
-        let n = y.len();
-        let (y, k1, ys) = (&y[..n], &f0[..n], &self.y_new[..n]);
-        let [_, k3, k4, k5, k6, k7] = &self.k;
-        let (k3, k4, k5, k6, k7) = (&k3[..n], &k4[..n], &k5[..n], &k6[..n], &k7[..n]);
-        let [r1, r2, r3, r4, r5] = &mut self.dense;
-        let (r1, r2, r3, r4, r5) = (
-            &mut r1[..n],
-            &mut r2[..n],
-            &mut r3[..n],
-            &mut r4[..n],
-            &mut r5[..n],
-        );
+    fn keep_start(&mut self, y: &[f64]) {
+        self.y_start.copy_from_slice(y);
+    }
+
+    fn y_start(&self) -> &[f64] {
+        &self.y_start
+    }
+
+    fn dense(&self, theta: f64, h: f64, f_end: &[f64], out: &mut [f64]) {
+        let n = out.len();
+        let (y, ys, k7) = (&self.y_start[..n], &self.y_new[..n], &f_end[..n]);
+        let [_, k3, k4, k5, k6, k1] = &self.k;
+        let (k1, k3, k4, k5, k6) = (&k1[..n], &k3[..n], &k4[..n], &k5[..n], &k6[..n]);
+        let theta1 = 1.0 - theta;
         for i in 0..n {
             let dy = ys[i] - y[i];
             let bspl = h * k1[i] - dy;
-            r1[i] = y[i];
-            r2[i] = dy;
-            r3[i] = bspl;
-            r4[i] = dy - h * k7[i] - bspl;
-            r5[i] =
+            let r4 = dy - h * k7[i] - bspl;
+            let r5 =
                 h * (D1 * k1[i] + D3 * k3[i] + D4 * k4[i] + D5 * k5[i] + D6 * k6[i] + D7 * k7[i]);
-        }
-    }
-
-    fn dense(&self, theta: f64, out: &mut [f64]) {
-        let theta1 = 1.0 - theta;
-        let [r1, r2, r3, r4, r5] = &self.dense;
-        for i in 0..out.len() {
-            out[i] = r1[i] + theta * (r2[i] + theta1 * (r3[i] + theta * (r4[i] + theta1 * r5[i])));
+            out[i] = y[i] + theta * (dy + theta1 * (bspl + theta * (r4 + theta1 * r5)));
         }
     }
 }

@@ -172,10 +172,17 @@ pub trait Scheme {
     fn y_new(&self) -> &[f64];
     /// Derivative at the end of the attempt (first same as last).
     fn f_new(&mut self) -> &mut Vec<f64>;
-    /// Keeps the continuous extension of the accepted attempt.
-    fn store_dense(&mut self, y: &[f64], f0: &[f64], h: f64);
-    /// The continuous extension at fraction `theta` of the stored step.
-    fn dense(&self, theta: f64, out: &mut [f64]);
+    /// Keeps the start of the accepted attempt for the continuous
+    /// extension; the rest of it stays in the stage buffers (built only
+    /// when asked: events are rare, steps are not).
+    fn keep_start(&mut self, y: &[f64]);
+    /// The start kept by `keep_start`.
+    fn y_start(&self) -> &[f64];
+    /// The continuous extension of the last accepted step of size `h` at
+    /// fraction `theta`. After the driver's first-same-as-last swap,
+    /// `f_new()` holds the derivative at the start and `f_end` the one at
+    /// the end.
+    fn dense(&self, theta: f64, h: f64, f_end: &[f64], out: &mut [f64]);
 }
 
 // Step-size controller (Hairer's defaults).
@@ -338,7 +345,7 @@ impl<M: Scheme> Integrator for ExplicitRk<M> {
             self.stats.rhs_evals += M::EVALS;
 
             if err.is_finite() && err <= 1.0 {
-                self.scheme.store_dense(y, &self.f0, h);
+                self.scheme.keep_start(y);
                 self.dense_t_old = t0;
                 self.dense_h = h;
                 y.copy_from_slice(self.scheme.y_new());
@@ -383,7 +390,16 @@ impl<M: Scheme> Integrator for ExplicitRk<M> {
         } else {
             1.0
         };
-        self.scheme.dense(theta, out);
+        // The ends exactly, and without touching the end derivative (which
+        // is not finite when a step is being abandoned).
+        let n = out.len();
+        if theta <= 0.0 {
+            out.copy_from_slice(&self.scheme.y_start()[..n]);
+        } else if theta >= 1.0 {
+            out.copy_from_slice(&self.scheme.y_new()[..n]);
+        } else {
+            self.scheme.dense(theta, self.dense_h, &self.f0, out);
+        }
     }
 
     fn invalidate_derivative(&mut self) {

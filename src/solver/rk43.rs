@@ -13,8 +13,8 @@ pub struct Rk43 {
     k: [Vec<f64>; 4], // k2..k5 (k1 is the driver's FSAL derivative)
     y_new: Vec<f64>,
     stage: Vec<f64>,
-    // Continuous extension: y0, y1 - y0, h*f0, h*f1.
-    dense: [Vec<f64>; 4],
+    /// Start of the last accepted step (continuous extension).
+    y_start: Vec<f64>,
 }
 
 impl Scheme for Rk43 {
@@ -28,7 +28,7 @@ impl Scheme for Rk43 {
             k: [v(), v(), v(), v()],
             y_new: v(),
             stage: v(),
-            dense: [v(), v(), v(), v()],
+            y_start: v(),
         }
     }
 
@@ -84,27 +84,29 @@ impl Scheme for Rk43 {
         &mut self.k[3]
     }
 
-    fn store_dense(&mut self, y: &[f64], f0: &[f64], h: f64) {
-        let n = y.len();
-        let (y, f0, yn, f1) = (&y[..n], &f0[..n], &self.y_new[..n], &self.k[3][..n]);
-        let [r0, r1, r2, r3] = &mut self.dense;
-        let (r0, r1, r2, r3) = (&mut r0[..n], &mut r1[..n], &mut r2[..n], &mut r3[..n]);
-        for i in 0..n {
-            r0[i] = y[i];
-            r1[i] = yn[i] - y[i];
-            r2[i] = h * f0[i];
-            r3[i] = h * f1[i];
-        }
+    fn keep_start(&mut self, y: &[f64]) {
+        self.y_start.copy_from_slice(y);
     }
 
-    fn dense(&self, theta: f64, out: &mut [f64]) {
-        // Hermite basis: y0 + theta*dy + theta*(theta-1)*((1-2 theta)*dy + (theta-1)*h f0 + theta*h f1).
-        let [r0, r1, r2, r3] = &self.dense;
+    fn y_start(&self) -> &[f64] {
+        &self.y_start
+    }
+
+    fn dense(&self, theta: f64, h: f64, f_end: &[f64], out: &mut [f64]) {
+        // Hermite: y0 + theta*dy + theta*(theta-1)*((1-2 theta)*dy + (theta-1)*h f0 + theta*h f1).
+        let n = out.len();
+        let (y0, y1, f0, f1) = (
+            &self.y_start[..n],
+            &self.y_new[..n],
+            &self.k[3][..n],
+            &f_end[..n],
+        );
         let a = theta * (theta - 1.0);
-        for i in 0..out.len() {
-            out[i] = r0[i]
-                + theta * r1[i]
-                + a * ((1.0 - 2.0 * theta) * r1[i] + (theta - 1.0) * r2[i] + theta * r3[i]);
+        for i in 0..n {
+            let dy = y1[i] - y0[i];
+            out[i] = y0[i]
+                + theta * dy
+                + a * ((1.0 - 2.0 * theta) * dy + (theta - 1.0) * h * f0[i] + theta * h * f1[i]);
         }
     }
 }
