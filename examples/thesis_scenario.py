@@ -49,9 +49,13 @@ def v_ref_signal(stop):
     # fmpy holds the first sample with a zero derivative and gives a
     # breakpoint the slope before it: start the line before t = 0 and repeat
     # the ramp's end, so each step gets the ramp's own value and rate.
+    # The torque inputs are ignored under speed regulation and the span is
+    # undisturbed; they are given (as 0) so that every input is defined.
     return np.array(
-        [(-RAMP_END, -V_END), (RAMP_END, V_END), (RAMP_END, V_END), (stop + 1.0, V_END)],
-        dtype=[("time", np.float64), ("v_ref", np.float64)],
+        [(t, v, 0.0, 0.0, 0.0) for t, v in
+         [(-RAMP_END, -V_END), (RAMP_END, V_END), (RAMP_END, V_END), (stop + 1.0, V_END)]],
+        dtype=[("time", np.float64), ("v_ref", np.float64), ("unwinder.tau", np.float64),
+               ("rewinder.tau", np.float64), ("span[1].disturbance", np.float64)],
     )
 
 

@@ -299,7 +299,7 @@ pub fn documentation_html(machine: &Machine) -> String {
     );
     h.push_str("</pre>\n");
 
-    h.push_str("<h2>Tolerances</h2>\n<p>The integrator's relative tolerance is the importer's (fmi2SetupExperiment) or else the parameter <code>rtol</code>. Absolute tolerances are set per kind of state from the machine's own magnitudes, so that results do not depend on the choice of units.");
+    h.push_str("<h2>Tolerances</h2>\n<p>The integrator's relative tolerance is the importer's (fmi2SetupExperiment) or else the parameter <code>rtol</code>. The integrator is classical Runge-Kutta 4 with an embedded 3rd-order error estimate and step-size control; every state is held to its own tolerance (maximum norm), and every communication step ends exactly on its time, so results do not depend on the communication step beyond the tolerance. Absolute tolerances are set per kind of state from the machine's own magnitudes, so that results do not depend on the choice of units.");
     let rows = tolerance_rows(machine, DEFAULT_TOLERANCE);
     if rows.is_empty() {
         h.push_str("</p>\n");
