@@ -18,29 +18,9 @@ import numpy as np
 from fmpy import simulate_fmu
 
 
-def _fix_fmpy_input_derivatives():
-    """fmpy 0.3.x sizes its buffer of input derivatives for exactly 9 inputs
-    (`(value_type * 9)()` in Input.__init__), so set_input_derivatives=True
-    fails for any other number of continuous inputs. Resize it to the number
-    of inputs; everything else of fmpy's Input is left as it is."""
-    import fmpy.simulation as sim
+from fmpy_compat import fix_input_derivatives
 
-    if getattr(sim.Input, "_r2r_fixed", False):
-        return
-
-    class Input(sim.Input):
-        _r2r_fixed = True
-
-        def __init__(self, *args, **kwargs):
-            super().__init__(*args, **kwargs)
-            self.continuous = [
-                ci._replace(derivatives=(ci.values._type_ * len(ci.vrs))()) for ci in self.continuous
-            ]
-
-    sim.Input = Input
-
-
-_fix_fmpy_input_derivatives()
+fix_input_derivatives()
 
 RAMP_END, V_END = 2.0, 1.0
 

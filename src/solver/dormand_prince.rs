@@ -48,7 +48,6 @@ const D7: f64 = 69997945.0 / 29380423.0;
 pub struct DormandPrince54 {
     k: [Vec<f64>; 6], // k2..k7 (k1 is the driver's FSAL derivative)
     y_new: Vec<f64>,
-    y_start: Vec<f64>,
 }
 
 impl Scheme for DormandPrince54 {
@@ -61,7 +60,6 @@ impl Scheme for DormandPrince54 {
         DormandPrince54 {
             k: [v(), v(), v(), v(), v(), v()],
             y_new: v(),
-            y_start: v(),
         }
     }
 
@@ -130,17 +128,9 @@ impl Scheme for DormandPrince54 {
         &mut self.k[5]
     }
 
-    fn keep_start(&mut self, y: &[f64]) {
-        self.y_start.copy_from_slice(y);
-    }
-
-    fn y_start(&self) -> &[f64] {
-        &self.y_start
-    }
-
-    fn dense(&self, theta: f64, h: f64, f_end: &[f64], out: &mut [f64]) {
+    fn dense(&self, theta: f64, h: f64, y_start: &[f64], f_end: &[f64], out: &mut [f64]) {
         let n = out.len();
-        let (y, ys, k7) = (&self.y_start[..n], &self.y_new[..n], &f_end[..n]);
+        let (y, ys, k7) = (&y_start[..n], &self.y_new[..n], &f_end[..n]);
         let [_, k3, k4, k5, k6, k1] = &self.k;
         let (k1, k3, k4, k5, k6) = (&k1[..n], &k3[..n], &k4[..n], &k5[..n], &k6[..n]);
         let theta1 = 1.0 - theta;

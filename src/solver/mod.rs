@@ -172,17 +172,12 @@ pub trait Scheme {
     fn y_new(&self) -> &[f64];
     /// Derivative at the end of the attempt (first same as last).
     fn f_new(&mut self) -> &mut Vec<f64>;
-    /// Keeps the start of the accepted attempt for the continuous
-    /// extension; the rest of it stays in the stage buffers (built only
-    /// when asked: events are rare, steps are not).
-    fn keep_start(&mut self, y: &[f64]);
-    /// The start kept by `keep_start`.
-    fn y_start(&self) -> &[f64];
     /// The continuous extension of the last accepted step of size `h` at
-    /// fraction `theta`. After the driver's first-same-as-last swap,
-    /// `f_new()` holds the derivative at the start and `f_end` the one at
-    /// the end.
-    fn dense(&self, theta: f64, h: f64, f_end: &[f64], out: &mut [f64]);
+    /// fraction `theta`, from its start `y_start`, the stage buffers and the
+    /// new solution (built only when asked: events are rare, steps are not).
+    /// After the driver's first-same-as-last swap, `f_new()` holds the
+    /// derivative at the start and `f_end` the one at the end.
+    fn dense(&self, theta: f64, h: f64, y_start: &[f64], f_end: &[f64], out: &mut [f64]);
 }
 
 // Step-size controller (Hairer's defaults).
@@ -198,6 +193,8 @@ pub struct ExplicitRk<M: Scheme> {
     h_max: f64,
     scheme: M,
     f0: Vec<f64>,
+    /// Start of the last accepted step (continuous extension).
+    y_start: Vec<f64>,
     scratch: Vec<f64>,
     scratch2: Vec<f64>,
     dense_t_old: f64,
@@ -253,6 +250,7 @@ impl<M: Scheme> ExplicitRk<M> {
             tol,
             h_max: f64::INFINITY,
             f0: vec![0.0; n],
+            y_start: vec![0.0; n],
             scratch: vec![0.0; n],
             scratch2: vec![0.0; n],
             dense_t_old: 0.0,
@@ -345,7 +343,7 @@ impl<M: Scheme> Integrator for ExplicitRk<M> {
             self.stats.rhs_evals += M::EVALS;
 
             if err.is_finite() && err <= 1.0 {
-                self.scheme.keep_start(y);
+                self.y_start.copy_from_slice(y);
                 self.dense_t_old = t0;
                 self.dense_h = h;
                 y.copy_from_slice(self.scheme.y_new());
@@ -394,11 +392,12 @@ impl<M: Scheme> Integrator for ExplicitRk<M> {
         // is not finite when a step is being abandoned).
         let n = out.len();
         if theta <= 0.0 {
-            out.copy_from_slice(&self.scheme.y_start()[..n]);
+            out.copy_from_slice(&self.y_start[..n]);
         } else if theta >= 1.0 {
             out.copy_from_slice(&self.scheme.y_new()[..n]);
         } else {
-            self.scheme.dense(theta, self.dense_h, &self.f0, out);
+            self.scheme
+                .dense(theta, self.dense_h, &self.y_start, &self.f0, out);
         }
     }
 

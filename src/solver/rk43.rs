@@ -13,8 +13,6 @@ pub struct Rk43 {
     k: [Vec<f64>; 4], // k2..k5 (k1 is the driver's FSAL derivative)
     y_new: Vec<f64>,
     stage: Vec<f64>,
-    /// Start of the last accepted step (continuous extension).
-    y_start: Vec<f64>,
 }
 
 impl Scheme for Rk43 {
@@ -28,7 +26,6 @@ impl Scheme for Rk43 {
             k: [v(), v(), v(), v()],
             y_new: v(),
             stage: v(),
-            y_start: v(),
         }
     }
 
@@ -84,19 +81,11 @@ impl Scheme for Rk43 {
         &mut self.k[3]
     }
 
-    fn keep_start(&mut self, y: &[f64]) {
-        self.y_start.copy_from_slice(y);
-    }
-
-    fn y_start(&self) -> &[f64] {
-        &self.y_start
-    }
-
-    fn dense(&self, theta: f64, h: f64, f_end: &[f64], out: &mut [f64]) {
+    fn dense(&self, theta: f64, h: f64, y_start: &[f64], f_end: &[f64], out: &mut [f64]) {
         // Hermite: y0 + theta*dy + theta*(theta-1)*((1-2 theta)*dy + (theta-1)*h f0 + theta*h f1).
         let n = out.len();
         let (y0, y1, f0, f1) = (
-            &self.y_start[..n],
+            &y_start[..n],
             &self.y_new[..n],
             &self.k[3][..n],
             &f_end[..n],

@@ -14,6 +14,7 @@ import math
 import os
 import shutil
 import subprocess
+import sys
 import tempfile
 from ctypes import byref, c_double, c_int, c_uint
 from pathlib import Path
@@ -35,31 +36,12 @@ from fmpy.fmi2 import (
 from fmpy.simulation import Input
 
 
-def _fix_fmpy_input_derivatives():
-    """fmpy 0.3.x sizes its buffer of input derivatives for exactly 9 inputs
-    (`(value_type * 9)()` in Input.__init__), so set_input_derivatives=True
-    fails for any other number of continuous inputs. Resize it to the number
-    of inputs; everything else of fmpy's Input is left as it is."""
-    import fmpy.simulation as sim
-
-    if getattr(sim.Input, "_r2r_fixed", False):
-        return
-
-    class Input(sim.Input):
-        _r2r_fixed = True
-
-        def __init__(self, *args, **kwargs):
-            super().__init__(*args, **kwargs)
-            self.continuous = [
-                ci._replace(derivatives=(ci.values._type_ * len(ci.vrs))()) for ci in self.continuous
-            ]
-
-    sim.Input = Input
-
-
-_fix_fmpy_input_derivatives()
-
 ROOT = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "examples"))
+from fmpy_compat import fix_input_derivatives  # noqa: E402
+
+fix_input_derivatives()
+
 FMU_DIR = ROOT / "target" / "fmu"
 WORK_DIR = ROOT / "target" / "pytest-work"
 PRESETS = ["one_span", "two_span", "uflex"]
