@@ -15,7 +15,9 @@
 //! is the importer's tolerance (overrides `rtol`); `stop=` adds a last
 //! communication point after the last row (the golden files' `stop_time`).
 
-use r2r_web::machine::RollKind;
+use r2r_web::fmi2::variables::{
+    input_slot, read_output, start_inputs, Binding, Causality, VariableTable,
+};
 use r2r_web::model::{InputValues, Outputs};
 use r2r_web::simulation::{Simulation, StepOutcome};
 use r2r_web::Machine;
@@ -40,6 +42,8 @@ fn run(args: Vec<String>) -> Result<(), String> {
         );
     }
     let mut machine = load_machine(&args[0])?;
+    // Every name resolves through the FMU's own variable table.
+    let vars = VariableTable::new(&machine);
     let mut tolerance: Option<f64> = None;
     let mut stop: Option<f64> = None;
     for assignment in &args[3..] {
@@ -51,7 +55,7 @@ fn run(args: Vec<String>) -> Result<(), String> {
         } else if name == "stop" {
             stop = Some(parse_f64(name, value)?);
         } else {
-            machine = set_parameter(&machine, name, value)?;
+            vars.set_parameter_text(&mut machine, name, value)?;
         }
     }
     machine.validate().map_err(|errs| {
@@ -61,7 +65,7 @@ fn run(args: Vec<String>) -> Result<(), String> {
             .join("; ")
     })?;
 
-    let mut table = InputTable::read(&args[1], &machine)?;
+    let mut table = InputTable::read(&args[1], &machine, &vars)?;
     if let Some(stop) = stop {
         table.extend_to(stop)?;
     }
@@ -77,10 +81,10 @@ fn run(args: Vec<String>) -> Result<(), String> {
     if table.times.len() < 2 {
         return Err("need at least two communication points (or stop=)".into());
     }
-    let mut out = header(&machine);
+    let mut out = header(&vars);
     let (value, rate) = table.row(0);
     sim.set_inputs(value, rate);
-    write_row(&mut out, sim.time(), sim.outputs());
+    write_row(&mut out, &vars, sim.time(), sim.outputs());
     for k in 0..table.times.len() - 1 {
         if k > 0 {
             let (value, rate) = table.row(k);
@@ -89,7 +93,7 @@ fn run(args: Vec<String>) -> Result<(), String> {
         // The importer's step: the difference of its communication points.
         let h = table.times[k + 1] - table.times[k];
         let outcome = sim.do_step(h).map_err(|e| format!("step {k}: {e}"))?;
-        write_row(&mut out, sim.time(), sim.outputs());
+        write_row(&mut out, &vars, sim.time(), sim.outputs());
         match outcome {
             StepOutcome::Ok => {}
             StepOutcome::Warning(notices) => {
@@ -135,97 +139,6 @@ fn parse_f64(name: &str, value: &str) -> Result<f64, String> {
         .map_err(|_| format!("{name}: '{value}' is not a number"))
 }
 
-/// Sets one parameter by its FMU.md name, going through the TOML form of the
-/// machine so that every field is reachable without a table of names here.
-fn set_parameter(machine: &Machine, name: &str, value: &str) -> Result<Machine, String> {
-    let mut doc: toml::Table = toml::from_str(&machine.to_toml()).map_err(|e| e.to_string())?;
-    let unknown = || format!("{name}: no such parameter");
-    let (table, field): (&mut toml::Table, &str) = if let Some(rest) = name.strip_prefix("span[") {
-        let (index, field) = rest.split_once("].").ok_or_else(unknown)?;
-        let i: usize = index.parse().map_err(|_| unknown())?;
-        let spans = doc
-            .get_mut("span")
-            .and_then(|s| s.as_array_mut())
-            .ok_or_else(unknown)?;
-        let span = i
-            .checked_sub(1)
-            .and_then(|i| spans.get_mut(i))
-            .and_then(|s| s.as_table_mut())
-            .ok_or_else(|| format!("{name}: no span {i}"))?;
-        (span, field)
-    } else if let Some((owner, field)) = name.split_once('.') {
-        if owner == "web" {
-            let web = doc
-                .get_mut("web")
-                .and_then(|w| w.as_table_mut())
-                .ok_or_else(unknown)?;
-            (web, field)
-        } else {
-            let rolls = doc
-                .get_mut("roll")
-                .and_then(|r| r.as_array_mut())
-                .ok_or_else(unknown)?;
-            let roll = rolls
-                .iter_mut()
-                .filter_map(|r| r.as_table_mut())
-                .find(|r| r.get("name").and_then(|n| n.as_str()) == Some(owner))
-                .ok_or_else(|| format!("{name}: no roll named '{owner}'"))?;
-            (roll, field)
-        }
-    } else {
-        let p = doc
-            .get_mut("parameters")
-            .and_then(|p| p.as_table_mut())
-            .ok_or_else(unknown)?;
-        (p, name)
-    };
-    let slot = table.get_mut(field).ok_or_else(unknown)?;
-    *slot = match slot {
-        toml::Value::Integer(_) => toml::Value::Integer(
-            value
-                .trim()
-                .parse::<i64>()
-                .map_err(|_| format!("{name}: '{value}' is not an integer"))?,
-        ),
-        toml::Value::Boolean(_) => toml::Value::Boolean(match value.trim() {
-            "true" | "1" => true,
-            "false" | "0" => false,
-            _ => return Err(format!("{name}: '{value}' is not a Boolean")),
-        }),
-        toml::Value::Float(_) => toml::Value::Float(parse_f64(name, value)?),
-        _ => return Err(unknown()),
-    };
-    // Parse without validating: validation comes once all parameters are set.
-    toml::from_str::<Machine>(&toml::to_string(&doc).map_err(|e| e.to_string())?)
-        .map_err(|e| format!("{name}: {e}"))
-}
-
-/// Where each input column goes in `InputValues`.
-#[derive(Clone, Copy)]
-enum Slot {
-    Tau(usize),
-    Disturbance(usize),
-    VRef,
-}
-
-fn input_slot(machine: &Machine, name: &str) -> Option<Slot> {
-    if name == "v_ref" {
-        return Some(Slot::VRef);
-    }
-    if let Some(roll) = name.strip_suffix(".tau") {
-        return machine
-            .rolls
-            .iter()
-            .position(|r| r.name == roll && r.kind.has_motor())
-            .map(Slot::Tau);
-    }
-    let span = name.strip_prefix("span[")?.strip_suffix("].disturbance")?;
-    let i: usize = span.parse().ok()?;
-    (1..=machine.spans.len())
-        .contains(&i)
-        .then(|| Slot::Disturbance(i - 1))
-}
-
 struct InputTable {
     times: Vec<f64>,
     /// Per row: values and rates.
@@ -233,7 +146,7 @@ struct InputTable {
 }
 
 impl InputTable {
-    fn read(path: &str, machine: &Machine) -> Result<InputTable, String> {
+    fn read(path: &str, machine: &Machine, vars: &VariableTable) -> Result<InputTable, String> {
         let text = std::fs::read_to_string(path).map_err(|e| format!("{path}: {e}"))?;
         let mut lines = text.lines().filter(|l| !l.trim().is_empty());
         let header: Vec<&str> = lines
@@ -251,22 +164,16 @@ impl InputTable {
                 Some(n) => (n, true),
                 None => (*name, false),
             };
-            let slot = input_slot(machine, input)
+            let binding: Binding = vars
+                .by_name(input)
+                .filter(|v| v.causality == Causality::Input)
+                .map(|v| v.binding)
                 .ok_or_else(|| format!("{path}: '{name}' is not an input of this machine"))?;
-            columns.push((c, slot, is_rate));
+            columns.push((c, binding, is_rate));
         }
         // FMU.md start values: the holding torques and v_ref = v0.
+        let start = start_inputs(machine);
         let (rolls, spans) = (machine.rolls.len(), machine.spans.len());
-        let mut start = InputValues::zeros(rolls, spans);
-        let t_init = machine.parameters.T_init;
-        for (k, r) in machine.rolls.iter().enumerate() {
-            start.tau[k] = match r.kind {
-                RollKind::Unwinder => -r.R0 * t_init,
-                RollKind::Rewinder => r.R0 * t_init,
-                _ => 0.0,
-            };
-        }
-        start.v_ref = machine.parameters.v0;
 
         let mut table = InputTable {
             times: Vec::new(),
@@ -290,13 +197,11 @@ impl InputTable {
             }
             let mut value = start.clone();
             let mut rate = InputValues::zeros(rolls, spans);
-            for &(c, slot, is_rate) in &columns {
+            for &(c, binding, is_rate) in &columns {
                 let x = parse_f64(header[c], cells[c])?;
                 let target = if is_rate { &mut rate } else { &mut value };
-                match slot {
-                    Slot::Tau(k) => target.tau[k] = x,
-                    Slot::Disturbance(i) => target.disturbance[i] = x,
-                    Slot::VRef => target.v_ref = x,
+                if let Some(slot) = input_slot(target, binding) {
+                    *slot = x;
                 }
             }
             table.times.push(t);
@@ -327,39 +232,23 @@ impl InputTable {
     }
 }
 
-fn header(machine: &Machine) -> String {
+/// Every output of the FMU, in its table's order.
+fn header(vars: &VariableTable) -> String {
     let mut h = String::from("time");
-    for i in 0..machine.spans.len() {
-        for f in [
-            "T", "v", "v_star", "w_25", "w_50", "w_75", "w_probe", "w_50_rel", "E", "f1", "slack",
-        ] {
-            let _ = write!(h, ",span[{}].{f}", i + 1);
-        }
-    }
-    for r in &machine.rolls {
-        for f in ["omega", "theta", "R", "J", "V", "tau_motor"] {
-            let _ = write!(h, ",{}.{f}", r.name);
-        }
+    for v in vars.outputs() {
+        let _ = write!(h, ",{}", v.name);
     }
     h.push('\n');
     h
 }
 
-/// One row; `{:e}` of an f64 is its shortest exact round-trip form.
-fn write_row(out: &mut String, t: f64, o: &Outputs) {
+/// One row; `{:e}` of an f64 is its shortest exact round-trip form
+/// (Booleans as 0 and 1).
+fn write_row(out: &mut String, vars: &VariableTable, t: f64, o: &Outputs) {
     let _ = write!(out, "{t:e}");
-    for s in &o.spans {
-        for x in [
-            s.T, s.v, s.v_star, s.w_25, s.w_50, s.w_75, s.w_probe, s.w_50_rel, s.E, s.f1,
-        ] {
-            let _ = write!(out, ",{x:e}");
-        }
-        let _ = write!(out, ",{}", u8::from(s.slack));
-    }
-    for r in &o.rolls {
-        for x in [r.omega, r.theta, r.R, r.J, r.V, r.tau_motor] {
-            let _ = write!(out, ",{x:e}");
-        }
+    for v in vars.outputs() {
+        let x = read_output(o, v.binding).map_or(f64::NAN, |x| x.to_f64());
+        let _ = write!(out, ",{x:e}");
     }
     out.push('\n');
 }

@@ -5,6 +5,7 @@
 //! roll geometry) to 1e-6 of each signal's largest magnitude, displacements
 //! and energies to 1e-4, booleans exactly.
 
+use r2r_web::fmi2::variables::{input_slot, read_output, Variable, VariableTable};
 use r2r_web::model::{InputValues, Outputs};
 use r2r_web::simulation::{Simulation, StepOutcome};
 use r2r_web::Machine;
@@ -95,100 +96,25 @@ fn read_scenario(name: &str) -> Scenario {
 }
 
 /// Sets one parameter by its FMU name on a machine description.
-fn set_parameter(m: &mut Machine, name: &str, value: &str) {
-    let num = || {
-        value
-            .parse::<f64>()
-            .unwrap_or_else(|_| panic!("{name} = {value}"))
-    };
-    let flag = || value == "true";
-    if let Some(rest) = name.strip_prefix("span[") {
-        let (idx, field) = rest.split_once("].").expect(name);
-        let s = &mut m.spans[idx.parse::<usize>().expect(name) - 1];
-        match field {
-            "L" => s.L = num(),
-            "a0" => s.a0 = num(),
-            "a0_mode" => s.a0_mode = num() as i64,
-            "b0" => s.b0 = num(),
-            "g_v" => s.g_v = num(),
-            "g_c" => s.g_c = num(),
-            "x_probe" => s.x_probe = num(),
-            _ => panic!("unknown parameter {name}"),
-        }
-        return;
-    }
-    let p = &mut m.parameters;
-    match name {
-        "n" => p.n = num() as i64,
-        "T_unwind" => p.T_unwind = num(),
-        "T_init" => p.T_init = num(),
-        "v0" => p.v0 = num(),
-        "control_mode" => p.control_mode = num() as i64,
-        "lambda" => p.lambda = num(),
-        "r2r_coupled" => p.r2r_coupled = flag(),
-        "inertia_rate_term" => p.inertia_rate_term = flag(),
-        "radius_coupling" => p.radius_coupling = flag(),
-        "friction_eps" => p.friction_eps = num(),
-        "web.D" => m.web.D = num(),
-        "web.d" => m.web.d = num(),
-        _ => panic!("unknown parameter {name}"),
-    }
+// Names resolve through the FMU's own variable table, so the core is
+// driven exactly as the FMU maps its variables.
+fn variable<'a>(table: &'a VariableTable, name: &str) -> &'a Variable {
+    table
+        .by_name(name)
+        .unwrap_or_else(|| panic!("no variable {name}"))
 }
 
-/// One output by its FMU name.
-fn output(m: &Machine, out: &Outputs, name: &str) -> Option<f64> {
-    let (owner, field) = name.rsplit_once('.')?;
-    if let Some(idx) = owner
-        .strip_prefix("span[")
-        .and_then(|r| r.strip_suffix(']'))
-    {
-        let s = &out.spans[idx.parse::<usize>().ok()? - 1];
-        return Some(match field {
-            "T" => s.T,
-            "v" => s.v,
-            "v_star" => s.v_star,
-            "w_25" => s.w_25,
-            "w_50" => s.w_50,
-            "w_75" => s.w_75,
-            "w_probe" => s.w_probe,
-            "w_50_rel" => s.w_50_rel,
-            "E" => s.E,
-            "f1" => s.f1,
-            "slack" => s.slack as u8 as f64,
-            _ => return None,
-        });
-    }
-    let k = m.rolls.iter().position(|r| r.name == owner)?;
-    let r = &out.rolls[k];
-    Some(match field {
-        "omega" => r.omega,
-        "theta" => r.theta,
-        "R" => r.R,
-        "J" => r.J,
-        "V" => r.V,
-        "tau_motor" => r.tau_motor,
-        _ => return None,
-    })
+fn output(table: &VariableTable, out: &Outputs, name: &str) -> f64 {
+    read_output(out, variable(table, name).binding)
+        .unwrap_or_else(|| panic!("{name} is not an output"))
+        .to_f64()
 }
 
-/// Sets `name` (FMU input name) in `values`.
-fn set_input(m: &Machine, values: &mut InputValues, name: &str, x: f64) {
-    if name == "v_ref" {
-        values.v_ref = x;
-    } else if let Some(idx) = name
-        .strip_prefix("span[")
-        .and_then(|r| r.strip_suffix("].disturbance"))
-    {
-        values.disturbance[idx.parse::<usize>().expect(name) - 1] = x;
-    } else if let Some(roll) = name.strip_suffix(".tau") {
-        let k = m.rolls.iter().position(|r| r.name == roll).expect(name);
-        values.tau[k] = x;
-    } else {
-        panic!("unknown input {name}");
-    }
+fn set_input(table: &VariableTable, values: &mut InputValues, name: &str, x: f64) {
+    *input_slot(values, variable(table, name).binding)
+        .unwrap_or_else(|| panic!("{name} is not an input")) = x;
 }
 
-/// Relative tolerance of a column, by the kind of signal.
 fn column_tolerance(name: &str) -> f64 {
     let field = name.rsplit_once('.').map(|(_, f)| f).unwrap_or(name);
     match field {
@@ -208,8 +134,11 @@ fn run(stem: &str) -> Vec<(String, f64, f64)> {
         .trim_end_matches(".fmu")
         .to_string();
     let mut m = Machine::preset(&preset).expect("preset");
+    let table = VariableTable::new(&m);
     for (k, v) in &sc.parameters {
-        set_parameter(&mut m, k, v);
+        table
+            .set_parameter_text(&mut m, k, v)
+            .unwrap_or_else(|e| panic!("{e}"));
     }
     let inputs = read_csv(sc.field("inputs"));
     let golden = read_csv(sc.field("outputs"));
@@ -240,7 +169,7 @@ fn run(stem: &str) -> Vec<(String, f64, f64)> {
         );
         let out = sim.outputs().clone();
         for (ci, (c, name)) in columns.iter().enumerate() {
-            let ours = output(&m, &out, name).unwrap_or_else(|| panic!("output {name}"));
+            let ours = output(&table, &out, name);
             let err = (ours - g[*c]).abs();
             let tol = column_tolerance(name) * scale[ci];
             let rel = if tol > 0.0 {
@@ -265,8 +194,8 @@ fn run(stem: &str) -> Vec<(String, f64, f64)> {
         assert!((inp[0] - t).abs() <= 1e-12 * t.abs().max(1.0), "input time");
         for (i, h) in inputs.header.iter().enumerate().skip(1) {
             match h.strip_suffix(":rate") {
-                Some(base) => set_input(&m, &mut rate, base, inp[i]),
-                None => set_input(&m, &mut value, h, inp[i]),
+                Some(base) => set_input(&table, &mut rate, base, inp[i]),
+                None => set_input(&table, &mut value, h, inp[i]),
             }
         }
         sim.set_inputs(value, rate);

@@ -69,6 +69,17 @@ pub enum Value {
     Boolean(bool),
 }
 
+impl Value {
+    /// As a number (Booleans as 0 and 1).
+    pub fn to_f64(self) -> f64 {
+        match self {
+            Value::Real(x) => x,
+            Value::Integer(i) => i as f64,
+            Value::Boolean(b) => f64::from(u8::from(b)),
+        }
+    }
+}
+
 /// Declared range; `*_exclusive` marks the physics' strict bounds (`> 0`),
 /// which XML cannot say: the XML declares the bound, the setter refuses it.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -938,6 +949,45 @@ impl VariableTable {
         vr as usize
     }
 
+    /// Sets the parameter `name` from its text form (`3.5`, `20`, `true`)
+    /// in `machine`, checking the declared type but not the range: the
+    /// machine is validated once all parameters are set. For tools and
+    /// tests that take parameters by their FMU names.
+    pub fn set_parameter_text(
+        &self,
+        machine: &mut Machine,
+        name: &str,
+        text: &str,
+    ) -> Result<(), String> {
+        let var = self
+            .by_name(name)
+            .filter(|v| v.causality == Causality::Parameter)
+            .ok_or_else(|| format!("{name}: no such parameter"))?;
+        let text = text.trim();
+        let value = match var.ty {
+            VarType::Real => text.parse().map(Value::Real).ok(),
+            VarType::Integer => text.parse().map(Value::Integer).ok(),
+            VarType::Boolean => match text {
+                "true" | "1" => Some(Value::Boolean(true)),
+                "false" | "0" => Some(Value::Boolean(false)),
+                _ => None,
+            },
+        }
+        .ok_or_else(|| format!("{name}: '{text}' is not a {}", var.ty.xml_name()))?;
+        if write_parameter(machine, var.binding, value) {
+            Ok(())
+        } else {
+            Err(format!("{name}: not a parameter of this machine"))
+        }
+    }
+
+    /// Every output, in table order.
+    pub fn outputs(&self) -> impl Iterator<Item = &Variable> {
+        self.vars
+            .iter()
+            .filter(|v| v.causality == Causality::Output)
+    }
+
     /// Every parameter, in table order.
     pub fn parameters(&self) -> impl Iterator<Item = &Variable> {
         self.vars
@@ -1030,11 +1080,7 @@ pub fn read_parameter(m: &Machine, binding: Binding) -> Option<Value> {
 pub fn write_parameter(m: &mut Machine, binding: Binding, value: Value) -> bool {
     use MachineField as MF;
     let p = &mut m.parameters;
-    let real = match value {
-        Value::Real(x) => x,
-        Value::Integer(i) => i as f64,
-        Value::Boolean(b) => f64::from(u8::from(b)),
-    };
+    let real = value.to_f64();
     let int = match value {
         Value::Integer(i) => i,
         _ => real as i64,
