@@ -11,7 +11,8 @@
 //! and `fmi2` (the C ABI, the only `unsafe`, behind the default feature
 //! `fmi2`). [`analysis`] holds the span eigen-analysis and the Wickert-Mote
 //! solution and the linearised plant; [`codec`] the one byte format of snapshots and FMU states;
-//! [`numbers`] the one way numbers are printed for people (logs, pages).
+//! [`numbers`] the one way numbers are printed for people (logs, pages);
+//! [`math`] the transcendental functions, the same bits on every platform.
 
 #![deny(unsafe_code)]
 
@@ -25,6 +26,7 @@ pub mod exchange;
 pub mod fmi2;
 pub mod interface;
 pub mod machine;
+pub mod math;
 pub mod model;
 pub mod numbers;
 pub mod schematic;

@@ -487,39 +487,49 @@ fn win64_under_wine_equals_linux64() {
     assert_eq!(win.rows.len(), linux.rows.len());
     assert_eq!(win.replays, linux.replays, "state round trips");
 
-    // Each signal relative to its largest magnitude. Measured worst, at the
-    // golden rtol 1e-10: 1.4e-10 (span[1].T) for tensions, speeds, angles,
-    // radii, energy and frequency; 1.3e-9 (span[1].w_25) for the transverse
-    // displacements, whose difference starts at the first step and is not
-    // smaller at rtol 1e-12 (2.2e-9): the platforms' math libraries (glibc
-    // against Wine's msvcrt: sin, exp, powf) differ in the last bits, and the
-    // string's states carry that furthest. See docs/platforms.md.
-    let mut worst = [(0.0_f64, String::new()), (0.0_f64, String::new())];
-    for (c, name) in linux.header.iter().enumerate().skip(1) {
-        let scale = linux
-            .rows
-            .iter()
-            .chain(&win.rows)
-            .fold(0.0_f64, |m, r| m.max(r[c].abs()));
-        let kind = usize::from(name.contains(".w_"));
-        for (a, b) in linux.rows.iter().zip(&win.rows) {
-            let rel = if scale > 0.0 {
-                (a[c] - b[c]).abs() / scale
-            } else {
-                0.0
-            };
-            if rel > worst[kind].0 {
-                worst[kind] = (rel, format!("{name} at t = {}", a[0]));
+    assert_bit_identical("CS", &linux, &win);
+}
+
+/// The platforms compute the same bits: every transcendental function of the
+/// f64 path goes through `src/math.rs` (the `libm` crate compiled into both
+/// binaries), the rest is IEEE arithmetic in the same order. Measured: every
+/// value of every row bit-identical. Before `src/math.rs`, with
+/// glibc's and msvcrt's sin/exp/pow, the string displacements differed by
+/// 1.3e-9 of their largest magnitude, the other signals by 1.4e-10.
+fn assert_bit_identical(what: &str, linux: &Run, win: &Run) {
+    let mut differ = Vec::new();
+    for (a, b) in linux.rows.iter().zip(&win.rows) {
+        for ((name, x), y) in linux.header.iter().zip(a).zip(b) {
+            if x.to_bits() != y.to_bits() {
+                let scale = linux
+                    .rows
+                    .iter()
+                    .map(|r| r[linux.header.iter().position(|h| h == name).unwrap()].abs())
+                    .fold(0.0_f64, f64::max);
+                differ.push(format!(
+                    "{name} at t = {}: {x:e} vs {y:e} ({:e} of its max magnitude)",
+                    a[0],
+                    (x - y).abs() / scale
+                ));
             }
         }
     }
-    eprintln!("win64 vs linux64, worst difference of a signal's max magnitude: {:e} ({}); transverse displacements {:e} ({})", worst[0].0, worst[0].1, worst[1].0, worst[1].1);
-    for ((rel, at), bound) in worst.iter().zip([1e-9, 5e-9]) {
-        assert!(
-            *rel <= bound,
-            "win64 and linux64 differ by {rel:e} of the signal's max magnitude ({at}); bound {bound:e}"
-        );
-    }
+    eprintln!(
+        "{what}: win64 vs linux64, {} of {} values differ",
+        differ.len(),
+        linux.rows.len() * linux.header.len()
+    );
+    assert!(
+        differ.is_empty(),
+        "{what}: win64 and linux64 differ in {} values, first: {}",
+        differ.len(),
+        differ
+            .iter()
+            .take(5)
+            .cloned()
+            .collect::<Vec<_>>()
+            .join("; ")
+    );
 }
 
 #[test]

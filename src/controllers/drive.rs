@@ -20,6 +20,7 @@
 //! forms in `tests/controllers_units.rs`.
 
 use crate::machine::FieldError;
+use crate::math;
 
 use super::{check_step, field_error, Block, BlockError, LimitNotice};
 
@@ -122,13 +123,13 @@ pub fn lag_with_rate_limit(tau: f64, target: f64, t_i: f64, rate_max: f64, h: f6
     let knee = rate_max * t_i;
     let ramp_time = (d.abs() - knee) / rate_max;
     if ramp_time <= 0.0 {
-        return target - d * (-h / t_i).exp();
+        return target - d * math::exp(-h / t_i);
     }
     let s = d.signum();
     if h <= ramp_time {
         return tau + s * rate_max * h;
     }
-    target - s * knee * (-(h - ramp_time) / t_i).exp()
+    target - s * knee * math::exp(-(h - ramp_time) / t_i)
 }
 
 impl Drive {

@@ -19,6 +19,7 @@
 //! closed-loop theory in `tests/controllers_units.rs`.
 
 use crate::machine::FieldError;
+use crate::math;
 
 use super::field_error;
 
@@ -101,6 +102,6 @@ impl Pi {
         let a = self.ki * e + (cmd.u - base - g * self.kp * e) / (g * self.tt);
         // I + (a*Tt - I)*(1 - exp(-h/Tt)), with expm1 so that a long Tt
         // (little anti-windup) loses no digits.
-        integral - (a * self.tt - integral) * (-h / self.tt).exp_m1()
+        integral - (a * self.tt - integral) * math::exp_m1(-h / self.tt)
     }
 }

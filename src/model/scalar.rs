@@ -3,9 +3,9 @@
 //! for directional derivatives exact to rounding (`model::derivatives`).
 //!
 //! A small trait of our own rather than `num_dual::DualNum` as the bound:
-//! - on `f64` every method is the very `std` call the model made before it
-//!   was generic, so integration results stay bit-identical and the
-//!   monomorphised right-hand side is as fast as the hand-written one;
+//! - on `f64` every method is the plain call (`std`, or [`crate::math`] for
+//!   the transcendental ones), so the monomorphised right-hand side is as
+//!   fast as a hand-written one;
 //! - the model's non-smooth functions (`max(T, 0)`, `|v|`, the branches on
 //!   `T > 0` and on the sign of `v`) take their branch from the real part
 //!   through [`Scalar::re`], and the derivative is the one of the branch the
@@ -17,6 +17,7 @@
 //! multiplication and addition are commutative, so this does not change a
 //! bit of the `f64` results.
 
+use crate::math;
 use num_dual::{Dual64, DualNum};
 use std::fmt::Debug;
 use std::ops::{Add, AddAssign, Div, Mul, Neg, Sub};
@@ -82,7 +83,7 @@ impl Scalar for f64 {
     }
     #[inline(always)]
     fn sin_cos(self) -> (f64, f64) {
-        f64::sin_cos(self)
+        math::sin_cos(self)
     }
     #[inline(always)]
     fn abs(self) -> f64 {
@@ -124,7 +125,10 @@ impl Scalar for Dual64 {
     }
     #[inline]
     fn sin_cos(self) -> (Dual64, Dual64) {
-        DualNum::sin_cos(&self)
+        // As num-dual's, with the values of crate::math (the f64 ones, the
+        // same on every platform) instead of the C library's.
+        let (s, c) = math::sin_cos(self.re);
+        (Dual64::new(s, self.eps * c), Dual64::new(c, -self.eps * s))
     }
     #[inline]
     fn abs(self) -> Dual64 {
@@ -166,5 +170,27 @@ mod tests {
         let p = Scalar::powi(x, 4);
         assert_eq!(p.re.to_bits(), 1.1f64.powi(4).to_bits());
         assert!((p.eps - 4.0 * 1.1f64.powi(3)).abs() <= 4e-16 * p.eps);
+    }
+
+    #[test]
+    fn sin_cos_keeps_the_f64_value_and_has_the_exact_derivative() {
+        for x in [-7.5, -0.0, 0.3, 2.0, 1e3] {
+            let (s, c) = Scalar::sin_cos(Dual64::new(x, 2.0));
+            let (fs, fc) = Scalar::sin_cos(x);
+            assert_eq!(
+                (s.re.to_bits(), c.re.to_bits()),
+                (fs.to_bits(), fc.to_bits())
+            );
+            // Against num-dual's own (the C library's cos and sin): 1 ulp.
+            let (ns, nc) = DualNum::sin_cos(&Dual64::new(x, 2.0));
+            assert!(
+                (s.eps - ns.eps).abs() <= 2.0 * f64::EPSILON * ns.eps.abs(),
+                "{x}"
+            );
+            assert!(
+                (c.eps - nc.eps).abs() <= 2.0 * f64::EPSILON * nc.eps.abs(),
+                "{x}"
+            );
+        }
     }
 }

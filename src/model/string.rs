@@ -6,6 +6,7 @@
 //! gains are parameters, plain `f64`.
 
 use super::scalar::Scalar;
+use crate::math;
 use std::f64::consts::PI;
 
 /// Coefficients of one span's string equation at one instant.
@@ -55,7 +56,7 @@ pub fn roll_boundary<T: Scalar>(
         (T::cst(0.0), T::cst(0.0))
     };
     if e != 0.0 {
-        let (s, c) = theta.sin_cos();
+        let (s, c) = Scalar::sin_cos(theta);
         w += s * e;
         rate += c * e * omega;
     }
@@ -144,12 +145,12 @@ pub fn accelerations<T: Scalar>(
 
 /// Initial displacement `a0*sin(a0_mode*pi*x/L)` at `x/L = s` (generalised seed 3.59).
 pub fn initial_displacement(a0: f64, mode: i64, s: f64) -> f64 {
-    a0 * (mode as f64 * PI * s).sin()
+    a0 * math::sin(mode as f64 * PI * s)
 }
 
 /// Initial velocity `b0*exp(x/L)*sin(pi*x/L)` at `x/L = s` (generalised seed 3.60).
 pub fn initial_velocity(b0: f64, s: f64) -> f64 {
-    b0 * s.exp() * (PI * s).sin()
+    b0 * math::exp(s) * math::sin(PI * s)
 }
 
 /// Displacement at `x/L = s` in [0, 1], linear between the nodes

@@ -35,6 +35,8 @@
 mod dormand_prince;
 mod rk43;
 
+use crate::math;
+
 pub use dormand_prince::DormandPrince54;
 pub use rk43::Rk43;
 
@@ -337,7 +339,7 @@ impl<M: Scheme> ExplicitRk<M> {
         let h1 = if dmax <= 1e-15 {
             (h0 * 1e-3).max(1e-6)
         } else {
-            (0.01 / dmax).powf(1.0 / (M::ORDER as f64 + 1.0))
+            math::powf(0.01 / dmax, 1.0 / (M::ORDER as f64 + 1.0))
         };
         (100.0 * h0).min(h1).min(room).min(self.h_max)
     }
@@ -392,9 +394,9 @@ impl<M: Scheme> Integrator for ExplicitRk<M> {
                 *t = t_new;
                 self.stats.accepted += 1;
 
-                let fac11 = err.max(1e-300).powf(expo);
-                let fac =
-                    (fac11 / self.err_old.powf(BETA) / SAFETY).clamp(1.0 / FAC_MAX, 1.0 / FAC_MIN);
+                let fac11 = math::powf(err.max(1e-300), expo);
+                let fac = (fac11 / math::powf(self.err_old, BETA) / SAFETY)
+                    .clamp(1.0 / FAC_MAX, 1.0 / FAC_MIN);
                 let mut h_new = h / fac;
                 if self.last_rejected {
                     h_new = h_new.min(h);
@@ -414,7 +416,7 @@ impl<M: Scheme> Integrator for ExplicitRk<M> {
             self.stats.rejected += 1;
             self.last_rejected = true;
             let shrink = if err.is_finite() {
-                (err.powf(expo) / SAFETY).min(1.0 / FAC_MIN)
+                (math::powf(err, expo) / SAFETY).min(1.0 / FAC_MIN)
             } else {
                 1.0 / FAC_MIN
             };
