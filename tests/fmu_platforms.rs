@@ -7,7 +7,9 @@
 //! - the C importer `tests/c/fmi_driver.c`, compiled with each target's C
 //!   compiler, loads each binary by name (dlopen / LoadLibrary, win64 under
 //!   Wine), runs the one-span ramp scenario through the whole FMI 2.0 CS
-//!   sequence with the platform's `file:` URI, and the platforms agree.
+//!   sequence and through Model Exchange (the driver's own fixed-step RK4
+//!   with event handling), with the platform's `file:` URI, and the
+//!   platforms agree bit for bit.
 //!
 //! Prerequisites (./scripts/test.sh provides them): the FMUs in `target/fmu`
 //! with both binaries (`cargo run --release -p fmu-build`), gcc, and for
@@ -367,10 +369,24 @@ fn wine_prefix() -> PathBuf {
     prefix
 }
 
+/// The interface a scenario drives.
+#[derive(Clone, Copy, PartialEq)]
+enum Kind {
+    CoSimulation,
+    ModelExchange,
+}
+
+/// RK4 steps of the driver per 10 ms communication step in ME: 2.5e-4 s,
+/// well inside RK4's stability limit for one_span's fastest string mode
+/// (2.83/omega_max = 2.5e-3 s at n = 50, docs/PERFORMANCE.md).
+const ME_SUBSTEPS: u32 = 40;
+
 /// The scenario file of tests/c/fmi_driver.c: the golden one-span ramp
 /// (speed regulation, v_ref rising at 0.5 m/s^2 from rest, a transverse
-/// initial velocity in the span) with every Real output recorded.
-fn one_span_scenario(fmu: &Path) -> String {
+/// initial velocity in the span) with every Real output recorded. CS gets
+/// the ramp with its slope at each communication point; ME holds each
+/// point's value for the step (no input derivatives in ME), a staircase.
+fn one_span_scenario(fmu: &Path, kind: Kind) -> String {
     let import: Fmi2Import = fmi::import::from_path(fmu).expect("open the FMU");
     let md = import.model_description();
     let vr: HashMap<&str, u32> = md
@@ -379,7 +395,17 @@ fn one_span_scenario(fmu: &Path) -> String {
         .collect();
     let bits = |x: f64| format!("{:016x}", x.to_bits());
     let mut s = String::from("# the one-span ramp of the golden scenarios (g1)\n");
-    s += &format!("guid {}\ntype cs\n", md.guid);
+    s += &format!("guid {}\n", md.guid);
+    match kind {
+        Kind::CoSimulation => s += "type cs\n",
+        Kind::ModelExchange => {
+            s += &format!(
+                "type me\nstates {}\nindicators {}\nsubsteps {ME_SUBSTEPS}\n",
+                md.num_states(),
+                md.num_event_indicators()
+            )
+        }
+    }
     s += &format!("tolerance {}\n", bits(1e-10));
     s += &format!(
         "start {}\nstop {}\nstep {}\n",
@@ -402,7 +428,18 @@ fn one_span_scenario(fmu: &Path) -> String {
 struct Run {
     header: Vec<String>,
     rows: Vec<Vec<f64>>,
+    /// ME: "event <t> <indicators>", one per event the driver handled.
+    events: Vec<String>,
     replays: Vec<String>,
+}
+
+impl Run {
+    fn col(&self, name: &str) -> usize {
+        self.header
+            .iter()
+            .position(|h| h == name)
+            .unwrap_or_else(|| panic!("{name} recorded"))
+    }
 }
 
 fn parse_run(stdout: &str) -> Run {
@@ -414,10 +451,13 @@ fn parse_run(stdout: &str) -> Run {
         .map(String::from)
         .collect();
     let mut rows = Vec::new();
+    let mut events = Vec::new();
     let mut replays = Vec::new();
     for l in lines {
         if l.starts_with("replay") {
             replays.push(l.to_string());
+        } else if l.starts_with("event") {
+            events.push(l.to_string());
         } else if !l.is_empty() {
             rows.push(
                 l.split(',')
@@ -429,12 +469,14 @@ fn parse_run(stdout: &str) -> Run {
     Run {
         header,
         rows,
+        events,
         replays,
     }
 }
 
-#[test]
-fn win64_under_wine_equals_linux64() {
+/// Runs the one-span scenario through the C driver on linux64 and, where
+/// the tools are, on win64 under Wine.
+fn run_on_each_platform(kind: Kind) -> (Run, Option<Run>) {
     let fmu = fmu_path("one_span");
     let d = drivers();
     // A space in the folder: the URI carries %20, the conversion decodes it.
@@ -445,7 +487,7 @@ fn win64_under_wine_equals_linux64() {
     let unpacked = work.path().join("one span");
     unpack(&fmu, &unpacked);
     let scenario = work.path().join("one_span.scenario");
-    std::fs::write(&scenario, one_span_scenario(&fmu)).expect("scenario");
+    std::fs::write(&scenario, one_span_scenario(&fmu, kind)).expect("scenario");
     let resources = unpacked.join("resources");
 
     let linux_uri = format!("file://{}/", uri_escape(&resources.to_string_lossy()));
@@ -457,43 +499,72 @@ fn win64_under_wine_equals_linux64() {
     ));
     assert_eq!(linux.rows.len(), 301, "communication points 0..3 s by 0.01");
     assert_eq!(linux.replays.len(), 2, "{:?}", linux.replays);
-    let col = |name: &str| {
-        linux
-            .header
-            .iter()
-            .position(|h| h == name)
-            .unwrap_or_else(|| panic!("{name} recorded"))
-    };
+
+    let win = d.windows.as_ref().map(|(exe, prefix)| {
+        let win_uri = format!(
+            "file:///{}/",
+            uri_escape(&wine_path(&resources).replace('\\', "/"))
+        );
+        let win = parse_run(&stdout_of(
+            wine(prefix)
+                .arg(exe)
+                .arg(wine_path(&unpacked.join("binaries/win64/r2r_one_span.dll")))
+                .arg(&win_uri)
+                .arg(wine_path(&scenario)),
+        ));
+        assert_eq!(win.header, linux.header);
+        assert_eq!(win.rows.len(), linux.rows.len());
+        assert_eq!(win.replays, linux.replays, "state round trips");
+        assert_eq!(win.events, linux.events, "events");
+        win
+    });
+    (linux, win)
+}
+
+#[test]
+fn win64_under_wine_equals_linux64() {
+    let (linux, win) = run_on_each_platform(Kind::CoSimulation);
     // The run did something: v_ref reaches 1.5 m/s at 3 s and the line follows
     // it (measured: span[1].v = 1.5 at 3 s).
-    let v = linux.rows[300][col("span[1].v")];
+    let v = linux.rows[300][linux.col("span[1].v")];
     assert!(v > 1.0 && v < 1.6, "span[1].v at 3 s = {v}");
+    if let Some(win) = win {
+        assert_bit_identical("CS", &linux, &win);
+    }
+}
 
-    let Some((exe, prefix)) = &d.windows else {
-        return;
-    };
-    let win_uri = format!(
-        "file:///{}/",
-        uri_escape(&wine_path(&resources).replace('\\', "/"))
+#[test]
+fn model_exchange_win64_under_wine_equals_linux64() {
+    let (linux, win) = run_on_each_platform(Kind::ModelExchange);
+    let v = linux.rows[300][linux.col("span[1].v")];
+    assert!(v > 1.0 && v < 1.6, "span[1].v at 3 s = {v}");
+    // The staircase of v_ref (no input derivatives in ME) makes the span go
+    // slack (docs/model-exchange.md, "Inputs"): the driver's event handling
+    // runs. Measured: the subcritical indicator (z1) at 0.7105 s, then taut
+    // (z0) one RK4 step later, each also asked for by
+    // fmi2CompletedIntegratorStep.
+    eprintln!("ME events on linux64: {:?}", linux.events);
+    let first: f64 = linux
+        .events
+        .first()
+        .and_then(|e| e.split_whitespace().nth(1))
+        .and_then(|t| t.parse().ok())
+        .expect("an event");
+    assert!((0.70..0.72).contains(&first), "first event at {first} s");
+    assert!(
+        linux.events.iter().any(|e| e.ends_with(" z0,step")),
+        "the slack onset (taut indicator): {:?}",
+        linux.events
     );
-    let win = parse_run(&stdout_of(
-        wine(prefix)
-            .arg(exe)
-            .arg(wine_path(&unpacked.join("binaries/win64/r2r_one_span.dll")))
-            .arg(&win_uri)
-            .arg(wine_path(&scenario)),
-    ));
-    assert_eq!(win.header, linux.header);
-    assert_eq!(win.rows.len(), linux.rows.len());
-    assert_eq!(win.replays, linux.replays, "state round trips");
-
-    assert_bit_identical("CS", &linux, &win);
+    if let Some(win) = win {
+        assert_bit_identical("ME", &linux, &win);
+    }
 }
 
 /// The platforms compute the same bits: every transcendental function of the
 /// f64 path goes through `src/math.rs` (the `libm` crate compiled into both
 /// binaries), the rest is IEEE arithmetic in the same order. Measured: every
-/// value of every row bit-identical. Before `src/math.rs`, with
+/// value of every row bit-identical, CS and ME. Before `src/math.rs`, with
 /// glibc's and msvcrt's sin/exp/pow, the string displacements differed by
 /// 1.3e-9 of their largest magnitude, the other signals by 1.4e-10.
 fn assert_bit_identical(what: &str, linux: &Run, win: &Run) {
