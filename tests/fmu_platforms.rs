@@ -385,7 +385,9 @@ const ME_SUBSTEPS: u32 = 40;
 /// (speed regulation, v_ref rising at 0.5 m/s^2 from rest, a transverse
 /// initial velocity in the span) with every Real output recorded. CS gets
 /// the ramp with its slope at each communication point; ME holds each
-/// point's value for the step (no input derivatives in ME), a staircase.
+/// point's value for the step (no input derivatives in ME), a staircase,
+/// and an eccentric unwinder (1 mm) puts `sin_cos` of the roll angle into
+/// every right-hand side.
 fn one_span_scenario(fmu: &Path, kind: Kind) -> String {
     let import: Fmi2Import = fmi::import::from_path(fmu).expect("open the FMU");
     let md = import.model_description();
@@ -415,6 +417,9 @@ fn one_span_scenario(fmu: &Path, kind: Kind) -> String {
     );
     s += &format!("integer {} 1\n", vr["control_mode"]);
     s += &format!("real {} {}\n", vr["span[1].b0"], bits(0.1));
+    if kind == Kind::ModelExchange {
+        s += &format!("real {} {}\n", vr["unwinder.e"], bits(1e-3));
+    }
     s += &format!("input {} {} {}\n", vr["v_ref"], bits(0.0), bits(0.5));
     for v in md.get_model_variables() {
         if v.causality == Causality::Output && matches!(v.elem, ScalarVariableElement::Real(_)) {
