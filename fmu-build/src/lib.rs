@@ -314,7 +314,13 @@ pub fn with_platforms(documentation: &str, platforms: &[Platform]) -> String {
         };
         section += &format!("<li><code>binaries/{}/</code>: {what}</li>\n", p.fmi_name());
     }
-    section += "</ul>\n<p>Other platforms: build the FMU from the r2r-web sources (<code>cargo run --release -p fmu-build -- --help</code>).</p>\n";
+    section += "</ul>\n<p>Each binary implements every interface this modelDescription.xml \
+        declares (Model Exchange and Co-Simulation for a plant FMU). The binaries compute the same \
+        results bit for bit: sin, cos, exp and pow come from r2r-web's own code (the Rust \
+        <code>libm</code> crate), not from the platform's C library; r2r-web's tests run the same \
+        scenario through both interfaces on every platform (win64 under Wine) and compare every \
+        output.</p>\n";
+    section += "<p>Other platforms: build the FMU from the r2r-web sources (<code>cargo run --release -p fmu-build -- --help</code>).</p>\n";
     match documentation.rfind("</body>") {
         Some(i) => format!("{}{section}{}", &documentation[..i], &documentation[i..]),
         None => format!("{documentation}{section}"),

@@ -71,6 +71,10 @@ fn fmu_has_the_layout_of_fmu_md() {
         doc.contains("<code>binaries/linux64/</code>")
             && doc.contains("<code>binaries/win64/</code>")
     );
+    assert!(
+        doc[platforms..].contains("bit for bit"),
+        "the platforms' agreement"
+    );
     assert!(!out.join(".r2r_two_span.fmu.partial").exists());
 }
 
