@@ -383,12 +383,13 @@ const ME_SUBSTEPS: u32 = 40;
 
 /// The scenario file of tests/c/fmi_driver.c: the golden one-span ramp
 /// (speed regulation, v_ref rising at 0.5 m/s^2 from rest, a transverse
-/// initial velocity in the span) with every Real output recorded. CS gets
+/// initial velocity in the first span; on one_span it is g1) with every Real
+/// output recorded. CS gets
 /// the ramp with its slope at each communication point; ME holds each
 /// point's value for the step (no input derivatives in ME), a staircase,
 /// and an eccentric unwinder (1 mm) puts `sin_cos` of the roll angle into
 /// every right-hand side.
-fn one_span_scenario(fmu: &Path, kind: Kind) -> String {
+fn ramp_scenario(fmu: &Path, kind: Kind) -> String {
     let import: Fmi2Import = fmi::import::from_path(fmu).expect("open the FMU");
     let md = import.model_description();
     let vr: HashMap<&str, u32> = md
@@ -479,26 +480,26 @@ fn parse_run(stdout: &str) -> Run {
     }
 }
 
-/// Runs the one-span scenario through the C driver on linux64 and, where
-/// the tools are, on win64 under Wine.
-fn run_on_each_platform(kind: Kind) -> (Run, Option<Run>) {
-    let fmu = fmu_path("one_span");
+/// Runs the ramp scenario on preset `name` through the C driver on linux64
+/// and, where the tools are, on win64 under Wine.
+fn run_on_each_platform(name: &str, kind: Kind) -> (Run, Option<Run>) {
+    let fmu = fmu_path(name);
     let d = drivers();
     // A space in the folder: the URI carries %20, the conversion decodes it.
     let work = tempfile::Builder::new()
         .prefix("fmu platforms ")
         .tempdir_in(tmp_root())
         .expect("tempdir");
-    let unpacked = work.path().join("one span");
+    let unpacked = work.path().join(name.replace('_', " "));
     unpack(&fmu, &unpacked);
-    let scenario = work.path().join("one_span.scenario");
-    std::fs::write(&scenario, one_span_scenario(&fmu, kind)).expect("scenario");
+    let scenario = work.path().join(format!("{name}.scenario"));
+    std::fs::write(&scenario, ramp_scenario(&fmu, kind)).expect("scenario");
     let resources = unpacked.join("resources");
 
     let linux_uri = format!("file://{}/", uri_escape(&resources.to_string_lossy()));
     let linux = parse_run(&stdout_of(
         Command::new(&d.linux)
-            .arg(unpacked.join("binaries/linux64/r2r_one_span.so"))
+            .arg(unpacked.join(format!("binaries/linux64/r2r_{name}.so")))
             .arg(&linux_uri)
             .arg(&scenario),
     ));
@@ -513,7 +514,9 @@ fn run_on_each_platform(kind: Kind) -> (Run, Option<Run>) {
         let win = parse_run(&stdout_of(
             wine(prefix)
                 .arg(exe)
-                .arg(wine_path(&unpacked.join("binaries/win64/r2r_one_span.dll")))
+                .arg(wine_path(
+                    &unpacked.join(format!("binaries/win64/r2r_{name}.dll")),
+                ))
                 .arg(&win_uri)
                 .arg(wine_path(&scenario)),
         ));
@@ -528,7 +531,7 @@ fn run_on_each_platform(kind: Kind) -> (Run, Option<Run>) {
 
 #[test]
 fn win64_under_wine_equals_linux64() {
-    let (linux, win) = run_on_each_platform(Kind::CoSimulation);
+    let (linux, win) = run_on_each_platform("one_span", Kind::CoSimulation);
     // The run did something: v_ref reaches 1.5 m/s at 3 s and the line follows
     // it (measured: span[1].v = 1.5 at 3 s).
     let v = linux.rows[300][linux.col("span[1].v")];
@@ -540,7 +543,7 @@ fn win64_under_wine_equals_linux64() {
 
 #[test]
 fn model_exchange_win64_under_wine_equals_linux64() {
-    let (linux, win) = run_on_each_platform(Kind::ModelExchange);
+    let (linux, win) = run_on_each_platform("one_span", Kind::ModelExchange);
     let v = linux.rows[300][linux.col("span[1].v")];
     assert!(v > 1.0 && v < 1.6, "span[1].v at 3 s = {v}");
     // The staircase of v_ref (no input derivatives in ME) makes the span go
@@ -563,6 +566,24 @@ fn model_exchange_win64_under_wine_equals_linux64() {
     );
     if let Some(win) = win {
         assert_bit_identical("ME", &linux, &win);
+    }
+}
+
+/// The same scenario on the larger lines (idlers, several spans): the
+/// platforms agree there too, through both interfaces.
+#[test]
+fn two_span_and_uflex_are_bit_identical_too() {
+    for name in ["two_span", "uflex"] {
+        for kind in [Kind::CoSimulation, Kind::ModelExchange] {
+            let (linux, win) = run_on_each_platform(name, kind);
+            if let Some(win) = win {
+                let what = match kind {
+                    Kind::CoSimulation => "CS",
+                    Kind::ModelExchange => "ME",
+                };
+                assert_bit_identical(&format!("{name} {what}"), &linux, &win);
+            }
+        }
     }
 }
 
