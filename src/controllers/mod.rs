@@ -83,6 +83,28 @@ impl LineInputs {
     }
 }
 
+impl LineInputs {
+    /// Rates of the inputs (same shape, no sign rules): every value finite,
+    /// named `der(<input>)`.
+    pub(crate) fn validate_rates(&self, machine: &Machine, motors: &[usize]) -> Vec<FieldError> {
+        let mut errs = Vec::new();
+        require_finite(&mut errs, &[self.v_ref], |_| "der(v_ref)".into());
+        require_finite(&mut errs, &[self.v_ref_rate], |_| "der(v_ref_rate)".into());
+        require_len(&mut errs, "rolls", self.rolls.len(), motors.len());
+        require_len(&mut errs, "span[i].T", self.T.len(), machine.spans.len());
+        for (m, &k) in self.rolls.iter().zip(motors) {
+            let name = &machine.rolls[k].name;
+            for (field, v) in [("omega", m.omega), ("R", m.R), ("J", m.J)] {
+                require_finite(&mut errs, &[v], |_| format!("der({name}.{field})"));
+            }
+        }
+        require_finite(&mut errs, &self.T, |i| {
+            format!("der({}.T)", Machine::span_name(i))
+        });
+        errs
+    }
+}
+
 /// The start of an episode the importer should hear about (logged once per
 /// episode and returned as a warning, like the plant's slack notices).
 #[derive(Debug, Clone, PartialEq)]

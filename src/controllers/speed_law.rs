@@ -12,12 +12,17 @@
 //!
 //! The law is static: the torque at a communication point follows from the
 //! inputs there, and the importer holds it over the step. That hold is the
-//! only difference from the built-in `control_mode = 1`; it is first order
-//! in the communication step (`tests/controllers_loop.rs` measures it).
+//! only difference from the built-in `control_mode = 1`
+//! (`tests/controllers_loop.rs` measures it). [`SpeedLaw::output_rates`]
+//! gives the torque's exact time derivative from the inputs' rates, for a
+//! master that extrapolates instead (`tests/speed_law_extrapolation.rs`:
+//! over coarse steps that is worse than the hold, docs/coupling.md).
 
 use crate::machine::Machine;
 use crate::model::roll::Inertia;
+use crate::model::scalar::Scalar;
 use crate::model::{control, roll};
+use num_dual::Dual64;
 
 use super::{check_step, inertia_laws, motor_rolls, Block, BlockError, LimitNotice, LineInputs};
 
@@ -86,6 +91,64 @@ impl SpeedLaw {
         Ok(())
     }
 
+    /// The time derivative of every torque of [`Block::outputs`] when the
+    /// inputs move at `rates` (each field the rate of the input of that
+    /// name: `v_ref` the rate of `v_ref`, `v_ref_rate` its second derivative,
+    /// `rolls[m].omega` the angular acceleration, `T` the tension rates):
+    /// the chain rule through the law, exact to rounding (dual numbers). An
+    /// importer that gives the inputs' derivatives (`canInterpolateInputs`)
+    /// gets the torque's derivative (`maxOutputDerivativeOrder = 1`), and
+    /// extrapolating the torque with it over a step cancels the tension
+    /// change within the step to first order (docs/coupling.md).
+    pub fn output_rates(&self, rates: &LineInputs) -> Result<Vec<f64>, BlockError> {
+        let errs = rates.validate_rates(&self.machine, &self.motors);
+        if !errs.is_empty() {
+            return Err(BlockError::Invalid(errs));
+        }
+        let u = &self.state.inputs;
+        Ok((0..self.motors.len())
+            .map(|m| self.torque(m, Dual64::seeded, u, rates).eps)
+            .collect())
+    }
+
+    /// MODEL.md §5 for motor `m` (index into [`SpeedLaw::motors`]), every
+    /// input `x` of `u` lifted to `lift(x, dx)` with `dx` its entry in `du`.
+    fn torque<T: Scalar>(
+        &self,
+        m: usize,
+        lift: impl Fn(f64, f64) -> T,
+        u: &LineInputs,
+        du: &LineInputs,
+    ) -> T {
+        let machine = &self.machine;
+        let p = &machine.parameters;
+        let ns = machine.spans.len();
+        let k = self.motors[m];
+        let r = &machine.rolls[k];
+        let (meas, dmeas) = (&u.rolls[m], &du.rolls[m]);
+        let omega = lift(meas.omega, dmeas.omega);
+        let radius = lift(meas.R, dmeas.R);
+        let dr = roll::radius_rate(r, machine.web.h, omega);
+        let tension = |i: usize| lift(u.T[i], du.T[i]);
+        let dynamics = control::RollDynamics {
+            r: radius,
+            dr,
+            j: lift(meas.J, dmeas.J),
+            dj: roll::inertia_rate(&self.laws[k], machine.web.rho, radius, dr),
+            v: radius * omega,
+            t_down: if k < ns { tension(k) } else { T::cst(0.0) },
+            t_up: if k > 0 { tension(k - 1) } else { T::cst(0.0) },
+            friction: roll::friction_torque(r, omega, p.friction_eps),
+        };
+        control::computed_torque(
+            &dynamics,
+            lift(u.v_ref, du.v_ref),
+            lift(u.v_ref_rate, du.v_ref_rate),
+            p.lambda,
+            p.inertia_rate_term,
+        )
+    }
+
     /// Spans whose tension the law reads (0-based): those next to a motor roll.
     pub fn tension_inputs(&self) -> Vec<usize> {
         adjacent_spans(&self.machine, &self.motors)
@@ -146,35 +209,9 @@ impl Block for SpeedLaw {
 
     /// MODEL.md §5 per motor roll, from the measurements.
     fn outputs(&self) -> SpeedLawOutputs {
-        let m = &self.machine;
-        let p = &m.parameters;
-        let ns = m.spans.len();
         let u = &self.state.inputs;
-        let tau = self
-            .motors
-            .iter()
-            .zip(&u.rolls)
-            .map(|(&k, meas)| {
-                let r = &m.rolls[k];
-                let dr = roll::radius_rate(r, m.web.h, meas.omega);
-                let dynamics = control::RollDynamics {
-                    r: meas.R,
-                    dr,
-                    j: meas.J,
-                    dj: roll::inertia_rate(&self.laws[k], m.web.rho, meas.R, dr),
-                    v: meas.R * meas.omega,
-                    t_down: if k < ns { u.T[k] } else { 0.0 },
-                    t_up: if k > 0 { u.T[k - 1] } else { 0.0 },
-                    friction: roll::friction_torque(r, meas.omega, p.friction_eps),
-                };
-                control::computed_torque(
-                    &dynamics,
-                    u.v_ref,
-                    u.v_ref_rate,
-                    p.lambda,
-                    p.inertia_rate_term,
-                )
-            })
+        let tau = (0..self.motors.len())
+            .map(|m| self.torque(m, |x: f64, _| x, u, u))
             .collect();
         SpeedLawOutputs { tau }
     }

@@ -211,6 +211,21 @@ impl Model {
         );
     }
 
+    /// The outputs at (t, y) into `out` and their time derivatives along the
+    /// trajectory into `d_out`: the directional derivative along the state
+    /// rate `dy/dt` (the right-hand side at (t, y)) and the inputs' own rates
+    /// (the ramp of [`Model::inputs`], whose second derivatives are 0). This
+    /// is what FMI 2.0 calls the first output derivative
+    /// (`fmi2GetRealOutputDerivatives`); exact to rounding, one real and one
+    /// dual evaluation. One-sided where an output is not smooth (a slack
+    /// span's tension), as the branch the real evaluation takes.
+    pub fn output_rates(&mut self, t: f64, y: &[f64], out: &mut Outputs, d_out: &mut Outputs) {
+        let mut dir = self.zero_direction();
+        crate::solver::System::rhs(self, t, y, &mut dir.states);
+        dir.inputs = self.inputs.rate.clone();
+        self.outputs_jvp(t, y, &dir, out, d_out);
+    }
+
     /// One dual evaluation for both: the right-hand side's derivative into
     /// `jvp`, the flattened outputs' into `d_flat`.
     fn jvp_all(&mut self, t: f64, y: &[f64], dir: &Direction, jvp: &mut [f64], d_flat: &mut [f64]) {

@@ -253,6 +253,18 @@ impl Simulation {
         &self.outputs
     }
 
+    /// The time derivative of every output at the current time, along the
+    /// trajectory with the current inputs and their rates
+    /// ([`Model::output_rates`]). The outputs themselves stay those of
+    /// [`Simulation::outputs`] (the dual evaluation divides differently in
+    /// the last bit).
+    pub fn output_rates(&mut self) -> Outputs {
+        let (mut values, mut rates) = (Outputs::default(), Outputs::default());
+        self.model
+            .output_rates(self.t, &self.y, &mut values, &mut rates);
+        rates
+    }
+
     /// Integrates to exactly `time() + h`, or to the end of the run.
     pub fn do_step(&mut self, h: f64) -> Result<StepOutcome, SimError> {
         if self.end.is_some() {
