@@ -329,17 +329,27 @@ fn unsupported_functions_are_refused_with_a_log() {
     ]));
     assert_eq!(f.reset(), OK);
     f.initialize();
-    let s = unsafe {
+    let output_derivative = |order: i32, out: &mut [f64; 1]| unsafe {
         (api().fmi2GetRealOutputDerivatives.unwrap())(
             f.c,
             vr.as_ptr(),
             1,
-            [1].as_ptr(),
+            [order].as_ptr(),
             out.as_mut_ptr(),
         )
     };
-    assert_eq!(s, ERROR);
-    assert!(f.logged(&["fmi2GetRealOutputDerivatives", "maxOutputDerivativeOrder"]));
+    // First order is provided (checked against a central difference in
+    // tests/python/test_output_derivatives.py); the second is refused.
+    out[0] = f64::NAN;
+    assert_eq!(output_derivative(1, &mut out), OK);
+    assert!(out[0].is_finite());
+    assert_eq!(output_derivative(2, &mut out), ERROR);
+    assert!(f.logged(&[
+        "fmi2GetRealOutputDerivatives",
+        "span[1].T",
+        "order 2",
+        "maxOutputDerivativeOrder = 1"
+    ]));
 }
 
 #[test]

@@ -95,11 +95,11 @@ impl SpeedLaw {
     /// inputs move at `rates` (each field the rate of the input of that
     /// name: `v_ref` the rate of `v_ref`, `v_ref_rate` its second derivative,
     /// `rolls[m].omega` the angular acceleration, `T` the tension rates):
-    /// the chain rule through the law, exact to rounding (dual numbers). An
-    /// importer that gives the inputs' derivatives (`canInterpolateInputs`)
-    /// gets the torque's derivative (`maxOutputDerivativeOrder = 1`), and
-    /// extrapolating the torque with it over a step cancels the tension
-    /// change within the step to first order (docs/coupling.md).
+    /// the chain rule through the law, exact to rounding (dual numbers).
+    /// In process only: the component FMU declares
+    /// `maxOutputDerivativeOrder = 0`, because extrapolating the torque with
+    /// this rate does not make the loop converge to the built-in law over
+    /// the steps that matter (docs/coupling.md).
     pub fn output_rates(&self, rates: &LineInputs) -> Result<Vec<f64>, BlockError> {
         let errs = rates.validate_rates(&self.machine, &self.motors);
         if !errs.is_empty() {

@@ -137,6 +137,14 @@ pub fn documentation_html(machine: &Machine) -> String {
         h.push_str("</table>\n");
     }
 
+    // What a Co-Simulation master can use; the order is the XML's
+    // maxOutputDerivativeOrder (src/fmi2/instance/output_rates.rs gives it).
+    let _ = writeln!(
+        h,
+        "<h2>Co-Simulation</h2>\n<p>Variable communication steps; first-order input derivatives (fmi2SetRealInputDerivatives: each input is <code>u + du*(t - t_c)</code> over the next step); output derivatives up to order {} (fmi2GetRealOutputDerivatives: the exact time derivative of every Real output at the communication point, for the inputs and input rates the FMU holds; one-sided where an output is piecewise, such as a tension at a slack span); FMU states (get, set, serialize); exact directional derivatives of the outputs with respect to the inputs.</p>",
+        crate::interface::OUTPUT_DERIVATIVE_ORDER
+    );
+
     let n_states = crate::interface::state_rows(machine).len();
     let _ = writeln!(
         h,

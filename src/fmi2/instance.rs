@@ -30,6 +30,7 @@ pub const TIME_MATCH: f64 = 1e-9;
 
 mod directional;
 mod exchange;
+mod output_rates;
 
 /// Which interface the importer instantiated (fmi2Instantiate's fmuType):
 /// it decides the state machine the calls are checked against.

@@ -26,3 +26,9 @@ pub use structure::{model_structure, Structure};
 pub use table::{read_parameter, Binding, Causality, Variable, VariableTable};
 pub use text::TextError;
 pub use units::UNITS;
+
+/// The highest order of output time derivative the plant's Co-Simulation
+/// face gives (`fmi2GetRealOutputDerivatives`; the XML's
+/// `maxOutputDerivativeOrder`): the first, exact, from
+/// `Simulation::output_rates`.
+pub const OUTPUT_DERIVATIVE_ORDER: i32 = 1;

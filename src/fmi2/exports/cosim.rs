@@ -3,7 +3,7 @@
 // Function and parameter names are the standard's.
 #![allow(non_snake_case)]
 
-use super::{dispatch, null_arg, slice};
+use super::{dispatch, null_arg, slice, slice_mut};
 use crate::fmi2::instance::OK;
 use crate::fmi2::state_machine::Call;
 use fmi_sys::fmi2::*;
@@ -43,11 +43,13 @@ pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
     order: *const fmi2Integer,
     value: *mut fmi2Real,
 ) -> fmi2Status {
-    let _ = (vr, nvr, order, value);
     // SAFETY: FMI contract.
     unsafe {
         dispatch(c, Call::GetRealOutputDerivatives, |inst| {
-            inst.error("fmi2GetRealOutputDerivatives: not provided by this FMU (maxOutputDerivativeOrder = 0)")
+            match (slice(vr, nvr), slice(order, nvr), slice_mut(value, nvr)) {
+                (Some(v), Some(o), Some(x)) => inst.output_derivatives(v, o, x),
+                _ => null_arg(inst, Call::GetRealOutputDerivatives, "vr, order or value"),
+            }
         })
     }
 }
