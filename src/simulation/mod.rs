@@ -57,6 +57,11 @@ pub enum SimError {
     Terminated,
     /// The integrator refused a request of the stepping core.
     Solver(SolverError),
+    /// A winder crossed its end of run in the step from `t_old` to `t_new`
+    /// (`Model::end_of_web`), yet at the located time `t` no winder is at
+    /// its core (`Model::winder_at_core`): the two queries disagree, which
+    /// is a bug, reported rather than blamed on some roll.
+    EndOfWebNotLocated { t_old: f64, t_new: f64, t: f64 },
 }
 
 impl fmt::Display for SimError {
@@ -65,6 +70,13 @@ impl fmt::Display for SimError {
             SimError::InvalidStep(h) => write!(f, "step size {} must be finite and > 0", Short(*h)),
             SimError::Terminated => write!(f, "the run has ended"),
             SimError::Solver(e) => write!(f, "integrator: {e}"),
+            SimError::EndOfWebNotLocated { t_old, t_new, t } => write!(
+                f,
+                "internal: a winder reached its end of run in the step from t = {} s to {} s, but no winder is at its core radius at the located time t = {} s",
+                Short(*t_old),
+                Short(*t_new),
+                Short(*t)
+            ),
         }
     }
 }
@@ -311,26 +323,36 @@ impl Simulation {
     /// The time inside the last step where a winder reaches its core, by
     /// bisection on the continuous extension (monotone radius, so a bracket
     /// is enough); leaves the state there and returns the roll.
-    fn locate_end_of_web(&mut self, t_old: f64, t_new: f64) -> Result<usize, SolverError> {
+    ///
+    /// `self.y` always holds the state at `hi`, one on which
+    /// `Model::end_of_web` was found <= 0: first the step's own end, then
+    /// each probe that moved `hi` (swapped in, not interpolated again, so
+    /// a continuous extension that misses the step's end by round-off
+    /// cannot lose the crossing). `end_of_web` is the minimum of the
+    /// winders' margins and `winder_at_core` picks a margin <= 0, so on
+    /// that state it finds a winder; if the two ever disagreed, that is
+    /// [`SimError::EndOfWebNotLocated`], not a guessed roll.
+    fn locate_end_of_web(&mut self, t_old: f64, t_new: f64) -> Result<usize, SimError> {
         let (mut lo, mut hi) = (t_old, t_new);
         while hi - lo > 1e-12 * hi.abs().max(1.0) {
             let mid = 0.5 * (lo + hi);
             self.solver.interpolate(mid, &mut self.y_probe)?;
             if self.model.end_of_web(&self.y_probe) <= 0.0 {
                 hi = mid;
+                std::mem::swap(&mut self.y, &mut self.y_probe);
             } else {
                 lo = mid;
             }
         }
-        self.solver.interpolate(hi, &mut self.y)?;
         self.t = hi;
         self.outputs_current = false;
-        // The bracket's end is at or past the core: some winder is there.
-        Ok(self
-            .model
+        self.model
             .winder_at_core(&self.y)
-            .or_else(|| self.model.winder_at_core(&self.y_probe))
-            .unwrap_or_default())
+            .ok_or(SimError::EndOfWebNotLocated {
+                t_old,
+                t_new,
+                t: hi,
+            })
     }
 
     /// Slack and supercritical episodes that began since the last call.

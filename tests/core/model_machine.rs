@@ -350,3 +350,39 @@ fn end_of_web_stops_the_run() {
     assert!((sim.time() - expected).abs() < 1e-9);
     assert!(sim.do_step(0.01).is_err());
 }
+
+/// The run names the winder that reached its core, whichever it is: the
+/// line run backwards unwinds the rewinder (roll 1, the one not at index 0),
+/// which ends the run when its radius reaches Rc - CORE_RADIUS_MARGIN.
+#[test]
+fn end_of_web_names_the_rewinder_when_the_line_runs_backwards() {
+    let mut m = Machine::preset("one_span").expect("preset");
+    let v = -40.0;
+    m.parameters.r2r_coupled = false;
+    m.parameters.v0 = v;
+    // Perturbed: the rewinder starts 2 mm above its core.
+    let rc = m.rolls[1].Rc.expect("the rewinder has a core");
+    m.rolls[1].R0 = rc + 2e-3;
+    let (r0, h) = (m.rolls[1].R0, m.web.h);
+    let r_end = rc - r2r_web::machine::CORE_RADIUS_MARGIN;
+    let expected = PI * (r0 * r0 - r_end * r_end) / (h * v.abs());
+    let mut sim = Simulation::new(m.clone(), 0.0, 1e-6).expect("valid");
+    let mut value = zeros(&m);
+    value.v_ref = v;
+    let end = loop {
+        sim.set_inputs(value.clone(), zeros(&m))
+            .expect("inputs of this machine");
+        match sim.do_step(0.01).expect("step") {
+            StepOutcome::Discard(reason) => break reason,
+            _ => assert!(sim.time() < expected + 1.0, "no end of web"),
+        }
+    };
+    eprintln!(
+        "end of web at {:.9} s, expected {expected:.9} s, difference {:.2e} s",
+        sim.time(),
+        sim.time() - expected
+    );
+    assert_eq!(end, EndReason::WinderAtCore { roll: 1 });
+    // measured 5.4e-13 s
+    assert!((sim.time() - expected).abs() < 1e-9);
+}
