@@ -2,8 +2,106 @@
 //! `fmuResourceLocation` is a `file:` URI of the FMU's `resources/` folder,
 //! which holds exactly one `*.toml`. No `unsafe` here.
 
-use crate::machine::Machine;
+use crate::machine::{Machine, MachineError};
+use std::fmt;
 use std::path::{Path, PathBuf};
+
+/// Why the FMU's machine description (or component) could not be found or
+/// read from `fmuResourceLocation`: the URI or path concerned and the reason.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum ResourceError {
+    /// Neither a `file:` URI nor a plain absolute path.
+    NotFileUri { uri: String },
+    /// A `file:` URI whose path is not absolute.
+    NotAbsolute { uri: String },
+    /// POSIX: a host other than `localhost` (there are no UNC paths).
+    RemoteHost { uri: String, host: String },
+    /// Windows: a host with no share on it.
+    NoShare { uri: String, host: String },
+    /// A `%` not followed by two hex digits, at `at`.
+    BadEscape { uri: String, at: String },
+    /// The %-decoded bytes are not UTF-8.
+    NotUtf8 { uri: String },
+    /// The resource folder cannot be listed.
+    ReadFolder { dir: PathBuf, reason: String },
+    /// No `*.toml` machine description in the folder.
+    NoMachine { dir: PathBuf },
+    /// More than one `*.toml` machine description in the folder.
+    SeveralMachines { dir: PathBuf, files: Vec<PathBuf> },
+    /// A file of the folder cannot be read.
+    ReadFile { path: PathBuf, reason: String },
+    /// The machine description is refused.
+    Machine { path: PathBuf, error: MachineError },
+    /// `component.toml` is refused (the reason names the file).
+    Component { dir: PathBuf, reason: String },
+}
+
+impl fmt::Display for ResourceError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        use ResourceError::*;
+        match self {
+            NotFileUri { uri } => write!(f, "fmuResourceLocation {uri:?} is not a file: URI"),
+            NotAbsolute { uri } => write!(
+                f,
+                "fmuResourceLocation {uri:?} is not an absolute file: URI"
+            ),
+            RemoteHost { uri, host } => write!(
+                f,
+                "fmuResourceLocation {uri:?} names the remote host {host:?}; only local file: URIs are supported here"
+            ),
+            NoShare { uri, host } => write!(
+                f,
+                "fmuResourceLocation {uri:?} names the host {host:?} but no share on it"
+            ),
+            BadEscape { uri, at } => write!(
+                f,
+                "invalid %-escape in fmuResourceLocation {uri:?} at {at:?}"
+            ),
+            NotUtf8 { uri } => write!(
+                f,
+                "fmuResourceLocation {uri:?} is not valid UTF-8 after decoding"
+            ),
+            ReadFolder { dir, reason } => write!(
+                f,
+                "cannot read the resource folder {}: {reason}",
+                dir.display()
+            ),
+            NoMachine { dir } => write!(
+                f,
+                "no machine description (*.toml) in the resource folder {}",
+                dir.display()
+            ),
+            SeveralMachines { dir, files } => {
+                let names: Vec<String> = files
+                    .iter()
+                    .map(|p| p.file_name().map_or_else(|| p.display().to_string(), |n| n.to_string_lossy().into_owned()))
+                    .collect();
+                write!(
+                    f,
+                    "more than one machine description (*.toml) in the resource folder {}: {}",
+                    dir.display(),
+                    names.join(", ")
+                )
+            }
+            ReadFile { path, reason } => write!(f, "cannot read {}: {reason}", path.display()),
+            Machine { path, error } => write!(f, "{}: {error}", path.display()),
+            Component { dir, reason } => write!(
+                f,
+                "{reason} (in the resource folder {})",
+                dir.display()
+            ),
+        }
+    }
+}
+
+impl std::error::Error for ResourceError {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        match self {
+            ResourceError::Machine { error, .. } => Some(error),
+            _ => None,
+        }
+    }
+}
 
 /// How a local path is spelled: the FMU's own platform decides (a Windows
 /// DLL gets `C:\\...` and UNC paths, a Linux library POSIX paths).
@@ -24,7 +122,7 @@ impl PathStyle {
 
 /// The local path of a `file:` URI (RFC 8089), spelled for this platform.
 /// See [`uri_to_path_in`] for the forms accepted.
-pub fn uri_to_path(uri: &str) -> Result<PathBuf, String> {
+pub fn uri_to_path(uri: &str) -> Result<PathBuf, ResourceError> {
     uri_to_path_in(uri, PathStyle::NATIVE).map(PathBuf::from)
 }
 
@@ -39,12 +137,12 @@ pub fn uri_to_path(uri: &str) -> Result<PathBuf, String> {
 /// - POSIX: a host other than `localhost` is an error (no UNC there).
 ///
 /// A plain absolute path is accepted as it is (some importers pass one).
-pub fn uri_to_path_in(uri: &str, style: PathStyle) -> Result<String, String> {
+pub fn uri_to_path_in(uri: &str, style: PathStyle) -> Result<String, ResourceError> {
     let Some(rest) = strip_prefix_ci(uri, "file:") else {
         if is_plain_absolute(uri, style) {
             return Ok(uri.to_string());
         }
-        return Err(format!("fmuResourceLocation {uri:?} is not a file: URI"));
+        return Err(ResourceError::NotFileUri { uri: uri.into() });
     };
     // A query or fragment is not part of the path.
     let rest = rest.split(['?', '#']).next().unwrap_or_default();
@@ -52,16 +150,17 @@ pub fn uri_to_path_in(uri: &str, style: PathStyle) -> Result<String, String> {
         Some(r) => r.split_at(r.find('/').unwrap_or(r.len())),
         None => ("", rest),
     };
-    let host = percent_decode(host)?;
-    let path = percent_decode(path)?;
+    let host = percent_decode(uri, host)?;
+    let path = percent_decode(uri, path)?;
     let local = host.is_empty() || host.eq_ignore_ascii_case("localhost");
-    let not_absolute = || format!("fmuResourceLocation {uri:?} is not an absolute file: URI");
+    let not_absolute = || ResourceError::NotAbsolute { uri: uri.into() };
     match style {
         PathStyle::Posix => {
             if !local {
-                return Err(format!(
-                    "fmuResourceLocation {uri:?} names the remote host {host:?}; only local file: URIs are supported here"
-                ));
+                return Err(ResourceError::RemoteHost {
+                    uri: uri.into(),
+                    host,
+                });
             }
             if path.starts_with('/') {
                 Ok(path)
@@ -74,9 +173,10 @@ pub fn uri_to_path_in(uri: &str, style: PathStyle) -> Result<String, String> {
             if !local {
                 // file://host/share/x: a UNC path; a host alone names no folder.
                 if p.trim_start_matches('\\').is_empty() {
-                    return Err(format!(
-                        "fmuResourceLocation {uri:?} names the host {host:?} but no share on it"
-                    ));
+                    return Err(ResourceError::NoShare {
+                        uri: uri.into(),
+                        host,
+                    });
                 }
                 return Ok(format!("\\\\{host}{p}"));
             }
@@ -122,7 +222,8 @@ fn strip_prefix_ci<'a>(s: &'a str, prefix: &str) -> Option<&'a str> {
         .then(|| &s[prefix.len()..])
 }
 
-fn percent_decode(s: &str) -> Result<String, String> {
+/// `s` (a part of `uri`) with its `%XX` escapes decoded.
+fn percent_decode(uri: &str, s: &str) -> Result<String, ResourceError> {
     let b = s.as_bytes();
     let mut out = Vec::with_capacity(b.len());
     let mut i = 0;
@@ -132,8 +233,9 @@ fn percent_decode(s: &str) -> Result<String, String> {
                 .get(i + 1..i + 3)
                 .and_then(|h| std::str::from_utf8(h).ok())
                 .and_then(|h| u8::from_str_radix(h, 16).ok())
-                .ok_or_else(|| {
-                    format!("invalid %-escape in fmuResourceLocation at {:?}", &s[i..])
+                .ok_or_else(|| ResourceError::BadEscape {
+                    uri: uri.into(),
+                    at: s[i..].into(),
                 })?;
             out.push(hex);
             i += 3;
@@ -142,14 +244,15 @@ fn percent_decode(s: &str) -> Result<String, String> {
             i += 1;
         }
     }
-    String::from_utf8(out)
-        .map_err(|_| "fmuResourceLocation is not valid UTF-8 after decoding".into())
+    String::from_utf8(out).map_err(|_| ResourceError::NotUtf8 { uri: uri.into() })
 }
 
 /// Loads the one `*.toml` machine description in `dir`.
-pub fn load_machine(dir: &Path) -> Result<Machine, String> {
-    let entries = std::fs::read_dir(dir)
-        .map_err(|e| format!("cannot read the resource folder {}: {e}", dir.display()))?;
+pub fn load_machine(dir: &Path) -> Result<Machine, ResourceError> {
+    let entries = std::fs::read_dir(dir).map_err(|e| ResourceError::ReadFolder {
+        dir: dir.into(),
+        reason: e.to_string(),
+    })?;
     let mut tomls: Vec<PathBuf> = entries
         .filter_map(|e| e.ok().map(|e| e.path()))
         .filter(|p| p.is_file() && p.extension().is_some_and(|x| x == "toml"))
@@ -161,46 +264,57 @@ pub fn load_machine(dir: &Path) -> Result<Machine, String> {
     tomls.sort();
     let path = match tomls.as_slice() {
         [one] => one,
-        [] => {
-            return Err(format!(
-                "no machine description (*.toml) in the resource folder {}",
-                dir.display()
-            ))
-        }
+        [] => return Err(ResourceError::NoMachine { dir: dir.into() }),
         _ => {
-            return Err(format!(
-                "more than one machine description (*.toml) in the resource folder {}",
-                dir.display()
-            ))
+            return Err(ResourceError::SeveralMachines {
+                dir: dir.into(),
+                files: tomls,
+            })
         }
     };
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
-    Machine::from_toml(&text).map_err(|e| format!("{}: {e}", path.display()))
+    let text = read(path)?;
+    Machine::from_toml(&text).map_err(|error| ResourceError::Machine {
+        path: path.clone(),
+        error,
+    })
 }
 
 /// The component named by `component.toml` in `dir`, if there is one
 /// (`crate::component`): None for the plant's FMU.
-pub fn load_component(dir: &Path) -> Result<Option<crate::component::ComponentKind>, String> {
+pub fn load_component(
+    dir: &Path,
+) -> Result<Option<crate::component::ComponentKind>, ResourceError> {
     let path = dir.join(crate::component::SPEC_FILE);
     if !path.is_file() {
         return Ok(None);
     }
-    let text = std::fs::read_to_string(&path)
-        .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
-    crate::component::ComponentSpec::parse(&text).map(Some)
+    let text = read(&path)?;
+    crate::component::ComponentSpec::parse(&text)
+        .map(Some)
+        .map_err(|reason| ResourceError::Component {
+            dir: dir.into(),
+            reason,
+        })
+}
+
+fn read(path: &Path) -> Result<String, ResourceError> {
+    std::fs::read_to_string(path).map_err(|e| ResourceError::ReadFile {
+        path: path.into(),
+        reason: e.to_string(),
+    })
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
 
+    /// The path, or the error's message.
     fn posix(s: &str) -> Result<String, String> {
-        uri_to_path_in(s, PathStyle::Posix)
+        uri_to_path_in(s, PathStyle::Posix).map_err(|e| e.to_string())
     }
 
     fn windows(s: &str) -> Result<String, String> {
-        uri_to_path_in(s, PathStyle::Windows)
+        uri_to_path_in(s, PathStyle::Windows).map_err(|e| e.to_string())
     }
 
     #[test]
@@ -272,6 +386,64 @@ mod tests {
         );
         // No drive: the root of the current drive, as Windows reads \x.
         assert_eq!(windows("file:///tmp/x").as_deref(), Ok("\\tmp\\x"));
+    }
+
+    #[test]
+    fn errors_are_typed_and_name_the_uri() {
+        let uri = "file:///tmp/a%2";
+        assert_eq!(
+            uri_to_path_in(uri, PathStyle::Posix),
+            Err(ResourceError::BadEscape {
+                uri: uri.into(),
+                at: "%2".into()
+            })
+        );
+        let msg = posix(uri).unwrap_err();
+        assert!(msg.contains(uri) && msg.contains("%-escape"), "{msg}");
+        assert_eq!(
+            uri_to_path_in("http://x/y", PathStyle::Windows),
+            Err(ResourceError::NotFileUri {
+                uri: "http://x/y".into()
+            })
+        );
+        assert!(matches!(
+            uri_to_path_in("file://server/share", PathStyle::Posix),
+            Err(ResourceError::RemoteHost { host, .. }) if host == "server"
+        ));
+    }
+
+    #[test]
+    fn folder_errors_name_the_folder_and_files() {
+        let dir = std::env::temp_dir().join(format!("r2r-resources-test-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        std::fs::create_dir_all(&dir).unwrap();
+        let err = load_machine(&dir).unwrap_err();
+        assert_eq!(err, ResourceError::NoMachine { dir: dir.clone() });
+        assert!(err.to_string().contains(&dir.display().to_string()));
+        std::fs::write(dir.join("a.toml"), "").unwrap();
+        std::fs::write(dir.join("b.toml"), "").unwrap();
+        let msg = load_machine(&dir).unwrap_err().to_string();
+        assert!(
+            msg.contains("more than one") && msg.contains("a.toml, b.toml"),
+            "{msg}"
+        );
+        std::fs::remove_file(dir.join("b.toml")).unwrap();
+        std::fs::write(dir.join("a.toml"), "not = [toml").unwrap();
+        let err = load_machine(&dir).unwrap_err();
+        assert!(matches!(&err, ResourceError::Machine { path, .. } if path.ends_with("a.toml")));
+        assert!(std::error::Error::source(&err).is_some());
+        std::fs::write(dir.join(crate::component::SPEC_FILE), "kind = \"pid\"\n").unwrap();
+        let msg = load_component(&dir).unwrap_err().to_string();
+        assert!(
+            msg.contains("\"pid\"") && msg.contains(&dir.display().to_string()),
+            "{msg}"
+        );
+        let missing = dir.join("missing");
+        assert!(matches!(
+            load_machine(&missing),
+            Err(ResourceError::ReadFolder { dir, .. }) if dir == missing
+        ));
+        std::fs::remove_dir_all(&dir).unwrap();
     }
 
     #[test]

@@ -110,7 +110,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
             uri_to_path(&location).and_then(|dir| Ok((load_machine(&dir)?, load_component(&dir)?)));
         let (machine, component) = match loaded {
             Ok(m) => m,
-            Err(msg) => return fail(msg),
+            Err(e) => return fail(e.to_string()),
         };
         // A hosted controller or drive (crate::component) or the plant.
         let hosted = match component.map(|k| crate::component::build(k, &machine)) {
