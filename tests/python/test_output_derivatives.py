@@ -113,6 +113,24 @@ def test_direct_feedthrough_takes_the_rates_set_for_the_next_step(slaves):
     assert list(d) == [0.7, -1.5]
 
 
+def test_a_slack_span_gives_the_rate_of_its_branch(slaves):
+    # The unwinder pushed by 30 N.m, the rewinder let go: span 1 goes slack
+    # in the first millisecond. T and f1 are 0 on that branch, and so are
+    # their rates (one-sided: the rate at which T will leave 0 is not
+    # given); the rest is the smooth rate, v_star's with c at its floor.
+    s = slaves("one_span")
+    s.initialize(params={"control_mode": 0}, tolerance=TOL)
+    tau = s.get(["unwinder.tau"])[0]
+    assert s.set({"unwinder.tau": tau + 30.0, "rewinder.tau": 0.0}) == r2r.OK
+    assert s.do_step(1e-3, 0.0) == r2r.WARNING, s.messages()
+    assert s.get(["span[1].slack"])[0] == 1
+    names = ["span[1].T", "span[1].f1", "span[1].v_star", "unwinder.omega"]
+    status, d = _derivatives(s, names)
+    assert status == r2r.OK, s.messages()
+    assert d[0] == 0.0 and d[1] == 0.0
+    assert np.all(np.isfinite(d)) and d[3] != 0.0
+
+
 def test_the_description_declares_first_order():
     _, md = r2r.unpacked("one_span")
     assert md.coSimulation.maxOutputDerivativeOrder == 1
