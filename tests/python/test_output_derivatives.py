@@ -60,9 +60,9 @@ def _central_difference(s, names, t, h):
 
 
 def _worst(rate, fd, names):
-    """Largest error relative to each output's own rate (floored at 1e-3 of
-    the largest rate of its unit group, so outputs that hardly move do not
-    divide by round-off)."""
+    """Largest error relative to each output's own rate (floored at 1e-6 of
+    the largest rate of all, so that an output that hardly moves, like the
+    regulated tension under the speed law, is not divided by its round-off)."""
     scale = np.maximum(np.abs(fd), 1e-6 * np.max(np.abs(fd)))
     rel = np.abs(rate - fd) / scale
     k = int(np.argmax(rel))
