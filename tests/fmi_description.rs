@@ -85,11 +85,12 @@ fn model_structure_lists_every_output_once_in_order() {
                 .collect();
             assert_eq!(&idx, expected, "{name}: {tag}");
         }
-        // tau_motor depends on its own torque and on v_ref.
+        // tau_motor depends on its own torque, on v_ref and on its rate.
         let tm = table.by_name("unwinder.tau_motor").expect("tau_motor");
         let tau = table.by_name("unwinder.tau").expect("tau");
         let v_ref = table.by_name("v_ref").expect("v_ref");
-        assert_eq!(tm.depends_on, vec![tau.vr, v_ref.vr]);
+        let v_ref_rate = table.by_name("v_ref_rate").expect("v_ref_rate");
+        assert_eq!(tm.depends_on, vec![tau.vr, v_ref.vr, v_ref_rate.vr]);
         // In the XML also on the states it reads (Model Exchange).
         let line = xml
             .lines()
@@ -101,7 +102,10 @@ fn model_structure_lists_every_output_once_in_order() {
             .and_then(|p| p.split('"').next())
             .map(|p| p.split(' ').filter_map(|x| x.parse().ok()).collect())
             .unwrap_or_default();
-        assert!(deps.contains(&tau.vr) && deps.contains(&v_ref.vr), "{line}");
+        assert!(
+            deps.contains(&tau.vr) && deps.contains(&v_ref.vr) && deps.contains(&v_ref_rate.vr),
+            "{line}"
+        );
         // Every variable is documented.
         let html = documentation_html(&m);
         for v in table.variables() {

@@ -203,18 +203,18 @@ impl Exchange {
     /// Input values from now on, held until the next setting.
     pub fn set_inputs(&mut self, value: InputValues) -> Result<(), ExchangeError> {
         let (nr, ns) = (self.model.machine().rolls.len(), self.y_spans());
-        if value.tau.len() != nr || value.disturbance.len() != ns {
+        if !value.fits(nr, ns) {
             return Err(invalid(
                 "inputs",
                 format!(
-                    "{} torques and {} disturbances given, the machine has {nr} rolls and {ns} spans",
+                    "{} torques, {} disturbances and {} disturbance rates given, the machine has {nr} rolls and {ns} spans",
                     value.tau.len(),
-                    value.disturbance.len()
+                    value.disturbance.len(),
+                    value.disturbance_rate.len()
                 ),
             ));
         }
-        let all = value.tau.iter().chain(&value.disturbance);
-        if let Some(v) = all.chain([&value.v_ref]).find(|v| !v.is_finite()) {
+        if let Some(v) = value.all().find(|v| !v.is_finite()) {
             return Err(invalid("inputs", format!("input value {v} is not finite")));
         }
         self.apply_inputs(value);

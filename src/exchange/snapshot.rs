@@ -22,8 +22,9 @@ pub struct ExchangeSnapshot {
 }
 
 /// Distinguishes an ME snapshot from a CS one (whose stream starts with
-/// its version, a small integer).
-const MAGIC: u64 = u64::from_le_bytes(*b"r2r-ME\0\x01");
+/// its version, a small integer); the last byte is the ME version (2: the
+/// rate inputs).
+const MAGIC: u64 = u64::from_le_bytes(*b"r2r-ME\0\x02");
 
 impl ExchangeSnapshot {
     pub fn time(&self) -> f64 {

@@ -89,8 +89,8 @@ impl From<CodecError> for StateError {
 
 pub const MAGIC: &[u8; 8] = b"R2RWSTAT";
 /// Version 2: one length width (u64) and the snapshot carries the
-/// tolerances (no separate origin machine).
-pub const FORMAT_VERSION: u32 = 2;
+/// tolerances (no separate origin machine); version 3: the rate inputs.
+pub const FORMAT_VERSION: u32 = 3;
 
 /// The stepping core, or before it exists the parameters set so far.
 #[derive(Debug, Clone, PartialEq)]
@@ -178,24 +178,29 @@ fn write_values(w: &mut Writer, u: &InputValues) {
     w.f64s(&u.tau);
     w.f64s(&u.disturbance);
     w.f64(u.v_ref);
+    w.f64s(&u.disturbance_rate);
+    w.f64(u.v_ref_rate);
+}
+
+fn read_vec(r: &mut Reader, expected: usize, what: &'static str) -> Result<Vec<f64>, StateError> {
+    let v = r.f64s()?;
+    if v.len() != expected {
+        return Err(StateError::Count {
+            what,
+            found: v.len(),
+            expected,
+        });
+    }
+    Ok(v)
 }
 
 fn read_values(r: &mut Reader, rolls: usize, spans: usize) -> Result<InputValues, StateError> {
-    let mut vec = |expected: usize, what: &'static str| -> Result<Vec<f64>, StateError> {
-        let v = r.f64s()?;
-        if v.len() != expected {
-            return Err(StateError::Count {
-                what,
-                found: v.len(),
-                expected,
-            });
-        }
-        Ok(v)
-    };
     Ok(InputValues {
-        tau: vec(rolls, "torques")?,
-        disturbance: vec(spans, "disturbances")?,
+        tau: read_vec(r, rolls, "torques")?,
+        disturbance: read_vec(r, spans, "disturbances")?,
         v_ref: r.f64()?,
+        disturbance_rate: read_vec(r, spans, "disturbance rates")?,
+        v_ref_rate: r.f64()?,
     })
 }
 

@@ -1,14 +1,16 @@
 //! The declared direct dependencies of the outputs on the inputs
 //! (modelDescription's ModelStructure/Outputs), conservative over every
 //! value of the fixed parameters an importer may choose:
-//! - `tau_motor` on its own `tau` (control_mode 0) and on `v_ref` (the
-//!   computed torque of control_mode 1 uses v_d and its rate);
+//! - `tau_motor` on its own `tau` (control_mode 0) and on `v_ref` and
+//!   `v_ref_rate` (the computed torque of control_mode 1 uses v_d and its
+//!   rate);
 //! - with prescribed transport (r2r_coupled = false) every speed is set by
 //!   `v_ref`: omega, V, span v, v_star, f1 and E depend on it;
 //! - span i's upstream boundary node w_0 is its `disturbance`: w_50_rel
 //!   (chord), E (end-cell slope and boundary rate), w_probe (x_probe may be
 //!   0) and w_25 (inside the first cell when n < 4) depend on it. w_50 and
-//!   w_75 lie at or beyond node 1 for every n >= 2.
+//!   w_75 lie at or beyond node 1 for every n >= 2. E also reads the
+//!   node's rate, so it depends on `disturbance_rate` too.
 //!
 //! tests/interface_dependencies.rs checks every declaration numerically,
 //! perturbing each input in turn.
@@ -21,9 +23,11 @@ use super::table::Binding;
 pub fn direct_dependencies(binding: Binding) -> Vec<Binding> {
     let v_ref = Binding::Input(InputKind::SpeedReference, 0);
     match binding {
-        Binding::RollOut(k, RollOutput::TauMotor) => {
-            vec![Binding::Input(InputKind::Torque, k), v_ref]
-        }
+        Binding::RollOut(k, RollOutput::TauMotor) => vec![
+            Binding::Input(InputKind::Torque, k),
+            v_ref,
+            Binding::Input(InputKind::SpeedReferenceRate, 0),
+        ],
         Binding::RollOut(_, RollOutput::Omega | RollOutput::V) => vec![v_ref],
         Binding::SpanOut(i, o) => {
             let mut d = Vec::new();
@@ -38,6 +42,9 @@ pub fn direct_dependencies(binding: Binding) -> Vec<Binding> {
                 SpanOutput::W25 | SpanOutput::WProbe | SpanOutput::W50Rel | SpanOutput::E
             ) {
                 d.push(Binding::Input(InputKind::Disturbance, i));
+            }
+            if o == SpanOutput::E {
+                d.push(Binding::Input(InputKind::DisturbanceRate, i));
             }
             d
         }

@@ -13,6 +13,11 @@ pub enum InputKind {
     Disturbance,
     /// `v_ref`, one per machine.
     SpeedReference,
+    /// `span[i].disturbance_rate`, one per span: the disturbance's rate as a
+    /// value, for Model Exchange (no input derivatives there).
+    DisturbanceRate,
+    /// `v_ref_rate`, one per machine: `v_ref`'s rate as a value.
+    SpeedReferenceRate,
 }
 
 #[derive(Debug, Clone, Copy)]
@@ -24,8 +29,12 @@ pub struct InputRow {
     pub description: &'static str,
 }
 
-/// Every input, in table order: torques (web order), disturbances, v_ref.
-pub static INPUTS: [InputRow; 3] = [
+/// Every input, in table order: torques (web order), disturbances, v_ref,
+/// then the rate inputs. A rate input adds to the Co-Simulation input
+/// derivative of its input (MODEL.md §4, §5 read "the rate"; see
+/// docs/contract-notes.md): Model Exchange has no input derivatives, so an
+/// importer ramping `v_ref` or moving a disturbance gives the rate here.
+pub static INPUTS: [InputRow; 5] = [
     InputRow {
         kind: InputKind::Torque,
         name: "tau",
@@ -44,6 +53,18 @@ pub static INPUTS: [InputRow; 3] = [
         unit: "m/s",
         description: "speed set-point (control_mode = 1) or prescribed speed (r2r_coupled = false)",
     },
+    InputRow {
+        kind: InputKind::DisturbanceRate,
+        name: "disturbance_rate",
+        unit: "m/s",
+        description: "rate of the disturbance, added to its input derivative (for Model Exchange, which has none)",
+    },
+    InputRow {
+        kind: InputKind::SpeedReferenceRate,
+        name: "v_ref_rate",
+        unit: "m/s2",
+        description: "rate of v_ref, added to its input derivative (for Model Exchange, which has none): the speed law's feed-forward and the prescribed acceleration",
+    },
 ];
 
 /// Current value of an input binding.
@@ -52,6 +73,8 @@ pub fn read_input(u: &InputValues, binding: Binding) -> Option<f64> {
         Binding::Input(InputKind::Torque, k) => u.tau.get(k).copied(),
         Binding::Input(InputKind::Disturbance, i) => u.disturbance.get(i).copied(),
         Binding::Input(InputKind::SpeedReference, _) => Some(u.v_ref),
+        Binding::Input(InputKind::DisturbanceRate, i) => u.disturbance_rate.get(i).copied(),
+        Binding::Input(InputKind::SpeedReferenceRate, _) => Some(u.v_ref_rate),
         _ => None,
     }
 }
@@ -62,6 +85,8 @@ pub fn input_slot(u: &mut InputValues, binding: Binding) -> Option<&mut f64> {
         Binding::Input(InputKind::Torque, k) => u.tau.get_mut(k),
         Binding::Input(InputKind::Disturbance, i) => u.disturbance.get_mut(i),
         Binding::Input(InputKind::SpeedReference, _) => Some(&mut u.v_ref),
+        Binding::Input(InputKind::DisturbanceRate, i) => u.disturbance_rate.get_mut(i),
+        Binding::Input(InputKind::SpeedReferenceRate, _) => Some(&mut u.v_ref_rate),
         _ => None,
     }
 }

@@ -94,6 +94,8 @@ pub fn model_structure(machine: &Machine, table: &VariableTable) -> Structure {
                 tau: shift(&u0.tau, 0),
                 disturbance: shift(&u0.disturbance, 100),
                 v_ref: perturbed(u0.v_ref, 200, 0.05 * point as f64, 1.0),
+                disturbance_rate: shift(&u0.disturbance_rate, 300),
+                v_ref_rate: perturbed(u0.v_ref_rate, 400, 0.05 * point as f64, 1.0),
             };
             let (nr, ns) = (u0.tau.len(), u0.disturbance.len());
             model
@@ -124,8 +126,7 @@ pub fn model_structure(machine: &Machine, table: &VariableTable) -> Structure {
     let Some((input_names, output_names)) = names else {
         return Structure::default();
     };
-    // Inputs of the Jacobian that are FMU inputs (idlers have no torque;
-    // the rates are not variables: they are 0 in Model Exchange).
+    // Inputs of the Jacobian that are FMU inputs (idlers have no torque).
     let input_vr: Vec<Option<u32>> = input_names
         .iter()
         .map(|n| {

@@ -129,10 +129,12 @@ impl VariableTable {
                     .filter(|(_, r)| r.kind.has_motor())
                     .map(|(k, r)| (format!("{}.{}", r.name, row.name), k))
                     .collect(),
-                InputKind::Disturbance => (0..machine.spans.len())
+                InputKind::Disturbance | InputKind::DisturbanceRate => (0..machine.spans.len())
                     .map(|i| (format!("{}.{}", Machine::span_name(i), row.name), i))
                     .collect(),
-                InputKind::SpeedReference => vec![(row.name.to_string(), 0)],
+                InputKind::SpeedReference | InputKind::SpeedReferenceRate => {
+                    vec![(row.name.to_string(), 0)]
+                }
             };
             for (name, at) in instances {
                 let binding = Binding::Input(row.kind, at);

@@ -8,8 +8,11 @@
 //! [`Jacobian::d`] ([`Model::input_names`]): every roll's motor torque
 //! `tau` (the columns of idlers, and all of them under `control_mode = 1`,
 //! are zero), every span's `disturbance`, `v_ref`, then the rates the
-//! right-hand side reads: `der(span[i].disturbance)` (the string's source
-//! rate) and `der(v_ref)` (computed torque, prescribed transport).
+//! right-hand side reads: `span[i].disturbance_rate` (the string's source
+//! rate) and `v_ref_rate` (computed torque, prescribed transport). These are
+//! the inputs of those names, which add to the inputs' derivatives of
+//! Co-Simulation: a column is also the derivative along that input
+//! derivative.
 //!
 //! The full Jacobian is compressed by column colouring (Curtis, Powell and
 //! Reid): columns that never touch the same row are seeded together in one
@@ -78,7 +81,8 @@ impl Model {
     }
 
     /// Names of the inputs as in FMU.md (`<roll>.tau`, `span[i].disturbance`,
-    /// `v_ref`), then their rates `der(...)` that the right-hand side reads.
+    /// `v_ref`), then the rate inputs the right-hand side reads
+    /// (`span[i].disturbance_rate`, `v_ref_rate`).
     pub fn input_names(&self) -> Vec<String> {
         let spans = (0..self.machine.spans.len()).map(Machine::span_name);
         let mut names: Vec<String> = self
@@ -89,8 +93,8 @@ impl Model {
             .collect();
         names.extend(spans.clone().map(|s| format!("{s}.disturbance")));
         names.push("v_ref".to_string());
-        names.extend(spans.map(|s| format!("der({s}.disturbance)")));
-        names.push("der(v_ref)".to_string());
+        names.extend(spans.map(|s| format!("{s}.disturbance_rate")));
+        names.push("v_ref_rate".to_string());
         names
     }
 
@@ -138,9 +142,9 @@ impl Model {
         } else if k == nr + ns {
             dir.inputs.v_ref = 1.0;
         } else if k < nr + 2 * ns + 1 {
-            dir.input_rates.disturbance[k - nr - ns - 1] = 1.0;
+            dir.inputs.disturbance_rate[k - nr - ns - 1] = 1.0;
         } else {
-            dir.input_rates.v_ref = 1.0;
+            dir.inputs.v_ref_rate = 1.0;
         }
     }
 

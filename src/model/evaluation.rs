@@ -14,7 +14,12 @@ use string::EndNodes;
 /// Value at `t` of input `value` moving in direction `du` (0 when `du` has
 /// no entry `k`, as for the `f64` evaluation).
 fn input<T: Scalar>(value: f64, du: &[f64], k: usize) -> T {
-    T::seeded(value, du.get(k).copied().unwrap_or(0.0))
+    T::seeded(value, direction(du, k))
+}
+
+/// Entry `k` of a direction (0 when absent, as for the `f64` evaluation).
+fn direction(du: &[f64], k: usize) -> f64 {
+    du.get(k).copied().unwrap_or(0.0)
 }
 
 /// Fills `sc` with everything but the string accelerations: rolls,
@@ -37,9 +42,14 @@ pub(super) fn evaluate<T: Scalar>(
     let web = &machine.web;
     let (h, rho_w, ea, m) = (web.h, web.rho, web.ea(), web.mass_per_length());
     let dt = t - inputs.t0;
+    // The rate of v_ref is its input derivative plus the input v_ref_rate
+    // (itself `value + rate*dt`): Model Exchange gives the rate that way.
     let (v_ref, v_ref_rate): (T, T) = (
         T::seeded(inputs.value.v_ref + inputs.rate.v_ref * dt, du.v_ref),
-        T::seeded(inputs.rate.v_ref, du_rate.v_ref),
+        T::seeded(
+            inputs.rate.v_ref + (inputs.value.v_ref_rate + inputs.rate.v_ref_rate * dt),
+            du_rate.v_ref + (du.v_ref_rate + du_rate.v_ref_rate * dt),
+        ),
     );
     let nr = machine.rolls.len();
     let ns = machine.spans.len();
@@ -168,6 +178,19 @@ pub(super) fn evaluate<T: Scalar>(
         let (dist, dist_rate) = ramp(&inputs.value.disturbance, &inputs.rate.disturbance, i, dt);
         w0 += input(dist, &du.disturbance, i);
         w0_rate += input(dist_rate, &du_rate.disturbance, i);
+        // The input disturbance_rate adds to the disturbance's rate, as
+        // v_ref_rate does to v_ref's (Model Exchange has no input derivatives).
+        let given = ramp(
+            &inputs.value.disturbance_rate,
+            &inputs.rate.disturbance_rate,
+            i,
+            dt,
+        )
+        .0;
+        w0_rate += T::seeded(
+            given,
+            direction(&du.disturbance_rate, i) + direction(&du_rate.disturbance_rate, i) * dt,
+        );
         let b = lay.strings[i];
         let dx = span.L / n as f64;
         // Upstream control displaces the contact point from its roll-borne

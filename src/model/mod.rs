@@ -42,6 +42,13 @@ pub struct InputValues {
     pub disturbance: Vec<f64>,
     /// Speed set-point / prescribed speed (m/s).
     pub v_ref: f64,
+    /// Rate of each span's disturbance given as a value (m/s), added to the
+    /// rate of `disturbance`: Model Exchange has no input derivatives, so an
+    /// importer feeding a moving disturbance gives its rate here.
+    pub disturbance_rate: Vec<f64>,
+    /// Rate of `v_ref` given as a value (m/s2), added to the rate of
+    /// `v_ref` (the speed law's feed-forward, MODEL.md §5).
+    pub v_ref_rate: f64,
 }
 
 impl InputValues {
@@ -50,7 +57,25 @@ impl InputValues {
             tau: vec![0.0; rolls],
             disturbance: vec![0.0; spans],
             v_ref: 0.0,
+            disturbance_rate: vec![0.0; spans],
+            v_ref_rate: 0.0,
         }
+    }
+
+    /// Whether the vectors fit a machine of `rolls` rolls and `spans` spans.
+    pub fn fits(&self, rolls: usize, spans: usize) -> bool {
+        self.tau.len() == rolls
+            && self.disturbance.len() == spans
+            && self.disturbance_rate.len() == spans
+    }
+
+    /// Every value, for finiteness checks.
+    pub fn all(&self) -> impl Iterator<Item = &f64> {
+        self.tau
+            .iter()
+            .chain(&self.disturbance)
+            .chain(&self.disturbance_rate)
+            .chain([&self.v_ref, &self.v_ref_rate])
     }
 }
 
@@ -276,6 +301,8 @@ static NO_INPUT_DIRECTION: InputValues = InputValues {
     tau: Vec::new(),
     disturbance: Vec::new(),
     v_ref: 0.0,
+    disturbance_rate: Vec::new(),
+    v_ref_rate: 0.0,
 };
 
 /// The model of one machine: parameters, state layout, current inputs and
@@ -490,18 +517,22 @@ impl Model {
     /// evaluation reads every input it needs and never a default.
     pub fn set_inputs(&mut self, ramp: InputRamp) -> Result<(), InputShapeError> {
         let (rolls, spans) = (self.machine.rolls.len(), self.machine.spans.len());
-        let fits = |u: &InputValues| u.tau.len() == rolls && u.disturbance.len() == spans;
-        if !(fits(&ramp.value) && fits(&ramp.rate)) {
+        if !(ramp.value.fits(rolls, spans) && ramp.rate.fits(rolls, spans)) {
             return Err(InputShapeError { rolls, spans });
         }
         self.inputs = ramp;
         Ok(())
     }
 
-    /// `v_ref` at time `t` and its rate.
+    /// `v_ref` at time `t` and its rate (the input derivative plus the
+    /// input `v_ref_rate`, as the speed law reads it).
     pub fn v_ref(&self, t: f64) -> (f64, f64) {
         let i = &self.inputs;
-        (i.value.v_ref + i.rate.v_ref * (t - i.t0), i.rate.v_ref)
+        let dt = t - i.t0;
+        (
+            i.value.v_ref + i.rate.v_ref * dt,
+            i.rate.v_ref + (i.value.v_ref_rate + i.rate.v_ref_rate * dt),
+        )
     }
 
     /// Surface speed of roll `k` at (t, y).

@@ -66,13 +66,16 @@ impl From<CodecError> for SnapshotError {
     }
 }
 
-/// Version 2: the method and the tolerances are part of the snapshot.
-pub const SNAPSHOT_VERSION: u64 = 2;
+/// Version 2: the method and the tolerances are part of the snapshot;
+/// version 3: the rate inputs (`disturbance_rate`, `v_ref_rate`).
+pub const SNAPSHOT_VERSION: u64 = 3;
 
 pub(crate) fn write_inputs(w: &mut Writer, v: &InputValues) {
     w.f64s(&v.tau);
     w.f64s(&v.disturbance);
     w.f64(v.v_ref);
+    w.f64s(&v.disturbance_rate);
+    w.f64(v.v_ref_rate);
 }
 
 pub(crate) fn read_inputs(r: &mut Reader) -> Result<InputValues, CodecError> {
@@ -80,6 +83,8 @@ pub(crate) fn read_inputs(r: &mut Reader) -> Result<InputValues, CodecError> {
         tau: r.f64s()?,
         disturbance: r.f64s()?,
         v_ref: r.f64()?,
+        disturbance_rate: r.f64s()?,
+        v_ref_rate: r.f64()?,
     })
 }
 

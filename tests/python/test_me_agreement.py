@@ -1,0 +1,199 @@
+"""Model Exchange against Co-Simulation on the same scenarios: the three
+golden scenarios (tests/data/golden) and a slack episode with recovery, the
+ME interface driven by the master of me_master.py (inputs set at every
+right-hand-side time, their rates through the rate inputs, every
+communication point an input event), integrated by fmpy's CVode at rtol
+1e-8 and by a fixed-step RK4 with events located by bisection; the CS
+reference is the FMU's own integrator at rtol 1e-10 on the golden protocol
+(inputs and their derivatives set at every communication point). Bounds:
+relative to each signal's largest magnitude, near what was measured."""
+
+import numpy as np
+import pytest
+
+import me_master
+import r2r
+
+GOLDEN = ["g1_one_span_ramp", "g2_uflex_torques", "g3_prescribed_wm"]
+CS_RTOL = 1e-10
+
+
+def golden_case(scenario):
+    """(preset of the CS run, ME FMU path, ME parameters, parameters, times,
+    input schedule, columns) of a golden scenario. g2 sets n = 20, which
+    fixes the state layout: its ME FMU is built with n = 20."""
+    spec, inputs, expected = r2r.load_golden(scenario)
+    name = spec["fmu"].removeprefix("r2r_").removesuffix(".fmu")
+    params = dict(spec["parameters"])
+    me_path, me_params = None, dict(params)
+    if "n" in params:
+        me_path = me_master.machine_fmu(name, f"{name}_n{params['n']}", {"n": params["n"]})
+        me_params.pop("n")
+    columns = [c for c in expected if c != "time" and not c.startswith("wickert_mote.")]
+    names = [c for c in inputs if c != "time" and not c.endswith(":rate")]
+    values = {n: inputs[n] for n in names}
+    rates = {n: inputs[f"{n}:rate"] for n in names if f"{n}:rate" in inputs}
+    return name, me_path, me_params, params, expected["time"], values, rates, columns
+
+
+def cs_run(name, params, times, values, rates, columns):
+    s = r2r.Slave(name)
+    try:
+        s.initialize(params=params, tolerance=CS_RTOL, inputs={n: v[0] for n, v in values.items()},
+                     rates={n: r[0] for n, r in rates.items()})
+        return r2r.run_table(s, times, values, rates, columns)
+    finally:
+        s.free()
+
+
+def schedule(values, rates):
+    def segment_at(k, t):
+        return me_master.Segment(t, {n: float(v[k]) for n, v in values.items()},
+                                 {n: float(r[k]) for n, r in rates.items()})
+    return segment_at
+
+
+def deviations(me, cs, columns):
+    """Every signal's largest deviation over its largest magnitude; Boolean
+    outputs (slack) as the number of samples that differ."""
+    return {c: (int(np.sum(me[:, i] != cs[:, i])) if c.endswith(".slack")
+                else r2r.max_rel_diff(me[:, i], cs[:, i]))
+            for i, c in enumerate(columns)}
+
+
+# Measured (CVode rtol 1e-8, 2 cores shared by other sessions), worst signal:
+# g1 6.7e-6 (span[1].E), g2 1.06e-5 (span[2].w_50; tensions 1.9e-6),
+# g3 4.7e-7 (span[1].E). The error is CVode's own at this tolerance: at
+# rtol 1e-10 the same runs give g1 7.0e-8 and g2 2.4e-7. g2's
+# displacements are the one signal above the issue's 1e-5: an undamped
+# string (web.d = 0) driven for 100 periods of its disturbance, where BDF's
+# phase error accumulates.
+CVODE_BOUNDS = {
+    "g1_one_span_ramp": {"": 1e-5},
+    "g2_uflex_torques": {"": 1e-5, ".w_50": 1.3e-5},
+    "g3_prescribed_wm": {"": 1e-6},
+}
+
+
+def bound_for(bounds, column):
+    field = "." + column.rsplit(".", 1)[1]
+    return bounds.get(field, bounds[""])
+
+
+@pytest.mark.parametrize("scenario", GOLDEN)
+def test_golden_scenario_through_cvode_on_me_matches_cs(scenario):
+    name, me_path, me_params, params, times, values, rates, columns = golden_case(scenario)
+    cs = cs_run(name, params, times, values, rates, columns)
+    master = me_master.Master(name, me_params, path=me_path)
+    me = master.run(times, schedule(values, rates), columns, solver="CVode", rtol=1e-8)
+    d = deviations(me, cs, columns)
+    print(scenario, "CVode: rhs", master.rhs_evaluations, {c: f"{x:.2e}" for c, x in d.items()})
+    bounds = CVODE_BOUNDS[scenario]
+    bad = {c: x for c, x in d.items() if x > (0 if c.endswith(".slack") else bound_for(bounds, c))}
+    assert not bad, bad
+
+
+# -- a slack episode --------------------------------------------------------------
+SLACK_STEP, SLACK_STOP, SLACK_RELEASE = 5e-4, 0.01, 0.005
+
+
+def slack_case():
+    """one_span, a moving string (b0 = 0.05 m/s), both torques 0 for 5 ms:
+    the unwinder pays web out and the rewinder runs back, so the span goes
+    slack within about a millisecond; then the holding torques plus 0.3 N.m
+    on the rewinder take the slack up (tests/exchange.rs runs the same on
+    the ME core)."""
+    times = np.arange(round(SLACK_STOP / SLACK_STEP) + 1) * SLACK_STEP
+    on = times >= SLACK_RELEASE - 1e-12
+    values = {"unwinder.tau": np.where(on, -4.5, 0.0), "rewinder.tau": np.where(on, 1.5, 0.0)}
+    columns = [n for n in r2r.real_outputs("one_span")] + ["span[1].slack"]
+    return {"span[1].b0": 0.05}, times, values, columns
+
+
+def cs_slack_onsets(params, times, values):
+    """The CS run's slack onsets, located by bisection to 1e-9 s: the step
+    in which the flag first rises is redone from its FMU state, in ten
+    sub-steps (so a short episode inside the interval is seen)."""
+    s = r2r.Slave("one_span")
+    onsets = []
+    try:
+        s.initialize(params=params, tolerance=CS_RTOL, inputs={n: v[0] for n, v in values.items()})
+        slack = False
+        for k in range(len(times) - 1):
+            if k > 0:
+                assert s.set({n: v[k] for n, v in values.items()}) == r2r.OK
+            before = s.get_state()
+            assert s.do_step(times[k + 1] - times[k], times[k]) in (r2r.OK, r2r.WARNING)
+            now = bool(s.get(["span[1].slack"])[0])
+            if now and not slack:
+                after = s.get_state()
+                lo, hi = 0.0, times[k + 1] - times[k]
+                while hi - lo > 1e-9:
+                    mid = 0.5 * (lo + hi)
+                    assert s.set_state(before) == r2r.OK
+                    seen = False
+                    for j in range(10):
+                        assert s.do_step(mid / 10, times[k] + j * mid / 10) in (r2r.OK, r2r.WARNING)
+                        seen |= bool(s.get(["span[1].slack"])[0])
+                    lo, hi = (lo, mid) if seen else (mid, hi)
+                onsets.append(times[k] + hi)
+                assert s.set_state(after) == r2r.OK
+                s.free_state(after)
+            s.free_state(before)
+            slack = now
+    finally:
+        s.free()
+    return onsets
+
+
+def me_slack_onsets(master):
+    """Times of the ME events after which span 1 is slack and was not."""
+    onsets, slack = [], False
+    for t, _, flags in master.events:
+        if flags[0] and not slack:
+            onsets.append(t)
+        slack = flags[0]
+    return onsets
+
+
+@pytest.fixture(scope="module")
+def slack_reference():
+    params, times, values, columns = slack_case()
+    cs = cs_run("one_span", params, times, values, {}, columns)
+    assert cs[:, columns.index("span[1].slack")].any() and not cs[-1, columns.index("span[1].slack")]
+    return cs, cs_slack_onsets(params, times, values)
+
+
+# The displacements held through the episode are where the CS reference
+# is not converged: the FMU's RK4(3) steps over the onset without locating
+# it, and the held w_25 moved by 7e-9 m (5e-5 of its magnitude) between CS
+# rtol 1e-10 and 1e-12 and again to 1e-13 (measured), while ME, which stops
+# at the onset, gave the same value at CVode rtol 1e-8 and 1e-10. So the
+# displacements and the energy are held to 1e-4 here; tests/exchange.rs
+# compares them with the CS core's Dormand-Prince (2.5e-8).
+SLACK_HELD = (".w_25", ".w_50", ".w_75", ".w_probe", ".w_50_rel")
+
+
+def check_slack_run(master, me, reference, columns, bound, what):
+    cs, cs_onsets = reference
+    d = deviations(me, cs, columns)
+    onsets = me_slack_onsets(master)
+    print(f"slack {what}: rhs", master.rhs_evaluations, {c: f"{x:.2e}" for c, x in d.items()},
+          "onsets CS", cs_onsets, "ME", onsets)
+    assert d["span[1].slack"] == 0
+    bad = {c: x for c, x in d.items() if not c.endswith(".slack")
+           and x > (1e-4 if c.endswith(SLACK_HELD) else bound)}
+    assert not bad, bad
+    assert len(onsets) == len(cs_onsets) == 1
+    assert abs(onsets[0] - cs_onsets[0]) < 1e-5, (onsets, cs_onsets)
+    return d, onsets[0] - cs_onsets[0]
+
+
+def test_slack_episode_through_cvode_on_me_matches_cs(slack_reference):
+    """Measured (rtol 1e-8): speeds 2.6e-6, tensions 1.5e-6, E 6.4e-6,
+    held displacements 8.6e-5 (the CS reference, above); slack onset
+    1.7e-10 s apart."""
+    params, times, values, columns = slack_case()
+    master = me_master.Master("one_span", params)
+    me = master.run(times, schedule(values, {}), columns, solver="CVode", rtol=1e-8)
+    check_slack_run(master, me, slack_reference, columns, 1e-5, "CVode")
