@@ -197,3 +197,36 @@ def test_slack_episode_through_cvode_on_me_matches_cs(slack_reference):
     master = me_master.Master("one_span", params)
     me = master.run(times, schedule(values, {}), columns, solver="CVode", rtol=1e-8)
     check_slack_run(master, me, slack_reference, columns, 1e-5, "CVode")
+
+
+# -- a fixed-step explicit solver of the tests on the ME interface ---------------
+def test_slack_episode_through_rk4_on_me_matches_cs(slack_reference):
+    """RK4 at 1e-6 s (tests/exchange.rs: at 5e-6 s the rolls after the
+    recovery were 3e-5 off), events by bisection on the indicators to
+    1e-12 s, so a defect in event handling is not hidden by CVode.
+    Measured: speeds 6.5e-6, tensions 5.3e-6, held displacements 8.1e-5
+    (the CS reference, above); slack onset 8.5e-10 s apart."""
+    params, times, values, columns = slack_case()
+    master = me_master.Master("one_span", params, instance_name="rk4")
+    me = master.run(times, schedule(values, {}), columns, solver="RK4", h_max=1e-6)
+    check_slack_run(master, me, slack_reference, columns, 1e-5, "RK4")
+
+
+# g1 (3 s) is left to tests/exchange.rs's RK4 on the ME core: at a step
+# this small it needs 2.4 million right-hand sides, 4 minutes through ctypes.
+# Measured: g2 5.9e-9 (span[4].w_50_rel), g3 3.3e-11 (span[1].w_50);
+# 400 000 and 208 000 right-hand sides, 100 s together on the shared machine.
+RK4_BOUNDS = {"g2_uflex_torques": 2e-8, "g3_prescribed_wm": 2e-10}
+
+
+@pytest.mark.parametrize("scenario", sorted(RK4_BOUNDS))
+def test_golden_scenario_through_rk4_on_me_matches_cs(scenario):
+    """RK4 at 1e-5 s on the ME interface, inputs and rates at every stage."""
+    name, me_path, me_params, params, times, values, rates, columns = golden_case(scenario)
+    cs = cs_run(name, params, times, values, rates, columns)
+    master = me_master.Master(name, me_params, path=me_path, instance_name="rk4")
+    me = master.run(times, schedule(values, rates), columns, solver="RK4", h_max=1e-5)
+    d = deviations(me, cs, columns)
+    print(scenario, "RK4: rhs", master.rhs_evaluations, {c: f"{x:.2e}" for c, x in d.items()})
+    bad = {c: x for c, x in d.items() if x > (0 if c.endswith(".slack") else RK4_BOUNDS[scenario])}
+    assert not bad, bad
