@@ -158,9 +158,35 @@ class Master:
         # Every event handled: (time, kind "state", "step" or "input", the
         # span[i].slack flags after it).
         self.events = []
+        self.log = []  # (status, message) of every message the FMU logged
         self.slack_flags = [v.name for v in self.md.modelVariables if v.name.endswith(".slack")]
         self.rhs_evaluations = 0
         self.strict_rates = True
+
+    def _callbacks(self):
+        """Callbacks of this instance, kept on it, with a logger that keeps
+        the FMU's messages in self.log. fmpy's logger proxy (which formats the
+        variadic message) keeps one logger per process, the last one given:
+        fmpy's default callbacks would then call the logger of an instance
+        freed before (r2r.Slave installs its own), so each master installs
+        its own before it runs."""
+        from ctypes import byref
+
+        from fmpy import calloc, free
+        from fmpy.fmi2 import (fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE,
+                               fmi2CallbackFunctions, fmi2CallbackLoggerTYPE)
+        from fmpy.logging import addLoggerProxy
+
+        def logger(env, instance, status, category, message):
+            self.log.append((int(status), message.decode("utf-8", "replace") if message else ""))
+
+        self._keep = (fmi2CallbackLoggerTYPE(logger), fmi2CallbackAllocateMemoryTYPE(calloc),
+                      fmi2CallbackFreeMemoryTYPE(free))
+        callbacks = fmi2CallbackFunctions()
+        callbacks.logger, callbacks.allocateMemory, callbacks.freeMemory = self._keep
+        addLoggerProxy(byref(callbacks))
+        self._keep += (callbacks,)
+        return callbacks
 
     # -- variables ---------------------------------------------------------------
     def set(self, values: dict):
@@ -224,11 +250,12 @@ class Master:
 
     def run(self, times, segment_at, outputs, solver="CVode", rtol=1e-8, h_max=None):
         """Outputs at `times` (a communication grid from times[0]); the inputs
-        over [times[k], times[k+1]) are `segment_at(k, times[k])` (a Segment).
+        over [times[k], times[k+1]) are `segment_at(k, times[k])` (a Segment;
+        returning the segment already applied continues it without an event).
         Returns the rows and the events. `solver` is "CVode" (fmpy's, BDF
         with atol = rtol*nominal, as simulate_fmu makes it) or "RK4"."""
         fmu = self.fmu
-        fmu.instantiate(loggingOn=True)
+        fmu.instantiate(callbacks=self._callbacks(), loggingOn=True)
         fmu.setupExperiment(tolerance=rtol, startTime=times[0])
         self.set(self.params)
         fmu.enterInitializationMode()
@@ -259,9 +286,10 @@ class Master:
         t = times[0]
         terminated = False
         for k in range(len(times) - 1):
-            if k > 0:
+            segment = segment_at(k, times[k]) if k > 0 else self.segment
+            if segment is not self.segment:
                 # An input event: the new segment from t_k on.
-                self.segment = segment_at(k, times[k])
+                self.segment = segment
                 self.set_time(t)
                 terminated = self._event(t, "input")
                 integrator.reset(t)

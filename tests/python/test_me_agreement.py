@@ -186,6 +186,9 @@ def check_slack_run(master, me, reference, columns, bound, what):
     assert not bad, bad
     assert len(onsets) == len(cs_onsets) == 1
     assert abs(onsets[0] - cs_onsets[0]) < 1e-5, (onsets, cs_onsets)
+    # The episode is logged once, as a warning, as in CS.
+    slack_logs = [m for status, m in master.log if "went slack" in m]
+    assert len(slack_logs) == 1 and any(st == r2r.WARNING for st, m in master.log if "went slack" in m), master.log
     return d, onsets[0] - cs_onsets[0]
 
 

@@ -55,7 +55,11 @@ def test_me_through_cvode_against_a_tight_cs_reference():
     CS at rtol 1e-11. Measured: ME tensions 2.5e-6, roll speeds 1.6e-4
     (CS: 4.6e-8 and 3.1e-6): CVode at the same tolerance is looser than the
     FMU's own integrator (fmpy sets atol = rtol * nominal, the FMU's own
-    tolerance scales, as CS does), so the bounds are per kind."""
+    tolerance scales, as CS does), so the bounds are per kind. The roll
+    speeds are the loosest because the line is at rest (v0 = 0): they move
+    by 1e-4 rad/s against a nominal of 0.23 rad/s, so their error is held by
+    the absolute tolerance alone (at rtol 1e-10 they are at 2.6e-6). The
+    golden scenarios, at speed, agree to 1e-5: test_me_agreement.py."""
     name = "one_span"
     t_init = float(r2r.variables(name)["T_init"].start)
     sv = {"T_init": 1.02 * t_init, "span[1].a0": 1e-3}
