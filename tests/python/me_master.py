@@ -73,22 +73,23 @@ class RK4:
         self.h_max, self.t_tol = h_max, t_tol
         self.cx = (ctypes.c_double * nx)()
         self.cz = (ctypes.c_double * max(nz, 1))()
-        self.rhs_evaluations = 0
+        # numpy views of the ctypes buffers: copies without a Python loop.
+        self.vx = np.ctypeslib.as_array(self.cx)
+        self.vz = np.ctypeslib.as_array(self.cz)[:nz]
 
     def _f(self, t, x):
         self.set_time(t)
-        self.cx[:] = x
+        self.vx[:] = x
         self.set_x(self.cx, self.nx)
         self.get_dx(self.cx, self.nx)
-        self.rhs_evaluations += 1
-        return np.array(self.cx[:])
+        return self.vx.copy()
 
     def _z(self, t, x):
         self.set_time(t)
-        self.cx[:] = x
+        self.vx[:] = x
         self.set_x(self.cx, self.nx)
         self.get_z(self.cz, self.nz)
-        return np.array(self.cz[: self.nz])
+        return self.vz.copy()
 
     def _rk4(self, t, x, h):
         k1 = self._f(t, x)
@@ -101,7 +102,7 @@ class RK4:
         """Integrates from t to t_next or to the first located event; leaves
         the FMU at the end state. Returns (state_event, roots, time)."""
         self.get_x(self.cx, self.nx)
-        x = np.array(self.cx[:])
+        x = self.vx.copy()
         subs = max(1.0, np.ceil((t_next - t) / self.h_max - 1e-9))
         h = (t_next - t) / subs
         z0 = self._z(t, x)
@@ -132,7 +133,7 @@ class RK4:
 
     def _leave(self, t, x):
         self.set_time(t)
-        self.cx[:] = x
+        self.vx[:] = x
         self.set_x(self.cx, self.nx)
 
     def reset(self, time):
@@ -210,17 +211,37 @@ class Master:
             out[bools] = self.fmu.getBoolean([self.vr[names[i]] for i in bools])
         return out
 
+    def _inputs_of(self, segment):
+        """(value references, values at t0, rates) of a segment's inputs and
+        of the rate inputs carrying their rates, as arrays, once per segment."""
+        if getattr(self, "_plan", (None,))[0] is not segment:
+            names = list(segment.values)
+            base = [segment.values[n] for n in names]
+            rates = [segment.rates.get(n, 0.0) for n in names]
+            for n, rate in segment.rates.items():
+                r = rate_input(n)
+                if r is None:
+                    continue
+                if r in self.vr:
+                    names.append(r)
+                    base.append(rate)
+                    rates.append(0.0)
+                elif self.strict_rates and rate != 0.0:
+                    raise KeyError(f"{n} has rate {rate} but the FMU has no input {r}")
+            assert all(self.types[n] == "Real" for n in names), names
+            vrs = (ctypes.c_uint * len(names))(*[self.vr[n] for n in names])
+            buffer = (ctypes.c_double * len(names))()
+            self._plan = (segment, vrs, buffer, np.ctypeslib.as_array(buffer) if names else None,
+                          np.array(base), np.array(rates))
+        return self._plan
+
     def _apply_inputs(self, t: float):
-        values = self.segment.at(t)
-        for n, rate in self.segment.rates.items():
-            r = rate_input(n)
-            if r is None:
-                continue
-            if r in self.vr:
-                values[r] = rate
-            elif self.strict_rates and rate != 0.0:
-                raise KeyError(f"{n} has rate {rate} but the FMU has no input {r}")
-        self.set(values)
+        """The segment's inputs at t: value + rate*(t - t0), as Segment.at."""
+        _, vrs, buffer, view, base, rates = self._inputs_of(self.segment)
+        if view is None:
+            return
+        view[:] = base + rates * (t - self.segment.t0)
+        self.fmu.fmi2SetReal(self.fmu.component, vrs, len(vrs), buffer)
 
     def set_time(self, t: float):
         self.fmu.setTime(t)

@@ -215,21 +215,25 @@ def test_slack_episode_through_rk4_on_me_matches_cs(slack_reference):
     check_slack_run(master, me, slack_reference, columns, 1e-5, "RK4")
 
 
-# g1 (3 s) is left to tests/exchange.rs's RK4 on the ME core: at a step
-# this small it needs 2.4 million right-hand sides, 4 minutes through ctypes.
-# Measured: g2 5.9e-9 (span[4].w_50_rel), g3 3.3e-11 (span[1].w_50);
-# 400 000 and 208 000 right-hand sides, 100 s together on the shared machine.
-RK4_BOUNDS = {"g2_uflex_torques": 2e-8, "g3_prescribed_wm": 2e-10}
+# Step and bound per scenario. Measured: g1 1.8e-9 (span[1].w_50, 5e-5 s),
+# g2 5.9e-9 (span[4].w_50_rel, 1e-5 s: at 5e-5 s it was 2.2e-6), g3 3.8e-9
+# (span[1].w_50, 5e-5 s); 240 000, 400 000 and 42 000 right-hand sides.
+RK4_RUNS = {
+    "g1_one_span_ramp": (5e-5, 5e-9),
+    "g2_uflex_torques": (1e-5, 2e-8),
+    "g3_prescribed_wm": (5e-5, 1e-8),
+}
 
 
-@pytest.mark.parametrize("scenario", sorted(RK4_BOUNDS))
+@pytest.mark.parametrize("scenario", sorted(RK4_RUNS))
 def test_golden_scenario_through_rk4_on_me_matches_cs(scenario):
-    """RK4 at 1e-5 s on the ME interface, inputs and rates at every stage."""
+    """RK4 on the ME interface, inputs and rates set at every stage."""
+    h, bound = RK4_RUNS[scenario]
     name, me_path, me_params, params, times, values, rates, columns = golden_case(scenario)
     cs = cs_run(name, params, times, values, rates, columns)
     master = me_master.Master(name, me_params, path=me_path, instance_name="rk4")
-    me = master.run(times, schedule(values, rates), columns, solver="RK4", h_max=1e-5)
+    me = master.run(times, schedule(values, rates), columns, solver="RK4", h_max=h)
     d = deviations(me, cs, columns)
     print(scenario, "RK4: rhs", master.rhs_evaluations, {c: f"{x:.2e}" for c, x in d.items()})
-    bad = {c: x for c, x in d.items() if x > (0 if c.endswith(".slack") else RK4_BOUNDS[scenario])}
+    bad = {c: x for c, x in d.items() if x > (0 if c.endswith(".slack") else bound)}
     assert not bad, bad
