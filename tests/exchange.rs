@@ -549,3 +549,52 @@ fn end_of_web_terminates_where_cs_does() {
     assert!(ex.update_discrete_states().expect("event").end.is_some());
     assert!(ex.update_discrete_states().is_err());
 }
+
+/// The rate inputs act as the CS input derivatives do (MODEL.md §4-§6 as
+/// docs/contract-notes.md reads them): at the ramp's origin the right-hand
+/// side with `v_ref_rate = a` and `disturbance_rate = b` equals, bit for
+/// bit, the one with the input derivatives `a` and `b`, under the speed law
+/// and under prescribed transport; and the rates matter.
+#[test]
+fn rate_inputs_equal_the_input_derivatives() {
+    use r2r_web::model::{start_inputs, InputRamp, Model};
+    for coupled in [true, false] {
+        let mut machine = Machine::preset("two_span").expect("preset");
+        machine.parameters.control_mode = ControlMode::SpeedRegulation;
+        machine.parameters.r2r_coupled = coupled;
+        machine.spans[1].b0 = 0.05;
+        let mut model = Model::new(machine.clone()).expect("valid machine");
+        let mut y = vec![0.0; model.state_len()];
+        model.initial_state(&mut y);
+        for (j, v) in y.iter_mut().enumerate() {
+            *v += 1e-4 * ((j as f64) * 0.3).cos();
+        }
+        let mut value = start_inputs(&machine);
+        value.v_ref = 0.7;
+        value.disturbance[1] = 1e-4;
+        let (t0, a, b) = (0.3, 0.5, 0.02);
+        let mut rate = zeros(&machine);
+        rate.v_ref = a;
+        rate.disturbance[1] = b;
+        let rhs = |model: &mut Model, value: &InputValues, rate: &InputValues| {
+            model
+                .set_inputs(InputRamp {
+                    t0,
+                    value: value.clone(),
+                    rate: rate.clone(),
+                })
+                .expect("inputs of this machine");
+            let mut dy = vec![0.0; y.len()];
+            model.rhs(t0, &y, &mut dy);
+            dy.iter().map(|x| x.to_bits()).collect::<Vec<_>>()
+        };
+        let by_derivatives = rhs(&mut model, &value, &rate);
+        let mut given = value.clone();
+        given.v_ref_rate = a;
+        given.disturbance_rate[1] = b;
+        let by_inputs = rhs(&mut model, &given, &zeros(&machine));
+        assert_eq!(by_inputs, by_derivatives, "r2r_coupled = {coupled}");
+        let held = rhs(&mut model, &value, &zeros(&machine));
+        assert_ne!(held, by_inputs, "the rates change the right-hand side");
+    }
+}

@@ -237,3 +237,51 @@ def test_golden_scenario_through_rk4_on_me_matches_cs(scenario):
     print(scenario, "RK4: rhs", master.rhs_evaluations, {c: f"{x:.2e}" for c, x in d.items()})
     bad = {c: x for c, x in d.items() if x > (0 if c.endswith(".slack") else bound)}
     assert not bad, bad
+
+
+def test_directional_derivatives_along_the_rate_inputs():
+    """fmi2GetDirectionalDerivative of the state derivatives and outputs
+    along v_ref_rate and span[1].disturbance_rate (speed law, a moving
+    string) against a central difference of fmi2GetDerivatives/fmi2GetReal:
+    both enter linearly, so the difference is exact but for rounding."""
+    import ctypes
+
+    from fmpy import extract, read_model_description
+    from fmpy.fmi2 import FMU2Model
+
+    path = str(r2r.fmu_path("one_span"))
+    md = read_model_description(path)
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    fmu = FMU2Model(guid=md.guid, unzipDirectory=extract(path),
+                    modelIdentifier=md.modelExchange.modelIdentifier, instanceName="dd-rates")
+    fmu.instantiate()
+    fmu.setupExperiment(startTime=0.0)
+    fmu.setInteger([vr["control_mode"]], [1])
+    fmu.setReal([vr["span[1].b0"]], [0.05])
+    fmu.enterInitializationMode()
+    fmu.setReal([vr["v_ref"], vr["v_ref_rate"]], [0.3, 0.2])
+    fmu.exitInitializationMode()
+    fmu.newDiscreteStates()
+    fmu.enterContinuousTimeMode()
+    nx = len(md.derivatives)
+    dx = (ctypes.c_double * nx)()
+    ders = [d.variable.valueReference for d in md.derivatives]
+    outs = [vr[n] for n in r2r.real_outputs("one_span")]
+
+    def f(name, u):
+        fmu.setReal([vr[name]], [u])
+        fmu.getDerivatives(dx, nx)
+        return np.concatenate([np.array(dx[:]), np.array(fmu.getReal(outs))])
+
+    for name in ("v_ref_rate", "span[1].disturbance_rate"):
+        u0 = fmu.getReal([vr[name]])[0]
+        exact = np.concatenate([np.array(fmu.getDirectionalDerivative(ders, [vr[name]], [1.0])),
+                                np.array(fmu.getDirectionalDerivative(outs, [vr[name]], [1.0]))])
+        fd = (f(name, u0 + 0.5) - f(name, u0 - 0.5)) / 1.0
+        f(name, u0)
+        assert np.max(np.abs(exact)) > 0.0, name
+        err = np.max(np.abs(exact - fd)) / np.max(np.abs(exact))
+        print("directional vs FD", name, err)
+        assert err < 1e-12, (name, err)  # measured 7e-16 and 3e-14
+    fmu.terminate()
+    fmu.freeInstance()
