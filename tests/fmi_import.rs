@@ -355,13 +355,14 @@ fn fmi_crate_me_import_of_one_span_equals_fmpy() {
     let mut state_events = 0;
     let mut t = 0.0;
     for k in 0..n {
-        if k > 0 {
-            // An input event: the torques of the new step from t_k on.
-            run.tau = if times[k] >= ME_RELEASE - 1e-12 {
-                [-4.5, 1.5]
-            } else {
-                [0.0, 0.0]
-            };
+        let tau = if times[k] >= ME_RELEASE - 1e-12 {
+            [-4.5, 1.5]
+        } else {
+            [0.0, 0.0]
+        };
+        if tau != run.tau {
+            // An input event (where the torques change, as me_master does).
+            run.tau = tau;
             run.set_time(t);
             assert!(!run.event(), "terminated at t = {t}");
         }

@@ -16,8 +16,11 @@ is `value_k + rate_k*(t - t_k)` until the next point. ME has no input
 derivatives, so the rates the model itself needs (the speed law's dv_ref/dt,
 the disturbance's rate at the string's end) are given through the rate
 inputs `v_ref_rate` and `span[i].disturbance_rate` (docs/model-exchange.md).
-Every communication point is an input event: the master enters event mode,
-sets the new segment and restarts the integrator there, as a CS step does.
+A communication point where the inputs jump or change their rate is an
+input event: the master enters event mode, sets the new segment and
+restarts the integrator there, as a CS step does; where the new segment
+only continues the current one (a held input, a ramp), the integrator goes
+on.
 """
 
 from __future__ import annotations
@@ -54,6 +57,17 @@ class Segment:
     def at(self, t: float) -> dict:
         dt = t - self.t0
         return {n: v + self.rates.get(n, 0.0) * dt for n, v in self.values.items()}
+
+
+def continues(current: Segment, new: Segment) -> bool:
+    """Whether `new` is `current` continued (same inputs, same rates, the
+    values where `current` has arrived, to rounding): then no input event is
+    needed, and a multistep integrator keeps its history (a restart at every
+    communication point doubled CVode's error on g3, measured)."""
+    if current is None or set(new.values) != set(current.values) or new.rates != current.rates:
+        return False
+    here = current.at(new.t0)
+    return all(abs(here[n] - v) <= 1e-12 * max(1.0, abs(v)) for n, v in new.values.items())
 
 
 class RK4:
@@ -308,7 +322,7 @@ class Master:
         terminated = False
         for k in range(len(times) - 1):
             segment = segment_at(k, times[k]) if k > 0 else self.segment
-            if segment is not self.segment:
+            if segment is not self.segment and not continues(self.segment, segment):
                 # An input event: the new segment from t_k on.
                 self.segment = segment
                 self.set_time(t)

@@ -61,17 +61,19 @@ def deviations(me, cs, columns):
             for i, c in enumerate(columns)}
 
 
-# Measured (CVode rtol 1e-8, 2 cores shared by other sessions), worst signal:
-# g1 6.7e-6 (span[1].E), g2 1.06e-5 (span[2].w_50; tensions 1.9e-6),
-# g3 4.7e-7 (span[1].E). The error is CVode's own at this tolerance: at
-# rtol 1e-10 the same runs give g1 7.0e-8 and g2 2.4e-7. g2's
-# displacements are the one signal above the issue's 1e-5: an undamped
-# string (web.d = 0) driven for 100 periods of its disturbance, where BDF's
-# phase error accumulates.
+# Measured (CVode rtol 1e-8), worst signal: g1 3.0e-7 (span[1].w_50),
+# g2 1.06e-5 (span[2].w_50; tensions 1.9e-6), g3 9.3e-8 (span[1].w_50).
+# The error is CVode's own at this tolerance (g2 at rtol 1e-10: 2.4e-7),
+# and most of it comes from its restarts: g2's disturbance jumps at every
+# communication point (the golden schedule ramps each step from the sine's
+# value with its rate), so CVode restarts at order 1 a hundred times; g1's
+# ramp continues from step to step, so it runs through (restarting at every
+# point, as it did before me_master.continues, gave g1 6.7e-6 and g3
+# 4.7e-7). g2's displacements are the one signal above the issue's 1e-5.
 CVODE_BOUNDS = {
-    "g1_one_span_ramp": {"": 1e-5},
+    "g1_one_span_ramp": {"": 1e-6},
     "g2_uflex_torques": {"": 1e-5, ".w_50": 1.3e-5},
-    "g3_prescribed_wm": {"": 1e-6},
+    "g3_prescribed_wm": {"": 3e-7},
 }
 
 
@@ -193,9 +195,9 @@ def check_slack_run(master, me, reference, columns, bound, what):
 
 
 def test_slack_episode_through_cvode_on_me_matches_cs(slack_reference):
-    """Measured (rtol 1e-8): speeds 2.6e-6, tensions 1.5e-6, E 6.4e-6,
+    """Measured (rtol 1e-8): speeds 3.3e-6, tensions 9.2e-7, E 6.5e-6,
     held displacements 8.6e-5 (the CS reference, above); slack onset
-    1.7e-10 s apart."""
+    within 2e-10 s."""
     params, times, values, columns = slack_case()
     master = me_master.Master("one_span", params)
     me = master.run(times, schedule(values, {}), columns, solver="CVode", rtol=1e-8)
