@@ -289,7 +289,8 @@ fn tension_loops_hold_every_controlled_span() {
     );
     assert!(run.notices.is_empty(), "{:?}", run.notices);
     for (s, w) in &run.worst {
-        // Asked: within 2 %. Measured: 4.3e-4.
+        // Asked: within 2 %. Measured: 4.0e-4 (default T_acc = 10 ms;
+        // 4.3e-4 unfiltered).
         assert!(*w < 2e-3, "span[{}]: {w}", s + 1);
     }
     // The other way round: the rewinder is the master, the unwinder holds span 1.
@@ -306,7 +307,8 @@ fn tension_loops_hold_every_controlled_span() {
     );
     assert!(run.notices.is_empty(), "{:?}", run.notices);
     for (s, w) in &run.worst {
-        // Measured: 4.8e-3 (the heavy unwinder follows the master's speed errors).
+        // Measured: 6.2e-3 (the heavy unwinder follows the master's speed
+        // errors; 4.8e-3 with T_acc = 0).
         assert!(*w < 1e-2, "span[{}]: {w}", s + 1);
     }
 }
@@ -335,7 +337,7 @@ fn tension_loops_track_a_taper() {
             run.t_set_last
         );
         for (s, w) in &run.worst {
-            // Asked: within 2 %. Measured: 4.3e-4 (linear), 4.2e-4 (hyperbolic).
+            // Asked: within 2 %. Measured: 5.3e-4 (linear), 4.2e-4 (hyperbolic).
             assert!(*w < 2e-3, "{mode:?}, span[{}]: {w}", s + 1);
         }
     }

@@ -517,3 +517,56 @@ fn integer_modes_map_both_ways_and_name_bad_values() {
     );
     assert_eq!(TaperMode::from_integer(-1).unwrap_err().field, "taper.mode");
 }
+
+/// The inertia compensation's acceleration filter against its closed form:
+/// a step of `v_ref_rate` to `u` at t = 0 gives `a(t) = u*(1 - exp(-t/T_acc))`
+/// at every communication point, for any step (the lag is solved exactly),
+/// seen in the rewinder's torque `R*T + J*a/R` (line at rest at the
+/// set-points, so the PI terms stay 0).
+#[test]
+fn the_acceleration_filter_is_the_exact_first_order_lag() {
+    let machine = uflex();
+    let params = TensionPiParameters::for_machine(&machine).expect("default tuning");
+    assert!(params.T_acc > 0.0, "the default filters");
+    let (u, t_acc) = (0.5, params.T_acc);
+    for h in [1e-3, 3.7e-3, 0.05] {
+        let mut pi = TensionPi::new(machine.clone(), params.clone(), 0.0).unwrap();
+        let mut inputs = pi.snapshot().inputs;
+        assert_eq!(inputs.rolls[1].omega, 0.0, "at rest: no winding term");
+        let (r, j) = (inputs.rolls[1].R, inputs.rolls[1].J);
+        let hold = r * params.T_ref[3];
+        inputs.v_ref_rate = u;
+        pi.set_inputs(&inputs).unwrap();
+        let mut worst: f64 = 0.0;
+        for n in 0..40 {
+            let t = n as f64 * h;
+            let a = (pi.outputs().tau[1] - hold) * r / j;
+            let theory = -u * (-t / t_acc).exp_m1();
+            worst = worst.max((a - theory).abs());
+            pi.step(t, h).unwrap();
+        }
+        // Measured 1e-16 (round-off).
+        assert!(worst < 1e-12, "h = {h}: {worst}");
+    }
+    // T_acc = 0: the rate acts at once; settled at the start, also.
+    let mut off = params.clone();
+    off.T_acc = 0.0;
+    for (p, settle) in [(off, false), (params.clone(), true)] {
+        let mut pi = TensionPi::new(machine.clone(), p, 0.0).unwrap();
+        let mut inputs = pi.snapshot().inputs;
+        let (r, j) = (inputs.rolls[1].R, inputs.rolls[1].J);
+        inputs.v_ref_rate = u;
+        pi.set_inputs(&inputs).unwrap();
+        if settle {
+            pi.settle_acceleration_filter();
+        }
+        let a = (pi.outputs().tau[1] - r * params.T_ref[3]) * r / j;
+        assert!((a - u).abs() < 1e-12, "settle {settle}: {a}");
+    }
+    let mut bad = params;
+    bad.T_acc = -1e-3;
+    let Err(BlockError::Invalid(errs)) = TensionPi::new(machine, bad, 0.0) else {
+        panic!("accepted")
+    };
+    assert!(errs.iter().any(|e| e.field == "T_acc"), "{errs:?}");
+}

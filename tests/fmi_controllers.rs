@@ -36,7 +36,7 @@ fn v_ref(t: f64) -> (f64, f64) {
     }
 }
 
-/// Measured (h = 1 ms, 3 s): span[4] within 0.083 % of 30 N on the ramp
+/// Measured (h = 1 ms, 3 s): span[4] within 0.019 % of 30 N on the ramp
 /// (0.5 s <= t < 2 s), as through fmpy (tests/python/test_closed_loop.py).
 #[test]
 fn the_c_abi_master_holds_span_4_on_the_uflex_ramp() {

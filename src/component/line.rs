@@ -274,10 +274,18 @@ impl HasInputs for TensionPiData {
 impl Hosted for TensionPiData {
     fn apply(&mut self, restart: Option<f64>) -> Result<(), BlockError> {
         match restart {
-            Some(t0) => self.block = TensionPi::new(self.machine.clone(), self.params.clone(), t0)?,
-            None => self.block.set_parameters(self.params.clone())?,
+            Some(t0) => {
+                let mut block = TensionPi::new(self.machine.clone(), self.params.clone(), t0)?;
+                block.set_inputs(&self.inputs)?;
+                block.settle_acceleration_filter();
+                self.block = block;
+                Ok(())
+            }
+            None => {
+                self.block.set_parameters(self.params.clone())?;
+                self.block.set_inputs(&self.inputs)
+            }
         }
-        self.block.set_inputs(&self.inputs)
     }
     fn step(&mut self, t: f64, h: f64) -> Result<Vec<LimitNotice>, BlockError> {
         self.block.step(t, h)
@@ -440,6 +448,15 @@ pub fn tension_pi_table(machine: &Machine) -> Result<Table<TensionPiData>, Block
         0,
         |d: &Tp, _| Value::Boolean(d.params.inertia_compensation),
         Some(|d: &mut Tp, _, v| d.params.inertia_compensation = matches!(v, Value::Boolean(true))),
+    ));
+    rows.push(loop_real(
+        "T_acc".into(),
+        "s",
+        above(0.0, false),
+        "time constant of the first-order filter on the compensated acceleration v_ref_rate (0: none)",
+        0,
+        |d, _| Value::Real(d.params.T_acc),
+        |d, _, v| d.params.T_acc = real(v),
     ));
     rows.push(row(
         "taper.mode".into(),

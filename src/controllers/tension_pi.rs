@@ -19,7 +19,16 @@
 //! `T_up*`, `T_down*` are the set-points of the spans arriving at and
 //! leaving the roll (0 where there is none), `T_set` of the controlled one.
 //! The static torque balance of MODEL.md §2 is then met at the set-points,
-//! and the PI corrects friction, inertia and model errors. A tension loop's
+//! and the PI corrects friction, inertia and model errors.
+//!
+//! **Acceleration filter**: the `dv_ref/dt` of the inertia compensation
+//! passes a first-order lag `T_acc*da/dt = dv_ref/dt - a` (drive packages
+//! call it the acceleration-feed-forward filter), because a reference whose
+//! rate steps (the benchmark's linear ramp at its end) would otherwise step
+//! every torque by `J*dv/R` at once and ring the line's axial modes
+//! (docs/coupling.md, "Ramp end"). With the rate held over a step the lag
+//! is solved exactly, `a += (dv_ref/dt - a)*(1 - exp(-h/T_acc))`; `T_acc =
+//! 0` passes the rate through unfiltered. A tension loop's
 //! PI output is a tension (N) turned into torque by `g = +R` when the roll
 //! pulls its upstream span (raising torque raises tension) and `g = -R`
 //! when it brakes its downstream span; so `Kp_T` is dimensionless and
@@ -171,7 +180,14 @@ pub struct TensionPiParameters {
     pub taper: Taper,
     /// Adds `J*d(omega_ref)/dt` to every loop.
     pub inertia_compensation: bool,
+    /// Time constant of the first-order filter on the compensated
+    /// acceleration `dv_ref/dt` (s); 0: no filter (module docs).
+    pub T_acc: f64,
 }
+
+/// Default of [`TensionPiParameters::T_acc`] (s), tuned on the uflex
+/// benchmark ramp through the FMUs (docs/coupling.md, "Ramp end").
+pub const DEFAULT_T_ACC: f64 = 0.01;
 
 /// Speed-loop bandwidth of the default tuning (rad/s).
 pub const DEFAULT_SPEED_BANDWIDTH: f64 = 20.0;
@@ -183,7 +199,8 @@ impl TensionPiParameters {
     /// `wb` = [`DEFAULT_SPEED_BANDWIDTH`] on the whole line's mass (a master
     /// accelerates every roll: `M = sum_k J_k(R0_k)/R0_k^2`):
     /// `Kp_v = wb*R0*M`, `Ki_v = Kp_v*wb/4`; tension PI `Kp_T = 0.05`,
-    /// `Ki_T = 5/s`; `Tt = Kp/Ki`; torque limits +-10 N.m. No taper; its
+    /// `Ki_T = 5/s`; `Tt = Kp/Ki`; torque limits +-10 N.m; acceleration
+    /// filter `T_acc` = [`DEFAULT_T_ACC`]. No taper; its
     /// parameters default to the rewinder's core and the radius at which it
     /// holds the unwinder's web.
     pub fn for_machine(machine: &Machine) -> Result<TensionPiParameters, BlockError> {
@@ -241,6 +258,7 @@ impl TensionPiParameters {
                 R_max: r_max.max(2.0 * r_core),
             },
             inertia_compensation: true,
+            T_acc: DEFAULT_T_ACC,
         })
     }
 
@@ -350,6 +368,12 @@ impl TensionPiParameters {
                 "no motor roll is in speed control (mode 0): the line speed would be undetermined",
             ));
         }
+        if !(self.T_acc.is_finite() && self.T_acc >= 0.0) {
+            errs.push(field_error(
+                "T_acc",
+                format!("must be finite and >= 0 (got {})", self.T_acc),
+            ));
+        }
         let t = &self.taper;
         if !(t.k.is_finite() && (0.0..=1.0).contains(&t.k)) {
             errs.push(field_error(
@@ -416,6 +440,8 @@ pub struct TensionPiState {
     pub integral: Vec<f64>,
     /// Inside a torque-limit episode, per motor roll.
     pub limited: Vec<bool>,
+    /// The filtered acceleration `a` of the inertia compensation (m/s2).
+    pub acceleration: f64,
 }
 
 #[derive(Debug, Clone)]
@@ -459,6 +485,7 @@ impl TensionPi {
                 inputs,
                 integral: vec![0.0; n],
                 limited: vec![false; n],
+                acceleration: 0.0,
             },
         })
     }
@@ -492,6 +519,21 @@ impl TensionPi {
         Ok(())
     }
 
+    /// Starts the acceleration filter in steady state at the current
+    /// `v_ref_rate`, as at the start of a run (the integrators start at 0).
+    pub fn settle_acceleration_filter(&mut self) {
+        self.state.acceleration = self.state.inputs.v_ref_rate;
+    }
+
+    /// The acceleration the inertia compensation uses (module docs).
+    fn compensated_acceleration(&self) -> f64 {
+        if self.params.T_acc > 0.0 {
+            self.state.acceleration
+        } else {
+            self.state.inputs.v_ref_rate
+        }
+    }
+
     /// Set-points in effect: `T_ref`, tapered on the last span by the
     /// rewinder's measured radius.
     fn set_points(&self) -> Vec<f64> {
@@ -514,6 +556,7 @@ impl TensionPi {
         let m = &self.machine;
         let ns = m.spans.len();
         let u = &self.state.inputs;
+        let accel = self.compensated_acceleration();
         self.motors
             .iter()
             .enumerate()
@@ -526,7 +569,7 @@ impl TensionPi {
                 let mut base = r * (t_up - t_down);
                 if self.params.inertia_compensation {
                     let dr = roll::radius_rate(&m.rolls[k], m.web.h, meas.omega);
-                    base += meas.J * (u.v_ref_rate / r - u.v_ref * dr / (r * r));
+                    base += meas.J * (accel / r - u.v_ref * dr / (r * r));
                 }
                 let (g, e) = match l.mode {
                     LoopMode::Speed => (1.0, u.v_ref - r * meas.omega),
@@ -617,6 +660,15 @@ impl Block for TensionPi {
             self.state.limited[i] = limited;
             self.state.integral[i] = l.pi.advance(l.base, l.g, l.e, integral, h);
         }
+        // The lag over the step with the rate held; with no filter the state
+        // follows the rate, so that turning the filter on starts from it.
+        let rate = self.state.inputs.v_ref_rate;
+        let a = self.state.acceleration;
+        self.state.acceleration = if self.params.T_acc > 0.0 {
+            a - (rate - a) * (-h / self.params.T_acc).exp_m1()
+        } else {
+            rate
+        };
         self.state.t += h;
         Ok(notices)
     }

@@ -33,23 +33,35 @@ def col(columns, data, name):
     return data[:, columns.index(name)]
 
 
+def span4_error(columns, data):
+    return np.abs(col(columns, data, "span[4].T") / col(columns, data, "span[4].T_set") - 1)
+
+
 def test_tension_pi_holds_the_controlled_span_on_the_uflex_ramp(master):
     # The ramp 0 -> 1 m/s at 0.5 m/s2 of the benchmark; the rewinder holds
-    # span[4] (the unwinder is the speed master). Measured at h = 1 ms:
-    # 2.2 % in the start transient (t = 9 ms), 0.083 % on the ramp
-    # (0.5 s <= t < 2 s), but 2.47 % at t = 2.009 s: the ramp's end steps
-    # v_ref_rate from 0.5 to 0, the inertia compensation steps the torques
-    # and excites the axial modes (docs/coupling.md, "Ramp end").
+    # span[4] (the unwinder is the speed master). Asked: within 2 % after
+    # 0.5 s. Measured at h = 1 ms with the default acceleration filter
+    # T_acc = 10 ms: 0.93 % in the start transient (t = 21 ms), 0.019 % on
+    # the ramp (0.5 s <= t < 2 s), 0.52 % at t = 2.021 s just after the
+    # ramp's end, 0.041 % from 2.5 s (docs/coupling.md, "Ramp end").
     columns, data, status = master.run(FMU_DIR, "uflex", "tension_pi", 1e-3, 3.0)
     t = data[:, 0]
-    rel = np.abs(col(columns, data, "span[4].T") / col(columns, data, "span[4].T_set") - 1)
+    rel = span4_error(columns, data)
+    assert rel[t >= 0.5].max() < 0.02
     ramp = (t >= 0.5) & (t < 2.0)
-    assert rel[ramp].max() < 0.02 * 0.1, f"on the ramp: {rel[ramp].max():.3%}"
+    assert rel[ramp].max() < 5e-4, f"on the ramp: {rel[ramp].max():.3%}"
     kink = t >= 2.0
-    assert 0.02 < rel[kink].max() < 0.03, f"after the ramp's end: {rel[kink].max():.3%}"
-    assert rel[t >= 2.5].max() < 0.02
+    assert rel[kink].max() < 0.0075, f"after the ramp's end: {rel[kink].max():.3%}"
+    assert rel[t >= 2.5].max() < 1e-3
     assert np.all(np.isfinite(data))
     assert abs(col(columns, data, "unwinder.V")[-1] - 1.0) < 0.01
+    # Without the filter the inertia compensation steps every torque at the
+    # ramp's end and the axial modes ring: measured 2.47 % at t = 2.009 s.
+    columns, data, _ = master.run(FMU_DIR, "uflex", "tension_pi", 1e-3, 3.0,
+                                  ctrl_params={"T_acc": 0.0})
+    t = data[:, 0]
+    rel = span4_error(columns, data)
+    assert 0.02 < rel[t >= 2.0].max() < 0.03, f"unfiltered: {rel[t >= 2.0].max():.3%}"
 
 
 def test_a_linear_taper_is_tracked_as_the_rewinder_grows(master):
@@ -60,16 +72,17 @@ def test_a_linear_taper_is_tracked_as_the_rewinder_grows(master):
         ctrl_params={"taper.mode": 1, "taper.k": 0.5, "taper.R_core": 0.03,
                      "taper.R_max": 0.06})
     # Measured: the set-point falls from 24.97 N (t = 0.5 s) to 23.94 N
-    # (3 s); tracked within 0.27 % on the ramp, 3.03 % just after its end
-    # (the step of v_ref_rate, as without taper), 0.09 % from 2.5 s.
+    # (3 s); tracked within 0.14 % on the ramp, 0.63 % just after its end
+    # (t = 2.021 s; 3.03 % without the acceleration filter), 0.051 % from 2.5 s.
     t = data[:, 0]
     T_set = col(columns, data, "span[4].T_set")
-    rel = np.abs(col(columns, data, "span[4].T") / T_set - 1)
+    rel = span4_error(columns, data)
     assert T_set[t >= 0.5][0] - T_set[-1] > 0.5, "the set-point does not fall"
+    assert rel[t >= 0.5].max() < 0.02
     ramp = (t >= 0.5) & (t < 2.0)
-    assert rel[ramp].max() < 0.02 * 0.25, f"on the ramp: {rel[ramp].max():.3%}"
-    assert rel[t >= 2.0].max() < 0.035
-    assert rel[t >= 2.5].max() < 0.02 * 0.1
+    assert rel[ramp].max() < 0.0025, f"on the ramp: {rel[ramp].max():.3%}"
+    assert rel[t >= 2.0].max() < 0.009, f"after the ramp's end: {rel[t >= 2.0].max():.3%}"
+    assert rel[t >= 2.5].max() < 1e-3
 
 
 def test_a_too_low_torque_limit_warns_and_does_not_crash(master, capfd):
