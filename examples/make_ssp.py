@@ -5,24 +5,38 @@ couples the plant, the tension controller and one drive per motor roll
     python examples/make_ssp.py [--fmu-dir target/fmu] [--machine uflex]
         [--out closed_loop_uflex.ssp] [--run --step 1e-3 --stop 3]
 
-The package holds `SystemStructure.ssd` and the FMUs under `resources/`.
+The package holds `SystemStructure.ssd` (valid against the SSP 1.0
+schema, tests/python/test_ssp.py) and the FMUs under `resources/`.
 Connections are read from the FMUs' own modelDescription.xml: every
 controller input that is a plant output of the same name (`<roll>.omega`,
 `.R`, `.J`, `span[i].T`), controller `<roll>.tau` -> drive `tau_ref`, drive
 `tau` -> plant `<roll>.tau`; `v_ref` and `v_ref_rate` are inputs of the
 system. Each drive's `tau_start` is bound to the plant's holding torque
 (the start value of the plant's `<roll>.tau`) by a ParameterBinding with
-inline values, which system-simulation tools apply.
+inline values, which system-simulation tools apply. Units carry their SI
+exponents, taken from the FMUs' own UnitDefinitions.
 
-fmpy's `simulate_ssp` (0.3.x) does not apply the SSD's ParameterBindings,
-sets every connector to 0 before the first step and steps the components
-in document order with the previous outputs (a Jacobi-like scheme); its
-results therefore differ from examples/closed_loop_fmpy.py, which passes
-the current outputs on at each point (Gauss-Seidel). `--run` passes the
-same parameters to it explicitly.
+fmpy's `simulate_ssp` (0.3.32, fmpy/ssp/simulation.py) differs from an FMI
+master in three ways:
+  - it does not apply the SSD's ParameterBindings (only a `parameter_set`
+    argument): `run` passes the SSD's own bindings as that argument;
+  - it sets every connector to 0 before the first step and never
+    propagates the FMUs' initial values (SSP 1.0 connectors have no start
+    values), so the controller's first inputs are `<roll>.R = 0`,
+    `<roll>.J = 0`, which it refuses (fmi2Error, "unwinder.R = 0 is
+    outside its range"): a radius of 0 is no measurement.
+    `fmi_initialization()` starts every connector at its FMU's value after
+    initialization (inputs: their start values, outputs: the initial
+    outputs), as an FMI 2.0 master does; `--run` uses it;
+  - it steps the components in document order with the outputs of the
+    previous step (Jacobi) and records the outputs after each step under
+    the step's start time; examples/closed_loop_fmpy.py passes each output
+    on at once (Gauss-Seidel), so the controller's command reaches the
+    drives one step earlier there.
 """
 
 import argparse
+import contextlib
 import os
 import zipfile
 from xml.sax.saxutils import quoteattr
@@ -37,6 +51,28 @@ SSV_NS = "http://ssp-standard.org/SSP1/SystemStructureParameterValues"
 def variables(path):
     md = read_model_description(path, validate=False)
     return {v.name: v for v in md.modelVariables}
+
+
+def unit_definitions(paths):
+    """Every unit the FMUs declare, by name, with its SI exponents."""
+    units = {}
+    for path in paths:
+        for u in read_model_description(path, validate=False).unitDefinitions:
+            units.setdefault(u.name, u.baseUnit)
+    return units
+
+
+def unit_element(name, base):
+    attrs = ""
+    if base is not None:
+        for k in ("kg", "m", "s", "A", "K", "mol", "cd", "rad"):
+            if getattr(base, k):
+                attrs += f' {k}="{getattr(base, k)}"'
+        if base.factor != 1.0:
+            attrs += f' factor="{base.factor!r}"'
+        if base.offset != 0.0:
+            attrs += f' offset="{base.offset!r}"'
+    return f'    <ssc:Unit name={quoteattr(name)}><ssc:BaseUnit{attrs}/></ssc:Unit>'
 
 
 def connector(v, kind):
@@ -59,6 +95,7 @@ def system(fmu_dir, machine):
                 and plant[n].causality == "output"]
     units = sorted({v.unit for fmu in (plant, ctrl, drive) for v in fmu.values()
                     if v.type == "Real" and v.unit})
+    declared = unit_definitions(os.path.join(fmu_dir, f) for f in (plant_file, ctrl_file, drive_file))
 
     elements, connections, parameters = [], [], {}
 
@@ -107,7 +144,7 @@ def system(fmu_dir, machine):
         connect("controller", f"{r}.tau", d, "tau_ref")
         connect(d, "tau", "plant", f"{r}.tau")
 
-    unit_defs = "\n".join(f'    <ssc:Unit name={quoteattr(u)}><ssc:BaseUnit/></ssc:Unit>' for u in units)
+    unit_defs = "\n".join(unit_element(u, declared.get(u)) for u in units)
     ssd = f"""<?xml version="1.0" encoding="UTF-8"?>
 <ssd:SystemStructureDescription xmlns:ssd="{SSD_NS}" xmlns:ssc="{SSC_NS}" xmlns:ssv="{SSV_NS}"
     version="1.0" name="r2r_{machine}_closed_loop">
@@ -141,21 +178,62 @@ def write(fmu_dir, machine, out):
     return parameters
 
 
-def run(out, parameters, step, stop):
+def bindings(out):
+    """The SSD's inline ParameterBindings as fmpy's `parameter_set`
+    (names `<component>.<variable>`, values typed by the binding)."""
     from types import SimpleNamespace
 
+    from fmpy.ssp.ssd import find_components, read_ssd
+
+    convert = {"Real": float, "Integer": int, "Boolean": lambda v: v == "true"}
+    parameters = []
+    for component in find_components(read_ssd(out).system):
+        for binding in component.parameterBindings:
+            for values in binding.parameterValues:
+                for p in values.parameters:
+                    value = convert.get(p.type, str)(p.value)
+                    parameters.append(SimpleNamespace(name=f"{component.name}.{p.name}", value=value))
+    return SimpleNamespace(parameters=parameters)
+
+
+@contextlib.contextmanager
+def fmi_initialization():
+    """Within it, fmpy's simulate_ssp starts every connector at its FMU's
+    value after fmi2ExitInitializationMode instead of 0 (module docs)."""
+    import fmpy.ssp.simulation as simulation
+
+    instantiate = simulation.instantiate_fmu
+
+    def instantiate_and_read(component, *args, **kwargs):
+        instantiate(component, *args, **kwargs)
+        for connector in component.connectors:
+            connector.value = simulation.get_value(component, connector.name)
+
+    simulation.instantiate_fmu = instantiate_and_read
+    try:
+        yield
+    finally:
+        simulation.instantiate_fmu = instantiate
+
+
+def v_ref(t):
+    """The benchmark's ramp, 0 to 1 m/s at 0.5 m/s2 (as closed_loop_fmpy.py)."""
+    return min(0.5 * t, 1.0)
+
+
+def v_ref_rate(t):
+    return 0.5 if t < 2.0 else 0.0
+
+
+def run(out, step, stop, initialize=True):
+    """fmpy's simulate_ssp on the package with the SSD's bindings, within
+    `fmi_initialization()` unless `initialize` is False."""
     from fmpy.ssp.simulation import simulate_ssp
 
-    def v_ref(t):
-        return min(0.5 * t, 1.0)
-
-    def v_ref_rate(t):
-        return 0.5 if t < 2.0 else 0.0
-
-    parameter_set = SimpleNamespace(
-        parameters=[SimpleNamespace(name=n, value=v) for n, v in parameters.items()])
-    return simulate_ssp(out, stop_time=stop, step_size=step, parameter_set=parameter_set,
-                        input={"v_ref": v_ref, "v_ref_rate": v_ref_rate})
+    context = fmi_initialization() if initialize else contextlib.nullcontext()
+    with context:
+        return simulate_ssp(out, stop_time=stop, step_size=step, parameter_set=bindings(out),
+                            input={"v_ref": v_ref, "v_ref_rate": v_ref_rate})
 
 
 def main():
@@ -168,10 +246,10 @@ def main():
     p.add_argument("--stop", type=float, default=3.0)
     a = p.parse_args()
     out = a.out or f"closed_loop_{a.machine}.ssp"
-    parameters = write(a.fmu_dir, a.machine, out)
+    write(a.fmu_dir, a.machine, out)
     print(f"wrote {out}")
     if a.run:
-        result = run(out, parameters, a.step, a.stop)
+        result = run(out, a.step, a.stop)
         last = result[-1]
         names = [n for n in result.dtype.names if n.endswith(".T") and n.startswith("plant.")]
         print(f"t = {last['time']:.3f} s: " + ", ".join(f"{n} = {last[n]:.3f}" for n in names))
