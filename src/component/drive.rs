@@ -1,6 +1,7 @@
 //! The rows of `r2r_drive.fmu` (docs/coupling.md, `controllers::drive`).
 
-use super::{above, real, Hosted, Row, Table};
+use super::{above, real, state, Hosted, Row, Table};
+use crate::codec::{CodecError, Reader, Writer};
 use crate::controllers::drive::{Drive, DriveInputs, DriveParameters};
 use crate::controllers::{Block, BlockError, LimitNotice};
 use crate::interface::Causality;
@@ -33,6 +34,14 @@ impl Hosted for DriveData {
     }
     fn time(&self) -> f64 {
         self.block.time()
+    }
+    fn write_block(&self, w: &mut Writer) {
+        state::write_drive(w, &self.block.snapshot());
+    }
+    fn read_block(&mut self, r: &mut Reader) -> Result<(), CodecError> {
+        let s = state::read_drive(r)?;
+        self.block.restore(&s);
+        Ok(())
     }
 }
 

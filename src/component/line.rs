@@ -2,7 +2,8 @@
 //! `r2r_<machine>_tension_pi.fmu` (docs/coupling.md): the measurements of
 //! the plant in, one torque per motor roll out.
 
-use super::{above, real, ComponentKind, Hosted, Row, Table};
+use super::{above, real, state, ComponentKind, Hosted, Row, Table};
+use crate::codec::{CodecError, Reader, Writer};
 use crate::controllers::speed_law::SpeedLaw;
 use crate::controllers::tension_pi::{LoopMode, TaperMode, TensionPi, TensionPiParameters};
 use crate::controllers::{motor_rolls, Block, BlockError, LimitNotice, LineInputs};
@@ -189,6 +190,15 @@ impl Hosted for SpeedLawData {
     fn time(&self) -> f64 {
         self.block.time()
     }
+    fn write_block(&self, w: &mut Writer) {
+        state::write_speed_law(w, &self.block.snapshot());
+    }
+    fn read_block(&mut self, r: &mut Reader) -> Result<(), CodecError> {
+        let (motors, spans) = (self.block.motors().len(), self.machine.spans.len());
+        let s = state::read_speed_law(r, motors, spans)?;
+        self.block.restore(&s);
+        Ok(())
+    }
 }
 
 pub fn speed_law_table(machine: &Machine) -> Result<Table<SpeedLawData>, BlockError> {
@@ -292,6 +302,15 @@ impl Hosted for TensionPiData {
     }
     fn time(&self) -> f64 {
         self.block.time()
+    }
+    fn write_block(&self, w: &mut Writer) {
+        state::write_tension_pi(w, &self.block.snapshot());
+    }
+    fn read_block(&mut self, r: &mut Reader) -> Result<(), CodecError> {
+        let (motors, spans) = (self.block.motors().len(), self.machine.spans.len());
+        let s = state::read_tension_pi(r, motors, spans)?;
+        self.block.restore(&s);
+        Ok(())
     }
 }
 

@@ -10,7 +10,9 @@
 
 mod drive;
 mod line;
+mod state;
 
+use crate::codec::{CodecError, Reader, Writer};
 use crate::controllers::{BlockError, LimitNotice};
 use crate::interface::{Binding, Causality, Variable, VariableTable};
 use crate::machine::{Machine, Range, Value, VarType, Variability};
@@ -132,6 +134,12 @@ pub trait Hosted: Clone {
     fn apply(&mut self, restart: Option<f64>) -> Result<(), BlockError>;
     fn step(&mut self, t: f64, h: f64) -> Result<Vec<LimitNotice>, BlockError>;
     fn time(&self) -> f64;
+    /// The block's own state (`controllers::Block::snapshot`) as bytes
+    /// (`state.rs`).
+    fn write_block(&self, w: &mut Writer);
+    /// Restores the block's state from [`Hosted::write_block`]'s bytes,
+    /// refusing counts that are not this component's.
+    fn read_block(&mut self, r: &mut Reader) -> Result<(), CodecError>;
 }
 
 /// What an FMU instance sees of a hosted component.
@@ -151,6 +159,13 @@ pub trait Component {
     /// Back to the values loaded from the resources.
     fn reset(&mut self);
     fn boxed_clone(&self) -> Box<dyn Component + Send>;
+    /// The whole state as bytes (an FMU state): the value of every
+    /// parameter and input in row order, then the block's state.
+    fn save(&self) -> Vec<u8>;
+    /// Back to the state `bytes` of [`Component::save`]; `running`: it was
+    /// taken after initialization, so the block is first rebuilt from the
+    /// parameters. Nothing changes on a refusal, which says why.
+    fn load(&mut self, bytes: &[u8], running: bool) -> Result<(), String>;
 }
 
 /// A component as its rows and its working data.
@@ -206,6 +221,44 @@ impl<S: Hosted> Table<S> {
 
     fn row(&self, vr: u32) -> Option<&Row<S>> {
         self.rows.get((vr as usize).checked_sub(1)?)
+    }
+
+    /// The rows an importer sets (parameters and inputs): what a state
+    /// holds besides the block's own.
+    fn settable(&self) -> impl Iterator<Item = (&Row<S>, Setter<S>)> {
+        self.rows.iter().filter_map(|r| r.set.map(|s| (r, s)))
+    }
+
+    fn read_state(&self, bytes: &[u8], running: bool) -> Result<S, String> {
+        let bad = |e: CodecError| format!("the component state is {e}");
+        let mut r = Reader::new(bytes);
+        let mut next = self.data.clone();
+        let n = r.len(9).map_err(bad)?;
+        let expected = self.settable().count();
+        if n != expected {
+            return Err(format!(
+                "the component state has {n} parameters and inputs, this component {expected}"
+            ));
+        }
+        for (row, set) in self.settable() {
+            let v = state::read_value(&mut r).map_err(bad)?;
+            if v.ty() != row.ty {
+                return Err(format!(
+                    "the component state gives {} a {}, not a {}",
+                    row.name,
+                    v.ty().name(),
+                    row.ty.name()
+                ));
+            }
+            set(&mut next, row.at, v);
+        }
+        if running {
+            next.apply(Some(0.0))
+                .map_err(|e| format!("the component state's parameters: {e}"))?;
+        }
+        next.read_block(&mut r).map_err(bad)?;
+        r.finish().map_err(bad)?;
+        Ok(next)
     }
 }
 
@@ -274,6 +327,19 @@ impl<S: Hosted + Send + 'static> Component for Table<S> {
             data: self.data.clone(),
             base: self.base.clone(),
         })
+    }
+    fn save(&self) -> Vec<u8> {
+        let mut w = Writer::new();
+        w.len(self.settable().count());
+        for (row, _) in self.settable() {
+            state::write_value(&mut w, (row.get)(&self.data, row.at));
+        }
+        self.data.write_block(&mut w);
+        w.into_bytes()
+    }
+    fn load(&mut self, bytes: &[u8], running: bool) -> Result<(), String> {
+        self.data = self.read_state(bytes, running)?;
+        Ok(())
     }
 }
 
@@ -390,6 +456,72 @@ mod tests {
             panic!("tau")
         };
         assert!((x - 0.5).abs() < 1e-12, "{x}");
+    }
+
+    /// Every Real input of `c` at step `k`: its start value perturbed by a
+    /// few percent (additively where it starts at 0), so that integrators,
+    /// filters and lags all move.
+    fn perturbed_inputs(c: &mut dyn Component, k: usize) {
+        let inputs: Vec<(u32, f64)> = c
+            .table()
+            .inputs()
+            .filter_map(|v| match v.start {
+                Some(Value::Real(x)) => Some((v.vr, x)),
+                _ => None,
+            })
+            .collect();
+        for (i, (vr, x0)) in inputs.into_iter().enumerate() {
+            let s = (0.7 * k as f64 + i as f64).sin();
+            let x = if x0 == 0.0 {
+                0.1 * s
+            } else {
+                x0 * (1.0 + 0.05 * s)
+            };
+            c.set(vr, Value::Real(x), true).expect("perturbed input");
+        }
+    }
+
+    /// Steps `k0..k1` of 1 ms with perturbed inputs; every output after each.
+    fn replay(c: &mut dyn Component, k0: usize, k1: usize) -> Vec<Value> {
+        let outputs: Vec<u32> = c.table().outputs().map(|v| v.vr).collect();
+        let mut seen = Vec::new();
+        for k in k0..k1 {
+            perturbed_inputs(c, k);
+            c.step(k as f64 * 1e-3, 1e-3).expect("step");
+            seen.extend(outputs.iter().map(|&vr| c.get(vr).expect("output")));
+        }
+        seen
+    }
+
+    #[test]
+    fn a_saved_state_replays_bit_identically_and_bad_bytes_are_refused() {
+        let m = Machine::preset("uflex").expect("preset");
+        let other = Machine::preset("two_span").expect("preset");
+        for kind in ComponentKind::ALL {
+            let mut c = build(kind, &m).expect("component");
+            c.start(0.0).expect("start");
+            replay(c.as_mut(), 0, 20);
+            let saved = c.save();
+            let first = replay(c.as_mut(), 20, 40);
+            c.load(&saved, true).expect("own state");
+            assert_eq!(replay(c.as_mut(), 20, 40), first, "{}", kind.name());
+            // Into a fresh instance, which rebuilds the block from the state.
+            let mut fresh = build(kind, &m).expect("component");
+            fresh.load(&saved, true).expect("into a fresh instance");
+            assert_eq!(replay(fresh.as_mut(), 20, 40), first, "{}", kind.name());
+            for cut in [0, 8, saved.len() - 1] {
+                let err = fresh.load(&saved[..cut], true).expect_err("truncated");
+                assert!(err.contains("truncated"), "{err}");
+            }
+            let mut longer = saved.clone();
+            longer.push(0);
+            assert!(fresh.load(&longer, true).is_err());
+            if kind.per_machine() {
+                let mut two = build(kind, &other).expect("component");
+                let err = two.load(&saved, true).expect_err("another machine's");
+                assert!(err.contains("this component"), "{err}");
+            }
+        }
     }
 
     fn c_vr(t: &VariableTable, name: &str) -> u32 {

@@ -103,6 +103,8 @@ pub enum Core {
     /// A Model Exchange run: its snapshot and mode (Event Mode,
     /// Continuous-Time Mode or Terminated).
     Exchange(Box<ExchangeSnapshot>, MeState),
+    /// A hosted component's state (`crate::component`, its own bytes).
+    Component(Vec<u8>),
 }
 
 /// Everything that decides what the instance does next.
@@ -226,6 +228,10 @@ impl FmuState {
                 w.u8(mode.to_byte());
                 w.bytes(&s.to_bytes());
             }
+            Core::Component(bytes) => {
+                w.u8(3);
+                w.bytes(bytes);
+            }
         }
         let payload = w.into_bytes();
 
@@ -299,6 +305,7 @@ impl FmuState {
                     .map_err(|e| CodecError::Corrupted(format!("Model Exchange snapshot: {e}")))?;
                 Core::Exchange(Box::new(snap), mode)
             }
+            3 => Core::Component(p.bytes()?.to_vec()),
             t => return Err(CodecError::Corrupted(format!("core tag {t}")).into()),
         };
         p.finish()?;
@@ -353,6 +360,7 @@ mod tests {
             Core::Setup(changed),
             Core::Running(Box::new(sim.snapshot())),
             Core::Exchange(Box::new(ex.snapshot()), MeState::ContinuousTimeMode),
+            Core::Component(vec![1, 2, 3, 250]),
         ] {
             let (m, s) = sample(core);
             let b = s.to_bytes("{g}");
