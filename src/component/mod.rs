@@ -516,6 +516,25 @@ mod tests {
             let mut longer = saved.clone();
             longer.push(0);
             assert!(fresh.load(&longer, true).is_err());
+            // Taken before initialization: the parameters set so far come
+            // back, and the run started from them is the same.
+            let mut setup = build(kind, &m).expect("component");
+            let (name, x) = match kind {
+                ComponentKind::Drive => ("T_i", 2e-3),
+                ComponentKind::TensionPi => ("T_acc", 0.03),
+                ComponentKind::SpeedLaw => ("lambda", 15.0),
+            };
+            let vr = c_vr(setup.table(), name);
+            setup.set(vr, Value::Real(x), false).expect("parameter");
+            let early = setup.save();
+            let mut again = build(kind, &m).expect("component");
+            again
+                .load(&early, false)
+                .expect("state before initialization");
+            assert_eq!(again.get(vr), Some(Value::Real(x)), "{name}");
+            setup.start(0.0).expect("start");
+            again.start(0.0).expect("start");
+            assert_eq!(replay(again.as_mut(), 0, 20), replay(setup.as_mut(), 0, 20));
             if kind.per_machine() {
                 let mut two = build(kind, &other).expect("component");
                 let err = two.load(&saved, true).expect_err("another machine's");

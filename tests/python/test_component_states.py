@@ -112,3 +112,83 @@ def test_a_plant_state_is_refused_by_a_component(fmu):
     finally:
         shutil.rmtree(plant_dir, ignore_errors=True)
         c.close(terminate=False)
+
+
+def _closed_loop_master():
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location(
+        "closed_loop_fmpy", os.path.join(ROOT, "examples", "closed_loop_fmpy.py"))
+    m = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(m)
+    return m
+
+
+def test_the_closed_loop_replays_from_saved_states_across_the_ramp_end():
+    # Plant, tension PI and two drives (examples/closed_loop_fmpy.py's loop,
+    # h = 1 ms): every instance's state saved at t = 1.9 s, the loop run on
+    # to 2.1 s (across the ramp's end), then run again from the states, in
+    # the same instances and in fresh ones given nothing but the
+    # deserialized states (not even the drives' tau_start): the same
+    # tensions and torques bit for bit.
+    m = _closed_loop_master()
+    for name in ("r2r_uflex.fmu", "r2r_uflex_tension_pi.fmu", "r2r_drive.fmu"):
+        if not os.path.exists(os.path.join(FMU_DIR, name)):
+            pytest.fail(f"{name} missing: run `cargo run --release -p fmu-build`", pytrace=False)
+
+    def instances(configure):
+        plant = m.Slave(os.path.join(FMU_DIR, "r2r_uflex.fmu"), "plant")
+        ctrl = m.Slave(os.path.join(FMU_DIR, "r2r_uflex_tension_pi.fmu"), "controller")
+        motors = [n[: -len(".tau")] for n in ctrl.names("output") if n.endswith(".tau")]
+        drives = [m.Slave(os.path.join(FMU_DIR, "r2r_drive.fmu"), f"drive_{r}") for r in motors]
+        if configure:
+            for r, d in zip(motors, drives):
+                d.set(["tau_start"], [plant.start(f"{r}.tau")])
+        slaves = [plant, ctrl, *drives]
+        for s in slaves:
+            s.fmu.setupExperiment(startTime=0.0)
+            s.fmu.enterInitializationMode()
+            s.fmu.exitInitializationMode()
+        return plant, ctrl, motors, drives, slaves
+
+    plant, ctrl, motors, drives, slaves = instances(configure=True)
+    measured = [n for n in plant.names("output") if n in set(ctrl.names("input"))]
+    spans = [f"span[{i}].T" for i in range(1, 5)]
+    h = 1e-3
+
+    def step(k, plant, ctrl, drives, slaves):
+        t = k * h
+        v, rate = m.v_ref(t)
+        ctrl.set(measured, plant.get(measured))
+        ctrl.set(["v_ref", "v_ref_rate"], [v, rate])
+        commands = ctrl.get([f"{r}.tau" for r in motors])
+        shaft = []
+        for d, c in zip(drives, commands):
+            d.set(["tau_ref"], [c])
+            shaft += d.get(["tau"])
+        plant.set([f"{r}.tau" for r in motors], shaft)
+        plant.set(["v_ref"], [v])
+        for s in slaves:
+            s.fmu.doStep(t, h)
+        return plant.get(spans) + commands + shaft
+
+    for k in range(1900):
+        step(k, plant, ctrl, drives, slaves)
+    states = [s.fmu.getFMUstate() for s in slaves]
+    saved = [s.fmu.serializeFMUstate(st) for s, st in zip(slaves, states)]
+    first = np.array([step(k, plant, ctrl, drives, slaves) for k in range(1900, 2100)])
+    # The ramp's end is inside: the torques move (measured: the unwinder's
+    # command by 2.75 N.m, the rewinder's by 0.043 N.m).
+    assert np.ptp(first[:, 4:6], axis=0).min() > 0.02
+    for s, st in zip(slaves, states):
+        s.fmu.setFMUstate(st)
+    again = np.array([step(k, plant, ctrl, drives, slaves) for k in range(1900, 2100)])
+    assert np.array_equal(again, first)
+    fresh_plant, fresh_ctrl, _, fresh_drives, fresh = instances(configure=False)
+    for s, b in zip(fresh, saved):
+        s.fmu.setFMUstate(s.fmu.deSerializeFMUstate(b))
+    replayed = np.array([step(k, fresh_plant, fresh_ctrl, fresh_drives, fresh)
+                         for k in range(1900, 2100)])
+    assert np.array_equal(replayed, first)
+    for s in slaves + fresh:
+        s.close()
