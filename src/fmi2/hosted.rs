@@ -4,6 +4,7 @@
 //! logger, setup, value-reference lookup through the instance's table) is
 //! the plant's own code. No `unsafe` here.
 
+use super::fmu_state::{Core, FmuState};
 use super::instance::{Instance, ERROR, OK, TIME_MATCH, WARNING};
 use super::logger::Category;
 use super::state_machine::FmiState;
@@ -133,6 +134,48 @@ pub(super) fn do_step(inst: &mut Instance, t_c: f64, h: f64) -> fmi2_status::Sta
     }
     inst.last_step_status = status;
     status
+}
+
+/// Whether a state taken in `state` was taken after
+/// fmi2ExitInitializationMode (the component then rebuilds its block).
+fn after_initialization(state: FmiState) -> bool {
+    !matches!(state, FmiState::Instantiated | FmiState::InitializationMode)
+}
+
+/// fmi2SetFMUstate: the component's own state (`Component::load`); a
+/// plant's state is refused.
+pub(super) fn set_fmu_state(inst: &mut Instance, s: &FmuState) -> fmi2_status::Status {
+    const F: &str = "fmi2SetFMUstate";
+    let running = after_initialization(s.fmi_state);
+    let loaded = match (inst.component.as_deref_mut(), &s.core) {
+        (Some(c), Core::Component(bytes)) => c.load(bytes, running),
+        (Some(_), _) => Err("the state is the plant's, not this component's".into()),
+        (None, _) => Err("no component".into()),
+    };
+    if let Err(why) = loaded {
+        return inst.error(&format!("{F}: {why}"));
+    }
+    inst.state = s.fmi_state;
+    inst.start_time = s.start_time;
+    inst.stop_time = s.stop_time;
+    inst.terminated = s.terminated;
+    inst.last_successful_time = s.last_successful_time;
+    inst.last_step_status = s.last_step_status;
+    OK
+}
+
+/// fmi2DeSerializeFMUstate: the component's bytes are read now, on a copy,
+/// so that a state that cannot be set is refused here rather than at
+/// fmi2SetFMUstate.
+pub(super) fn check_state(inst: &Instance, s: &FmuState) -> Result<(), fmi2_status::Status> {
+    const F: &str = "fmi2DeSerializeFMUstate";
+    let running = after_initialization(s.fmi_state);
+    let checked = match (inst.component.as_deref(), &s.core) {
+        (Some(c), Core::Component(bytes)) => c.boxed_clone().load(bytes, running),
+        (Some(_), _) => Err("the state is the plant's, not this component's".into()),
+        (None, _) => Err("no component".into()),
+    };
+    checked.map_err(|why| inst.error(&format!("{F}: {why}")))
 }
 
 pub(super) fn reset(inst: &mut Instance) {

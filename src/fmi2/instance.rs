@@ -76,7 +76,7 @@ pub struct Instance {
     pub(super) start_time: f64,
     tolerance: Option<f64>,
     pub(super) stop_time: Option<f64>,
-    terminated: bool,
+    pub(super) terminated: bool,
     pub(super) last_successful_time: f64,
     pub(super) last_step_status: fmi2Status,
 }
@@ -675,8 +675,8 @@ impl Instance {
                 s.fmi_state
             ));
         }
-        if let Some(status) = self.set_component_state(s) {
-            return status;
+        if self.component.is_some() {
+            return super::hosted::set_fmu_state(self, s);
         }
         let me_core = matches!(s.core, Core::Exchange(..));
         if matches!(s.core, Core::Exchange(..) | Core::Running(_))
@@ -697,8 +697,9 @@ impl Instance {
                 Ok(sim) => Phase::Running(sim),
                 Err(e) => return self.error(&format!("{F}: {e}")),
             },
-            // Refused by set_component_state above.
-            Core::Component(_) => return self.error(&format!("{F}: a component's state")),
+            Core::Component(_) => {
+                return self.error(&format!("{F}: the state is a component's, not the plant's"))
+            }
             Core::Exchange(snap, _) => match Exchange::new(snap.machine().clone(), snap.time()) {
                 Ok(mut ex) => match ex.restore(snap) {
                     Ok(()) => Phase::Exchange(ex),
@@ -728,33 +729,6 @@ impl Instance {
         OK
     }
 
-    /// A hosted component's state into its component, or a plant state
-    /// refused by a component's instance (and the other way round); None
-    /// for a plant state on a plant instance.
-    fn set_component_state(&mut self, s: &FmuState) -> Option<fmi2Status> {
-        const F: &str = "fmi2SetFMUstate";
-        let running = !matches!(
-            s.fmi_state,
-            FmiState::Instantiated | FmiState::InitializationMode
-        );
-        let loaded = match (&mut self.component, &s.core) {
-            (None, Core::Component(_)) => Err("the state is a component's, not the plant's".into()),
-            (None, _) => return None,
-            (Some(c), Core::Component(bytes)) => c.load(bytes, running),
-            (Some(_), _) => Err("the state is the plant's, not this component's".into()),
-        };
-        if let Err(why) = loaded {
-            return Some(self.error(&format!("{F}: {why}")));
-        }
-        self.state = s.fmi_state;
-        self.start_time = s.start_time;
-        self.stop_time = s.stop_time;
-        self.terminated = s.terminated;
-        self.last_successful_time = s.last_successful_time;
-        self.last_step_status = s.last_step_status;
-        Some(OK)
-    }
-
     pub fn serialize(&self, s: &FmuState) -> Vec<u8> {
         s.to_bytes(&self.guid)
     }
@@ -763,16 +737,8 @@ impl Instance {
         const F: &str = "fmi2DeSerializeFMUstate";
         let s = FmuState::from_bytes(bytes, &self.guid, &self.base)
             .map_err(|msg| self.error(&format!("{F}: {msg}")))?;
-        // A component's bytes are read now, on a copy, so that a state that
-        // cannot be set is refused here rather than at fmi2SetFMUstate.
-        if let (Some(c), Core::Component(b)) = (&self.component, &s.core) {
-            let running = !matches!(
-                s.fmi_state,
-                FmiState::Instantiated | FmiState::InitializationMode
-            );
-            c.boxed_clone()
-                .load(b, running)
-                .map_err(|why| self.error(&format!("{F}: {why}")))?;
+        if self.component.is_some() {
+            super::hosted::check_state(self, &s)?;
         }
         Ok(s)
     }
