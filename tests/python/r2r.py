@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import csv
 import functools
+import itertools
 import json
 import math
 import shutil
@@ -20,7 +21,7 @@ from pathlib import Path
 
 import numpy as np
 from fmpy import calloc as fmpy_calloc, free as fmpy_free, read_model_description, simulate_fmu
-from fmpy.fmi1 import FMICallException
+from fmpy.fmi1 import FMICallException, printLogMessage
 from fmpy.fmi2 import (
     FMU2Slave,
     fmi2CallbackFreeMemoryTYPE,
@@ -107,6 +108,34 @@ def real_inputs(name: str) -> list[str]:
     return [v.name for v in variables(name).values() if v.causality == "input" and v.type == "Real"]
 
 
+# fmpy's logger proxy (fmpy.logging.addLoggerProxy, which formats the
+# variadic message in C) keeps ONE logger for the whole process: each
+# registration replaces it, also for fmpy's own default callbacks. A
+# per-Slave logger registered there would be called after its Slave is gone
+# (a crash at the next message any FMU sends through fmpy's defaults, e.g.
+# in fmpy.ssp.simulate_ssp). So every Slave registers this one dispatcher,
+# which lives as long as the module: a Slave's messages go to its log (by
+# the componentEnvironment it instantiates with), every other instance's are
+# printed as fmpy prints them.
+_LOGS: dict[int, list] = {}
+_ENVS = itertools.count(1)
+
+
+def _dispatch(env, instance, status, category, message):
+    log = _LOGS.get(env or 0)
+    if log is None:
+        printLogMessage(env, instance, status, category, message)
+        return
+    log.append((
+        int(status),
+        category.decode("utf-8", "replace") if category else "",
+        message.decode("utf-8", "replace") if message else "",
+    ))
+
+
+_DISPATCH = fmi2CallbackLoggerTYPE(_dispatch)
+
+
 class Slave:
     """One FMU instance driven at the FMI call level.
 
@@ -130,19 +159,14 @@ class Slave:
         )
         self.component = None
 
-        def logger(env, instance, status, category, message):
-            self.log.append((
-                int(status),
-                category.decode("utf-8", "replace") if category else "",
-                message.decode("utf-8", "replace") if message else "",
-            ))
-
+        self._env = next(_ENVS)
+        _LOGS[self._env] = self.log
         # Kept on self: ctypes callbacks must outlive every call that may use them.
-        self._logger = fmi2CallbackLoggerTYPE(logger)
         self._calloc = fmi2CallbackAllocateMemoryTYPE(fmpy_calloc)
         self._free = fmi2CallbackFreeMemoryTYPE(fmpy_free)
         self.callbacks = fmi2CallbackFunctions()
-        self.callbacks.logger = self._logger
+        self.callbacks.logger = _DISPATCH
+        self.callbacks.componentEnvironment = self._env
         self.callbacks.allocateMemory = self._calloc
         self.callbacks.freeMemory = self._free
         try:
