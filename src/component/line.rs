@@ -133,6 +133,11 @@ fn input_rows<S: HasInputs>(machine: &Machine, spans: &[usize]) -> Vec<Row<S>> {
     rows
 }
 
+/// Held inputs in a state that an importer could not have set.
+fn held_inputs(e: BlockError) -> CodecError {
+    CodecError::Corrupted(format!("held inputs: {e}"))
+}
+
 fn torque_outputs<S>(machine: &Machine, get: fn(&S, usize) -> Value) -> Vec<Row<S>> {
     motor_rolls(machine)
         .iter()
@@ -196,6 +201,8 @@ impl Hosted for SpeedLawData {
     fn read_block(&mut self, r: &mut Reader) -> Result<(), CodecError> {
         let (motors, spans) = (self.block.motors().len(), self.machine.spans.len());
         let s = state::read_speed_law(r, motors, spans)?;
+        // The held inputs pass the checks of fmi2SetReal.
+        self.block.set_inputs(&s.inputs).map_err(held_inputs)?;
         self.block.restore(&s);
         Ok(())
     }
@@ -309,6 +316,7 @@ impl Hosted for TensionPiData {
     fn read_block(&mut self, r: &mut Reader) -> Result<(), CodecError> {
         let (motors, spans) = (self.block.motors().len(), self.machine.spans.len());
         let s = state::read_tension_pi(r, motors, spans)?;
+        self.block.set_inputs(&s.inputs).map_err(held_inputs)?;
         self.block.restore(&s);
         Ok(())
     }

@@ -516,6 +516,14 @@ mod tests {
             let mut longer = saved.clone();
             longer.push(0);
             assert!(fresh.load(&longer, true).is_err());
+            // A NaN where the block's state ends (the drive's command, the
+            // PI's filtered acceleration, the speed law's last held tension)
+            // is refused, not restored.
+            let mut nan = saved.clone();
+            let at = saved.len() - if kind == ComponentKind::Drive { 9 } else { 8 };
+            nan[at..at + 8].copy_from_slice(&f64::NAN.to_le_bytes());
+            let err = fresh.load(&nan, true).expect_err("NaN in the state");
+            assert!(err.contains("corrupted") && err.contains("NaN"), "{err}");
             // Taken before initialization: the parameters set so far come
             // back, and the run started from them is the same.
             let mut setup = build(kind, &m).expect("component");

@@ -42,6 +42,15 @@ pub(crate) fn read_value(r: &mut Reader) -> Result<Value, CodecError> {
     }
 }
 
+/// A number read back must be finite (a time, an integrator, a torque):
+/// no writer produces another.
+fn finite(what: &str, values: &[f64]) -> Result<(), CodecError> {
+    match values.iter().find(|x| !x.is_finite()) {
+        None => Ok(()),
+        Some(x) => Err(CodecError::Corrupted(format!("{what} = {x}"))),
+    }
+}
+
 /// A count read back must be this component's.
 fn expect_len(what: &str, found: usize, expected: usize) -> Result<(), CodecError> {
     if found == expected {
@@ -113,12 +122,16 @@ pub(crate) fn read_tension_pi(
     expect_len("integrators", integral.len(), motors)?;
     let limited = r.bools()?;
     expect_len("limit flags", limited.len(), motors)?;
+    let acceleration = r.f64()?;
+    finite("time", &[t])?;
+    finite("integrator", &integral)?;
+    finite("filtered acceleration", &[acceleration])?;
     Ok(TensionPiState {
         t,
         inputs,
         integral,
         limited,
-        acceleration: r.f64()?,
+        acceleration,
     })
 }
 
@@ -132,8 +145,10 @@ pub(crate) fn read_speed_law(
     motors: usize,
     spans: usize,
 ) -> Result<SpeedLawState, CodecError> {
+    let t = r.f64()?;
+    finite("time", &[t])?;
     Ok(SpeedLawState {
-        t: r.f64()?,
+        t,
         inputs: read_line_inputs(r, motors, spans)?,
     })
 }
@@ -146,10 +161,12 @@ pub(crate) fn write_drive(w: &mut Writer, s: &DriveState) {
 }
 
 pub(crate) fn read_drive(r: &mut Reader) -> Result<DriveState, CodecError> {
+    let (t, tau, tau_ref) = (r.f64()?, r.f64()?, r.f64()?);
+    finite("time, shaft torque or command", &[t, tau, tau_ref])?;
     Ok(DriveState {
-        t: r.f64()?,
-        tau: r.f64()?,
-        inputs: DriveInputs { tau_ref: r.f64()? },
+        t,
+        tau,
+        inputs: DriveInputs { tau_ref },
         torque_limited: r.bool()?,
     })
 }
