@@ -27,7 +27,10 @@ master in three ways:
     outside its range"): a radius of 0 is no measurement.
     `fmi_initialization()` starts every connector at its FMU's value after
     initialization (inputs: their start values, outputs: the initial
-    outputs), as an FMI 2.0 master does; `--run` uses it;
+    outputs), which is what an FMI master's initialization of the
+    connected system gives here, since the controller's input start values
+    are the plant's initial outputs (at rest: `R0`, `J(R0)`, `T_init`);
+    `--run` uses it;
   - it steps the components in document order with the outputs of the
     previous step (Jacobi) and records the outputs after each step under
     the step's start time; examples/closed_loop_fmpy.py passes each output
