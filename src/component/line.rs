@@ -2,7 +2,8 @@
 //! `r2r_<machine>_tension_pi.fmu` (docs/coupling.md): the measurements of
 //! the plant in, one torque per motor roll out.
 
-use super::{above, real, ComponentKind, Hosted, Row, Table};
+use super::{above, real, state, ComponentKind, Hosted, Row, Table};
+use crate::codec::{CodecError, Reader, Writer};
 use crate::controllers::speed_law::SpeedLaw;
 use crate::controllers::tension_pi::{LoopMode, TaperMode, TensionPi, TensionPiParameters};
 use crate::controllers::{motor_rolls, Block, BlockError, LimitNotice, LineInputs};
@@ -132,6 +133,11 @@ fn input_rows<S: HasInputs>(machine: &Machine, spans: &[usize]) -> Vec<Row<S>> {
     rows
 }
 
+/// Held inputs in a state that an importer could not have set.
+fn held_inputs(e: BlockError) -> CodecError {
+    CodecError::Corrupted(format!("held inputs: {e}"))
+}
+
 fn torque_outputs<S>(machine: &Machine, get: fn(&S, usize) -> Value) -> Vec<Row<S>> {
     motor_rolls(machine)
         .iter()
@@ -188,6 +194,17 @@ impl Hosted for SpeedLawData {
     }
     fn time(&self) -> f64 {
         self.block.time()
+    }
+    fn write_block(&self, w: &mut Writer) {
+        state::write_speed_law(w, &self.block.snapshot());
+    }
+    fn read_block(&mut self, r: &mut Reader) -> Result<(), CodecError> {
+        let (motors, spans) = (self.block.motors().len(), self.machine.spans.len());
+        let s = state::read_speed_law(r, motors, spans)?;
+        // The held inputs pass the checks of fmi2SetReal.
+        self.block.set_inputs(&s.inputs).map_err(held_inputs)?;
+        self.block.restore(&s);
+        Ok(())
     }
 }
 
@@ -274,16 +291,34 @@ impl HasInputs for TensionPiData {
 impl Hosted for TensionPiData {
     fn apply(&mut self, restart: Option<f64>) -> Result<(), BlockError> {
         match restart {
-            Some(t0) => self.block = TensionPi::new(self.machine.clone(), self.params.clone(), t0)?,
-            None => self.block.set_parameters(self.params.clone())?,
+            Some(t0) => {
+                let mut block = TensionPi::new(self.machine.clone(), self.params.clone(), t0)?;
+                block.set_inputs(&self.inputs)?;
+                block.settle_acceleration_filter();
+                self.block = block;
+                Ok(())
+            }
+            None => {
+                self.block.set_parameters(self.params.clone())?;
+                self.block.set_inputs(&self.inputs)
+            }
         }
-        self.block.set_inputs(&self.inputs)
     }
     fn step(&mut self, t: f64, h: f64) -> Result<Vec<LimitNotice>, BlockError> {
         self.block.step(t, h)
     }
     fn time(&self) -> f64 {
         self.block.time()
+    }
+    fn write_block(&self, w: &mut Writer) {
+        state::write_tension_pi(w, &self.block.snapshot());
+    }
+    fn read_block(&mut self, r: &mut Reader) -> Result<(), CodecError> {
+        let (motors, spans) = (self.block.motors().len(), self.machine.spans.len());
+        let s = state::read_tension_pi(r, motors, spans)?;
+        self.block.set_inputs(&s.inputs).map_err(held_inputs)?;
+        self.block.restore(&s);
+        Ok(())
     }
 }
 
@@ -440,6 +475,15 @@ pub fn tension_pi_table(machine: &Machine) -> Result<Table<TensionPiData>, Block
         0,
         |d: &Tp, _| Value::Boolean(d.params.inertia_compensation),
         Some(|d: &mut Tp, _, v| d.params.inertia_compensation = matches!(v, Value::Boolean(true))),
+    ));
+    rows.push(loop_real(
+        "T_acc".into(),
+        "s",
+        above(0.0, false),
+        "time constant of the first-order filter on the compensated acceleration v_ref_rate (0: none)",
+        0,
+        |d, _| Value::Real(d.params.T_acc),
+        |d, _, v| d.params.T_acc = real(v),
     ));
     rows.push(row(
         "taper.mode".into(),

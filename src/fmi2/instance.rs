@@ -77,7 +77,7 @@ pub struct Instance {
     pub(super) start_time: f64,
     tolerance: Option<f64>,
     pub(super) stop_time: Option<f64>,
-    terminated: bool,
+    pub(super) terminated: bool,
     pub(super) last_successful_time: f64,
     pub(super) last_step_status: fmi2Status,
 }
@@ -649,10 +649,13 @@ impl Instance {
     pub fn get_fmu_state(&self) -> FmuState {
         FmuState {
             fmi_state: self.state,
-            core: match &self.phase {
-                Phase::Setup { machine, .. } => Core::Setup(machine.clone()),
-                Phase::Running(sim) => Core::Running(Box::new(sim.snapshot())),
-                Phase::Exchange(ex) => Core::Exchange(Box::new(ex.snapshot()), self.me_state),
+            core: match (&self.component, &self.phase) {
+                (Some(c), _) => Core::Component(c.save()),
+                (None, phase) => match phase {
+                    Phase::Setup { machine, .. } => Core::Setup(machine.clone()),
+                    Phase::Running(sim) => Core::Running(Box::new(sim.snapshot())),
+                    Phase::Exchange(ex) => Core::Exchange(Box::new(ex.snapshot()), self.me_state),
+                },
             },
             inputs: self.inputs.clone(),
             rates: self.rates.clone(),
@@ -673,6 +676,9 @@ impl Instance {
                 s.fmi_state
             ));
         }
+        if self.component.is_some() {
+            return super::hosted::set_fmu_state(self, s);
+        }
         let me_core = matches!(s.core, Core::Exchange(..));
         if matches!(s.core, Core::Exchange(..) | Core::Running(_))
             && me_core != (self.kind == Kind::ModelExchange)
@@ -692,6 +698,9 @@ impl Instance {
                 Ok(sim) => Phase::Running(sim),
                 Err(e) => return self.error(&format!("{F}: {e}")),
             },
+            Core::Component(_) => {
+                return self.error(&format!("{F}: the state is a component's, not the plant's"))
+            }
             Core::Exchange(snap, _) => match Exchange::new(snap.machine().clone(), snap.time()) {
                 Ok(mut ex) => match ex.restore(snap) {
                     Ok(()) => Phase::Exchange(ex),
@@ -726,8 +735,13 @@ impl Instance {
     }
 
     pub fn deserialize(&self, bytes: &[u8]) -> Result<FmuState, fmi2Status> {
-        FmuState::from_bytes(bytes, &self.guid, &self.base)
-            .map_err(|msg| self.error(&format!("fmi2DeSerializeFMUstate: {msg}")))
+        const F: &str = "fmi2DeSerializeFMUstate";
+        let s = FmuState::from_bytes(bytes, &self.guid, &self.base)
+            .map_err(|msg| self.error(&format!("{F}: {msg}")))?;
+        if self.component.is_some() {
+            super::hosted::check_state(self, &s)?;
+        }
+        Ok(s)
     }
 
     /// fmi2Get/SetString: this FMU has no String variables.
