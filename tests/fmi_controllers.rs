@@ -14,9 +14,9 @@ fn instantiate(machine: &Machine, kind: Option<ComponentKind>) -> (Resources, Fm
     let guid = match kind {
         Some(k) => {
             std::fs::write(res.path().join(SPEC_FILE), ComponentSpec::text(k)).expect("spec");
-            component::guid(k, machine)
+            component::fmu_guid(k, machine).expect("component")
         }
-        None => machine.guid(),
+        None => r2r_web::interface::fmu_guid(machine),
     };
     let mut fmu = Fmu::instantiate(&res.uri(), &guid, machine).expect("instantiate");
     if let Some(k) = kind {

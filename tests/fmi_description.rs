@@ -55,7 +55,7 @@ fn model_structure_lists_every_output_once_in_order() {
         let m = Machine::preset(name).expect("preset");
         let xml = model_description_xml(&m);
         let table = VariableTable::new(&m);
-        assert!(xml.contains(&format!("guid=\"{}\"", m.guid())));
+        assert!(xml.contains(&format!("guid=\"{}\"", table.guid(&m.guid()))));
         assert!(xml.contains(&format!("modelIdentifier=\"r2r_{name}\"")));
         let outputs: Vec<u32> = table
             .variables()
@@ -116,4 +116,32 @@ fn model_structure_lists_every_output_once_in_order() {
             );
         }
     }
+}
+
+/// The GUID covers every variable's declaration, not only the machine: an
+/// XML and a binary that name or number one variable differently (say, a
+/// row added in a later build of the same version) refuse to pair.
+#[test]
+fn the_guid_changes_with_any_variable_declaration() {
+    let m = Machine::preset("one_span").expect("preset");
+    let table = VariableTable::new(&m);
+    let guid = table.guid(&m.guid());
+    assert_eq!(guid, VariableTable::new(&m).guid(&m.guid()));
+    assert_ne!(guid, m.guid());
+    let changed = |edit: &dyn Fn(&mut Vec<r2r_web::interface::Variable>)| {
+        let mut vars = table.variables().to_vec();
+        edit(&mut vars);
+        VariableTable::from_variables(vars).guid(&m.guid())
+    };
+    let last = table.variables().len() - 1;
+    assert_ne!(changed(&|v| v[last].name.push('_')), guid);
+    assert_ne!(changed(&|v| v[last].vr += 1), guid);
+    assert_ne!(changed(&|v| v.swap(0, 1)), guid);
+    assert_ne!(
+        changed(&|v| {
+            v.pop();
+        }),
+        guid
+    );
+    assert_eq!(changed(&|v| v[last].description.push('.')), guid);
 }

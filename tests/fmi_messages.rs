@@ -85,7 +85,7 @@ fn documentation_page_has_no_float_tails_and_the_machine_drawn() {
         assert!(longest_digit_run(tol) <= 10, "{name}: {tol}");
         // Every number on the page, the variables' start values included.
         assert!(
-            longest_digit_run(&html.replace(&m.guid(), "")) <= 12,
+            longest_digit_run(&html.replace(&r2r_web::interface::fmu_guid(&m), "")) <= 12,
             "{name}"
         );
         // The schematic of src/schematic.rs, inline, once per roll.

@@ -343,6 +343,12 @@ impl<S: Hosted + Send + 'static> Component for Table<S> {
     }
 }
 
+/// The GUID of the FMU of component `kind` for `machine`, as its
+/// modelDescription.xml declares it.
+pub fn fmu_guid(kind: ComponentKind, machine: &Machine) -> Result<String, BlockError> {
+    Ok(build(kind, machine)?.table().guid(&guid(kind, machine)))
+}
+
 /// The component `kind` for `machine`, with its default parameters.
 pub fn build(
     kind: ComponentKind,
@@ -372,8 +378,9 @@ pub(crate) fn real(v: Value) -> f64 {
     }
 }
 
-/// The GUID of the component FMU: the machine's (rolls and spans decide the
-/// variables) and the kind; the drive's depends on the kind only.
+/// The base of the component FMU's GUID (`VariableTable::guid` adds its
+/// variables): the machine's (rolls and spans decide the variables) and the
+/// kind; the drive's depends on the kind only.
 pub fn guid(kind: ComponentKind, machine: &Machine) -> String {
     use sha2::{Digest, Sha256};
     let mut h = Sha256::new();
@@ -383,20 +390,7 @@ pub fn guid(kind: ComponentKind, machine: &Machine) -> String {
     h.update(b"\0component ");
     h.update(kind.name().as_bytes());
     h.update(env!("CARGO_PKG_VERSION").as_bytes());
-    let hex: String = h
-        .finalize()
-        .iter()
-        .take(16)
-        .map(|b| format!("{b:02x}"))
-        .collect();
-    format!(
-        "{{{}-{}-{}-{}-{}}}",
-        &hex[0..8],
-        &hex[8..12],
-        &hex[12..16],
-        &hex[16..20],
-        &hex[20..32]
-    )
+    crate::machine::uuid(&h.finalize())
 }
 
 #[cfg(test)]

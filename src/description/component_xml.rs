@@ -25,7 +25,7 @@ pub fn component_description_xml(kind: ComponentKind, machine: &Machine) -> Resu
         x,
         "<fmiModelDescription fmiVersion=\"2.0\" modelName=\"{}\" guid=\"{}\" description=\"{}\" generationTool=\"r2r-web {}\" variableNamingConvention=\"structured\" numberOfEventIndicators=\"0\">",
         xml_escape(&id),
-        component::guid(kind, machine),
+        table.guid(&component::guid(kind, machine)),
         xml_escape(&kind.description(machine)),
         env!("CARGO_PKG_VERSION")
     );

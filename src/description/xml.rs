@@ -73,7 +73,7 @@ pub fn model_description_xml(machine: &Machine) -> String {
         x,
         "<fmiModelDescription fmiVersion=\"2.0\" modelName=\"{}\" guid=\"{}\" description=\"{}\" generationTool=\"r2r-web {}\" variableNamingConvention=\"structured\" numberOfEventIndicators=\"{indicators}\">",
         xml_escape(&id),
-        machine.guid(),
+        table.guid(&machine.guid()),
         xml_escape(&machine.description),
         env!("CARGO_PKG_VERSION")
     );

@@ -90,8 +90,8 @@ impl Instance {
 
     /// An instance of either kind, in state Instantiated.
     pub fn of_kind(logger: Logger, machine: Machine, kind: Kind) -> Instance {
-        let guid = machine.guid();
         let table = VariableTable::new(&machine);
+        let guid = table.guid(&machine.guid());
         let rates = InputValues::zeros(machine.rolls.len(), machine.spans.len());
         Instance {
             logger,
@@ -125,8 +125,10 @@ impl Instance {
         component: Box<dyn crate::component::Component + Send>,
     ) -> Instance {
         let mut inst = Instance::new(logger, machine);
-        inst.guid = crate::component::guid(component.kind(), &inst.base);
         inst.table = component.table().clone();
+        inst.guid = inst
+            .table
+            .guid(&crate::component::guid(component.kind(), &inst.base));
         inst.component = Some(component);
         inst
     }

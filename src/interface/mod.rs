@@ -32,3 +32,9 @@ pub use units::UNITS;
 /// `maxOutputDerivativeOrder`): the first, exact, from
 /// `Simulation::output_rates`.
 pub const OUTPUT_DERIVATIVE_ORDER: i32 = 1;
+
+/// The GUID of the plant FMU of `machine` (`VariableTable::guid` over the
+/// machine's table), as modelDescription.xml declares it.
+pub fn fmu_guid(machine: &crate::machine::Machine) -> String {
+    VariableTable::new(machine).guid(&machine.guid())
+}

@@ -269,6 +269,26 @@ impl VariableTable {
         }
     }
 
+    /// The FMU's GUID: `base` (the machine's, [`Machine::guid`], or a
+    /// component's) with the declaration of every variable hashed in
+    /// (name, value reference, type, causality, variability), so that a
+    /// modelDescription.xml and a binary that name or number any variable
+    /// differently cannot be paired, even within one crate version.
+    pub fn guid(&self, base: &str) -> String {
+        use sha2::{Digest, Sha256};
+        let mut h = Sha256::new();
+        h.update(base.as_bytes());
+        for v in &self.vars {
+            h.update(b"\0");
+            h.update(v.name.as_bytes());
+            h.update(v.vr.to_le_bytes());
+            h.update(v.ty.name().as_bytes());
+            h.update(v.causality.name().as_bytes());
+            h.update(v.variability.name().as_bytes());
+        }
+        crate::machine::uuid(&h.finalize())
+    }
+
     pub fn variables(&self) -> &[Variable] {
         &self.vars
     }

@@ -295,25 +295,30 @@ impl Machine {
         format!("span[{}]", i + 1)
     }
 
-    /// GUID of this machine's FMU: SHA-256 of its canonical TOML and the
-    /// crate version, as `{8-4-4-4-12}` hex digits. A property of the
-    /// description, so every interface built from it agrees.
+    /// The machine's part of its FMUs' GUID: SHA-256 of its canonical TOML
+    /// and the crate version, as `{8-4-4-4-12}` hex digits. A property of the
+    /// description, so every interface built from it agrees; the FMU's GUID
+    /// adds the declaration of its variables (`VariableTable::guid`).
     pub fn guid(&self) -> String {
         let mut h = Sha256::new();
         h.update(self.to_toml().as_bytes());
         h.update(b"\0r2r-web ");
         h.update(env!("CARGO_PKG_VERSION").as_bytes());
-        let d = h.finalize();
-        let hex: String = d.iter().take(16).map(|b| format!("{b:02x}")).collect();
-        format!(
-            "{{{}-{}-{}-{}-{}}}",
-            &hex[0..8],
-            &hex[8..12],
-            &hex[12..16],
-            &hex[16..20],
-            &hex[20..32]
-        )
+        uuid(&h.finalize())
     }
+}
+
+/// The first 16 bytes of a digest as a GUID, `{8-4-4-4-12}` hex digits.
+pub fn uuid(digest: &[u8]) -> String {
+    let hex: String = digest.iter().take(16).map(|b| format!("{b:02x}")).collect();
+    format!(
+        "{{{}-{}-{}-{}-{}}}",
+        &hex[0..8],
+        &hex[8..12],
+        &hex[12..16],
+        &hex[16..20],
+        &hex[20..32]
+    )
 }
 
 #[cfg(test)]

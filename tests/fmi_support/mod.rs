@@ -236,7 +236,7 @@ impl Resources {
     }
 
     pub fn guid(&self) -> String {
-        self.machine.guid()
+        r2r_web::interface::fmu_guid(&self.machine)
     }
 
     pub fn instantiate(&self) -> Fmu {

@@ -80,12 +80,12 @@ pub fn file_uri(dir: &Path) -> CString {
 }
 
 /// The FMU of one machine: its GUID is the one fmu-build writes into
-/// modelDescription.xml (`Machine::guid`).
+/// modelDescription.xml (`interface::fmu_guid`).
 pub fn fmu_files(machine: &Machine, tag: &str) -> FmuFiles {
     let dir = resources(&machine.to_toml(), tag);
     FmuFiles {
         name: machine.name.clone(),
-        guid: CString::new(machine.guid()).expect("GUID text"),
+        guid: CString::new(r2r_web::interface::fmu_guid(machine)).expect("GUID text"),
         uri: file_uri(&dir),
     }
 }

@@ -74,7 +74,7 @@ impl Fmu {
             }
         }
         let uri = CString::new(format!("file://{}", dir.path().display())).expect("uri");
-        let guid = CString::new(machine.guid()).expect("guid");
+        let guid = CString::new(r2r_web::interface::fmu_guid(machine)).expect("guid");
         let cb = fmi2CallbackFunctions {
             logger: None,
             allocateMemory: None,

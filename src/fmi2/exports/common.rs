@@ -124,16 +124,6 @@ pub unsafe extern "C" fn fmi2Instantiate(
                     .into(),
             );
         }
-        let expected = match (&hosted, component) {
-            (Some(_), Some(k)) => crate::component::guid(k, &machine),
-            _ => machine.guid(),
-        };
-        if guid.as_deref() != Some(expected.as_str()) {
-            return fail(format!(
-                "fmuGUID {} does not match the machine description in the resources ({expected})",
-                guid.as_deref().unwrap_or("NULL")
-            ));
-        }
         // SAFETY: the importer's callback and environment, given together
         // for the instance's lifetime (FMI 2.0 fmi2Instantiate).
         let logger = unsafe { Logger::new(logger_fn, env, &name, loggingOn != 0) };
@@ -141,6 +131,16 @@ pub unsafe extern "C" fn fmi2Instantiate(
             Some(c) => Instance::hosting(logger, machine, c),
             None => Instance::of_kind(logger, machine, kind),
         };
+        // The instance's GUID covers the machine and every variable
+        // (`VariableTable::guid`), as the XML's does.
+        if guid.as_deref() != Some(inst.guid()) {
+            let expected = inst.guid().to_string();
+            drop(inst);
+            return fail(format!(
+                "fmuGUID {} does not match the machine description in the resources ({expected})",
+                guid.as_deref().unwrap_or("NULL")
+            ));
+        }
         Box::into_raw(Box::new(inst)) as fmi2Component
     });
     result.unwrap_or(ptr::null_mut())
