@@ -665,7 +665,7 @@ impl Block for TensionPi {
         let rate = self.state.inputs.v_ref_rate;
         let a = self.state.acceleration;
         self.state.acceleration = if self.params.T_acc > 0.0 {
-            a - (rate - a) * (-h / self.params.T_acc).exp_m1()
+            a - (rate - a) * crate::math::exp_m1(-h / self.params.T_acc)
         } else {
             rate
         };
