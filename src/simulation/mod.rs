@@ -107,6 +107,26 @@ impl From<InvalidMachine> for SetupError {
     }
 }
 
+/// Whether every value is finite, branch-free: `0*inf` and `0*NaN` are NaN,
+/// and NaN stays in a sum. Eight independent sums: one would be a chain of
+/// dependent additions (about 4 cycles per state) the compiler may not
+/// reorder, a quarter of the solver's own time per step.
+fn all_finite(y: &[f64]) -> bool {
+    const LANES: usize = 8;
+    let mut acc = [0.0f64; LANES];
+    let chunks = y.chunks_exact(LANES);
+    let rest = chunks.remainder();
+    for c in chunks {
+        for l in 0..LANES {
+            acc[l] += c[l] * 0.0;
+        }
+    }
+    for (a, v) in acc.iter_mut().zip(rest) {
+        *a += v * 0.0;
+    }
+    acc.iter().sum::<f64>().is_finite()
+}
+
 #[derive(Debug, Clone)]
 pub struct Simulation {
     model: Model,
@@ -274,8 +294,7 @@ impl Simulation {
                 }
                 Err(e) => return Err(e.into()),
             };
-            // Branch-free (the loop vectorises): 0*inf and 0*NaN are NaN.
-            if !self.y.iter().fold(0.0, |acc, v| acc + v * 0.0).is_finite() {
+            if !all_finite(&self.y) {
                 // Back to the last finite state: that is the time reached.
                 self.solver.interpolate(info.t_old, &mut self.y)?;
                 self.t = info.t_old;
@@ -404,5 +423,25 @@ impl Simulation {
         self.end = s.end;
         self.outputs_current = false;
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::all_finite;
+
+    #[test]
+    fn all_finite_finds_any_non_finite_value_in_any_lane() {
+        for len in [0usize, 1, 7, 8, 9, 406] {
+            let y: Vec<f64> = (0..len).map(|k| 1e300 * (k as f64).cos()).collect();
+            assert!(all_finite(&y), "len {len}");
+            for at in 0..len {
+                for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+                    let mut z = y.clone();
+                    z[at] = bad;
+                    assert!(!all_finite(&z), "len {len}: {bad} at {at}");
+                }
+            }
+        }
     }
 }

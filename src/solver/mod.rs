@@ -249,29 +249,86 @@ pub struct ExplicitRk<M: Scheme> {
 /// state, combined by `tol.norm`; non-finite errors give infinity, so the
 /// step is rejected.
 pub(crate) fn error_norm(tol: &Tolerances, e: &[f64], a: &[f64], b: &[f64]) -> f64 {
-    let n = e.len();
+    weighted_norm::<false>(tol, a, b, e, e, 1.0)
+}
+
+/// [`error_norm`] of `e = c*(p - q)` without storing `e` (RK4(3)'s estimate
+/// `h/6*(k4 - k5)`): one pass over the states instead of two.
+pub(crate) fn error_norm_of_difference(
+    tol: &Tolerances,
+    c: f64,
+    p: &[f64],
+    q: &[f64],
+    a: &[f64],
+    b: &[f64],
+) -> f64 {
+    weighted_norm::<true>(tol, a, b, p, q, c)
+}
+
+/// Independent accumulators of the max norm: a float reduction in one
+/// accumulator is a chain of dependent operations (about 4 cycles each, 1 600
+/// a step for 406 states) that the compiler may not reorder; four chains
+/// vectorise. The maximum does not depend on the order, so the result is
+/// the same bit for bit.
+const LANES: usize = 4;
+
+/// The norm of `e_i = c*(p_i - q_i)` when `DIFFERENCE`, else of `e_i = p_i`.
+fn weighted_norm<const DIFFERENCE: bool>(
+    tol: &Tolerances,
+    a: &[f64],
+    b: &[f64],
+    p: &[f64],
+    q: &[f64],
+    c: f64,
+) -> f64 {
+    let n = p.len();
     let rtol = tol.rtol;
-    // Zipped equal-length slices and comparisons instead of `f64::max` (whose
-    // NaN rule blocks vectorisation): NaN is caught by the sum below.
-    let ratios =
-        e.iter()
-            .zip(&a[..n])
-            .zip(&b[..n])
-            .zip(&tol.atol[..n])
-            .map(move |(((e, a), b), atol)| {
-                let (a, b) = (a.abs(), b.abs());
-                (e / (atol + rtol * if a > b { a } else { b })).abs()
-            });
-    let (mut worst, mut sum, mut sum2) = (0.0f64, 0.0f64, 0.0f64);
-    for r in ratios {
-        worst = if r > worst { r } else { worst };
-        sum += r;
-        sum2 += r * r;
-    }
+    // Equal-length slices and comparisons instead of `f64::max` (whose NaN
+    // rule blocks vectorisation): NaN is caught by the sum.
+    let ratio = move |p: f64, q: f64, a: f64, b: f64, atol: f64| {
+        let e = if DIFFERENCE { c * (p - q) } else { p };
+        let (a, b) = (a.abs(), b.abs());
+        (e / (atol + rtol * if a > b { a } else { b })).abs()
+    };
+    let (p, q, a, b, atol) = (&p[..n], &q[..n], &a[..n], &b[..n], &tol.atol[..n]);
     let value = match tol.norm {
-        Norm::Rms => (sum2 / n.max(1) as f64).sqrt(),
-        Norm::Max if sum.is_finite() => worst,
-        Norm::Max => f64::NAN,
+        Norm::Rms => {
+            // One accumulator: the sum's order is part of the result.
+            let mut sum2 = 0.0f64;
+            for i in 0..n {
+                let r = ratio(p[i], q[i], a[i], b[i], atol[i]);
+                sum2 += r * r;
+            }
+            (sum2 / n.max(1) as f64).sqrt()
+        }
+        Norm::Max => {
+            let (mut worst, mut sum) = ([0.0f64; LANES], [0.0f64; LANES]);
+            let body = n - n % LANES;
+            let chunks = p[..body]
+                .chunks_exact(LANES)
+                .zip(q[..body].chunks_exact(LANES))
+                .zip(a[..body].chunks_exact(LANES))
+                .zip(b[..body].chunks_exact(LANES))
+                .zip(atol[..body].chunks_exact(LANES));
+            for ((((p, q), a), b), atol) in chunks {
+                for l in 0..LANES {
+                    let r = ratio(p[l], q[l], a[l], b[l], atol[l]);
+                    worst[l] = if r > worst[l] { r } else { worst[l] };
+                    sum[l] += r;
+                }
+            }
+            for i in body..n {
+                let r = ratio(p[i], q[i], a[i], b[i], atol[i]);
+                worst[0] = if r > worst[0] { r } else { worst[0] };
+                sum[0] += r;
+            }
+            let worst = worst.iter().fold(0.0f64, |w, &r| if r > w { r } else { w });
+            if sum.iter().sum::<f64>().is_finite() {
+                worst
+            } else {
+                f64::NAN
+            }
+        }
     };
     if value.is_finite() {
         value
@@ -594,6 +651,47 @@ mod tests {
                 error_norm(&t, &[1.0, f64::NAN], &zero, &zero),
                 f64::INFINITY
             );
+        }
+    }
+
+    /// The four-lane max norm and the fused difference against the plain
+    /// definition, for lengths that are and are not multiples of the lanes,
+    /// with the largest ratio and a NaN in either part.
+    #[test]
+    fn lane_norms_equal_the_definition_bit_for_bit() {
+        for len in [1usize, 3, 4, 7, 406] {
+            // Deterministic, varied data (no two ratios alike).
+            let x =
+                |k: usize, s: f64| ((k as f64 + 1.0) * s).sin() * 10f64.powi((k % 7) as i32 - 3);
+            let p: Vec<f64> = (0..len).map(|k| x(k, 0.7)).collect();
+            let q: Vec<f64> = (0..len).map(|k| x(k, 1.3)).collect();
+            let a: Vec<f64> = (0..len).map(|k| x(k, 2.1)).collect();
+            let b: Vec<f64> = (0..len).map(|k| x(k, 0.4)).collect();
+            let atol: Vec<f64> = (0..len).map(|k| 1e-6 * (1.0 + k as f64)).collect();
+            let e: Vec<f64> = p.iter().zip(&q).map(|(p, q)| 0.3 * (p - q)).collect();
+            for norm in [Norm::Max, Norm::Rms] {
+                let tol = Tolerances {
+                    rtol: 1e-5,
+                    atol: atol.clone(),
+                    norm,
+                };
+                let ratios: Vec<f64> = (0..len)
+                    .map(|i| (e[i] / (atol[i] + 1e-5 * a[i].abs().max(b[i].abs()))).abs())
+                    .collect();
+                let expected = match norm {
+                    Norm::Max => ratios.iter().copied().fold(0.0, f64::max),
+                    Norm::Rms => (ratios.iter().map(|r| r * r).sum::<f64>() / len as f64).sqrt(),
+                };
+                let fused = error_norm_of_difference(&tol, 0.3, &p, &q, &a, &b);
+                assert_eq!(error_norm(&tol, &e, &a, &b).to_bits(), expected.to_bits());
+                assert_eq!(fused.to_bits(), expected.to_bits(), "{norm:?} len {len}");
+                for at in [0, len - 1] {
+                    let mut bad = p.clone();
+                    bad[at] = f64::NAN;
+                    let fused = error_norm_of_difference(&tol, 0.3, &bad, &q, &a, &b);
+                    assert_eq!(fused, f64::INFINITY, "{norm:?} len {len} NaN at {at}");
+                }
+            }
         }
     }
 

@@ -66,11 +66,8 @@ impl Scheme for Rk43 {
         }
         sys.rhs(t_new, yn, k5);
         let k5 = &k5[..n];
-        // The stage buffer is free again: it takes y4 - y3.
-        for i in 0..n {
-            st[i] = h6 * (k4[i] - k5[i]);
-        }
-        super::error_norm(tol, st, y, yn)
+        // y4 - y3, weighted as it is formed.
+        super::error_norm_of_difference(tol, h6, k4, k5, y, yn)
     }
 
     fn y_new(&self) -> &[f64] {
