@@ -14,6 +14,12 @@
 //! (Linux, nanoseconds); elsewhere the wall clock stands in.
 //! Optional arguments: preset names and/or n values to run a subset, e.g.
 //! `cargo run --release --example benchmark -- uflex 50`.
+//!
+//! `-- accuracy` (with the same optional subset) instead runs RK4(3) and
+//! Dormand-Prince 5(4) at rtol 1e-4, 1e-6 and 1e-8 against Dormand-Prince at
+//! 1e-11: work, CPU time (one run) and the largest difference of every
+//! span's `T` and `w_50` at every 10th communication point, relative to
+//! that signal's largest magnitude (the worst span).
 
 use r2r_web::machine::ControlMode;
 use r2r_web::model::InputValues;
@@ -27,6 +33,8 @@ const STEP: f64 = 1e-3;
 const RAMP_RATE: f64 = 0.5;
 const V_FINAL: f64 = 1.0;
 const RTOL: f64 = 1e-6;
+/// Every how many communication points the accuracy mode compares.
+const SAMPLE_EVERY: usize = 10;
 
 /// CPU time of the calling thread (s), if the kernel reports it.
 fn thread_cpu_seconds() -> Option<f64> {
@@ -45,9 +53,12 @@ struct Run {
     states: usize,
     warnings: usize,
     speed: f64,
+    /// Every span's `T`, then every span's `w_50`, at every
+    /// `SAMPLE_EVERY`-th communication point (when asked for).
+    samples: Vec<Vec<f64>>,
 }
 
-fn run(preset: &str, n: i64, method: Method) -> Result<Run, String> {
+fn run(preset: &str, n: i64, method: Method, rtol: f64, record: bool) -> Result<Run, String> {
     let mut machine = Machine::preset(preset).ok_or(format!("no preset {preset}"))?;
     machine.parameters.n = n;
     machine.parameters.control_mode = ControlMode::SpeedRegulation;
@@ -55,12 +66,13 @@ fn run(preset: &str, n: i64, method: Method) -> Result<Run, String> {
     let rolls = machine.rolls.len();
     let spans = machine.spans.len();
     let mut sim =
-        Simulation::with_method(machine, 0.0, RTOL, method).map_err(|e| format!("{e:?}"))?;
+        Simulation::with_method(machine, 0.0, rtol, method).map_err(|e| format!("{e:?}"))?;
     let states = sim.state().len();
     let steps = (DURATION / STEP).round() as usize;
     let mut value = InputValues::zeros(rolls, spans);
     let mut rate = InputValues::zeros(rolls, spans);
     let mut warnings = 0;
+    let mut samples = Vec::new();
 
     let start = Instant::now();
     let cpu_start = thread_cpu_seconds();
@@ -77,6 +89,11 @@ fn run(preset: &str, n: i64, method: Method) -> Result<Run, String> {
             StepOutcome::Discard(why) => {
                 return Err(format!("run ended at t = {}: {why:?}", sim.time()))
             }
+        }
+        if record && (k + 1) % SAMPLE_EVERY == 0 {
+            let spans = &sim.outputs().spans;
+            let t = spans.iter().map(|s| s.T);
+            samples.push(t.chain(spans.iter().map(|s| s.w_50)).collect());
         }
     }
     let wall = start.elapsed().as_secs_f64();
@@ -95,7 +112,81 @@ fn run(preset: &str, n: i64, method: Method) -> Result<Run, String> {
         states,
         warnings,
         speed,
+        samples,
     })
+}
+
+/// The largest difference of `a` from `reference` over the samples,
+/// relative to each signal's largest magnitude: worst `T`, worst `w_50`.
+fn errors(a: &[Vec<f64>], reference: &[Vec<f64>]) -> (f64, f64) {
+    let signals = reference.first().map_or(0, Vec::len);
+    let spans = signals / 2;
+    let mut worst = (0.0f64, 0.0f64);
+    for j in 0..signals {
+        let scale = reference.iter().map(|r| r[j].abs()).fold(0.0, f64::max);
+        let diff = a
+            .iter()
+            .zip(reference)
+            .map(|(x, r)| (x[j] - r[j]).abs())
+            .fold(0.0, f64::max);
+        let e = if scale > 0.0 { diff / scale } else { diff };
+        if j < spans {
+            worst.0 = worst.0.max(e);
+        } else {
+            worst.1 = worst.1.max(e);
+        }
+    }
+    worst
+}
+
+fn accuracy(presets: &[&str], grids: &[i64]) {
+    println!(
+        "{:<9} {:>4} {:<16} {:>6} {:>9} {:>9} {:>8} {:>8} {:>9} {:>9}",
+        "preset",
+        "n",
+        "method",
+        "rtol",
+        "CPU [s]",
+        "rhs",
+        "accepted",
+        "rejected",
+        "err T",
+        "err w_50"
+    );
+    for preset in presets {
+        for &n in grids {
+            let reference = match run(preset, n, Method::DormandPrince54, 1e-11, true) {
+                Ok(r) => r.samples,
+                Err(e) => {
+                    println!("{preset:<9} {n:>4} reference failed: {e}");
+                    continue;
+                }
+            };
+            for method in [Method::Rk43, Method::DormandPrince54] {
+                for rtol in [1e-4, 1e-6, 1e-8] {
+                    match run(preset, n, method, rtol, true) {
+                        Ok(r) => {
+                            let (e_t, e_w) = errors(&r.samples, &reference);
+                            println!(
+                                "{:<9} {:>4} {:<16} {:>6.0e} {:>9.4} {:>9} {:>8} {:>8} {:>9.1e} {:>9.1e}",
+                                preset,
+                                n,
+                                format!("{method:?}"),
+                                rtol,
+                                r.seconds,
+                                r.rhs,
+                                r.accepted,
+                                r.rejected,
+                                e_t,
+                                e_w
+                            );
+                        }
+                        Err(e) => println!("{preset:<9} {n:>4} {method:?} {rtol:e} failed: {e}"),
+                    }
+                }
+            }
+        }
+    }
 }
 
 fn main() {
@@ -106,8 +197,8 @@ fn main() {
     } else {
         Method::default()
     };
-    args.retain(|a| a != "dp54");
-    println!("method: {method:?}");
+    let accuracy_mode = args.iter().any(|a| a == "accuracy");
+    args.retain(|a| a != "dp54" && a != "accuracy");
     let presets: Vec<&str> = ["one_span", "two_span", "uflex"]
         .into_iter()
         .filter(|p| {
@@ -120,6 +211,11 @@ fn main() {
     if grids.is_empty() {
         grids = vec![50, 200];
     }
+    if accuracy_mode {
+        accuracy(&presets, &grids);
+        return;
+    }
+    println!("method: {method:?}");
     let repeats = 3;
     println!(
         "{:<9} {:>4} {:>6} {:>9} {:>9} {:>9} {:>9} {:>8} {:>8} {:>8} {:>5} {:>8}",
@@ -140,7 +236,7 @@ fn main() {
         for &n in &grids {
             let mut best: Option<Run> = None;
             for _ in 0..repeats {
-                match run(preset, n, method) {
+                match run(preset, n, method, RTOL, false) {
                     Ok(r) => {
                         if best.as_ref().is_none_or(|b| r.seconds < b.seconds) {
                             best = Some(r);
