@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="r2r_one_span" guid="{4f425de2-035e-4dd4-f8b5-999baa9cd95f}" description="Unwinder and rewinder with one free span (thesis chapter 3; L = 1.0 m assumed, not in table 3.1)" generationTool="r2r-web 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="4">
+<fmiModelDescription fmiVersion="2.0" modelName="r2r_one_span" guid="{6021ac7d-31d0-53fd-cebc-a39513bac3fe}" description="Unwinder and rewinder with one free span (thesis chapter 3; L = 1.0 m assumed, not in table 3.1)" generationTool="r2r-web 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="4">
   <ModelExchange modelIdentifier="r2r_one_span" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="r2r_one_span" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -116,1087 +116,1090 @@
       <Real unit="1" min="0" max="1" start="1e-6"/>
     </ScalarVariable>
     <!-- 12 -->
-    <ScalarVariable name="web.E" valueReference="12" causality="parameter" variability="fixed" initial="exact" description="Young&apos;s modulus of the web">
-      <Real unit="Pa" min="0" start="117000000000"/>
+    <ScalarVariable name="integrator" valueReference="12" causality="parameter" variability="fixed" initial="exact" description="integration method: 0 RK4(3) (results independent of the communication step), 1 Dormand-Prince 5(4) (fewer evaluations at tight tolerances; its fast axial modes may then depend on the communication step)">
+      <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
     <!-- 13 -->
-    <ScalarVariable name="web.h" valueReference="13" causality="parameter" variability="fixed" initial="exact" description="web thickness">
-      <Real unit="m" min="0" start="0.000275"/>
+    <ScalarVariable name="web.E" valueReference="13" causality="parameter" variability="fixed" initial="exact" description="Young&apos;s modulus of the web">
+      <Real unit="Pa" min="0" start="117000000000"/>
     </ScalarVariable>
     <!-- 14 -->
-    <ScalarVariable name="web.b" valueReference="14" causality="parameter" variability="fixed" initial="exact" description="web width">
-      <Real unit="m" min="0" start="0.1"/>
+    <ScalarVariable name="web.h" valueReference="14" causality="parameter" variability="fixed" initial="exact" description="web thickness">
+      <Real unit="m" min="0" start="0.000275"/>
     </ScalarVariable>
     <!-- 15 -->
-    <ScalarVariable name="web.rho" valueReference="15" causality="parameter" variability="fixed" initial="exact" description="web density">
-      <Real unit="kg/m3" min="0" start="8190"/>
+    <ScalarVariable name="web.b" valueReference="15" causality="parameter" variability="fixed" initial="exact" description="web width">
+      <Real unit="m" min="0" start="0.1"/>
     </ScalarVariable>
     <!-- 16 -->
-    <ScalarVariable name="web.D" valueReference="16" causality="parameter" variability="fixed" initial="exact" description="Kelvin-Voigt material damping of the web">
-      <Real unit="N.s" min="0" start="100"/>
+    <ScalarVariable name="web.rho" valueReference="16" causality="parameter" variability="fixed" initial="exact" description="web density">
+      <Real unit="kg/m3" min="0" start="8190"/>
     </ScalarVariable>
     <!-- 17 -->
-    <ScalarVariable name="web.d" valueReference="17" causality="parameter" variability="fixed" initial="exact" description="transverse air damping of the web">
-      <Real unit="N.s/m2" min="0" start="0"/>
+    <ScalarVariable name="web.D" valueReference="17" causality="parameter" variability="fixed" initial="exact" description="Kelvin-Voigt material damping of the web">
+      <Real unit="N.s" min="0" start="100"/>
     </ScalarVariable>
     <!-- 18 -->
-    <ScalarVariable name="unwinder.R0" valueReference="18" causality="parameter" variability="fixed" initial="exact" description="initial radius">
-      <Real unit="m" min="0" start="0.15"/>
+    <ScalarVariable name="web.d" valueReference="18" causality="parameter" variability="fixed" initial="exact" description="transverse air damping of the web">
+      <Real unit="N.s/m2" min="0" start="0"/>
     </ScalarVariable>
     <!-- 19 -->
-    <ScalarVariable name="unwinder.e" valueReference="19" causality="parameter" variability="fixed" initial="exact" description="eccentricity (out-of-roundness) of the roll">
-      <Real unit="m" min="0" start="0"/>
+    <ScalarVariable name="unwinder.R0" valueReference="19" causality="parameter" variability="fixed" initial="exact" description="initial radius">
+      <Real unit="m" min="0" start="0.15"/>
     </ScalarVariable>
     <!-- 20 -->
-    <ScalarVariable name="unwinder.C" valueReference="20" causality="parameter" variability="tunable" initial="exact" description="Coulomb friction torque">
-      <Real unit="N.m" min="0" start="0.004"/>
-    </ScalarVariable>
-    <!-- 21 -->
-    <ScalarVariable name="unwinder.b_v" valueReference="21" causality="parameter" variability="tunable" initial="exact" description="viscous friction coefficient">
-      <Real unit="N.m.s/rad" min="0" start="0"/>
-    </ScalarVariable>
-    <!-- 22 -->
-    <ScalarVariable name="unwinder.Rc" valueReference="22" causality="parameter" variability="fixed" initial="exact" description="core radius">
-      <Real unit="m" min="0" start="0.04"/>
-    </ScalarVariable>
-    <!-- 23 -->
-    <ScalarVariable name="unwinder.rho_r" valueReference="23" causality="parameter" variability="fixed" initial="exact" description="core density">
-      <Real unit="kg/m3" min="0" start="8050"/>
-    </ScalarVariable>
-    <!-- 24 -->
-    <ScalarVariable name="unwinder.W" valueReference="24" causality="parameter" variability="fixed" initial="exact" description="roll width">
-      <Real unit="m" min="0" start="0.1"/>
-    </ScalarVariable>
-    <!-- 25 -->
-    <ScalarVariable name="rewinder.R0" valueReference="25" causality="parameter" variability="fixed" initial="exact" description="initial radius">
-      <Real unit="m" min="0" start="0.04"/>
-    </ScalarVariable>
-    <!-- 26 -->
-    <ScalarVariable name="rewinder.e" valueReference="26" causality="parameter" variability="fixed" initial="exact" description="eccentricity (out-of-roundness) of the roll">
+    <ScalarVariable name="unwinder.e" valueReference="20" causality="parameter" variability="fixed" initial="exact" description="eccentricity (out-of-roundness) of the roll">
       <Real unit="m" min="0" start="0"/>
     </ScalarVariable>
-    <!-- 27 -->
-    <ScalarVariable name="rewinder.C" valueReference="27" causality="parameter" variability="tunable" initial="exact" description="Coulomb friction torque">
-      <Real unit="N.m" min="0" start="0.002"/>
+    <!-- 21 -->
+    <ScalarVariable name="unwinder.C" valueReference="21" causality="parameter" variability="tunable" initial="exact" description="Coulomb friction torque">
+      <Real unit="N.m" min="0" start="0.004"/>
     </ScalarVariable>
-    <!-- 28 -->
-    <ScalarVariable name="rewinder.b_v" valueReference="28" causality="parameter" variability="tunable" initial="exact" description="viscous friction coefficient">
+    <!-- 22 -->
+    <ScalarVariable name="unwinder.b_v" valueReference="22" causality="parameter" variability="tunable" initial="exact" description="viscous friction coefficient">
       <Real unit="N.m.s/rad" min="0" start="0"/>
     </ScalarVariable>
-    <!-- 29 -->
-    <ScalarVariable name="rewinder.Rc" valueReference="29" causality="parameter" variability="fixed" initial="exact" description="core radius">
+    <!-- 23 -->
+    <ScalarVariable name="unwinder.Rc" valueReference="23" causality="parameter" variability="fixed" initial="exact" description="core radius">
       <Real unit="m" min="0" start="0.04"/>
     </ScalarVariable>
-    <!-- 30 -->
-    <ScalarVariable name="rewinder.rho_r" valueReference="30" causality="parameter" variability="fixed" initial="exact" description="core density">
+    <!-- 24 -->
+    <ScalarVariable name="unwinder.rho_r" valueReference="24" causality="parameter" variability="fixed" initial="exact" description="core density">
       <Real unit="kg/m3" min="0" start="8050"/>
     </ScalarVariable>
-    <!-- 31 -->
-    <ScalarVariable name="rewinder.W" valueReference="31" causality="parameter" variability="fixed" initial="exact" description="roll width">
+    <!-- 25 -->
+    <ScalarVariable name="unwinder.W" valueReference="25" causality="parameter" variability="fixed" initial="exact" description="roll width">
       <Real unit="m" min="0" start="0.1"/>
     </ScalarVariable>
+    <!-- 26 -->
+    <ScalarVariable name="rewinder.R0" valueReference="26" causality="parameter" variability="fixed" initial="exact" description="initial radius">
+      <Real unit="m" min="0" start="0.04"/>
+    </ScalarVariable>
+    <!-- 27 -->
+    <ScalarVariable name="rewinder.e" valueReference="27" causality="parameter" variability="fixed" initial="exact" description="eccentricity (out-of-roundness) of the roll">
+      <Real unit="m" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- 28 -->
+    <ScalarVariable name="rewinder.C" valueReference="28" causality="parameter" variability="tunable" initial="exact" description="Coulomb friction torque">
+      <Real unit="N.m" min="0" start="0.002"/>
+    </ScalarVariable>
+    <!-- 29 -->
+    <ScalarVariable name="rewinder.b_v" valueReference="29" causality="parameter" variability="tunable" initial="exact" description="viscous friction coefficient">
+      <Real unit="N.m.s/rad" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- 30 -->
+    <ScalarVariable name="rewinder.Rc" valueReference="30" causality="parameter" variability="fixed" initial="exact" description="core radius">
+      <Real unit="m" min="0" start="0.04"/>
+    </ScalarVariable>
+    <!-- 31 -->
+    <ScalarVariable name="rewinder.rho_r" valueReference="31" causality="parameter" variability="fixed" initial="exact" description="core density">
+      <Real unit="kg/m3" min="0" start="8050"/>
+    </ScalarVariable>
     <!-- 32 -->
-    <ScalarVariable name="span[1].L" valueReference="32" causality="parameter" variability="fixed" initial="exact" description="free length of the span">
-      <Real unit="m" min="0" start="1"/>
+    <ScalarVariable name="rewinder.W" valueReference="32" causality="parameter" variability="fixed" initial="exact" description="roll width">
+      <Real unit="m" min="0" start="0.1"/>
     </ScalarVariable>
     <!-- 33 -->
-    <ScalarVariable name="span[1].a0" valueReference="33" causality="parameter" variability="fixed" initial="exact" description="initial displacement amplitude a0*sin(a0_mode*pi*x/L)">
-      <Real unit="m" start="0"/>
+    <ScalarVariable name="span[1].L" valueReference="33" causality="parameter" variability="fixed" initial="exact" description="free length of the span">
+      <Real unit="m" min="0" start="1"/>
     </ScalarVariable>
     <!-- 34 -->
-    <ScalarVariable name="span[1].a0_mode" valueReference="34" causality="parameter" variability="fixed" initial="exact" description="mode number of the initial displacement">
-      <Integer min="1" start="1"/>
+    <ScalarVariable name="span[1].a0" valueReference="34" causality="parameter" variability="fixed" initial="exact" description="initial displacement amplitude a0*sin(a0_mode*pi*x/L)">
+      <Real unit="m" start="0"/>
     </ScalarVariable>
     <!-- 35 -->
-    <ScalarVariable name="span[1].b0" valueReference="35" causality="parameter" variability="fixed" initial="exact" description="initial velocity amplitude b0*exp(x/L)*sin(pi*x/L)">
-      <Real unit="m/s" start="0"/>
+    <ScalarVariable name="span[1].a0_mode" valueReference="35" causality="parameter" variability="fixed" initial="exact" description="mode number of the initial displacement">
+      <Integer min="1" start="1"/>
     </ScalarVariable>
     <!-- 36 -->
-    <ScalarVariable name="span[1].g_v" valueReference="36" causality="parameter" variability="fixed" initial="exact" description="boundary-control gain on the transport speed (downstream end)">
-      <Real unit="1" min="0" start="0"/>
+    <ScalarVariable name="span[1].b0" valueReference="36" causality="parameter" variability="fixed" initial="exact" description="initial velocity amplitude b0*exp(x/L)*sin(pi*x/L)">
+      <Real unit="m/s" start="0"/>
     </ScalarVariable>
     <!-- 37 -->
-    <ScalarVariable name="span[1].g_c" valueReference="37" causality="parameter" variability="fixed" initial="exact" description="boundary-control gain on the wave speed (downstream end)">
+    <ScalarVariable name="span[1].g_v" valueReference="37" causality="parameter" variability="fixed" initial="exact" description="boundary-control gain on the transport speed (downstream end)">
       <Real unit="1" min="0" start="0"/>
     </ScalarVariable>
     <!-- 38 -->
-    <ScalarVariable name="span[1].g_v_up" valueReference="38" causality="parameter" variability="fixed" initial="exact" description="boundary-control gain on the transport speed (upstream end)">
+    <ScalarVariable name="span[1].g_c" valueReference="38" causality="parameter" variability="fixed" initial="exact" description="boundary-control gain on the wave speed (downstream end)">
       <Real unit="1" min="0" start="0"/>
     </ScalarVariable>
     <!-- 39 -->
-    <ScalarVariable name="span[1].g_c_up" valueReference="39" causality="parameter" variability="fixed" initial="exact" description="boundary-control gain on the wave speed (upstream end)">
+    <ScalarVariable name="span[1].g_v_up" valueReference="39" causality="parameter" variability="fixed" initial="exact" description="boundary-control gain on the transport speed (upstream end)">
       <Real unit="1" min="0" start="0"/>
     </ScalarVariable>
     <!-- 40 -->
-    <ScalarVariable name="span[1].x_probe" valueReference="40" causality="parameter" variability="tunable" initial="exact" description="position of the movable displacement sensor, fraction of L">
-      <Real unit="1" min="0" max="1" start="0.5"/>
+    <ScalarVariable name="span[1].g_c_up" valueReference="40" causality="parameter" variability="fixed" initial="exact" description="boundary-control gain on the wave speed (upstream end)">
+      <Real unit="1" min="0" start="0"/>
     </ScalarVariable>
     <!-- 41 -->
-    <ScalarVariable name="unwinder.tau" valueReference="41" causality="input" variability="continuous" description="motor torque (control_mode = 0; ignored with control_mode = 1)">
-      <Real unit="N.m" start="-4.5"/>
+    <ScalarVariable name="span[1].x_probe" valueReference="41" causality="parameter" variability="tunable" initial="exact" description="position of the movable displacement sensor, fraction of L">
+      <Real unit="1" min="0" max="1" start="0.5"/>
     </ScalarVariable>
     <!-- 42 -->
-    <ScalarVariable name="rewinder.tau" valueReference="42" causality="input" variability="continuous" description="motor torque (control_mode = 0; ignored with control_mode = 1)">
-      <Real unit="N.m" start="1.2"/>
+    <ScalarVariable name="unwinder.tau" valueReference="42" causality="input" variability="continuous" description="motor torque (control_mode = 0; ignored with control_mode = 1)">
+      <Real unit="N.m" start="-4.5"/>
     </ScalarVariable>
     <!-- 43 -->
-    <ScalarVariable name="span[1].disturbance" valueReference="43" causality="input" variability="continuous" description="transverse displacement imposed at the span&apos;s upstream end">
-      <Real unit="m" start="0"/>
+    <ScalarVariable name="rewinder.tau" valueReference="43" causality="input" variability="continuous" description="motor torque (control_mode = 0; ignored with control_mode = 1)">
+      <Real unit="N.m" start="1.2"/>
     </ScalarVariable>
     <!-- 44 -->
-    <ScalarVariable name="v_ref" valueReference="44" causality="input" variability="continuous" description="speed set-point (control_mode = 1) or prescribed speed (r2r_coupled = false)">
-      <Real unit="m/s" start="0"/>
+    <ScalarVariable name="span[1].disturbance" valueReference="44" causality="input" variability="continuous" description="transverse displacement imposed at the span&apos;s upstream end">
+      <Real unit="m" start="0"/>
     </ScalarVariable>
     <!-- 45 -->
-    <ScalarVariable name="span[1].T" valueReference="45" causality="output" variability="continuous" initial="calculated" description="transmitted tension">
-      <Real unit="N"/>
+    <ScalarVariable name="v_ref" valueReference="45" causality="input" variability="continuous" description="speed set-point (control_mode = 1) or prescribed speed (r2r_coupled = false)">
+      <Real unit="m/s" start="0"/>
     </ScalarVariable>
     <!-- 46 -->
-    <ScalarVariable name="span[1].v" valueReference="46" causality="output" variability="continuous" initial="calculated" description="transport speed">
-      <Real unit="m/s"/>
+    <ScalarVariable name="span[1].T" valueReference="46" causality="output" variability="continuous" initial="calculated" description="transmitted tension">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- 47 -->
-    <ScalarVariable name="span[1].v_star" valueReference="47" causality="output" variability="continuous" initial="calculated" description="dimensionless speed abs(v)/max(c, 1e-9 m/s); &gt;= 1 is supercritical">
-      <Real unit="1"/>
+    <ScalarVariable name="span[1].v" valueReference="47" causality="output" variability="continuous" initial="calculated" description="transport speed">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 48 -->
-    <ScalarVariable name="span[1].w_25" valueReference="48" causality="output" variability="continuous" initial="calculated" description="transverse displacement at x = 0.25 L">
-      <Real unit="m"/>
+    <ScalarVariable name="span[1].v_star" valueReference="48" causality="output" variability="continuous" initial="calculated" description="dimensionless speed abs(v)/max(c, 1e-9 m/s); &gt;= 1 is supercritical">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- 49 -->
-    <ScalarVariable name="span[1].w_50" valueReference="49" causality="output" variability="continuous" initial="calculated" description="transverse displacement at x = 0.5 L">
+    <ScalarVariable name="span[1].w_25" valueReference="49" causality="output" variability="continuous" initial="calculated" description="transverse displacement at x = 0.25 L">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 50 -->
-    <ScalarVariable name="span[1].w_75" valueReference="50" causality="output" variability="continuous" initial="calculated" description="transverse displacement at x = 0.75 L">
+    <ScalarVariable name="span[1].w_50" valueReference="50" causality="output" variability="continuous" initial="calculated" description="transverse displacement at x = 0.5 L">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 51 -->
-    <ScalarVariable name="span[1].w_probe" valueReference="51" causality="output" variability="continuous" initial="calculated" description="transverse displacement at x = x_probe*L">
+    <ScalarVariable name="span[1].w_75" valueReference="51" causality="output" variability="continuous" initial="calculated" description="transverse displacement at x = 0.75 L">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 52 -->
-    <ScalarVariable name="span[1].w_50_rel" valueReference="52" causality="output" variability="continuous" initial="calculated" description="mid-span displacement relative to the chord between the contact points">
+    <ScalarVariable name="span[1].w_probe" valueReference="52" causality="output" variability="continuous" initial="calculated" description="transverse displacement at x = x_probe*L">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 53 -->
-    <ScalarVariable name="span[1].E" valueReference="53" causality="output" variability="continuous" initial="calculated" description="vibration energy of the span">
-      <Real unit="J"/>
+    <ScalarVariable name="span[1].w_50_rel" valueReference="53" causality="output" variability="continuous" initial="calculated" description="mid-span displacement relative to the chord between the contact points">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 54 -->
-    <ScalarVariable name="span[1].f1" valueReference="54" causality="output" variability="continuous" initial="calculated" description="first natural frequency at the current v, T (0 when slack or supercritical)">
-      <Real unit="Hz"/>
+    <ScalarVariable name="span[1].E" valueReference="54" causality="output" variability="continuous" initial="calculated" description="vibration energy of the span">
+      <Real unit="J"/>
     </ScalarVariable>
     <!-- 55 -->
-    <ScalarVariable name="span[1].slack" valueReference="55" causality="output" variability="discrete" initial="calculated" description="true while the span carries no tension">
-      <Boolean/>
+    <ScalarVariable name="span[1].f1" valueReference="55" causality="output" variability="continuous" initial="calculated" description="first natural frequency at the current v, T (0 when slack or supercritical)">
+      <Real unit="Hz"/>
     </ScalarVariable>
     <!-- 56 -->
-    <ScalarVariable name="unwinder.omega" valueReference="56" causality="output" variability="continuous" initial="calculated" description="angular speed">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="span[1].slack" valueReference="56" causality="output" variability="discrete" initial="calculated" description="true while the span carries no tension">
+      <Boolean/>
     </ScalarVariable>
     <!-- 57 -->
-    <ScalarVariable name="unwinder.theta" valueReference="57" causality="output" variability="continuous" initial="calculated" description="angle turned since the start">
-      <Real unit="rad"/>
+    <ScalarVariable name="unwinder.omega" valueReference="57" causality="output" variability="continuous" initial="calculated" description="angular speed">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- 58 -->
-    <ScalarVariable name="unwinder.R" valueReference="58" causality="output" variability="continuous" initial="calculated" description="radius">
-      <Real unit="m"/>
+    <ScalarVariable name="unwinder.theta" valueReference="58" causality="output" variability="continuous" initial="calculated" description="angle turned since the start">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- 59 -->
-    <ScalarVariable name="unwinder.J" valueReference="59" causality="output" variability="continuous" initial="calculated" description="moment of inertia">
-      <Real unit="kg.m2"/>
+    <ScalarVariable name="unwinder.R" valueReference="59" causality="output" variability="continuous" initial="calculated" description="radius">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 60 -->
-    <ScalarVariable name="unwinder.V" valueReference="60" causality="output" variability="continuous" initial="calculated" description="surface speed R*omega">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <!-- 61 -->
-    <ScalarVariable name="unwinder.tau_motor" valueReference="61" causality="output" variability="continuous" initial="calculated" description="motor torque actually applied">
-      <Real unit="N.m"/>
-    </ScalarVariable>
-    <!-- 62 -->
-    <ScalarVariable name="rewinder.omega" valueReference="62" causality="output" variability="continuous" initial="calculated" description="angular speed">
-      <Real unit="rad/s"/>
-    </ScalarVariable>
-    <!-- 63 -->
-    <ScalarVariable name="rewinder.theta" valueReference="63" causality="output" variability="continuous" initial="calculated" description="angle turned since the start">
-      <Real unit="rad"/>
-    </ScalarVariable>
-    <!-- 64 -->
-    <ScalarVariable name="rewinder.R" valueReference="64" causality="output" variability="continuous" initial="calculated" description="radius">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- 65 -->
-    <ScalarVariable name="rewinder.J" valueReference="65" causality="output" variability="continuous" initial="calculated" description="moment of inertia">
+    <ScalarVariable name="unwinder.J" valueReference="60" causality="output" variability="continuous" initial="calculated" description="moment of inertia">
       <Real unit="kg.m2"/>
     </ScalarVariable>
-    <!-- 66 -->
-    <ScalarVariable name="rewinder.V" valueReference="66" causality="output" variability="continuous" initial="calculated" description="surface speed R*omega">
+    <!-- 61 -->
+    <ScalarVariable name="unwinder.V" valueReference="61" causality="output" variability="continuous" initial="calculated" description="surface speed R*omega">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 67 -->
-    <ScalarVariable name="rewinder.tau_motor" valueReference="67" causality="output" variability="continuous" initial="calculated" description="motor torque actually applied">
+    <!-- 62 -->
+    <ScalarVariable name="unwinder.tau_motor" valueReference="62" causality="output" variability="continuous" initial="calculated" description="motor torque actually applied">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- 68 -->
-    <ScalarVariable name="state.unwinder.theta" valueReference="68" causality="local" variability="continuous" initial="calculated" description="angle of roll unwinder (MODEL.md §4)">
-      <Real unit="rad"/>
-    </ScalarVariable>
-    <!-- 69 -->
-    <ScalarVariable name="state.unwinder.Omega" valueReference="69" causality="local" variability="continuous" initial="calculated" description="angular speed of roll unwinder (MODEL.md §4)">
+    <!-- 63 -->
+    <ScalarVariable name="rewinder.omega" valueReference="63" causality="output" variability="continuous" initial="calculated" description="angular speed">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <!-- 70 -->
-    <ScalarVariable name="state.rewinder.theta" valueReference="70" causality="local" variability="continuous" initial="calculated" description="angle of roll rewinder (MODEL.md §4)">
+    <!-- 64 -->
+    <ScalarVariable name="rewinder.theta" valueReference="64" causality="output" variability="continuous" initial="calculated" description="angle turned since the start">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- 71 -->
-    <ScalarVariable name="state.rewinder.Omega" valueReference="71" causality="local" variability="continuous" initial="calculated" description="angular speed of roll rewinder (MODEL.md §4)">
-      <Real unit="rad/s"/>
-    </ScalarVariable>
-    <!-- 72 -->
-    <ScalarVariable name="state.span[1].T_elastic" valueReference="72" causality="local" variability="continuous" initial="calculated" description="elastic tension of span[1] (MODEL.md §4)">
-      <Real unit="N"/>
-    </ScalarVariable>
-    <!-- 73 -->
-    <ScalarVariable name="state.span[1].w[1]" valueReference="73" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 1">
+    <!-- 65 -->
+    <ScalarVariable name="rewinder.R" valueReference="65" causality="output" variability="continuous" initial="calculated" description="radius">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- 66 -->
+    <ScalarVariable name="rewinder.J" valueReference="66" causality="output" variability="continuous" initial="calculated" description="moment of inertia">
+      <Real unit="kg.m2"/>
+    </ScalarVariable>
+    <!-- 67 -->
+    <ScalarVariable name="rewinder.V" valueReference="67" causality="output" variability="continuous" initial="calculated" description="surface speed R*omega">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 68 -->
+    <ScalarVariable name="rewinder.tau_motor" valueReference="68" causality="output" variability="continuous" initial="calculated" description="motor torque actually applied">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- 69 -->
+    <ScalarVariable name="state.unwinder.theta" valueReference="69" causality="local" variability="continuous" initial="calculated" description="angle of roll unwinder (MODEL.md §4)">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- 70 -->
+    <ScalarVariable name="state.unwinder.Omega" valueReference="70" causality="local" variability="continuous" initial="calculated" description="angular speed of roll unwinder (MODEL.md §4)">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- 71 -->
+    <ScalarVariable name="state.rewinder.theta" valueReference="71" causality="local" variability="continuous" initial="calculated" description="angle of roll rewinder (MODEL.md §4)">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- 72 -->
+    <ScalarVariable name="state.rewinder.Omega" valueReference="72" causality="local" variability="continuous" initial="calculated" description="angular speed of roll rewinder (MODEL.md §4)">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- 73 -->
+    <ScalarVariable name="state.span[1].T_elastic" valueReference="73" causality="local" variability="continuous" initial="calculated" description="elastic tension of span[1] (MODEL.md §4)">
+      <Real unit="N"/>
+    </ScalarVariable>
     <!-- 74 -->
-    <ScalarVariable name="state.span[1].w[2]" valueReference="74" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 2">
+    <ScalarVariable name="state.span[1].w[1]" valueReference="74" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 1">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 75 -->
-    <ScalarVariable name="state.span[1].w[3]" valueReference="75" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 3">
+    <ScalarVariable name="state.span[1].w[2]" valueReference="75" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 2">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 76 -->
-    <ScalarVariable name="state.span[1].w[4]" valueReference="76" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 4">
+    <ScalarVariable name="state.span[1].w[3]" valueReference="76" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 3">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 77 -->
-    <ScalarVariable name="state.span[1].w[5]" valueReference="77" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 5">
+    <ScalarVariable name="state.span[1].w[4]" valueReference="77" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 4">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 78 -->
-    <ScalarVariable name="state.span[1].w[6]" valueReference="78" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 6">
+    <ScalarVariable name="state.span[1].w[5]" valueReference="78" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 5">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 79 -->
-    <ScalarVariable name="state.span[1].w[7]" valueReference="79" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 7">
+    <ScalarVariable name="state.span[1].w[6]" valueReference="79" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 6">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 80 -->
-    <ScalarVariable name="state.span[1].w[8]" valueReference="80" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 8">
+    <ScalarVariable name="state.span[1].w[7]" valueReference="80" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 7">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 81 -->
-    <ScalarVariable name="state.span[1].w[9]" valueReference="81" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 9">
+    <ScalarVariable name="state.span[1].w[8]" valueReference="81" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 8">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 82 -->
-    <ScalarVariable name="state.span[1].w[10]" valueReference="82" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 10">
+    <ScalarVariable name="state.span[1].w[9]" valueReference="82" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 9">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 83 -->
-    <ScalarVariable name="state.span[1].w[11]" valueReference="83" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 11">
+    <ScalarVariable name="state.span[1].w[10]" valueReference="83" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 10">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 84 -->
-    <ScalarVariable name="state.span[1].w[12]" valueReference="84" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 12">
+    <ScalarVariable name="state.span[1].w[11]" valueReference="84" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 11">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 85 -->
-    <ScalarVariable name="state.span[1].w[13]" valueReference="85" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 13">
+    <ScalarVariable name="state.span[1].w[12]" valueReference="85" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 12">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 86 -->
-    <ScalarVariable name="state.span[1].w[14]" valueReference="86" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 14">
+    <ScalarVariable name="state.span[1].w[13]" valueReference="86" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 13">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 87 -->
-    <ScalarVariable name="state.span[1].w[15]" valueReference="87" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 15">
+    <ScalarVariable name="state.span[1].w[14]" valueReference="87" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 14">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 88 -->
-    <ScalarVariable name="state.span[1].w[16]" valueReference="88" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 16">
+    <ScalarVariable name="state.span[1].w[15]" valueReference="88" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 15">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 89 -->
-    <ScalarVariable name="state.span[1].w[17]" valueReference="89" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 17">
+    <ScalarVariable name="state.span[1].w[16]" valueReference="89" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 16">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 90 -->
-    <ScalarVariable name="state.span[1].w[18]" valueReference="90" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 18">
+    <ScalarVariable name="state.span[1].w[17]" valueReference="90" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 17">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 91 -->
-    <ScalarVariable name="state.span[1].w[19]" valueReference="91" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 19">
+    <ScalarVariable name="state.span[1].w[18]" valueReference="91" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 18">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 92 -->
-    <ScalarVariable name="state.span[1].w[20]" valueReference="92" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 20">
+    <ScalarVariable name="state.span[1].w[19]" valueReference="92" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 19">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 93 -->
-    <ScalarVariable name="state.span[1].w[21]" valueReference="93" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 21">
+    <ScalarVariable name="state.span[1].w[20]" valueReference="93" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 20">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 94 -->
-    <ScalarVariable name="state.span[1].w[22]" valueReference="94" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 22">
+    <ScalarVariable name="state.span[1].w[21]" valueReference="94" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 21">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 95 -->
-    <ScalarVariable name="state.span[1].w[23]" valueReference="95" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 23">
+    <ScalarVariable name="state.span[1].w[22]" valueReference="95" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 22">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 96 -->
-    <ScalarVariable name="state.span[1].w[24]" valueReference="96" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 24">
+    <ScalarVariable name="state.span[1].w[23]" valueReference="96" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 23">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 97 -->
-    <ScalarVariable name="state.span[1].w[25]" valueReference="97" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 25">
+    <ScalarVariable name="state.span[1].w[24]" valueReference="97" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 24">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 98 -->
-    <ScalarVariable name="state.span[1].w[26]" valueReference="98" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 26">
+    <ScalarVariable name="state.span[1].w[25]" valueReference="98" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 25">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 99 -->
-    <ScalarVariable name="state.span[1].w[27]" valueReference="99" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 27">
+    <ScalarVariable name="state.span[1].w[26]" valueReference="99" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 26">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 100 -->
-    <ScalarVariable name="state.span[1].w[28]" valueReference="100" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 28">
+    <ScalarVariable name="state.span[1].w[27]" valueReference="100" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 27">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 101 -->
-    <ScalarVariable name="state.span[1].w[29]" valueReference="101" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 29">
+    <ScalarVariable name="state.span[1].w[28]" valueReference="101" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 28">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 102 -->
-    <ScalarVariable name="state.span[1].w[30]" valueReference="102" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 30">
+    <ScalarVariable name="state.span[1].w[29]" valueReference="102" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 29">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 103 -->
-    <ScalarVariable name="state.span[1].w[31]" valueReference="103" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 31">
+    <ScalarVariable name="state.span[1].w[30]" valueReference="103" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 30">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 104 -->
-    <ScalarVariable name="state.span[1].w[32]" valueReference="104" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 32">
+    <ScalarVariable name="state.span[1].w[31]" valueReference="104" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 31">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 105 -->
-    <ScalarVariable name="state.span[1].w[33]" valueReference="105" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 33">
+    <ScalarVariable name="state.span[1].w[32]" valueReference="105" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 32">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 106 -->
-    <ScalarVariable name="state.span[1].w[34]" valueReference="106" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 34">
+    <ScalarVariable name="state.span[1].w[33]" valueReference="106" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 33">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 107 -->
-    <ScalarVariable name="state.span[1].w[35]" valueReference="107" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 35">
+    <ScalarVariable name="state.span[1].w[34]" valueReference="107" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 34">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 108 -->
-    <ScalarVariable name="state.span[1].w[36]" valueReference="108" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 36">
+    <ScalarVariable name="state.span[1].w[35]" valueReference="108" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 35">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 109 -->
-    <ScalarVariable name="state.span[1].w[37]" valueReference="109" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 37">
+    <ScalarVariable name="state.span[1].w[36]" valueReference="109" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 36">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 110 -->
-    <ScalarVariable name="state.span[1].w[38]" valueReference="110" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 38">
+    <ScalarVariable name="state.span[1].w[37]" valueReference="110" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 37">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 111 -->
-    <ScalarVariable name="state.span[1].w[39]" valueReference="111" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 39">
+    <ScalarVariable name="state.span[1].w[38]" valueReference="111" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 38">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 112 -->
-    <ScalarVariable name="state.span[1].w[40]" valueReference="112" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 40">
+    <ScalarVariable name="state.span[1].w[39]" valueReference="112" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 39">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 113 -->
-    <ScalarVariable name="state.span[1].w[41]" valueReference="113" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 41">
+    <ScalarVariable name="state.span[1].w[40]" valueReference="113" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 40">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 114 -->
-    <ScalarVariable name="state.span[1].w[42]" valueReference="114" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 42">
+    <ScalarVariable name="state.span[1].w[41]" valueReference="114" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 41">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 115 -->
-    <ScalarVariable name="state.span[1].w[43]" valueReference="115" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 43">
+    <ScalarVariable name="state.span[1].w[42]" valueReference="115" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 42">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 116 -->
-    <ScalarVariable name="state.span[1].w[44]" valueReference="116" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 44">
+    <ScalarVariable name="state.span[1].w[43]" valueReference="116" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 43">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 117 -->
-    <ScalarVariable name="state.span[1].w[45]" valueReference="117" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 45">
+    <ScalarVariable name="state.span[1].w[44]" valueReference="117" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 44">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 118 -->
-    <ScalarVariable name="state.span[1].w[46]" valueReference="118" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 46">
+    <ScalarVariable name="state.span[1].w[45]" valueReference="118" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 45">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 119 -->
-    <ScalarVariable name="state.span[1].w[47]" valueReference="119" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 47">
+    <ScalarVariable name="state.span[1].w[46]" valueReference="119" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 46">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 120 -->
-    <ScalarVariable name="state.span[1].w[48]" valueReference="120" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 48">
+    <ScalarVariable name="state.span[1].w[47]" valueReference="120" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 47">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 121 -->
-    <ScalarVariable name="state.span[1].w[49]" valueReference="121" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 49">
+    <ScalarVariable name="state.span[1].w[48]" valueReference="121" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 48">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 122 -->
-    <ScalarVariable name="state.span[1].wdot[1]" valueReference="122" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 1">
-      <Real unit="m/s"/>
+    <ScalarVariable name="state.span[1].w[49]" valueReference="122" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 49">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 123 -->
-    <ScalarVariable name="state.span[1].wdot[2]" valueReference="123" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 2">
+    <ScalarVariable name="state.span[1].wdot[1]" valueReference="123" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 1">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 124 -->
-    <ScalarVariable name="state.span[1].wdot[3]" valueReference="124" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 3">
+    <ScalarVariable name="state.span[1].wdot[2]" valueReference="124" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 2">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 125 -->
-    <ScalarVariable name="state.span[1].wdot[4]" valueReference="125" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 4">
+    <ScalarVariable name="state.span[1].wdot[3]" valueReference="125" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 3">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 126 -->
-    <ScalarVariable name="state.span[1].wdot[5]" valueReference="126" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 5">
+    <ScalarVariable name="state.span[1].wdot[4]" valueReference="126" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 4">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 127 -->
-    <ScalarVariable name="state.span[1].wdot[6]" valueReference="127" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 6">
+    <ScalarVariable name="state.span[1].wdot[5]" valueReference="127" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 5">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 128 -->
-    <ScalarVariable name="state.span[1].wdot[7]" valueReference="128" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 7">
+    <ScalarVariable name="state.span[1].wdot[6]" valueReference="128" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 6">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 129 -->
-    <ScalarVariable name="state.span[1].wdot[8]" valueReference="129" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 8">
+    <ScalarVariable name="state.span[1].wdot[7]" valueReference="129" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 7">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 130 -->
-    <ScalarVariable name="state.span[1].wdot[9]" valueReference="130" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 9">
+    <ScalarVariable name="state.span[1].wdot[8]" valueReference="130" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 8">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 131 -->
-    <ScalarVariable name="state.span[1].wdot[10]" valueReference="131" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 10">
+    <ScalarVariable name="state.span[1].wdot[9]" valueReference="131" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 9">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 132 -->
-    <ScalarVariable name="state.span[1].wdot[11]" valueReference="132" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 11">
+    <ScalarVariable name="state.span[1].wdot[10]" valueReference="132" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 10">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 133 -->
-    <ScalarVariable name="state.span[1].wdot[12]" valueReference="133" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 12">
+    <ScalarVariable name="state.span[1].wdot[11]" valueReference="133" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 11">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 134 -->
-    <ScalarVariable name="state.span[1].wdot[13]" valueReference="134" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 13">
+    <ScalarVariable name="state.span[1].wdot[12]" valueReference="134" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 12">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 135 -->
-    <ScalarVariable name="state.span[1].wdot[14]" valueReference="135" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 14">
+    <ScalarVariable name="state.span[1].wdot[13]" valueReference="135" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 13">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 136 -->
-    <ScalarVariable name="state.span[1].wdot[15]" valueReference="136" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 15">
+    <ScalarVariable name="state.span[1].wdot[14]" valueReference="136" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 14">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 137 -->
-    <ScalarVariable name="state.span[1].wdot[16]" valueReference="137" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 16">
+    <ScalarVariable name="state.span[1].wdot[15]" valueReference="137" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 15">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 138 -->
-    <ScalarVariable name="state.span[1].wdot[17]" valueReference="138" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 17">
+    <ScalarVariable name="state.span[1].wdot[16]" valueReference="138" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 16">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 139 -->
-    <ScalarVariable name="state.span[1].wdot[18]" valueReference="139" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 18">
+    <ScalarVariable name="state.span[1].wdot[17]" valueReference="139" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 17">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 140 -->
-    <ScalarVariable name="state.span[1].wdot[19]" valueReference="140" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 19">
+    <ScalarVariable name="state.span[1].wdot[18]" valueReference="140" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 18">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 141 -->
-    <ScalarVariable name="state.span[1].wdot[20]" valueReference="141" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 20">
+    <ScalarVariable name="state.span[1].wdot[19]" valueReference="141" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 19">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 142 -->
-    <ScalarVariable name="state.span[1].wdot[21]" valueReference="142" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 21">
+    <ScalarVariable name="state.span[1].wdot[20]" valueReference="142" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 20">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 143 -->
-    <ScalarVariable name="state.span[1].wdot[22]" valueReference="143" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 22">
+    <ScalarVariable name="state.span[1].wdot[21]" valueReference="143" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 21">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 144 -->
-    <ScalarVariable name="state.span[1].wdot[23]" valueReference="144" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 23">
+    <ScalarVariable name="state.span[1].wdot[22]" valueReference="144" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 22">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 145 -->
-    <ScalarVariable name="state.span[1].wdot[24]" valueReference="145" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 24">
+    <ScalarVariable name="state.span[1].wdot[23]" valueReference="145" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 23">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 146 -->
-    <ScalarVariable name="state.span[1].wdot[25]" valueReference="146" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 25">
+    <ScalarVariable name="state.span[1].wdot[24]" valueReference="146" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 24">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 147 -->
-    <ScalarVariable name="state.span[1].wdot[26]" valueReference="147" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 26">
+    <ScalarVariable name="state.span[1].wdot[25]" valueReference="147" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 25">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 148 -->
-    <ScalarVariable name="state.span[1].wdot[27]" valueReference="148" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 27">
+    <ScalarVariable name="state.span[1].wdot[26]" valueReference="148" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 26">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 149 -->
-    <ScalarVariable name="state.span[1].wdot[28]" valueReference="149" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 28">
+    <ScalarVariable name="state.span[1].wdot[27]" valueReference="149" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 27">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 150 -->
-    <ScalarVariable name="state.span[1].wdot[29]" valueReference="150" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 29">
+    <ScalarVariable name="state.span[1].wdot[28]" valueReference="150" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 28">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 151 -->
-    <ScalarVariable name="state.span[1].wdot[30]" valueReference="151" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 30">
+    <ScalarVariable name="state.span[1].wdot[29]" valueReference="151" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 29">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 152 -->
-    <ScalarVariable name="state.span[1].wdot[31]" valueReference="152" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 31">
+    <ScalarVariable name="state.span[1].wdot[30]" valueReference="152" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 30">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 153 -->
-    <ScalarVariable name="state.span[1].wdot[32]" valueReference="153" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 32">
+    <ScalarVariable name="state.span[1].wdot[31]" valueReference="153" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 31">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 154 -->
-    <ScalarVariable name="state.span[1].wdot[33]" valueReference="154" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 33">
+    <ScalarVariable name="state.span[1].wdot[32]" valueReference="154" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 32">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 155 -->
-    <ScalarVariable name="state.span[1].wdot[34]" valueReference="155" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 34">
+    <ScalarVariable name="state.span[1].wdot[33]" valueReference="155" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 33">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 156 -->
-    <ScalarVariable name="state.span[1].wdot[35]" valueReference="156" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 35">
+    <ScalarVariable name="state.span[1].wdot[34]" valueReference="156" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 34">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 157 -->
-    <ScalarVariable name="state.span[1].wdot[36]" valueReference="157" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 36">
+    <ScalarVariable name="state.span[1].wdot[35]" valueReference="157" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 35">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 158 -->
-    <ScalarVariable name="state.span[1].wdot[37]" valueReference="158" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 37">
+    <ScalarVariable name="state.span[1].wdot[36]" valueReference="158" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 36">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 159 -->
-    <ScalarVariable name="state.span[1].wdot[38]" valueReference="159" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 38">
+    <ScalarVariable name="state.span[1].wdot[37]" valueReference="159" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 37">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 160 -->
-    <ScalarVariable name="state.span[1].wdot[39]" valueReference="160" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 39">
+    <ScalarVariable name="state.span[1].wdot[38]" valueReference="160" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 38">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 161 -->
-    <ScalarVariable name="state.span[1].wdot[40]" valueReference="161" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 40">
+    <ScalarVariable name="state.span[1].wdot[39]" valueReference="161" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 39">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 162 -->
-    <ScalarVariable name="state.span[1].wdot[41]" valueReference="162" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 41">
+    <ScalarVariable name="state.span[1].wdot[40]" valueReference="162" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 40">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 163 -->
-    <ScalarVariable name="state.span[1].wdot[42]" valueReference="163" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 42">
+    <ScalarVariable name="state.span[1].wdot[41]" valueReference="163" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 41">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 164 -->
-    <ScalarVariable name="state.span[1].wdot[43]" valueReference="164" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 43">
+    <ScalarVariable name="state.span[1].wdot[42]" valueReference="164" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 42">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 165 -->
-    <ScalarVariable name="state.span[1].wdot[44]" valueReference="165" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 44">
+    <ScalarVariable name="state.span[1].wdot[43]" valueReference="165" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 43">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 166 -->
-    <ScalarVariable name="state.span[1].wdot[45]" valueReference="166" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 45">
+    <ScalarVariable name="state.span[1].wdot[44]" valueReference="166" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 44">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 167 -->
-    <ScalarVariable name="state.span[1].wdot[46]" valueReference="167" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 46">
+    <ScalarVariable name="state.span[1].wdot[45]" valueReference="167" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 45">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 168 -->
-    <ScalarVariable name="state.span[1].wdot[47]" valueReference="168" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 47">
+    <ScalarVariable name="state.span[1].wdot[46]" valueReference="168" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 46">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 169 -->
-    <ScalarVariable name="state.span[1].wdot[48]" valueReference="169" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 48">
+    <ScalarVariable name="state.span[1].wdot[47]" valueReference="169" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 47">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 170 -->
-    <ScalarVariable name="state.span[1].wdot[49]" valueReference="170" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 49">
+    <ScalarVariable name="state.span[1].wdot[48]" valueReference="170" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 48">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 171 -->
-    <ScalarVariable name="der(state.unwinder.theta)" valueReference="171" causality="local" variability="continuous" initial="calculated" description="time derivative of state.unwinder.theta">
-      <Real unit="rad/s" derivative="68"/>
+    <ScalarVariable name="state.span[1].wdot[49]" valueReference="171" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 49">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 172 -->
-    <ScalarVariable name="der(state.unwinder.Omega)" valueReference="172" causality="local" variability="continuous" initial="calculated" description="time derivative of state.unwinder.Omega">
-      <Real unit="rad/s2" derivative="69"/>
+    <ScalarVariable name="der(state.unwinder.theta)" valueReference="172" causality="local" variability="continuous" initial="calculated" description="time derivative of state.unwinder.theta">
+      <Real unit="rad/s" derivative="69"/>
     </ScalarVariable>
     <!-- 173 -->
-    <ScalarVariable name="der(state.rewinder.theta)" valueReference="173" causality="local" variability="continuous" initial="calculated" description="time derivative of state.rewinder.theta">
-      <Real unit="rad/s" derivative="70"/>
+    <ScalarVariable name="der(state.unwinder.Omega)" valueReference="173" causality="local" variability="continuous" initial="calculated" description="time derivative of state.unwinder.Omega">
+      <Real unit="rad/s2" derivative="70"/>
     </ScalarVariable>
     <!-- 174 -->
-    <ScalarVariable name="der(state.rewinder.Omega)" valueReference="174" causality="local" variability="continuous" initial="calculated" description="time derivative of state.rewinder.Omega">
-      <Real unit="rad/s2" derivative="71"/>
+    <ScalarVariable name="der(state.rewinder.theta)" valueReference="174" causality="local" variability="continuous" initial="calculated" description="time derivative of state.rewinder.theta">
+      <Real unit="rad/s" derivative="71"/>
     </ScalarVariable>
     <!-- 175 -->
-    <ScalarVariable name="der(state.span[1].T_elastic)" valueReference="175" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].T_elastic">
-      <Real unit="N/s" derivative="72"/>
+    <ScalarVariable name="der(state.rewinder.Omega)" valueReference="175" causality="local" variability="continuous" initial="calculated" description="time derivative of state.rewinder.Omega">
+      <Real unit="rad/s2" derivative="72"/>
     </ScalarVariable>
     <!-- 176 -->
-    <ScalarVariable name="der(state.span[1].w[1])" valueReference="176" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[1]">
-      <Real unit="m/s" derivative="73"/>
+    <ScalarVariable name="der(state.span[1].T_elastic)" valueReference="176" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].T_elastic">
+      <Real unit="N/s" derivative="73"/>
     </ScalarVariable>
     <!-- 177 -->
-    <ScalarVariable name="der(state.span[1].w[2])" valueReference="177" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[2]">
+    <ScalarVariable name="der(state.span[1].w[1])" valueReference="177" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[1]">
       <Real unit="m/s" derivative="74"/>
     </ScalarVariable>
     <!-- 178 -->
-    <ScalarVariable name="der(state.span[1].w[3])" valueReference="178" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[3]">
+    <ScalarVariable name="der(state.span[1].w[2])" valueReference="178" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[2]">
       <Real unit="m/s" derivative="75"/>
     </ScalarVariable>
     <!-- 179 -->
-    <ScalarVariable name="der(state.span[1].w[4])" valueReference="179" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[4]">
+    <ScalarVariable name="der(state.span[1].w[3])" valueReference="179" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[3]">
       <Real unit="m/s" derivative="76"/>
     </ScalarVariable>
     <!-- 180 -->
-    <ScalarVariable name="der(state.span[1].w[5])" valueReference="180" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[5]">
+    <ScalarVariable name="der(state.span[1].w[4])" valueReference="180" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[4]">
       <Real unit="m/s" derivative="77"/>
     </ScalarVariable>
     <!-- 181 -->
-    <ScalarVariable name="der(state.span[1].w[6])" valueReference="181" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[6]">
+    <ScalarVariable name="der(state.span[1].w[5])" valueReference="181" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[5]">
       <Real unit="m/s" derivative="78"/>
     </ScalarVariable>
     <!-- 182 -->
-    <ScalarVariable name="der(state.span[1].w[7])" valueReference="182" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[7]">
+    <ScalarVariable name="der(state.span[1].w[6])" valueReference="182" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[6]">
       <Real unit="m/s" derivative="79"/>
     </ScalarVariable>
     <!-- 183 -->
-    <ScalarVariable name="der(state.span[1].w[8])" valueReference="183" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[8]">
+    <ScalarVariable name="der(state.span[1].w[7])" valueReference="183" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[7]">
       <Real unit="m/s" derivative="80"/>
     </ScalarVariable>
     <!-- 184 -->
-    <ScalarVariable name="der(state.span[1].w[9])" valueReference="184" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[9]">
+    <ScalarVariable name="der(state.span[1].w[8])" valueReference="184" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[8]">
       <Real unit="m/s" derivative="81"/>
     </ScalarVariable>
     <!-- 185 -->
-    <ScalarVariable name="der(state.span[1].w[10])" valueReference="185" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[10]">
+    <ScalarVariable name="der(state.span[1].w[9])" valueReference="185" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[9]">
       <Real unit="m/s" derivative="82"/>
     </ScalarVariable>
     <!-- 186 -->
-    <ScalarVariable name="der(state.span[1].w[11])" valueReference="186" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[11]">
+    <ScalarVariable name="der(state.span[1].w[10])" valueReference="186" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[10]">
       <Real unit="m/s" derivative="83"/>
     </ScalarVariable>
     <!-- 187 -->
-    <ScalarVariable name="der(state.span[1].w[12])" valueReference="187" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[12]">
+    <ScalarVariable name="der(state.span[1].w[11])" valueReference="187" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[11]">
       <Real unit="m/s" derivative="84"/>
     </ScalarVariable>
     <!-- 188 -->
-    <ScalarVariable name="der(state.span[1].w[13])" valueReference="188" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[13]">
+    <ScalarVariable name="der(state.span[1].w[12])" valueReference="188" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[12]">
       <Real unit="m/s" derivative="85"/>
     </ScalarVariable>
     <!-- 189 -->
-    <ScalarVariable name="der(state.span[1].w[14])" valueReference="189" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[14]">
+    <ScalarVariable name="der(state.span[1].w[13])" valueReference="189" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[13]">
       <Real unit="m/s" derivative="86"/>
     </ScalarVariable>
     <!-- 190 -->
-    <ScalarVariable name="der(state.span[1].w[15])" valueReference="190" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[15]">
+    <ScalarVariable name="der(state.span[1].w[14])" valueReference="190" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[14]">
       <Real unit="m/s" derivative="87"/>
     </ScalarVariable>
     <!-- 191 -->
-    <ScalarVariable name="der(state.span[1].w[16])" valueReference="191" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[16]">
+    <ScalarVariable name="der(state.span[1].w[15])" valueReference="191" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[15]">
       <Real unit="m/s" derivative="88"/>
     </ScalarVariable>
     <!-- 192 -->
-    <ScalarVariable name="der(state.span[1].w[17])" valueReference="192" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[17]">
+    <ScalarVariable name="der(state.span[1].w[16])" valueReference="192" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[16]">
       <Real unit="m/s" derivative="89"/>
     </ScalarVariable>
     <!-- 193 -->
-    <ScalarVariable name="der(state.span[1].w[18])" valueReference="193" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[18]">
+    <ScalarVariable name="der(state.span[1].w[17])" valueReference="193" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[17]">
       <Real unit="m/s" derivative="90"/>
     </ScalarVariable>
     <!-- 194 -->
-    <ScalarVariable name="der(state.span[1].w[19])" valueReference="194" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[19]">
+    <ScalarVariable name="der(state.span[1].w[18])" valueReference="194" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[18]">
       <Real unit="m/s" derivative="91"/>
     </ScalarVariable>
     <!-- 195 -->
-    <ScalarVariable name="der(state.span[1].w[20])" valueReference="195" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[20]">
+    <ScalarVariable name="der(state.span[1].w[19])" valueReference="195" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[19]">
       <Real unit="m/s" derivative="92"/>
     </ScalarVariable>
     <!-- 196 -->
-    <ScalarVariable name="der(state.span[1].w[21])" valueReference="196" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[21]">
+    <ScalarVariable name="der(state.span[1].w[20])" valueReference="196" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[20]">
       <Real unit="m/s" derivative="93"/>
     </ScalarVariable>
     <!-- 197 -->
-    <ScalarVariable name="der(state.span[1].w[22])" valueReference="197" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[22]">
+    <ScalarVariable name="der(state.span[1].w[21])" valueReference="197" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[21]">
       <Real unit="m/s" derivative="94"/>
     </ScalarVariable>
     <!-- 198 -->
-    <ScalarVariable name="der(state.span[1].w[23])" valueReference="198" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[23]">
+    <ScalarVariable name="der(state.span[1].w[22])" valueReference="198" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[22]">
       <Real unit="m/s" derivative="95"/>
     </ScalarVariable>
     <!-- 199 -->
-    <ScalarVariable name="der(state.span[1].w[24])" valueReference="199" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[24]">
+    <ScalarVariable name="der(state.span[1].w[23])" valueReference="199" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[23]">
       <Real unit="m/s" derivative="96"/>
     </ScalarVariable>
     <!-- 200 -->
-    <ScalarVariable name="der(state.span[1].w[25])" valueReference="200" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[25]">
+    <ScalarVariable name="der(state.span[1].w[24])" valueReference="200" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[24]">
       <Real unit="m/s" derivative="97"/>
     </ScalarVariable>
     <!-- 201 -->
-    <ScalarVariable name="der(state.span[1].w[26])" valueReference="201" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[26]">
+    <ScalarVariable name="der(state.span[1].w[25])" valueReference="201" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[25]">
       <Real unit="m/s" derivative="98"/>
     </ScalarVariable>
     <!-- 202 -->
-    <ScalarVariable name="der(state.span[1].w[27])" valueReference="202" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[27]">
+    <ScalarVariable name="der(state.span[1].w[26])" valueReference="202" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[26]">
       <Real unit="m/s" derivative="99"/>
     </ScalarVariable>
     <!-- 203 -->
-    <ScalarVariable name="der(state.span[1].w[28])" valueReference="203" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[28]">
+    <ScalarVariable name="der(state.span[1].w[27])" valueReference="203" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[27]">
       <Real unit="m/s" derivative="100"/>
     </ScalarVariable>
     <!-- 204 -->
-    <ScalarVariable name="der(state.span[1].w[29])" valueReference="204" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[29]">
+    <ScalarVariable name="der(state.span[1].w[28])" valueReference="204" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[28]">
       <Real unit="m/s" derivative="101"/>
     </ScalarVariable>
     <!-- 205 -->
-    <ScalarVariable name="der(state.span[1].w[30])" valueReference="205" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[30]">
+    <ScalarVariable name="der(state.span[1].w[29])" valueReference="205" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[29]">
       <Real unit="m/s" derivative="102"/>
     </ScalarVariable>
     <!-- 206 -->
-    <ScalarVariable name="der(state.span[1].w[31])" valueReference="206" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[31]">
+    <ScalarVariable name="der(state.span[1].w[30])" valueReference="206" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[30]">
       <Real unit="m/s" derivative="103"/>
     </ScalarVariable>
     <!-- 207 -->
-    <ScalarVariable name="der(state.span[1].w[32])" valueReference="207" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[32]">
+    <ScalarVariable name="der(state.span[1].w[31])" valueReference="207" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[31]">
       <Real unit="m/s" derivative="104"/>
     </ScalarVariable>
     <!-- 208 -->
-    <ScalarVariable name="der(state.span[1].w[33])" valueReference="208" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[33]">
+    <ScalarVariable name="der(state.span[1].w[32])" valueReference="208" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[32]">
       <Real unit="m/s" derivative="105"/>
     </ScalarVariable>
     <!-- 209 -->
-    <ScalarVariable name="der(state.span[1].w[34])" valueReference="209" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[34]">
+    <ScalarVariable name="der(state.span[1].w[33])" valueReference="209" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[33]">
       <Real unit="m/s" derivative="106"/>
     </ScalarVariable>
     <!-- 210 -->
-    <ScalarVariable name="der(state.span[1].w[35])" valueReference="210" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[35]">
+    <ScalarVariable name="der(state.span[1].w[34])" valueReference="210" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[34]">
       <Real unit="m/s" derivative="107"/>
     </ScalarVariable>
     <!-- 211 -->
-    <ScalarVariable name="der(state.span[1].w[36])" valueReference="211" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[36]">
+    <ScalarVariable name="der(state.span[1].w[35])" valueReference="211" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[35]">
       <Real unit="m/s" derivative="108"/>
     </ScalarVariable>
     <!-- 212 -->
-    <ScalarVariable name="der(state.span[1].w[37])" valueReference="212" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[37]">
+    <ScalarVariable name="der(state.span[1].w[36])" valueReference="212" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[36]">
       <Real unit="m/s" derivative="109"/>
     </ScalarVariable>
     <!-- 213 -->
-    <ScalarVariable name="der(state.span[1].w[38])" valueReference="213" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[38]">
+    <ScalarVariable name="der(state.span[1].w[37])" valueReference="213" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[37]">
       <Real unit="m/s" derivative="110"/>
     </ScalarVariable>
     <!-- 214 -->
-    <ScalarVariable name="der(state.span[1].w[39])" valueReference="214" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[39]">
+    <ScalarVariable name="der(state.span[1].w[38])" valueReference="214" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[38]">
       <Real unit="m/s" derivative="111"/>
     </ScalarVariable>
     <!-- 215 -->
-    <ScalarVariable name="der(state.span[1].w[40])" valueReference="215" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[40]">
+    <ScalarVariable name="der(state.span[1].w[39])" valueReference="215" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[39]">
       <Real unit="m/s" derivative="112"/>
     </ScalarVariable>
     <!-- 216 -->
-    <ScalarVariable name="der(state.span[1].w[41])" valueReference="216" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[41]">
+    <ScalarVariable name="der(state.span[1].w[40])" valueReference="216" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[40]">
       <Real unit="m/s" derivative="113"/>
     </ScalarVariable>
     <!-- 217 -->
-    <ScalarVariable name="der(state.span[1].w[42])" valueReference="217" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[42]">
+    <ScalarVariable name="der(state.span[1].w[41])" valueReference="217" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[41]">
       <Real unit="m/s" derivative="114"/>
     </ScalarVariable>
     <!-- 218 -->
-    <ScalarVariable name="der(state.span[1].w[43])" valueReference="218" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[43]">
+    <ScalarVariable name="der(state.span[1].w[42])" valueReference="218" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[42]">
       <Real unit="m/s" derivative="115"/>
     </ScalarVariable>
     <!-- 219 -->
-    <ScalarVariable name="der(state.span[1].w[44])" valueReference="219" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[44]">
+    <ScalarVariable name="der(state.span[1].w[43])" valueReference="219" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[43]">
       <Real unit="m/s" derivative="116"/>
     </ScalarVariable>
     <!-- 220 -->
-    <ScalarVariable name="der(state.span[1].w[45])" valueReference="220" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[45]">
+    <ScalarVariable name="der(state.span[1].w[44])" valueReference="220" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[44]">
       <Real unit="m/s" derivative="117"/>
     </ScalarVariable>
     <!-- 221 -->
-    <ScalarVariable name="der(state.span[1].w[46])" valueReference="221" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[46]">
+    <ScalarVariable name="der(state.span[1].w[45])" valueReference="221" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[45]">
       <Real unit="m/s" derivative="118"/>
     </ScalarVariable>
     <!-- 222 -->
-    <ScalarVariable name="der(state.span[1].w[47])" valueReference="222" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[47]">
+    <ScalarVariable name="der(state.span[1].w[46])" valueReference="222" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[46]">
       <Real unit="m/s" derivative="119"/>
     </ScalarVariable>
     <!-- 223 -->
-    <ScalarVariable name="der(state.span[1].w[48])" valueReference="223" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[48]">
+    <ScalarVariable name="der(state.span[1].w[47])" valueReference="223" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[47]">
       <Real unit="m/s" derivative="120"/>
     </ScalarVariable>
     <!-- 224 -->
-    <ScalarVariable name="der(state.span[1].w[49])" valueReference="224" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[49]">
+    <ScalarVariable name="der(state.span[1].w[48])" valueReference="224" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[48]">
       <Real unit="m/s" derivative="121"/>
     </ScalarVariable>
     <!-- 225 -->
-    <ScalarVariable name="der(state.span[1].wdot[1])" valueReference="225" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[1]">
-      <Real unit="m/s2" derivative="122"/>
+    <ScalarVariable name="der(state.span[1].w[49])" valueReference="225" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[49]">
+      <Real unit="m/s" derivative="122"/>
     </ScalarVariable>
     <!-- 226 -->
-    <ScalarVariable name="der(state.span[1].wdot[2])" valueReference="226" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[2]">
+    <ScalarVariable name="der(state.span[1].wdot[1])" valueReference="226" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[1]">
       <Real unit="m/s2" derivative="123"/>
     </ScalarVariable>
     <!-- 227 -->
-    <ScalarVariable name="der(state.span[1].wdot[3])" valueReference="227" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[3]">
+    <ScalarVariable name="der(state.span[1].wdot[2])" valueReference="227" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[2]">
       <Real unit="m/s2" derivative="124"/>
     </ScalarVariable>
     <!-- 228 -->
-    <ScalarVariable name="der(state.span[1].wdot[4])" valueReference="228" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[4]">
+    <ScalarVariable name="der(state.span[1].wdot[3])" valueReference="228" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[3]">
       <Real unit="m/s2" derivative="125"/>
     </ScalarVariable>
     <!-- 229 -->
-    <ScalarVariable name="der(state.span[1].wdot[5])" valueReference="229" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[5]">
+    <ScalarVariable name="der(state.span[1].wdot[4])" valueReference="229" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[4]">
       <Real unit="m/s2" derivative="126"/>
     </ScalarVariable>
     <!-- 230 -->
-    <ScalarVariable name="der(state.span[1].wdot[6])" valueReference="230" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[6]">
+    <ScalarVariable name="der(state.span[1].wdot[5])" valueReference="230" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[5]">
       <Real unit="m/s2" derivative="127"/>
     </ScalarVariable>
     <!-- 231 -->
-    <ScalarVariable name="der(state.span[1].wdot[7])" valueReference="231" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[7]">
+    <ScalarVariable name="der(state.span[1].wdot[6])" valueReference="231" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[6]">
       <Real unit="m/s2" derivative="128"/>
     </ScalarVariable>
     <!-- 232 -->
-    <ScalarVariable name="der(state.span[1].wdot[8])" valueReference="232" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[8]">
+    <ScalarVariable name="der(state.span[1].wdot[7])" valueReference="232" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[7]">
       <Real unit="m/s2" derivative="129"/>
     </ScalarVariable>
     <!-- 233 -->
-    <ScalarVariable name="der(state.span[1].wdot[9])" valueReference="233" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[9]">
+    <ScalarVariable name="der(state.span[1].wdot[8])" valueReference="233" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[8]">
       <Real unit="m/s2" derivative="130"/>
     </ScalarVariable>
     <!-- 234 -->
-    <ScalarVariable name="der(state.span[1].wdot[10])" valueReference="234" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[10]">
+    <ScalarVariable name="der(state.span[1].wdot[9])" valueReference="234" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[9]">
       <Real unit="m/s2" derivative="131"/>
     </ScalarVariable>
     <!-- 235 -->
-    <ScalarVariable name="der(state.span[1].wdot[11])" valueReference="235" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[11]">
+    <ScalarVariable name="der(state.span[1].wdot[10])" valueReference="235" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[10]">
       <Real unit="m/s2" derivative="132"/>
     </ScalarVariable>
     <!-- 236 -->
-    <ScalarVariable name="der(state.span[1].wdot[12])" valueReference="236" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[12]">
+    <ScalarVariable name="der(state.span[1].wdot[11])" valueReference="236" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[11]">
       <Real unit="m/s2" derivative="133"/>
     </ScalarVariable>
     <!-- 237 -->
-    <ScalarVariable name="der(state.span[1].wdot[13])" valueReference="237" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[13]">
+    <ScalarVariable name="der(state.span[1].wdot[12])" valueReference="237" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[12]">
       <Real unit="m/s2" derivative="134"/>
     </ScalarVariable>
     <!-- 238 -->
-    <ScalarVariable name="der(state.span[1].wdot[14])" valueReference="238" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[14]">
+    <ScalarVariable name="der(state.span[1].wdot[13])" valueReference="238" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[13]">
       <Real unit="m/s2" derivative="135"/>
     </ScalarVariable>
     <!-- 239 -->
-    <ScalarVariable name="der(state.span[1].wdot[15])" valueReference="239" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[15]">
+    <ScalarVariable name="der(state.span[1].wdot[14])" valueReference="239" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[14]">
       <Real unit="m/s2" derivative="136"/>
     </ScalarVariable>
     <!-- 240 -->
-    <ScalarVariable name="der(state.span[1].wdot[16])" valueReference="240" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[16]">
+    <ScalarVariable name="der(state.span[1].wdot[15])" valueReference="240" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[15]">
       <Real unit="m/s2" derivative="137"/>
     </ScalarVariable>
     <!-- 241 -->
-    <ScalarVariable name="der(state.span[1].wdot[17])" valueReference="241" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[17]">
+    <ScalarVariable name="der(state.span[1].wdot[16])" valueReference="241" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[16]">
       <Real unit="m/s2" derivative="138"/>
     </ScalarVariable>
     <!-- 242 -->
-    <ScalarVariable name="der(state.span[1].wdot[18])" valueReference="242" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[18]">
+    <ScalarVariable name="der(state.span[1].wdot[17])" valueReference="242" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[17]">
       <Real unit="m/s2" derivative="139"/>
     </ScalarVariable>
     <!-- 243 -->
-    <ScalarVariable name="der(state.span[1].wdot[19])" valueReference="243" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[19]">
+    <ScalarVariable name="der(state.span[1].wdot[18])" valueReference="243" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[18]">
       <Real unit="m/s2" derivative="140"/>
     </ScalarVariable>
     <!-- 244 -->
-    <ScalarVariable name="der(state.span[1].wdot[20])" valueReference="244" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[20]">
+    <ScalarVariable name="der(state.span[1].wdot[19])" valueReference="244" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[19]">
       <Real unit="m/s2" derivative="141"/>
     </ScalarVariable>
     <!-- 245 -->
-    <ScalarVariable name="der(state.span[1].wdot[21])" valueReference="245" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[21]">
+    <ScalarVariable name="der(state.span[1].wdot[20])" valueReference="245" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[20]">
       <Real unit="m/s2" derivative="142"/>
     </ScalarVariable>
     <!-- 246 -->
-    <ScalarVariable name="der(state.span[1].wdot[22])" valueReference="246" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[22]">
+    <ScalarVariable name="der(state.span[1].wdot[21])" valueReference="246" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[21]">
       <Real unit="m/s2" derivative="143"/>
     </ScalarVariable>
     <!-- 247 -->
-    <ScalarVariable name="der(state.span[1].wdot[23])" valueReference="247" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[23]">
+    <ScalarVariable name="der(state.span[1].wdot[22])" valueReference="247" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[22]">
       <Real unit="m/s2" derivative="144"/>
     </ScalarVariable>
     <!-- 248 -->
-    <ScalarVariable name="der(state.span[1].wdot[24])" valueReference="248" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[24]">
+    <ScalarVariable name="der(state.span[1].wdot[23])" valueReference="248" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[23]">
       <Real unit="m/s2" derivative="145"/>
     </ScalarVariable>
     <!-- 249 -->
-    <ScalarVariable name="der(state.span[1].wdot[25])" valueReference="249" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[25]">
+    <ScalarVariable name="der(state.span[1].wdot[24])" valueReference="249" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[24]">
       <Real unit="m/s2" derivative="146"/>
     </ScalarVariable>
     <!-- 250 -->
-    <ScalarVariable name="der(state.span[1].wdot[26])" valueReference="250" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[26]">
+    <ScalarVariable name="der(state.span[1].wdot[25])" valueReference="250" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[25]">
       <Real unit="m/s2" derivative="147"/>
     </ScalarVariable>
     <!-- 251 -->
-    <ScalarVariable name="der(state.span[1].wdot[27])" valueReference="251" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[27]">
+    <ScalarVariable name="der(state.span[1].wdot[26])" valueReference="251" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[26]">
       <Real unit="m/s2" derivative="148"/>
     </ScalarVariable>
     <!-- 252 -->
-    <ScalarVariable name="der(state.span[1].wdot[28])" valueReference="252" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[28]">
+    <ScalarVariable name="der(state.span[1].wdot[27])" valueReference="252" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[27]">
       <Real unit="m/s2" derivative="149"/>
     </ScalarVariable>
     <!-- 253 -->
-    <ScalarVariable name="der(state.span[1].wdot[29])" valueReference="253" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[29]">
+    <ScalarVariable name="der(state.span[1].wdot[28])" valueReference="253" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[28]">
       <Real unit="m/s2" derivative="150"/>
     </ScalarVariable>
     <!-- 254 -->
-    <ScalarVariable name="der(state.span[1].wdot[30])" valueReference="254" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[30]">
+    <ScalarVariable name="der(state.span[1].wdot[29])" valueReference="254" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[29]">
       <Real unit="m/s2" derivative="151"/>
     </ScalarVariable>
     <!-- 255 -->
-    <ScalarVariable name="der(state.span[1].wdot[31])" valueReference="255" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[31]">
+    <ScalarVariable name="der(state.span[1].wdot[30])" valueReference="255" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[30]">
       <Real unit="m/s2" derivative="152"/>
     </ScalarVariable>
     <!-- 256 -->
-    <ScalarVariable name="der(state.span[1].wdot[32])" valueReference="256" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[32]">
+    <ScalarVariable name="der(state.span[1].wdot[31])" valueReference="256" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[31]">
       <Real unit="m/s2" derivative="153"/>
     </ScalarVariable>
     <!-- 257 -->
-    <ScalarVariable name="der(state.span[1].wdot[33])" valueReference="257" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[33]">
+    <ScalarVariable name="der(state.span[1].wdot[32])" valueReference="257" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[32]">
       <Real unit="m/s2" derivative="154"/>
     </ScalarVariable>
     <!-- 258 -->
-    <ScalarVariable name="der(state.span[1].wdot[34])" valueReference="258" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[34]">
+    <ScalarVariable name="der(state.span[1].wdot[33])" valueReference="258" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[33]">
       <Real unit="m/s2" derivative="155"/>
     </ScalarVariable>
     <!-- 259 -->
-    <ScalarVariable name="der(state.span[1].wdot[35])" valueReference="259" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[35]">
+    <ScalarVariable name="der(state.span[1].wdot[34])" valueReference="259" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[34]">
       <Real unit="m/s2" derivative="156"/>
     </ScalarVariable>
     <!-- 260 -->
-    <ScalarVariable name="der(state.span[1].wdot[36])" valueReference="260" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[36]">
+    <ScalarVariable name="der(state.span[1].wdot[35])" valueReference="260" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[35]">
       <Real unit="m/s2" derivative="157"/>
     </ScalarVariable>
     <!-- 261 -->
-    <ScalarVariable name="der(state.span[1].wdot[37])" valueReference="261" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[37]">
+    <ScalarVariable name="der(state.span[1].wdot[36])" valueReference="261" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[36]">
       <Real unit="m/s2" derivative="158"/>
     </ScalarVariable>
     <!-- 262 -->
-    <ScalarVariable name="der(state.span[1].wdot[38])" valueReference="262" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[38]">
+    <ScalarVariable name="der(state.span[1].wdot[37])" valueReference="262" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[37]">
       <Real unit="m/s2" derivative="159"/>
     </ScalarVariable>
     <!-- 263 -->
-    <ScalarVariable name="der(state.span[1].wdot[39])" valueReference="263" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[39]">
+    <ScalarVariable name="der(state.span[1].wdot[38])" valueReference="263" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[38]">
       <Real unit="m/s2" derivative="160"/>
     </ScalarVariable>
     <!-- 264 -->
-    <ScalarVariable name="der(state.span[1].wdot[40])" valueReference="264" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[40]">
+    <ScalarVariable name="der(state.span[1].wdot[39])" valueReference="264" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[39]">
       <Real unit="m/s2" derivative="161"/>
     </ScalarVariable>
     <!-- 265 -->
-    <ScalarVariable name="der(state.span[1].wdot[41])" valueReference="265" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[41]">
+    <ScalarVariable name="der(state.span[1].wdot[40])" valueReference="265" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[40]">
       <Real unit="m/s2" derivative="162"/>
     </ScalarVariable>
     <!-- 266 -->
-    <ScalarVariable name="der(state.span[1].wdot[42])" valueReference="266" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[42]">
+    <ScalarVariable name="der(state.span[1].wdot[41])" valueReference="266" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[41]">
       <Real unit="m/s2" derivative="163"/>
     </ScalarVariable>
     <!-- 267 -->
-    <ScalarVariable name="der(state.span[1].wdot[43])" valueReference="267" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[43]">
+    <ScalarVariable name="der(state.span[1].wdot[42])" valueReference="267" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[42]">
       <Real unit="m/s2" derivative="164"/>
     </ScalarVariable>
     <!-- 268 -->
-    <ScalarVariable name="der(state.span[1].wdot[44])" valueReference="268" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[44]">
+    <ScalarVariable name="der(state.span[1].wdot[43])" valueReference="268" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[43]">
       <Real unit="m/s2" derivative="165"/>
     </ScalarVariable>
     <!-- 269 -->
-    <ScalarVariable name="der(state.span[1].wdot[45])" valueReference="269" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[45]">
+    <ScalarVariable name="der(state.span[1].wdot[44])" valueReference="269" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[44]">
       <Real unit="m/s2" derivative="166"/>
     </ScalarVariable>
     <!-- 270 -->
-    <ScalarVariable name="der(state.span[1].wdot[46])" valueReference="270" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[46]">
+    <ScalarVariable name="der(state.span[1].wdot[45])" valueReference="270" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[45]">
       <Real unit="m/s2" derivative="167"/>
     </ScalarVariable>
     <!-- 271 -->
-    <ScalarVariable name="der(state.span[1].wdot[47])" valueReference="271" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[47]">
+    <ScalarVariable name="der(state.span[1].wdot[46])" valueReference="271" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[46]">
       <Real unit="m/s2" derivative="168"/>
     </ScalarVariable>
     <!-- 272 -->
-    <ScalarVariable name="der(state.span[1].wdot[48])" valueReference="272" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[48]">
+    <ScalarVariable name="der(state.span[1].wdot[47])" valueReference="272" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[47]">
       <Real unit="m/s2" derivative="169"/>
     </ScalarVariable>
     <!-- 273 -->
-    <ScalarVariable name="der(state.span[1].wdot[49])" valueReference="273" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[49]">
+    <ScalarVariable name="der(state.span[1].wdot[48])" valueReference="273" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[48]">
       <Real unit="m/s2" derivative="170"/>
+    </ScalarVariable>
+    <!-- 274 -->
+    <ScalarVariable name="der(state.span[1].wdot[49])" valueReference="274" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[49]">
+      <Real unit="m/s2" derivative="171"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="45" dependencies="68 69 70 71 72"/>
-      <Unknown index="46" dependencies="44 68 69 70 71"/>
-      <Unknown index="47" dependencies="44 68 69 70 71 72"/>
-      <Unknown index="48" dependencies="43 84 85"/>
-      <Unknown index="49" dependencies="97"/>
-      <Unknown index="50" dependencies="109 110"/>
-      <Unknown index="51" dependencies="43 97"/>
-      <Unknown index="52" dependencies="43 68 70 97"/>
-      <Unknown index="53" dependencies="43 44 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170"/>
-      <Unknown index="54" dependencies="44 68 69 70 71 72"/>
-      <Unknown index="55"/>
-      <Unknown index="56" dependencies="44 68 69"/>
-      <Unknown index="57" dependencies="68"/>
-      <Unknown index="58" dependencies="68"/>
-      <Unknown index="59" dependencies="68"/>
-      <Unknown index="60" dependencies="44 68 69"/>
-      <Unknown index="61" dependencies="41 44 68 69 70 71 72"/>
-      <Unknown index="62" dependencies="44 70 71"/>
-      <Unknown index="63" dependencies="70"/>
-      <Unknown index="64" dependencies="70"/>
-      <Unknown index="65" dependencies="70"/>
-      <Unknown index="66" dependencies="44 70 71"/>
-      <Unknown index="67" dependencies="42 44 68 69 70 71 72"/>
+      <Unknown index="46" dependencies="69 70 71 72 73"/>
+      <Unknown index="47" dependencies="45 69 70 71 72"/>
+      <Unknown index="48" dependencies="45 69 70 71 72 73"/>
+      <Unknown index="49" dependencies="44 85 86"/>
+      <Unknown index="50" dependencies="98"/>
+      <Unknown index="51" dependencies="110 111"/>
+      <Unknown index="52" dependencies="44 98"/>
+      <Unknown index="53" dependencies="44 69 71 98"/>
+      <Unknown index="54" dependencies="44 45 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171"/>
+      <Unknown index="55" dependencies="45 69 70 71 72 73"/>
+      <Unknown index="56"/>
+      <Unknown index="57" dependencies="45 69 70"/>
+      <Unknown index="58" dependencies="69"/>
+      <Unknown index="59" dependencies="69"/>
+      <Unknown index="60" dependencies="69"/>
+      <Unknown index="61" dependencies="45 69 70"/>
+      <Unknown index="62" dependencies="42 45 69 70 71 72 73"/>
+      <Unknown index="63" dependencies="45 71 72"/>
+      <Unknown index="64" dependencies="71"/>
+      <Unknown index="65" dependencies="71"/>
+      <Unknown index="66" dependencies="71"/>
+      <Unknown index="67" dependencies="45 71 72"/>
+      <Unknown index="68" dependencies="43 45 69 70 71 72 73"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="171" dependencies="44 68 69"/>
-      <Unknown index="172" dependencies="41 44 68 69 70 71 72"/>
-      <Unknown index="173" dependencies="44 70 71"/>
-      <Unknown index="174" dependencies="42 44 68 69 70 71 72"/>
-      <Unknown index="175" dependencies="68 69 70 71 72"/>
-      <Unknown index="176" dependencies="122"/>
+      <Unknown index="172" dependencies="45 69 70"/>
+      <Unknown index="173" dependencies="42 45 69 70 71 72 73"/>
+      <Unknown index="174" dependencies="45 71 72"/>
+      <Unknown index="175" dependencies="43 45 69 70 71 72 73"/>
+      <Unknown index="176" dependencies="69 70 71 72 73"/>
       <Unknown index="177" dependencies="123"/>
       <Unknown index="178" dependencies="124"/>
       <Unknown index="179" dependencies="125"/>
@@ -1245,58 +1248,58 @@
       <Unknown index="222" dependencies="168"/>
       <Unknown index="223" dependencies="169"/>
       <Unknown index="224" dependencies="170"/>
-      <Unknown index="225" dependencies="41 42 43 44 68 69 70 71 72 73 74 123"/>
-      <Unknown index="226" dependencies="41 42 44 68 69 70 71 72 73 74 75 122 124"/>
-      <Unknown index="227" dependencies="41 42 44 68 69 70 71 72 74 75 76 123 125"/>
-      <Unknown index="228" dependencies="41 42 44 68 69 70 71 72 75 76 77 124 126"/>
-      <Unknown index="229" dependencies="41 42 44 68 69 70 71 72 76 77 78 125 127"/>
-      <Unknown index="230" dependencies="41 42 44 68 69 70 71 72 77 78 79 126 128"/>
-      <Unknown index="231" dependencies="41 42 44 68 69 70 71 72 78 79 80 127 129"/>
-      <Unknown index="232" dependencies="41 42 44 68 69 70 71 72 79 80 81 128 130"/>
-      <Unknown index="233" dependencies="41 42 44 68 69 70 71 72 80 81 82 129 131"/>
-      <Unknown index="234" dependencies="41 42 44 68 69 70 71 72 81 82 83 130 132"/>
-      <Unknown index="235" dependencies="41 42 44 68 69 70 71 72 82 83 84 131 133"/>
-      <Unknown index="236" dependencies="41 42 44 68 69 70 71 72 83 84 85 132 134"/>
-      <Unknown index="237" dependencies="41 42 44 68 69 70 71 72 84 85 86 133 135"/>
-      <Unknown index="238" dependencies="41 42 44 68 69 70 71 72 85 86 87 134 136"/>
-      <Unknown index="239" dependencies="41 42 44 68 69 70 71 72 86 87 88 135 137"/>
-      <Unknown index="240" dependencies="41 42 44 68 69 70 71 72 87 88 89 136 138"/>
-      <Unknown index="241" dependencies="41 42 44 68 69 70 71 72 88 89 90 137 139"/>
-      <Unknown index="242" dependencies="41 42 44 68 69 70 71 72 89 90 91 138 140"/>
-      <Unknown index="243" dependencies="41 42 44 68 69 70 71 72 90 91 92 139 141"/>
-      <Unknown index="244" dependencies="41 42 44 68 69 70 71 72 91 92 93 140 142"/>
-      <Unknown index="245" dependencies="41 42 44 68 69 70 71 72 92 93 94 141 143"/>
-      <Unknown index="246" dependencies="41 42 44 68 69 70 71 72 93 94 95 142 144"/>
-      <Unknown index="247" dependencies="41 42 44 68 69 70 71 72 94 95 96 143 145"/>
-      <Unknown index="248" dependencies="41 42 44 68 69 70 71 72 95 96 97 144 146"/>
-      <Unknown index="249" dependencies="41 42 44 68 69 70 71 72 96 97 98 145 147"/>
-      <Unknown index="250" dependencies="41 42 44 68 69 70 71 72 97 98 99 146 148"/>
-      <Unknown index="251" dependencies="41 42 44 68 69 70 71 72 98 99 100 147 149"/>
-      <Unknown index="252" dependencies="41 42 44 68 69 70 71 72 99 100 101 148 150"/>
-      <Unknown index="253" dependencies="41 42 44 68 69 70 71 72 100 101 102 149 151"/>
-      <Unknown index="254" dependencies="41 42 44 68 69 70 71 72 101 102 103 150 152"/>
-      <Unknown index="255" dependencies="41 42 44 68 69 70 71 72 102 103 104 151 153"/>
-      <Unknown index="256" dependencies="41 42 44 68 69 70 71 72 103 104 105 152 154"/>
-      <Unknown index="257" dependencies="41 42 44 68 69 70 71 72 104 105 106 153 155"/>
-      <Unknown index="258" dependencies="41 42 44 68 69 70 71 72 105 106 107 154 156"/>
-      <Unknown index="259" dependencies="41 42 44 68 69 70 71 72 106 107 108 155 157"/>
-      <Unknown index="260" dependencies="41 42 44 68 69 70 71 72 107 108 109 156 158"/>
-      <Unknown index="261" dependencies="41 42 44 68 69 70 71 72 108 109 110 157 159"/>
-      <Unknown index="262" dependencies="41 42 44 68 69 70 71 72 109 110 111 158 160"/>
-      <Unknown index="263" dependencies="41 42 44 68 69 70 71 72 110 111 112 159 161"/>
-      <Unknown index="264" dependencies="41 42 44 68 69 70 71 72 111 112 113 160 162"/>
-      <Unknown index="265" dependencies="41 42 44 68 69 70 71 72 112 113 114 161 163"/>
-      <Unknown index="266" dependencies="41 42 44 68 69 70 71 72 113 114 115 162 164"/>
-      <Unknown index="267" dependencies="41 42 44 68 69 70 71 72 114 115 116 163 165"/>
-      <Unknown index="268" dependencies="41 42 44 68 69 70 71 72 115 116 117 164 166"/>
-      <Unknown index="269" dependencies="41 42 44 68 69 70 71 72 116 117 118 165 167"/>
-      <Unknown index="270" dependencies="41 42 44 68 69 70 71 72 117 118 119 166 168"/>
-      <Unknown index="271" dependencies="41 42 44 68 69 70 71 72 118 119 120 167 169"/>
-      <Unknown index="272" dependencies="41 42 44 68 69 70 71 72 119 120 121 168 170"/>
-      <Unknown index="273" dependencies="41 42 44 68 69 70 71 72 120 121 169"/>
+      <Unknown index="225" dependencies="171"/>
+      <Unknown index="226" dependencies="42 43 44 45 69 70 71 72 73 74 75 124"/>
+      <Unknown index="227" dependencies="42 43 45 69 70 71 72 73 74 75 76 123 125"/>
+      <Unknown index="228" dependencies="42 43 45 69 70 71 72 73 75 76 77 124 126"/>
+      <Unknown index="229" dependencies="42 43 45 69 70 71 72 73 76 77 78 125 127"/>
+      <Unknown index="230" dependencies="42 43 45 69 70 71 72 73 77 78 79 126 128"/>
+      <Unknown index="231" dependencies="42 43 45 69 70 71 72 73 78 79 80 127 129"/>
+      <Unknown index="232" dependencies="42 43 45 69 70 71 72 73 79 80 81 128 130"/>
+      <Unknown index="233" dependencies="42 43 45 69 70 71 72 73 80 81 82 129 131"/>
+      <Unknown index="234" dependencies="42 43 45 69 70 71 72 73 81 82 83 130 132"/>
+      <Unknown index="235" dependencies="42 43 45 69 70 71 72 73 82 83 84 131 133"/>
+      <Unknown index="236" dependencies="42 43 45 69 70 71 72 73 83 84 85 132 134"/>
+      <Unknown index="237" dependencies="42 43 45 69 70 71 72 73 84 85 86 133 135"/>
+      <Unknown index="238" dependencies="42 43 45 69 70 71 72 73 85 86 87 134 136"/>
+      <Unknown index="239" dependencies="42 43 45 69 70 71 72 73 86 87 88 135 137"/>
+      <Unknown index="240" dependencies="42 43 45 69 70 71 72 73 87 88 89 136 138"/>
+      <Unknown index="241" dependencies="42 43 45 69 70 71 72 73 88 89 90 137 139"/>
+      <Unknown index="242" dependencies="42 43 45 69 70 71 72 73 89 90 91 138 140"/>
+      <Unknown index="243" dependencies="42 43 45 69 70 71 72 73 90 91 92 139 141"/>
+      <Unknown index="244" dependencies="42 43 45 69 70 71 72 73 91 92 93 140 142"/>
+      <Unknown index="245" dependencies="42 43 45 69 70 71 72 73 92 93 94 141 143"/>
+      <Unknown index="246" dependencies="42 43 45 69 70 71 72 73 93 94 95 142 144"/>
+      <Unknown index="247" dependencies="42 43 45 69 70 71 72 73 94 95 96 143 145"/>
+      <Unknown index="248" dependencies="42 43 45 69 70 71 72 73 95 96 97 144 146"/>
+      <Unknown index="249" dependencies="42 43 45 69 70 71 72 73 96 97 98 145 147"/>
+      <Unknown index="250" dependencies="42 43 45 69 70 71 72 73 97 98 99 146 148"/>
+      <Unknown index="251" dependencies="42 43 45 69 70 71 72 73 98 99 100 147 149"/>
+      <Unknown index="252" dependencies="42 43 45 69 70 71 72 73 99 100 101 148 150"/>
+      <Unknown index="253" dependencies="42 43 45 69 70 71 72 73 100 101 102 149 151"/>
+      <Unknown index="254" dependencies="42 43 45 69 70 71 72 73 101 102 103 150 152"/>
+      <Unknown index="255" dependencies="42 43 45 69 70 71 72 73 102 103 104 151 153"/>
+      <Unknown index="256" dependencies="42 43 45 69 70 71 72 73 103 104 105 152 154"/>
+      <Unknown index="257" dependencies="42 43 45 69 70 71 72 73 104 105 106 153 155"/>
+      <Unknown index="258" dependencies="42 43 45 69 70 71 72 73 105 106 107 154 156"/>
+      <Unknown index="259" dependencies="42 43 45 69 70 71 72 73 106 107 108 155 157"/>
+      <Unknown index="260" dependencies="42 43 45 69 70 71 72 73 107 108 109 156 158"/>
+      <Unknown index="261" dependencies="42 43 45 69 70 71 72 73 108 109 110 157 159"/>
+      <Unknown index="262" dependencies="42 43 45 69 70 71 72 73 109 110 111 158 160"/>
+      <Unknown index="263" dependencies="42 43 45 69 70 71 72 73 110 111 112 159 161"/>
+      <Unknown index="264" dependencies="42 43 45 69 70 71 72 73 111 112 113 160 162"/>
+      <Unknown index="265" dependencies="42 43 45 69 70 71 72 73 112 113 114 161 163"/>
+      <Unknown index="266" dependencies="42 43 45 69 70 71 72 73 113 114 115 162 164"/>
+      <Unknown index="267" dependencies="42 43 45 69 70 71 72 73 114 115 116 163 165"/>
+      <Unknown index="268" dependencies="42 43 45 69 70 71 72 73 115 116 117 164 166"/>
+      <Unknown index="269" dependencies="42 43 45 69 70 71 72 73 116 117 118 165 167"/>
+      <Unknown index="270" dependencies="42 43 45 69 70 71 72 73 117 118 119 166 168"/>
+      <Unknown index="271" dependencies="42 43 45 69 70 71 72 73 118 119 120 167 169"/>
+      <Unknown index="272" dependencies="42 43 45 69 70 71 72 73 119 120 121 168 170"/>
+      <Unknown index="273" dependencies="42 43 45 69 70 71 72 73 120 121 122 169 171"/>
+      <Unknown index="274" dependencies="42 43 45 69 70 71 72 73 121 122 170"/>
     </Derivatives>
     <InitialUnknowns>
-      <Unknown index="45"/>
       <Unknown index="46"/>
       <Unknown index="47"/>
       <Unknown index="48"/>
@@ -1525,6 +1528,7 @@
       <Unknown index="271"/>
       <Unknown index="272"/>
       <Unknown index="273"/>
+      <Unknown index="274"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -93,6 +93,8 @@ pub const MAGIC: &[u8; 8] = b"R2RWSTAT";
 pub const FORMAT_VERSION: u32 = 2;
 
 /// The stepping core, or before it exists the parameters set so far.
+// One value per fmi2GetFMUstate, not per step: the machine's size does not matter.
+#[allow(clippy::large_enum_variant)]
 #[derive(Debug, Clone, PartialEq)]
 pub enum Core {
     /// Before fmi2ExitInitializationMode: the parameters (not yet validated

@@ -76,6 +76,10 @@ pub struct MachineParameters {
     pub friction_eps: f64,
     /// Integrator relative tolerance (the importer's tolerance overrides it).
     pub rtol: f64,
+    /// Integration method: 0 RK4(3), 1 Dormand-Prince 5(4)
+    /// (`solver::Method::from_index`; docs/PERFORMANCE.md compares them).
+    #[serde(default)]
+    pub integrator: i64,
 }
 
 /// Who sets the motor torques (MODEL.md §5). Written as the integer 0 or 1

@@ -114,7 +114,7 @@ const fn row(name: &'static str, unit: &'static str, access: Access) -> Paramete
 
 /// Every parameter, in the order of the variable table: machine rows, then
 /// per roll (web order) the roll rows, then per span the span rows.
-pub static PARAMETERS: [ParameterRow; 34] = [
+pub static PARAMETERS: [ParameterRow; 35] = [
     ParameterRow {
         ty: VarType::Integer,
         unit: None,
@@ -260,6 +260,20 @@ pub static PARAMETERS: [ParameterRow; 34] = [
             Access::Machine(
                 |m| Value::Real(m.parameters.rtol),
                 |m, v| v.real().map(|x| m.parameters.rtol = x),
+            ),
+        )
+    },
+    ParameterRow {
+        ty: VarType::Integer,
+        unit: None,
+        range: Range::closed(0.0, 1.0),
+        description: "integration method: 0 RK4(3) (results independent of the communication step), 1 Dormand-Prince 5(4) (fewer evaluations at tight tolerances; its fast axial modes may then depend on the communication step)",
+        ..row(
+            "integrator",
+            "",
+            Access::Machine(
+                |m| Value::Integer(m.parameters.integrator),
+                |m, v| v.integer().map(|x| m.parameters.integrator = x),
             ),
         )
     },

@@ -144,11 +144,15 @@ pub struct Simulation {
 
 impl Simulation {
     /// Validates the machine and sets up the initial state (MODEL.md §7) at
-    /// `start_time`, integrating with relative tolerance `rtol`. The inputs
-    /// start at their start values ([`start_inputs`]: the holding torques,
-    /// no disturbance, `v_ref = v0`), as in the FMU.
+    /// `start_time`, integrating with relative tolerance `rtol` and the
+    /// machine's `integrator` parameter. The inputs start at their start
+    /// values ([`start_inputs`]: the holding torques, no disturbance,
+    /// `v_ref = v0`), as in the FMU.
     pub fn new(machine: Machine, start_time: f64, rtol: f64) -> Result<Simulation, SetupError> {
-        Simulation::with_method(machine, start_time, rtol, Method::default())
+        // The row's range admits only the indices of methods; validation
+        // (in `with_method`) reports any other value by the parameter's name.
+        let method = Method::from_index(machine.parameters.integrator).unwrap_or_default();
+        Simulation::with_method(machine, start_time, rtol, method)
     }
 
     /// As [`Simulation::new`], with a chosen integration method.
@@ -428,7 +432,26 @@ impl Simulation {
 
 #[cfg(test)]
 mod tests {
-    use super::all_finite;
+    use super::{all_finite, Method, SetupError, Simulation};
+    use crate::Machine;
+
+    #[test]
+    fn the_integrator_parameter_chooses_the_method_and_refuses_others() {
+        let mut m = Machine::preset("one_span").expect("preset");
+        let sim = Simulation::new(m.clone(), 0.0, 1e-6).expect("valid");
+        assert_eq!(sim.method(), Method::Rk43);
+        m.parameters.integrator = 1;
+        let sim = Simulation::new(m.clone(), 0.0, 1e-6).expect("valid");
+        assert_eq!(sim.method(), Method::DormandPrince54);
+        m.parameters.integrator = 2;
+        match Simulation::new(m, 0.0, 1e-6) {
+            Err(SetupError::Machine(e)) => {
+                let text = e.to_string();
+                assert!(text.contains("integrator"), "{text}");
+            }
+            other => panic!("integrator = 2 accepted: {:?}", other.map(|s| s.method())),
+        }
+    }
 
     #[test]
     fn all_finite_finds_any_non_finite_value_in_any_lane() {

@@ -138,6 +138,26 @@ pub enum Method {
     DormandPrince54,
 }
 
+impl Method {
+    /// Every method, in the order of its index (the `integrator` parameter).
+    pub const ALL: [Method; 2] = [Method::Rk43, Method::DormandPrince54];
+
+    /// The method of the `integrator` parameter's value, if there is one.
+    pub fn from_index(i: i64) -> Option<Method> {
+        usize::try_from(i)
+            .ok()
+            .and_then(|i| Method::ALL.get(i).copied())
+    }
+
+    /// The `integrator` parameter's value of this method.
+    pub fn index(self) -> i64 {
+        match self {
+            Method::Rk43 => 0,
+            Method::DormandPrince54 => 1,
+        }
+    }
+}
+
 /// What a method exposes to the stepping core.
 pub trait Integrator {
     /// Steps never pass this time; the step that reaches it ends exactly on it.
@@ -632,7 +652,17 @@ mod tests {
         }
     }
 
-    const METHODS: [Method; 2] = [Method::Rk43, Method::DormandPrince54];
+    const METHODS: [Method; 2] = Method::ALL;
+
+    #[test]
+    fn method_indices_round_trip_and_refuse_others() {
+        for m in Method::ALL {
+            assert_eq!(Method::from_index(m.index()), Some(m));
+        }
+        for i in [-1, 2, i64::MAX, i64::MIN] {
+            assert_eq!(Method::from_index(i), None);
+        }
+    }
 
     fn tol(rtol: f64, atol: f64) -> Tolerances {
         Tolerances::new(rtol, vec![atol; 2])
