@@ -28,6 +28,12 @@
 //!   2x rtol at the same cost.
 //! - [`Method::DormandPrince54`], the 5(4) pair, for smooth problems at very
 //!   tight tolerances where accuracy, not stability, limits the step.
+//!
+//! The FMUs take the method from the `integrator` parameter
+//! ([`Method::from_index`]). No stiff method is offered: on the benchmark
+//! RK4(3)'s step is held by the accuracy of physical string modes, not by
+//! stability, and an L-stable Rosenbrock method measured there took more
+//! steps (docs/PERFORMANCE.md, "Issue 12").
 
 // The stage loops index several parallel buffers; iterators would hide the formulas.
 #![allow(clippy::needless_range_loop)]
