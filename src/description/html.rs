@@ -114,7 +114,7 @@ pub fn documentation_html(machine: &Machine) -> String {
     );
     h.push_str("</pre>\n");
 
-    h.push_str("<h2>Tolerances</h2>\n<p>The integrator's relative tolerance is the importer's (fmi2SetupExperiment) or else the parameter <code>rtol</code>. The integrator is classical Runge-Kutta 4 with an embedded 3rd-order error estimate and step-size control; every state is held to its own tolerance (maximum norm), and every communication step ends exactly on its time, so results do not depend on the communication step beyond the tolerance. Absolute tolerances are set per kind of state from the machine's own magnitudes, so that results do not depend on the choice of units.");
+    h.push_str("<h2>Tolerances</h2>\n<p>The integrator's relative tolerance is the importer's (fmi2SetupExperiment) or else the parameter <code>rtol</code>. The integrator (parameter <code>integrator</code> = 0, the default) is classical Runge-Kutta 4 with an embedded 3rd-order error estimate and step-size control; every state is held to its own tolerance (maximum norm), and every communication step ends exactly on its time, so results do not depend on the communication step beyond the tolerance. <code>integrator</code> = 1 chooses Dormand-Prince 5(4), more accurate for the same work at tight tolerances and short communication steps, whose lightly damped fast modes may then make results depend on the communication step. Absolute tolerances are set per kind of state from the machine's own magnitudes, so that results do not depend on the choice of units.");
     let rows = tolerance_rows(machine, DEFAULT_TOLERANCE);
     if rows.is_empty() {
         h.push_str("</p>\n");

@@ -43,3 +43,17 @@ def test_rtol_parameter_applies_without_an_importer_tolerance(slaves):
     assert np.array_equal(via_param, via_importer)
     default = _run(slaves("one_span", instance_name="default"), None)
     assert not np.array_equal(default, via_param)
+
+
+def test_integrator_parameter_chooses_the_method(slaves):
+    # FMU.md: `integrator` 0 is RK4(3), the default; 1 is Dormand-Prince 5(4).
+    default = _run(slaves("one_span", instance_name="default"), 1e-6)
+    rk4 = _run(slaves("one_span", instance_name="rk4"), 1e-6, {"integrator": 0})
+    dp5 = _run(slaves("one_span", instance_name="dp5"), 1e-6, {"integrator": 1})
+    assert np.array_equal(default, rk4)
+    # Another method, the same solution to within the tolerance (measured:
+    # 4.2e-7 in w_50, 1.4e-12 in T).
+    err = np.max(np.abs(dp5 - rk4), axis=0) / np.max(np.abs(rk4), axis=0)
+    print(f"Dormand-Prince vs RK4(3) at rtol 1e-6, relative to each signal's max: {err}")
+    assert err.max() > 1e-8, err
+    assert err.max() < 4e-6, err
