@@ -498,6 +498,38 @@ impl Model {
         Ok(())
     }
 
+    /// Whether `ramp` gives every input, at its start time `ramp.t0`, the
+    /// same value and rate, bit for bit, as the current inputs do there: the
+    /// right-hand side at that time is then unchanged. The values are formed
+    /// as the evaluation forms them (`value + rate*(t - t0)`), so "the same"
+    /// is exact. Inputs of another shape never agree.
+    pub fn inputs_agree_at_start(&self, ramp: &InputRamp) -> bool {
+        let old = &self.inputs;
+        // The new ramp's `t - t0` at its own start is +0 (t0 is finite).
+        let (dt_old, dt_new) = (ramp.t0 - old.t0, 0.0);
+        let same = |v_new: f64, r_new: f64, v_old: f64, r_old: f64| {
+            (v_new + r_new * dt_new).to_bits() == (v_old + r_old * dt_old).to_bits()
+                && r_new.to_bits() == r_old.to_bits()
+        };
+        let all_same = |new_v: &[f64], new_r: &[f64], old_v: &[f64], old_r: &[f64]| {
+            let n = old_v.len();
+            new_v.len() == n
+                && new_r.len() == n
+                && old_r.len() == n
+                && (0..n).all(|k| same(new_v[k], new_r[k], old_v[k], old_r[k]))
+        };
+        let (nv, nr) = (&ramp.value, &ramp.rate);
+        let (ov, or) = (&old.value, &old.rate);
+        same(nv.v_ref, nr.v_ref, ov.v_ref, or.v_ref)
+            && all_same(&nv.tau, &nr.tau, &ov.tau, &or.tau)
+            && all_same(
+                &nv.disturbance,
+                &nr.disturbance,
+                &ov.disturbance,
+                &or.disturbance,
+            )
+    }
+
     /// `v_ref` at time `t` and its rate.
     pub fn v_ref(&self, t: f64) -> (f64, f64) {
         let i = &self.inputs;

@@ -258,12 +258,19 @@ impl Simulation {
         value: InputValues,
         rate: InputValues,
     ) -> Result<(), InputShapeError> {
-        self.model.set_inputs(InputRamp {
+        let ramp = InputRamp {
             t0: self.t,
             value,
             rate,
-        })?;
-        self.solver.invalidate_derivative();
+        };
+        // Inputs that continue the current ones exactly (held inputs, or a
+        // ramp given its own value) leave the derivative at this time as it
+        // is: the next step need not evaluate it again.
+        let unchanged = self.model.inputs_agree_at_start(&ramp);
+        self.model.set_inputs(ramp)?;
+        if !unchanged {
+            self.solver.invalidate_derivative();
+        }
         self.outputs_current = false;
         Ok(())
     }
@@ -451,6 +458,49 @@ mod tests {
             }
             other => panic!("integrator = 2 accepted: {:?}", other.map(|s| s.method())),
         }
+    }
+
+    /// Setting the inputs the model already has costs no evaluation and
+    /// changes nothing, bit for bit; other inputs are taken up at once.
+    #[test]
+    fn inputs_that_continue_the_current_ones_keep_the_derivative() {
+        let mut m = Machine::preset("one_span").expect("preset");
+        m.parameters.control_mode = crate::machine::ControlMode::SpeedRegulation;
+        m.spans[0].b0 = 0.1;
+        let base = Simulation::new(m, 0.0, 1e-6).expect("valid");
+        let (value, rate) = (
+            base.model().inputs().value.clone(),
+            base.model().inputs().rate.clone(),
+        );
+        let (mut quiet, mut repeated, mut changed) = (base.clone(), base.clone(), base);
+        for _ in 0..20 {
+            quiet.do_step(1e-3).expect("step");
+            repeated
+                .set_inputs(value.clone(), rate.clone())
+                .expect("shape");
+            repeated.do_step(1e-3).expect("step");
+            let mut v = value.clone();
+            v.v_ref += 1e-3;
+            changed.set_inputs(v, rate.clone()).expect("shape");
+            changed.do_step(1e-3).expect("step");
+        }
+        assert_eq!(quiet.stats(), repeated.stats());
+        assert!(quiet
+            .state()
+            .iter()
+            .zip(repeated.state())
+            .all(|(a, b)| a.to_bits() == b.to_bits()));
+        // A changed input (value or rate) makes the stored derivative stale.
+        assert!(repeated.snapshot().solver.derivative_valid);
+        let mut v = value.clone();
+        v.v_ref += 2e-3;
+        changed.set_inputs(v, rate.clone()).expect("shape");
+        assert!(!changed.snapshot().solver.derivative_valid);
+        let mut r = rate.clone();
+        r.disturbance[0] = 1e-9;
+        repeated.set_inputs(value, r).expect("shape");
+        assert!(!repeated.snapshot().solver.derivative_valid);
+        assert_ne!(quiet.state(), changed.state());
     }
 
     #[test]
