@@ -119,6 +119,26 @@ impl From<InvalidMachine> for SetupError {
     }
 }
 
+/// Whether every value is finite, branch-free: `0*inf` and `0*NaN` are NaN,
+/// and NaN stays in a sum. Eight independent sums: one would be a chain of
+/// dependent additions (about 4 cycles per state) the compiler may not
+/// reorder, a quarter of the solver's own time per step.
+fn all_finite(y: &[f64]) -> bool {
+    const LANES: usize = 8;
+    let mut acc = [0.0f64; LANES];
+    let chunks = y.chunks_exact(LANES);
+    let rest = chunks.remainder();
+    for c in chunks {
+        for l in 0..LANES {
+            acc[l] += c[l] * 0.0;
+        }
+    }
+    for (a, v) in acc.iter_mut().zip(rest) {
+        *a += v * 0.0;
+    }
+    acc.iter().sum::<f64>().is_finite()
+}
+
 #[derive(Debug, Clone)]
 pub struct Simulation {
     model: Model,
@@ -136,11 +156,15 @@ pub struct Simulation {
 
 impl Simulation {
     /// Validates the machine and sets up the initial state (MODEL.md §7) at
-    /// `start_time`, integrating with relative tolerance `rtol`. The inputs
-    /// start at their start values ([`start_inputs`]: the holding torques,
-    /// no disturbance, `v_ref = v0`), as in the FMU.
+    /// `start_time`, integrating with relative tolerance `rtol` and the
+    /// machine's `integrator` parameter. The inputs start at their start
+    /// values ([`start_inputs`]: the holding torques, no disturbance,
+    /// `v_ref = v0`), as in the FMU.
     pub fn new(machine: Machine, start_time: f64, rtol: f64) -> Result<Simulation, SetupError> {
-        Simulation::with_method(machine, start_time, rtol, Method::default())
+        // The row's range admits only the indices of methods; validation
+        // (in `with_method`) reports any other value by the parameter's name.
+        let method = Method::from_index(machine.parameters.integrator).unwrap_or_default();
+        Simulation::with_method(machine, start_time, rtol, method)
     }
 
     /// As [`Simulation::new`], with a chosen integration method.
@@ -246,12 +270,19 @@ impl Simulation {
         value: InputValues,
         rate: InputValues,
     ) -> Result<(), InputShapeError> {
-        self.model.set_inputs(InputRamp {
+        let ramp = InputRamp {
             t0: self.t,
             value,
             rate,
-        })?;
-        self.solver.invalidate_derivative();
+        };
+        // Inputs that continue the current ones exactly (held inputs, or a
+        // ramp given its own value) leave the derivative at this time as it
+        // is: the next step need not evaluate it again.
+        let unchanged = self.model.inputs_agree_at_start(&ramp);
+        self.model.set_inputs(ramp)?;
+        if !unchanged {
+            self.solver.invalidate_derivative();
+        }
         self.outputs_current = false;
         Ok(())
     }
@@ -298,8 +329,7 @@ impl Simulation {
                 }
                 Err(e) => return Err(e.into()),
             };
-            // Branch-free (the loop vectorises): 0*inf and 0*NaN are NaN.
-            if !self.y.iter().fold(0.0, |acc, v| acc + v * 0.0).is_finite() {
+            if !all_finite(&self.y) {
                 // Back to the last finite state: that is the time reached.
                 self.solver.interpolate(info.t_old, &mut self.y)?;
                 self.t = info.t_old;
@@ -438,5 +468,87 @@ impl Simulation {
         self.end = s.end;
         self.outputs_current = false;
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{all_finite, Method, SetupError, Simulation};
+    use crate::Machine;
+
+    #[test]
+    fn the_integrator_parameter_chooses_the_method_and_refuses_others() {
+        let mut m = Machine::preset("one_span").expect("preset");
+        let sim = Simulation::new(m.clone(), 0.0, 1e-6).expect("valid");
+        assert_eq!(sim.method(), Method::Rk43);
+        m.parameters.integrator = 1;
+        let sim = Simulation::new(m.clone(), 0.0, 1e-6).expect("valid");
+        assert_eq!(sim.method(), Method::DormandPrince54);
+        m.parameters.integrator = 2;
+        match Simulation::new(m, 0.0, 1e-6) {
+            Err(SetupError::Machine(e)) => {
+                let text = e.to_string();
+                assert!(text.contains("integrator"), "{text}");
+            }
+            other => panic!("integrator = 2 accepted: {:?}", other.map(|s| s.method())),
+        }
+    }
+
+    /// Setting the inputs the model already has costs no evaluation and
+    /// changes nothing, bit for bit; other inputs are taken up at once.
+    #[test]
+    fn inputs_that_continue_the_current_ones_keep_the_derivative() {
+        let mut m = Machine::preset("one_span").expect("preset");
+        m.parameters.control_mode = crate::machine::ControlMode::SpeedRegulation;
+        m.spans[0].b0 = 0.1;
+        let base = Simulation::new(m, 0.0, 1e-6).expect("valid");
+        let (value, rate) = (
+            base.model().inputs().value.clone(),
+            base.model().inputs().rate.clone(),
+        );
+        let (mut quiet, mut repeated, mut changed) = (base.clone(), base.clone(), base);
+        for _ in 0..20 {
+            quiet.do_step(1e-3).expect("step");
+            repeated
+                .set_inputs(value.clone(), rate.clone())
+                .expect("shape");
+            repeated.do_step(1e-3).expect("step");
+            let mut v = value.clone();
+            v.v_ref += 1e-3;
+            changed.set_inputs(v, rate.clone()).expect("shape");
+            changed.do_step(1e-3).expect("step");
+        }
+        assert_eq!(quiet.stats(), repeated.stats());
+        assert!(quiet
+            .state()
+            .iter()
+            .zip(repeated.state())
+            .all(|(a, b)| a.to_bits() == b.to_bits()));
+        // A changed input (value or rate) makes the stored derivative stale.
+        assert!(repeated.snapshot().solver.derivative_valid);
+        let mut v = value.clone();
+        v.v_ref += 2e-3;
+        changed.set_inputs(v, rate.clone()).expect("shape");
+        assert!(!changed.snapshot().solver.derivative_valid);
+        let mut r = rate.clone();
+        r.disturbance[0] = 1e-9;
+        repeated.set_inputs(value, r).expect("shape");
+        assert!(!repeated.snapshot().solver.derivative_valid);
+        assert_ne!(quiet.state(), changed.state());
+    }
+
+    #[test]
+    fn all_finite_finds_any_non_finite_value_in_any_lane() {
+        for len in [0usize, 1, 7, 8, 9, 406] {
+            let y: Vec<f64> = (0..len).map(|k| 1e300 * (k as f64).cos()).collect();
+            assert!(all_finite(&y), "len {len}");
+            for at in 0..len {
+                for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+                    let mut z = y.clone();
+                    z[at] = bad;
+                    assert!(!all_finite(&z), "len {len}: {bad} at {at}");
+                }
+            }
+        }
     }
 }
