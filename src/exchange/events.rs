@@ -65,31 +65,11 @@ pub fn indicators(model: &Model) -> Vec<Indicator> {
     list
 }
 
-/// Surface speed of roll `k` at (t, y), as the model computes it.
-fn surface_speed(model: &Model, t: f64, k: usize, y: &[f64]) -> f64 {
-    let machine = model.machine();
-    if machine.parameters.r2r_coupled {
-        let lay = model.layout();
-        roll::radius(&machine.rolls[k], machine.web.h, y[lay.theta(k)]) * y[lay.omega(k)]
-    } else {
-        model.v_ref(t).0
-    }
-}
-
 /// Value of indicator `which` at (t, y).
 pub fn value(model: &Model, which: Indicator, t: f64, y: &[f64]) -> f64 {
     let machine = model.machine();
     match which {
-        Indicator::Taut { span } => {
-            let elastic = y[model.layout().tension(span)];
-            let (v_up, v_down) = (
-                surface_speed(model, t, span, y),
-                surface_speed(model, t, span + 1, y),
-            );
-            // The expression of model::tension::transmitted, term for term.
-            let damped = elastic + machine.web.D * (v_down - v_up) / machine.spans[span].L;
-            elastic.min(damped)
-        }
+        Indicator::Taut { span } => model.taut_margin(t, span, y),
         Indicator::Subcritical { span } => {
             let c = (model.span_tension(t, span, y) / machine.web.mass_per_length()).sqrt();
             c.max(MIN_WAVE_SPEED) - model.span_speed(t, span, y).abs()

@@ -561,9 +561,23 @@ impl Model {
         )
     }
 
-    /// Span `i` carries no tension at (t, y).
+    /// Span `i` carries no tension at (t, y): its taut margin is `<= 0`.
     pub fn is_slack(&self, t: f64, i: usize, y: &[f64]) -> bool {
-        self.span_tension(t, i, y) <= 0.0
+        self.taut_margin(t, i, y) <= 0.0
+    }
+
+    /// The slack switch of span `i` (MODEL.md §3) as a function of (t, y)
+    /// whose sign changes exactly where the switch does:
+    /// `min(T~, T~ + D*dV/L)`, `<= 0` exactly when the transmitted tension
+    /// is 0 (the expression of [`tension::transmitted`], term for term).
+    /// The one source of Model Exchange's `Taut` indicator
+    /// (src/exchange/events.rs) and of the switches Co-Simulation locates
+    /// (src/simulation/mod.rs).
+    pub fn taut_margin(&self, t: f64, i: usize, y: &[f64]) -> f64 {
+        let elastic = y[self.layout.tension(i)];
+        let (v_up, v_down) = (self.surface_speed(t, i, y), self.surface_speed(t, i + 1, y));
+        let damped = elastic + (v_down - v_up) * self.machine.web.D / self.machine.spans[i].L;
+        elastic.min(damped)
     }
 
     /// Transport speed of span `i`: `(V_i + V_{i+1})/2`, or `v_ref` under

@@ -311,6 +311,12 @@ impl Simulation {
                 self.end = Some(EndReason::WinderAtCore { roll });
                 return Ok(StepOutcome::Discard(EndReason::WinderAtCore { roll }));
             }
+            // A span went slack or recovered inside the step: end the step
+            // there and restart, as Model Exchange stops at its `Taut`
+            // event (MODEL.md §3; the string freezes from that instant).
+            if self.slack_switched(self.t, &self.y) {
+                self.land_on_slack_switch(info.t_old, info.t_new, t_target)?;
+            }
             notices.extend(self.update_episodes());
         }
         if notices.is_empty() {
@@ -353,6 +359,93 @@ impl Simulation {
                 t_new,
                 t: hi,
             })
+    }
+
+    /// Some span's slack state at (t, y) differs from the one at the start
+    /// of the step (`self.slack`, set by [`Simulation::update_episodes`]).
+    /// A few flops a span: the check after every step costs no evaluation.
+    fn slack_switched(&self, t: f64, y: &[f64]) -> bool {
+        self.slack
+            .iter()
+            .enumerate()
+            .any(|(i, &was)| (self.model.taut_margin(t, i, y) <= 0.0) != was)
+    }
+
+    /// Ends the last step (from `t_old` to `t_new`, a span's slack state
+    /// switched in it) at the switch, and restarts the integrator there.
+    ///
+    /// A step that straddles the switch saw the other side in its stages:
+    /// the string's derivatives drop to 0 when the span goes slack
+    /// (MODEL.md §4), so a stage beyond the switch takes its share of the
+    /// increment away (an RK4 step whose last stage was slack held the
+    /// displacements 1/6 of the step's increment short: measured, 2.7e-5
+    /// of their magnitude at rtol 1e-12). So: locate the switch on the
+    /// continuous extension, take the step again to just before it, and if
+    /// that shorter step still crossed (its stages are nearer the switch,
+    /// so its extension is better), locate again inside it; then one step
+    /// of at most the bisection's 1e-12 s across the switch.
+    fn land_on_slack_switch(
+        &mut self,
+        t_old: f64,
+        mut t_new: f64,
+        t_target: f64,
+    ) -> Result<(), SimError> {
+        // Each pass halves at least the bracket; 60 passes reach round-off.
+        for _ in 0..60 {
+            let (lo, hi) = self.locate_slack_switch(t_old, t_new)?;
+            if lo <= t_old {
+                // The switch is within the bisection's width of the step's
+                // start: take the step to just past it.
+                self.solver
+                    .retake(&mut self.model, hi, &mut self.t, &mut self.y)?;
+                break;
+            }
+            self.solver
+                .retake(&mut self.model, lo, &mut self.t, &mut self.y)?;
+            if self.slack_switched(self.t, &self.y) {
+                t_new = lo;
+                continue;
+            }
+            // Just before the switch, on this side: the short step across.
+            self.solver.set_stop_time(hi);
+            let mut stepped = true;
+            while stepped && self.t < hi {
+                stepped = self
+                    .solver
+                    .step(&mut self.model, &mut self.t, &mut self.y)
+                    .is_ok();
+            }
+            self.solver.set_stop_time(t_target);
+            // A failed step changed nothing: the run's own next step meets
+            // the failure and ends the run as usual.
+            if !stepped || !self.slack_switched(self.t, &self.y) {
+                // The switch lies beyond the extension's estimate: the
+                // next step finds it again.
+                return Ok(());
+            }
+            break;
+        }
+        self.outputs_current = false;
+        self.solver.restart();
+        Ok(())
+    }
+
+    /// The first switch of a span's slack state inside the last step, by
+    /// bisection on the continuous extension to 1e-12 s (relative beyond
+    /// 1 s), as [`Simulation::locate_end_of_web`]: the bracket `(lo, hi)`,
+    /// the switch not yet seen at `lo`, seen at `hi`.
+    fn locate_slack_switch(&mut self, t_old: f64, t_new: f64) -> Result<(f64, f64), SimError> {
+        let (mut lo, mut hi) = (t_old, t_new);
+        while hi - lo > 1e-12 * hi.abs().max(1.0) {
+            let mid = 0.5 * (lo + hi);
+            self.solver.interpolate(mid, &mut self.y_probe)?;
+            if self.slack_switched(mid, &self.y_probe) {
+                hi = mid;
+            } else {
+                lo = mid;
+            }
+        }
+        Ok((lo, hi))
     }
 
     /// Slack and supercritical episodes that began since the last call.

@@ -157,6 +157,24 @@ pub trait Integrator {
     /// The right-hand side changed discontinuously (new inputs): the stored
     /// derivative at the current point is stale.
     fn invalidate_derivative(&mut self);
+    /// Start afresh from the current point, as after a switch of the
+    /// equations located inside the last step: a new derivative there and
+    /// no error history from the other side of the switch (the trial step
+    /// stays). Every field it touches is in the [`Checkpoint`].
+    fn restart(&mut self);
+    /// Takes the last accepted step again, from its start to `t_end` inside
+    /// it, leaving `t` and `y` there: a switch of the equations was located
+    /// at `t_end`, and the step's own stages (and so its continuous
+    /// extension) saw the right-hand side beyond it. The shorter step is
+    /// accepted as it is (its stages see one side only); it counts its
+    /// evaluations, not a second accepted step.
+    fn retake<S: System>(
+        &mut self,
+        sys: &mut S,
+        t_end: f64,
+        t: &mut f64,
+        y: &mut [f64],
+    ) -> Result<(), SolverError>;
     fn checkpoint(&self) -> Checkpoint;
     /// Back to a checkpoint of a system of the same size.
     fn restore(&mut self, c: &Checkpoint) -> Result<(), SolverError>;
@@ -223,6 +241,8 @@ const SAFETY: f64 = 0.9;
 const FAC_MIN: f64 = 0.2; // the step shrinks at most 5x
 const FAC_MAX: f64 = 10.0; // and grows at most 10x
 const BETA: f64 = 0.04; // PI stabilisation
+/// The controller's error history before any step (and its floor).
+const ERR_OLD_START: f64 = 1e-4;
 
 /// An embedded explicit Runge-Kutta pair with PI step-size control.
 #[derive(Debug, Clone)]
@@ -297,7 +317,7 @@ impl<M: Scheme> ExplicitRk<M> {
             dense_h: 0.0,
             dense_t_new: 0.0,
             h_next: 0.0,
-            err_old: 1e-4,
+            err_old: ERR_OLD_START,
             last_rejected: false,
             derivative_valid: false,
             t_stop: f64::INFINITY,
@@ -406,7 +426,7 @@ impl<M: Scheme> Integrator for ExplicitRk<M> {
                 if reaches_stop {
                     h_new = h_new.max(h_proposed);
                 }
-                self.err_old = err.max(1e-4);
+                self.err_old = err.max(ERR_OLD_START);
                 self.last_rejected = false;
                 self.h_next = h_new.min(self.h_max);
                 return Ok(StepInfo { t_old: t0, t_new });
@@ -448,6 +468,50 @@ impl<M: Scheme> Integrator for ExplicitRk<M> {
 
     fn invalidate_derivative(&mut self) {
         self.derivative_valid = false;
+    }
+
+    fn restart(&mut self) {
+        self.derivative_valid = false;
+        self.err_old = ERR_OLD_START;
+        self.last_rejected = false;
+    }
+
+    fn retake<S: System>(
+        &mut self,
+        sys: &mut S,
+        t_end: f64,
+        t: &mut f64,
+        y: &mut [f64],
+    ) -> Result<(), SolverError> {
+        let t0 = self.dense_t_old;
+        let h = t_end - t0;
+        if self.dense_h <= 0.0 || !(h > 0.0 && t_end <= self.dense_t_new) {
+            return Err(SolverError::OutsideStep {
+                t: t_end,
+                t_old: t0,
+                t_new: self.dense_t_new,
+            });
+        }
+        // After the first-same-as-last swap the scheme holds the derivative
+        // at the step's start.
+        self.scratch.copy_from_slice(self.scheme.f_new());
+        let at = Interval {
+            t0,
+            h,
+            t_new: t_end,
+        };
+        self.scheme
+            .attempt(sys, at, &self.y_start, &self.scratch, &self.tol);
+        self.stats.rhs_evals += M::EVALS;
+        self.dense_h = h;
+        self.dense_t_new = t_end;
+        y.copy_from_slice(self.scheme.y_new());
+        // As after an accepted step: the end derivative starts the next
+        // step, the start derivative stays with the scheme (its extension).
+        std::mem::swap(&mut self.f0, self.scheme.f_new());
+        self.scheme.f_new().copy_from_slice(&self.scratch);
+        *t = t_end;
+        Ok(())
     }
 
     fn checkpoint(&self) -> Checkpoint {
@@ -546,6 +610,18 @@ impl Integrator for Stepper {
     }
     fn invalidate_derivative(&mut self) {
         dispatch!(self, s => s.invalidate_derivative())
+    }
+    fn restart(&mut self) {
+        dispatch!(self, s => s.restart())
+    }
+    fn retake<S: System>(
+        &mut self,
+        sys: &mut S,
+        t_end: f64,
+        t: &mut f64,
+        y: &mut [f64],
+    ) -> Result<(), SolverError> {
+        dispatch!(self, s => s.retake(sys, t_end, t, y))
     }
     fn checkpoint(&self) -> Checkpoint {
         dispatch!(self, s => s.checkpoint())
@@ -688,6 +764,45 @@ mod tests {
         }
         let fresh = Stepper::new(Method::Rk43, tol(1e-9, 1e-9));
         assert!(fresh.interpolate(0.0, &mut [0.0; 2]).is_err());
+    }
+
+    #[test]
+    fn retake_equals_a_fresh_step_to_the_same_time() {
+        for method in METHODS {
+            let mut s = Stepper::new(method, tol(1e-6, 1e-6));
+            s.set_stop_time(1.0);
+            let (mut t, mut y) = (0.0, vec![1.0, 0.0]);
+            s.step(&mut Oscillator, &mut t, &mut y).expect("step");
+            let (t0, y0) = (t, y.clone());
+            let info = s.step(&mut Oscillator, &mut t, &mut y).expect("step");
+            let t_end = info.t_old + 0.3 * (info.t_new - info.t_old);
+            assert!(s
+                .retake(&mut Oscillator, info.t_new + 1.0, &mut t, &mut y)
+                .is_err());
+            s.retake(&mut Oscillator, t_end, &mut t, &mut y)
+                .expect("inside the step");
+            assert_eq!(t, t_end);
+            let mut fresh = Stepper::new(method, tol(1e6, 1e6));
+            fresh.set_next_step(1.0);
+            fresh.set_stop_time(t_end);
+            let (mut tf, mut yf) = (t0, y0);
+            fresh.step(&mut Oscillator, &mut tf, &mut yf).expect("step");
+            assert_eq!((tf, &yf), (t, &y), "{method:?}");
+            // The continuous extension is the retaken step's, and so is
+            // the derivative that starts the next step.
+            let mut out = [0.0; 2];
+            s.interpolate(t_end, &mut out)
+                .expect("end of the retaken step");
+            assert_eq!(out.as_slice(), y.as_slice());
+            assert!(s.interpolate(info.t_new, &mut out).is_err());
+            s.set_stop_time(1.0);
+            fresh.set_stop_time(1.0);
+            s.set_next_step(0.1);
+            fresh.set_next_step(0.1);
+            s.step(&mut Oscillator, &mut t, &mut y).expect("step");
+            fresh.step(&mut Oscillator, &mut tf, &mut yf).expect("step");
+            assert_eq!(yf, y, "{method:?}: the step after");
+        }
     }
 
     #[test]

@@ -14,5 +14,6 @@ mod model_machine;
 mod model_rhs;
 mod model_string;
 mod model_validation;
+mod simulation_slack;
 mod simulation_snapshot;
 mod wickert_mote;
