@@ -166,13 +166,13 @@ def slack_reference():
     return cs, cs_slack_onsets(params, times, values)
 
 
-# The displacements held through the episode are where the CS reference
-# is not converged: the FMU's RK4(3) steps over the onset without locating
-# it, and the held w_25 moved by 7e-9 m (5e-5 of its magnitude) between CS
-# rtol 1e-10 and 1e-12 and again to 1e-13 (measured), while ME, which stops
-# at the onset, gave the same value at CVode rtol 1e-8 and 1e-10. So the
-# displacements and the energy are held to 1e-4 here; tests/exchange.rs
-# compares them with the CS core's Dormand-Prince (2.5e-8).
+# The displacements held through the episode: the CS run locates the
+# onset and the recovery as ME does (src/simulation/mod.rs,
+# land_on_slack_switch), so they agree as closely as the rest (measured:
+# CVode 1.4e-7, RK4 3.6e-8; the CS core's own convergence across rtol in
+# tests/core/simulation_slack.rs). Before the switches were located they
+# were 8.6e-5 off (the CS RK4(3) stepped over the onset).
+SLACK_HELD_BOUND = 5e-7
 SLACK_HELD = (".w_25", ".w_50", ".w_75", ".w_probe", ".w_50_rel")
 
 
@@ -184,10 +184,12 @@ def check_slack_run(master, me, reference, columns, bound, what):
           "onsets CS", cs_onsets, "ME", onsets)
     assert d["span[1].slack"] == 0
     bad = {c: x for c, x in d.items() if not c.endswith(".slack")
-           and x > (1e-4 if c.endswith(SLACK_HELD) else bound)}
+           and x > (SLACK_HELD_BOUND if c.endswith(SLACK_HELD) else bound)}
     assert not bad, bad
     assert len(onsets) == len(cs_onsets) == 1
-    assert abs(onsets[0] - cs_onsets[0]) < 1e-5, (onsets, cs_onsets)
+    # The CS onset is bisected to 1e-9 s (cs_slack_onsets); measured 9.5e-10
+    # (CVode) and 8.5e-10 s (RK4) apart.
+    assert abs(onsets[0] - cs_onsets[0]) < 2e-9, (onsets, cs_onsets)
     # The episode is logged once, as a warning, as in CS.
     slack_logs = [m for status, m in master.log if "went slack" in m]
     assert len(slack_logs) == 1 and any(st == r2r.WARNING for st, m in master.log if "went slack" in m), master.log
@@ -195,9 +197,10 @@ def check_slack_run(master, me, reference, columns, bound, what):
 
 
 def test_slack_episode_through_cvode_on_me_matches_cs(slack_reference):
-    """Measured (rtol 1e-8): speeds 3.3e-6, tensions 9.2e-7, E 6.5e-6,
-    held displacements 8.6e-5 (the CS reference, above); slack onset
-    within 2e-10 s."""
+    """Measured (rtol 1e-8): roll angles 7.5e-6, speeds 2.8e-6, tensions
+    5.4e-7, E 4.7e-8, held displacements 1.4e-7; slack onset within
+    1e-9 s of the CS run's (which is bisected on communication steps
+    to 1e-9 s)."""
     params, times, values, columns = slack_case()
     master = me_master.Master("one_span", params)
     me = master.run(times, schedule(values, {}), columns, solver="CVode", rtol=1e-8)
@@ -206,15 +209,17 @@ def test_slack_episode_through_cvode_on_me_matches_cs(slack_reference):
 
 # -- a fixed-step explicit solver of the tests on the ME interface ---------------
 def test_slack_episode_through_rk4_on_me_matches_cs(slack_reference):
-    """RK4 at 1e-6 s (tests/exchange.rs: at 5e-6 s the rolls after the
-    recovery were 3e-5 off), events by bisection on the indicators to
-    1e-12 s, so a defect in event handling is not hidden by CVode.
-    Measured: speeds 6.5e-6, tensions 5.3e-6, held displacements 8.1e-5
-    (the CS reference, above); slack onset 8.5e-10 s apart."""
+    """RK4 at 5e-7 s, events by bisection on the indicators to 1e-12 s, so
+    a defect in event handling is not hidden by CVode. At 1e-6 s the
+    displacements after the recovery were 4.5e-5 off (measured; the
+    string under tension again, fixed-step RK4's own error; 3e-9 while
+    held). Measured at 5e-7 s (80 000 right-hand sides): speeds 2.6e-7,
+    angles 2.5e-7, tensions 1.8e-7, held displacements 3.6e-8; slack
+    onset 8.5e-10 s apart."""
     params, times, values, columns = slack_case()
     master = me_master.Master("one_span", params, instance_name="rk4")
-    me = master.run(times, schedule(values, {}), columns, solver="RK4", h_max=1e-6)
-    check_slack_run(master, me, slack_reference, columns, 1e-5, "RK4")
+    me = master.run(times, schedule(values, {}), columns, solver="RK4", h_max=5e-7)
+    check_slack_run(master, me, slack_reference, columns, 1e-6, "RK4")
 
 
 # Step and bound per scenario. Measured: g1 1.8e-9 (span[1].w_50, 5e-5 s),
