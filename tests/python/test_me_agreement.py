@@ -69,7 +69,14 @@ def deviations(me, cs, columns):
 # value with its rate), so CVode restarts at order 1 a hundred times; g1's
 # ramp continues from step to step, so it runs through (restarting at every
 # point, as it did before me_master.continues, gave g1 6.7e-6 and g3
-# 4.7e-7). g2's displacements are the one signal above the issue's 1e-5.
+# 4.7e-7). g2's displacements are the one signal above the issue's 1e-5,
+# and not because of the restarts (measured on span[2].w_50): CVode
+# stepping through all 99 input changes with its history (CVodeSetStopTime
+# at each point, no CVodeReInit, unsound across the jumps) gave 1.04e-5;
+# its stability-limit detection (CVodeSetStabLimDet) 1.07e-5, maximum
+# order 4 1.6e-5 and 2 1.6e-4. What remains is CVode's own error at rtol
+# 1e-8 with its RMS norm over the 166 states (the CS run holds each state to
+# its tolerance, Norm::Max: docs/PERFORMANCE.md).
 CVODE_BOUNDS = {
     "g1_one_span_ramp": {"": 1e-6},
     "g2_uflex_torques": {"": 1e-5, ".w_50": 1.3e-5},
