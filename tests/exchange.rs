@@ -148,8 +148,9 @@ fn signals(out: &Outputs) -> Vec<(String, f64)> {
 /// A CS run: outputs at every communication point, and the slack onsets
 /// (span, time) located to 1e-9 s by re-running the step from a snapshot.
 fn run_cs(sc: &Scenario) -> (Vec<Outputs>, Vec<(usize, f64)>) {
-    // Dormand-Prince at rtol 1e-10: the CS integrator steps over a slack
-    // onset without locating it, and its default RK4(3) lands there on
+    // Dormand-Prince at rtol 1e-10, the smoother reference: the CS run
+    // locates its slack switches (tests/core/simulation_slack.rs), but
+    // before it did, its default RK4(3) landed after a slack onset on
     // values that moved by 5e-4 of the displacements' magnitude between
     // rtol 1e-8, 1e-10 and 1e-12 in g1 (measured); DP54 moved by 1e-11.
     let mut sim = Simulation::with_method(sc.machine.clone(), 0.0, 1e-10, Method::DormandPrince54)
