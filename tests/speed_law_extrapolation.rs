@@ -15,7 +15,7 @@ use r2r_web::controllers::speed_law::SpeedLaw;
 use r2r_web::controllers::{Block, LineInputs, RollMeasurement};
 use r2r_web::machine::ControlMode;
 use r2r_web::model::{InputValues, Outputs};
-use r2r_web::simulation::{Simulation, StepOutcome};
+use r2r_web::simulation::{EndReason, Simulation, StepOutcome};
 use r2r_web::Machine;
 
 /// The benchmark's speed reference (examples/benchmark.rs): 0 to 1 m/s at
@@ -150,6 +150,16 @@ fn external_run(m: &Machine, h: f64, torque: Torque) -> Tensions {
         }
         match sim.do_step(h).unwrap() {
             StepOutcome::Ok | StepOutcome::Warning(_) => {}
+            // A diverged loop can wind a winder to its core (uflex without
+            // friction at h = 2 ms, since the CS run locates its slack
+            // switches: the rewinder at 2.65 s): no convergence, the
+            // largest difference.
+            StepOutcome::Discard(EndReason::WinderAtCore { roll }) => {
+                eprintln!("h = {h}: roll {roll} at its core at t = {}", sim.time());
+                let ended = vec![f64::INFINITY; ns];
+                rec.resize(steps / every + 1, ended);
+                return rec;
+            }
             StepOutcome::Discard(why) => panic!("plant stopped at t = {t}: {why:?}"),
         }
         law.step(t, h).unwrap();
@@ -248,8 +258,9 @@ fn exact_torque_rates_do_not_make_the_speed_law_converge_on_one_span() {
 /// extrapolated law amplifies the ringing. Measured max |T_ext -
 /// T_builtin|/T_init at h = 10, 5, 2, 1, 0.5 ms: extrapolated 2.78e4,
 /// 2.06e3, 4.65e3, 2.17, 0.455 (the web goes slack and the winders spin
-/// away at 2 ms and above); without friction 6.16e3, 127, 25.0, 1.00,
-/// 0.103; held 9.34e-2, 8.83e-2, 8.11e-2, 8.36e-2, 7.41e-2.
+/// away at 2 ms and above); without friction 6.16e3, 129, inf (the
+/// rewinder at its core at 2.65 s; 25.0 before the CS run located its
+/// slack switches), 1.00, 0.103; held 9.34e-2, 8.83e-2, 8.11e-2, 8.36e-2, 7.41e-2.
 #[test]
 fn exact_torque_rates_do_not_make_the_speed_law_converge_on_uflex() {
     let m = Machine::preset("uflex").unwrap();
