@@ -3,6 +3,7 @@
 //! u64. The simulation snapshot and the FMU state (docs/fmi.md) are both
 //! written and read through it.
 
+use crate::machine::Value;
 use std::fmt;
 
 /// Why bytes could not be read.
@@ -66,6 +67,24 @@ impl Writer {
     pub fn opt_f64(&mut self, x: Option<f64>) {
         self.bool(x.is_some());
         self.f64(x.unwrap_or(0.0));
+    }
+    /// A parameter's or input's value: a type tag (0 Real, 1 Integer,
+    /// 2 Boolean) and 8 bytes.
+    pub fn value(&mut self, v: Value) {
+        match v {
+            Value::Real(x) => {
+                self.u8(0);
+                self.f64(x);
+            }
+            Value::Integer(i) => {
+                self.u8(1);
+                self.u64(i as u64);
+            }
+            Value::Boolean(b) => {
+                self.u8(2);
+                self.u64(u64::from(b));
+            }
+        }
     }
     /// A length, then the bytes.
     pub fn bytes(&mut self, b: &[u8]) {
@@ -139,6 +158,17 @@ impl<'a> Reader<'a> {
     }
     pub fn f64(&mut self) -> Result<f64, CodecError> {
         Ok(f64::from_bits(self.u64()?))
+    }
+    /// A value as [`Writer::value`] writes it.
+    pub fn value(&mut self) -> Result<Value, CodecError> {
+        let tag = self.u8()?;
+        let raw = self.u64()?;
+        match tag {
+            0 => Ok(Value::Real(f64::from_bits(raw))),
+            1 => Ok(Value::Integer(raw as i64)),
+            2 => Ok(Value::Boolean(raw != 0)),
+            t => Err(CodecError::Corrupted(format!("value tag {t}"))),
+        }
     }
     pub fn bool(&mut self) -> Result<bool, CodecError> {
         match self.u8()? {

@@ -241,7 +241,7 @@ impl<S: Hosted> Table<S> {
             ));
         }
         for (row, set) in self.settable() {
-            let v = state::read_value(&mut r).map_err(bad)?;
+            let v = r.value().map_err(bad)?;
             if v.ty() != row.ty {
                 return Err(format!(
                     "the component state gives {} a {}, not a {}",
@@ -332,7 +332,7 @@ impl<S: Hosted + Send + 'static> Component for Table<S> {
         let mut w = Writer::new();
         w.len(self.settable().count());
         for (row, _) in self.settable() {
-            state::write_value(&mut w, (row.get)(&self.data, row.at));
+            w.value((row.get)(&self.data, row.at));
         }
         self.data.write_block(&mut w);
         w.into_bytes()

@@ -10,37 +10,6 @@ use crate::controllers::drive::{DriveInputs, DriveState};
 use crate::controllers::speed_law::SpeedLawState;
 use crate::controllers::tension_pi::TensionPiState;
 use crate::controllers::{LineInputs, RollMeasurement};
-use crate::machine::Value;
-
-/// One row's value: a type tag and 8 bytes (as the plant's parameters in
-/// `fmi2::fmu_state`).
-pub(crate) fn write_value(w: &mut Writer, v: Value) {
-    match v {
-        Value::Real(x) => {
-            w.u8(0);
-            w.f64(x);
-        }
-        Value::Integer(i) => {
-            w.u8(1);
-            w.u64(i as u64);
-        }
-        Value::Boolean(b) => {
-            w.u8(2);
-            w.u64(u64::from(b));
-        }
-    }
-}
-
-pub(crate) fn read_value(r: &mut Reader) -> Result<Value, CodecError> {
-    let tag = r.u8()?;
-    let raw = r.u64()?;
-    match tag {
-        0 => Ok(Value::Real(f64::from_bits(raw))),
-        1 => Ok(Value::Integer(raw as i64)),
-        2 => Ok(Value::Boolean(raw != 0)),
-        t => Err(CodecError::Corrupted(format!("value tag {t}"))),
-    }
-}
 
 /// A number read back must be finite (a time, an integrator, a torque):
 /// no writer produces another.

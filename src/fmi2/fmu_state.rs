@@ -134,20 +134,7 @@ fn write_parameters(w: &mut Writer, m: &Machine) {
         .collect();
     w.len(values.len());
     for v in values {
-        match v {
-            Value::Real(x) => {
-                w.u8(0);
-                w.f64(x);
-            }
-            Value::Integer(i) => {
-                w.u8(1);
-                w.u64(i as u64);
-            }
-            Value::Boolean(b) => {
-                w.u8(2);
-                w.u64(u64::from(b));
-            }
-        }
+        w.value(v);
     }
 }
 
@@ -163,14 +150,7 @@ fn read_parameters(r: &mut Reader, base: &Machine) -> Result<Machine, StateError
     }
     let mut machine = base.clone();
     for p in list {
-        let tag = r.u8()?;
-        let raw = r.u64()?;
-        let value = match tag {
-            0 => Value::Real(f64::from_bits(raw)),
-            1 => Value::Integer(raw as i64),
-            2 => Value::Boolean(raw != 0),
-            t => return Err(CodecError::Corrupted(format!("value tag {t}")).into()),
-        };
+        let value = r.value()?;
         machine
             .set_parameter(p.at, value)
             .map_err(StateError::Parameter)?;
