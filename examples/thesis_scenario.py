@@ -30,12 +30,15 @@ def v_ref_signal(stop):
     # breakpoint the slope before it: start the line before t = 0 and repeat
     # the ramp's end, so each step gets the ramp's own value and rate.
     # The torque inputs are ignored under speed regulation and the span is
-    # undisturbed; they are given (as 0) so that every input is defined.
+    # undisturbed; they are given (as 0) so that every input is defined. The
+    # rate inputs (for Model Exchange) stay 0: in Co-Simulation the ramp's
+    # rate comes as v_ref's input derivative.
     return np.array(
-        [(t, v, 0.0, 0.0, 0.0) for t, v in
+        [(t, v, 0.0, 0.0, 0.0, 0.0, 0.0) for t, v in
          [(-RAMP_END, -V_END), (RAMP_END, V_END), (RAMP_END, V_END), (stop + 1.0, V_END)]],
         dtype=[("time", np.float64), ("v_ref", np.float64), ("unwinder.tau", np.float64),
-               ("rewinder.tau", np.float64), ("span[1].disturbance", np.float64)],
+               ("rewinder.tau", np.float64), ("span[1].disturbance", np.float64),
+               ("span[1].disturbance_rate", np.float64), ("v_ref_rate", np.float64)],
     )
 
 
