@@ -196,7 +196,11 @@ mod tests {
                     let p = entry.expect("entry").path();
                     if p.is_dir() {
                         stack.push(p);
-                    } else if p.extension().is_some_and(|e| e == "rs") {
+                    } else if p.extension().is_some_and(|e| e == "rs")
+                        // A `tests.rs` is a module's unit tests in their own
+                        // file (`#[cfg(test)] mod tests;`): they may use std.
+                        && p.file_name().is_some_and(|n| n != "tests.rs")
+                    {
                         files.push(p);
                     }
                 }
