@@ -76,11 +76,7 @@ impl DriveParameters {
                 ),
             ));
         }
-        if errs.is_empty() {
-            Ok(())
-        } else {
-            Err(errs)
-        }
+        super::all_valid(errs)
     }
 }
 

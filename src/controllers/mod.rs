@@ -58,7 +58,11 @@ pub struct LineInputs {
 impl LineInputs {
     /// Every non-finite or physically impossible value (radius and inertia
     /// must be > 0), named as in docs/coupling.md.
-    pub(crate) fn validate(&self, machine: &Machine, motors: &[usize]) -> Vec<FieldError> {
+    pub(crate) fn validate(
+        &self,
+        machine: &Machine,
+        motors: &[usize],
+    ) -> Result<(), Vec<FieldError>> {
         let mut errs = Vec::new();
         require_finite(&mut errs, &[self.v_ref], |_| "v_ref".into());
         require_finite(&mut errs, &[self.v_ref_rate], |_| "v_ref_rate".into());
@@ -79,14 +83,16 @@ impl LineInputs {
         require_finite(&mut errs, &self.T, |i| {
             format!("{}.T", Machine::span_name(i))
         });
-        errs
+        all_valid(errs)
     }
-}
 
-impl LineInputs {
     /// Rates of the inputs (same shape, no sign rules): every value finite,
     /// named `der(<input>)`.
-    pub(crate) fn validate_rates(&self, machine: &Machine, motors: &[usize]) -> Vec<FieldError> {
+    pub(crate) fn validate_rates(
+        &self,
+        machine: &Machine,
+        motors: &[usize],
+    ) -> Result<(), Vec<FieldError>> {
         let mut errs = Vec::new();
         require_finite(&mut errs, &[self.v_ref], |_| "der(v_ref)".into());
         require_finite(&mut errs, &[self.v_ref_rate], |_| "der(v_ref_rate)".into());
@@ -101,7 +107,16 @@ impl LineInputs {
         require_finite(&mut errs, &self.T, |i| {
             format!("der({}.T)", Machine::span_name(i))
         });
-        errs
+        all_valid(errs)
+    }
+}
+
+/// `Ok` when no field was found invalid.
+pub(crate) fn all_valid(errs: Vec<FieldError>) -> Result<(), Vec<FieldError>> {
+    if errs.is_empty() {
+        Ok(())
+    } else {
+        Err(errs)
     }
 }
 

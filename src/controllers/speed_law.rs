@@ -101,10 +101,9 @@ impl SpeedLaw {
     /// this rate does not make the loop converge to the built-in law over
     /// the steps that matter (docs/coupling.md).
     pub fn output_rates(&self, rates: &LineInputs) -> Result<Vec<f64>, BlockError> {
-        let errs = rates.validate_rates(&self.machine, &self.motors);
-        if !errs.is_empty() {
-            return Err(BlockError::Invalid(errs));
-        }
+        rates
+            .validate_rates(&self.machine, &self.motors)
+            .map_err(BlockError::Invalid)?;
         let u = &self.state.inputs;
         Ok((0..self.motors.len())
             .map(|m| self.torque(m, Dual64::seeded, u, rates).eps)
@@ -199,10 +198,9 @@ impl Block for SpeedLaw {
     }
 
     fn set_inputs(&mut self, inputs: &LineInputs) -> Result<(), BlockError> {
-        let errs = inputs.validate(&self.machine, &self.motors);
-        if !errs.is_empty() {
-            return Err(BlockError::Invalid(errs));
-        }
+        inputs
+            .validate(&self.machine, &self.motors)
+            .map_err(BlockError::Invalid)?;
         self.state.inputs = inputs.clone();
         Ok(())
     }

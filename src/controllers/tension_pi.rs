@@ -396,11 +396,7 @@ impl TensionPiParameters {
                 ),
             ));
         }
-        if errs.is_empty() {
-            Ok(())
-        } else {
-            Err(errs)
-        }
+        super::all_valid(errs)
     }
 }
 
@@ -601,10 +597,9 @@ impl Block for TensionPi {
     }
 
     fn set_inputs(&mut self, inputs: &LineInputs) -> Result<(), BlockError> {
-        let errs = inputs.validate(&self.machine, &self.motors);
-        if !errs.is_empty() {
-            return Err(BlockError::Invalid(errs));
-        }
+        inputs
+            .validate(&self.machine, &self.motors)
+            .map_err(BlockError::Invalid)?;
         self.state.inputs = inputs.clone();
         Ok(())
     }
