@@ -13,7 +13,7 @@
 
 use r2r_web::controllers::drive::{Drive, DriveInputs, DriveParameters};
 use r2r_web::controllers::tension_pi::{TaperMode, TensionPi, TensionPiParameters};
-use r2r_web::controllers::{Block, LineInputs, RollMeasurement};
+use r2r_web::controllers::{Block, LineInputs};
 use r2r_web::model::InputValues;
 use r2r_web::simulation::{Simulation, StepOutcome};
 use r2r_web::Machine;
@@ -73,19 +73,7 @@ fn main() -> Result<(), String> {
         let t = n as f64 * STEP;
         let (v, rate) = v_ref(t);
         let out = plant.outputs().clone();
-        let inputs = LineInputs {
-            v_ref: v,
-            v_ref_rate: rate,
-            rolls: motors
-                .iter()
-                .map(|&k| RollMeasurement {
-                    omega: out.rolls[k].omega,
-                    R: out.rolls[k].R,
-                    J: out.rolls[k].J,
-                })
-                .collect(),
-            T: out.spans.iter().map(|s| s.T).collect(),
-        };
+        let inputs = LineInputs::from_outputs(&out, &motors, v, rate);
         ctrl.set_inputs(&inputs).map_err(|e| e.to_string())?;
         let commands = ctrl.outputs().tau;
         let mut shaft = Vec::new();

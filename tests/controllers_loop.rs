@@ -11,7 +11,7 @@
 use r2r_web::controllers::drive::{Drive, DriveInputs, DriveParameters};
 use r2r_web::controllers::speed_law::SpeedLaw;
 use r2r_web::controllers::tension_pi::{LoopMode, TaperMode, TensionPi, TensionPiParameters};
-use r2r_web::controllers::{Block, LineInputs, RollMeasurement};
+use r2r_web::controllers::{Block, LineInputs};
 use r2r_web::model::InputValues;
 use r2r_web::simulation::{Simulation, StepOutcome};
 use r2r_web::Machine;
@@ -50,19 +50,7 @@ type Profile = fn(f64) -> (f64, f64);
 fn measurements(sim: &mut Simulation, motors: &[usize], t: f64, profile: Profile) -> LineInputs {
     let (v, rate) = profile(t);
     let out = sim.outputs();
-    LineInputs {
-        v_ref: v,
-        v_ref_rate: rate,
-        rolls: motors
-            .iter()
-            .map(|&k| RollMeasurement {
-                omega: out.rolls[k].omega,
-                R: out.rolls[k].R,
-                J: out.rolls[k].J,
-            })
-            .collect(),
-        T: out.spans.iter().map(|s| s.T).collect(),
-    }
+    LineInputs::from_outputs(out, motors, v, rate)
 }
 
 /// Plant step with the torques `tau` (per motor roll) held; `v` is the

@@ -10,7 +10,7 @@ use r2r_web::controllers::speed_law::SpeedLaw;
 use r2r_web::controllers::tension_pi::{
     LoopMode, Taper, TaperMode, TensionPi, TensionPiParameters,
 };
-use r2r_web::controllers::{Block, BlockError, LineInputs, RollMeasurement};
+use r2r_web::controllers::{Block, BlockError, LineInputs};
 use r2r_web::machine::ControlMode;
 use r2r_web::model::InputValues;
 use r2r_web::simulation::Simulation;
@@ -312,19 +312,7 @@ fn taper_laws() {
 /// The plant's measurements as a line controller's inputs.
 fn measurements(sim: &mut Simulation, motors: &[usize], v_ref: f64, rate: f64) -> LineInputs {
     let out = sim.outputs();
-    LineInputs {
-        v_ref,
-        v_ref_rate: rate,
-        rolls: motors
-            .iter()
-            .map(|&k| RollMeasurement {
-                omega: out.rolls[k].omega,
-                R: out.rolls[k].R,
-                J: out.rolls[k].J,
-            })
-            .collect(),
-        T: out.spans.iter().map(|s| s.T).collect(),
-    }
+    LineInputs::from_outputs(out, motors, v_ref, rate)
 }
 
 #[test]

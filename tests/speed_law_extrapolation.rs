@@ -69,19 +69,7 @@ fn builtin_run(m: &Machine) -> Tensions {
 /// The law's inputs from the plant's outputs `out` (values, or their rates
 /// with the reference's rate and second derivative `v`, `dv`).
 fn line_inputs(out: &Outputs, motors: &[usize], v: f64, dv: f64) -> LineInputs {
-    LineInputs {
-        v_ref: v,
-        v_ref_rate: dv,
-        rolls: motors
-            .iter()
-            .map(|&k| RollMeasurement {
-                omega: out.rolls[k].omega,
-                R: out.rolls[k].R,
-                J: out.rolls[k].J,
-            })
-            .collect(),
-        T: out.spans.iter().map(|s| s.T).collect(),
-    }
+    LineInputs::from_outputs(out, motors, v, dv)
 }
 
 #[derive(Debug, Clone, Copy, PartialEq)]

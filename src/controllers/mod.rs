@@ -20,6 +20,7 @@ pub mod tension_pi;
 
 use crate::machine::{FieldError, Machine};
 use crate::model::roll::Inertia;
+use crate::model::Outputs;
 
 /// Web-order indices of the rolls with a motor (unwinder, rewinder, driven
 /// rolls): the rolls a controller gives a torque, in the order of every
@@ -56,6 +57,32 @@ pub struct LineInputs {
 }
 
 impl LineInputs {
+    /// A line controller's inputs from the plant's outputs (the measurements
+    /// a master feeds back, docs/coupling.md: each motor roll's `omega`, `R`,
+    /// `J` and every span's `T`) and the speed reference. Given the plant's
+    /// output rates instead, it gives the inputs' rates. `motors` are
+    /// [`motor_rolls`] of the machine whose outputs `out` are.
+    pub fn from_outputs(
+        out: &Outputs,
+        motors: &[usize],
+        v_ref: f64,
+        v_ref_rate: f64,
+    ) -> LineInputs {
+        LineInputs {
+            v_ref,
+            v_ref_rate,
+            rolls: motors
+                .iter()
+                .map(|&k| RollMeasurement {
+                    omega: out.rolls[k].omega,
+                    R: out.rolls[k].R,
+                    J: out.rolls[k].J,
+                })
+                .collect(),
+            T: out.spans.iter().map(|s| s.T).collect(),
+        }
+    }
+
     /// Every non-finite or physically impossible value (radius and inertia
     /// must be > 0), named as in docs/coupling.md.
     pub(crate) fn validate(
