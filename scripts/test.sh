@@ -16,9 +16,21 @@ ensure_windows_toolchain || echo "[setup] the win64 cross toolchain is missing"
 # Two cores on CI; do not let one cargo invocation starve the machine.
 export CARGO_BUILD_JOBS="${CARGO_BUILD_JOBS:-2}"
 export CARGO_TERM_COLOR="${CARGO_TERM_COLOR:-never}"
+# Incremental data (about 0.6 GB for the tests) only pays when the same
+# clone is rebuilt after small edits; a fresh clone's run gains nothing.
+export CARGO_INCREMENTAL="${CARGO_INCREMENTAL:-0}"
 LOGS="$ROOT/target/test-logs"
 mkdir -p "$LOGS"
 rm -f "$LOGS"/*.log
+
+# Disk: CI machines have run out of space here once (the whole run needs
+# about 5 GB with the apt packages); say what there is, before and after.
+disk_report() {
+    echo "[disk] $1: $(df -h --output=avail "$ROOT" | tail -1 | tr -d ' ') free on $ROOT's filesystem;" \
+        "target $(du -sh "$ROOT/target" 2>/dev/null | cut -f1)," \
+        "cross build $(du -sh "${R2R_CROSS_TARGET_DIR:-/nonexistent}" 2>/dev/null | cut -f1 || echo -)"
+}
+disk_report start
 
 # The venv (fmpy for tests/fmi_import.rs and pytest) is made while cargo
 # compiles: pip mostly waits on downloads and unpacking, cargo on the CPU.
@@ -65,11 +77,18 @@ step fmt cargo fmt --all -- --check
 step clippy cargo clippy --workspace --all-targets -- -D warnings
 # The core stands without FMI (no fmi-sys, no libclang): physics, solver,
 # simulation, analysis, interface and description alone.
-step core-only cargo build -q --lib --no-default-features
+step core-only cargo check -q --lib --no-default-features
 # The FMUs and the core CLI first: tests/fmi_import.rs and the Python tests use them.
 # (The examples are not built here: clippy --all-targets compiles them, and a
 # release build of them would compile the dev-dependencies once more.)
 step fmu-build cargo run --release -q -p fmu-build -- --platforms linux64,win64
+# On CI the machine is thrown away after the run: the cross build's target
+# directory (about 0.5 GB, kept for later runs elsewhere) only takes the
+# space the tests need. Nothing after this step reads it.
+if [ "${CI:-}" = true ] && [ -n "${R2R_CROSS_TARGET_DIR:-}" ]; then
+    rm -rf "$R2R_CROSS_TARGET_DIR"
+    echo "[disk] CI: removed the cross build's target directory after packaging"
+fi
 step core-cli cargo build --release -q --bin run_core
 wait "$VENV_PID"
 venv_rc=$?
@@ -84,6 +103,7 @@ step memcheck scripts/memcheck.sh --ci
 
 # Summary: each step, then the tests counted from the runners' own lines.
 echo
+disk_report end
 echo "==== summary"
 failed_steps=0
 for i in "${!STEPS[@]}"; do
