@@ -162,6 +162,7 @@ impl Model {
         evaluate(
             &self.machine,
             &self.inertia,
+            &self.grids,
             &self.layout,
             &self.inputs,
             (&dir.inputs, &dir.input_rates),
@@ -182,6 +183,7 @@ impl Model {
         sc.dual_dy.resize(y.len(), Dual64::cst(0.0));
         derivatives_of(
             &self.machine,
+            &self.grids,
             &self.layout,
             &sc.dual,
             &sc.dual_y,
@@ -238,6 +240,7 @@ impl Model {
         sc.dual_dy.resize(y.len(), Dual64::cst(0.0));
         derivatives_of(
             &self.machine,
+            &self.grids,
             &self.layout,
             &sc.dual,
             &sc.dual_y,

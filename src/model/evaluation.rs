@@ -30,6 +30,7 @@ fn direction(du: &[f64], k: usize) -> f64 {
 pub(super) fn evaluate<T: Scalar>(
     machine: &Machine,
     inertia: &[roll::Inertia],
+    grids: &[string::Grid],
     lay: &StateLayout,
     inputs: &InputRamp,
     du: (&InputValues, &InputValues),
@@ -192,7 +193,7 @@ pub(super) fn evaluate<T: Scalar>(
             direction(&du.disturbance_rate, i) + direction(&du_rate.disturbance_rate, i) * dt,
         );
         let b = lay.strings[i];
-        let dx = span.L / n as f64;
+        let dx = grids[i].dx;
         // Upstream control displaces the contact point from its roll-borne
         // position (MODEL.md §4): w_0 = source + disturbance + z_0.
         let mut z0_rate = zero;
@@ -255,6 +256,7 @@ pub(super) fn evaluate<T: Scalar>(
 /// The right-hand side `dy` from an evaluated `sc` at state `y`.
 pub(super) fn derivatives_of<T: Scalar>(
     machine: &Machine,
+    grids: &[string::Grid],
     lay: &StateLayout,
     sc: &Buffers<T>,
     y: &[T],
@@ -269,15 +271,17 @@ pub(super) fn derivatives_of<T: Scalar>(
     }
     let m = machine.web.mass_per_length();
     let d_over_m = machine.web.d / m;
-    let n = lay.n;
-    for (i, span) in machine.spans.iter().enumerate() {
+    // Interior nodes of a span: w_1..w_{n-1}, then wdot_1..wdot_{n-1}.
+    let nodes = lay.n - 1;
+    for (i, &grid) in grids.iter().enumerate() {
         let b = lay.strings[i];
         let ends = &sc.ends[i];
         let tension = sc.tension[i];
+        let (dw, dwdot) = dy[b.w..b.wdot + nodes].split_at_mut(b.wdot - b.w);
         if tension.re() <= 0.0 {
             // Slack web is no string: its transverse states are held.
-            dy[b.w..b.w + n - 1].fill(T::cst(0.0));
-            dy[b.wdot..b.wdot + n - 1].fill(T::cst(0.0));
+            dw.fill(T::cst(0.0));
+            dwdot.fill(T::cst(0.0));
             if let Some(e) = b.w_end {
                 dy[e] = T::cst(0.0);
             }
@@ -286,20 +290,20 @@ pub(super) fn derivatives_of<T: Scalar>(
             }
             continue;
         }
-        dy[b.w..b.w + n - 1].copy_from_slice(&y[b.wdot..b.wdot + n - 1]);
         let coef = string::StringCoefficients {
             v: sc.speed[i],
             dv: sc.dspeed[i],
             c2: tension / m,
             damping: d_over_m,
-            dx: span.L / n as f64,
+            grid,
         };
         string::accelerations(
             &coef,
-            &y[b.w..b.w + n - 1],
-            &y[b.wdot..b.wdot + n - 1],
+            &y[b.w..b.w + nodes],
+            &y[b.wdot..b.wdot + nodes],
             ends,
-            &mut dy[b.wdot..b.wdot + n - 1],
+            dw,
+            dwdot,
         );
         if let Some(e) = b.w_end {
             dy[e] = ends.wn_rate;

@@ -312,9 +312,20 @@ pub struct Model {
     machine: Machine,
     /// Each roll's inertia law, from the validated machine.
     inertia: Vec<roll::Inertia>,
+    /// Each span's string grid (its length and `n` are fixed parameters).
+    grids: Vec<string::Grid>,
     layout: StateLayout,
     inputs: InputRamp,
     scratch: Scratch,
+}
+
+/// The string grid of every span on `n` intervals.
+fn grids(machine: &Machine, n: usize) -> Vec<string::Grid> {
+    machine
+        .spans
+        .iter()
+        .map(|s| string::Grid::new(s.L, n))
+        .collect()
 }
 
 /// Value at `t` of input `k` of a ramp: `value + rate*(t - t0)`, and its rate.
@@ -361,6 +372,7 @@ impl Model {
             })
             .collect::<Result<Vec<_>, _>>()?;
         let layout = StateLayout::new(&machine, n);
+        let grids = grids(&machine, n);
         let (nr, ns) = (machine.rolls.len(), machine.spans.len());
         let inputs = InputRamp {
             t0: 0.0,
@@ -370,6 +382,7 @@ impl Model {
         Ok(Model {
             machine,
             inertia,
+            grids,
             layout,
             inputs,
             scratch: Scratch::new(nr, ns),
@@ -397,6 +410,9 @@ impl Model {
         let mut m = self.machine.clone();
         m.set_parameter(p, value)?;
         m.validate()?;
+        // Tunable parameters leave the grids as they are; formed again all
+        // the same, so that they can never belong to another machine.
+        self.grids = grids(&m, self.layout.n);
         self.machine = m;
         Ok(())
     }
@@ -637,6 +653,7 @@ impl Model {
         evaluate(
             &self.machine,
             &self.inertia,
+            &self.grids,
             &self.layout,
             &self.inputs,
             (&NO_INPUT_DIRECTION, &NO_INPUT_DIRECTION),
@@ -696,6 +713,13 @@ impl System for Model {
 
     fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) {
         self.evaluate(t, y);
-        derivatives_of(&self.machine, &self.layout, &self.scratch.real, y, dy);
+        derivatives_of(
+            &self.machine,
+            &self.grids,
+            &self.layout,
+            &self.scratch.real,
+            y,
+            dy,
+        );
     }
 }

@@ -19,8 +19,33 @@ pub struct StringCoefficients<T = f64> {
     pub c2: T,
     /// Air damping per mass `d/m` (1/s).
     pub damping: f64,
+    /// The span's grid.
+    pub grid: Grid,
+}
+
+/// The grid of one span: the interval `dx = L/n` and the factors of the
+/// stencil that depend on it alone, formed once per model rather than in
+/// every evaluation (the same operations, so the same bits).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Grid {
     /// Grid interval `L/n`.
     pub dx: f64,
+    /// `1/(2dx)`, the central difference's factor.
+    pub inv2dx: f64,
+    /// `dx^2`, the second difference's divisor.
+    pub dx2: f64,
+}
+
+impl Grid {
+    /// The grid of a span of length `length` on `n` intervals.
+    pub fn new(length: f64, n: usize) -> Grid {
+        let dx = length / n as f64;
+        Grid {
+            dx,
+            inv2dx: 0.5 / dx,
+            dx2: dx * dx,
+        }
+    }
 }
 
 /// Displacement and rate of the two end nodes.
@@ -102,36 +127,44 @@ pub fn upstream_control_rate<T: Scalar>(
 ///          - dv/dt*wx_j - (d/m)*(wdot_j + v*wx_j)`, `wx_j = (w_{j+1} - w_{j-1})/(2dx)`.
 ///
 /// `w`, `wdot` are the interior states (length n-1), `ends` the end nodes;
-/// `wdd` receives the accelerations. Allocation-free.
+/// `wdd` receives the accelerations and `dw` the displacements' rates, which
+/// are the velocities `wdot` themselves: written in the same pass, so that
+/// each velocity is read once. Allocation-free.
 pub fn accelerations<T: Scalar>(
     k: &StringCoefficients<T>,
     w: &[T],
     wdot: &[T],
     ends: &EndNodes<T>,
+    dw: &mut [T],
     wdd: &mut [T],
 ) {
     let m = w.len();
     // The equation of the doc comment with its constant factors gathered
     // once per span: wdd = slope*(w_{j+1} - w_{j-1}) + mixed*(wdot_{j+1} - wdot_{j-1})
     //                      + curvature*(w_{j+1} - 2 w_j + w_{j-1}) - damping*wdot_j.
-    let inv2dx = 0.5 / k.dx;
+    let inv2dx = k.grid.inv2dx;
     let slope = -(k.dv + k.v * k.damping) * inv2dx;
     let mixed = k.v * -2.0 * inv2dx;
-    let curvature = -(k.v * k.v - k.c2) / (k.dx * k.dx);
+    let curvature = -(k.v * k.v - k.c2) / k.grid.dx2;
     let damping = k.damping;
     let node = |wl: T, wc: T, wr: T, dl: T, dc: T, dr: T| -> T {
         slope * (wr - wl) + mixed * (dr - dl) + curvature * (wr - wc * 2.0 + wl) - dc * damping
     };
     if m == 1 {
         wdd[0] = node(ends.w0, w[0], ends.wn, ends.w0_rate, wdot[0], ends.wn_rate);
+        dw[0] = wdot[0];
         return;
     }
     wdd[0] = node(ends.w0, w[0], w[1], ends.w0_rate, wdot[0], wdot[1]);
+    dw[0] = wdot[0];
+    dw[m - 1] = wdot[m - 1];
     // Three-node windows of equal-length slices: no bounds checks, so the
     // interior loop (the hottest in the model) vectorises.
-    let (wdot, inner) = (&wdot[..m], &mut wdd[1..m - 1]);
-    for ((out, wl), dl) in inner.iter_mut().zip(w.windows(3)).zip(wdot.windows(3)) {
+    let (wdot, inner, rates) = (&wdot[..m], &mut wdd[1..m - 1], &mut dw[1..m - 1]);
+    let windows = w.windows(3).zip(wdot.windows(3));
+    for ((out, rate), (wl, dl)) in inner.iter_mut().zip(rates).zip(windows) {
         *out = node(wl[0], wl[1], wl[2], dl[0], dl[1], dl[2]);
+        *rate = dl[1];
     }
     wdd[m - 1] = node(
         w[m - 2],
