@@ -11,8 +11,10 @@ use super::{Interval, Scheme, System, Tolerances};
 #[derive(Debug, Clone)]
 pub struct Rk43 {
     k: [Vec<f64>; 4], // k2..k5 (k1 is the driver's FSAL derivative)
+    /// The stages' states, then the new solution: the last stage needs no
+    /// state of its own, and one buffer fewer keeps more of a step's
+    /// vectors in the first-level cache.
     y_new: Vec<f64>,
-    stage: Vec<f64>,
 }
 
 impl Scheme for Rk43 {
@@ -25,7 +27,6 @@ impl Scheme for Rk43 {
         Rk43 {
             k: [v(), v(), v(), v()],
             y_new: v(),
-            stage: v(),
         }
     }
 
@@ -42,7 +43,7 @@ impl Scheme for Rk43 {
         // Equal-length slices let the compiler drop the bounds checks.
         let (y, k1) = (&y[..n], &f0[..n]);
         let [k2, k3, k4, k5] = &mut self.k;
-        let st = &mut self.stage[..n];
+        let st = &mut self.y_new[..n];
         let half = 0.5 * h;
         for i in 0..n {
             st[i] = y[i] + half * k1[i];
@@ -59,7 +60,7 @@ impl Scheme for Rk43 {
         }
         sys.rhs(t_new, st, k4);
         let k4 = &k4[..n];
-        let yn = &mut self.y_new[..n];
+        let yn = st;
         let h6 = h / 6.0;
         for i in 0..n {
             yn[i] = y[i] + h6 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
