@@ -6,7 +6,7 @@
 use super::scalar::Scalar;
 use super::{
     control, energy, ramp, roll, string, tension, Buffers, InputRamp, InputValues, Outputs,
-    RollOutputs, SpanOutputs, StateLayout,
+    RollOutputs, RollState, SpanOutputs, StateLayout,
 };
 use crate::machine::{ControlMode, Machine};
 use string::EndNodes;
@@ -52,12 +52,19 @@ pub(super) fn evaluate<T: Scalar>(
             du_rate.v_ref + (du.v_ref_rate + du_rate.v_ref_rate * dt),
         ),
     );
-    let nr = machine.rolls.len();
-    let ns = machine.spans.len();
     let zero = T::cst(0.0);
+    // Cut once to their lengths (validation: one roll more than spans, span
+    // i between rolls i and i+1), so that the loops below index within
+    // bounds the compiler can see.
+    let ns = machine.spans.len();
+    let nr = ns + 1;
+    debug_assert_eq!(machine.rolls.len(), nr);
+    let rolls = &mut sc.rolls[..nr];
+    let spans = &mut sc.spans[..ns];
+    let inertia = &inertia[..nr];
 
     // Rolls: radius, inertia and their rates, surface speed (§2).
-    for (k, roll) in machine.rolls.iter().enumerate() {
+    for (k, (roll, law)) in machine.rolls.iter().zip(inertia).enumerate() {
         let theta = y[lay.theta(k)];
         let r = roll::radius(roll, h, theta);
         let omega = if p.r2r_coupled {
@@ -66,35 +73,42 @@ pub(super) fn evaluate<T: Scalar>(
             v_ref / r
         };
         let dr = roll::radius_rate(roll, h, omega);
-        sc.r[k] = r;
-        sc.dr[k] = dr;
-        sc.j[k] = roll::inertia(&inertia[k], rho_w, r);
-        sc.dj[k] = roll::inertia_rate(&inertia[k], rho_w, r, dr);
-        sc.omega[k] = omega;
-        sc.v[k] = r * omega;
+        rolls[k] = RollState {
+            r,
+            dr,
+            j: roll::inertia(law, rho_w, r),
+            dj: roll::inertia_rate(law, rho_w, r, dr),
+            omega,
+            // Set below, for either kind of transport.
+            domega: zero,
+            v: r * omega,
+            dv: zero,
+            tau: zero,
+        };
     }
 
     if p.r2r_coupled {
         // Transmitted tensions (§3).
         for (i, span) in machine.spans.iter().enumerate() {
-            sc.tension[i] =
-                tension::transmitted(y[lay.tension(i)], web.D, sc.v[i], sc.v[i + 1], span.L);
+            spans[i].tension =
+                tension::transmitted(y[lay.tension(i)], web.D, rolls[i].v, rolls[i + 1].v, span.L);
         }
         // Roll accelerations (§2), torque from §5 or the input.
         for (k, roll) in machine.rolls.iter().enumerate() {
-            let t_down = if k < ns { sc.tension[k] } else { zero };
-            let t_up = if k > 0 { sc.tension[k - 1] } else { zero };
-            let friction = roll::friction_torque(roll, sc.omega[k], p.friction_eps);
+            let t_down = if k < ns { spans[k].tension } else { zero };
+            let t_up = if k > 0 { spans[k - 1].tension } else { zero };
+            let st = &mut rolls[k];
+            let friction = roll::friction_torque(roll, st.omega, p.friction_eps);
             let tau = if !roll.kind.has_motor() {
                 zero
             } else if p.control_mode == ControlMode::SpeedRegulation {
                 control::computed_torque(
                     &control::RollDynamics {
-                        r: sc.r[k],
-                        dr: sc.dr[k],
-                        j: sc.j[k],
-                        dj: sc.dj[k],
-                        v: sc.v[k],
+                        r: st.r,
+                        dr: st.dr,
+                        j: st.j,
+                        dj: st.dj,
+                        v: st.v,
                         t_down,
                         t_up,
                         friction,
@@ -111,53 +125,55 @@ pub(super) fn evaluate<T: Scalar>(
                     k,
                 )
             };
-            sc.tau[k] = tau;
-            sc.domega[k] = roll::acceleration(
-                sc.j[k],
-                sc.r[k],
+            st.tau = tau;
+            st.domega = roll::acceleration(
+                st.j,
+                st.r,
                 t_down,
                 t_up,
                 tau,
                 friction,
-                sc.dj[k],
-                sc.omega[k],
+                st.dj,
+                st.omega,
                 p.inertia_rate_term,
             );
-            sc.dv[k] = sc.r[k] * sc.domega[k] + sc.omega[k] * sc.dr[k];
+            st.dv = st.r * st.domega + st.omega * st.dr;
         }
         // Span tension rates with upwind transport (§3).
         for (i, span) in machine.spans.iter().enumerate() {
             let t_in = if i == 0 {
                 T::cst(p.T_unwind)
             } else {
-                sc.tension[i - 1]
+                spans[i - 1].tension
             };
             // Web unwound from the rewinder carries the last span's tension.
             let t_next = if i + 1 < ns {
-                sc.tension[i + 1]
+                spans[i + 1].tension
             } else {
-                sc.tension[i]
+                spans[i].tension
             };
-            let flux_in = tension::transport_flux(sc.v[i], t_in, sc.tension[i]);
-            let flux_out = tension::transport_flux(sc.v[i + 1], sc.tension[i], t_next);
-            sc.dtension[i] =
-                tension::tension_rate(span.L, ea, sc.v[i], sc.v[i + 1], flux_in, flux_out);
-            sc.speed[i] = (sc.v[i] + sc.v[i + 1]) * 0.5;
-            sc.dspeed[i] = (sc.dv[i] + sc.dv[i + 1]) * 0.5;
+            let (up, down) = (&rolls[i], &rolls[i + 1]);
+            let st = &mut spans[i];
+            let flux_in = tension::transport_flux(up.v, t_in, st.tension);
+            let flux_out = tension::transport_flux(down.v, st.tension, t_next);
+            st.dtension = tension::tension_rate(span.L, ea, up.v, down.v, flux_in, flux_out);
+            st.speed = (up.v + down.v) * 0.5;
+            st.dspeed = (up.dv + down.dv) * 0.5;
         }
     } else {
         // Prescribed transport (§6): kinematics only, tensions held.
-        for k in 0..nr {
-            sc.tau[k] = zero;
-            sc.dv[k] = v_ref_rate;
-            sc.domega[k] = v_ref_rate / sc.r[k] - v_ref * sc.dr[k] / (sc.r[k] * sc.r[k]);
+        for st in rolls.iter_mut() {
+            st.tau = zero;
+            st.dv = v_ref_rate;
+            st.domega = v_ref_rate / st.r - v_ref * st.dr / (st.r * st.r);
         }
         for (i, span) in machine.spans.iter().enumerate() {
-            sc.tension[i] =
-                tension::transmitted(y[lay.tension(i)], web.D, sc.v[i], sc.v[i + 1], span.L);
-            sc.dtension[i] = zero;
-            sc.speed[i] = v_ref;
-            sc.dspeed[i] = v_ref_rate;
+            let st = &mut spans[i];
+            st.tension =
+                tension::transmitted(y[lay.tension(i)], web.D, rolls[i].v, rolls[i + 1].v, span.L);
+            st.dtension = zero;
+            st.speed = v_ref;
+            st.dspeed = v_ref_rate;
         }
     }
 
@@ -166,15 +182,16 @@ pub(super) fn evaluate<T: Scalar>(
     let n = lay.n;
     for (i, span) in machine.spans.iter().enumerate() {
         let (up, down) = (&machine.rolls[i], &machine.rolls[i + 1]);
+        let (at_up, at_down) = (&rolls[i], &rolls[i + 1]);
         let (mut w0, mut w0_rate) = string::roll_boundary(
             up.kind.is_winder(),
             p.radius_coupling,
-            sc.r[i],
+            at_up.r,
             up.R0,
-            sc.dr[i],
+            at_up.dr,
             up.e,
             y[lay.theta(i)],
-            sc.omega[i],
+            at_up.omega,
         );
         let (dist, dist_rate) = ramp(&inputs.value.disturbance, &inputs.rate.disturbance, i, dt);
         w0 += input(dist, &du.disturbance, i);
@@ -194,17 +211,18 @@ pub(super) fn evaluate<T: Scalar>(
         );
         let b = lay.strings[i];
         let dx = grids[i].dx;
+        let st = &mut spans[i];
         // Upstream control displaces the contact point from its roll-borne
         // position (MODEL.md §4): w_0 = source + disturbance + z_0.
         let mut z0_rate = zero;
         if let Some(e) = b.w_start {
             w0 += y[e];
-            if sc.tension[i].re() > 0.0 {
-                let c = (sc.tension[i] / m).sqrt();
+            if st.tension.re() > 0.0 {
+                let c = (st.tension / m).sqrt();
                 z0_rate = string::upstream_control_rate(
                     span.g_v_up,
                     span.g_c_up,
-                    sc.speed[i],
+                    st.speed,
                     c,
                     w0,
                     y[b.w],
@@ -216,12 +234,12 @@ pub(super) fn evaluate<T: Scalar>(
         let (wn, wn_rate) = match b.w_end {
             Some(e) => {
                 let wn = y[e];
-                let rate = if sc.tension[i].re() > 0.0 {
-                    let c = (sc.tension[i] / m).sqrt();
+                let rate = if st.tension.re() > 0.0 {
+                    let c = (st.tension / m).sqrt();
                     string::boundary_control_rate(
                         span.g_v,
                         span.g_c,
-                        sc.speed[i],
+                        st.speed,
                         c,
                         wn,
                         y[b.w + n - 2],
@@ -235,15 +253,15 @@ pub(super) fn evaluate<T: Scalar>(
             None => string::roll_boundary(
                 down.kind.is_winder(),
                 p.radius_coupling,
-                sc.r[i + 1],
+                at_down.r,
                 down.R0,
-                sc.dr[i + 1],
+                at_down.dr,
                 down.e,
                 y[lay.theta(i + 1)],
-                sc.omega[i + 1],
+                at_down.omega,
             ),
         };
-        sc.ends[i] = EndNodes {
+        st.ends = EndNodes {
             w0,
             w0_rate,
             wn,
@@ -262,21 +280,21 @@ pub(super) fn derivatives_of<T: Scalar>(
     y: &[T],
     dy: &mut [T],
 ) {
-    for k in 0..lay.rolls {
-        dy[lay.theta(k)] = sc.omega[k];
-        dy[lay.omega(k)] = sc.domega[k];
+    for (k, st) in sc.rolls.iter().enumerate() {
+        dy[lay.theta(k)] = st.omega;
+        dy[lay.omega(k)] = st.domega;
     }
-    for i in 0..lay.spans {
-        dy[lay.tension(i)] = sc.dtension[i];
+    for (i, st) in sc.spans.iter().enumerate() {
+        dy[lay.tension(i)] = st.dtension;
     }
     let m = machine.web.mass_per_length();
     let d_over_m = machine.web.d / m;
     // Interior nodes of a span: w_1..w_{n-1}, then wdot_1..wdot_{n-1}.
     let nodes = lay.n - 1;
-    for (i, &grid) in grids.iter().enumerate() {
+    for (i, (&grid, st)) in grids.iter().zip(&sc.spans).enumerate() {
         let b = lay.strings[i];
-        let ends = &sc.ends[i];
-        let tension = sc.tension[i];
+        let ends = &st.ends;
+        let tension = st.tension;
         let (dw, dwdot) = dy[b.w..b.wdot + nodes].split_at_mut(b.wdot - b.w);
         if tension.re() <= 0.0 {
             // Slack web is no string: its transverse states are held.
@@ -291,8 +309,8 @@ pub(super) fn derivatives_of<T: Scalar>(
             continue;
         }
         let coef = string::StringCoefficients {
-            v: sc.speed[i],
-            dv: sc.dspeed[i],
+            v: st.speed,
+            dv: st.dspeed,
             c2: tension / m,
             damping: d_over_m,
             grid,
@@ -335,15 +353,8 @@ pub(super) fn outputs_of<T: Scalar>(
     }
     let m = machine.web.mass_per_length();
     let n = lay.n;
-    for k in 0..nr {
-        let values = [
-            sc.omega[k],
-            y[lay.theta(k)],
-            sc.r[k],
-            sc.j[k],
-            sc.v[k],
-            sc.tau[k],
-        ];
+    for (k, st) in sc.rolls.iter().enumerate() {
+        let values = [st.omega, y[lay.theta(k)], st.r, st.j, st.v, st.tau];
         out.rolls[k] = RollOutputs::from_values(values.map(T::re));
         if let Some(d) = d_out.as_deref_mut() {
             d.rolls[k] = RollOutputs::from_values(values.map(T::eps));
@@ -354,10 +365,11 @@ pub(super) fn outputs_of<T: Scalar>(
         let b = lay.strings[i];
         let w = &y[b.w..b.w + n - 1];
         let wdot = &y[b.wdot..b.wdot + n - 1];
-        let ends = &sc.ends[i];
-        let tension = sc.tension[i];
+        let st = &sc.spans[i];
+        let ends = &st.ends;
+        let tension = st.tension;
         let c = (tension / m).sqrt();
-        let v = sc.speed[i];
+        let v = st.speed;
         let at = |s: f64| string::interpolate(w, ends.w0, ends.wn, s);
         let values = [
             tension,

@@ -210,58 +210,75 @@ pub struct ToleranceScales {
     pub velocity: f64,
 }
 
+/// One roll's quantities at one instant (MODEL.md §2).
+#[derive(Debug, Clone, Copy)]
+struct RollState<T> {
+    r: T,
+    dr: T,
+    j: T,
+    dj: T,
+    /// Angular speed in effect (the state, or v_ref/R under prescribed transport).
+    omega: T,
+    domega: T,
+    /// Surface speed and its rate.
+    v: T,
+    dv: T,
+    /// Motor torque applied (0 for idlers and under prescribed transport).
+    tau: T,
+}
+
+/// One span's quantities at one instant (MODEL.md §3, §4).
+#[derive(Debug, Clone, Copy)]
+struct SpanState<T> {
+    tension: T,
+    dtension: T,
+    speed: T,
+    dspeed: T,
+    ends: EndNodes<T>,
+}
+
 /// Everything one evaluation derives from (t, y), before the string grids:
 /// the right-hand side and the outputs both read it. Sized once in
-/// [`Model::new`], so evaluating allocates nothing.
+/// [`Model::new`], so evaluating allocates nothing. One record per roll and
+/// per span (not one vector per quantity): the per-roll and per-span code
+/// reads and writes each record in one place.
 #[derive(Debug, Clone)]
 struct Buffers<T> {
-    // per roll
-    r: Vec<T>,
-    dr: Vec<T>,
-    j: Vec<T>,
-    dj: Vec<T>,
-    /// Angular speed in effect (the state, or v_ref/R under prescribed transport).
-    omega: Vec<T>,
-    domega: Vec<T>,
-    /// Surface speed and its rate.
-    v: Vec<T>,
-    dv: Vec<T>,
-    /// Motor torque applied (0 for idlers and under prescribed transport).
-    tau: Vec<T>,
-    // per span
-    tension: Vec<T>,
-    dtension: Vec<T>,
-    speed: Vec<T>,
-    dspeed: Vec<T>,
-    ends: Vec<EndNodes<T>>,
+    rolls: Vec<RollState<T>>,
+    spans: Vec<SpanState<T>>,
 }
 
 impl<T: Scalar> Buffers<T> {
     fn new(rolls: usize, spans: usize) -> Buffers<T> {
-        let r = vec![T::cst(0.0); rolls];
-        let s = vec![T::cst(0.0); spans];
         let zero = T::cst(0.0);
         Buffers {
-            r: r.clone(),
-            dr: r.clone(),
-            j: r.clone(),
-            dj: r.clone(),
-            omega: r.clone(),
-            domega: r.clone(),
-            v: r.clone(),
-            dv: r.clone(),
-            tau: r,
-            tension: s.clone(),
-            dtension: s.clone(),
-            speed: s.clone(),
-            dspeed: s,
-            ends: vec![
-                EndNodes {
-                    w0: zero,
-                    w0_rate: zero,
-                    wn: zero,
-                    wn_rate: zero,
-                    z0_rate: zero,
+            rolls: vec![
+                RollState {
+                    r: zero,
+                    dr: zero,
+                    j: zero,
+                    dj: zero,
+                    omega: zero,
+                    domega: zero,
+                    v: zero,
+                    dv: zero,
+                    tau: zero,
+                };
+                rolls
+            ],
+            spans: vec![
+                SpanState {
+                    tension: zero,
+                    dtension: zero,
+                    speed: zero,
+                    dspeed: zero,
+                    ends: EndNodes {
+                        w0: zero,
+                        w0_rate: zero,
+                        wn: zero,
+                        wn_rate: zero,
+                        z0_rate: zero,
+                    },
                 };
                 spans
             ],
