@@ -351,6 +351,14 @@ fn ramp(values: &[f64], rates: &[f64], k: usize, dt: f64) -> (f64, f64) {
     (values[k] + rates[k] * dt, rates[k])
 }
 
+/// A span's taut margin ([`Model::taut_margin`]: slack at `<= 0`) and its
+/// `v*` ([`Model::v_star`]: supercritical at `>= 1`) at one instant.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct SpanCondition {
+    pub taut_margin: f64,
+    pub v_star: f64,
+}
+
 /// Inputs shaped for another machine than the model's.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct InputShapeError {
@@ -624,6 +632,11 @@ impl Model {
     /// Transmitted tension of span `i` (MODEL.md §3) at (t, y).
     pub fn span_tension(&self, t: f64, i: usize, y: &[f64]) -> f64 {
         let (v_up, v_down) = (self.surface_speed(t, i, y), self.surface_speed(t, i + 1, y));
+        self.tension_between(i, y, v_up, v_down)
+    }
+
+    /// Span `i`'s transmitted tension between surface speeds `v_up` and `v_down`.
+    fn tension_between(&self, i: usize, y: &[f64], v_up: f64, v_down: f64) -> f64 {
         tension::transmitted(
             y[self.layout.tension(i)],
             self.machine.web.D,
@@ -646,8 +659,13 @@ impl Model {
     /// (src/exchange/events.rs) and of the switches Co-Simulation locates
     /// (src/simulation/mod.rs).
     pub fn taut_margin(&self, t: f64, i: usize, y: &[f64]) -> f64 {
-        let elastic = y[self.layout.tension(i)];
         let (v_up, v_down) = (self.surface_speed(t, i, y), self.surface_speed(t, i + 1, y));
+        self.margin_between(i, y, v_up, v_down)
+    }
+
+    /// [`Model::taut_margin`] between surface speeds `v_up` and `v_down`.
+    fn margin_between(&self, i: usize, y: &[f64], v_up: f64, v_down: f64) -> f64 {
+        let elastic = y[self.layout.tension(i)];
         let damped = elastic + (v_down - v_up) * self.machine.web.D / self.machine.spans[i].L;
         elastic.min(damped)
     }
@@ -660,8 +678,27 @@ impl Model {
 
     /// `v* = |v|/max(c, 1e-9 m/s)` of span `i` at (t, y).
     pub fn v_star(&self, t: f64, i: usize, y: &[f64]) -> f64 {
-        let c = (self.span_tension(t, i, y) / self.machine.web.mass_per_length()).sqrt();
-        energy::v_star(self.span_speed(t, i, y), c)
+        let (v_up, v_down) = (self.surface_speed(t, i, y), self.surface_speed(t, i + 1, y));
+        self.v_star_between(i, y, v_up, v_down)
+    }
+
+    /// [`Model::v_star`] between surface speeds `v_up` and `v_down`.
+    fn v_star_between(&self, i: usize, y: &[f64], v_up: f64, v_down: f64) -> f64 {
+        let tension = self.tension_between(i, y, v_up, v_down);
+        let c = (tension / self.machine.web.mass_per_length()).sqrt();
+        energy::v_star(0.5 * (v_up + v_down), c)
+    }
+
+    /// Span `i`'s taut margin and `v*` at (t, y) together, each roll's
+    /// surface speed formed once: the values of [`Model::taut_margin`] and
+    /// [`Model::v_star`], bit for bit. What Co-Simulation checks after
+    /// every step.
+    pub fn span_condition(&self, t: f64, i: usize, y: &[f64]) -> SpanCondition {
+        let (v_up, v_down) = (self.surface_speed(t, i, y), self.surface_speed(t, i + 1, y));
+        SpanCondition {
+            taut_margin: self.margin_between(i, y, v_up, v_down),
+            v_star: self.v_star_between(i, y, v_up, v_down),
+        }
     }
 
     /// Fills the `f64` scratch with everything but the string accelerations

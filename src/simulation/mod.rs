@@ -8,7 +8,7 @@ pub(crate) use snapshot::{read_end, read_inputs, write_end, write_inputs};
 pub use snapshot::{Snapshot, SnapshotError};
 
 use crate::machine::{parameter_row, InvalidMachine, Machine, ParamRef, Value};
-use crate::model::{InputRamp, InputShapeError, InputValues, Model, Outputs};
+use crate::model::{InputRamp, InputShapeError, InputValues, Model, Outputs, SpanCondition};
 use crate::numbers::Short;
 use crate::solver::{Integrator, Method, Norm, SolverError, SolverStats, Stepper, Tolerances};
 use std::fmt;
@@ -151,6 +151,9 @@ pub struct Simulation {
     outputs_current: bool,
     slack: Vec<bool>,
     supercritical: Vec<bool>,
+    /// Every span's condition at (t, y), formed once after each step for
+    /// both the slack switch and the episodes.
+    conditions: Vec<SpanCondition>,
     end: Option<EndReason>,
 }
 
@@ -216,12 +219,14 @@ impl Simulation {
             outputs_current: false,
             slack: vec![false; spans],
             supercritical: vec![false; spans],
+            conditions: vec![SpanCondition::default(); spans],
             end: None,
         };
         sim.model.hold_start_inputs(t);
         sim.solver.invalidate_derivative();
         // A machine that starts slack or supercritical is an episode already
         // known at the start, not news from the first step.
+        sim.look_at_spans();
         sim.update_episodes();
         sim
     }
@@ -344,8 +349,15 @@ impl Simulation {
             // A span went slack or recovered inside the step: end the step
             // there and restart, as Model Exchange stops at its `Taut`
             // event (MODEL.md §3; the string freezes from that instant).
-            if self.slack_switched(self.t, &self.y) {
+            self.look_at_spans();
+            let switched = self
+                .conditions
+                .iter()
+                .zip(&self.slack)
+                .any(|(c, &was)| (c.taut_margin <= 0.0) != was);
+            if switched {
                 self.land_on_slack_switch(info.t_old, info.t_new, t_target)?;
+                self.look_at_spans();
             }
             notices.extend(self.update_episodes());
         }
@@ -478,14 +490,22 @@ impl Simulation {
         Ok((lo, hi))
     }
 
-    /// Slack and supercritical episodes that began since the last call.
-    /// Checked after every accepted step with the model's per-span queries
-    /// (a few flops each), not the full outputs.
+    /// Every span's condition at the current (t, y) into `self.conditions`.
+    fn look_at_spans(&mut self) {
+        for (i, c) in self.conditions.iter_mut().enumerate() {
+            *c = self.model.span_condition(self.t, i, &self.y);
+        }
+    }
+
+    /// Slack and supercritical episodes that began since the last call,
+    /// from the span conditions of [`Simulation::look_at_spans`] at the
+    /// current (t, y): the model's per-span quantities (a few flops each),
+    /// not the full outputs.
     fn update_episodes(&mut self) -> Vec<Notice> {
         let mut notices = Vec::new();
         for i in 0..self.slack.len() {
-            let slack = self.model.is_slack(self.t, i, &self.y);
-            let supercritical = !slack && self.model.v_star(self.t, i, &self.y) >= 1.0;
+            let slack = self.conditions[i].taut_margin <= 0.0;
+            let supercritical = !slack && self.conditions[i].v_star >= 1.0;
             if slack && !self.slack[i] {
                 notices.push(Notice {
                     span: i,
