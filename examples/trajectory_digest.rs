@@ -1,0 +1,70 @@
+//! A digest of the benchmark scenario's trajectory (examples/benchmark.rs:
+//! speed ramp, `b0 = 0.1` on span 1, rtol 1e-6, 1 ms communication steps),
+//! to check that a change of the evaluation or of the solver leaves every
+//! result bit for bit as it was: build and run it before and after, and
+//! compare the lines. Not a test (the digest is no physical quantity):
+//!
+//!     cargo run --release --example trajectory_digest
+//!
+//! Each line: preset, n, method, the work counters and a 64-bit digest of
+//! every span's `T`, `w_50` and `E` every 10th communication point and of
+//! the final state (their bit patterns, FNV-style).
+use r2r_web::machine::ControlMode;
+use r2r_web::model::InputValues;
+use r2r_web::simulation::Simulation;
+use r2r_web::solver::Method;
+use r2r_web::Machine;
+
+const STEP: f64 = 1e-3;
+
+fn mix(h: &mut u64, x: f64) {
+    *h ^= x.to_bits();
+    *h = h.wrapping_mul(0x0000_0100_0000_01b3).rotate_left(7);
+}
+
+fn main() -> Result<(), String> {
+    // Dormand-Prince for 1 s only: its steps at n = 50 are the grid's
+    // stability limit, and 1 s covers the ramp's start.
+    let runs = [
+        ("uflex", 50, Method::Rk43, 5000),
+        ("uflex", 200, Method::Rk43, 5000),
+        ("two_span", 50, Method::Rk43, 5000),
+        ("uflex", 50, Method::DormandPrince54, 1000),
+    ];
+    for (preset, n, method, steps) in runs {
+        let mut machine = Machine::preset(preset).ok_or(format!("no preset {preset}"))?;
+        machine.parameters.n = n;
+        machine.parameters.control_mode = ControlMode::SpeedRegulation;
+        machine.spans[0].b0 = 0.1;
+        let (rolls, spans) = (machine.rolls.len(), machine.spans.len());
+        let mut sim =
+            Simulation::with_method(machine, 0.0, 1e-6, method).map_err(|e| e.to_string())?;
+        let mut value = InputValues::zeros(rolls, spans);
+        let mut rate = InputValues::zeros(rolls, spans);
+        let mut h = 0xcbf2_9ce4_8422_2325u64;
+        for k in 0..steps {
+            let t = k as f64 * STEP;
+            value.v_ref = (0.5 * t).min(1.0);
+            rate.v_ref = if t < 2.0 { 0.5 } else { 0.0 };
+            sim.set_inputs(value.clone(), rate.clone())
+                .map_err(|e| e.to_string())?;
+            sim.do_step(STEP).map_err(|e| e.to_string())?;
+            if k % 10 == 0 {
+                for s in &sim.outputs().spans {
+                    mix(&mut h, s.T);
+                    mix(&mut h, s.w_50);
+                    mix(&mut h, s.E);
+                }
+            }
+        }
+        for &x in sim.state() {
+            mix(&mut h, x);
+        }
+        let s = sim.stats();
+        println!(
+            "{preset} n = {n} {method:?}: {} rhs, {} accepted, {} rejected, digest {h:016x}",
+            s.rhs_evals, s.accepted, s.rejected
+        );
+    }
+    Ok(())
+}
