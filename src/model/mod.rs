@@ -210,58 +210,75 @@ pub struct ToleranceScales {
     pub velocity: f64,
 }
 
+/// One roll's quantities at one instant (MODEL.md §2).
+#[derive(Debug, Clone, Copy)]
+struct RollState<T> {
+    r: T,
+    dr: T,
+    j: T,
+    dj: T,
+    /// Angular speed in effect (the state, or v_ref/R under prescribed transport).
+    omega: T,
+    domega: T,
+    /// Surface speed and its rate.
+    v: T,
+    dv: T,
+    /// Motor torque applied (0 for idlers and under prescribed transport).
+    tau: T,
+}
+
+/// One span's quantities at one instant (MODEL.md §3, §4).
+#[derive(Debug, Clone, Copy)]
+struct SpanState<T> {
+    tension: T,
+    dtension: T,
+    speed: T,
+    dspeed: T,
+    ends: EndNodes<T>,
+}
+
 /// Everything one evaluation derives from (t, y), before the string grids:
 /// the right-hand side and the outputs both read it. Sized once in
-/// [`Model::new`], so evaluating allocates nothing.
+/// [`Model::new`], so evaluating allocates nothing. One record per roll and
+/// per span (not one vector per quantity): the per-roll and per-span code
+/// reads and writes each record in one place.
 #[derive(Debug, Clone)]
 struct Buffers<T> {
-    // per roll
-    r: Vec<T>,
-    dr: Vec<T>,
-    j: Vec<T>,
-    dj: Vec<T>,
-    /// Angular speed in effect (the state, or v_ref/R under prescribed transport).
-    omega: Vec<T>,
-    domega: Vec<T>,
-    /// Surface speed and its rate.
-    v: Vec<T>,
-    dv: Vec<T>,
-    /// Motor torque applied (0 for idlers and under prescribed transport).
-    tau: Vec<T>,
-    // per span
-    tension: Vec<T>,
-    dtension: Vec<T>,
-    speed: Vec<T>,
-    dspeed: Vec<T>,
-    ends: Vec<EndNodes<T>>,
+    rolls: Vec<RollState<T>>,
+    spans: Vec<SpanState<T>>,
 }
 
 impl<T: Scalar> Buffers<T> {
     fn new(rolls: usize, spans: usize) -> Buffers<T> {
-        let r = vec![T::cst(0.0); rolls];
-        let s = vec![T::cst(0.0); spans];
         let zero = T::cst(0.0);
         Buffers {
-            r: r.clone(),
-            dr: r.clone(),
-            j: r.clone(),
-            dj: r.clone(),
-            omega: r.clone(),
-            domega: r.clone(),
-            v: r.clone(),
-            dv: r.clone(),
-            tau: r,
-            tension: s.clone(),
-            dtension: s.clone(),
-            speed: s.clone(),
-            dspeed: s,
-            ends: vec![
-                EndNodes {
-                    w0: zero,
-                    w0_rate: zero,
-                    wn: zero,
-                    wn_rate: zero,
-                    z0_rate: zero,
+            rolls: vec![
+                RollState {
+                    r: zero,
+                    dr: zero,
+                    j: zero,
+                    dj: zero,
+                    omega: zero,
+                    domega: zero,
+                    v: zero,
+                    dv: zero,
+                    tau: zero,
+                };
+                rolls
+            ],
+            spans: vec![
+                SpanState {
+                    tension: zero,
+                    dtension: zero,
+                    speed: zero,
+                    dspeed: zero,
+                    ends: EndNodes {
+                        w0: zero,
+                        w0_rate: zero,
+                        wn: zero,
+                        wn_rate: zero,
+                        z0_rate: zero,
+                    },
                 };
                 spans
             ],
@@ -312,15 +329,34 @@ pub struct Model {
     machine: Machine,
     /// Each roll's inertia law, from the validated machine.
     inertia: Vec<roll::Inertia>,
+    /// Each span's string grid (its length and `n` are fixed parameters).
+    grids: Vec<string::Grid>,
     layout: StateLayout,
     inputs: InputRamp,
     scratch: Scratch,
+}
+
+/// The string grid of every span on `n` intervals.
+fn grids(machine: &Machine, n: usize) -> Vec<string::Grid> {
+    machine
+        .spans
+        .iter()
+        .map(|s| string::Grid::new(s.L, n))
+        .collect()
 }
 
 /// Value at `t` of input `k` of a ramp: `value + rate*(t - t0)`, and its rate.
 /// `k` is in range: [`Model::set_inputs`] refuses inputs of another shape.
 fn ramp(values: &[f64], rates: &[f64], k: usize, dt: f64) -> (f64, f64) {
     (values[k] + rates[k] * dt, rates[k])
+}
+
+/// A span's taut margin ([`Model::taut_margin`]: slack at `<= 0`) and its
+/// `v*` ([`Model::v_star`]: supercritical at `>= 1`) at one instant.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct SpanCondition {
+    pub taut_margin: f64,
+    pub v_star: f64,
 }
 
 /// Inputs shaped for another machine than the model's.
@@ -361,6 +397,7 @@ impl Model {
             })
             .collect::<Result<Vec<_>, _>>()?;
         let layout = StateLayout::new(&machine, n);
+        let grids = grids(&machine, n);
         let (nr, ns) = (machine.rolls.len(), machine.spans.len());
         let inputs = InputRamp {
             t0: 0.0,
@@ -370,6 +407,7 @@ impl Model {
         Ok(Model {
             machine,
             inertia,
+            grids,
             layout,
             inputs,
             scratch: Scratch::new(nr, ns),
@@ -397,6 +435,9 @@ impl Model {
         let mut m = self.machine.clone();
         m.set_parameter(p, value)?;
         m.validate()?;
+        // Tunable parameters leave the grids as they are; formed again all
+        // the same, so that they can never belong to another machine.
+        self.grids = grids(&m, self.layout.n);
         self.machine = m;
         Ok(())
     }
@@ -591,6 +632,11 @@ impl Model {
     /// Transmitted tension of span `i` (MODEL.md §3) at (t, y).
     pub fn span_tension(&self, t: f64, i: usize, y: &[f64]) -> f64 {
         let (v_up, v_down) = (self.surface_speed(t, i, y), self.surface_speed(t, i + 1, y));
+        self.tension_between(i, y, v_up, v_down)
+    }
+
+    /// Span `i`'s transmitted tension between surface speeds `v_up` and `v_down`.
+    fn tension_between(&self, i: usize, y: &[f64], v_up: f64, v_down: f64) -> f64 {
         tension::transmitted(
             y[self.layout.tension(i)],
             self.machine.web.D,
@@ -613,8 +659,13 @@ impl Model {
     /// (src/exchange/events.rs) and of the switches Co-Simulation locates
     /// (src/simulation/mod.rs).
     pub fn taut_margin(&self, t: f64, i: usize, y: &[f64]) -> f64 {
-        let elastic = y[self.layout.tension(i)];
         let (v_up, v_down) = (self.surface_speed(t, i, y), self.surface_speed(t, i + 1, y));
+        self.margin_between(i, y, v_up, v_down)
+    }
+
+    /// [`Model::taut_margin`] between surface speeds `v_up` and `v_down`.
+    fn margin_between(&self, i: usize, y: &[f64], v_up: f64, v_down: f64) -> f64 {
+        let elastic = y[self.layout.tension(i)];
         let damped = elastic + (v_down - v_up) * self.machine.web.D / self.machine.spans[i].L;
         elastic.min(damped)
     }
@@ -627,8 +678,27 @@ impl Model {
 
     /// `v* = |v|/max(c, 1e-9 m/s)` of span `i` at (t, y).
     pub fn v_star(&self, t: f64, i: usize, y: &[f64]) -> f64 {
-        let c = (self.span_tension(t, i, y) / self.machine.web.mass_per_length()).sqrt();
-        energy::v_star(self.span_speed(t, i, y), c)
+        let (v_up, v_down) = (self.surface_speed(t, i, y), self.surface_speed(t, i + 1, y));
+        self.v_star_between(i, y, v_up, v_down)
+    }
+
+    /// [`Model::v_star`] between surface speeds `v_up` and `v_down`.
+    fn v_star_between(&self, i: usize, y: &[f64], v_up: f64, v_down: f64) -> f64 {
+        let tension = self.tension_between(i, y, v_up, v_down);
+        let c = (tension / self.machine.web.mass_per_length()).sqrt();
+        energy::v_star(0.5 * (v_up + v_down), c)
+    }
+
+    /// Span `i`'s taut margin and `v*` at (t, y) together, each roll's
+    /// surface speed formed once: the values of [`Model::taut_margin`] and
+    /// [`Model::v_star`], bit for bit. What Co-Simulation checks after
+    /// every step.
+    pub fn span_condition(&self, t: f64, i: usize, y: &[f64]) -> SpanCondition {
+        let (v_up, v_down) = (self.surface_speed(t, i, y), self.surface_speed(t, i + 1, y));
+        SpanCondition {
+            taut_margin: self.margin_between(i, y, v_up, v_down),
+            v_star: self.v_star_between(i, y, v_up, v_down),
+        }
     }
 
     /// Fills the `f64` scratch with everything but the string accelerations
@@ -637,6 +707,7 @@ impl Model {
         evaluate(
             &self.machine,
             &self.inertia,
+            &self.grids,
             &self.layout,
             &self.inputs,
             (&NO_INPUT_DIRECTION, &NO_INPUT_DIRECTION),
@@ -696,6 +767,13 @@ impl System for Model {
 
     fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) {
         self.evaluate(t, y);
-        derivatives_of(&self.machine, &self.layout, &self.scratch.real, y, dy);
+        derivatives_of(
+            &self.machine,
+            &self.grids,
+            &self.layout,
+            &self.scratch.real,
+            y,
+            dy,
+        );
     }
 }
