@@ -15,11 +15,21 @@
 //! Optional arguments: preset names and/or n values to run a subset, e.g.
 //! `cargo run --release --example benchmark -- uflex 50`.
 //!
-//! `-- accuracy` (with the same optional subset) instead runs RK4(3) and
-//! Dormand-Prince 5(4) at rtol 1e-4, 1e-6 and 1e-8 against Dormand-Prince at
-//! 1e-11: work, CPU time (one run) and the largest difference of every
-//! span's `T` and `w_50` at every 10th communication point, relative to
-//! that signal's largest magnitude (the worst span).
+//! `dp54` or `vern65` runs Dormand-Prince 5(4) or Verner 6(5) instead of
+//! the default RK4(3).
+//!
+//! `-- accuracy` (with the same optional subset) instead runs every method
+//! (`solver::Method::ALL`) at rtol 1e-4, 1e-6 and 1e-8 against
+//! Dormand-Prince at 1e-11: work, CPU time (one run) and the largest
+//! difference of every span's `T` and `w_50` at every 10th communication
+//! point, relative to that signal's largest magnitude (the worst span).
+//!
+//! `-- steps` (same subset; the preset's own n when none is given) runs
+//! every method at rtol 1e-6 with 1 ms and with 20 ms communication steps
+//! and prints the largest difference at the common 20 ms points, in units
+//! of rtol, over every span's `T`, `v`, `w_50` and every roll's `R`, each
+//! relative to that signal's largest magnitude: the core's side of
+//! tests/python/test_core_agreement.py's communication-step test (limit 10).
 
 use r2r_web::machine::ControlMode;
 use r2r_web::model::InputValues;
@@ -33,8 +43,10 @@ const STEP: f64 = 1e-3;
 const RAMP_RATE: f64 = 0.5;
 const V_FINAL: f64 = 1.0;
 const RTOL: f64 = 1e-6;
-/// Every how many communication points the accuracy mode compares.
-const SAMPLE_EVERY: usize = 10;
+/// How often the accuracy mode compares (s).
+const ACCURACY_SAMPLE: f64 = 10e-3;
+/// The coarse communication step of the `steps` mode, and its sample interval.
+const COARSE_STEP: f64 = 20e-3;
 
 /// CPU time of the calling thread (s), if the kernel reports it.
 fn thread_cpu_seconds() -> Option<f64> {
@@ -53,14 +65,26 @@ struct Run {
     states: usize,
     warnings: usize,
     speed: f64,
-    /// Every span's `T`, then every span's `w_50`, at every
-    /// `SAMPLE_EVERY`-th communication point (when asked for).
+    /// Every span's `T`, then every span's `w_50`, then every span's `v`,
+    /// then every roll's `R`, every `sample` seconds (when asked for).
     samples: Vec<Vec<f64>>,
 }
 
-fn run(preset: &str, n: i64, method: Method, rtol: f64, record: bool) -> Result<Run, String> {
+/// The scenario with communication step `step`; `sample`: how often to
+/// record the outputs (a multiple of `step`), if at all. `n = None` keeps
+/// the preset's grid.
+fn run(
+    preset: &str,
+    n: Option<i64>,
+    method: Method,
+    rtol: f64,
+    step: f64,
+    sample: Option<f64>,
+) -> Result<Run, String> {
     let mut machine = Machine::preset(preset).ok_or(format!("no preset {preset}"))?;
-    machine.parameters.n = n;
+    if let Some(n) = n {
+        machine.parameters.n = n;
+    }
     machine.parameters.control_mode = ControlMode::SpeedRegulation;
     machine.spans[0].b0 = 0.1;
     let rolls = machine.rolls.len();
@@ -68,7 +92,8 @@ fn run(preset: &str, n: i64, method: Method, rtol: f64, record: bool) -> Result<
     let mut sim =
         Simulation::with_method(machine, 0.0, rtol, method).map_err(|e| format!("{e:?}"))?;
     let states = sim.state().len();
-    let steps = (DURATION / STEP).round() as usize;
+    let steps = (DURATION / step).round() as usize;
+    let every = sample.map(|s| (s / step).round() as usize);
     let mut value = InputValues::zeros(rolls, spans);
     let mut rate = InputValues::zeros(rolls, spans);
     let mut warnings = 0;
@@ -77,23 +102,26 @@ fn run(preset: &str, n: i64, method: Method, rtol: f64, record: bool) -> Result<
     let start = Instant::now();
     let cpu_start = thread_cpu_seconds();
     for k in 0..steps {
-        let t = k as f64 * STEP;
+        let t = k as f64 * step;
         let ramping = t < V_FINAL / RAMP_RATE;
         value.v_ref = (RAMP_RATE * t).min(V_FINAL);
         rate.v_ref = if ramping { RAMP_RATE } else { 0.0 };
         sim.set_inputs(value.clone(), rate.clone())
             .expect("inputs of this machine");
-        match sim.do_step(STEP).map_err(|e| e.to_string())? {
+        match sim.do_step(step).map_err(|e| e.to_string())? {
             StepOutcome::Ok => {}
             StepOutcome::Warning(w) => warnings += w.len(),
             StepOutcome::Discard(why) => {
                 return Err(format!("run ended at t = {}: {why:?}", sim.time()))
             }
         }
-        if record && (k + 1) % SAMPLE_EVERY == 0 {
-            let spans = &sim.outputs().spans;
-            let t = spans.iter().map(|s| s.T);
-            samples.push(t.chain(spans.iter().map(|s| s.w_50)).collect());
+        if every.is_some_and(|e| (k + 1) % e == 0) {
+            let out = sim.outputs();
+            let (spans, rolls) = (&out.spans, &out.rolls);
+            let signals = spans.iter().map(|s| s.T);
+            let signals = signals.chain(spans.iter().map(|s| s.w_50));
+            let signals = signals.chain(spans.iter().map(|s| s.v));
+            samples.push(signals.chain(rolls.iter().map(|r| r.R)).collect());
         }
     }
     let wall = start.elapsed().as_secs_f64();
@@ -116,27 +144,81 @@ fn run(preset: &str, n: i64, method: Method, rtol: f64, record: bool) -> Result<
     })
 }
 
-/// The largest difference of `a` from `reference` over the samples,
-/// relative to each signal's largest magnitude: worst `T`, worst `w_50`.
-fn errors(a: &[Vec<f64>], reference: &[Vec<f64>]) -> (f64, f64) {
-    let signals = reference.first().map_or(0, Vec::len);
-    let spans = signals / 2;
-    let mut worst = (0.0f64, 0.0f64);
-    for j in 0..signals {
-        let scale = reference.iter().map(|r| r[j].abs()).fold(0.0, f64::max);
-        let diff = a
-            .iter()
-            .zip(reference)
-            .map(|(x, r)| (x[j] - r[j]).abs())
-            .fold(0.0, f64::max);
-        let e = if scale > 0.0 { diff / scale } else { diff };
-        if j < spans {
-            worst.0 = worst.0.max(e);
-        } else {
-            worst.1 = worst.1.max(e);
+/// The largest difference of signal `j` of `a` from `reference` over the
+/// samples, relative to the signal's largest magnitude.
+fn difference(a: &[Vec<f64>], reference: &[Vec<f64>], j: usize) -> f64 {
+    let scale = reference.iter().map(|r| r[j].abs()).fold(0.0, f64::max);
+    let diff = a
+        .iter()
+        .zip(reference)
+        .map(|(x, r)| (x[j] - r[j]).abs())
+        .fold(0.0, f64::max);
+    if scale > 0.0 {
+        diff / scale
+    } else {
+        diff
+    }
+}
+
+/// Worst `T` and worst `w_50` over the spans (the first `2*spans` signals).
+fn errors(a: &[Vec<f64>], reference: &[Vec<f64>], spans: usize) -> (f64, f64) {
+    let worst = |range: std::ops::Range<usize>| {
+        range
+            .map(|j| difference(a, reference, j))
+            .fold(0.0, f64::max)
+    };
+    (worst(0..spans), worst(spans..2 * spans))
+}
+
+/// 1 ms against 20 ms communication steps for every method.
+fn step_independence(presets: &[&str], grids: &[Option<i64>]) {
+    println!(
+        "{:<9} {:>4} {:<16} {:>10} {:>9} {:>9} {:>9} {:>9} {:>10} {:>10}",
+        "preset", "n", "method", "worst/rtol", "T", "w_50", "v", "R", "rhs 1 ms", "rhs 20 ms"
+    );
+    for preset in presets {
+        for &n in grids {
+            let spans = Machine::preset(preset).map_or(0, |m| m.spans.len());
+            let grid = n.or(Machine::preset(preset).map(|m| m.parameters.n));
+            for method in Method::ALL {
+                let fine = run(preset, n, method, RTOL, STEP, Some(COARSE_STEP));
+                let coarse = run(preset, n, method, RTOL, COARSE_STEP, Some(COARSE_STEP));
+                let (fine, coarse) = match (fine, coarse) {
+                    (Ok(f), Ok(c)) => (f, c),
+                    (Err(e), _) | (_, Err(e)) => {
+                        println!("{preset:<9} {method:?} failed: {e}");
+                        continue;
+                    }
+                };
+                let signals = fine.samples.first().map_or(0, Vec::len);
+                // Relative to rtol, per kind: T, w_50, v (spans each), R (rolls).
+                let kind = |range: std::ops::Range<usize>| {
+                    range
+                        .map(|j| difference(&coarse.samples, &fine.samples, j) / RTOL)
+                        .fold(0.0, f64::max)
+                };
+                let (t, w, v, r) = (
+                    kind(0..spans),
+                    kind(spans..2 * spans),
+                    kind(2 * spans..3 * spans),
+                    kind(3 * spans..signals),
+                );
+                println!(
+                    "{:<9} {:>4} {:<16} {:>10.2} {:>9.2} {:>9.2} {:>9.2} {:>9.2} {:>10} {:>10}",
+                    preset,
+                    grid.unwrap_or(0),
+                    format!("{method:?}"),
+                    t.max(w).max(v).max(r),
+                    t,
+                    w,
+                    v,
+                    r,
+                    fine.rhs,
+                    coarse.rhs
+                );
+            }
         }
     }
-    worst
 }
 
 fn accuracy(presets: &[&str], grids: &[i64]) {
@@ -155,18 +237,27 @@ fn accuracy(presets: &[&str], grids: &[i64]) {
     );
     for preset in presets {
         for &n in grids {
-            let reference = match run(preset, n, Method::DormandPrince54, 1e-11, true) {
+            let sample = Some(ACCURACY_SAMPLE);
+            let spans = Machine::preset(preset).map_or(0, |m| m.spans.len());
+            let reference = match run(
+                preset,
+                Some(n),
+                Method::DormandPrince54,
+                1e-11,
+                STEP,
+                sample,
+            ) {
                 Ok(r) => r.samples,
                 Err(e) => {
                     println!("{preset:<9} {n:>4} reference failed: {e}");
                     continue;
                 }
             };
-            for method in [Method::Rk43, Method::DormandPrince54] {
+            for method in Method::ALL {
                 for rtol in [1e-4, 1e-6, 1e-8] {
-                    match run(preset, n, method, rtol, true) {
+                    match run(preset, Some(n), method, rtol, STEP, sample) {
                         Ok(r) => {
-                            let (e_t, e_w) = errors(&r.samples, &reference);
+                            let (e_t, e_w) = errors(&r.samples, &reference, spans);
                             println!(
                                 "{:<9} {:>4} {:<16} {:>6.0e} {:>9.4} {:>9} {:>8} {:>8} {:>9.1e} {:>9.1e}",
                                 preset,
@@ -190,15 +281,18 @@ fn accuracy(presets: &[&str], grids: &[i64]) {
 }
 
 fn main() {
-    // `dp54` selects Dormand-Prince 5(4) instead of the default RK4(3).
+    // `dp54` or `vern65` select a method instead of the default RK4(3).
     let mut args: Vec<String> = std::env::args().skip(1).collect();
     let method = if args.iter().any(|a| a == "dp54") {
         Method::DormandPrince54
+    } else if args.iter().any(|a| a == "vern65") {
+        Method::Verner65
     } else {
         Method::default()
     };
     let accuracy_mode = args.iter().any(|a| a == "accuracy");
-    args.retain(|a| a != "dp54" && a != "accuracy");
+    let steps_mode = args.iter().any(|a| a == "steps");
+    args.retain(|a| !["dp54", "vern65", "accuracy", "steps"].contains(&a.as_str()));
     let presets: Vec<&str> = ["one_span", "two_span", "uflex"]
         .into_iter()
         .filter(|p| {
@@ -208,6 +302,15 @@ fn main() {
         })
         .collect();
     let mut grids: Vec<i64> = args.iter().filter_map(|a| a.parse().ok()).collect();
+    if steps_mode {
+        let grids: Vec<Option<i64>> = if grids.is_empty() {
+            vec![None]
+        } else {
+            grids.into_iter().map(Some).collect()
+        };
+        step_independence(&presets, &grids);
+        return;
+    }
     if grids.is_empty() {
         grids = vec![50, 200];
     }
@@ -236,7 +339,7 @@ fn main() {
         for &n in &grids {
             let mut best: Option<Run> = None;
             for _ in 0..repeats {
-                match run(preset, n, method, RTOL, false) {
+                match run(preset, Some(n), method, RTOL, STEP, None) {
                     Ok(r) => {
                         if best.as_ref().is_none_or(|b| r.seconds < b.seconds) {
                             best = Some(r);

@@ -116,8 +116,8 @@
       <Real unit="1" min="0" max="1" start="1e-6"/>
     </ScalarVariable>
     <!-- 12 -->
-    <ScalarVariable name="integrator" valueReference="12" causality="parameter" variability="fixed" initial="exact" description="integration method: 0 RK4(3) (results independent of the communication step), 1 Dormand-Prince 5(4) (fewer evaluations at tight tolerances; its fast axial modes may then depend on the communication step)">
-      <Integer min="0" max="1" start="0"/>
+    <ScalarVariable name="integrator" valueReference="12" causality="parameter" variability="fixed" initial="exact" description="integration method: 0 RK4(3) (results independent of the communication step), 1 Dormand-Prince 5(4) (fewer evaluations at tight tolerances; its fast axial modes may then depend on the communication step), 2 Verner 6(5) (6th order, stable on the imaginary axis almost as far as RK4: on coarse string grids fewer evaluations and much smaller errors; on fine grids, n = 200, the top string mode holds its step and it needs more)">
+      <Integer min="0" max="2" start="0"/>
     </ScalarVariable>
     <!-- 13 -->
     <ScalarVariable name="web.E" valueReference="13" causality="parameter" variability="fixed" initial="exact" description="Young&apos;s modulus of the web">

@@ -266,8 +266,8 @@ pub static PARAMETERS: [ParameterRow; 35] = [
     ParameterRow {
         ty: VarType::Integer,
         unit: None,
-        range: Range::closed(0.0, 1.0),
-        description: "integration method: 0 RK4(3) (results independent of the communication step), 1 Dormand-Prince 5(4) (fewer evaluations at tight tolerances; its fast axial modes may then depend on the communication step)",
+        range: Range::closed(0.0, 2.0),
+        description: "integration method: 0 RK4(3) (results independent of the communication step), 1 Dormand-Prince 5(4) (fewer evaluations at tight tolerances; its fast axial modes may then depend on the communication step), 2 Verner 6(5) (6th order, stable on the imaginary axis almost as far as RK4: on coarse string grids fewer evaluations and much smaller errors; on fine grids, n = 200, the top string mode holds its step and it needs more)",
         ..row(
             "integrator",
             "",

@@ -578,12 +578,15 @@ mod tests {
         let sim = Simulation::new(m.clone(), 0.0, 1e-6).expect("valid");
         assert_eq!(sim.method(), Method::DormandPrince54);
         m.parameters.integrator = 2;
+        let sim = Simulation::new(m.clone(), 0.0, 1e-6).expect("valid");
+        assert_eq!(sim.method(), Method::Verner65);
+        m.parameters.integrator = 3;
         match Simulation::new(m, 0.0, 1e-6) {
             Err(SetupError::Machine(e)) => {
                 let text = e.to_string();
                 assert!(text.contains("integrator"), "{text}");
             }
-            other => panic!("integrator = 2 accepted: {:?}", other.map(|s| s.method())),
+            other => panic!("integrator = 3 accepted: {:?}", other.map(|s| s.method())),
         }
     }
 

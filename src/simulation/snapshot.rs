@@ -127,6 +127,7 @@ impl Snapshot {
         w.u8(match self.method {
             Method::Rk43 => 0,
             Method::DormandPrince54 => 1,
+            Method::Verner65 => 2,
         });
         w.f64(self.t);
         w.f64s(&self.y);
@@ -167,6 +168,7 @@ impl Snapshot {
         let method = match r.u8()? {
             0 => Method::Rk43,
             1 => Method::DormandPrince54,
+            2 => Method::Verner65,
             _ => return Err(corrupted("method").into()),
         };
         let t = r.f64()?;

@@ -40,11 +40,13 @@
 
 mod dormand_prince;
 mod rk43;
+mod verner65;
 
 use crate::math;
 
 pub use dormand_prince::DormandPrince54;
 pub use rk43::Rk43;
+pub use verner65::Verner65;
 
 /// A first-order system `dy/dt = f(t, y)`. `rhs` must not allocate.
 #[allow(clippy::len_without_is_empty)] // a system of no states is not a use case
@@ -144,11 +146,13 @@ pub enum Method {
     Rk43,
     /// Dormand-Prince 5(4).
     DormandPrince54,
+    /// Verner's efficient 6(5) pair.
+    Verner65,
 }
 
 impl Method {
     /// Every method, in the order of its index (the `integrator` parameter).
-    pub const ALL: [Method; 2] = [Method::Rk43, Method::DormandPrince54];
+    pub const ALL: [Method; 3] = [Method::Rk43, Method::DormandPrince54, Method::Verner65];
 
     /// The method of the `integrator` parameter's value, if there is one.
     pub fn from_index(i: i64) -> Option<Method> {
@@ -162,6 +166,7 @@ impl Method {
         match self {
             Method::Rk43 => 0,
             Method::DormandPrince54 => 1,
+            Method::Verner65 => 2,
         }
     }
 }
@@ -311,6 +316,29 @@ pub(crate) fn error_norm_of_difference(
     b: &[f64],
 ) -> f64 {
     weighted_norm::<true>(tol, a, b, p, q, c)
+}
+
+/// The cubic Hermite interpolant at fraction `theta` of a step of size `h`
+/// from `(y0, f0)` to `(y1, f1)`: 3rd order, from the ends alone.
+pub(crate) fn hermite(
+    theta: f64,
+    h: f64,
+    y0: &[f64],
+    y1: &[f64],
+    f0: &[f64],
+    f1: &[f64],
+    out: &mut [f64],
+) {
+    // y0 + theta*dy + theta*(theta-1)*((1-2 theta)*dy + (theta-1)*h f0 + theta*h f1).
+    let n = out.len();
+    let (y0, y1, f0, f1) = (&y0[..n], &y1[..n], &f0[..n], &f1[..n]);
+    let a = theta * (theta - 1.0);
+    for i in 0..n {
+        let dy = y1[i] - y0[i];
+        out[i] = y0[i]
+            + theta * dy
+            + a * ((1.0 - 2.0 * theta) * dy + (theta - 1.0) * h * f0[i] + theta * h * f1[i]);
+    }
 }
 
 /// Independent accumulators of the max norm: a float reduction in one
@@ -644,6 +672,7 @@ macro_rules! dispatch {
         match $self {
             Stepper::Rk43($s) => $e,
             Stepper::DormandPrince54($s) => $e,
+            Stepper::Verner65($s) => $e,
         }
     };
 }
@@ -653,6 +682,7 @@ macro_rules! dispatch {
 pub enum Stepper {
     Rk43(ExplicitRk<Rk43>),
     DormandPrince54(ExplicitRk<DormandPrince54>),
+    Verner65(ExplicitRk<Verner65>),
 }
 
 impl Stepper {
@@ -660,6 +690,7 @@ impl Stepper {
         match method {
             Method::Rk43 => Stepper::Rk43(ExplicitRk::new(tol)),
             Method::DormandPrince54 => Stepper::DormandPrince54(ExplicitRk::new(tol)),
+            Method::Verner65 => Stepper::Verner65(ExplicitRk::new(tol)),
         }
     }
 
@@ -672,6 +703,7 @@ impl Stepper {
         match self {
             Stepper::Rk43(_) => Method::Rk43,
             Stepper::DormandPrince54(_) => Method::DormandPrince54,
+            Stepper::Verner65(_) => Method::Verner65,
         }
     }
 }

@@ -1,4 +1,4 @@
-//! Both methods against theory on the harmonic oscillator y'' = -y.
+//! The methods against theory on the harmonic oscillator y'' = -y.
 use super::*;
 
 struct Oscillator;
@@ -12,14 +12,14 @@ impl System for Oscillator {
     }
 }
 
-const METHODS: [Method; 2] = Method::ALL;
+const METHODS: [Method; 3] = Method::ALL;
 
 #[test]
 fn method_indices_round_trip_and_refuse_others() {
     for m in Method::ALL {
         assert_eq!(Method::from_index(m.index()), Some(m));
     }
-    for i in [-1, 2, i64::MAX, i64::MIN] {
+    for i in [-1, 3, i64::MAX, i64::MIN] {
         assert_eq!(Method::from_index(i), None);
     }
 }
@@ -125,29 +125,162 @@ fn local_orders_match_theory() {
     assert!((p5 - 5.0).abs() < 0.3, "DP5 order {p5}");
     let p4 = local_order::<Rk43>();
     assert!((p4 - 4.0).abs() < 0.3, "RK4 order {p4}");
+    // Verner's R(z) matches exp(z) in z^7 to 2e-3 of its size (gamma_7 =
+    // 1/5050 against 1/5040), so on a linear problem the slope leans
+    // towards 7 (measured 6.68); the nonlinear test below checks 6.
+    let p6 = local_order::<Verner65>();
+    assert!(p6 > 5.7 && p6 < 7.3, "Verner 6(5) order {p6}");
+}
+
+/// A nonlinear, non-autonomous pendulum: the order conditions beyond the
+/// linear ones (which the oscillator alone cannot tell apart).
+struct Pendulum;
+impl System for Pendulum {
+    fn len(&self) -> usize {
+        2
+    }
+    fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) {
+        dy[0] = y[1];
+        dy[1] = -y[0].sin() + 0.3 * t.cos() * y[1] * y[1];
+    }
+}
+
+/// One step of size `h` of `M` from (0.7, 0.4), with the error estimate of
+/// that step (max norm, tolerance 1 in absolute terms).
+fn pendulum_step<M: Scheme>(h: f64) -> (Vec<f64>, f64) {
+    let mut tol = Tolerances::new(0.0, vec![1.0; 2]);
+    tol.norm = Norm::Max;
+    let mut scheme = M::new(2);
+    let y = [0.7, 0.4];
+    let mut f0 = [0.0; 2];
+    Pendulum.rhs(0.0, &y, &mut f0);
+    let at = Interval {
+        t0: 0.0,
+        h,
+        t_new: h,
+    };
+    let err = scheme.attempt(&mut Pendulum, at, &y, &f0, &tol);
+    (scheme.y_new().to_vec(), err)
 }
 
 #[test]
-fn rk4_is_stable_on_the_imaginary_axis_to_2_8() {
-    // Fixed steps h = 2.7 on y' = i*y (as the oscillator): RK4 damps,
-    // Dormand-Prince (stable only to about 1) grows.
-    let grow = |method: Method| {
+fn verner_orders_on_a_nonlinear_problem() {
+    // Reference: 256 steps of the same pair (global error ~1e-18 here).
+    let reference = |h: f64| {
+        let mut s = ExplicitRk::<Verner65>::new(tol(1.0, 1e3));
+        let (mut t, mut y) = (0.0, vec![0.7, 0.4]);
+        for k in 1..=256 {
+            s.set_next_step(h / 256.0);
+            s.set_stop_time(h * k as f64 / 256.0);
+            s.step(&mut Pendulum, &mut t, &mut y).expect("step");
+        }
+        y
+    };
+    let local = |h: f64| {
+        let (y, est) = pendulum_step::<Verner65>(h);
+        let r = reference(h);
+        ((y[0] - r[0]).abs().max((y[1] - r[1]).abs()), est)
+    };
+    let ((e1, est1), (e2, est2)) = (local(0.2), local(0.1));
+    // Local error of the 6th-order solution ~ h^7 (measured slope 7.4, the
+    // reference limits the smaller one), of the 5th-order estimate ~ h^6
+    // (measured 6.4).
+    let p = (e1 / e2).log2() - 1.0;
+    let q = (est1 / est2).log2() - 1.0;
+    assert!(p > 5.7, "order of the propagated solution {p}");
+    assert!((q - 5.0).abs() < 0.6, "order of the embedded solution {q}");
+    assert!(est2 > 10.0 * e2, "the estimate is of the lower order");
+}
+
+/// The continuous extensions' order: the error at mid-step of one step
+/// of size h ~ h^(q+1) (cubic Hermite: q = 3; Dormand-Prince's: 4).
+#[test]
+fn dense_output_orders() {
+    for (method, q) in [
+        (Method::Rk43, 3.0),
+        (Method::DormandPrince54, 4.0),
+        (Method::Verner65, 3.0),
+    ] {
+        let mid = |h: f64| {
+            let mut s = Stepper::new(method, tol(1e6, 1e6));
+            let (mut t, mut y) = (0.0, vec![1.0, 0.0]);
+            s.set_next_step(h);
+            s.set_stop_time(h);
+            s.step(&mut Oscillator, &mut t, &mut y).expect("step");
+            let mut out = [0.0; 2];
+            s.interpolate(0.5 * h, &mut out).expect("inside");
+            error_at(&out, 0.5 * h)
+        };
+        let order = (mid(0.2) / mid(0.1)).log2() - 1.0;
+        assert!((order - q).abs() < 0.3, "{method:?}: dense order {order}");
+    }
+}
+
+/// `|R(iy)|` of one step on `y' = i*y`, from the method itself: the
+/// oscillator's step of size h multiplies (cos, -sin) by R(ih).
+fn amplification(method: Method, h: f64) -> f64 {
+    let mut s = Stepper::new(method, tol(1e6, 1e6));
+    let (mut t, mut y) = (0.0, vec![1.0, 0.0]);
+    s.set_next_step(h);
+    s.set_stop_time(h);
+    s.step(&mut Oscillator, &mut t, &mut y).expect("step");
+    (y[0] * y[0] + y[1] * y[1]).sqrt()
+}
+
+#[test]
+fn imaginary_axis_stability_matches_the_tableaux() {
+    // The values of the stability polynomials R(z) = sum gamma_k z^k with
+    // gamma_k = b^T A^(k-1) 1 from each tableau (docs/PERFORMANCE.md,
+    // "Explicit pairs measured"): RK4 damps to 2.83, Dormand-Prince grows
+    // beyond 0.998, Verner 6(5) damps (slightly) to 2.58.
+    let cases = [
+        (Method::Rk43, 2.0, 0.745_356),
+        (Method::Rk43, 2.8, 0.930_666),
+        (Method::DormandPrince54, 1.5, 1.003_018),
+        (Method::Verner65, 1.5, 0.999_893),
+        (Method::Verner65, 2.0, 0.999_308),
+        (Method::Verner65, 2.5, 0.999_301),
+    ];
+    for (method, h, expected) in cases {
+        let r = amplification(method, h);
+        assert!(
+            (r - expected).abs() < 2e-3 * (1.0 - expected).abs().max(1e-3),
+            "{method:?}: |R({h}i)| = {r}, expected {expected}"
+        );
+    }
+    assert!(amplification(Method::Verner65, 2.55) <= 1.0);
+    assert!(amplification(Method::Verner65, 2.65) > 1.0);
+}
+
+#[test]
+fn rk4_and_verner_damp_on_the_imaginary_axis_where_dormand_prince_grows() {
+    // Fixed steps on y' = i*y (as the oscillator): RK4 damps at h = 2.7,
+    // Verner 6(5) at 2.5 (its interval ends at 2.58), Dormand-Prince
+    // (stable only to about 1) grows.
+    let grow = |method: Method, h: f64| {
         let mut s = Stepper::new(method, tol(1e6, 1e6));
         let (mut t, mut y) = (0.0, vec![1.0, 0.0]);
         for k in 1..=50 {
-            s.set_next_step(2.7);
-            s.set_stop_time(2.7 * k as f64);
+            s.set_next_step(h);
+            s.set_stop_time(h * k as f64);
             s.step(&mut Oscillator, &mut t, &mut y).expect("step");
         }
         (y[0] * y[0] + y[1] * y[1]).sqrt()
     };
-    assert!(grow(Method::Rk43) < 1.0);
-    assert!(grow(Method::DormandPrince54) > 1e3);
+    assert!(grow(Method::Rk43, 2.7) < 1.0);
+    assert!(grow(Method::Verner65, 2.5) < 1.0);
+    assert!(grow(Method::Verner65, 2.7) > 1.0);
+    assert!(grow(Method::DormandPrince54, 2.7) > 1e3);
 }
 
 #[test]
 fn dense_output_accuracy() {
-    for (method, limit) in [(Method::Rk43, 1e-6), (Method::DormandPrince54, 1e-7)] {
+    for (method, limit) in [
+        (Method::Rk43, 1e-6),
+        (Method::DormandPrince54, 1e-7),
+        // Its cubic Hermite extension, behind 6th-order steps (measured 1.5e-6).
+        (Method::Verner65, 3e-6),
+    ] {
         let mut s = Stepper::new(method, tol(1e-9, 1e-9));
         s.set_stop_time(5.0);
         let (mut t, mut y) = (0.0, vec![1.0, 0.0]);

@@ -4,13 +4,18 @@
 use r2r_web::machine::ControlMode;
 use r2r_web::model::InputValues;
 use r2r_web::simulation::{Simulation, Snapshot};
+use r2r_web::solver::Method;
 use r2r_web::Machine;
 
-fn ramp_machine() -> Simulation {
+/// The ramp with `method`, chosen by the `integrator` parameter.
+fn ramp_machine(method: Method) -> Simulation {
     let mut m = Machine::preset("uflex").expect("preset");
     m.parameters.control_mode = ControlMode::SpeedRegulation;
+    m.parameters.integrator = method.index();
     m.spans[0].b0 = 0.1;
-    Simulation::new(m, 0.0, 1e-6).expect("valid machine")
+    let sim = Simulation::new(m, 0.0, 1e-6).expect("valid machine");
+    assert_eq!(sim.method(), method);
+    sim
 }
 
 /// v_ref ramping at 0.5 m/s^2, given as value + rate at each step.
@@ -39,30 +44,38 @@ fn advance(sim: &mut Simulation, steps: usize, h: f64) -> Vec<u64> {
 
 #[test]
 fn restore_replays_bit_for_bit() {
-    let mut sim = ramp_machine();
-    advance(&mut sim, 20, 0.01);
-    let snap = sim.snapshot();
-    let first = advance(&mut sim, 10, 0.01);
-    let stats_first = sim.stats();
-    sim.restore(&snap).expect("same machine");
-    let second = advance(&mut sim, 10, 0.01);
-    assert_eq!(first, second);
-    assert_eq!(stats_first, sim.stats());
+    for method in Method::ALL {
+        let mut sim = ramp_machine(method);
+        advance(&mut sim, 20, 0.01);
+        let snap = sim.snapshot();
+        let first = advance(&mut sim, 10, 0.01);
+        let stats_first = sim.stats();
+        sim.restore(&snap).expect("same machine");
+        let second = advance(&mut sim, 10, 0.01);
+        assert_eq!(first, second, "{method:?}");
+        assert_eq!(stats_first, sim.stats(), "{method:?}");
+    }
 }
 
 #[test]
 fn byte_format_round_trips_and_refuses_damage() {
-    let mut sim = ramp_machine();
-    advance(&mut sim, 5, 0.01);
-    let snap = sim.snapshot();
-    let bytes = snap.to_bytes();
-    let back = Snapshot::from_bytes(&bytes).expect("round trip");
-    assert_eq!(back, snap);
-    assert_eq!(back.to_bytes(), bytes);
+    for method in Method::ALL {
+        let mut sim = ramp_machine(method);
+        advance(&mut sim, 5, 0.01);
+        let snap = sim.snapshot();
+        let bytes = snap.to_bytes();
+        let back = Snapshot::from_bytes(&bytes).expect("round trip");
+        assert_eq!(back, snap, "{method:?}");
+        assert_eq!(back.to_bytes(), bytes, "{method:?}");
+        let first = advance(&mut sim, 5, 0.01);
+        sim.restore(&back).expect("same machine");
+        assert_eq!(sim.method(), method);
+        assert_eq!(first, advance(&mut sim, 5, 0.01), "{method:?}");
+    }
 
-    let first = advance(&mut sim, 5, 0.01);
-    sim.restore(&back).expect("same machine");
-    assert_eq!(first, advance(&mut sim, 5, 0.01));
+    let mut sim = ramp_machine(Method::default());
+    advance(&mut sim, 5, 0.01);
+    let bytes = sim.snapshot().to_bytes();
 
     for cut in [0, 7, bytes.len() / 2, bytes.len() - 1] {
         assert!(
@@ -80,7 +93,7 @@ fn byte_format_round_trips_and_refuses_damage() {
 
 #[test]
 fn snapshot_of_another_layout_is_refused() {
-    let mut sim = ramp_machine();
+    let mut sim = ramp_machine(Method::default());
     let mut other = Machine::preset("uflex").expect("preset");
     other.parameters.n = 20;
     let other = Simulation::new(other, 0.0, 1e-6).expect("valid");
@@ -89,7 +102,7 @@ fn snapshot_of_another_layout_is_refused() {
 
 #[test]
 fn invalid_steps_are_refused() {
-    let mut sim = ramp_machine();
+    let mut sim = ramp_machine(Method::default());
     for h in [0.0, -1e-3, f64::NAN, f64::INFINITY] {
         assert!(sim.do_step(h).is_err(), "h = {h}");
     }

@@ -1,0 +1,181 @@
+//! Verner's "most efficient" 6(5) pair: 9 stages, the last first same as
+//! last, so 8 evaluations a step, 6th-order propagation with local
+//! extrapolation and a 5th-order embedded estimate (J. H. Verner,
+//! "Numerically optimal Runge-Kutta pairs with interpolants", Numerical
+//! Algorithms 53 (2010) 383-396; the tableau of his pair
+//! RKV65.IIIXb.Efficient, 2008).
+//!
+//! Why this pair beside RK4(3) and Dormand-Prince 5(4): its stability
+//! polynomial (degree 8) keeps `|R(iy)| <= 1` up to `y = 2.58` on the
+//! imaginary axis and damps slightly inside (`|R(2i)| = 0.9993`), where
+//! Dormand-Prince's ends at 0.998 and amplifies beyond it, and Tsitouras'
+//! 5(4) at 0.48 (docs/PERFORMANCE.md, "Explicit pairs measured"). So
+//! neither the string grid's top mode nor the idlers' lightly damped axial
+//! modes hold it at moderate n, and its 6th order lets the step grow where
+//! the accuracy of physical string modes sets it.
+//!
+//! Dense output: the cubic Hermite interpolant of the step's ends, as
+//! RK4(3)'s (Verner's own interpolants need one to three stages more; the
+//! extension is used only to locate events inside a step, which the
+//! simulation then retakes exactly).
+
+use super::{Interval, Scheme, System, Tolerances};
+
+// Nodes (c1 = 0, c8 = c9 = 1).
+const C2: f64 = 0.06;
+const C3: f64 = 0.095_933_333_333_333_33;
+const C4: f64 = 0.1439;
+const C5: f64 = 0.4973;
+const C6: f64 = 0.9725;
+const C7: f64 = 0.9995;
+// Stage coefficients; the column of stage 2 is zero from stage 4 on.
+const A21: f64 = 0.06;
+const A31: f64 = 0.019_239_962_962_962_962;
+const A32: f64 = 0.076_693_370_370_370_37;
+const A41: f64 = 0.035975;
+const A43: f64 = 0.107925;
+const A51: f64 = 1.318_683_415_233_148_3;
+const A53: f64 = -5.042_058_063_628_562;
+const A54: f64 = 4.220_674_648_395_414;
+const A61: f64 = -41.872_591_664_327_515;
+const A63: f64 = 159.432_562_163_137_5;
+const A64: f64 = -122.119_213_565_010_03;
+const A65: f64 = 5.531_743_066_200_054;
+const A71: f64 = -54.430_156_935_316_504;
+const A73: f64 = 207.067_251_365_018_48;
+const A74: f64 = -158.610_813_784_59;
+const A75: f64 = 6.991_816_585_950_242;
+const A76: f64 = -0.018_597_231_062_203_234;
+const A81: f64 = -54.663_741_787_281_98;
+const A83: f64 = 207.952_806_255_389_36;
+const A84: f64 = -159.288_957_474_499_5;
+const A85: f64 = 7.018_743_740_796_944;
+const A86: f64 = -0.018_338_785_905_045_722;
+const A87: f64 = -0.000_511_948_499_788_209_9;
+// 6th-order weights (stage 9 is evaluated at the new solution: b9 = 0).
+const B1: f64 = 0.034_389_578_683_570_36;
+const B4: f64 = 0.258_262_455_563_350_37;
+const B5: f64 = 0.420_937_118_967_353_7;
+const B6: f64 = 4.405_396_469_669_31;
+const B7: f64 = -176.483_119_024_298_65;
+const B8: f64 = 172.364_133_401_415_07;
+// 6th- minus embedded 5th-order weights.
+const E1: f64 = 0.008_623_404_282_200_854;
+const E4: f64 = -0.019_434_029_953_152_708;
+const E5: f64 = 0.028_450_072_588_037_983;
+const E6: f64 = -2.109_711_061_065_291_4;
+const E7: f64 = 103.458_542_899_963_97;
+const E8: f64 = -101.399_804_619_149_12;
+const E9: f64 = 1.0 / 30.0;
+
+/// Stage buffers of Verner 6(5).
+#[derive(Debug, Clone)]
+pub struct Verner65 {
+    k: [Vec<f64>; 8], // k2..k9 (k1 is the driver's FSAL derivative)
+    y_new: Vec<f64>,
+}
+
+impl Scheme for Verner65 {
+    const ORDER: i32 = 6;
+    const ESTIMATE_ORDER: i32 = 5;
+    const EVALS: u64 = 8;
+
+    fn new(len: usize) -> Self {
+        let v = || vec![0.0; len];
+        Verner65 {
+            k: [v(), v(), v(), v(), v(), v(), v(), v()],
+            y_new: v(),
+        }
+    }
+
+    fn attempt<S: System>(
+        &mut self,
+        sys: &mut S,
+        at: Interval,
+        y: &[f64],
+        f0: &[f64],
+        tol: &Tolerances,
+    ) -> f64 {
+        let Interval { t0, h, t_new } = at;
+        let n = y.len();
+        // Equal-length slices let the compiler drop the bounds checks.
+        let (y, k1) = (&y[..n], &f0[..n]);
+        let [k2, k3, k4, k5, k6, k7, k8, k9] = &mut self.k;
+        // The new solution's buffer holds the stages until the last.
+        let ys = &mut self.y_new[..n];
+        for i in 0..n {
+            ys[i] = y[i] + h * A21 * k1[i];
+        }
+        sys.rhs(t0 + C2 * h, ys, k2);
+        let k2s = &k2[..n];
+        for i in 0..n {
+            ys[i] = y[i] + h * (A31 * k1[i] + A32 * k2s[i]);
+        }
+        sys.rhs(t0 + C3 * h, ys, k3);
+        let k3 = &k3[..n];
+        for i in 0..n {
+            ys[i] = y[i] + h * (A41 * k1[i] + A43 * k3[i]);
+        }
+        sys.rhs(t0 + C4 * h, ys, k4);
+        let k4 = &k4[..n];
+        for i in 0..n {
+            ys[i] = y[i] + h * (A51 * k1[i] + A53 * k3[i] + A54 * k4[i]);
+        }
+        sys.rhs(t0 + C5 * h, ys, k5);
+        let k5 = &k5[..n];
+        for i in 0..n {
+            ys[i] = y[i] + h * (A61 * k1[i] + A63 * k3[i] + A64 * k4[i] + A65 * k5[i]);
+        }
+        sys.rhs(t0 + C6 * h, ys, k6);
+        let k6 = &k6[..n];
+        for i in 0..n {
+            ys[i] =
+                y[i] + h * (A71 * k1[i] + A73 * k3[i] + A74 * k4[i] + A75 * k5[i] + A76 * k6[i]);
+        }
+        sys.rhs(t0 + C7 * h, ys, k7);
+        let k7 = &k7[..n];
+        for i in 0..n {
+            ys[i] = y[i]
+                + h * (A81 * k1[i]
+                    + A83 * k3[i]
+                    + A84 * k4[i]
+                    + A85 * k5[i]
+                    + A86 * k6[i]
+                    + A87 * k7[i]);
+        }
+        sys.rhs(t_new, ys, k8);
+        let k8 = &k8[..n];
+        for i in 0..n {
+            ys[i] = y[i]
+                + h * (B1 * k1[i] + B4 * k4[i] + B5 * k5[i] + B6 * k6[i] + B7 * k7[i] + B8 * k8[i]);
+        }
+        sys.rhs(t_new, ys, k9);
+        let k9 = &k9[..n];
+        // k2 is needed by stage 3 only (nor by the dense output): it takes
+        // the difference of the 6th- and embedded 5th-order solutions.
+        let e = &mut k2[..n];
+        for i in 0..n {
+            e[i] = h
+                * (E1 * k1[i]
+                    + E4 * k4[i]
+                    + E5 * k5[i]
+                    + E6 * k6[i]
+                    + E7 * k7[i]
+                    + E8 * k8[i]
+                    + E9 * k9[i]);
+        }
+        super::error_norm(tol, e, y, &self.y_new)
+    }
+
+    fn y_new(&self) -> &[f64] {
+        &self.y_new
+    }
+
+    fn f_new(&mut self) -> &mut Vec<f64> {
+        &mut self.k[7]
+    }
+
+    fn dense(&self, theta: f64, h: f64, y_start: &[f64], f_end: &[f64], out: &mut [f64]) {
+        super::hermite(theta, h, y_start, &self.y_new, &self.k[7], f_end, out);
+    }
+}
