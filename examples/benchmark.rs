@@ -30,6 +30,9 @@
 //! of rtol, over every span's `T`, `v`, `w_50` and every roll's `R`, each
 //! relative to that signal's largest magnitude: the core's side of
 //! tests/python/test_core_agreement.py's communication-step test (limit 10).
+//!
+//! `rtol=A,B,...` replaces the tolerances of either mode (default 1e-4,
+//! 1e-6, 1e-8 for `accuracy`, 1e-6 for `steps`).
 
 use r2r_web::machine::ControlMode;
 use r2r_web::model::InputValues;
@@ -171,18 +174,31 @@ fn errors(a: &[Vec<f64>], reference: &[Vec<f64>], spans: usize) -> (f64, f64) {
 }
 
 /// 1 ms against 20 ms communication steps for every method.
-fn step_independence(presets: &[&str], grids: &[Option<i64>]) {
+fn step_independence(presets: &[&str], grids: &[Option<i64>], rtols: &[f64]) {
     println!(
-        "{:<9} {:>4} {:<16} {:>10} {:>9} {:>9} {:>9} {:>9} {:>10} {:>10}",
-        "preset", "n", "method", "worst/rtol", "T", "w_50", "v", "R", "rhs 1 ms", "rhs 20 ms"
+        "{:<9} {:>4} {:<16} {:>6} {:>10} {:>9} {:>9} {:>9} {:>9} {:>10} {:>10}",
+        "preset",
+        "n",
+        "method",
+        "rtol",
+        "worst/rtol",
+        "T",
+        "w_50",
+        "v",
+        "R",
+        "rhs 1 ms",
+        "rhs 20 ms"
     );
     for preset in presets {
         for &n in grids {
             let spans = Machine::preset(preset).map_or(0, |m| m.spans.len());
             let grid = n.or(Machine::preset(preset).map(|m| m.parameters.n));
-            for method in Method::ALL {
-                let fine = run(preset, n, method, RTOL, STEP, Some(COARSE_STEP));
-                let coarse = run(preset, n, method, RTOL, COARSE_STEP, Some(COARSE_STEP));
+            for (method, &rtol) in Method::ALL
+                .into_iter()
+                .flat_map(|m| rtols.iter().map(move |r| (m, r)))
+            {
+                let fine = run(preset, n, method, rtol, STEP, Some(COARSE_STEP));
+                let coarse = run(preset, n, method, rtol, COARSE_STEP, Some(COARSE_STEP));
                 let (fine, coarse) = match (fine, coarse) {
                     (Ok(f), Ok(c)) => (f, c),
                     (Err(e), _) | (_, Err(e)) => {
@@ -194,7 +210,7 @@ fn step_independence(presets: &[&str], grids: &[Option<i64>]) {
                 // Relative to rtol, per kind: T, w_50, v (spans each), R (rolls).
                 let kind = |range: std::ops::Range<usize>| {
                     range
-                        .map(|j| difference(&coarse.samples, &fine.samples, j) / RTOL)
+                        .map(|j| difference(&coarse.samples, &fine.samples, j) / rtol)
                         .fold(0.0, f64::max)
                 };
                 let (t, w, v, r) = (
@@ -204,10 +220,11 @@ fn step_independence(presets: &[&str], grids: &[Option<i64>]) {
                     kind(3 * spans..signals),
                 );
                 println!(
-                    "{:<9} {:>4} {:<16} {:>10.2} {:>9.2} {:>9.2} {:>9.2} {:>9.2} {:>10} {:>10}",
+                    "{:<9} {:>4} {:<16} {:>6.0e} {:>10.2} {:>9.2} {:>9.2} {:>9.2} {:>9.2} {:>10} {:>10}",
                     preset,
                     grid.unwrap_or(0),
                     format!("{method:?}"),
+                    rtol,
                     t.max(w).max(v).max(r),
                     t,
                     w,
@@ -221,7 +238,7 @@ fn step_independence(presets: &[&str], grids: &[Option<i64>]) {
     }
 }
 
-fn accuracy(presets: &[&str], grids: &[i64]) {
+fn accuracy(presets: &[&str], grids: &[i64], rtols: &[f64]) {
     println!(
         "{:<9} {:>4} {:<16} {:>6} {:>9} {:>9} {:>8} {:>8} {:>9} {:>9}",
         "preset",
@@ -254,7 +271,7 @@ fn accuracy(presets: &[&str], grids: &[i64]) {
                 }
             };
             for method in Method::ALL {
-                for rtol in [1e-4, 1e-6, 1e-8] {
+                for &rtol in rtols {
                     match run(preset, Some(n), method, rtol, STEP, sample) {
                         Ok(r) => {
                             let (e_t, e_w) = errors(&r.samples, &reference, spans);
@@ -292,6 +309,11 @@ fn main() {
     };
     let accuracy_mode = args.iter().any(|a| a == "accuracy");
     let steps_mode = args.iter().any(|a| a == "steps");
+    let rtols: Option<Vec<f64>> = args
+        .iter()
+        .find_map(|a| a.strip_prefix("rtol="))
+        .map(|list| list.split(',').filter_map(|r| r.parse().ok()).collect());
+    args.retain(|a| !a.starts_with("rtol="));
     args.retain(|a| !["dp54", "vern65", "accuracy", "steps"].contains(&a.as_str()));
     let presets: Vec<&str> = ["one_span", "two_span", "uflex"]
         .into_iter()
@@ -308,14 +330,18 @@ fn main() {
         } else {
             grids.into_iter().map(Some).collect()
         };
-        step_independence(&presets, &grids);
+        step_independence(&presets, &grids, rtols.as_deref().unwrap_or(&[RTOL]));
         return;
     }
     if grids.is_empty() {
         grids = vec![50, 200];
     }
     if accuracy_mode {
-        accuracy(&presets, &grids);
+        accuracy(
+            &presets,
+            &grids,
+            rtols.as_deref().unwrap_or(&[1e-4, 1e-6, 1e-8]),
+        );
         return;
     }
     println!("method: {method:?}");
