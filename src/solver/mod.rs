@@ -15,7 +15,7 @@
 //! "Solving ODEs I", II.4-II.6) and their tests check the orders against
 //! theory.
 //!
-//! Two pairs are provided (docs/PERFORMANCE.md has the measurements):
+//! Three pairs are provided (docs/PERFORMANCE.md has the measurements):
 //! - [`Method::Rk43`], classical RK4 with a 3rd-order FSAL error estimate:
 //!   the default. The coupled model's fast modes (grid string modes, the
 //!   lightly damped axial roll/tension modes) sit on or near the imaginary
@@ -28,6 +28,13 @@
 //!   2x rtol at the same cost.
 //! - [`Method::DormandPrince54`], the 5(4) pair, for smooth problems at very
 //!   tight tolerances where accuracy, not stability, limits the step.
+//! - [`Method::Verner65`], Verner's efficient 6(5) pair: 8 evaluations a
+//!   step, stable on the imaginary axis to 2.58 (and slightly damping), so
+//!   on coarse string grids the accuracy of the physical modes sets its
+//!   step, and its errors at a given tolerance are 5-75x smaller than
+//!   RK4(3)'s. On fine grids (uflex at n = 200) the grid's top string mode
+//!   holds it at `h*omega_max = 2.58` with 8 evaluations, where RK4 has 2.83
+//!   with 4: there it needs 1.8x RK4(3)'s evaluations.
 //!
 //! The FMUs take the method from the `integrator` parameter
 //! ([`Method::from_index`]). No stiff method is offered: on the benchmark

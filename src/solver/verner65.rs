@@ -9,15 +9,17 @@
 //! polynomial (degree 8) keeps `|R(iy)| <= 1` up to `y = 2.58` on the
 //! imaginary axis and damps slightly inside (`|R(2i)| = 0.9993`), where
 //! Dormand-Prince's ends at 0.998 and amplifies beyond it, and Tsitouras'
-//! 5(4) at 0.48 (docs/PERFORMANCE.md, "Explicit pairs measured"). So
-//! neither the string grid's top mode nor the idlers' lightly damped axial
-//! modes hold it at moderate n, and its 6th order lets the step grow where
-//! the accuracy of physical string modes sets it.
+//! 5(4) at 0.48 (docs/PERFORMANCE.md, "Explicit pairs measured"). So on
+//! coarse string grids neither the grid's top mode nor the idlers' lightly
+//! damped axial modes hold it at short communication steps, and its 6th
+//! order lets the step grow where the accuracy of physical string modes
+//! sets it. On fine grids the top mode does (8 evaluations for 2.58, where
+//! RK4 takes 4 for 2.83), which is why it is not the default.
 //!
 //! Dense output: the cubic Hermite interpolant of the step's ends, as
-//! RK4(3)'s (Verner's own interpolants need one to three stages more; the
-//! extension is used only to locate events inside a step, which the
-//! simulation then retakes exactly).
+//! RK4(3)'s: Verner's own interpolants need further stages, which
+//! [`Scheme::dense`] cannot evaluate; the extension only locates events
+//! inside a step, which the simulation then retakes exactly.
 
 use super::{Interval, Scheme, System, Tolerances};
 
