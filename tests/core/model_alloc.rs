@@ -1,10 +1,11 @@
 //! The right-hand side allocates nothing (issue 2 item 3): a counting global
 //! allocator watches this thread across many evaluations of every preset,
-//! in every mode that takes a different path through the model.
+//! in every mode that takes a different path through the model; nor does
+//! a step of any integration method.
 
 use r2r_web::machine::ControlMode;
 use r2r_web::model::{InputRamp, InputValues, Model};
-use r2r_web::solver::System;
+use r2r_web::solver::{Integrator, Method, Norm, Stepper, System, Tolerances};
 use r2r_web::Machine;
 use std::alloc::{GlobalAlloc, Layout, System as Heap};
 use std::cell::Cell;
@@ -119,5 +120,51 @@ fn rhs_jvp_does_not_allocate_after_the_first_call() {
                 "{name} coupled={coupled} mode={mode:?}: rhs_jvp or state_jacobian_entries allocated"
             );
         }
+    }
+}
+
+/// Steps of every method (stages, error norm, controller, rejections)
+/// reuse the buffers made with the stepper: the uflex ramp of the
+/// benchmark, 200 steps after a first one.
+#[test]
+fn integrator_steps_do_not_allocate() {
+    for method in Method::ALL {
+        let mut m = Machine::preset("uflex").expect("preset");
+        m.parameters.control_mode = ControlMode::SpeedRegulation;
+        m.spans[0].b0 = 0.1;
+        let (nr, ns) = (m.rolls.len(), m.spans.len());
+        let mut model = Model::new(m).expect("valid");
+        let mut rate = InputValues::zeros(nr, ns);
+        rate.v_ref = 0.5;
+        model
+            .set_inputs(InputRamp {
+                t0: 0.0,
+                value: InputValues::zeros(nr, ns),
+                rate,
+            })
+            .expect("inputs of this machine");
+        let mut y = vec![0.0; model.state_len()];
+        model.initial_state(&mut y);
+        let tol = Tolerances {
+            rtol: 1e-6,
+            atol: model.abs_tolerances(1e-6),
+            norm: Norm::Max,
+        };
+        let mut stepper = Stepper::new(method, tol);
+        stepper.set_stop_time(1.0);
+        let mut t = 0.0;
+        stepper.step(&mut model, &mut t, &mut y).expect("step");
+        ALLOCATIONS.store(0, Ordering::Relaxed);
+        WATCHED.with(|w| w.set(true));
+        for _ in 0..200 {
+            stepper.step(&mut model, &mut t, &mut y).expect("step");
+        }
+        WATCHED.with(|w| w.set(false));
+        assert!(stepper.stats().accepted >= 201, "{method:?}");
+        assert_eq!(
+            ALLOCATIONS.load(Ordering::Relaxed),
+            0,
+            "{method:?}: a step allocated"
+        );
     }
 }
