@@ -325,29 +325,6 @@ pub(crate) fn error_norm_of_difference(
     weighted_norm::<true>(tol, a, b, p, q, c)
 }
 
-/// The cubic Hermite interpolant at fraction `theta` of a step of size `h`
-/// from `(y0, f0)` to `(y1, f1)`: 3rd order, from the ends alone.
-pub(crate) fn hermite(
-    theta: f64,
-    h: f64,
-    y0: &[f64],
-    y1: &[f64],
-    f0: &[f64],
-    f1: &[f64],
-    out: &mut [f64],
-) {
-    // y0 + theta*dy + theta*(theta-1)*((1-2 theta)*dy + (theta-1)*h f0 + theta*h f1).
-    let n = out.len();
-    let (y0, y1, f0, f1) = (&y0[..n], &y1[..n], &f0[..n], &f1[..n]);
-    let a = theta * (theta - 1.0);
-    for i in 0..n {
-        let dy = y1[i] - y0[i];
-        out[i] = y0[i]
-            + theta * dy
-            + a * ((1.0 - 2.0 * theta) * dy + (theta - 1.0) * h * f0[i] + theta * h * f1[i]);
-    }
-}
-
 /// Independent accumulators of the max norm: a float reduction in one
 /// accumulator is a chain of dependent operations (about 4 cycles each, 1 600
 /// a step for 406 states) that the compiler may not reorder; four chains

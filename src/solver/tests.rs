@@ -190,16 +190,34 @@ fn verner_orders_on_a_nonlinear_problem() {
     assert!(p > 5.7, "order of the propagated solution {p}");
     assert!((q - 5.0).abs() < 0.6, "order of the embedded solution {q}");
     assert!(est2 > 10.0 * e2, "the estimate is of the lower order");
+
+    // The continuous extension at 0.3 of a step: error ~ h^5 or smaller
+    // (measured slope 6.75: here the order-5 residuals are small beside the
+    // higher terms).
+    let dense = |h: f64| {
+        let mut s = ExplicitRk::<Verner65>::new(tol(1.0, 1e3));
+        s.set_next_step(h);
+        s.set_stop_time(h);
+        let (mut t, mut y) = (0.0, vec![0.7, 0.4]);
+        s.step(&mut Pendulum, &mut t, &mut y).expect("step");
+        let mut out = [0.0; 2];
+        s.interpolate(0.3 * h, &mut out).expect("inside");
+        let r = reference(0.3 * h);
+        (out[0] - r[0]).abs().max((out[1] - r[1]).abs())
+    };
+    let d = (dense(0.2) / dense(0.1)).log2() - 1.0;
+    assert!(d > 3.7, "order of the continuous extension {d}");
 }
 
 /// The continuous extensions' order: the error at mid-step of one step
-/// of size h ~ h^(q+1) (cubic Hermite: q = 3; Dormand-Prince's: 4).
+/// of size h ~ h^(q+1) (cubic Hermite: q = 3; Dormand-Prince's and
+/// Verner's: 4).
 #[test]
 fn dense_output_orders() {
     for (method, q) in [
         (Method::Rk43, 3.0),
         (Method::DormandPrince54, 4.0),
-        (Method::Verner65, 3.0),
+        (Method::Verner65, 4.0),
     ] {
         let mid = |h: f64| {
             let mut s = Stepper::new(method, tol(1e6, 1e6));
@@ -212,7 +230,13 @@ fn dense_output_orders() {
             error_at(&out, 0.5 * h)
         };
         let order = (mid(0.2) / mid(0.1)).log2() - 1.0;
-        assert!((order - q).abs() < 0.3, "{method:?}: dense order {order}");
+        // Verner's extension meets the linear order-5 conditions too
+        // (measured 5.0 here); the nonlinear test below checks its 4.
+        let linear_bonus = if method == Method::Verner65 { 1.0 } else { 0.0 };
+        assert!(
+            order > q - 0.3 && order < q + linear_bonus + 0.3,
+            "{method:?}: dense order {order}"
+        );
     }
 }
 
@@ -278,8 +302,7 @@ fn dense_output_accuracy() {
     for (method, limit) in [
         (Method::Rk43, 1e-6),
         (Method::DormandPrince54, 1e-7),
-        // Its cubic Hermite extension, behind 6th-order steps (measured 1.5e-6).
-        (Method::Verner65, 3e-6),
+        (Method::Verner65, 1e-8), // measured 1.4e-9
     ] {
         let mut s = Stepper::new(method, tol(1e-9, 1e-9));
         s.set_stop_time(5.0);

@@ -16,10 +16,14 @@
 //! sets it. On fine grids the top mode does (8 evaluations for 2.58, where
 //! RK4 takes 4 for 2.83), which is why it is not the default.
 //!
-//! Dense output: the cubic Hermite interpolant of the step's ends, as
-//! RK4(3)'s: Verner's own interpolants need further stages, which
-//! [`Scheme::dense`] cannot evaluate; the extension only locates events
-//! inside a step, which the simulation then retakes exactly.
+//! Dense output: a 4th-order continuous extension from the step's own
+//! stages, derived here (examples/verner65_dense_output.py, which prints the
+//! constants `W*` below): `y(t0 + theta*h) = y0 + h*sum b_i(theta) k_i` with
+//! quintic `b_i(theta)` that meet the eight order-4 conditions for every
+//! theta and `b_i(1) = b_i`, and come closest to the order-5 ones. Verner's
+//! own interpolants need further stages, which [`Scheme::dense`] cannot
+//! evaluate; the extension only locates events inside a step, which the
+//! simulation then retakes exactly.
 
 use super::{Interval, Scheme, System, Tolerances};
 
@@ -69,6 +73,57 @@ const E6: f64 = -2.109_711_061_065_291_4;
 const E7: f64 = 103.458_542_899_963_97;
 const E8: f64 = -101.399_804_619_149_12;
 const E9: f64 = 1.0 / 30.0;
+// Continuous extension: b_i(theta) = sum_p W_i[p-1] theta^p (stages 2 and
+// 3 do not take part; stage 9 is the derivative at the new point).
+const W1: [f64; 5] = [
+    0.9853151985235385,
+    -5.494265024785012,
+    11.059172302500334,
+    -9.390177621698097,
+    2.874344724142807,
+];
+const W4: [f64; 5] = [
+    0.033094223846450666,
+    6.703341394692535,
+    -18.05132818260101,
+    17.118473321582698,
+    -5.5453183019573205,
+];
+const W5: [f64; 5] = [
+    -0.048447649407365456,
+    -1.6669548679609396,
+    9.97717208536961,
+    -12.606555699294027,
+    4.7657232502600735,
+];
+const W6: [f64; 5] = [
+    3.5926285033393435,
+    3.4244800318508677,
+    -22.73944281962792,
+    39.26928355496977,
+    -19.141552800862755,
+];
+const W7: [f64; 5] = [
+    -176.17962808652246,
+    -1.321063926419002,
+    8.760049697714678,
+    -15.0742732708226,
+    7.331796561750707,
+];
+const W8: [f64; 5] = [
+    172.67380116787385,
+    -1.3479856958552245,
+    8.938566360625046,
+    -15.381601724832716,
+    7.481353293604116,
+];
+const W9: [f64; 5] = [
+    -0.056763357653419444,
+    -0.29755191152323196,
+    2.055810556019262,
+    -3.9351485599050204,
+    2.23365327306241,
+];
 
 /// Stage buffers of Verner 6(5).
 #[derive(Debug, Clone)]
@@ -178,6 +233,28 @@ impl Scheme for Verner65 {
     }
 
     fn dense(&self, theta: f64, h: f64, y_start: &[f64], f_end: &[f64], out: &mut [f64]) {
-        super::hermite(theta, h, y_start, &self.y_new, &self.k[7], f_end, out);
+        // h*b_i(theta) by Horner.
+        let weight = |w: &[f64; 5]| {
+            h * theta * (w[0] + theta * (w[1] + theta * (w[2] + theta * (w[3] + theta * w[4]))))
+        };
+        let (w1, w4, w5, w6) = (weight(&W1), weight(&W4), weight(&W5), weight(&W6));
+        let (w7, w8, w9) = (weight(&W7), weight(&W8), weight(&W9));
+        let n = out.len();
+        // After the first-same-as-last swap the last buffer holds k1, and
+        // the end derivative is k9.
+        let [_, _, k4, k5, k6, k7, k8, k1] = &self.k;
+        let (y0, k9) = (&y_start[..n], &f_end[..n]);
+        let (k1, k4, k5, k6) = (&k1[..n], &k4[..n], &k5[..n], &k6[..n]);
+        let (k7, k8) = (&k7[..n], &k8[..n]);
+        for i in 0..n {
+            out[i] = y0[i]
+                + (w1 * k1[i]
+                    + w4 * k4[i]
+                    + w5 * k5[i]
+                    + w6 * k6[i]
+                    + w7 * k7[i]
+                    + w8 * k8[i]
+                    + w9 * k9[i]);
+        }
     }
 }
