@@ -112,6 +112,23 @@ fn held_displacements_converge_with_the_tolerance() {
     assert!(d_dp < 1e-9, "RK4(3) vs Dormand-Prince at 1e-12: {d_dp:e}");
 }
 
+/// Verner 6(5) locates the onset with its own continuous extension.
+#[test]
+fn verner_onset_and_held_state_agree_with_dormand_prince() {
+    let (held_dp, snap_dp) = held(Method::DormandPrince54, 1e-12);
+    let reference = onset(&snap_dp);
+    // Measured: onset 2.8e-12 s and 0 s off (the onset is located to
+    // 1e-12 s), held state 2.2e-9 and 1.1e-10 (RK4(3) at 1e-8: 1.1e-9 s).
+    for (rtol, held_bound) in [(1e-8, 1e-8), (1e-10, 1e-9)] {
+        let (held_v, snap) = held(Method::Verner65, rtol);
+        let off = (onset(&snap) - reference).abs();
+        let d = rel_diff(&held_v, &held_dp);
+        eprintln!("Verner at {rtol:e}: onset {off:.2e} s off, held state {d:.2e}");
+        assert!(off < 3e-11, "rtol {rtol:e}: onset {off:e} s off");
+        assert!(d < held_bound, "rtol {rtol:e}: held state {d:e} off");
+    }
+}
+
 #[test]
 fn onset_time_agrees_with_dormand_prince() {
     let reference = onset(&held(Method::DormandPrince54, 1e-12).1);
