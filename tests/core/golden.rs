@@ -116,7 +116,8 @@ fn column_tolerance(name: &str) -> f64 {
 
 /// Runs scenario `stem` and returns the worst error of each column, relative
 /// to its tolerance (pass: every value <= 1).
-fn run(stem: &str) -> Vec<(String, f64, f64)> {
+/// `extra`: parameters set after the scenario's own (the integrator).
+fn run(stem: &str, extra: &[(&str, &str)]) -> Vec<(String, f64, f64)> {
     let sc = read_scenario(&format!("{stem}.json"));
     let preset = sc
         .field("fmu")
@@ -125,7 +126,8 @@ fn run(stem: &str) -> Vec<(String, f64, f64)> {
         .to_string();
     let mut m = Machine::preset(&preset).expect("preset");
     let table = VariableTable::new(&m);
-    for (k, v) in &sc.parameters {
+    let extra = extra.iter().map(|&(k, v)| (k, v));
+    for (k, v) in sc.parameters.iter().map(|(k, v)| (&**k, &**v)).chain(extra) {
         table
             .set_parameter_text(&mut m, k, v)
             .unwrap_or_else(|e| panic!("{e}"));
@@ -205,9 +207,15 @@ fn run(stem: &str) -> Vec<(String, f64, f64)> {
 }
 
 fn check(stem: &str) {
-    let result = run(stem);
+    check_with(stem, &[]);
+}
+
+fn check_with(stem: &str, extra: &[(&str, &str)]) {
+    let result = run(stem, extra);
     for (name, w, s) in &result {
-        eprintln!("{stem} {name}: worst error {w:.3e} of tolerance (max |signal| {s:.4e})");
+        eprintln!(
+            "{stem} {extra:?} {name}: worst error {w:.3e} of tolerance (max |signal| {s:.4e})"
+        );
     }
     let failed: Vec<_> = result.iter().filter(|(_, w, _)| *w > 1.0).collect();
     assert!(
@@ -229,4 +237,12 @@ fn g2_uflex_torques() {
 #[test]
 fn g3_prescribed_wm() {
     check("g3_prescribed_wm");
+}
+
+/// The same three with Verner 6(5) (`integrator = 2`).
+#[test]
+fn golden_runs_with_verner() {
+    for stem in ["g1_one_span_ramp", "g2_uflex_torques", "g3_prescribed_wm"] {
+        check_with(stem, &[("integrator", "2")]);
+    }
 }
