@@ -15,7 +15,7 @@
 //! "Solving ODEs I", II.4-II.6) and their tests check the orders against
 //! theory.
 //!
-//! Two pairs are provided (docs/PERFORMANCE.md has the measurements):
+//! Three pairs are provided (docs/PERFORMANCE.md has the measurements):
 //! - [`Method::Rk43`], classical RK4 with a 3rd-order FSAL error estimate:
 //!   the default. The coupled model's fast modes (grid string modes, the
 //!   lightly damped axial roll/tension modes) sit on or near the imaginary
@@ -28,6 +28,13 @@
 //!   2x rtol at the same cost.
 //! - [`Method::DormandPrince54`], the 5(4) pair, for smooth problems at very
 //!   tight tolerances where accuracy, not stability, limits the step.
+//! - [`Method::Verner65`], Verner's efficient 6(5) pair: 8 evaluations a
+//!   step, stable on the imaginary axis to 2.58 (and slightly damping), so
+//!   on coarse string grids the accuracy of the physical modes sets its
+//!   step, and its errors at a given tolerance are 5-75x smaller than
+//!   RK4(3)'s. On fine grids (uflex at n = 200) the grid's top string mode
+//!   holds it at `h*omega_max = 2.58` with 8 evaluations, where RK4 has 2.83
+//!   with 4: there it needs 1.8x RK4(3)'s evaluations.
 //!
 //! The FMUs take the method from the `integrator` parameter
 //! ([`Method::from_index`]). No stiff method is offered: on the benchmark
@@ -40,11 +47,13 @@
 
 mod dormand_prince;
 mod rk43;
+mod verner65;
 
 use crate::math;
 
 pub use dormand_prince::DormandPrince54;
 pub use rk43::Rk43;
+pub use verner65::Verner65;
 
 /// A first-order system `dy/dt = f(t, y)`. `rhs` must not allocate.
 #[allow(clippy::len_without_is_empty)] // a system of no states is not a use case
@@ -144,11 +153,13 @@ pub enum Method {
     Rk43,
     /// Dormand-Prince 5(4).
     DormandPrince54,
+    /// Verner's efficient 6(5) pair.
+    Verner65,
 }
 
 impl Method {
     /// Every method, in the order of its index (the `integrator` parameter).
-    pub const ALL: [Method; 2] = [Method::Rk43, Method::DormandPrince54];
+    pub const ALL: [Method; 3] = [Method::Rk43, Method::DormandPrince54, Method::Verner65];
 
     /// The method of the `integrator` parameter's value, if there is one.
     pub fn from_index(i: i64) -> Option<Method> {
@@ -162,6 +173,7 @@ impl Method {
         match self {
             Method::Rk43 => 0,
             Method::DormandPrince54 => 1,
+            Method::Verner65 => 2,
         }
     }
 }
@@ -644,6 +656,7 @@ macro_rules! dispatch {
         match $self {
             Stepper::Rk43($s) => $e,
             Stepper::DormandPrince54($s) => $e,
+            Stepper::Verner65($s) => $e,
         }
     };
 }
@@ -653,6 +666,7 @@ macro_rules! dispatch {
 pub enum Stepper {
     Rk43(ExplicitRk<Rk43>),
     DormandPrince54(ExplicitRk<DormandPrince54>),
+    Verner65(ExplicitRk<Verner65>),
 }
 
 impl Stepper {
@@ -660,6 +674,7 @@ impl Stepper {
         match method {
             Method::Rk43 => Stepper::Rk43(ExplicitRk::new(tol)),
             Method::DormandPrince54 => Stepper::DormandPrince54(ExplicitRk::new(tol)),
+            Method::Verner65 => Stepper::Verner65(ExplicitRk::new(tol)),
         }
     }
 
@@ -672,6 +687,7 @@ impl Stepper {
         match self {
             Stepper::Rk43(_) => Method::Rk43,
             Stepper::DormandPrince54(_) => Method::DormandPrince54,
+            Stepper::Verner65(_) => Method::Verner65,
         }
     }
 }
