@@ -181,14 +181,7 @@ impl Model {
         self.evaluate_dual(t, y, dir);
         let sc = &mut self.scratch;
         sc.dual_dy.resize(y.len(), Dual64::cst(0.0));
-        derivatives_of(
-            &self.machine,
-            &self.grids,
-            &self.layout,
-            &sc.dual,
-            &sc.dual_y,
-            &mut sc.dual_dy,
-        );
+        derivatives_of(&self.layout, &sc.dual, &sc.dual_y, &mut sc.dual_dy);
         for ((d, j), x) in dy.iter_mut().zip(jvp.iter_mut()).zip(&sc.dual_dy) {
             *d = x.re;
             *j = x.eps;
@@ -238,14 +231,7 @@ impl Model {
         self.evaluate_dual(t, y, dir);
         let sc = &mut self.scratch;
         sc.dual_dy.resize(y.len(), Dual64::cst(0.0));
-        derivatives_of(
-            &self.machine,
-            &self.grids,
-            &self.layout,
-            &sc.dual,
-            &sc.dual_y,
-            &mut sc.dual_dy,
-        );
+        derivatives_of(&self.layout, &sc.dual, &sc.dual_y, &mut sc.dual_dy);
         for (j, x) in jvp.iter_mut().zip(&sc.dual_dy) {
             *j = x.eps;
         }

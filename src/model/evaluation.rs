@@ -42,6 +42,7 @@ pub(super) fn evaluate<T: Scalar>(
     let p = &machine.parameters;
     let web = &machine.web;
     let (h, rho_w, ea, m) = (web.h, web.rho, web.ea(), web.mass_per_length());
+    let d_over_m = web.d / m;
     let dt = t - inputs.t0;
     // The rate of v_ref is its input derivative plus the input v_ref_rate
     // (itself `value + rate*dt`): Model Exchange gives the rate that way.
@@ -268,18 +269,21 @@ pub(super) fn evaluate<T: Scalar>(
             wn_rate,
             z0_rate,
         };
+        // For every span here, before any span's nodes (`derivatives_of`):
+        // the spans' divisions then overlap.
+        st.stencil = string::StringCoefficients {
+            v: st.speed,
+            dv: st.dspeed,
+            c2: st.tension / m,
+            damping: d_over_m,
+            grid: grids[i],
+        }
+        .stencil();
     }
 }
 
 /// The right-hand side `dy` from an evaluated `sc` at state `y`.
-pub(super) fn derivatives_of<T: Scalar>(
-    machine: &Machine,
-    grids: &[string::Grid],
-    lay: &StateLayout,
-    sc: &Buffers<T>,
-    y: &[T],
-    dy: &mut [T],
-) {
+pub(super) fn derivatives_of<T: Scalar>(lay: &StateLayout, sc: &Buffers<T>, y: &[T], dy: &mut [T]) {
     for (k, st) in sc.rolls.iter().enumerate() {
         dy[lay.theta(k)] = st.omega;
         dy[lay.omega(k)] = st.domega;
@@ -287,16 +291,12 @@ pub(super) fn derivatives_of<T: Scalar>(
     for (i, st) in sc.spans.iter().enumerate() {
         dy[lay.tension(i)] = st.dtension;
     }
-    let m = machine.web.mass_per_length();
-    let d_over_m = machine.web.d / m;
     // Interior nodes of a span: w_1..w_{n-1}, then wdot_1..wdot_{n-1}.
     let nodes = lay.n - 1;
-    for (i, (&grid, st)) in grids.iter().zip(&sc.spans).enumerate() {
+    for (i, st) in sc.spans.iter().enumerate() {
         let b = lay.strings[i];
-        let ends = &st.ends;
-        let tension = st.tension;
         let (dw, dwdot) = dy[b.w..b.wdot + nodes].split_at_mut(b.wdot - b.w);
-        if tension.re() <= 0.0 {
+        if st.tension.re() <= 0.0 {
             // Slack web is no string: its transverse states are held.
             dw.fill(T::cst(0.0));
             dwdot.fill(T::cst(0.0));
@@ -308,26 +308,19 @@ pub(super) fn derivatives_of<T: Scalar>(
             }
             continue;
         }
-        let coef = string::StringCoefficients {
-            v: st.speed,
-            dv: st.dspeed,
-            c2: tension / m,
-            damping: d_over_m,
-            grid,
-        };
         string::accelerations(
-            &coef,
+            &st.stencil,
             &y[b.w..b.w + nodes],
             &y[b.wdot..b.wdot + nodes],
-            ends,
+            &st.ends,
             dw,
             dwdot,
         );
         if let Some(e) = b.w_end {
-            dy[e] = ends.wn_rate;
+            dy[e] = st.ends.wn_rate;
         }
         if let Some(e) = b.w_start {
-            dy[e] = ends.z0_rate;
+            dy[e] = st.ends.z0_rate;
         }
     }
 }

@@ -235,6 +235,8 @@ struct SpanState<T> {
     speed: T,
     dspeed: T,
     ends: EndNodes<T>,
+    /// The string's stencil factors.
+    stencil: string::Stencil<T>,
 }
 
 /// Everything one evaluation derives from (t, y), before the string grids:
@@ -278,6 +280,12 @@ impl<T: Scalar> Buffers<T> {
                         wn: zero,
                         wn_rate: zero,
                         z0_rate: zero,
+                    },
+                    stencil: string::Stencil {
+                        slope: zero,
+                        mixed: zero,
+                        curvature: zero,
+                        damping: 0.0,
                     },
                 };
                 spans
@@ -767,13 +775,6 @@ impl System for Model {
 
     fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) {
         self.evaluate(t, y);
-        derivatives_of(
-            &self.machine,
-            &self.grids,
-            &self.layout,
-            &self.scratch.real,
-            y,
-            dy,
-        );
+        derivatives_of(&self.layout, &self.scratch.real, y, dy);
     }
 }

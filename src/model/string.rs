@@ -23,6 +23,33 @@ pub struct StringCoefficients<T = f64> {
     pub grid: Grid,
 }
 
+/// The factors of one span's stencil at one instant:
+/// `wdd_j = slope*(w_{j+1} - w_{j-1}) + mixed*(wdot_{j+1} - wdot_{j-1})
+///          + curvature*(w_{j+1} - 2 w_j + w_{j-1}) - damping*wdot_j`
+/// (the equation of [`accelerations`] with its constant factors gathered).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Stencil<T = f64> {
+    pub slope: T,
+    pub mixed: T,
+    pub curvature: T,
+    pub damping: f64,
+}
+
+impl<T: Scalar> StringCoefficients<T> {
+    /// The stencil's factors. The evaluation forms them for every span
+    /// before any span's nodes, so that the spans' divisions overlap instead
+    /// of each waiting in front of its own span's loop.
+    pub fn stencil(&self) -> Stencil<T> {
+        let inv2dx = self.grid.inv2dx;
+        Stencil {
+            slope: -(self.dv + self.v * self.damping) * inv2dx,
+            mixed: self.v * -2.0 * inv2dx,
+            curvature: -(self.v * self.v - self.c2) / self.grid.dx2,
+            damping: self.damping,
+        }
+    }
+}
+
 /// The grid of one span: the interval `dx = L/n` and the factors of the
 /// stencil that depend on it alone, formed once per model rather than in
 /// every evaluation (the same operations, so the same bits).
@@ -126,12 +153,13 @@ pub fn upstream_control_rate<T: Scalar>(
 /// `wdd_j = -2v*(wdot_{j+1} - wdot_{j-1})/(2dx) - (v^2 - c^2)*(w_{j+1} - 2w_j + w_{j-1})/dx^2
 ///          - dv/dt*wx_j - (d/m)*(wdot_j + v*wx_j)`, `wx_j = (w_{j+1} - w_{j-1})/(2dx)`.
 ///
-/// `w`, `wdot` are the interior states (length n-1), `ends` the end nodes;
+/// `stencil` holds the factors ([`StringCoefficients::stencil`]), `w`,
+/// `wdot` are the interior states (length n-1), `ends` the end nodes;
 /// `wdd` receives the accelerations and `dw` the displacements' rates, which
 /// are the velocities `wdot` themselves: written in the same pass, so that
 /// each velocity is read once. Allocation-free.
 pub fn accelerations<T: Scalar>(
-    k: &StringCoefficients<T>,
+    stencil: &Stencil<T>,
     w: &[T],
     wdot: &[T],
     ends: &EndNodes<T>,
@@ -139,14 +167,12 @@ pub fn accelerations<T: Scalar>(
     wdd: &mut [T],
 ) {
     let m = w.len();
-    // The equation of the doc comment with its constant factors gathered
-    // once per span: wdd = slope*(w_{j+1} - w_{j-1}) + mixed*(wdot_{j+1} - wdot_{j-1})
-    //                      + curvature*(w_{j+1} - 2 w_j + w_{j-1}) - damping*wdot_j.
-    let inv2dx = k.grid.inv2dx;
-    let slope = -(k.dv + k.v * k.damping) * inv2dx;
-    let mixed = k.v * -2.0 * inv2dx;
-    let curvature = -(k.v * k.v - k.c2) / k.grid.dx2;
-    let damping = k.damping;
+    let Stencil {
+        slope,
+        mixed,
+        curvature,
+        damping,
+    } = *stencil;
     let node = |wl: T, wc: T, wr: T, dl: T, dc: T, dr: T| -> T {
         slope * (wr - wl) + mixed * (dr - dl) + curvature * (wr - wc * 2.0 + wl) - dc * damping
     };
