@@ -549,7 +549,8 @@ impl Simulation {
     }
 
     /// Returns to a snapshot of this machine (same state layout; tunable
-    /// parameters may differ, and are the snapshot's afterwards).
+    /// parameters and the method may differ, and are the snapshot's
+    /// afterwards, so that the run goes on as it went from the snapshot).
     pub fn restore(&mut self, s: &Snapshot) -> Result<(), SnapshotError> {
         let model = Model::new(s.machine.clone()).map_err(SnapshotError::Machine)?;
         if model.layout() != self.model.layout() || s.y.len() != self.y.len() {
@@ -566,9 +567,21 @@ impl Simulation {
         {
             return Err(SnapshotError::OtherLayout);
         }
-        self.solver
+        // Each method has its own stage buffers: a snapshot of another
+        // method (the `integrator` parameter is in its machine) gets its own.
+        let mut solver = if s.method == self.solver.method() {
+            None
+        } else {
+            Some(Stepper::new(s.method, s.solver.tolerances.clone()))
+        };
+        solver
+            .as_mut()
+            .unwrap_or(&mut self.solver)
             .restore(&s.solver)
             .map_err(SnapshotError::Solver)?;
+        if let Some(solver) = solver {
+            self.solver = solver;
+        }
         self.model = model;
         // The sizes were checked above.
         self.model

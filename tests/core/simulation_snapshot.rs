@@ -57,6 +57,32 @@ fn restore_replays_bit_for_bit() {
     }
 }
 
+/// A snapshot carries its method (the `integrator` parameter is in its
+/// machine): restored into a simulation of another method, the run goes on
+/// with the snapshot's method, as it went from the snapshot.
+#[test]
+fn restore_into_another_method_takes_the_snapshots_method() {
+    for (from, into) in [
+        (Method::Verner65, Method::Rk43),
+        (Method::Rk43, Method::DormandPrince54),
+    ] {
+        let mut sim = ramp_machine(from);
+        advance(&mut sim, 20, 0.01);
+        let snap = sim.snapshot();
+        let first = advance(&mut sim, 10, 0.01);
+        let mut other = ramp_machine(into);
+        advance(&mut other, 3, 0.01);
+        other.restore(&snap).expect("same machine");
+        assert_eq!(other.method(), from);
+        assert_eq!(other.model().machine().parameters.integrator, from.index());
+        assert_eq!(
+            first,
+            advance(&mut other, 10, 0.01),
+            "{from:?} into {into:?}"
+        );
+    }
+}
+
 #[test]
 fn byte_format_round_trips_and_refuses_damage() {
     for method in Method::ALL {
