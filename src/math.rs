@@ -16,7 +16,7 @@
 //! `powi` is multiplications in a fixed order (LLVM expands a constant
 //! exponent, and compiler-rt's `__powidf2`, which Rust's runtime carries on
 //! every target, squares in the same sequence), so neither depends on a C
-//! library. The test [`tests::f64_path_calls_no_platform_math`] keeps every
+//! library. The test `tests::f64_path_calls_no_platform_math` keeps every
 //! file of the f64 path (model, controllers, solver, simulation, exchange,
 //! component) off the `std` functions. `analysis/` and the command line,
 //! which no FMU runs, use `std`.

@@ -161,7 +161,7 @@ impl Simulation {
     /// Validates the machine and sets up the initial state (MODEL.md §7) at
     /// `start_time`, integrating with relative tolerance `rtol` and the
     /// machine's `integrator` parameter. The inputs start at their start
-    /// values ([`start_inputs`]: the holding torques, no disturbance,
+    /// values ([`start_inputs`](crate::model::start_inputs): the holding torques, no disturbance,
     /// `v_ref = v0`), as in the FMU.
     pub fn new(machine: Machine, start_time: f64, rtol: f64) -> Result<Simulation, SetupError> {
         // The row's range admits only the indices of methods; validation
