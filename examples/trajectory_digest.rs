@@ -30,6 +30,7 @@ fn main() -> Result<(), String> {
         ("uflex", 200, Method::Rk43, 5000),
         ("two_span", 50, Method::Rk43, 5000),
         ("uflex", 50, Method::DormandPrince54, 1000),
+        ("uflex", 50, Method::Verner65, 1000),
     ];
     for (preset, n, method, steps) in runs {
         let mut machine = Machine::preset(preset).ok_or(format!("no preset {preset}"))?;

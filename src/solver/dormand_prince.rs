@@ -1,6 +1,7 @@
 //! The Dormand-Prince 5(4) pair (Dormand & Prince 1980) with Hairer's
 //! 4th-order continuous extension.
 
+use super::stages::{difference, stage};
 use super::{Interval, Scheme, System, Tolerances};
 
 // Butcher tableau of DOPRI5 (Dormand & Prince 1980).
@@ -77,46 +78,43 @@ impl Scheme for DormandPrince54 {
         let (y, k1) = (&y[..n], &f0[..n]);
         let [k2, k3, k4, k5, k6, k7] = &mut self.k;
         let ys = &mut self.y_new[..n];
-        for i in 0..n {
-            ys[i] = y[i] + h * A21 * k1[i];
-        }
+        stage(ys, y, h, [(A21, k1)]);
         sys.rhs(t0 + C2 * h, ys, k2);
         let k2s = &k2[..n];
-        for i in 0..n {
-            ys[i] = y[i] + h * (A31 * k1[i] + A32 * k2s[i]);
-        }
+        stage(ys, y, h, [(A31, k1), (A32, k2s)]);
         sys.rhs(t0 + C3 * h, ys, k3);
         let k3 = &k3[..n];
-        for i in 0..n {
-            ys[i] = y[i] + h * (A41 * k1[i] + A42 * k2s[i] + A43 * k3[i]);
-        }
+        stage(ys, y, h, [(A41, k1), (A42, k2s), (A43, k3)]);
         sys.rhs(t0 + C4 * h, ys, k4);
         let k4 = &k4[..n];
-        for i in 0..n {
-            ys[i] = y[i] + h * (A51 * k1[i] + A52 * k2s[i] + A53 * k3[i] + A54 * k4[i]);
-        }
+        stage(ys, y, h, [(A51, k1), (A52, k2s), (A53, k3), (A54, k4)]);
         sys.rhs(t0 + C5 * h, ys, k5);
         let k5 = &k5[..n];
-        for i in 0..n {
-            ys[i] =
-                y[i] + h * (A61 * k1[i] + A62 * k2s[i] + A63 * k3[i] + A64 * k4[i] + A65 * k5[i]);
-        }
+        stage(
+            ys,
+            y,
+            h,
+            [(A61, k1), (A62, k2s), (A63, k3), (A64, k4), (A65, k5)],
+        );
         sys.rhs(t_new, ys, k6);
         let k6 = &k6[..n];
-        for i in 0..n {
-            ys[i] =
-                y[i] + h * (A71 * k1[i] + A73 * k3[i] + A74 * k4[i] + A75 * k5[i] + A76 * k6[i]);
-        }
+        stage(
+            ys,
+            y,
+            h,
+            [(A71, k1), (A73, k3), (A74, k4), (A75, k5), (A76, k6)],
+        );
         sys.rhs(t_new, ys, k7);
         let k7 = &k7[..n];
         // 5th-order minus embedded 4th-order solution, weighted by both ends.
         // k2 is not needed after the stages (nor by the dense output): it
         // takes the difference of the 5th- and embedded 4th-order solutions.
         let e = &mut k2[..n];
-        for i in 0..n {
-            e[i] =
-                h * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i]);
-        }
+        difference(
+            e,
+            h,
+            [(E1, k1), (E3, k3), (E4, k4), (E5, k5), (E6, k6), (E7, k7)],
+        );
         super::error_norm(tol, e, y, &self.y_new)
     }
 

@@ -47,6 +47,7 @@
 
 mod dormand_prince;
 mod rk43;
+mod stages;
 mod verner65;
 
 use crate::math;

@@ -25,6 +25,7 @@
 //! evaluate; the extension only locates events inside a step, which the
 //! simulation then retakes exactly.
 
+use super::stages::{difference, stage};
 use super::{Interval, Scheme, System, Tolerances};
 
 // Nodes (c1 = 0, c8 = c9 = 1).
@@ -160,67 +161,53 @@ impl Scheme for Verner65 {
         let [k2, k3, k4, k5, k6, k7, k8, k9] = &mut self.k;
         // The new solution's buffer holds the stages until the last.
         let ys = &mut self.y_new[..n];
-        for i in 0..n {
-            ys[i] = y[i] + h * A21 * k1[i];
-        }
+        stage(ys, y, h, [(A21, k1)]);
         sys.rhs(t0 + C2 * h, ys, k2);
         let k2s = &k2[..n];
-        for i in 0..n {
-            ys[i] = y[i] + h * (A31 * k1[i] + A32 * k2s[i]);
-        }
+        stage(ys, y, h, [(A31, k1), (A32, k2s)]);
         sys.rhs(t0 + C3 * h, ys, k3);
         let k3 = &k3[..n];
-        for i in 0..n {
-            ys[i] = y[i] + h * (A41 * k1[i] + A43 * k3[i]);
-        }
+        stage(ys, y, h, [(A41, k1), (A43, k3)]);
         sys.rhs(t0 + C4 * h, ys, k4);
         let k4 = &k4[..n];
-        for i in 0..n {
-            ys[i] = y[i] + h * (A51 * k1[i] + A53 * k3[i] + A54 * k4[i]);
-        }
+        stage(ys, y, h, [(A51, k1), (A53, k3), (A54, k4)]);
         sys.rhs(t0 + C5 * h, ys, k5);
         let k5 = &k5[..n];
-        for i in 0..n {
-            ys[i] = y[i] + h * (A61 * k1[i] + A63 * k3[i] + A64 * k4[i] + A65 * k5[i]);
-        }
+        stage(ys, y, h, [(A61, k1), (A63, k3), (A64, k4), (A65, k5)]);
         sys.rhs(t0 + C6 * h, ys, k6);
         let k6 = &k6[..n];
-        for i in 0..n {
-            ys[i] =
-                y[i] + h * (A71 * k1[i] + A73 * k3[i] + A74 * k4[i] + A75 * k5[i] + A76 * k6[i]);
-        }
+        let a7 = [(A71, k1), (A73, k3), (A74, k4), (A75, k5), (A76, k6)];
+        stage(ys, y, h, a7);
         sys.rhs(t0 + C7 * h, ys, k7);
         let k7 = &k7[..n];
-        for i in 0..n {
-            ys[i] = y[i]
-                + h * (A81 * k1[i]
-                    + A83 * k3[i]
-                    + A84 * k4[i]
-                    + A85 * k5[i]
-                    + A86 * k6[i]
-                    + A87 * k7[i]);
-        }
+        let a8 = [
+            (A81, k1),
+            (A83, k3),
+            (A84, k4),
+            (A85, k5),
+            (A86, k6),
+            (A87, k7),
+        ];
+        stage(ys, y, h, a8);
         sys.rhs(t_new, ys, k8);
         let k8 = &k8[..n];
-        for i in 0..n {
-            ys[i] = y[i]
-                + h * (B1 * k1[i] + B4 * k4[i] + B5 * k5[i] + B6 * k6[i] + B7 * k7[i] + B8 * k8[i]);
-        }
+        let b = [(B1, k1), (B4, k4), (B5, k5), (B6, k6), (B7, k7), (B8, k8)];
+        stage(ys, y, h, b);
         sys.rhs(t_new, ys, k9);
         let k9 = &k9[..n];
         // k2 is needed by stage 3 only (nor by the dense output): it takes
         // the difference of the 6th- and embedded 5th-order solutions.
         let e = &mut k2[..n];
-        for i in 0..n {
-            e[i] = h
-                * (E1 * k1[i]
-                    + E4 * k4[i]
-                    + E5 * k5[i]
-                    + E6 * k6[i]
-                    + E7 * k7[i]
-                    + E8 * k8[i]
-                    + E9 * k9[i]);
-        }
+        let d = [
+            (E1, k1),
+            (E4, k4),
+            (E5, k5),
+            (E6, k6),
+            (E7, k7),
+            (E8, k8),
+            (E9, k9),
+        ];
+        difference(e, h, d);
         super::error_norm(tol, e, y, &self.y_new)
     }
 

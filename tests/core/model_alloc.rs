@@ -50,19 +50,7 @@ fn rhs_does_not_allocate() {
                 s.g_c = gains;
                 s.b0 = 0.1;
             }
-            let mut model = Model::new(m.clone()).expect("valid");
-            let (nr, ns) = (m.rolls.len(), m.spans.len());
-            let mut rate = InputValues::zeros(nr, ns);
-            rate.v_ref = 0.5;
-            model
-                .set_inputs(InputRamp {
-                    t0: 0.0,
-                    value: InputValues::zeros(nr, ns),
-                    rate,
-                })
-                .expect("inputs of this machine");
-            let mut y = vec![0.0; model.state_len()];
-            model.initial_state(&mut y);
+            let (mut model, mut y) = ramping(m);
             let mut dy = vec![0.0; y.len()];
             ALLOCATIONS.store(0, Ordering::Relaxed);
             WATCHED.with(|w| w.set(true));
@@ -123,6 +111,25 @@ fn rhs_jvp_does_not_allocate_after_the_first_call() {
     }
 }
 
+/// The model of `m` with `v_ref` ramping at 0.5 m/s^2 from 0, and its
+/// initial state.
+fn ramping(m: Machine) -> (Model, Vec<f64>) {
+    let (nr, ns) = (m.rolls.len(), m.spans.len());
+    let mut model = Model::new(m).expect("valid");
+    let mut rate = InputValues::zeros(nr, ns);
+    rate.v_ref = 0.5;
+    model
+        .set_inputs(InputRamp {
+            t0: 0.0,
+            value: InputValues::zeros(nr, ns),
+            rate,
+        })
+        .expect("inputs of this machine");
+    let mut y = vec![0.0; model.state_len()];
+    model.initial_state(&mut y);
+    (model, y)
+}
+
 /// Steps of every method (stages, error norm, controller, rejections)
 /// reuse the buffers made with the stepper: the uflex ramp of the
 /// benchmark, 200 steps after a first one.
@@ -132,19 +139,7 @@ fn integrator_steps_do_not_allocate() {
         let mut m = Machine::preset("uflex").expect("preset");
         m.parameters.control_mode = ControlMode::SpeedRegulation;
         m.spans[0].b0 = 0.1;
-        let (nr, ns) = (m.rolls.len(), m.spans.len());
-        let mut model = Model::new(m).expect("valid");
-        let mut rate = InputValues::zeros(nr, ns);
-        rate.v_ref = 0.5;
-        model
-            .set_inputs(InputRamp {
-                t0: 0.0,
-                value: InputValues::zeros(nr, ns),
-                rate,
-            })
-            .expect("inputs of this machine");
-        let mut y = vec![0.0; model.state_len()];
-        model.initial_state(&mut y);
+        let (mut model, mut y) = ramping(m);
         let tol = Tolerances {
             rtol: 1e-6,
             atol: model.abs_tolerances(1e-6),
