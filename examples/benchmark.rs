@@ -34,7 +34,9 @@
 //! `rtol=A,B,...` replaces the tolerances of either mode (default 1e-4,
 //! 1e-6, 1e-8 for `accuracy`, 1e-6 for `steps`).
 
-use r2r_web::machine::ControlMode;
+#[path = "benchmark_scenario/mod.rs"]
+mod benchmark_scenario;
+
 use r2r_web::model::InputValues;
 use r2r_web::simulation::{Simulation, StepOutcome};
 use r2r_web::solver::Method;
@@ -43,8 +45,6 @@ use std::time::Instant;
 
 const DURATION: f64 = 5.0;
 const STEP: f64 = 1e-3;
-const RAMP_RATE: f64 = 0.5;
-const V_FINAL: f64 = 1.0;
 const RTOL: f64 = 1e-6;
 /// How often the accuracy mode compares (s).
 const ACCURACY_SAMPLE: f64 = 10e-3;
@@ -84,12 +84,7 @@ fn run(
     step: f64,
     sample: Option<f64>,
 ) -> Result<Run, String> {
-    let mut machine = Machine::preset(preset).ok_or(format!("no preset {preset}"))?;
-    if let Some(n) = n {
-        machine.parameters.n = n;
-    }
-    machine.parameters.control_mode = ControlMode::SpeedRegulation;
-    machine.spans[0].b0 = 0.1;
+    let machine = benchmark_scenario::machine(preset, n)?;
     let rolls = machine.rolls.len();
     let spans = machine.spans.len();
     let mut sim =
@@ -106,9 +101,7 @@ fn run(
     let cpu_start = thread_cpu_seconds();
     for k in 0..steps {
         let t = k as f64 * step;
-        let ramping = t < V_FINAL / RAMP_RATE;
-        value.v_ref = (RAMP_RATE * t).min(V_FINAL);
-        rate.v_ref = if ramping { RAMP_RATE } else { 0.0 };
+        (value.v_ref, rate.v_ref) = benchmark_scenario::v_ref(t);
         sim.set_inputs(value.clone(), rate.clone())
             .expect("inputs of this machine");
         match sim.do_step(step).map_err(|e| e.to_string())? {

@@ -17,10 +17,11 @@
 //! W-method allows (it is the Jacobian of the autonomous form with a zero
 //! time column).
 use nalgebra::{DMatrix, DVector};
-use r2r_web::machine::ControlMode;
+#[path = "benchmark_scenario/mod.rs"]
+mod benchmark_scenario;
+
 use r2r_web::model::{InputRamp, InputValues, Model};
 use r2r_web::solver::System;
-use r2r_web::Machine;
 
 const G: f64 = 0.435_866_521_508_459;
 /// `a`, `c` (strictly lower), `m`, `m - m_hat` and the nodes `alpha_i`.
@@ -90,10 +91,7 @@ fn main() {
     let rtol: f64 = args.get(1).and_then(|a| a.parse().ok()).unwrap_or(1e-6);
     let (a, c, m, e, al) = tableau();
     println!("A {a:?}\nC {c:?}\nm {m:?}\ne {e:?}\nalpha {al:?}");
-    let mut machine = Machine::preset("uflex").expect("preset");
-    machine.parameters.n = n;
-    machine.parameters.control_mode = ControlMode::SpeedRegulation;
-    machine.spans[0].b0 = 0.1;
+    let machine = benchmark_scenario::machine("uflex", Some(n)).expect("preset");
     let (nr, ns) = (machine.rolls.len(), machine.spans.len());
     let mut model = Model::new(machine).expect("valid preset");
     let len = model.state_len();
@@ -111,8 +109,7 @@ fn main() {
         let tc = k as f64 * 1e-3;
         let mut value = InputValues::zeros(nr, ns);
         let mut rate = InputValues::zeros(nr, ns);
-        value.v_ref = (0.5 * tc).min(1.0);
-        rate.v_ref = if tc < 2.0 { 0.5 } else { 0.0 };
+        (value.v_ref, rate.v_ref) = benchmark_scenario::v_ref(tc);
         model
             .set_inputs(InputRamp {
                 t0: tc,

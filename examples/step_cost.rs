@@ -9,11 +9,12 @@
 //!
 //! Thread CPU time from /proc/thread-self/schedstat (Linux); three rounds,
 //! the machine's load shows in their spread.
-use r2r_web::machine::ControlMode;
+#[path = "benchmark_scenario/mod.rs"]
+mod benchmark_scenario;
+
 use r2r_web::model::InputValues;
 use r2r_web::simulation::Simulation;
 use r2r_web::solver::{Interval, Rk43, Scheme, System};
-use r2r_web::Machine;
 use std::hint::black_box;
 
 /// A system whose right-hand side leaves `dy` as it is.
@@ -41,18 +42,14 @@ fn main() -> Result<(), String> {
         .nth(1)
         .and_then(|a| a.parse().ok())
         .unwrap_or(50);
-    let mut machine = Machine::preset("uflex").ok_or("no preset uflex")?;
-    machine.parameters.n = n;
-    machine.parameters.control_mode = ControlMode::SpeedRegulation;
-    machine.spans[0].b0 = 0.1;
+    let machine = benchmark_scenario::machine("uflex", Some(n))?;
     let (rolls, spans) = (machine.rolls.len(), machine.spans.len());
     let mut sim = Simulation::new(machine, 0.0, 1e-6).map_err(|e| e.to_string())?;
     let mut value = InputValues::zeros(rolls, spans);
     let mut rate = InputValues::zeros(rolls, spans);
     for k in 0..1000 {
         let t = k as f64 * 1e-3;
-        value.v_ref = 0.5 * t;
-        rate.v_ref = 0.5;
+        (value.v_ref, rate.v_ref) = benchmark_scenario::v_ref(t);
         sim.set_inputs(value.clone(), rate.clone())
             .map_err(|e| e.to_string())?;
         sim.do_step(1e-3).map_err(|e| e.to_string())?;

@@ -10,19 +10,17 @@
 //! Prints the accepted and rejected steps (equal to the benchmark's), the
 //! kind of the limiting state, its node index along the string and its span,
 //! and a histogram of the step sizes.
-use r2r_web::machine::ControlMode;
+#[path = "benchmark_scenario/mod.rs"]
+mod benchmark_scenario;
+
 use r2r_web::model::{InputRamp, InputValues, Model};
 use r2r_web::solver::System;
-use r2r_web::Machine;
 
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let n: i64 = args.first().and_then(|a| a.parse().ok()).unwrap_or(50);
     let rtol = 1e-6;
-    let mut machine = Machine::preset("uflex").expect("preset");
-    machine.parameters.n = n;
-    machine.parameters.control_mode = ControlMode::SpeedRegulation;
-    machine.spans[0].b0 = 0.1;
+    let machine = benchmark_scenario::machine("uflex", Some(n)).expect("preset");
     let (nr, ns) = (machine.rolls.len(), machine.spans.len());
     let mut model = Model::new(machine).expect("valid preset");
     let len = model.state_len();
@@ -66,8 +64,7 @@ fn main() {
         let tc = k as f64 * 1e-3;
         let mut value = InputValues::zeros(nr, ns);
         let mut rate = InputValues::zeros(nr, ns);
-        value.v_ref = (0.5 * tc).min(1.0);
-        rate.v_ref = if tc < 2.0 { 0.5 } else { 0.0 };
+        (value.v_ref, rate.v_ref) = benchmark_scenario::v_ref(tc);
         model
             .set_inputs(InputRamp {
                 t0: tc,

@@ -9,11 +9,12 @@
 //! Each line: preset, n, method, the work counters and a 64-bit digest of
 //! every span's `T`, `w_50` and `E` every 10th communication point and of
 //! the final state (their bit patterns, FNV-style).
-use r2r_web::machine::ControlMode;
+#[path = "benchmark_scenario/mod.rs"]
+mod benchmark_scenario;
+
 use r2r_web::model::InputValues;
 use r2r_web::simulation::Simulation;
 use r2r_web::solver::Method;
-use r2r_web::Machine;
 
 const STEP: f64 = 1e-3;
 
@@ -33,10 +34,7 @@ fn main() -> Result<(), String> {
         ("uflex", 50, Method::Verner65, 1000),
     ];
     for (preset, n, method, steps) in runs {
-        let mut machine = Machine::preset(preset).ok_or(format!("no preset {preset}"))?;
-        machine.parameters.n = n;
-        machine.parameters.control_mode = ControlMode::SpeedRegulation;
-        machine.spans[0].b0 = 0.1;
+        let machine = benchmark_scenario::machine(preset, Some(n))?;
         let (rolls, spans) = (machine.rolls.len(), machine.spans.len());
         let mut sim =
             Simulation::with_method(machine, 0.0, 1e-6, method).map_err(|e| e.to_string())?;
@@ -45,8 +43,7 @@ fn main() -> Result<(), String> {
         let mut h = 0xcbf2_9ce4_8422_2325u64;
         for k in 0..steps {
             let t = k as f64 * STEP;
-            value.v_ref = (0.5 * t).min(1.0);
-            rate.v_ref = if t < 2.0 { 0.5 } else { 0.0 };
+            (value.v_ref, rate.v_ref) = benchmark_scenario::v_ref(t);
             sim.set_inputs(value.clone(), rate.clone())
                 .map_err(|e| e.to_string())?;
             sim.do_step(STEP).map_err(|e| e.to_string())?;
