@@ -16,16 +16,9 @@ use r2r_web::model::InputValues;
 use r2r_web::simulation::{Simulation, StepOutcome};
 use r2r_web::Machine;
 
-/// The benchmark's speed reference (examples/benchmark.rs): 0 to 1 m/s at
-/// 0.5 m/s^2, then constant; value and rate.
-fn v_ref(t: f64) -> (f64, f64) {
-    const RATE: f64 = 0.5;
-    if t < 1.0 / RATE {
-        (RATE * t, RATE)
-    } else {
-        (1.0, 0.0)
-    }
-}
+#[path = "support/speed_loop.rs"]
+mod speed_loop;
+use speed_loop::{builtin_run, max_difference, tensions, v_ref, Tensions};
 
 /// The speed reference of the tension-control runs: 0 to 1 m/s in 2 s as
 /// an S-curve `0.5*(1 - cos(pi*t/2))`, whose acceleration starts and ends
@@ -77,38 +70,6 @@ fn benchmark_machine() -> Machine {
     m
 }
 
-/// Span tensions every `sample` seconds up to `t_end`.
-type Tensions = Vec<Vec<f64>>;
-
-/// Built-in speed regulation (`control_mode = 1`), value and rate of v_ref
-/// given at every 1 ms point as an importer does.
-fn builtin_run(t_end: f64, sample: f64) -> Tensions {
-    let mut m = benchmark_machine();
-    m.parameters.control_mode = r2r_web::machine::ControlMode::SpeedRegulation;
-    let (nr, ns) = (m.rolls.len(), m.spans.len());
-    let mut sim = Simulation::new(m, 0.0, 1e-6).unwrap();
-    let h = 1e-3;
-    let every = (sample / h).round() as usize;
-    let mut rec = Vec::new();
-    let steps = (t_end / h).round() as usize;
-    for n in 0..=steps {
-        let t = n as f64 * h;
-        let (v, r) = v_ref(t);
-        let mut value = InputValues::zeros(nr, ns);
-        let mut rate = InputValues::zeros(nr, ns);
-        value.v_ref = v;
-        rate.v_ref = r;
-        sim.set_inputs(value, rate).expect("inputs of this machine");
-        if n % every == 0 {
-            rec.push(sim.outputs().spans.iter().map(|s| s.T).collect());
-        }
-        if n < steps {
-            sim.do_step(h).unwrap();
-        }
-    }
-    rec
-}
-
 /// The external speed law at communication step `h`, torques held.
 fn external_run(h: f64, t_end: f64, sample: f64) -> Tensions {
     let m = benchmark_machine();
@@ -123,7 +84,7 @@ fn external_run(h: f64, t_end: f64, sample: f64) -> Tensions {
         law.set_inputs(&measurements(&mut sim, &motors, t, v_ref))
             .unwrap();
         if n % every == 0 {
-            rec.push(sim.outputs().spans.iter().map(|s| s.T).collect());
+            rec.push(tensions(&mut sim));
         }
         if n == steps {
             break;
@@ -133,13 +94,6 @@ fn external_run(h: f64, t_end: f64, sample: f64) -> Tensions {
         law.step(t, h).unwrap();
     }
     rec
-}
-
-fn max_difference(a: &Tensions, b: &Tensions) -> f64 {
-    a.iter()
-        .zip(b)
-        .flat_map(|(x, y)| x.iter().zip(y).map(|(p, q)| (p - q).abs()))
-        .fold(0.0, f64::max)
 }
 
 /// The external speed law against the built-in one. The difference does
@@ -164,7 +118,7 @@ fn max_difference(a: &Tensions, b: &Tensions) -> f64 {
 #[test]
 fn external_speed_law_stays_near_the_builtin_one() {
     let (t_end, sample) = (3.0, 0.01);
-    let reference = builtin_run(t_end, sample);
+    let reference = builtin_run(&benchmark_machine(), t_end, sample);
     let t_scale = benchmark_machine().parameters.T_init;
     let steps = [1e-2, 5e-3, 2e-3, 1e-3];
     let diffs: Vec<f64> = steps
@@ -233,7 +187,7 @@ fn tension_run(
         pi.set_inputs(&measurements(&mut sim, &motors, t, s_curve))
             .unwrap();
         let out = pi.outputs();
-        let tensions: Vec<f64> = sim.outputs().spans.iter().map(|s| s.T).collect();
+        let tensions = tensions(&mut sim);
         if n == 0 {
             t_set_last.0 = *out.T_set.last().unwrap();
         }

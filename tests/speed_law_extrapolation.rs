@@ -13,64 +13,17 @@
 
 use r2r_web::controllers::speed_law::SpeedLaw;
 use r2r_web::controllers::{Block, LineInputs, RollMeasurement};
-use r2r_web::machine::ControlMode;
 use r2r_web::model::{InputValues, Outputs};
 use r2r_web::simulation::{EndReason, Simulation, StepOutcome};
 use r2r_web::Machine;
 
-/// The benchmark's speed reference (examples/benchmark.rs): 0 to 1 m/s at
-/// 0.5 m/s^2, then constant; value and rate.
-fn v_ref(t: f64) -> (f64, f64) {
-    const RATE: f64 = 0.5;
-    if t < 1.0 / RATE {
-        (RATE * t, RATE)
-    } else {
-        (1.0, 0.0)
-    }
-}
+#[path = "support/speed_loop.rs"]
+mod speed_loop;
+use speed_loop::{builtin_run, max_difference, tensions, v_ref, Tensions};
 
 const T_END: f64 = 3.0;
 /// Tensions are compared every 10 ms (a point of every step tried).
 const SAMPLE: f64 = 0.01;
-
-type Tensions = Vec<Vec<f64>>;
-
-fn tensions(sim: &mut Simulation) -> Vec<f64> {
-    sim.outputs().spans.iter().map(|s| s.T).collect()
-}
-
-/// Built-in speed regulation, `v_ref` and its rate given at every 1 ms.
-fn builtin_run(m: &Machine) -> Tensions {
-    let mut m = m.clone();
-    m.parameters.control_mode = ControlMode::SpeedRegulation;
-    let (nr, ns) = (m.rolls.len(), m.spans.len());
-    let mut sim = Simulation::new(m, 0.0, 1e-6).unwrap();
-    let h = 1e-3;
-    let every = (SAMPLE / h).round() as usize;
-    let steps = (T_END / h).round() as usize;
-    let mut rec = Vec::new();
-    for n in 0..=steps {
-        let (v, r) = v_ref(n as f64 * h);
-        let mut value = InputValues::zeros(nr, ns);
-        let mut rate = InputValues::zeros(nr, ns);
-        value.v_ref = v;
-        rate.v_ref = r;
-        sim.set_inputs(value, rate).unwrap();
-        if n % every == 0 {
-            rec.push(tensions(&mut sim));
-        }
-        if n < steps {
-            sim.do_step(h).unwrap();
-        }
-    }
-    rec
-}
-
-/// The law's inputs from the plant's outputs `out` (values, or their rates
-/// with the reference's rate and second derivative `v`, `dv`).
-fn line_inputs(out: &Outputs, motors: &[usize], v: f64, dv: f64) -> LineInputs {
-    LineInputs::from_outputs(out, motors, v, dv)
-}
 
 #[derive(Debug, Clone, Copy, PartialEq)]
 enum Torque {
@@ -102,7 +55,8 @@ fn external_run(m: &Machine, h: f64, torque: Torque) -> Tensions {
         let t = n as f64 * h;
         let (v, dv) = v_ref(t);
         let out = sim.outputs().clone();
-        law.set_inputs(&line_inputs(&out, &motors, v, dv)).unwrap();
+        law.set_inputs(&LineInputs::from_outputs(&out, &motors, v, dv))
+            .unwrap();
         if n % every == 0 {
             rec.push(tensions(&mut sim));
         }
@@ -122,12 +76,12 @@ fn external_run(m: &Machine, h: f64, torque: Torque) -> Tensions {
             // roll equation), not on its rate: no loop to solve.
             let d_out = sim.output_rates();
             // The reference is linear within a step: d2v/dt2 = 0.
-            let rates = line_inputs(&d_out, &motors, dv, 0.0);
+            let rates = LineInputs::from_outputs(&d_out, &motors, dv, 0.0);
             let dtau = if torque == Torque::Extrapolated {
                 law.output_rates(&rates).unwrap()
             } else {
                 law_nf
-                    .set_inputs(&line_inputs(&out, &motors, v, dv))
+                    .set_inputs(&LineInputs::from_outputs(&out, &motors, v, dv))
                     .unwrap();
                 law_nf.output_rates(&rates).unwrap()
             };
@@ -156,19 +110,12 @@ fn external_run(m: &Machine, h: f64, torque: Torque) -> Tensions {
     rec
 }
 
-fn max_difference(a: &Tensions, b: &Tensions) -> f64 {
-    a.iter()
-        .zip(b)
-        .flat_map(|(x, y)| x.iter().zip(y).map(|(p, q)| (p - q).abs()))
-        .fold(0.0, f64::max)
-}
-
 const STEPS: [f64; 5] = [1e-2, 5e-3, 2e-3, 1e-3, 5e-4];
 
 /// max |T_ext - T_builtin|/T_init over 3 s at each of [`STEPS`], printed
 /// with the observed orders.
 fn convergence(label: &str, m: &Machine, torque: Torque) -> Vec<f64> {
-    let reference = builtin_run(m);
+    let reference = builtin_run(m, T_END, SAMPLE);
     let scale = m.parameters.T_init;
     let diffs: Vec<f64> = STEPS
         .iter()
@@ -282,7 +229,8 @@ fn moving_uflex() -> (Simulation, SpeedLaw) {
         let t = n as f64 * h;
         let (v, dv) = v_ref(t);
         let out = sim.outputs().clone();
-        law.set_inputs(&line_inputs(&out, &motors, v, dv)).unwrap();
+        law.set_inputs(&LineInputs::from_outputs(&out, &motors, v, dv))
+            .unwrap();
         let mut value = InputValues::zeros(nr, ns);
         for (&k, &x) in motors.iter().zip(&law.outputs().tau) {
             value.tau[k] = x;

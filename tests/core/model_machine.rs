@@ -316,6 +316,29 @@ fn web_length_is_conserved() {
     );
 }
 
+/// Runs `m` at `v_ref = v` in 10 ms steps until a winder reaches its core
+/// (at the latest 1 s after the `expected` time): the simulation and why it
+/// ended.
+fn run_to_end_of_web(m: &Machine, v: f64, expected: f64) -> (Simulation, EndReason) {
+    let mut sim = Simulation::new(m.clone(), 0.0, 1e-6).expect("valid");
+    let mut value = zeros(m);
+    value.v_ref = v;
+    let end = loop {
+        sim.set_inputs(value.clone(), zeros(m))
+            .expect("inputs of this machine");
+        match sim.do_step(0.01).expect("step") {
+            StepOutcome::Discard(reason) => break reason,
+            _ => assert!(sim.time() < expected + 1.0, "no end of web"),
+        }
+    };
+    eprintln!(
+        "end of web at {:.9} s, expected {expected:.9} s, difference {:.2e} s",
+        sim.time(),
+        sim.time() - expected
+    );
+    (sim, end)
+}
+
 #[test]
 fn end_of_web_stops_the_run() {
     let mut m = Machine::preset("one_span").expect("preset");
@@ -329,24 +352,9 @@ fn end_of_web_stops_the_run() {
     // the web area unwound over the web area per second, h*v.
     let r_end = rc - r2r_web::machine::CORE_RADIUS_MARGIN;
     let expected = PI * (r0 * r0 - r_end * r_end) / (h * v);
-    let mut sim = Simulation::new(m.clone(), 0.0, 1e-6).expect("valid");
-    let mut value = zeros(&m);
-    value.v_ref = v;
-    let end = loop {
-        sim.set_inputs(value.clone(), zeros(&m))
-            .expect("inputs of this machine");
-        match sim.do_step(0.01).expect("step") {
-            StepOutcome::Discard(reason) => break reason,
-            _ => assert!(sim.time() < expected + 1.0, "no end of web"),
-        }
-    };
-    eprintln!(
-        "end of web at {:.9} s, expected {expected:.9} s, difference {:.2e} s",
-        sim.time(),
-        sim.time() - expected
-    );
+    let (mut sim, end) = run_to_end_of_web(&m, v, expected);
     assert_eq!(end, EndReason::WinderAtCore { roll: 0 });
-    // measured 3.5e-12 s (the event is located to round-off of the radius)
+    // measured 1.9e-12 s (the event is located to round-off of the radius)
     assert!((sim.time() - expected).abs() < 1e-9);
     assert!(sim.do_step(0.01).is_err());
 }
@@ -366,22 +374,7 @@ fn end_of_web_names_the_rewinder_when_the_line_runs_backwards() {
     let (r0, h) = (m.rolls[1].R0, m.web.h);
     let r_end = rc - r2r_web::machine::CORE_RADIUS_MARGIN;
     let expected = PI * (r0 * r0 - r_end * r_end) / (h * v.abs());
-    let mut sim = Simulation::new(m.clone(), 0.0, 1e-6).expect("valid");
-    let mut value = zeros(&m);
-    value.v_ref = v;
-    let end = loop {
-        sim.set_inputs(value.clone(), zeros(&m))
-            .expect("inputs of this machine");
-        match sim.do_step(0.01).expect("step") {
-            StepOutcome::Discard(reason) => break reason,
-            _ => assert!(sim.time() < expected + 1.0, "no end of web"),
-        }
-    };
-    eprintln!(
-        "end of web at {:.9} s, expected {expected:.9} s, difference {:.2e} s",
-        sim.time(),
-        sim.time() - expected
-    );
+    let (sim, end) = run_to_end_of_web(&m, v, expected);
     assert_eq!(end, EndReason::WinderAtCore { roll: 1 });
     // measured 5.4e-13 s
     assert!((sim.time() - expected).abs() < 1e-9);
