@@ -155,12 +155,7 @@ pub(super) fn set_fmu_state(inst: &mut Instance, s: &FmuState) -> fmi2_status::S
     if let Err(why) = loaded {
         return inst.error(&format!("{F}: {why}"));
     }
-    inst.state = s.fmi_state;
-    inst.start_time = s.start_time;
-    inst.stop_time = s.stop_time;
-    inst.terminated = s.terminated;
-    inst.last_successful_time = s.last_successful_time;
-    inst.last_step_status = s.last_step_status;
+    inst.restore_fmi_record(s);
     OK
 }
 

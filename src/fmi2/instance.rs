@@ -670,6 +670,17 @@ impl Instance {
         }
     }
 
+    /// What a state holds of the FMI record for plant and component alike:
+    /// the machine's state, the experiment's times, the last step's outcome.
+    pub(super) fn restore_fmi_record(&mut self, s: &FmuState) {
+        self.state = s.fmi_state;
+        self.start_time = s.start_time;
+        self.stop_time = s.stop_time;
+        self.terminated = s.terminated;
+        self.last_successful_time = s.last_successful_time;
+        self.last_step_status = s.last_step_status;
+    }
+
     pub fn set_fmu_state(&mut self, s: &FmuState) -> fmi2Status {
         const F: &str = "fmi2SetFMUstate";
         if matches!(s.fmi_state, FmiState::Error | FmiState::Fatal) {
@@ -718,15 +729,10 @@ impl Instance {
             }
             _ => MeState::Instantiated,
         };
-        self.state = s.fmi_state;
+        self.restore_fmi_record(s);
         self.inputs = s.inputs.clone();
         self.rates = s.rates.clone();
-        self.start_time = s.start_time;
         self.tolerance = s.tolerance;
-        self.stop_time = s.stop_time;
-        self.terminated = s.terminated;
-        self.last_successful_time = s.last_successful_time;
-        self.last_step_status = s.last_step_status;
         // The core's inputs are those of the snapshot (so its outputs are
         // as they were when the state was taken).
         OK
