@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import csv
 import functools
+import importlib.util
 import itertools
 import json
 import math
@@ -20,6 +21,7 @@ from ctypes import byref, c_double, c_int, c_uint
 from pathlib import Path
 
 import numpy as np
+import pytest
 from fmpy import calloc as fmpy_calloc, free as fmpy_free, read_model_description, simulate_fmu
 from fmpy.fmi1 import FMICallException, printLogMessage
 from fmpy.fmi2 import (
@@ -62,6 +64,25 @@ def fmu_path(name: str) -> Path:
             "`cargo run --release -p fmu-build` (or run ./scripts/test.sh)"
         )
     return path
+
+
+# The uflex closed loop of examples/closed_loop_fmpy.py: plant, tension PI, drive.
+CLOSED_LOOP_FMUS = ("r2r_uflex.fmu", "r2r_uflex_tension_pi.fmu", "r2r_drive.fmu")
+
+
+def require_fmus(*files: str) -> None:
+    """A test failure (not an error) naming the first of `files` missing from target/fmu."""
+    for name in files:
+        if not (FMU_DIR / name).is_file():
+            pytest.fail(f"{name} missing: run `cargo run --release -p fmu-build`", pytrace=False)
+
+
+def example(name: str):
+    """examples/<name>.py as a module, loaded afresh at each call."""
+    spec = importlib.util.spec_from_file_location(name, ROOT / "examples" / f"{name}.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
 
 
 DATA_DIR = ROOT / "tests" / "data"

@@ -2,31 +2,19 @@
 plant, tension PI (or speed law) and drives coupled by the fmpy master of
 examples/closed_loop_fmpy.py."""
 
-import importlib.util
-import os
-
 import numpy as np
 import pytest
 from fmpy.fmi1 import FMICallException
 
-ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-FMU_DIR = os.path.join(ROOT, "target", "fmu")
+import r2r
 
-
-def _master():
-    spec = importlib.util.spec_from_file_location(
-        "closed_loop_fmpy", os.path.join(ROOT, "examples", "closed_loop_fmpy.py"))
-    m = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(m)
-    return m
+FMU_DIR = str(r2r.FMU_DIR)
 
 
 @pytest.fixture(scope="module")
 def master():
-    for name in ("r2r_uflex.fmu", "r2r_uflex_tension_pi.fmu", "r2r_drive.fmu"):
-        if not os.path.exists(os.path.join(FMU_DIR, name)):
-            pytest.fail(f"{name} missing: run `cargo run --release -p fmu-build`", pytrace=False)
-    return _master()
+    r2r.require_fmus(*r2r.CLOSED_LOOP_FMUS)
+    return r2r.example("closed_loop_fmpy")
 
 
 def col(columns, data, name):
@@ -117,9 +105,6 @@ def test_a_drive_limit_below_the_holding_torque_is_refused_by_name(master, capfd
 ])
 def test_the_external_speed_law_differs_from_the_builtin_by_percents_at_1_ms(
         master, machine, low, high):
-    spec = importlib.util.spec_from_file_location(
-        "speed_law_vs_builtin", os.path.join(ROOT, "examples", "speed_law_vs_builtin.py"))
-    m = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(m)
+    m = r2r.example("speed_law_vs_builtin")
     d = m.difference(FMU_DIR, machine, 1e-3, 3.0)
     assert low < d < high, f"{machine}: max |dT|/T_init = {d:.3e}"

@@ -11,8 +11,9 @@ from fmpy import extract, read_model_description
 from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import FMU2Slave
 
-ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-FMU_DIR = os.path.join(ROOT, "target", "fmu")
+import r2r
+
+FMU_DIR = str(r2r.FMU_DIR)
 COMPONENTS = ["r2r_uflex_tension_pi.fmu", "r2r_uflex_speed_law.fmu", "r2r_drive.fmu"]
 H = 1e-3
 
@@ -114,16 +115,6 @@ def test_a_plant_state_is_refused_by_a_component(fmu):
         c.close(terminate=False)
 
 
-def _closed_loop_master():
-    import importlib.util
-
-    spec = importlib.util.spec_from_file_location(
-        "closed_loop_fmpy", os.path.join(ROOT, "examples", "closed_loop_fmpy.py"))
-    m = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(m)
-    return m
-
-
 def test_the_closed_loop_replays_from_saved_states_across_the_ramp_end():
     # Plant, tension PI and two drives (examples/closed_loop_fmpy.py's loop,
     # h = 1 ms): every instance's state saved at t = 1.9 s, the loop run on
@@ -131,10 +122,8 @@ def test_the_closed_loop_replays_from_saved_states_across_the_ramp_end():
     # the same instances and in fresh ones given nothing but the
     # deserialized states (not even the drives' tau_start): the same
     # tensions and torques bit for bit.
-    m = _closed_loop_master()
-    for name in ("r2r_uflex.fmu", "r2r_uflex_tension_pi.fmu", "r2r_drive.fmu"):
-        if not os.path.exists(os.path.join(FMU_DIR, name)):
-            pytest.fail(f"{name} missing: run `cargo run --release -p fmu-build`", pytrace=False)
+    m = r2r.example("closed_loop_fmpy")
+    r2r.require_fmus(*r2r.CLOSED_LOOP_FMUS)
 
     def instances(configure):
         plant = m.Slave(os.path.join(FMU_DIR, "r2r_uflex.fmu"), "plant")

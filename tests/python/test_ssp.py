@@ -2,30 +2,21 @@
 valid SSP 1.0, run by fmpy.ssp.simulate_ssp, compared with the fmpy master
 of examples/closed_loop_fmpy.py (docs/coupling.md, "SSP")."""
 
-import importlib.util
 import os
 
 import numpy as np
 import pytest
 from fmpy.fmi1 import FMICallException
 
-ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-FMU_DIR = os.path.join(ROOT, "target", "fmu")
+import r2r
 
-
-def _example(name):
-    spec = importlib.util.spec_from_file_location(name, os.path.join(ROOT, "examples", f"{name}.py"))
-    m = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(m)
-    return m
+FMU_DIR = str(r2r.FMU_DIR)
 
 
 @pytest.fixture(scope="module")
 def make_ssp():
-    for name in ("r2r_uflex.fmu", "r2r_uflex_tension_pi.fmu", "r2r_drive.fmu"):
-        if not os.path.exists(os.path.join(FMU_DIR, name)):
-            pytest.fail(f"{name} missing: run `cargo run --release -p fmu-build`", pytrace=False)
-    return _example("make_ssp")
+    r2r.require_fmus(*r2r.CLOSED_LOOP_FMUS)
+    return r2r.example("make_ssp")
 
 
 @pytest.fixture(scope="module")
@@ -60,7 +51,7 @@ def test_the_ssd_is_valid_ssp_1_0_and_connects_every_input(ssp):
             if k.kind == "input":
                 assert (c.name, k.name) in ends, f"{c.name}.{k.name} is not connected"
     # Each drive starts at the plant's holding torque (FMU.md start values).
-    bound = {p.name: p.value for p in _example("make_ssp").bindings(ssp).parameters}
+    bound = {p.name: p.value for p in r2r.example("make_ssp").bindings(ssp).parameters}
     assert bound == {"drive_unwinder.tau_start": -4.5, "drive_rewinder.tau_start": 1.2}, bound
 
 
@@ -103,7 +94,7 @@ def test_simulate_ssp_with_fmi_initialization_agrees_with_the_fmpy_master(make_s
     # at t = 2.006 s / 2.005 s, the ramp's end; observed order 0.98); the
     # tensions at t = 3 s agree within 3.8e-4 N (1 ms) and 6.7e-4 N
     # (0.5 ms); span[4] stays within 0.56 % of its set-point after 0.5 s.
-    master = _example("closed_loop_fmpy")
+    master = r2r.example("closed_loop_fmpy")
     d1, final, ssp_error = _difference(make_ssp, ssp, master, 1e-3)
     d2, final2, _ = _difference(make_ssp, ssp, master, 5e-4)
     order = np.log2(d1 / d2)
