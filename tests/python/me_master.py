@@ -91,17 +91,19 @@ class RK4:
         self.vx = np.ctypeslib.as_array(self.cx)
         self.vz = np.ctypeslib.as_array(self.cz)[:nz]
 
-    def _f(self, t, x):
+    def _at(self, t, x):
+        """The FMU at time t and states x."""
         self.set_time(t)
         self.vx[:] = x
         self.set_x(self.cx, self.nx)
+
+    def _f(self, t, x):
+        self._at(t, x)
         self.get_dx(self.cx, self.nx)
         return self.vx.copy()
 
     def _z(self, t, x):
-        self.set_time(t)
-        self.vx[:] = x
-        self.set_x(self.cx, self.nx)
+        self._at(t, x)
         self.get_z(self.cz, self.nz)
         return self.vz.copy()
 
