@@ -37,10 +37,10 @@
 #[path = "benchmark_scenario/mod.rs"]
 mod benchmark_scenario;
 
-use r2r_web::model::InputValues;
-use r2r_web::simulation::{Simulation, StepOutcome};
-use r2r_web::solver::Method;
-use r2r_web::Machine;
+use r2r_core::model::InputValues;
+use r2r_core::simulation::{Simulation, StepOutcome};
+use r2r_core::solver::Method;
+use r2r_core::Machine;
 use std::time::Instant;
 
 const DURATION: f64 = 5.0;

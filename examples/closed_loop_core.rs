@@ -11,12 +11,12 @@
 //! With `taper`, a linear taper of k = 0.5 up to R = 0.043 m on span 4.
 //! docs/coupling.md describes the loop and its variables.
 
-use r2r_web::controllers::drive::{Drive, DriveInputs, DriveParameters};
-use r2r_web::controllers::tension_pi::{TaperMode, TensionPi, TensionPiParameters};
-use r2r_web::controllers::{Block, LineInputs};
-use r2r_web::model::InputValues;
-use r2r_web::simulation::{Simulation, StepOutcome};
-use r2r_web::Machine;
+use r2r_core::controllers::drive::{Drive, DriveInputs, DriveParameters};
+use r2r_core::controllers::tension_pi::{TaperMode, TensionPi, TensionPiParameters};
+use r2r_core::controllers::{Block, LineInputs};
+use r2r_core::model::InputValues;
+use r2r_core::simulation::{Simulation, StepOutcome};
+use r2r_core::Machine;
 use std::f64::consts::PI;
 
 const STEP: f64 = 1e-3;

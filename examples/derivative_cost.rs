@@ -12,10 +12,10 @@
 //! `Model::state_jacobian_entries`, sparse), and A, B, C, D
 //! (`Model::jacobian`).
 
-use r2r_web::model::InputValues;
-use r2r_web::simulation::Simulation;
-use r2r_web::solver::System;
-use r2r_web::Machine;
+use r2r_core::model::InputValues;
+use r2r_core::simulation::Simulation;
+use r2r_core::solver::System;
+use r2r_core::Machine;
 use std::hint::black_box;
 use std::time::Instant;
 
@@ -57,7 +57,7 @@ fn main() -> Result<(), String> {
     let n = args.iter().find_map(|a| a.parse().ok()).unwrap_or(50);
     let mut machine = Machine::preset(preset).ok_or(format!("no preset {preset}"))?;
     machine.parameters.n = n;
-    machine.parameters.control_mode = r2r_web::machine::ControlMode::SpeedRegulation;
+    machine.parameters.control_mode = r2r_core::machine::ControlMode::SpeedRegulation;
     machine.spans[0].b0 = 0.1;
     let (rolls, spans) = (machine.rolls.len(), machine.spans.len());
     let mut sim = Simulation::new(machine, 0.0, 1e-6).map_err(|e| format!("{e:?}"))?;

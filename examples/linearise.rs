@@ -11,8 +11,8 @@
 //! `bode.png` when a Python with matplotlib is found (`.venv/bin/python`,
 //! else `python3`).
 
-use r2r_web::analysis::linearize::{linearize, steady_state, OperatingPoint};
-use r2r_web::Machine;
+use r2r_core::analysis::linearize::{linearize, steady_state, OperatingPoint};
+use r2r_core::Machine;
 use std::fmt::Write as _;
 use std::path::PathBuf;
 

@@ -20,8 +20,8 @@ use nalgebra::{DMatrix, DVector};
 #[path = "benchmark_scenario/mod.rs"]
 mod benchmark_scenario;
 
-use r2r_web::model::{InputRamp, InputValues, Model};
-use r2r_web::solver::System;
+use r2r_core::model::{InputRamp, InputValues, Model};
+use r2r_core::solver::System;
 
 const G: f64 = 0.435_866_521_508_459;
 /// `a`, `c` (strictly lower), `m`, `m - m_hat` and the nodes `alpha_i`.

@@ -4,7 +4,7 @@
 //!
 //! MACHINE is a preset name (one_span, two_span, uflex) or a TOML path.
 
-use r2r_web::Machine;
+use r2r_core::Machine;
 use std::process::ExitCode;
 
 fn main() -> ExitCode {
@@ -20,7 +20,7 @@ fn main() -> ExitCode {
     };
     match machine {
         Ok(m) => {
-            print!("{}", r2r_web::schematic::svg(&m));
+            print!("{}", r2r_interface::schematic::svg(&m));
             ExitCode::SUCCESS
         }
         Err(e) => {

@@ -12,9 +12,9 @@
 #[path = "benchmark_scenario/mod.rs"]
 mod benchmark_scenario;
 
-use r2r_web::model::InputValues;
-use r2r_web::simulation::Simulation;
-use r2r_web::solver::{Interval, Rk43, Scheme, System};
+use r2r_core::model::InputValues;
+use r2r_core::simulation::Simulation;
+use r2r_core::solver::{Interval, Rk43, Scheme, System};
 use std::hint::black_box;
 
 /// A system whose right-hand side leaves `dy` as it is.

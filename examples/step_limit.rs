@@ -13,8 +13,8 @@
 #[path = "benchmark_scenario/mod.rs"]
 mod benchmark_scenario;
 
-use r2r_web::model::{InputRamp, InputValues, Model};
-use r2r_web::solver::System;
+use r2r_core::model::{InputRamp, InputValues, Model};
+use r2r_core::solver::System;
 
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();

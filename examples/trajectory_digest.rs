@@ -12,9 +12,9 @@
 #[path = "benchmark_scenario/mod.rs"]
 mod benchmark_scenario;
 
-use r2r_web::model::InputValues;
-use r2r_web::simulation::Simulation;
-use r2r_web::solver::Method;
+use r2r_core::model::InputValues;
+use r2r_core::simulation::Simulation;
+use r2r_core::solver::Method;
 
 const STEP: f64 = 1e-3;
 

@@ -41,7 +41,7 @@ for e in root.iter("error"):
     kind = e.findtext("kind")
     objs = [f.findtext("obj") or "" for f in e.iter("frame")]
     fns = [f.findtext("fn") or "?" for f in e.iter("frame")]
-    ours = any("/r2r_" in o or "libr2r_web" in o for o in objs)
+    ours = any("/r2r_" in o or "libr2r_fmi2" in o for o in objs)
     if kind.startswith("Leak_"):
         lost = int(e.find("xwhat/leakedbytes").text)
         if ours:

@@ -55,7 +55,7 @@ ensure_windows_toolchain() {
     fi
     # The std build for the target takes minutes: keep the cross build's
     # target directory outside the clone, so fresh clones reuse it (fmu-build
-    # locks it and rebuilds only r2r-web after another clone's build).
+    # locks it and rebuilds only the workspace crates after another clone's build).
     export R2R_CROSS_TARGET_DIR="${R2R_CROSS_TARGET_DIR:-${XDG_CACHE_HOME:-$HOME/.cache}/r2r-web/cross-target}"
 }
 

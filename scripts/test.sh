@@ -75,9 +75,9 @@ pytest_step() {
 
 step fmt cargo fmt --all -- --check
 step clippy cargo clippy --workspace --all-targets -- -D warnings
-# The core stands without FMI (no fmi-sys, no libclang): physics, solver,
-# simulation, analysis, interface and description alone.
-step core-only cargo check -q --lib --no-default-features
+# The layers: the core, the interface and fmu-build need no FMI bindings
+# (no fmi-sys, no libclang); the core forbids unsafe (scripts/check_layers.sh).
+step layers scripts/check_layers.sh
 # The FMUs and the core CLI first: tests/fmi_import.rs and the Python tests use them.
 # (The examples are not built here: clippy --all-targets compiles them, and a
 # release build of them would compile the dev-dependencies once more.)
@@ -89,7 +89,7 @@ if [ "${CI:-}" = true ] && [ -n "${R2R_CROSS_TARGET_DIR:-}" ]; then
     rm -rf "$R2R_CROSS_TARGET_DIR"
     echo "[disk] CI: removed the cross build's target directory after packaging"
 fi
-step core-cli cargo build --release -q --bin run_core
+step core-cli cargo build --release -q -p r2r-cli --bin run_core
 wait "$VENV_PID"
 venv_rc=$?
 cat "$LOGS/venv.log"

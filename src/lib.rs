@@ -1,36 +1,7 @@
-//! r2r-web: the coupled dynamics of a roll-to-roll web-handling line (web
-//! tension, roll dynamics, transverse web vibration) as FMI 2.0
-//! Co-Simulation FMUs.
-//!
-//! Layers, data flowing one way (docs/architecture.md): [`machine`] (TOML
-//! descriptions, the parameter rows, validation, GUID) → [`model`]
-//! (MODEL.md equations, start values) → [`solver`] (integration) →
-//! [`simulation`] (stepping core; beside it [`exchange`] hands the model to an
-//! importer's integrator, Model Exchange) → [`interface`] (the variable table every
-//! interface maps) → [`description`] (modelDescription.xml, documentation)
-//! and `fmi2` (the C ABI, the only `unsafe`, behind the default feature
-//! `fmi2`). [`analysis`] holds the span eigen-analysis and the Wickert-Mote
-//! solution and the linearised plant; [`codec`] the one byte format of snapshots and FMU states;
-//! [`numbers`] the one way numbers are printed for people (logs, pages);
-//! [`math`] the transcendental functions, the same bits on every platform.
+//! The root package of the workspace: it holds no code of its own, only the
+//! integration tests that cross the crates (`tests/`: the packed FMUs through
+//! C, fmpy and the `fmi` importer, against the core) and the examples a user
+//! copies (`examples/`). The layers are the crates (docs/architecture.md):
+//! `r2r-core` → `r2r-interface` → `r2r-fmi2`, `fmu-build`, `r2r-cli`.
 
-#![deny(unsafe_code)]
-
-pub mod analysis;
-pub mod codec;
-pub mod component;
-pub mod controllers;
-pub mod description;
-pub mod exchange;
-#[cfg(feature = "fmi2")]
-pub mod fmi2;
-pub mod interface;
-pub mod machine;
-pub mod math;
-pub mod model;
-pub mod numbers;
-pub mod schematic;
-pub mod simulation;
-pub mod solver;
-
-pub use machine::{FieldError, InvalidMachine, Machine, MachineError};
+#![forbid(unsafe_code)]

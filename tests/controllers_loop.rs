@@ -8,13 +8,13 @@
 //!
 //! Run with `-- --nocapture` to see the measured numbers.
 
-use r2r_web::controllers::drive::{Drive, DriveInputs, DriveParameters};
-use r2r_web::controllers::speed_law::SpeedLaw;
-use r2r_web::controllers::tension_pi::{LoopMode, TaperMode, TensionPi, TensionPiParameters};
-use r2r_web::controllers::{Block, LineInputs};
-use r2r_web::model::InputValues;
-use r2r_web::simulation::{Simulation, StepOutcome};
-use r2r_web::Machine;
+use r2r_core::controllers::drive::{Drive, DriveInputs, DriveParameters};
+use r2r_core::controllers::speed_law::SpeedLaw;
+use r2r_core::controllers::tension_pi::{LoopMode, TaperMode, TensionPi, TensionPiParameters};
+use r2r_core::controllers::{Block, LineInputs};
+use r2r_core::model::InputValues;
+use r2r_core::simulation::{Simulation, StepOutcome};
+use r2r_core::Machine;
 
 #[path = "support/speed_loop.rs"]
 mod speed_loop;

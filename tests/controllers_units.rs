@@ -4,17 +4,17 @@
 //! laws, the speed law against the plant's own torque, validation and
 //! snapshots.
 
-use r2r_web::controllers::drive::{lag_with_rate_limit, Drive, DriveInputs, DriveParameters};
-use r2r_web::controllers::pi::Pi;
-use r2r_web::controllers::speed_law::SpeedLaw;
-use r2r_web::controllers::tension_pi::{
+use r2r_core::controllers::drive::{lag_with_rate_limit, Drive, DriveInputs, DriveParameters};
+use r2r_core::controllers::pi::Pi;
+use r2r_core::controllers::speed_law::SpeedLaw;
+use r2r_core::controllers::tension_pi::{
     LoopMode, Taper, TaperMode, TensionPi, TensionPiParameters,
 };
-use r2r_web::controllers::{Block, BlockError, LineInputs};
-use r2r_web::machine::ControlMode;
-use r2r_web::model::InputValues;
-use r2r_web::simulation::Simulation;
-use r2r_web::Machine;
+use r2r_core::controllers::{Block, BlockError, LineInputs};
+use r2r_core::machine::ControlMode;
+use r2r_core::model::InputValues;
+use r2r_core::simulation::Simulation;
+use r2r_core::Machine;
 
 fn wide_pi(kp: f64, ki: f64) -> Pi {
     Pi {

@@ -1,4 +1,4 @@
-//! The Model Exchange core (`r2r_web::exchange`) driven as an importer
+//! The Model Exchange core (`r2r_core::exchange`) driven as an importer
 //! would, by a fixed-step classical RK4 written here (so that a defect in
 //! event handling is not hidden by an adaptive solver), with events located
 //! by the indicators and bisection, against the Co-Simulation core
@@ -10,12 +10,12 @@
 //! derivatives, so g1's `v_ref` ramp becomes a staircase, which makes the
 //! span go slack at 0.71 s) and a slack episode with recovery.
 
-use r2r_web::exchange::{EventUpdate, Exchange};
-use r2r_web::machine::ControlMode;
-use r2r_web::model::{InputValues, Outputs};
-use r2r_web::simulation::{NoticeKind, Simulation, StepOutcome};
-use r2r_web::solver::{Method, System};
-use r2r_web::Machine;
+use r2r_core::exchange::{EventUpdate, Exchange};
+use r2r_core::machine::ControlMode;
+use r2r_core::model::{InputValues, Outputs};
+use r2r_core::simulation::{NoticeKind, Simulation, StepOutcome};
+use r2r_core::solver::{Method, System};
+use r2r_core::Machine;
 
 struct Scenario {
     machine: Machine,
@@ -182,7 +182,7 @@ fn run_cs(sc: &Scenario) -> (Vec<Outputs>, Vec<(usize, f64)>) {
 /// the step from `before`; leaves `sim` at the step's end again.
 fn cs_onset(
     sim: &mut Simulation,
-    before: &r2r_web::simulation::Snapshot,
+    before: &r2r_core::simulation::Snapshot,
     h: f64,
     span: usize,
 ) -> f64 {
@@ -480,7 +480,7 @@ fn snapshot_restore_replays_bit_identically() {
         "the episode is inside the replay"
     );
 
-    let snap = r2r_web::exchange::ExchangeSnapshot::from_bytes(&bytes).expect("decode");
+    let snap = r2r_core::exchange::ExchangeSnapshot::from_bytes(&bytes).expect("decode");
     assert_eq!(snap.time(), t0);
     let mut other = Exchange::new(sc.machine.clone(), 0.0).expect("valid machine");
     other.restore(&snap).expect("restore");
@@ -491,7 +491,7 @@ fn snapshot_restore_replays_bit_identically() {
     // Corrupted bytes are refused with a reason.
     let mut bad = bytes.clone();
     bad.truncate(bytes.len() - 3);
-    assert!(r2r_web::exchange::ExchangeSnapshot::from_bytes(&bad).is_err());
+    assert!(r2r_core::exchange::ExchangeSnapshot::from_bytes(&bad).is_err());
 }
 
 /// An unwinder 30 um above its core at 2 m/s under holding torques: the
@@ -528,7 +528,7 @@ fn end_of_web_terminates_where_cs_does() {
     assert_eq!(update.end, Some(cs_end.1));
     assert_eq!(
         update.end,
-        Some(r2r_web::simulation::EndReason::WinderAtCore { roll: 0 })
+        Some(r2r_core::simulation::EndReason::WinderAtCore { roll: 0 })
     );
     // Measured: the two end times agree to 3e-13 s.
     assert!(
@@ -537,7 +537,7 @@ fn end_of_web_terminates_where_cs_does() {
         cs_end.0
     );
     let mut ex = Exchange::new(sc.machine.clone(), 0.0).expect("valid machine");
-    let msg = ex.end_message(r2r_web::simulation::EndReason::WinderAtCore { roll: 0 });
+    let msg = ex.end_message(r2r_core::simulation::EndReason::WinderAtCore { roll: 0 });
     assert!(
         msg.contains("unwinder") && msg.contains("core radius"),
         "{msg}"
@@ -558,7 +558,7 @@ fn end_of_web_terminates_where_cs_does() {
 /// and under prescribed transport; and the rates matter.
 #[test]
 fn rate_inputs_equal_the_input_derivatives() {
-    use r2r_web::model::{start_inputs, InputRamp, Model};
+    use r2r_core::model::{start_inputs, InputRamp, Model};
     for coupled in [true, false] {
         let mut machine = Machine::preset("two_span").expect("preset");
         machine.parameters.control_mode = ControlMode::SpeedRegulation;

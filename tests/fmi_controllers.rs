@@ -6,8 +6,8 @@
 mod fmi_support;
 use fmi_support::*;
 
-use r2r_web::component::{self, ComponentKind, ComponentSpec, SPEC_FILE};
-use r2r_web::Machine;
+use r2r_core::Machine;
+use r2r_interface::component::{self, ComponentKind, ComponentSpec, SPEC_FILE};
 
 fn instantiate(machine: &Machine, kind: Option<ComponentKind>) -> (Resources, Fmu) {
     let res = Resources::new(machine);
@@ -16,7 +16,7 @@ fn instantiate(machine: &Machine, kind: Option<ComponentKind>) -> (Resources, Fm
             std::fs::write(res.path().join(SPEC_FILE), ComponentSpec::text(k)).expect("spec");
             component::fmu_guid(k, machine).expect("component")
         }
-        None => r2r_web::interface::fmu_guid(machine),
+        None => r2r_interface::fmu_guid(machine),
     };
     let mut fmu = Fmu::instantiate(&res.uri(), &guid, machine).expect("instantiate");
     if let Some(k) = kind {
@@ -53,7 +53,7 @@ fn the_c_abi_master_holds_span_4_on_the_uflex_ramp() {
             .by_name(&format!("{roll}.tau"))
             .and_then(|v| v.start)
         {
-            Some(r2r_web::interface::Value::Real(x)) => x,
+            Some(r2r_interface::Value::Real(x)) => x,
             other => panic!("{roll}.tau start {other:?}"),
         };
         assert_eq!(d.set_real("tau_start", start), OK);

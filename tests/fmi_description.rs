@@ -7,9 +7,9 @@
 //! which writes the files and then fails on purpose (a run that regenerates
 //! proves nothing); review the diff and run the test again without it.
 
-use r2r_web::description::{documentation_html, model_description_xml};
-use r2r_web::interface::{Causality, VariableTable};
-use r2r_web::machine::{Machine, PRESETS};
+use r2r_core::machine::{Machine, PRESETS};
+use r2r_interface::description::{documentation_html, model_description_xml};
+use r2r_interface::{Causality, VariableTable};
 use std::path::PathBuf;
 
 fn xml_path(name: &str) -> PathBuf {
@@ -128,7 +128,7 @@ fn the_guid_changes_with_any_variable_declaration() {
     let guid = table.guid(&m.guid());
     assert_eq!(guid, VariableTable::new(&m).guid(&m.guid()));
     assert_ne!(guid, m.guid());
-    let changed = |edit: &dyn Fn(&mut Vec<r2r_web::interface::Variable>)| {
+    let changed = |edit: &dyn Fn(&mut Vec<r2r_interface::Variable>)| {
         let mut vars = table.variables().to_vec();
         edit(&mut vars);
         VariableTable::from_variables(vars).guid(&m.guid())

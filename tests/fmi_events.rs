@@ -3,7 +3,7 @@
 
 mod fmi_support;
 use fmi_support::*;
-use r2r_web::machine::{Machine, CORE_RADIUS_MARGIN};
+use r2r_core::machine::{Machine, CORE_RADIUS_MARGIN};
 
 #[test]
 fn running_the_unwinder_empty_discards_at_the_core_radius() {

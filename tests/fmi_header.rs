@@ -106,7 +106,7 @@ fn a_c_program_runs_an_fmu_through_the_header() {
     assert!(status.success(), "gcc failed");
 
     let r = Resources::preset("one_span");
-    let table = r2r_web::interface::VariableTable::new(&r.machine);
+    let table = r2r_interface::VariableTable::new(&r.machine);
     let vr = table.by_name("unwinder.R").unwrap().vr;
     // cargo's LD_LIBRARY_PATH may name an older copy in target/<profile>/.
     let out = Command::new(&exe)

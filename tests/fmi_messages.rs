@@ -4,8 +4,8 @@
 
 mod fmi_support;
 use fmi_support::*;
-use r2r_web::description::documentation_html;
-use r2r_web::machine::Machine;
+use r2r_core::machine::Machine;
+use r2r_interface::description::documentation_html;
 
 /// The longest run of consecutive digits in `s`.
 fn longest_digit_run(s: &str) -> usize {
@@ -51,7 +51,7 @@ fn slack_warning_prints_the_step_end_without_binary_tail() {
         .expect("slack line");
     let expected = format!(
         "in the step ending at t = {} s",
-        r2r_web::numbers::short(t_w)
+        r2r_core::numbers::short(t_w)
     );
     assert!(line.message.contains(&expected), "{}", line.message);
     assert_eq!(t_w, 0.10999999999999999);
@@ -85,7 +85,7 @@ fn documentation_page_has_no_float_tails_and_the_machine_drawn() {
         assert!(longest_digit_run(tol) <= 10, "{name}: {tol}");
         // Every number on the page, the variables' start values included.
         assert!(
-            longest_digit_run(&html.replace(&r2r_web::interface::fmu_guid(&m), "")) <= 12,
+            longest_digit_run(&html.replace(&r2r_interface::fmu_guid(&m), "")) <= 12,
             "{name}"
         );
         // The schematic of src/schematic.rs, inline, once per roll.
@@ -95,6 +95,6 @@ fn documentation_page_has_no_float_tails_and_the_machine_drawn() {
             m.rolls.len(),
             "{name}"
         );
-        assert!(html.contains(&r2r_web::schematic::svg(&m)), "{name}");
+        assert!(html.contains(&r2r_interface::schematic::svg(&m)), "{name}");
     }
 }

@@ -5,9 +5,9 @@
 //! declaration is sound), and every declared dependency must be seen to
 //! move in at least one configuration (it is not padding).
 
-use r2r_web::interface::{input_slot, read_output, start_inputs, Value, VariableTable};
-use r2r_web::machine::{ControlMode, Machine};
-use r2r_web::model::{InputRamp, InputValues, Model, Outputs};
+use r2r_core::machine::{ControlMode, Machine};
+use r2r_core::model::{InputRamp, InputValues, Model, Outputs};
+use r2r_interface::{input_slot, read_output, start_inputs, Value, VariableTable};
 use std::collections::BTreeSet;
 
 /// The configurations that expose each kind of feedthrough: as described,

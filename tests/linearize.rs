@@ -8,11 +8,11 @@
 //! - the steady state is steady (tension and speed rates 0).
 
 use nalgebra::Complex;
-use r2r_web::analysis::linearize::{linearize, steady_state, OperatingPoint};
-use r2r_web::analysis::modal::{eigenvalues, SpanParameters};
-use r2r_web::model::roll;
-use r2r_web::solver::System;
-use r2r_web::Machine;
+use r2r_core::analysis::linearize::{linearize, steady_state, OperatingPoint};
+use r2r_core::analysis::modal::{eigenvalues, SpanParameters};
+use r2r_core::model::roll;
+use r2r_core::solver::System;
+use r2r_core::Machine;
 use std::f64::consts::PI;
 
 #[test]

@@ -3,11 +3,11 @@
 //! one it was derived at, every state is perturbed in turn by a finite
 //! difference; a derivative or output that moves must declare that state.
 
-use r2r_web::interface::Value;
-use r2r_web::interface::{model_structure, read_output, start_inputs, VariableTable};
-use r2r_web::machine::Machine;
-use r2r_web::model::{InputRamp, InputValues, Model, Outputs};
-use r2r_web::solver::System;
+use r2r_core::machine::Machine;
+use r2r_core::model::{InputRamp, InputValues, Model, Outputs};
+use r2r_core::solver::System;
+use r2r_interface::Value;
+use r2r_interface::{model_structure, read_output, start_inputs, VariableTable};
 
 #[test]
 fn every_dependency_on_a_state_that_moves_is_declared() {

@@ -4,10 +4,10 @@
 //! states, against hand-derived entries of the tension and string
 //! equations, and the compressed Jacobians against column-by-column ones.
 
-use r2r_web::machine::ControlMode;
-use r2r_web::model::{Direction, InputRamp, InputValues, Model, Outputs};
-use r2r_web::solver::System;
-use r2r_web::Machine;
+use r2r_core::machine::ControlMode;
+use r2r_core::model::{Direction, InputRamp, InputValues, Model, Outputs};
+use r2r_core::solver::System;
+use r2r_core::Machine;
 
 /// A deterministic pseudo-random sequence in [-1, 1) (xorshift).
 struct Noise(u64);
@@ -346,8 +346,8 @@ fn string_rows_are_the_stencil_coefficients() {
                             // dR/dt of winders: one thickness per turn.
                             let r = &m.rolls[k];
                             let sign = match r.kind {
-                                r2r_web::machine::RollKind::Unwinder => -1.0,
-                                r2r_web::machine::RollKind::Rewinder => 1.0,
+                                r2r_core::machine::RollKind::Unwinder => -1.0,
+                                r2r_core::machine::RollKind::Rewinder => 1.0,
                                 _ => 0.0,
                             };
                             sign * m.web.h * out.rolls[k].omega / (2.0 * std::f64::consts::PI)

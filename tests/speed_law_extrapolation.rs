@@ -11,11 +11,11 @@
 //!
 //! Run with `-- --nocapture` to see the measured numbers.
 
-use r2r_web::controllers::speed_law::SpeedLaw;
-use r2r_web::controllers::{Block, LineInputs, RollMeasurement};
-use r2r_web::model::{InputValues, Outputs};
-use r2r_web::simulation::{EndReason, Simulation, StepOutcome};
-use r2r_web::Machine;
+use r2r_core::controllers::speed_law::SpeedLaw;
+use r2r_core::controllers::{Block, LineInputs, RollMeasurement};
+use r2r_core::model::{InputValues, Outputs};
+use r2r_core::simulation::{EndReason, Simulation, StepOutcome};
+use r2r_core::Machine;
 
 #[path = "support/speed_loop.rs"]
 mod speed_loop;
@@ -268,7 +268,7 @@ fn plant_output_rates_match_a_finite_difference() {
     let names = model.output_names();
     let flat = |o: &Outputs| {
         let mut f = vec![0.0; model.output_len()];
-        r2r_web::model::Model::flatten_outputs(o, &mut f);
+        r2r_core::model::Model::flatten_outputs(o, &mut f);
         f
     };
     let rates = flat(&sim.output_rates());

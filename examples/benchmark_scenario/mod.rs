@@ -4,8 +4,8 @@
 //! on span 1, and `v_ref` ramping from 0 to 1 m/s at 0.5 m/s^2, then
 //! constant, given as value and rate at every communication point.
 
-use r2r_web::machine::ControlMode;
-use r2r_web::Machine;
+use r2r_core::machine::ControlMode;
+use r2r_core::Machine;
 
 const RAMP_RATE: f64 = 0.5;
 const V_FINAL: f64 = 1.0;

@@ -155,7 +155,7 @@ pub fn build(
     forget_other_clones_library(cross_dir, triple, platform, root, new_script)?;
 
     eprintln!(
-        "fmu-build: {} build --release --lib -p r2r-web --target {triple} -Zbuild-std (into {})",
+        "fmu-build: {} build --release --lib -p r2r-fmi2 --target {triple} -Zbuild-std (into {})",
         tc.cargo.display(),
         cross_dir.display()
     );
@@ -166,7 +166,7 @@ pub fn build(
         "--release",
         "--lib",
         "-p",
-        "r2r-web",
+        "r2r-fmi2",
         "--target",
         triple,
     ])
@@ -204,7 +204,7 @@ pub fn build(
 }
 
 /// A cdylib's file name carries no hash, so clones sharing the target
-/// directory write the same `r2r_web.dll`, while cargo keeps each clone's
+/// directory write the same `r2r_fmi2.dll`, while cargo keeps each clone's
 /// fingerprint apart (they hash the package's path): after another clone's
 /// build cargo would take the other DLL for ours. Removing it when the last
 /// build came from another clone makes cargo rebuild r2r-web alone (std and

@@ -4,12 +4,12 @@
 //! Kept apart from `main.rs` (argument handling, running cargo) so the
 //! packing itself is testable without building a release library.
 
-use r2r_web::component::{ComponentKind, ComponentSpec, SPEC_FILE};
-use r2r_web::description::{
+use r2r_core::{Machine, MachineError};
+use r2r_interface::component::{ComponentKind, ComponentSpec, SPEC_FILE};
+use r2r_interface::description::{
     component_description_xml, component_documentation_html, documentation_html,
     model_description_xml,
 };
-use r2r_web::{Machine, MachineError};
 use std::fmt;
 use std::fs;
 use std::io::Write;
@@ -42,7 +42,7 @@ pub enum BuildError {
     /// The machine is invalid: every offending field with its reason.
     Invalid {
         path: PathBuf,
-        errors: Vec<r2r_web::FieldError>,
+        errors: Vec<r2r_core::FieldError>,
     },
     /// The generated description is unusable (e.g. empty, wrong identifier).
     Description { machine: String, reason: String },
@@ -148,7 +148,7 @@ fn generate(machine: &Machine) -> Result<FmuParts, BuildError> {
     )
 }
 
-/// The parts of the FMU of a hosted controller or drive (r2r_web::component).
+/// The parts of the FMU of a hosted controller or drive (r2r_interface::component).
 fn generate_component(machine: &Machine, kind: ComponentKind) -> Result<FmuParts, BuildError> {
     let bad = |reason: String| BuildError::Description {
         machine: machine.name.clone(),

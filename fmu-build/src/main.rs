@@ -10,7 +10,7 @@ use fmu_build::cross::{self, CrossToolchain};
 use fmu_build::{
     load_machine, write_component_fmu, write_fmu, BuildError, MachineSource, Platform,
 };
-use r2r_web::component::ComponentKind;
+use r2r_interface::component::ComponentKind;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
@@ -27,7 +27,7 @@ target/fmu/r2r_<name>.fmu for each machine description
                     where win64 is left out, with a message, when its cross
                     toolchain is missing (scripts/setup.sh installs it)
   --no-build        do not run cargo (pack the libraries already built:
-                    <target>/release/libr2r_web.so, <target>/win64/r2r_web.dll)
+                    <target>/release/libr2r_fmi2.so, <target>/win64/r2r_fmi2.dll)
   --lib [PLATFORM=]PATH
                     pack this library for PLATFORM (default linux64), no build
   --out DIR         where to write the FMUs (default: <target>/fmu)
@@ -101,9 +101,9 @@ fn target_dir(root: &Path) -> PathBuf {
 
 fn build_library(root: &Path) -> Result<(), String> {
     let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
-    eprintln!("fmu-build: cargo build --release --lib -p r2r-web");
+    eprintln!("fmu-build: cargo build --release --lib -p r2r-fmi2");
     let status = Command::new(&cargo)
-        .args(["build", "--release", "--lib", "-p", "r2r-web"])
+        .args(["build", "--release", "--lib", "-p", "r2r-fmi2"])
         .current_dir(root)
         .status()
         .map_err(|e| format!("cannot run cargo ({}): {e}", cargo.to_string_lossy()))?;
@@ -111,7 +111,7 @@ fn build_library(root: &Path) -> Result<(), String> {
         Ok(())
     } else {
         Err(format!(
-            "cargo build --release --lib -p r2r-web failed ({status})"
+            "cargo build --release --lib -p r2r-fmi2 failed ({status})"
         ))
     }
 }

@@ -42,8 +42,8 @@ impl Platform {
     /// The file cargo writes for the r2r-web cdylib on this platform.
     pub fn cargo_library_name(self) -> &'static str {
         match self {
-            Platform::Linux64 => "libr2r_web.so",
-            Platform::Win64 => "r2r_web.dll",
+            Platform::Linux64 => "libr2r_fmi2.so",
+            Platform::Win64 => "r2r_fmi2.dll",
         }
     }
 

@@ -61,7 +61,7 @@ fn fmu_has_the_layout_of_fmu_md() {
     let xml = String::from_utf8(read_entry(&mut archive, "modelDescription.xml")).expect("utf8");
     assert_eq!(
         xml,
-        r2r_web::description::model_description_xml(&source.machine)
+        r2r_interface::description::model_description_xml(&source.machine)
     );
     let doc =
         String::from_utf8(read_entry(&mut archive, "documentation/index.html")).expect("utf8");

@@ -1,4 +1,4 @@
-//! Drives the built cdylib (target/<profile>/deps/libr2r_web.so) through
+//! Drives the built cdylib (target/<profile>/deps/libr2r_fmi2.so) through
 //! its C ABI with libloading, as an importer would. The logger is a small
 //! variadic C function (tests/c/log_capture.c, compiled with gcc on first
 //! use) that hands each formatted message to a Rust sink.
@@ -6,8 +6,8 @@
 
 use fmi_sys::fmi2::*;
 use libloading::Library;
-use r2r_web::interface::VariableTable;
-use r2r_web::machine::Machine;
+use r2r_core::machine::Machine;
+use r2r_interface::VariableTable;
 use std::ffi::{c_char, c_void, CStr, CString};
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -27,13 +27,13 @@ fn deps_dir() -> PathBuf {
 
 pub fn library_path() -> PathBuf {
     let deps = deps_dir();
-    for p in [deps.join("libr2r_web.so"), deps.join("../libr2r_web.so")] {
+    for p in [deps.join("libr2r_fmi2.so"), deps.join("../libr2r_fmi2.so")] {
         if p.exists() {
             return p;
         }
     }
     panic!(
-        "libr2r_web.so not found next to {}; `cargo test` builds it with the lib target",
+        "libr2r_fmi2.so not found next to {}; `cargo test` builds it with the lib target",
         deps.display()
     );
 }
@@ -117,7 +117,7 @@ pub fn api() -> &'static Api {
     static API: OnceLock<Api> = OnceLock::new();
     API.get_or_init(|| {
         // SAFETY: loading our own library and the test logger.
-        let lib = unsafe { Library::new(library_path()) }.expect("load libr2r_web.so");
+        let lib = unsafe { Library::new(library_path()) }.expect("load libr2r_fmi2.so");
         let logger_lib = unsafe { Library::new(compile_c_shared("log_capture.c", "log_capture")) }
             .expect("load logger");
         // SAFETY: capture_logger has the fmi2CallbackLogger signature.
@@ -236,7 +236,7 @@ impl Resources {
     }
 
     pub fn guid(&self) -> String {
-        r2r_web::interface::fmu_guid(&self.machine)
+        r2r_interface::fmu_guid(&self.machine)
     }
 
     pub fn instantiate(&self) -> Fmu {
@@ -477,7 +477,7 @@ impl Fmu {
 
     /// Every Real variable that is an output, in table order.
     pub fn real_outputs(&self) -> Vec<u32> {
-        use r2r_web::interface::{Causality, VarType};
+        use r2r_interface::{Causality, VarType};
         self.table
             .variables()
             .iter()

@@ -36,7 +36,7 @@ pub fn run(data: &[u8]) {
     std::fs::write(dir.join("machine.toml"), data).expect("write the machine description");
     let guid = machine
         .as_ref()
-        .map(r2r_web::interface::fmu_guid)
+        .map(r2r_interface::fmu_guid)
         .unwrap_or_else(|| "{not-a-guid}".into());
     let files = FmuFiles {
         name: "fuzz".into(),

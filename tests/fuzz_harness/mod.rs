@@ -1,6 +1,6 @@
 //! The fuzz harness, in one place for the libFuzzer targets in `fuzz/` and
 //! their replay on stable (`tests/fuzz_replay.rs`). Every target drives the
-//! FMU through its C ABI only (the `r2r_web::fmi2::fmi2Xxx` exports, with
+//! FMU through its C ABI only (the `r2r_fmi2::fmi2Xxx` exports, with
 //! the fmi2 C types, as an importer would); the machine-description target
 //! also calls `Machine::from_toml`. Nothing here reads the instance or the
 //! variable table, so a restructuring of `src/fmi2` cannot break it.
@@ -12,8 +12,8 @@ pub mod machine_text;
 pub mod state_bytes;
 
 use fmi_sys::fmi2::*;
-use r2r_web::fmi2 as fmi;
-use r2r_web::Machine;
+use r2r_core::Machine;
+use r2r_fmi2 as fmi;
 use std::ffi::{c_char, CString};
 use std::path::{Path, PathBuf};
 use std::ptr;
@@ -85,7 +85,7 @@ pub fn fmu_files(machine: &Machine, tag: &str) -> FmuFiles {
     let dir = resources(&machine.to_toml(), tag);
     FmuFiles {
         name: machine.name.clone(),
-        guid: CString::new(r2r_web::interface::fmu_guid(machine)).expect("GUID text"),
+        guid: CString::new(r2r_interface::fmu_guid(machine)).expect("GUID text"),
         uri: file_uri(&dir),
     }
 }

@@ -1,4 +1,4 @@
-//! Long runs through the C ABI (the `r2r_web::fmi2::fmi2Xxx` exports, as an
+//! Long runs through the C ABI (the `r2r_fmi2::fmi2Xxx` exports, as an
 //! importer drives the FMU), shared by `examples/soak.rs` (one simulated
 //! hour, scripts/soak.sh, results in docs/fuzzing.md) and the scaled-down
 //! `tests/fmi_soak.rs`. Variables are found by name in the FMU's
@@ -6,8 +6,8 @@
 #![allow(dead_code)]
 
 use fmi_sys::fmi2::*;
-use r2r_web::fmi2 as fmi;
-use r2r_web::Machine;
+use r2r_core::Machine;
+use r2r_fmi2 as fmi;
 use std::collections::HashMap;
 use std::ffi::{c_char, CString};
 use std::ptr;
@@ -62,7 +62,7 @@ impl Fmu {
     pub fn new(machine: &Machine) -> Fmu {
         let dir = tempfile::tempdir().expect("tempdir");
         std::fs::write(dir.path().join("machine.toml"), machine.to_toml()).expect("write toml");
-        let xml = r2r_web::description::model_description_xml(machine);
+        let xml = r2r_interface::description::model_description_xml(machine);
         let mut vrs = HashMap::new();
         for chunk in xml.split("<ScalarVariable ").skip(1) {
             let attr = |key: &str| {
@@ -74,7 +74,7 @@ impl Fmu {
             }
         }
         let uri = CString::new(format!("file://{}", dir.path().display())).expect("uri");
-        let guid = CString::new(r2r_web::interface::fmu_guid(machine)).expect("guid");
+        let guid = CString::new(r2r_interface::fmu_guid(machine)).expect("guid");
         let cb = fmi2CallbackFunctions {
             logger: None,
             allocateMemory: None,

@@ -4,9 +4,15 @@
 
 use std::path::PathBuf;
 
-/// `tests/data/` of the repository.
+/// `tests/data/` of the repository, found from the package of the test
+/// (the workspace root, or a crate below it such as `crates/core`).
 pub fn data_dir() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/data")
+    let package = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    package
+        .ancestors()
+        .map(|dir| dir.join("tests/data"))
+        .find(|data| data.is_dir())
+        .unwrap_or_else(|| panic!("no tests/data above {}", package.display()))
 }
 
 /// `tests/data/golden/`: the golden runs of the independent implementation

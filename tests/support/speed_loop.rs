@@ -3,10 +3,10 @@
 //! docs/coupling.md, "External speed law vs built-in"): the benchmark's
 //! speed reference, the built-in run's span tensions and their difference.
 
-use r2r_web::machine::ControlMode;
-use r2r_web::model::InputValues;
-use r2r_web::simulation::Simulation;
-use r2r_web::Machine;
+use r2r_core::machine::ControlMode;
+use r2r_core::model::InputValues;
+use r2r_core::simulation::Simulation;
+use r2r_core::Machine;
 
 /// The benchmark's speed reference (examples/benchmark.rs): 0 to 1 m/s at
 /// 0.5 m/s^2, then constant; value and rate.

@@ -1,0 +1,126 @@
+//! Where each state lives in the state vector.
+//!
+//! Order: for every roll `(theta_k, Omega_k)`, then for every span its
+//! elastic tension `T~_i`, then for every span its string block
+//! `w_1..w_{n-1}, wdot_1..wdot_{n-1}` followed by `w_n` when the span has
+//! boundary control, then the upstream control displacement `z_0` when the
+//! span has upstream boundary control (MODEL.md §4).
+
+use crate::machine::Machine;
+
+/// Kind of a state, for per-kind absolute tolerances (FMU.md).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum StateKind {
+    Angle,
+    Speed,
+    Tension,
+    Displacement,
+    Velocity,
+}
+
+/// Offsets of one span's string block.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct StringBlock {
+    /// First interior displacement `w_1`; `w_j` at `w + j - 1`.
+    pub w: usize,
+    /// First interior velocity `wdot_1`; `wdot_j` at `wdot + j - 1`.
+    pub wdot: usize,
+    /// The downstream end node `w_n` when boundary control makes it a state.
+    pub w_end: Option<usize>,
+    /// The upstream end's control displacement `z_0 = w_0 - (roll-borne
+    /// source + disturbance)` when upstream boundary control makes it a state.
+    pub w_start: Option<usize>,
+}
+
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct StateLayout {
+    /// Grid intervals per span.
+    pub n: usize,
+    pub rolls: usize,
+    pub spans: usize,
+    /// One block per span.
+    pub strings: Vec<StringBlock>,
+    len: usize,
+}
+
+impl StateLayout {
+    /// The layout of a validated machine (`n` in [2, 5000], see
+    /// `crate::machine::PARAMETERS`); only [`crate::model::Model::new`]
+    /// builds one, after validation.
+    pub fn new(machine: &Machine, n: usize) -> StateLayout {
+        let rolls = machine.rolls.len();
+        let spans = machine.spans.len();
+        let mut next = 2 * rolls + spans;
+        let mut strings = Vec::with_capacity(spans);
+        for s in &machine.spans {
+            let w = next;
+            let wdot = w + (n - 1);
+            next = wdot + (n - 1);
+            let w_end = if s.has_boundary_control() {
+                next += 1;
+                Some(next - 1)
+            } else {
+                None
+            };
+            let w_start = if s.has_upstream_control() {
+                next += 1;
+                Some(next - 1)
+            } else {
+                None
+            };
+            strings.push(StringBlock {
+                w,
+                wdot,
+                w_end,
+                w_start,
+            });
+        }
+        StateLayout {
+            n,
+            rolls,
+            spans,
+            strings,
+            len: next,
+        }
+    }
+
+    pub fn len(&self) -> usize {
+        self.len
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.len == 0
+    }
+
+    /// Index of roll `k`'s angle.
+    pub fn theta(&self, k: usize) -> usize {
+        2 * k
+    }
+
+    /// Index of roll `k`'s angular speed.
+    pub fn omega(&self, k: usize) -> usize {
+        2 * k + 1
+    }
+
+    /// Index of span `i`'s elastic tension `T~_i`.
+    pub fn tension(&self, i: usize) -> usize {
+        2 * self.rolls + i
+    }
+
+    pub fn kinds(&self) -> Vec<StateKind> {
+        let mut kinds = vec![StateKind::Displacement; self.len];
+        for k in 0..self.rolls {
+            kinds[self.theta(k)] = StateKind::Angle;
+            kinds[self.omega(k)] = StateKind::Speed;
+        }
+        for i in 0..self.spans {
+            kinds[self.tension(i)] = StateKind::Tension;
+        }
+        for b in &self.strings {
+            for j in 0..self.n - 1 {
+                kinds[b.wdot + j] = StateKind::Velocity;
+            }
+        }
+        kinds
+    }
+}

@@ -1,0 +1,185 @@
+//! The FMI face of a hosted component (`r2r_interface::component`): the instance
+//! methods that differ from the plant's when the resources name a
+//! component (`resources/component.toml`). Everything else (state machine,
+//! logger, setup, value-reference lookup through the instance's table) is
+//! the plant's own code. No `unsafe` here.
+
+use super::fmu_state::{Core, FmuState};
+use super::instance::{Instance, ERROR, OK, TIME_MATCH, WARNING};
+use super::logger::Category;
+use super::state_machine::FmiState;
+use r2r_core::controllers::BlockError;
+use r2r_interface::{Value, VarType};
+
+fn running(inst: &Instance) -> bool {
+    !matches!(
+        inst.state,
+        FmiState::Instantiated | FmiState::InitializationMode
+    )
+}
+
+pub(super) fn get(
+    inst: &mut Instance,
+    fname: &str,
+    vrs: &[u32],
+    ty: VarType,
+) -> Result<Vec<Value>, fmi2_status::Status> {
+    let mut out = Vec::with_capacity(vrs.len());
+    for &vr in vrs {
+        let known = inst.table().get(vr).map(|v| (v.ty, v.name.clone()));
+        match known {
+            Some((t, _)) if t == ty => {}
+            Some((t, name)) => {
+                return Err(inst.error(&format!(
+                    "{fname}: value reference {vr} ({name}) is a {}, not a {}",
+                    t.name(),
+                    ty.name()
+                )))
+            }
+            None => return Err(inst.error(&format!("{fname}: unknown value reference {vr}"))),
+        }
+        match inst.component.as_deref().and_then(|c| c.get(vr)) {
+            Some(v) => out.push(v),
+            None => return Err(inst.error(&format!("{fname}: unknown value reference {vr}"))),
+        }
+    }
+    Ok(out)
+}
+
+/// Sets `values` one by one; on a refusal the values before it stay set
+/// and the refusal is named.
+pub(super) fn set(
+    inst: &mut Instance,
+    fname: &str,
+    vrs: &[u32],
+    values: &[Value],
+    ty: VarType,
+) -> fmi2_status::Status {
+    let run = running(inst);
+    for (&vr, &v) in vrs.iter().zip(values) {
+        if let Some(var) = inst.table().get(vr) {
+            if var.ty != ty {
+                let msg = format!(
+                    "{fname}: value reference {vr} ({}) is a {}, not a {}",
+                    var.name,
+                    var.ty.name(),
+                    ty.name()
+                );
+                return inst.error(&msg);
+            }
+        }
+        let result = inst
+            .component
+            .as_deref_mut()
+            .map_or(Err("no component".into()), |c| c.set(vr, v, run));
+        if let Err(why) = result {
+            return inst.error(&format!("{fname}: {why}"));
+        }
+    }
+    OK
+}
+
+pub(super) fn exit_initialization_mode(inst: &mut Instance) -> fmi2_status::Status {
+    let t0 = inst.start_time;
+    let result = inst.component.as_deref_mut().map(|c| c.start(t0));
+    match result {
+        Some(Ok(())) => {
+            inst.state = FmiState::StepComplete;
+            inst.last_successful_time = t0;
+            OK
+        }
+        Some(Err(BlockError::Invalid(errs))) => {
+            for e in errs {
+                inst.error(&format!(
+                    "fmi2ExitInitializationMode: invalid parameter {}: {}",
+                    e.field, e.reason
+                ));
+            }
+            ERROR
+        }
+        Some(Err(e)) => inst.error(&format!("fmi2ExitInitializationMode: {e}")),
+        None => inst.error("fmi2ExitInitializationMode: no component"),
+    }
+}
+
+pub(super) fn do_step(inst: &mut Instance, t_c: f64, h: f64) -> fmi2_status::Status {
+    const F: &str = "fmi2DoStep";
+    let t = inst.component.as_deref().map_or(t_c, |c| c.time());
+    if let Some(stop) = inst.stop_time {
+        if t + h > stop + TIME_MATCH * stop.abs().max(1.0) {
+            return inst.error(&format!(
+                "{F}: the step to t = {} s passes the stop time {stop} s set by fmi2SetupExperiment",
+                t + h
+            ));
+        }
+    }
+    let result = inst.component.as_deref_mut().map(|c| c.step(t_c, h));
+    let status = match result {
+        Some(Ok(notices)) if notices.is_empty() => OK,
+        Some(Ok(notices)) => {
+            for n in notices {
+                inst.logger.log(
+                    WARNING,
+                    Category::StatusWarning,
+                    &format!("{F}: {}: {}", n.variable, n.message),
+                );
+            }
+            WARNING
+        }
+        Some(Err(e)) => inst.error(&format!("{F}: {e}")),
+        None => inst.error(&format!("{F}: no component")),
+    };
+    if status != ERROR {
+        inst.last_successful_time = inst.component.as_deref().map_or(t_c, |c| c.time());
+    }
+    inst.last_step_status = status;
+    status
+}
+
+/// Whether a state taken in `state` was taken after
+/// fmi2ExitInitializationMode (the component then rebuilds its block).
+fn after_initialization(state: FmiState) -> bool {
+    !matches!(state, FmiState::Instantiated | FmiState::InitializationMode)
+}
+
+/// fmi2SetFMUstate: the component's own state (`Component::load`); a
+/// plant's state is refused.
+pub(super) fn set_fmu_state(inst: &mut Instance, s: &FmuState) -> fmi2_status::Status {
+    const F: &str = "fmi2SetFMUstate";
+    let running = after_initialization(s.fmi_state);
+    let loaded = match (inst.component.as_deref_mut(), &s.core) {
+        (Some(c), Core::Component(bytes)) => c.load(bytes, running),
+        (Some(_), _) => Err("the state is the plant's, not this component's".into()),
+        (None, _) => Err("no component".into()),
+    };
+    if let Err(why) = loaded {
+        return inst.error(&format!("{F}: {why}"));
+    }
+    inst.restore_fmi_record(s);
+    OK
+}
+
+/// fmi2DeSerializeFMUstate: the component's bytes are read now, on a copy,
+/// so that a state that cannot be set is refused here rather than at
+/// fmi2SetFMUstate.
+pub(super) fn check_state(inst: &Instance, s: &FmuState) -> Result<(), fmi2_status::Status> {
+    const F: &str = "fmi2DeSerializeFMUstate";
+    let running = after_initialization(s.fmi_state);
+    let checked = match (inst.component.as_deref(), &s.core) {
+        (Some(c), Core::Component(bytes)) => c.boxed_clone().load(bytes, running),
+        (Some(_), _) => Err("the state is the plant's, not this component's".into()),
+        (None, _) => Err("no component".into()),
+    };
+    checked.map_err(|why| inst.error(&format!("{F}: {why}")))
+}
+
+pub(super) fn reset(inst: &mut Instance) {
+    if let Some(c) = inst.component.as_deref_mut() {
+        c.reset();
+    }
+}
+
+/// fmi2Status under a name this file can use in signatures.
+mod fmi2_status {
+    pub type Status = fmi_sys::fmi2::fmi2Status;
+}

@@ -1,0 +1,119 @@
+//! fmi2GetDirectionalDerivative, exact: the model's own equations on
+//! forward-mode dual numbers (`Model::rhs_jvp`, `Model::outputs_jvp`, see
+//! `r2r_core::model::derivatives`), one evaluation per call. Knowns are the
+//! continuous states (Model Exchange) and the Real inputs; unknowns are the
+//! state derivatives (Model Exchange) and the Real outputs.
+
+use super::{Instance, Kind, Phase, OK};
+use fmi_sys::fmi2::fmi2Status;
+use r2r_core::model::{Model, Outputs};
+use r2r_interface::{input_slot, read_output, Binding, Causality, Value, VarType};
+
+const F: &str = "fmi2GetDirectionalDerivative";
+
+impl Instance {
+    /// The model at the current point: (model, time, states).
+    fn model_here(&self) -> Result<(Model, f64, Vec<f64>), String> {
+        match &self.phase {
+            Phase::Exchange(ex) => Ok((ex.model().clone(), ex.time(), ex.states().to_vec())),
+            Phase::Running(sim) => Ok((sim.model().clone(), sim.time(), sim.state().to_vec())),
+            Phase::Setup { .. } => {
+                let (model, y) = self.setup_model()?;
+                Ok((model, self.start_time, y))
+            }
+        }
+    }
+
+    pub fn directional_derivative(
+        &mut self,
+        unknowns: &[u32],
+        knowns: &[u32],
+        dv_known: &[f64],
+        dv_unknown: &mut [f64],
+    ) -> fmi2Status {
+        let (mut model, t, y) = match self.model_here() {
+            Ok(m) => m,
+            Err(msg) => return self.error(&format!("{F}: {msg}")),
+        };
+        let me = self.kind == Kind::ModelExchange;
+        let mut dir = model.zero_direction();
+        for (&vr, &dv) in knowns.iter().zip(dv_known) {
+            let v = match self.table.get(vr) {
+                Some(v) if v.ty == VarType::Real => v,
+                _ => {
+                    return self.error(&format!(
+                        "{F}: known value reference {vr} is not a Real variable of this FMU"
+                    ))
+                }
+            };
+            if !dv.is_finite() {
+                return self.error(&format!("{F}: dvKnown for {} = {dv} is not finite", v.name));
+            }
+            match v.binding {
+                Binding::State(j) if me && j < dir.states.len() => dir.states[j] += dv,
+                Binding::Input(..) => {
+                    if let Some(slot) = input_slot(&mut dir.inputs, v.binding) {
+                        *slot += dv;
+                    }
+                }
+                _ => {
+                    return self.error(&format!(
+                        "{F}: {} is not a known: knowns are the inputs{}",
+                        v.name,
+                        if me {
+                            " and the continuous states"
+                        } else {
+                            " (Co-Simulation)"
+                        }
+                    ))
+                }
+            }
+        }
+        let mut need_rhs = false;
+        let mut need_outputs = false;
+        for &vr in unknowns {
+            match self.table.get(vr) {
+                Some(v) if me && matches!(v.binding, Binding::Derivative(_)) => need_rhs = true,
+                Some(v) if v.causality == Causality::Output && v.ty == VarType::Real => {
+                    need_outputs = true
+                }
+                Some(v) => {
+                    return self.error(&format!(
+                        "{F}: {} is not an unknown: unknowns are the Real outputs{}",
+                        v.name,
+                        if me {
+                            " and the state derivatives"
+                        } else {
+                            " (Co-Simulation)"
+                        }
+                    ))
+                }
+                None => {
+                    return self.error(&format!("{F}: unknown value reference {vr}"));
+                }
+            }
+        }
+        let n = y.len();
+        let (mut dy, mut jvp) = (vec![0.0; n], vec![0.0; n]);
+        if need_rhs {
+            model.rhs_jvp(t, &y, &dir, &mut dy, &mut jvp);
+        }
+        let (mut out, mut d_out) = (Outputs::default(), Outputs::default());
+        if need_outputs {
+            model.outputs_jvp(t, &y, &dir, &mut out, &mut d_out);
+        }
+        for (slot, &vr) in dv_unknown.iter_mut().zip(unknowns) {
+            let Some(v) = self.table.get(vr) else {
+                continue;
+            };
+            *slot = match v.binding {
+                Binding::Derivative(j) => jvp.get(j).copied().unwrap_or(0.0),
+                b => match read_output(&d_out, b) {
+                    Some(Value::Real(x)) => x,
+                    _ => return self.error(&format!("{F}: internal: no derivative of {}", v.name)),
+                },
+            };
+        }
+        OK
+    }
+}

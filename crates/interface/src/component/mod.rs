@@ -1,0 +1,551 @@
+//! Components other than the plant that the same FMU library hosts
+//! (docs/coupling.md): the speed law, the tension PI controller and the
+//! drive of `r2r_core::controllers`, each with its variables declared once as
+//! rows ([`Row`]: name, causality, unit, range, start, description and the
+//! accessor) from which the variable table (`crate`), the
+//! get/set of `crate::fmi2` and the modelDescription.xml
+//! (`crate::description::component_xml`) follow. Which component an FMU
+//! holds is named by `resources/component.toml` ([`ComponentSpec`]); the
+//! machine description beside it gives the rolls and spans. No FFI here.
+
+mod drive;
+mod line;
+mod state;
+
+use crate::{Binding, Causality, Variable, VariableTable};
+use r2r_core::codec::{CodecError, Reader, Writer};
+use r2r_core::controllers::{BlockError, LimitNotice};
+use r2r_core::machine::{Machine, Range, Value, VarType, Variability};
+
+/// The file in `resources/` that names the hosted component.
+pub const SPEC_FILE: &str = "component.toml";
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ComponentKind {
+    SpeedLaw,
+    TensionPi,
+    Drive,
+}
+
+impl ComponentKind {
+    pub const ALL: [ComponentKind; 3] = [
+        ComponentKind::SpeedLaw,
+        ComponentKind::TensionPi,
+        ComponentKind::Drive,
+    ];
+
+    /// The name in component.toml and in the FMU's file name.
+    pub fn name(self) -> &'static str {
+        match self {
+            ComponentKind::SpeedLaw => "speed_law",
+            ComponentKind::TensionPi => "tension_pi",
+            ComponentKind::Drive => "drive",
+        }
+    }
+
+    /// Whether the machine's rolls decide the variables (one FMU per machine).
+    pub fn per_machine(self) -> bool {
+        self != ComponentKind::Drive
+    }
+
+    /// The FMU's model identifier: `r2r_<machine>_<kind>`, `r2r_drive`.
+    pub fn model_identifier(self, machine: &Machine) -> String {
+        if self.per_machine() {
+            format!("{}_{}", machine.model_identifier(), self.name())
+        } else {
+            "r2r_drive".into()
+        }
+    }
+
+    pub fn description(self, machine: &Machine) -> String {
+        match self {
+            ComponentKind::SpeedLaw => format!(
+                "Computed-torque speed law (MODEL.md section 5) of the machine {} as an external controller",
+                machine.name
+            ),
+            ComponentKind::TensionPi => format!(
+                "Decentralised tension PI control of the machine {}: master roll in speed control, taper on the rewinder",
+                machine.name
+            ),
+            ComponentKind::Drive => {
+                "Motor drive: first-order current loop with torque and rate limits".into()
+            }
+        }
+    }
+}
+
+/// The content of `resources/component.toml`: `kind = "tension_pi"`.
+#[derive(Debug, Clone, PartialEq, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ComponentSpec {
+    pub kind: String,
+}
+
+impl ComponentSpec {
+    /// The kind named in `text`, or why it is refused.
+    pub fn parse(text: &str) -> Result<ComponentKind, String> {
+        let spec: ComponentSpec = toml::from_str(text).map_err(|e| format!("{SPEC_FILE}: {e}"))?;
+        ComponentKind::ALL
+            .into_iter()
+            .find(|k| k.name() == spec.kind)
+            .ok_or_else(|| {
+                format!(
+                    "{SPEC_FILE}: kind = {:?} is not one of speed_law, tension_pi, drive",
+                    spec.kind
+                )
+            })
+    }
+
+    pub fn text(kind: ComponentKind) -> String {
+        format!(
+            "# The component this FMU hosts (src/component/mod.rs)\nkind = \"{}\"\n",
+            kind.name()
+        )
+    }
+}
+
+/// Reads a value of the component's working data `S` (item `at`).
+pub type Getter<S> = fn(&S, usize) -> Value;
+/// Writes one (item `at`); the whole is validated by the component.
+pub type Setter<S> = fn(&mut S, usize, Value);
+
+/// One variable of a component: everything its table row, its XML and its
+/// documentation need, and how to read and write it.
+pub struct Row<S> {
+    pub name: String,
+    pub ty: VarType,
+    pub causality: Causality,
+    pub variability: Variability,
+    pub unit: Option<&'static str>,
+    pub range: Range,
+    pub description: String,
+    /// Roll, span or motor index the accessor reads.
+    pub at: usize,
+    pub get: Getter<S>,
+    /// None for outputs.
+    pub set: Option<Setter<S>>,
+}
+
+/// The working data of a component: its parameters and inputs, and the
+/// block they make.
+pub trait Hosted: Clone {
+    /// Rebuilds or updates the block from the parameters (validated as a
+    /// whole) and the inputs, at time `t0` when `restart`.
+    fn apply(&mut self, restart: Option<f64>) -> Result<(), BlockError>;
+    fn step(&mut self, t: f64, h: f64) -> Result<Vec<LimitNotice>, BlockError>;
+    fn time(&self) -> f64;
+    /// The block's own state (`controllers::Block::snapshot`) as bytes
+    /// (`state.rs`).
+    fn write_block(&self, w: &mut Writer);
+    /// Restores the block's state from [`Hosted::write_block`]'s bytes,
+    /// refusing counts that are not this component's.
+    fn read_block(&mut self, r: &mut Reader) -> Result<(), CodecError>;
+}
+
+/// What an FMU instance sees of a hosted component.
+pub trait Component {
+    fn kind(&self) -> ComponentKind;
+    fn table(&self) -> &VariableTable;
+    /// Value of the variable of value reference `vr`.
+    fn get(&self, vr: u32) -> Option<Value>;
+    /// Sets one variable; refused (naming it and the reason) if out of its
+    /// range, or if the whole then fails validation while running.
+    fn set(&mut self, vr: u32, v: Value, running: bool) -> Result<(), String>;
+    /// Leaves initialization: the parameters validated as a whole, the
+    /// block started at `t0`.
+    fn start(&mut self, t0: f64) -> Result<(), BlockError>;
+    fn step(&mut self, t: f64, h: f64) -> Result<Vec<LimitNotice>, BlockError>;
+    fn time(&self) -> f64;
+    /// Back to the values loaded from the resources.
+    fn reset(&mut self);
+    fn boxed_clone(&self) -> Box<dyn Component + Send>;
+    /// The whole state as bytes (an FMU state): the value of every
+    /// parameter and input in row order, then the block's state.
+    fn save(&self) -> Vec<u8>;
+    /// Back to the state `bytes` of [`Component::save`]; `running`: it was
+    /// taken after initialization, so the block is first rebuilt from the
+    /// parameters. Nothing changes on a refusal, which says why.
+    fn load(&mut self, bytes: &[u8], running: bool) -> Result<(), String>;
+}
+
+/// A component as its rows and its working data.
+pub struct Table<S> {
+    kind: ComponentKind,
+    rows: std::sync::Arc<Vec<Row<S>>>,
+    table: VariableTable,
+    data: S,
+    base: S,
+}
+
+impl<S: Hosted> Table<S> {
+    fn new(kind: ComponentKind, rows: Vec<Row<S>>, data: S) -> Table<S> {
+        let vars = rows
+            .iter()
+            .enumerate()
+            .map(|(i, r)| Variable {
+                name: r.name.clone(),
+                vr: i as u32 + 1,
+                ty: r.ty,
+                causality: r.causality,
+                variability: r.variability,
+                unit: r.unit,
+                start: (r.causality != Causality::Output).then(|| (r.get)(&data, r.at)),
+                range: r.range,
+                description: r.description.clone(),
+                binding: Binding::Component(i),
+                depends_on: Vec::new(),
+                derivative_of: None,
+            })
+            .collect();
+        let mut table = VariableTable::from_variables(vars);
+        // Outputs feed through from every input (the laws are static in
+        // their inputs; the drive's torque is a state but its limit flags
+        // read the command).
+        let inputs: Vec<u32> = table.inputs().map(|v| v.vr).collect();
+        table.set_dependencies(|v| {
+            let feeds = kind != ComponentKind::Drive || v.ty == VarType::Boolean;
+            if v.causality == Causality::Output && feeds {
+                inputs.clone()
+            } else {
+                Vec::new()
+            }
+        });
+        Table {
+            kind,
+            rows: std::sync::Arc::new(rows),
+            table,
+            base: data.clone(),
+            data,
+        }
+    }
+
+    fn row(&self, vr: u32) -> Option<&Row<S>> {
+        self.rows.get((vr as usize).checked_sub(1)?)
+    }
+
+    /// The rows an importer sets (parameters and inputs): what a state
+    /// holds besides the block's own.
+    fn settable(&self) -> impl Iterator<Item = (&Row<S>, Setter<S>)> {
+        self.rows.iter().filter_map(|r| r.set.map(|s| (r, s)))
+    }
+
+    fn read_state(&self, bytes: &[u8], running: bool) -> Result<S, String> {
+        let bad = |e: CodecError| format!("the component state is {e}");
+        let mut r = Reader::new(bytes);
+        let mut next = self.data.clone();
+        let n = r.len(9).map_err(bad)?;
+        let expected = self.settable().count();
+        if n != expected {
+            return Err(format!(
+                "the component state has {n} parameters and inputs, this component {expected}"
+            ));
+        }
+        for (row, set) in self.settable() {
+            let v = r.value().map_err(bad)?;
+            if v.ty() != row.ty {
+                return Err(format!(
+                    "the component state gives {} a {}, not a {}",
+                    row.name,
+                    v.ty().name(),
+                    row.ty.name()
+                ));
+            }
+            set(&mut next, row.at, v);
+        }
+        if running {
+            next.apply(Some(0.0))
+                .map_err(|e| format!("the component state's parameters: {e}"))?;
+        }
+        next.read_block(&mut r).map_err(bad)?;
+        r.finish().map_err(bad)?;
+        Ok(next)
+    }
+}
+
+impl<S: Hosted + Send + 'static> Component for Table<S> {
+    fn kind(&self) -> ComponentKind {
+        self.kind
+    }
+    fn table(&self) -> &VariableTable {
+        &self.table
+    }
+    fn get(&self, vr: u32) -> Option<Value> {
+        let r = self.row(vr)?;
+        Some((r.get)(&self.data, r.at))
+    }
+    fn set(&mut self, vr: u32, v: Value, running: bool) -> Result<(), String> {
+        let Some(r) = self.row(vr) else {
+            return Err(format!("no variable has value reference {vr}"));
+        };
+        let Some(set) = r.set else {
+            return Err(format!("{} is an output and cannot be set", r.name));
+        };
+        if v.ty() != r.ty {
+            return Err(format!("{} must be a {}", r.name, r.ty.name()));
+        }
+        if let Value::Real(x) = v {
+            if !x.is_finite() {
+                return Err(format!("{} must be finite (got {x})", r.name));
+            }
+        }
+        let x = match v {
+            Value::Real(x) => x,
+            Value::Integer(i) => i as f64,
+            Value::Boolean(_) => 0.0,
+        };
+        if r.ty != VarType::Boolean && !r.range.contains(x) {
+            return Err(format!("{} = {x} is outside its range", r.name));
+        }
+        if running && r.causality == Causality::Parameter && r.variability == Variability::Fixed {
+            return Err(format!("{} is fixed after initialization", r.name));
+        }
+        let mut next = self.data.clone();
+        set(&mut next, r.at, v);
+        if running || r.causality == Causality::Input {
+            next.apply(None).map_err(|e| e.to_string())?;
+        }
+        self.data = next;
+        Ok(())
+    }
+    fn start(&mut self, t0: f64) -> Result<(), BlockError> {
+        self.data.apply(Some(t0))
+    }
+    fn step(&mut self, t: f64, h: f64) -> Result<Vec<LimitNotice>, BlockError> {
+        self.data.step(t, h)
+    }
+    fn time(&self) -> f64 {
+        self.data.time()
+    }
+    fn reset(&mut self) {
+        self.data = self.base.clone();
+    }
+    fn boxed_clone(&self) -> Box<dyn Component + Send> {
+        Box::new(Table {
+            kind: self.kind,
+            rows: self.rows.clone(),
+            table: self.table.clone(),
+            data: self.data.clone(),
+            base: self.base.clone(),
+        })
+    }
+    fn save(&self) -> Vec<u8> {
+        let mut w = Writer::new();
+        w.len(self.settable().count());
+        for (row, _) in self.settable() {
+            w.value((row.get)(&self.data, row.at));
+        }
+        self.data.write_block(&mut w);
+        w.into_bytes()
+    }
+    fn load(&mut self, bytes: &[u8], running: bool) -> Result<(), String> {
+        self.data = self.read_state(bytes, running)?;
+        Ok(())
+    }
+}
+
+/// The GUID of the FMU of component `kind` for `machine`, as its
+/// modelDescription.xml declares it.
+pub fn fmu_guid(kind: ComponentKind, machine: &Machine) -> Result<String, BlockError> {
+    Ok(build(kind, machine)?.table().guid(&guid(kind, machine)))
+}
+
+/// The component `kind` for `machine`, with its default parameters.
+pub fn build(
+    kind: ComponentKind,
+    machine: &Machine,
+) -> Result<Box<dyn Component + Send>, BlockError> {
+    Ok(match kind {
+        ComponentKind::Drive => Box::new(drive::table()?),
+        ComponentKind::SpeedLaw => Box::new(line::speed_law_table(machine)?),
+        ComponentKind::TensionPi => Box::new(line::tension_pi_table(machine)?),
+    })
+}
+
+/// A real-valued range `min <= x` or `min < x`.
+pub(crate) fn above(min: f64, exclusive: bool) -> Range {
+    Range {
+        min: Some(min),
+        min_exclusive: exclusive,
+        ..Range::NONE
+    }
+}
+
+pub(crate) fn real(v: Value) -> f64 {
+    match v {
+        Value::Real(x) => x,
+        Value::Integer(i) => i as f64,
+        Value::Boolean(b) => f64::from(u8::from(b)),
+    }
+}
+
+/// The base of the component FMU's GUID (`VariableTable::guid` adds its
+/// variables): the machine's (rolls and spans decide the variables) and the
+/// kind; the drive's depends on the kind only.
+pub fn guid(kind: ComponentKind, machine: &Machine) -> String {
+    use sha2::{Digest, Sha256};
+    let mut h = Sha256::new();
+    if kind.per_machine() {
+        h.update(machine.guid().as_bytes());
+    }
+    h.update(b"\0component ");
+    h.update(kind.name().as_bytes());
+    h.update(env!("CARGO_PKG_VERSION").as_bytes());
+    r2r_core::machine::uuid(&h.finalize())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::UNITS;
+
+    #[test]
+    fn every_component_table_is_complete_and_refuses_by_name() {
+        for name in ["one_span", "two_span", "uflex"] {
+            let m = Machine::preset(name).expect("preset");
+            for kind in ComponentKind::ALL {
+                let mut c = build(kind, &m).expect("component");
+                let t = c.table().clone();
+                let mut names: Vec<&str> = t.variables().iter().map(|v| v.name.as_str()).collect();
+                let n = names.len();
+                names.sort_unstable();
+                names.dedup();
+                assert_eq!(names.len(), n, "{name} {}: duplicate names", kind.name());
+                for v in t.variables() {
+                    assert_eq!(t.get(v.vr), Some(v));
+                    if v.causality != Causality::Output {
+                        assert!(v.start.is_some(), "{} has no start", v.name);
+                    }
+                    if let Some(u) = v.unit {
+                        assert!(UNITS.iter().any(|(n, _)| *n == u), "unit {u} undeclared");
+                    }
+                    assert!(c.get(v.vr).is_some(), "{} unreadable", v.name);
+                }
+                // A radius or a time constant <= 0 is refused, naming it.
+                let bad = t
+                    .variables()
+                    .iter()
+                    .find(|v| v.name.ends_with(".R") || v.name == "T_i")
+                    .expect("a positive variable");
+                let err = c
+                    .set(bad.vr, Value::Real(-1.0), false)
+                    .expect_err("refused");
+                assert!(err.contains(&bad.name), "{err}");
+            }
+        }
+    }
+
+    #[test]
+    fn the_drive_follows_its_command_through_the_table() {
+        let m = Machine::preset("one_span").expect("preset");
+        let mut c = build(ComponentKind::Drive, &m).expect("drive");
+        let vr = |n: &str| c_vr(c.table(), n);
+        let (tau_ref, tau) = (vr("tau_ref"), vr("tau"));
+        c.start(0.0).expect("start");
+        c.set(tau_ref, Value::Real(0.5), true).expect("set");
+        for k in 0..100 {
+            c.step(k as f64 * 1e-3, 1e-3).expect("step");
+        }
+        // 100 time constants of the current loop (T_i = 1 ms): at the command.
+        let Some(Value::Real(x)) = c.get(tau) else {
+            panic!("tau")
+        };
+        assert!((x - 0.5).abs() < 1e-12, "{x}");
+    }
+
+    /// Every Real input of `c` at step `k`: its start value perturbed by a
+    /// few percent (additively where it starts at 0), so that integrators,
+    /// filters and lags all move.
+    fn perturbed_inputs(c: &mut dyn Component, k: usize) {
+        let inputs: Vec<(u32, f64)> = c
+            .table()
+            .inputs()
+            .filter_map(|v| match v.start {
+                Some(Value::Real(x)) => Some((v.vr, x)),
+                _ => None,
+            })
+            .collect();
+        for (i, (vr, x0)) in inputs.into_iter().enumerate() {
+            let s = (0.7 * k as f64 + i as f64).sin();
+            let x = if x0 == 0.0 {
+                0.1 * s
+            } else {
+                x0 * (1.0 + 0.05 * s)
+            };
+            c.set(vr, Value::Real(x), true).expect("perturbed input");
+        }
+    }
+
+    /// Steps `k0..k1` of 1 ms with perturbed inputs; every output after each.
+    fn replay(c: &mut dyn Component, k0: usize, k1: usize) -> Vec<Value> {
+        let outputs: Vec<u32> = c.table().outputs().map(|v| v.vr).collect();
+        let mut seen = Vec::new();
+        for k in k0..k1 {
+            perturbed_inputs(c, k);
+            c.step(k as f64 * 1e-3, 1e-3).expect("step");
+            seen.extend(outputs.iter().map(|&vr| c.get(vr).expect("output")));
+        }
+        seen
+    }
+
+    #[test]
+    fn a_saved_state_replays_bit_identically_and_bad_bytes_are_refused() {
+        let m = Machine::preset("uflex").expect("preset");
+        let other = Machine::preset("two_span").expect("preset");
+        for kind in ComponentKind::ALL {
+            let mut c = build(kind, &m).expect("component");
+            c.start(0.0).expect("start");
+            replay(c.as_mut(), 0, 20);
+            let saved = c.save();
+            let first = replay(c.as_mut(), 20, 40);
+            c.load(&saved, true).expect("own state");
+            assert_eq!(replay(c.as_mut(), 20, 40), first, "{}", kind.name());
+            // Into a fresh instance, which rebuilds the block from the state.
+            let mut fresh = build(kind, &m).expect("component");
+            fresh.load(&saved, true).expect("into a fresh instance");
+            assert_eq!(replay(fresh.as_mut(), 20, 40), first, "{}", kind.name());
+            for cut in [0, 8, saved.len() - 1] {
+                let err = fresh.load(&saved[..cut], true).expect_err("truncated");
+                assert!(err.contains("truncated"), "{err}");
+            }
+            let mut longer = saved.clone();
+            longer.push(0);
+            assert!(fresh.load(&longer, true).is_err());
+            // A NaN where the block's state ends (the drive's command, the
+            // PI's filtered acceleration, the speed law's last held tension)
+            // is refused, not restored.
+            let mut nan = saved.clone();
+            let at = saved.len() - if kind == ComponentKind::Drive { 9 } else { 8 };
+            nan[at..at + 8].copy_from_slice(&f64::NAN.to_le_bytes());
+            let err = fresh.load(&nan, true).expect_err("NaN in the state");
+            assert!(err.contains("corrupted") && err.contains("NaN"), "{err}");
+            // Taken before initialization: the parameters set so far come
+            // back, and the run started from them is the same.
+            let mut setup = build(kind, &m).expect("component");
+            let (name, x) = match kind {
+                ComponentKind::Drive => ("T_i", 2e-3),
+                ComponentKind::TensionPi => ("T_acc", 0.03),
+                ComponentKind::SpeedLaw => ("lambda", 15.0),
+            };
+            let vr = c_vr(setup.table(), name);
+            setup.set(vr, Value::Real(x), false).expect("parameter");
+            let early = setup.save();
+            let mut again = build(kind, &m).expect("component");
+            again
+                .load(&early, false)
+                .expect("state before initialization");
+            assert_eq!(again.get(vr), Some(Value::Real(x)), "{name}");
+            setup.start(0.0).expect("start");
+            again.start(0.0).expect("start");
+            assert_eq!(replay(again.as_mut(), 0, 20), replay(setup.as_mut(), 0, 20));
+            if kind.per_machine() {
+                let mut two = build(kind, &other).expect("component");
+                let err = two.load(&saved, true).expect_err("another machine's");
+                assert!(err.contains("this component"), "{err}");
+            }
+        }
+    }
+
+    fn c_vr(t: &VariableTable, name: &str) -> u32 {
+        t.by_name(name).map(|v| v.vr).expect(name)
+    }
+}

@@ -1,0 +1,437 @@
+//! The variable table of one machine: every parameter, input and output
+//! with its value reference (1, 2, ... in table order), type, causality,
+//! variability, unit, start, range, description and binding, derived from
+//! the rows. No row is written here.
+
+use super::dependencies::direct_dependencies;
+use super::inputs::{InputKind, INPUTS};
+use super::outputs::{RollOutput, SpanOutput, ROLL_OUTPUTS, SPAN_OUTPUTS};
+use r2r_core::machine::{Machine, ParamRef, Range, Value, VarType, Variability};
+use r2r_core::model::start_inputs;
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Causality {
+    Parameter,
+    Input,
+    Output,
+    /// Continuous states and their derivatives (Model Exchange).
+    Local,
+}
+
+impl Causality {
+    pub fn name(self) -> &'static str {
+        match self {
+            Causality::Parameter => "parameter",
+            Causality::Input => "input",
+            Causality::Output => "output",
+            Causality::Local => "local",
+        }
+    }
+}
+
+/// Where a variable's value lives.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Binding {
+    /// A parameter of the machine.
+    Parameter(ParamRef),
+    /// An input: its kind and the roll or span (0 for `v_ref`).
+    Input(InputKind, usize),
+    SpanOut(usize, SpanOutput),
+    RollOut(usize, RollOutput),
+    /// A variable of a hosted component (`crate::component`): its row.
+    Component(usize),
+    /// Entry of the state vector (`r2r_core::model::layout`).
+    State(usize),
+    /// Time derivative of that entry.
+    Derivative(usize),
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct Variable {
+    pub name: String,
+    pub vr: u32,
+    pub ty: VarType,
+    pub causality: Causality,
+    pub variability: Variability,
+    pub unit: Option<&'static str>,
+    /// Start value (parameters and inputs; outputs are calculated).
+    pub start: Option<Value>,
+    pub range: Range,
+    pub description: String,
+    pub binding: Binding,
+    /// Value references of the inputs this output depends on directly
+    /// (outputs only; declared in `dependencies.rs`).
+    pub depends_on: Vec<u32>,
+    /// For a derivative: the value reference of its state.
+    pub derivative_of: Option<u32>,
+}
+
+/// The variable table of one machine.
+#[derive(Debug, Clone, PartialEq)]
+pub struct VariableTable {
+    vars: Vec<Variable>,
+}
+
+impl VariableTable {
+    /// The table of `machine`: parameters (start values from the machine),
+    /// inputs (start values from [`start_inputs`]), outputs, numbered 1, 2,
+    /// ... in that order.
+    pub fn new(machine: &Machine) -> VariableTable {
+        let mut vars: Vec<Variable> = Vec::new();
+        let mut push = |name: String,
+                        ty: VarType,
+                        causality: Causality,
+                        variability: Variability,
+                        unit: Option<&'static str>,
+                        start: Option<Value>,
+                        range: Range,
+                        description: &str,
+                        binding: Binding| {
+            let vr = vars.len() as u32 + 1;
+            vars.push(Variable {
+                name,
+                vr,
+                ty,
+                causality,
+                variability,
+                unit,
+                start,
+                range,
+                description: description.to_string(),
+                binding,
+                depends_on: Vec::new(),
+                derivative_of: None,
+            });
+        };
+
+        for p in machine.parameter_list() {
+            let r = p.row;
+            push(
+                p.name,
+                r.ty,
+                Causality::Parameter,
+                r.variability,
+                r.unit,
+                machine.parameter(p.at),
+                r.range,
+                p.description,
+                Binding::Parameter(p.at),
+            );
+        }
+
+        let start = start_inputs(machine);
+        for row in &INPUTS {
+            let instances: Vec<(String, usize)> = match row.kind {
+                InputKind::Torque => machine
+                    .rolls
+                    .iter()
+                    .enumerate()
+                    .filter(|(_, r)| r.kind.has_motor())
+                    .map(|(k, r)| (format!("{}.{}", r.name, row.name), k))
+                    .collect(),
+                InputKind::Disturbance | InputKind::DisturbanceRate => (0..machine.spans.len())
+                    .map(|i| (format!("{}.{}", Machine::span_name(i), row.name), i))
+                    .collect(),
+                InputKind::SpeedReference | InputKind::SpeedReferenceRate => {
+                    vec![(row.name.to_string(), 0)]
+                }
+            };
+            for (name, at) in instances {
+                let binding = Binding::Input(row.kind, at);
+                push(
+                    name,
+                    VarType::Real,
+                    Causality::Input,
+                    Variability::Continuous,
+                    Some(row.unit),
+                    super::read_input(&start, binding).map(Value::Real),
+                    Range::NONE,
+                    row.description,
+                    binding,
+                );
+            }
+        }
+
+        let out_variability = |ty| {
+            if ty == VarType::Real {
+                Variability::Continuous
+            } else {
+                Variability::Discrete
+            }
+        };
+        for i in 0..machine.spans.len() {
+            for row in &SPAN_OUTPUTS {
+                push(
+                    format!("{}.{}", Machine::span_name(i), row.name),
+                    row.ty,
+                    Causality::Output,
+                    out_variability(row.ty),
+                    row.unit,
+                    None,
+                    Range::NONE,
+                    row.description,
+                    Binding::SpanOut(i, row.key),
+                );
+            }
+        }
+        for (k, roll) in machine.rolls.iter().enumerate() {
+            for row in ROLL_OUTPUTS
+                .iter()
+                .filter(|r| !r.motor_only || roll.kind.has_motor())
+            {
+                push(
+                    format!("{}.{}", roll.name, row.name),
+                    row.ty,
+                    Causality::Output,
+                    out_variability(row.ty),
+                    row.unit,
+                    None,
+                    Range::NONE,
+                    row.description,
+                    Binding::RollOut(k, row.key),
+                );
+            }
+        }
+
+        // The continuous states, then their derivatives (Model Exchange).
+        let states = super::states::state_rows(machine);
+        for (j, s) in states.iter().enumerate() {
+            push(
+                s.name.clone(),
+                VarType::Real,
+                Causality::Local,
+                Variability::Continuous,
+                Some(s.unit),
+                None,
+                Range::NONE,
+                &s.description,
+                Binding::State(j),
+            );
+        }
+        for (j, s) in states.iter().enumerate() {
+            push(
+                format!("der({})", s.name),
+                VarType::Real,
+                Causality::Local,
+                Variability::Continuous,
+                Some(s.der_unit),
+                None,
+                Range::NONE,
+                &format!("time derivative of {}", s.name),
+                Binding::Derivative(j),
+            );
+        }
+        let state_vr = |j: usize| {
+            vars.iter()
+                .find(|v| v.binding == Binding::State(j))
+                .map(|v| v.vr)
+        };
+        let der_of: Vec<Option<u32>> = vars
+            .iter()
+            .map(|v| match v.binding {
+                Binding::Derivative(j) => state_vr(j),
+                _ => None,
+            })
+            .collect();
+        for (v, d) in vars.iter_mut().zip(der_of) {
+            v.derivative_of = d;
+        }
+
+        let deps: Vec<Vec<u32>> = vars
+            .iter()
+            .map(|v| {
+                let mut d: Vec<u32> = direct_dependencies(v.binding)
+                    .into_iter()
+                    .filter_map(|b| vars.iter().find(|u| u.binding == b).map(|u| u.vr))
+                    .collect();
+                d.sort_unstable();
+                d.dedup();
+                d
+            })
+            .collect();
+        for (v, d) in vars.iter_mut().zip(deps) {
+            v.depends_on = d;
+        }
+        VariableTable { vars }
+    }
+
+    /// A table of already numbered variables (a hosted component's,
+    /// `crate::component`).
+    pub fn from_variables(vars: Vec<Variable>) -> VariableTable {
+        VariableTable { vars }
+    }
+
+    /// Sets every variable's direct dependencies to `deps(variable)`.
+    pub fn set_dependencies(&mut self, deps: impl Fn(&Variable) -> Vec<u32>) {
+        for i in 0..self.vars.len() {
+            let d = deps(&self.vars[i]);
+            self.vars[i].depends_on = d;
+        }
+    }
+
+    /// The FMU's GUID: `base` (the machine's, [`Machine::guid`], or a
+    /// component's) with the declaration of every variable hashed in
+    /// (name, value reference, type, causality, variability), so that a
+    /// modelDescription.xml and a binary that name or number any variable
+    /// differently cannot be paired, even within one crate version.
+    pub fn guid(&self, base: &str) -> String {
+        use sha2::{Digest, Sha256};
+        let mut h = Sha256::new();
+        h.update(base.as_bytes());
+        for v in &self.vars {
+            h.update(b"\0");
+            h.update(v.name.as_bytes());
+            h.update(v.vr.to_le_bytes());
+            h.update(v.ty.name().as_bytes());
+            h.update(v.causality.name().as_bytes());
+            h.update(v.variability.name().as_bytes());
+        }
+        r2r_core::machine::uuid(&h.finalize())
+    }
+
+    pub fn variables(&self) -> &[Variable] {
+        &self.vars
+    }
+
+    /// The variable with value reference `vr` (numbered 1..=len, in order).
+    pub fn get(&self, vr: u32) -> Option<&Variable> {
+        let i = (vr as usize).checked_sub(1)?;
+        self.vars.get(i).filter(|v| v.vr == vr)
+    }
+
+    pub fn by_name(&self, name: &str) -> Option<&Variable> {
+        self.vars.iter().find(|v| v.name == name)
+    }
+
+    /// 1-based index in the list of variables (equal to the value reference).
+    pub fn index_of(&self, vr: u32) -> usize {
+        vr as usize
+    }
+
+    pub fn of_causality(&self, c: Causality) -> impl Iterator<Item = &Variable> {
+        self.vars.iter().filter(move |v| v.causality == c)
+    }
+
+    /// Every output, in table order.
+    pub fn outputs(&self) -> impl Iterator<Item = &Variable> {
+        self.of_causality(Causality::Output)
+    }
+
+    /// Every input, in table order.
+    pub fn inputs(&self) -> impl Iterator<Item = &Variable> {
+        self.of_causality(Causality::Input)
+    }
+
+    /// Every continuous state, in state-vector order.
+    pub fn states(&self) -> impl Iterator<Item = &Variable> {
+        self.vars
+            .iter()
+            .filter(|v| matches!(v.binding, Binding::State(_)))
+    }
+
+    /// Every state derivative, in state-vector order.
+    pub fn derivatives(&self) -> impl Iterator<Item = &Variable> {
+        self.vars.iter().filter(|v| v.derivative_of.is_some())
+    }
+
+    /// Every parameter, in table order.
+    pub fn parameters(&self) -> impl Iterator<Item = &Variable> {
+        self.of_causality(Causality::Parameter)
+    }
+}
+
+/// Current value of a parameter binding in `machine`.
+pub fn read_parameter(m: &Machine, binding: Binding) -> Option<Value> {
+    match binding {
+        Binding::Parameter(p) => m.parameter(p),
+        _ => None,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::UNITS;
+
+    #[test]
+    fn names_are_unique_and_vrs_sequential() {
+        for name in ["one_span", "two_span", "uflex"] {
+            let m = Machine::preset(name).expect("preset");
+            let t = VariableTable::new(&m);
+            let mut names: Vec<&str> = t.variables().iter().map(|v| v.name.as_str()).collect();
+            let n = names.len();
+            names.sort_unstable();
+            names.dedup();
+            assert_eq!(names.len(), n, "{name}: duplicate variable names");
+            for (i, v) in t.variables().iter().enumerate() {
+                assert_eq!(v.vr as usize, i + 1);
+                assert_eq!(t.get(v.vr), Some(v));
+                if matches!(v.causality, Causality::Parameter | Causality::Input) {
+                    assert!(v.start.is_some(), "{} has no start", v.name);
+                }
+                if let Some(u) = v.unit {
+                    assert!(UNITS.iter().any(|(n, _)| *n == u), "unit {u} undeclared");
+                }
+            }
+        }
+    }
+
+    /// The start torques are the holding torques of the machine's own
+    /// numbers; idlers have neither torque input nor core.
+    #[test]
+    fn holding_torques_are_the_start_of_the_torque_inputs() {
+        let m = Machine::preset("two_span").expect("preset");
+        let t = VariableTable::new(&m);
+        let tau = |n: &str| match t.by_name(n).and_then(|v| v.start) {
+            Some(Value::Real(x)) => x,
+            other => panic!("{n}: {other:?}"),
+        };
+        let t_init = m.parameters.T_init;
+        assert_eq!(tau("unwinder.tau"), -m.rolls[0].R0 * t_init);
+        assert_eq!(tau("rewinder.tau"), m.rolls[2].R0 * t_init);
+        assert!(t.by_name("idler.tau").is_none());
+        assert!(t.by_name("idler.J_roll").is_some());
+        assert!(t.by_name("idler.Rc").is_none());
+    }
+
+    /// Every parameter written through the table lands in its own field: a
+    /// machine whose every parameter differs from the preset's is copied
+    /// into the preset through the table, and the two must then be equal.
+    #[test]
+    fn parameters_round_trip_from_a_perturbed_machine() {
+        for name in ["one_span", "two_span", "uflex"] {
+            let base = Machine::preset(name).expect("preset");
+            let t = VariableTable::new(&base);
+            let mut perturbed = base.clone();
+            for (k, v) in t.parameters().enumerate() {
+                let Binding::Parameter(p) = v.binding else {
+                    panic!("{}: not a parameter binding", v.name)
+                };
+                // A distinct value per parameter, inside its range.
+                let new = match perturbed.parameter(p).expect(&v.name) {
+                    Value::Real(x) => {
+                        let y = x + 1e-3 * (k + 1) as f64 * x.abs().max(1e-3);
+                        Value::Real(if v.range.contains(y) { y } else { x * 0.999 })
+                    }
+                    Value::Integer(i) => {
+                        let j = i + 1;
+                        Value::Integer(if v.range.contains(j as f64) { j } else { i - 1 })
+                    }
+                    Value::Boolean(b) => Value::Boolean(!b),
+                };
+                perturbed.set_parameter(p, new).expect(&v.name);
+                assert_ne!(perturbed.parameter(p), base.parameter(p), "{}", v.name);
+            }
+            assert_ne!(perturbed, base);
+            let mut copy = base.clone();
+            for v in t.parameters() {
+                let value = read_parameter(&perturbed, v.binding).expect(&v.name);
+                let Binding::Parameter(p) = v.binding else {
+                    unreachable!()
+                };
+                copy.set_parameter(p, value).expect(&v.name);
+            }
+            assert_eq!(copy, perturbed, "{name}");
+        }
+    }
+}
