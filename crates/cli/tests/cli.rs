@@ -2,6 +2,7 @@
 //! library's, and bad input gives a clear message and exit code.
 
 use r2r_core::analysis::modal::{modes, SpanParameters};
+use r2r_core::numbers::repr;
 use r2r_core::Machine;
 use std::process::{Command, Output};
 
@@ -22,7 +23,8 @@ fn stdout(args: &[&str]) -> String {
     String::from_utf8(out.stdout).expect("utf-8")
 }
 
-/// Header and rows of a CSV of numbers.
+/// Header and rows of a CSV of numbers, each written as `numbers::repr`
+/// writes it (the shortest text that reads back, laid out for people).
 fn csv(text: &str) -> (Vec<String>, Vec<Vec<f64>>) {
     let mut lines = text.lines();
     let header = lines
@@ -33,7 +35,14 @@ fn csv(text: &str) -> (Vec<String>, Vec<Vec<f64>>) {
         .collect::<Vec<_>>();
     let rows = lines
         .map(|l| {
-            let r: Vec<f64> = l.split(',').map(|c| c.parse().expect(c)).collect();
+            let r: Vec<f64> = l
+                .split(',')
+                .map(|c| {
+                    let x: f64 = c.parse().expect(c);
+                    assert_eq!(c, repr(x), "a cell as people read it");
+                    x
+                })
+                .collect();
             assert_eq!(r.len(), header.len(), "{l}");
             r
         })
@@ -106,6 +115,25 @@ fn frequencies_are_the_libraries_modal_analysis_and_theory() {
         }
     }
     assert_eq!(rows.last().unwrap()[column(&h, "v_star")], 0.95);
+}
+
+#[test]
+fn numbers_read_as_people_write_them() {
+    // Issue 16 saw `5.208465766639872e2` and `0e0`.
+    let text = stdout(&[
+        "simulate", "one_span", "--set", "n=8", "--stop", "0.002", "--step", "0.001",
+    ]);
+    let first = text.lines().nth(1).expect("a row");
+    assert!(first.starts_with("0,30,0,"), "{first}");
+    assert_eq!(
+        text.lines().nth(2).and_then(|l| l.split(',').next()),
+        Some("0.001")
+    );
+    let json = stdout(&["modes", "one_span", "--count", "1", "--format", "json"]);
+    assert!(
+        json.starts_with("{\"v_m_s\":0,\"T_N\":30,\"v_star\":0,"),
+        "{json}"
+    );
 }
 
 #[test]

@@ -1,6 +1,7 @@
 //! Command-line arguments: `--flag value`, `--flag=value`, repeated
 //! `--set NAME=VALUE`, one positional machine.
 
+use r2r_core::numbers::repr;
 use r2r_core::Machine;
 use r2r_interface::VariableTable;
 use std::collections::BTreeMap;
@@ -141,15 +142,15 @@ impl Args {
     }
 }
 
-/// A number as text that reads back exactly (NaN and infinities as JSON
-/// cannot hold them: null in JSON, NaN/inf in CSV).
+/// A number as text that reads back bit for bit, in the shortest form a
+/// person reads (`r2r_core::numbers::repr`: `520.8465766639872`, `0`,
+/// `1e-05`). NaN and the infinities, which JSON cannot hold, are null in
+/// JSON; in CSV `nan`, `inf`, `-inf`.
 pub fn num(x: f64, format: Format) -> String {
-    if x.is_finite() {
-        format!("{x:e}")
-    } else if format == Format::Json {
+    if !x.is_finite() && format == Format::Json {
         "null".into()
     } else {
-        format!("{x}")
+        repr(x)
     }
 }
 

@@ -4,8 +4,9 @@
 //!     r2r COMMAND MACHINE [--set NAME=VALUE ...] [options] [--format csv|json]
 //!
 //! Commands: modes, frequencies, wickert-mote, simulate, linearise,
-//! schematic (`r2r COMMAND --help` for each). Numbers are written in their
-//! shortest exact form (`{:e}`), so they read back bit for bit. The argument
+//! schematic (`r2r COMMAND --help` for each). Numbers are written in the
+//! shortest form that reads back bit for bit, laid out as Python's `repr`
+//! (`r2r_core::numbers::repr`). The argument
 //! parser is hand-written (src/bin/r2r/args.rs): a few flags per command,
 //! and the binary builds without another dependency.
 
