@@ -5,7 +5,10 @@ The one_span line (or any preset, --machine) under speed regulation
 vibrating at the start (b0 = 0.1 m/s). It runs twice: with fixed span ends,
 and with the non-reflecting boundary control g_v = g_c = 1 at the downstream
 end, which absorbs the outgoing transverse wave. The plot shows tension,
-speed, mid-span displacement and vibration energy of span 1 for both.
+speed, mid-span displacement and vibration energy of span 1 for both. The
+tension is held at its set-point T_init to within nanonewtons under speed
+regulation, so its panel shows the deviation T - T_init, in the unit its
+size asks for.
 
     python examples/thesis_scenario.py [--fmu-dir target/fmu] [--out out] [--machine one_span] [--stop 5]
 """
@@ -15,7 +18,7 @@ import csv
 from pathlib import Path
 
 import numpy as np
-from fmpy import simulate_fmu
+from fmpy import read_model_description, simulate_fmu
 
 
 from fmpy_compat import fix_input_derivatives
@@ -40,6 +43,23 @@ def v_ref_signal(stop):
                ("rewinder.tau", np.float64), ("span[1].disturbance", np.float64),
                ("span[1].disturbance_rate", np.float64), ("v_ref_rate", np.float64)],
     )
+
+
+def start_value(fmu, name):
+    """The FMU's start value of the variable `name` (from its modelDescription.xml)."""
+    for v in read_model_description(str(fmu)).modelVariables:
+        if v.name == name:
+            return float(v.start)
+    raise KeyError(f"{fmu} has no variable {name}")
+
+
+def scaled(values):
+    """`values` (N) in the SI unit that puts their largest magnitude between 1 and 1000."""
+    largest = float(np.max(np.abs(values)))
+    for factor, unit in [(1.0, "N"), (1e-3, "mN"), (1e-6, "µN"), (1e-9, "nN"), (1e-12, "pN")]:
+        if largest >= factor:
+            return values / factor, unit
+    return values / 1e-15, "fN"
 
 
 def run(fmu, stop, step, boundary_control):
@@ -79,11 +99,19 @@ def main():
     fig, axes = plt.subplots(4, 1, figsize=(9, 11), sharex=True)
     panels = [("span[1].T", "tension T (N)"), ("span[1].v", "speed v (m/s)"),
               ("span[1].w_50_rel", "mid-span w (m)"), ("span[1].E", "energy E (J)")]
-    for label, r in runs.items():
+    # The tension panel: the deviation from the set-point, both runs in one unit.
+    T_init = start_value(fmu, "T_init")
+    deviation, unit = scaled(np.concatenate([r["span[1].T"] - T_init for r in runs.values()]))
+    for k, (label, r) in enumerate(runs.items()):
         for ax, (name, ylabel) in zip(axes, panels):
-            ax.plot(r["time"], r[name], label=label, lw=1)
-            ax.set_ylabel(ylabel)
-    axes[0].ticklabel_format(axis="y", useOffset=False)
+            if name == "span[1].T":
+                ax.plot(r["time"], deviation[k * len(r):(k + 1) * len(r)], label=label, lw=1)
+                ax.set_ylabel(f"T - T_init ({unit})\nT_init = {T_init:g} N")
+            else:
+                ax.plot(r["time"], r[name], label=label, lw=1)
+                ax.set_ylabel(ylabel)
+    axes[0].text(0.99, 0.03, f"max |T - T_init| = {np.max(np.abs(deviation)):.2g} {unit}",
+                 transform=axes[0].transAxes, ha="right", va="bottom", fontsize=9)
     axes[3].set_yscale("log")
     axes[-1].set_xlabel("time (s)")
     axes[0].legend(loc="best")
@@ -106,7 +134,8 @@ def main():
 
     for label, r in runs.items():
         e = r["span[1].E"]
-        print(f"{label:32s} T(end) = {r['span[1].T'][-1]:8.3f} N, v(end) = {r['span[1].v'][-1]:.4f} m/s, "
+        dT = np.max(np.abs(r["span[1].T"] - T_init))
+        print(f"{label:32s} T(end) = {r['span[1].T'][-1]:8.3f} N, max |T - T_init| = {dT:.2g} N, v(end) = {r['span[1].v'][-1]:.4f} m/s, "
               f"E(end)/E(0) = {e[-1] / e[0]:.3e}")
     print(f"wrote {png} and {table}")
 
