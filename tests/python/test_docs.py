@@ -8,6 +8,9 @@ Each block states its expectation in the markdown, next to it:
   output, compared line by line (trailing spaces ignored);
 - `<!-- doc-test: expect REGEX -->` on a line before it: the output
   (stdout and stderr) must contain a match of REGEX (`re.search`, multiline);
+- `<!-- doc-test: same-as FILE -->` on a line before it (besides one of the
+  above): the block is FILE's code (its lines, in order, are FILE's lines;
+  a `fmu = ` line may differ), so the example a user copies is the one run;
 - `<!-- doc-test: skip (why) -->` on a line before it: not run, and the
   reason must be given (used for the commands that set up the machine or
   run the whole suite, which this test is part of).
@@ -36,7 +39,7 @@ DOCS = ["README.md", "docs/usage.md"]
 PYTHON = {"python", "py"}
 SHELL = {"sh", "bash", "shell"}
 OUTPUT = {"text", "output"}
-DIRECTIVE = re.compile(r"^\s*<!--\s*doc-test:\s*(skip|expect)\b\s*(.*?)\s*-->\s*$")
+DIRECTIVE = re.compile(r"^\s*<!--\s*doc-test:\s*(skip|expect|same-as)\s*(.*?)\s*-->\s*$")
 FENCE = re.compile(r"^(\s*)```\s*([\w+-]*)\s*$")
 TIMEOUT_S = 300
 FMPY_MISSING_INPUT = re.compile(r"^Warning: missing input for variable .*\n?", re.MULTILINE)
@@ -50,6 +53,7 @@ class Block:
     code: str
     skip: str | None = None
     expect: str | None = None
+    same_as: str | None = None
     output: str | None = None
 
     @property
@@ -97,6 +101,8 @@ def blocks(doc: str) -> list[Block]:
                 if not re.fullmatch(r"\(.+\)", arg):
                     raise AssertionError(f"{doc}:{at}: doc-test: skip needs its reason in parentheses")
                 block.skip = arg[1:-1]
+            elif kind == "same-as":
+                block.same_as = arg
             else:
                 if not arg:
                     raise AssertionError(f"{doc}:{at}: doc-test: expect needs a regular expression")
@@ -128,9 +134,26 @@ def test_a_block_without_expectation_is_refused(tmp_path, monkeypatch):
     monkeypatch.setattr(sys.modules[__name__], "ROOT", tmp_path)
     sh, text, py = blocks("x.md")
     assert (sh.output, sh.expect, text.lang, py.expect) == (None, None, "text", "h.")
+    (tmp_path / "ex.py").write_text("import sys\nfmu = sys.argv[1]\nprint('hi')\n")
+    assert is_file_code(Block("x.md", 1, "python", "fmu = 'a.fmu'\nprint('hi')\n"), tmp_path / "ex.py")
+    assert not is_file_code(Block("x.md", 1, "python", "print('hi')\nimport sys\n"), tmp_path / "ex.py")
     doc.write_text("<!-- doc-test: skip -->\n```sh\ntrue\n```\n")
     with pytest.raises(AssertionError, match="skip needs its reason"):
         blocks("x.md")
+
+
+def is_file_code(block: Block, path: Path) -> bool:
+    """Whether the block's lines are, in order, lines of the file (the
+    example's `fmu = ` line, which reads a command-line argument, aside)."""
+    lines = iter(path.read_text(encoding="utf-8").splitlines())
+    return all(any(l == f for f in lines) for l in block.code.splitlines() if l.strip() and not l.startswith("fmu = "))
+
+
+def test_the_examples_shown_are_the_example_files():
+    shown = [b for doc in DOCS for b in blocks(doc) if b.same_as]
+    assert len(shown) >= 3, [b.id for b in shown]  # the three quick starts of README.md
+    for b in shown:
+        assert is_file_code(b, ROOT / b.same_as), f"{b.id} is not the code of {b.same_as}"
 
 
 def _run(block: Block) -> subprocess.CompletedProcess:
