@@ -1,6 +1,9 @@
 """Every fenced Python and shell block of README.md and docs/usage.md runs,
 and prints what the text says it prints, so the documentation cannot drift
-from the product.
+from the product. Also the two claims of the prose beside README's Model
+Exchange quick start that its code does not print (without `v_ref_rate` the
+ramp goes slack; with the inputs set inside the right-hand side the tension
+is held to nanonewtons).
 
 Each block states its expectation in the markdown, next to it:
 
@@ -33,6 +36,8 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import pytest
+
+import r2r
 
 ROOT = Path(__file__).resolve().parents[2]
 DOCS = ["README.md", "docs/usage.md"]
@@ -120,7 +125,7 @@ def runnable() -> list[Block]:
 
 
 def test_the_docs_have_blocks_to_run():
-    # README's quick starts and usage.md's commands (7 and 6 at the time of writing).
+    # README's quick starts and usage.md's commands (4 and 4 at the time of writing).
     counts = {doc: sum(1 for b in blocks(doc) if b.lang in PYTHON | SHELL and not b.skip) for doc in DOCS}
     assert all(n >= 3 for n in counts.values()), counts
 
@@ -188,3 +193,44 @@ def test_block_runs_and_prints_what_the_text_says(block: Block):
         assert re.search(block.expect, out, re.MULTILINE), (
             f"{block.id}: no match for {block.expect!r} in:\n{out}"
         )
+
+
+# -- what the README's prose says beside the ME quick start -----------------------
+
+def _me_ramp(rate: float):
+    import numpy as np
+    from fmpy import simulate_fmu
+
+    ramp = np.array([(0.0, 0.0, rate), (1.0, 1.0, rate), (1.0, 1.0, 0.0), (2.0, 1.0, 0.0)],
+                    dtype=[("time", float), ("v_ref", float), ("v_ref_rate", float)])
+    return simulate_fmu(str(r2r.fmu_path("one_span")), fmi_type="ModelExchange", solver="CVode",
+                        relative_tolerance=1e-8, stop_time=2.0, output_interval=1e-3, input=ramp,
+                        start_values={"control_mode": 1, "span[1].b0": 0.1},
+                        output=["span[1].T", "span[1].slack"])
+
+
+def test_without_v_ref_rate_the_me_ramp_goes_slack():
+    r = _me_ramp(0.0)
+    assert r["span[1].slack"].max() > 0.5 and r["span[1].T"][-1] == 0.0, r["span[1].T"][-1]
+    # With the rate (the quick start): measured 0.13 N from 30 N, never slack.
+    r = _me_ramp(1.0)
+    assert r["span[1].slack"].max() < 0.5 and abs(r["span[1].T"] - 30.0).max() < 1.0
+
+
+def test_with_inputs_inside_the_rhs_the_me_ramp_holds_the_tension_to_nanonewtons():
+    import numpy as np
+
+    import me_master
+
+    m = me_master.Master("one_span", {"control_mode": 1, "span[1].b0": 0.1})
+    times = list(np.round(np.arange(0.0, 2.0 + 1e-9, 1e-3), 12))
+
+    def segment_at(k, t):
+        if t < 1.0 - 1e-12:
+            return me_master.Segment(t, {"v_ref": t}, {"v_ref": 1.0})
+        return me_master.Segment(t, {"v_ref": 1.0}, {"v_ref": 0.0})
+
+    rows = m.run(times, segment_at, ["span[1].T", "span[1].v"])
+    # Measured 1.15e-9 N (fmpy's simulate_fmu, inputs at the ends of CVode's steps: 0.13 N).
+    assert np.abs(rows[:, 0] - 30.0).max() < 1e-8
+    assert abs(rows[-1, 1] - 1.0) < 1e-6, rows[-1]
