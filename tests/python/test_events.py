@@ -24,10 +24,14 @@ def test_unwinder_runs_empty(slaves):
     assert status == r2r.DISCARD, f"no fmi2Discard before {k * step} s (expected at {t_core:.4f} s)"
     assert s.boolean_status(r2r.TERMINATED)
     t_end = s.real_status(r2r.LAST_SUCCESSFUL_TIME)
-    print(f"end of web at {t_end:.6f} s, expected {t_core:.6f} s")
-    assert abs(t_end - t_core) < 1e-3
+    r_end = s.get_real("unwinder.R")
+    print(f"end of web at {t_end:.6f} s, expected {t_core:.6f} s ({t_end - t_core:.2e} s); "
+          f"R - Rc = {r_end - rc:.2e} m")
+    # Measured: 2.3e-5 s late, R - Rc = -1.0e-6 m (the run ends 1 um below
+    # the core radius, MODEL.md §8, which t_core leaves out).
+    assert abs(t_end - t_core) < 2e-4
     assert (k - 1) * step <= t_end <= k * step
-    assert s.get_real("unwinder.R") == pytest.approx(rc, abs=1e-5)
+    assert r_end == pytest.approx(rc, abs=1e-5)
     # The run is over: another step is refused.
     assert s.do_step(step, t_end) >= r2r.DISCARD
 
@@ -53,7 +57,8 @@ def test_slack_web_gives_a_warning_and_a_log_line(slaves):
     s.initialize(params={"control_mode": 1}, tolerance=1e-6)
     t = _run_until_warning(s, 50, 1e-2, inputs=lambda t: {"v_ref": 1.0})
     assert t is not None, f"no fmi2Warning in 0.5 s; log:\n{s.messages()}"
-    assert t <= 0.1, t
+    print(f"span 1 slack at the step ending at {t} s")
+    assert t <= 0.1, t  # measured: 0.08 s
     assert s.get_real("span[1].T") == 0.0
     assert s.get(["span[1].slack"])[0] == 1
     assert any(c in ("logStatusWarning", "logEvents") and "slack" in m.lower() for _, c, m in s.log), s.messages()
@@ -67,8 +72,10 @@ def test_supercritical_gives_a_warning_and_a_log_line(slaves):
     c = math.sqrt(t_init / (rho * h * b))
     t = _run_until_warning(s, 300, 1e-2, inputs=lambda t: {"v_ref": 10.0 * t}, rates={"v_ref": 10.0})
     assert t is not None, f"no fmi2Warning up to {3 * 10.0} m/s (c = {c:.2f} m/s); log:\n{s.messages()}"
+    print(f"supercritical warning at v_ref = {10.0 * t:.2f} m/s, c = {c:.3f} m/s ({10.0 * t / c:.3f} c)")
     # v* uses the current tension, which moves little from T_init here.
-    assert 0.8 * c <= 10.0 * t <= 1.25 * c, (t, c)
+    # Measured: 1.005 c (v_ref grows by 0.009 c per step).
+    assert abs(10.0 * t / c - 1.0) < 0.05, (t, c)
     assert s.get_real("span[1].v_star") >= 1.0
     assert any(c_ in ("logStatusWarning", "logEvents") and ("supercritical" in m.lower() or "v*" in m)
                for _, c_, m in s.log), s.messages()

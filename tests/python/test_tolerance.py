@@ -33,8 +33,9 @@ def test_importer_tolerance_replaces_the_rtol_parameter(slaves):
     # from the tight one, by no more than a loose tolerance allows.
     err = np.max(np.abs(loose - tight), axis=0) / np.max(np.abs(tight), axis=0)
     print(f"rtol 1e-3 vs 1e-10, relative to each signal's max: {err}")
-    assert err.max() > 1e-7, err
-    assert err.max() < 1e-1, err
+    # Measured: 9.2e-5 (span[1].w_50), 2.6e-9 (T), 8.8e-13 (omega).
+    assert err.max() > 1e-5, err
+    assert err.max() < 1e-3, err
 
 
 def test_rtol_parameter_applies_without_an_importer_tolerance(slaves):
@@ -52,8 +53,8 @@ def test_integrator_parameter_chooses_the_method(slaves):
     dp5 = _run(slaves("one_span", instance_name="dp5"), 1e-6, {"integrator": 1})
     assert np.array_equal(default, rk4)
     # Another method, the same solution to within the tolerance (measured:
-    # 4.2e-7 in w_50, 1.4e-12 in T).
+    # 4.2e-7 in w_50, 1.5e-12 in T).
     err = np.max(np.abs(dp5 - rk4), axis=0) / np.max(np.abs(rk4), axis=0)
     print(f"Dormand-Prince vs RK4(3) at rtol 1e-6, relative to each signal's max: {err}")
-    assert err.max() > 1e-8, err
+    assert err.max() > 4e-8, err
     assert err.max() < 4e-6, err
