@@ -2,6 +2,8 @@
 plant, tension PI (or speed law) and drives coupled by the fmpy master of
 examples/closed_loop_fmpy.py."""
 
+import re
+
 import numpy as np
 import pytest
 from fmpy.fmi1 import FMICallException
@@ -85,16 +87,25 @@ def test_a_too_low_torque_limit_warns_and_does_not_crash(master, capfd):
     assert np.all(np.isfinite(data))
 
 
-def test_an_invalid_gain_is_refused_by_name(master):
-    with pytest.raises(FMICallException):
+# fmpy's FMICallException names only the FMI function; the variable, its
+# value and the reason are in the FMU's log line (printed by fmpy's logger):
+# both are asserted.
+def test_an_invalid_gain_is_refused_by_name(master, capfd):
+    with pytest.raises(FMICallException, match="fmi2SetReal failed"):
         master.run(FMU_DIR, "uflex", "tension_pi", 1e-3, 0.01,
                    ctrl_params={"rewinder.Kp_T": -1.0})
+    out = capfd.readouterr().out
+    # Measured: "fmi2SetReal: rewinder.Kp_T = -1 is outside its range".
+    assert re.search(r"fmi2SetReal: rewinder\.Kp_T = -1 is outside its range", out), out
 
 
 def test_a_drive_limit_below_the_holding_torque_is_refused_by_name(master, capfd):
-    with pytest.raises(FMICallException):
+    with pytest.raises(FMICallException, match="fmi2ExitInitializationMode failed"):
         master.run(FMU_DIR, "uflex", "tension_pi", 1e-3, 0.01, drive_params={"tau_max": 0.5})
-    assert "tau_start" in capfd.readouterr().out
+    out = capfd.readouterr().out
+    # Measured: "invalid parameter tau_start: must be finite and within the
+    # torque limit +-tau_max (got -4.5, tau_max 0.5)".
+    assert re.search(r"invalid parameter tau_start: .*\(got -4\.5, tau_max 0\.5\)", out), out
 
 
 @pytest.mark.parametrize("machine, low, high", [
