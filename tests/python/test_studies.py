@@ -27,7 +27,7 @@ DOCS = ROOT / "docs" / "studies"
 
 
 def check_speeds(n, quick):
-    tol = 0.01 if quick else 0.002  # measured 0.04 % (4 s)
+    tol = 0.005 if quick else 0.002  # measured 0.044 % (4 s), 0.049 % (quick)
     for v in (0.0, 0.3, 0.5, 0.7):
         assert abs(n[f"f1_Hz@{v}"] / n[f"f1_theory_Hz@{v}"] - 1) < tol, v
     # The amplitude is not reduced at speed: within 15 % of the resting one (measured 5.37, 5.05, 4.94,
@@ -39,34 +39,36 @@ def check_speeds(n, quick):
 
 
 def check_frequency_speed(n, quick):
-    # Measured (24 periods): 0.07 %, 0.27 %, 0.61 % for v* <= 0.8.
-    assert n["f1_max_rel_err_vstar_le_0.8"] < (0.01 if quick else 0.003)
-    assert n["f2_max_rel_err_vstar_le_0.8"] < (0.02 if quick else 0.006)
-    assert n["f3_max_rel_err_vstar_le_0.8"] < (0.03 if quick else 0.012)
-    assert n["f1_fmu_max_rel_err"] < 1e-12
-    assert n["f1_at_v_star_max_Hz"] < 0.25 * n["f1_at_0_Hz"]
+    # Measured (24 periods, and quick): 0.07 %, 0.27 %, 0.61 % for v* <= 0.8.
+    assert n["f1_max_rel_err_vstar_le_0.8"] < 0.003
+    assert n["f2_max_rel_err_vstar_le_0.8"] < 0.006
+    assert n["f3_max_rel_err_vstar_le_0.8"] < 0.012
+    assert n["f1_fmu_max_rel_err"] < 1e-12  # measured 0 (the same formula)
+    assert n["f1_at_v_star_max_Hz"] < 0.25 * n["f1_at_0_Hz"]  # measured 0.19
 
 
 def check_wickert_mote(n, quick):
-    assert n["max_diff_fmu_vs_60_modes_rel"] < 0.02  # measured 1.4 % (n = 50, t* = 20)
-    assert n["max_diff_fmu_n200_vs_60_modes_rel"] < 0.003  # measured 0.11 %
+    assert n["max_diff_fmu_vs_60_modes_rel"] < 0.02  # measured 1.4 % (n = 50, t* = 20), 0.72 % (quick)
+    assert n["max_diff_fmu_n200_vs_60_modes_rel"] < 0.003  # measured 0.11 %, 0.059 % (quick)
+    # measured 0.081, 0.083 (quick)
     assert n["max_diff_fmu_n200_vs_60_modes_rel"] < 0.25 * n["max_diff_fmu_vs_60_modes_rel"]
 
 
 def check_modes(n, quick):
     for key, val in n.items():
         if key.startswith("mode1_shape_err@"):
-            assert val < 0.05, key
+            assert val < 0.01, key  # measured <= 0.0023, 0.0011 (quick)
         if key.startswith("mode1_phase_25_75_deg@"):
             v = float(key.split("@")[1])
-            assert abs(val - 90 * v) < 5.0, key
+            # measured <= 0.29 deg, 4.6 deg (quick, at v = 0.5)
+            assert abs(val - 90 * v) < (5.0 if quick else 1.0), key
 
 
 def check_excitation(n, quick):
-    # A linear string at constant speed does not blow up: growth stays bounded (measured <= 2.1).
+    # A linear string at constant speed does not blow up: growth stays bounded (measured <= 1.04, 1.46 quick).
     for key, val in n.items():
         if key.startswith("growth@"):
-            assert val < 3.0, key
+            assert val < 2.0, key
     # Omega = 1.7 is near omega_1(0.7) = 1.60: the largest response of the five at v* = 0.7.
     amps = {o: n[f"amp@{o},0.7"] for o in (0.6, 1.2, 1.4, 1.7, 3.4)}
     assert max(amps, key=amps.get) == 1.7
@@ -96,10 +98,10 @@ def check_rolls(n, quick):
 
 
 def check_coupled(n, quick):
-    assert abs(n["f_early_Hz"] / n["f_early_theory_Hz"] - 1) < 0.05  # measured 0.4 %
+    assert abs(n["f_early_Hz"] / n["f_early_theory_Hz"] - 1) < 0.02  # measured 0.33 %, 0.30 % (quick)
     if quick:
         return
-    assert abs(n["f_mid_Hz"] / n["f_mid_theory_Hz"] - 1) < 0.1  # measured 2 %
+    assert abs(n["f_mid_Hz"] / n["f_mid_theory_Hz"] - 1) < 0.1  # measured 1.5 %
     assert n["f_mid_Hz"] < 0.3 * n["f_early_Hz"] and n["f_mid_Hz"] < 0.3 * n["f_late_Hz"]
     assert n["peak_amp_w50_m"] > 1.2 * max(n["peak_amp_w25_m"], n["peak_amp_w75_m"])  # measured 1.41
 
@@ -123,7 +125,7 @@ def check_inertia(n, quick):
 
 def check_geometry(n, quick):
     Ls = sorted(float(k.split("@L@")[1]) for k in n if k.startswith("end_s@L@"))
-    assert n["T1_mid_spread_over_L_rel"] < 1e-3  # measured 9e-7
+    assert n["T1_mid_spread_over_L_rel"] < 1e-5  # measured 8.8e-7, 2.4e-6 (quick)
     settle = [n[f"T1_settle_s@L@{L:g}"] for L in Ls]
     assert settle == sorted(settle) and settle[0] < 0.7 * settle[-1]  # measured 0.17 vs 0.38 s
     a, b = "R@0.04", "R@0.02"
@@ -144,39 +146,44 @@ def check_two_span_transverse(n, quick):
 
 
 def check_uflex_rolls(n, quick):
-    assert abs(n["peak_omega_impression"] / n["peak_omega_idler1"] - 0.5) < 0.01  # R ratio 0.038/0.076
+    # R ratio 0.038/0.076; measured 6.5e-8, 5.7e-8 (quick) off: the CSV's 7 digits allow about 5e-7.
+    assert abs(n["peak_omega_impression"] / n["peak_omega_idler1"] - 0.5) < 1e-6
     if not quick:
         assert abs(n["theta_ratio_end"] - 1) < 0.05  # measured 0.967
 
 
 def check_frequency_map(n, quick):
     assert n["fmu_vs_theory_max_rel"] < 1e-12
-    assert n["spectrum_vs_theory_max_rel"] < (0.005 if quick else 0.002)  # measured 0.03 %
+    assert n["spectrum_vs_theory_max_rel"] < 0.002  # measured 0.026 % (and quick)
     for model in ("string_theory", "membrane", "beam"):
         assert 0 <= n[f"{model}_max_speed_drop_rel"] < 5e-4  # measured 1.4e-4
     # Independent of the Galerkin code: the stationary (1, 1) membrane over the string.
     from studies.ch5 import EXP, POISSON
 
-    assert abs(n["membrane_over_string"] - math.sqrt(1 + POISSON * (EXP["L"] / EXP["b"]) ** 2)) < 2e-3
+    # measured 1.2e-5, 2.1e-5 (quick)
+    assert abs(n["membrane_over_string"] - math.sqrt(1 + POISSON * (EXP["L"] / EXP["b"]) ** 2)) < 1e-4
     assert n["beam_over_string_max_rel"] < 1e-3  # measured 2.8e-4
-    assert abs(n["string_theory_f_at_Tmax_v0_Hz"] / n["string_theory_f_at_Tmin_v0_Hz"] - math.sqrt(10 / 4)) < 1e-3
+    # measured 5.5e-9: the CSV's 7 digits allow about 3e-7
+    assert abs(n["string_theory_f_at_Tmax_v0_Hz"] / n["string_theory_f_at_Tmin_v0_Hz"] - math.sqrt(10 / 4)) < 1e-6
 
 
 def check_uflex_variable_speed(n, quick):
-    assert abs(n["f_early_Hz"] / n["f_early_theory_Hz"] - 1) < 0.05  # measured 0.1 %
+    assert abs(n["f_early_Hz"] / n["f_early_theory_Hz"] - 1) < 0.01  # measured 0.10 %, 0.15 % (quick)
     if not quick:
-        assert n["f_mid_Hz"] < 0.5 * n["f_early_Hz"]
+        assert n["f_mid_Hz"] < 0.5 * n["f_early_Hz"]  # measured 0.21
 
 
 def check_control(n, quick):
-    # Measured: 1.3e7 (g_v = 1) and 2.3e8 (characteristic) times less energy than fixed ends at t* = 20.
-    assert n["reduction_seed"] > (100 if quick else 1e5)
+    # Measured: 1.3e7 (g_v = 1) and 2.3e8 (characteristic) times less energy than fixed ends at t* = 20
+    # (quick, t* = 10: 5.3e3 and 7.3e7).
+    assert n["reduction_seed"] > (1e3 if quick else 2e6)
     assert n["reduction_characteristic"] > n["reduction_seed"]
 
 
 def check_control_speeds(n, quick):
     assert n["decay_rate_increasing"] == 1.0
-    assert n[f"E_ratio@{0.6:g}"] < 1e-2 * n[f"E_ratio@{0.1:g}"]
+    # measured 4.5e-6, 1.1e-3 (quick)
+    assert n[f"E_ratio@{0.6:g}"] < (1e-2 if quick else 5e-5) * n[f"E_ratio@{0.1:g}"]
 
 
 def check_control_both_ends(n, quick):
@@ -188,8 +195,8 @@ def check_control_both_ends(n, quick):
 
 
 def check_control_variable_speed(n, quick):
-    assert n["E_ratio@0"] / n["E_ratio@1"] > 100  # measured 1e4
-    assert n["E_ratio@0"] / n["E_ratio@2"] > (20 if quick else 100)  # measured 6e3 (8 s), 58 (3 s)
+    assert n["E_ratio@0"] / n["E_ratio@1"] > (100 if quick else 1000)  # measured 1e4 (8 s), 190 (3 s)
+    assert n["E_ratio@0"] / n["E_ratio@2"] > (20 if quick else 1000)  # measured 6e3 (8 s), 58 (3 s)
     if not quick:
         assert n["v_spread_after_ramp@2"] < 0.01 < n["v_spread_after_ramp@1"]
 
