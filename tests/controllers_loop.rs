@@ -144,6 +144,12 @@ struct TensionRun {
     worst: Vec<(usize, f64)>,
     /// Set-point of the last span at the start and at the end.
     t_set_last: (f64, f64),
+    /// Largest |V - 1 m/s| of any roll's surface speed at the end: the
+    /// line must have reached the S-curve's 1 m/s.
+    speed_error_end: f64,
+    /// Largest |tau_ref - holding torque| of each motor's command over the
+    /// run: the controller must have accelerated the line.
+    torque_moved: Vec<f64>,
     notices: Vec<String>,
 }
 
@@ -164,13 +170,16 @@ fn tension_run(
     let mut pi = TensionPi::new(m.clone(), params, 0.0).unwrap();
     let motors = pi.motors().to_vec();
     // Each drive starts at the torque that holds the line at rest (FMU.md).
-    let mut drives: Vec<Drive> = motors
+    let holds: Vec<f64> = motors
         .iter()
-        .map(|&k| {
-            let hold = match k {
-                0 => -m.rolls[0].R0 * m.parameters.T_init,
-                _ => m.rolls[k].R0 * m.parameters.T_init,
-            };
+        .map(|&k| match k {
+            0 => -m.rolls[0].R0 * m.parameters.T_init,
+            _ => m.rolls[k].R0 * m.parameters.T_init,
+        })
+        .collect();
+    let mut drives: Vec<Drive> = holds
+        .iter()
+        .map(|&hold| {
             Drive::new(DriveParameters {
                 tau_start: hold,
                 ..drive.clone()
@@ -178,6 +187,7 @@ fn tension_run(
             .unwrap()
         })
         .collect();
+    let mut torque_moved = vec![0.0_f64; motors.len()];
     let mut worst: Vec<(usize, f64)> = controlled.iter().map(|&s| (s, 0.0)).collect();
     let mut notices = Vec::new();
     let steps = (t_end / h).round() as usize;
@@ -197,6 +207,9 @@ fn tension_run(
                 *w = w.max((tensions[*s] - out.T_set[*s]).abs() / out.T_set[*s]);
             }
         }
+        for ((w, &cmd), &hold) in torque_moved.iter_mut().zip(&out.tau).zip(&holds) {
+            *w = w.max((cmd - hold).abs());
+        }
         if n == steps {
             break;
         }
@@ -211,10 +224,36 @@ fn tension_run(
             notices.extend(d.step(t, h).unwrap().into_iter().map(|n| n.message));
         }
     }
+    let speed_error_end = sim
+        .outputs()
+        .rolls
+        .iter()
+        .map(|r| (r.V - 1.0).abs())
+        .fold(0.0, f64::max);
     TensionRun {
         worst,
         t_set_last,
+        speed_error_end,
+        torque_moved,
         notices,
+    }
+}
+
+impl TensionRun {
+    /// The loop really ran the line: it reached the S-curve's 1 m/s to
+    /// within `speed_error`, and each motor's command left its holding
+    /// torque by more than `torque_min` (a controller that outputs the
+    /// holding torques keeps the line at rest at T_set = T_init, which
+    /// passes the tension bounds).
+    fn assert_line_ran(&self, speed_error: f64, torque_min: [f64; 2]) {
+        assert!(
+            self.speed_error_end < speed_error,
+            "end |V - 1| = {} m/s",
+            self.speed_error_end
+        );
+        for (moved, min) in self.torque_moved.iter().zip(torque_min) {
+            assert!(*moved > min, "torques moved {:?} N.m", self.torque_moved);
+        }
     }
 }
 
@@ -226,8 +265,8 @@ fn tension_loops_hold_every_controlled_span() {
     let params = TensionPiParameters::for_machine(&m).expect("default tuning");
     let run = tension_run(params.clone(), DriveParameters::default(), h, t_end);
     eprintln!(
-        "rewinder on span[4]: worst |T - T_set|/T_set after 0.5 s {:?}",
-        run.worst
+        "rewinder on span[4]: worst |T - T_set|/T_set after 0.5 s {:?}; end |V - 1| {:.3e} m/s; torques moved {:?} N.m",
+        run.worst, run.speed_error_end, run.torque_moved
     );
     assert!(run.notices.is_empty(), "{:?}", run.notices);
     for (s, w) in &run.worst {
@@ -235,6 +274,9 @@ fn tension_loops_hold_every_controlled_span() {
         // 4.3e-4 unfiltered).
         assert!(*w < 2e-3, "span[{}]: {w}", s + 1);
     }
+    // Measured: end |V - 1| 2.7e-6 m/s; commands moved 4.1 (unwinder),
+    // 0.076 (rewinder) N.m from the holding torques.
+    run.assert_line_ran(3e-5, [0.4, 7e-3]);
     // The other way round: the rewinder is the master, the unwinder holds span 1.
     let mut swapped = params;
     swapped.rolls[0].mode = LoopMode::Tension;
@@ -244,8 +286,8 @@ fn tension_loops_hold_every_controlled_span() {
     swapped.rolls[1].Tt = swapped.rolls[1].Kp_v / swapped.rolls[1].Ki_v;
     let run = tension_run(swapped, DriveParameters::default(), h, t_end);
     eprintln!(
-        "unwinder on span[1]: worst |T - T_set|/T_set after 0.5 s {:?}",
-        run.worst
+        "unwinder on span[1]: worst |T - T_set|/T_set after 0.5 s {:?}; end |V - 1| {:.3e} m/s; torques moved {:?} N.m",
+        run.worst, run.speed_error_end, run.torque_moved
     );
     assert!(run.notices.is_empty(), "{:?}", run.notices);
     for (s, w) in &run.worst {
@@ -253,15 +295,19 @@ fn tension_loops_hold_every_controlled_span() {
         // errors; 4.8e-3 with T_acc = 0).
         assert!(*w < 1e-2, "span[{}]: {w}", s + 1);
     }
+    // Measured: end |V - 1| 2.7e-5 m/s; commands moved 3.4, 0.26 N.m.
+    run.assert_line_ran(3e-4, [0.3, 0.025]);
 }
 
 #[test]
 fn tension_loops_track_a_taper() {
     let m = Machine::preset("uflex").unwrap();
     let (h, t_end) = (1e-3, 3.0);
-    for (mode, k, r_max) in [
-        (TaperMode::Linear, 0.5, 0.043),
-        (TaperMode::Hyperbolic, 1.0, 0.043),
+    // Measured: end |V - 1| 1.4e-3 (linear), 1.9e-4 (hyperbolic) m/s;
+    // commands moved 4.3, 0.38 and 4.1, 0.068 N.m.
+    for (mode, k, r_max, speed_error, torque_min) in [
+        (TaperMode::Linear, 0.5, 0.043, 1.4e-2, [0.4, 0.038]),
+        (TaperMode::Hyperbolic, 1.0, 0.043, 1.9e-3, [0.4, 6.8e-3]),
     ] {
         let mut params = TensionPiParameters::for_machine(&m).expect("default tuning");
         params.taper.mode = mode;
@@ -269,8 +315,8 @@ fn tension_loops_track_a_taper() {
         params.taper.R_max = r_max;
         let run = tension_run(params, DriveParameters::default(), h, t_end);
         eprintln!(
-            "{mode:?} taper: T_set {:.2} -> {:.2} N, worst |T - T_set|/T_set after 0.5 s {:?}",
-            run.t_set_last.0, run.t_set_last.1, run.worst
+            "{mode:?} taper: T_set {:.2} -> {:.2} N, worst |T - T_set|/T_set after 0.5 s {:?}; end |V - 1| {:.3e} m/s; torques moved {:?} N.m",
+            run.t_set_last.0, run.t_set_last.1, run.worst, run.speed_error_end, run.torque_moved
         );
         // The set-point must really move.
         assert!(
@@ -282,6 +328,7 @@ fn tension_loops_track_a_taper() {
             // Asked: within 2 %. Measured: 5.3e-4 (linear), 4.2e-4 (hyperbolic).
             assert!(*w < 2e-3, "{mode:?}, span[{}]: {w}", s + 1);
         }
+        run.assert_line_ran(speed_error, torque_min);
     }
 }
 
