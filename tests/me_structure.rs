@@ -2,8 +2,11 @@
 //! exact Jacobian's sparsity) checked numerically: at a state away from the
 //! one it was derived at, every state is perturbed in turn by a finite
 //! difference; a derivative or output that moves must declare that state.
+//! Every output row of the table must have its entry, read a value from the
+//! model's outputs and (if real) move with some state unless it holds none,
+//! so a row that stops matching the model's outputs fails here.
 
-use r2r_core::machine::Machine;
+use r2r_core::machine::{Machine, RollKind};
 use r2r_core::model::{InputRamp, InputValues, Model, Outputs};
 use r2r_core::solver::System;
 use r2r_interface::Value;
@@ -38,7 +41,34 @@ fn every_dependency_on_a_state_that_moves_is_declared() {
         let (mut o0, mut o1) = (Outputs::default(), Outputs::default());
         model.rhs(0.0, &y, &mut f0);
         model.outputs(0.0, &y, &mut o0);
-        let mut checked = 0;
+        // Every output row of the table has its entry, in table order.
+        let outputs: Vec<_> = table.outputs().collect();
+        let listed: Vec<u32> = structure.outputs.iter().map(|(vr, _)| *vr).collect();
+        let rows: Vec<u32> = outputs.iter().map(|v| v.vr).collect();
+        assert_eq!(listed, rows, "{name}: ModelStructure outputs vs table");
+        // Every real output reads a value and has its dependency list (None
+        // is only for discrete outputs): a row whose name or binding stops
+        // matching the model's outputs fails here, not silently.
+        let mut real_outputs = 0;
+        for (v, (_, deps)) in outputs.iter().zip(&structure.outputs) {
+            match read_output(&o0, v.binding) {
+                Some(Value::Real(_)) => {
+                    assert!(
+                        deps.is_some(),
+                        "{name}: real output {} has no dependency list",
+                        v.name
+                    );
+                    real_outputs += 1;
+                }
+                Some(_) => {}
+                None => panic!(
+                    "{name}: output {} reads nothing from the model's outputs",
+                    v.name
+                ),
+            }
+        }
+        let (mut der_checked, mut out_checked) = (0, 0);
+        let mut moved = vec![false; outputs.len()];
         for j in 0..n {
             let mut yp = y.clone();
             yp[j] += 1e-6 * y[j].abs().max(1e3 * scales[j]);
@@ -51,29 +81,64 @@ fn every_dependency_on_a_state_that_moves_is_declared() {
                         deps.contains(&states[j]),
                         "{name}: der row {r} moves with state {j}"
                     );
-                    checked += 1;
+                    der_checked += 1;
                 }
             }
-            for (vr, deps) in &structure.outputs {
-                let Some(deps) = deps else { continue };
-                let v = table.get(*vr).expect("output");
+            for (i, (v, (_, deps))) in outputs.iter().zip(&structure.outputs).enumerate() {
                 let (Some(Value::Real(a)), Some(Value::Real(b))) =
                     (read_output(&o0, v.binding), read_output(&o1, v.binding))
                 else {
-                    continue;
+                    continue; // discrete: checked above
                 };
                 if a != b {
+                    let deps = deps.as_ref().expect("checked above");
                     assert!(
                         deps.contains(&states[j]),
                         "{name}: {} moves with state {j}",
                         v.name
                     );
-                    checked += 1;
+                    out_checked += 1;
+                    moved[i] = true;
                 }
             }
         }
-        // Measured: 695 (one_span) and 1560 (two_span) moving entries.
-        println!("{name}: {checked} moving entries checked");
-        assert!(checked > 50, "{name}: only {checked} entries moved");
+        let still: Vec<&str> = outputs
+            .iter()
+            .zip(&moved)
+            .filter(|(_, m)| !**m)
+            .map(|(v, _)| v.name.as_str())
+            .collect();
+        println!(
+            "{name}: {der_checked} derivative and {out_checked} output entries moved ({real_outputs} real outputs; not moving with any state: {still:?})"
+        );
+        // Every real output moves with some state but those that hold none:
+        // the motor torques (inputs passed through) and the constant radius
+        // and inertia of idlers and driven rolls; and the Boolean slack.
+        let constant = |n: &str| {
+            n.ends_with(".slack")
+                || n.ends_with(".tau_motor")
+                || m.rolls.iter().any(|r| {
+                    matches!(r.kind, RollKind::Idler | RollKind::Driven)
+                        && (n == format!("{}.R", r.name) || n == format!("{}.J", r.name))
+                })
+        };
+        let unexpected: Vec<&&str> = still.iter().filter(|n| !constant(n)).collect();
+        assert!(
+            unexpected.is_empty(),
+            "{name}: outputs that move with no state: {unexpected:?}"
+        );
+        // Measured: 552 and 143 (one_span), 1295 and 265 (two_span).
+        let (der_min, out_min) = match name {
+            "one_span" => (55, 14),
+            _ => (130, 26),
+        };
+        assert!(
+            der_checked > der_min,
+            "{name}: only {der_checked} derivative entries moved"
+        );
+        assert!(
+            out_checked > out_min,
+            "{name}: only {out_checked} output entries moved"
+        );
     }
 }
