@@ -350,7 +350,9 @@ fn worst(me: &[Outputs], cs: &[Outputs]) -> (String, f64) {
     worst
 }
 
-fn compare(sc: Scenario, h_max: f64, bound: f64) -> Vec<(f64, EventUpdate)> {
+/// ME against CS: the worst signal within `bound` of its largest magnitude,
+/// the same slack onsets within `onset_bound` seconds.
+fn compare(sc: Scenario, h_max: f64, bound: f64, onset_bound: f64) -> Vec<(f64, EventUpdate)> {
     let (cs, cs_onsets) = run_cs(&sc);
     let (me, events) = run_me(&sc, h_max);
     let (name, rel) = worst(&me, &cs);
@@ -372,35 +374,35 @@ fn compare(sc: Scenario, h_max: f64, bound: f64) -> Vec<(f64, EventUpdate)> {
     assert_eq!(me_onsets.len(), cs_onsets.len(), "slack episodes");
     for ((sa, ta), (sb, tb)) in me_onsets.iter().zip(&cs_onsets) {
         assert_eq!(sa, sb);
-        assert!((ta - tb).abs() < 1e-5, "slack onset {ta} vs {tb}");
+        assert!((ta - tb).abs() < onset_bound, "slack onset {ta} vs {tb}");
     }
     events
 }
 
 #[test]
 fn g1_one_span_ramp_agrees_with_cs() {
-    // Measured: 3.6e-9 (span[1].v_star), slack onset 5e-10 s apart.
-    compare(g1(), 5e-6, 1e-5);
+    // Measured: 4.2e-9 (span[1].v_star), slack onset 4.9e-10 s apart.
+    compare(g1(), 5e-6, 4e-8, 5e-9);
 }
 
 #[test]
 fn g2_uflex_torques_agrees_with_cs() {
-    // Measured: 5.2e-9 (span[1].w_50_rel).
-    compare(g2(), 5e-6, 1e-5);
+    // Measured: 5.0e-9 (span[2].E); no slack.
+    compare(g2(), 5e-6, 5e-8, 5e-9);
 }
 
 #[test]
 fn g3_prescribed_agrees_with_cs() {
-    // Measured: 3.9e-11 (span[1].w_50).
-    compare(g3(), 5e-6, 1e-5);
+    // Measured: 3.9e-11 (span[1].w_50); no slack.
+    compare(g3(), 5e-6, 4e-10, 5e-9);
 }
 
 #[test]
 fn slack_episode_agrees_with_cs() {
     // RK4 at 1e-6 s: at 5e-6 s the rolls after the recovery were 3e-5 off
     // (measured), at 1e-6 s within 1e-6. Measured: 2.5e-8 (roll0.theta),
-    // slack onset 8e-10 s apart.
-    let events = compare(slack_episode(), 1e-6, 1e-5);
+    // slack onset 8.5e-10 s apart.
+    let events = compare(slack_episode(), 1e-6, 2.5e-7, 1e-8);
     // The episode begins and ends at located events.
     assert!(events.iter().any(|(_, u)| !u.notices.is_empty()));
     assert!(events.iter().all(|(_, u)| u.iterations <= 2));
@@ -530,9 +532,13 @@ fn end_of_web_terminates_where_cs_does() {
         update.end,
         Some(r2r_core::simulation::EndReason::WinderAtCore { roll: 0 })
     );
-    // Measured: the two end times agree to 3e-13 s.
+    eprintln!(
+        "end of web: |t_ME - t_CS| = {:.2e} s",
+        (t_end - cs_end.0).abs()
+    );
+    // Measured: the two end times agree to 1.8e-13 s.
     assert!(
-        (t_end - cs_end.0).abs() < 1e-8,
+        (t_end - cs_end.0).abs() < 2e-12,
         "ME {t_end} CS {}",
         cs_end.0
     );

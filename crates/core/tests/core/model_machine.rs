@@ -88,8 +88,13 @@ fn speed_regulation_tracks_a_ramp() {
             .map(|s| (s.v - 1.0).abs())
             .fold(0.0, f64::max);
         eprintln!("{name}: speed error 1 s after the ramp: rolls {err_rolls:.3e}, spans {err_spans:.3e} m/s");
-        // measured at rtol 1e-6: 6.7e-16 (one_span), 1.6e-7 (uflex) m/s
-        assert!(err_rolls < 5e-7 && err_spans < 5e-7);
+        // Measured at rtol 1e-6: rolls 1.1e-16, spans 0 (one_span);
+        // rolls 1.6e-7, spans 1.3e-7 (uflex) m/s.
+        let bound = match name {
+            "one_span" => 1e-15,
+            _ => 1.6e-6,
+        };
+        assert!(err_rolls < bound && err_spans < bound, "{name}");
         assert!(out.spans.iter().all(|s| !s.slack));
     }
 }
@@ -354,8 +359,9 @@ fn end_of_web_stops_the_run() {
     let expected = PI * (r0 * r0 - r_end * r_end) / (h * v);
     let (mut sim, end) = run_to_end_of_web(&m, v, expected);
     assert_eq!(end, EndReason::WinderAtCore { roll: 0 });
+    let err = (sim.time() - expected).abs();
     // measured 1.9e-12 s (the event is located to round-off of the radius)
-    assert!((sim.time() - expected).abs() < 1e-9);
+    assert!(err < 2e-11);
     assert!(sim.do_step(0.01).is_err());
 }
 
@@ -376,6 +382,7 @@ fn end_of_web_names_the_rewinder_when_the_line_runs_backwards() {
     let expected = PI * (r0 * r0 - r_end * r_end) / (h * v.abs());
     let (sim, end) = run_to_end_of_web(&m, v, expected);
     assert_eq!(end, EndReason::WinderAtCore { roll: 1 });
-    // measured 5.4e-13 s
-    assert!((sim.time() - expected).abs() < 1e-9);
+    let err = (sim.time() - expected).abs();
+    // measured 5.5e-13 s
+    assert!(err < 5e-12);
 }
