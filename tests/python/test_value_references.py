@@ -99,9 +99,10 @@ def test_a_refused_set_by_the_xml_reference_names_the_xml_variable(slaves, name)
         assert s.reset() == r2r.OK, s.messages()
         checked += 1
     print(f"{name}: {checked} of {len(settable)} parameters and inputs refused by name")
-    # Every Real parameter and input can be refused (NaN); measured: the
-    # plants' Booleans and unbounded Integers are the only ones left out.
-    assert checked >= 0.5 * len(settable), (checked, len(settable))
+    # Every Real parameter and input can be refused (NaN), the bounded
+    # Integers too; only Booleans are left out. Measured: 44 of 47 (one_span)
+    # .. 5 of 5 (drive), at least 93 %.
+    assert checked >= 0.9 * len(settable), (checked, len(settable))
 
 
 PLANTS = [n for n in FMUS if n in ("one_span", "two_span", "uflex")]
