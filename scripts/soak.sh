@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The long run of issue 11 item 3 (examples/soak.rs): one simulated hour of
+# The long run of issue 11 item 3 (bench/src/bin/soak.rs): one simulated hour of
 # uflex following a slowly varying v_ref in 1 ms steps through the C ABI
 # (RSS, CPU time per step, web-length identity sampled 60 times), then
 # 10 000 get/set/free FMU-state cycles. Exits non-zero when a check fails;
@@ -10,5 +10,5 @@ ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$ROOT"
 mkdir -p target/soak
 export CARGO_BUILD_JOBS="${CARGO_BUILD_JOBS:-2}"
-cargo build --release -q --example soak
-target/release/examples/soak "${1:-3600}" "${2:-1e-10}" "${3:-10000}" | tee "target/soak/soak-${1:-3600}.log"
+cargo build --release -q -p r2r-bench --bin soak
+target/release/soak "${1:-3600}" "${2:-1e-10}" "${3:-10000}" | tee "target/soak/soak-${1:-3600}.log"

@@ -8,7 +8,7 @@ use r2r_core::model::InputValues;
 use r2r_core::simulation::Simulation;
 use r2r_core::Machine;
 
-/// The benchmark's speed reference (examples/benchmark.rs): 0 to 1 m/s at
+/// The benchmark's speed reference (bench/src/scenario.rs): 0 to 1 m/s at
 /// 0.5 m/s^2, then constant; value and rate.
 pub fn v_ref(t: f64) -> (f64, f64) {
     const RATE: f64 = 0.5;

@@ -17,7 +17,7 @@
 //! RK4 takes 4 for 2.83), which is why it is not the default.
 //!
 //! Dense output: a 4th-order continuous extension from the step's own
-//! stages, derived here (examples/verner65_dense_output.py, which prints the
+//! stages, derived here (bench/verner65_dense_output.py, which prints the
 //! constants `W*` below): `y(t0 + theta*h) = y0 + h*sum b_i(theta) k_i` with
 //! quintic `b_i(theta)` that meet the eight order-4 conditions for every
 //! theta and `b_i(1) = b_i`, and come closest to the order-5 ones. Verner's

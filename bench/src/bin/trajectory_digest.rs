@@ -1,16 +1,15 @@
-//! A digest of the benchmark scenario's trajectory (examples/benchmark.rs:
+//! A digest of the benchmark scenario's trajectory (src/scenario.rs:
 //! speed ramp, `b0 = 0.1` on span 1, rtol 1e-6, 1 ms communication steps),
 //! to check that a change of the evaluation or of the solver leaves every
 //! result bit for bit as it was: build and run it before and after, and
 //! compare the lines. Not a test (the digest is no physical quantity):
 //!
-//!     cargo run --release --example trajectory_digest
+//!     cargo run --release -p r2r-bench --bin trajectory_digest
 //!
 //! Each line: preset, n, method, the work counters and a 64-bit digest of
 //! every span's `T`, `w_50` and `E` every 10th communication point and of
 //! the final state (their bit patterns, FNV-style).
-#[path = "benchmark_scenario/mod.rs"]
-mod benchmark_scenario;
+use r2r_bench::scenario;
 
 use r2r_core::model::InputValues;
 use r2r_core::simulation::Simulation;
@@ -34,7 +33,7 @@ fn main() -> Result<(), String> {
         ("uflex", 50, Method::Verner65, 1000),
     ];
     for (preset, n, method, steps) in runs {
-        let machine = benchmark_scenario::machine(preset, Some(n))?;
+        let machine = scenario::machine(preset, Some(n))?;
         let (rolls, spans) = (machine.rolls.len(), machine.spans.len());
         let mut sim =
             Simulation::with_method(machine, 0.0, 1e-6, method).map_err(|e| e.to_string())?;
@@ -43,7 +42,7 @@ fn main() -> Result<(), String> {
         let mut h = 0xcbf2_9ce4_8422_2325u64;
         for k in 0..steps {
             let t = k as f64 * STEP;
-            (value.v_ref, rate.v_ref) = benchmark_scenario::v_ref(t);
+            (value.v_ref, rate.v_ref) = scenario::v_ref(t);
             sim.set_inputs(value.clone(), rate.clone())
                 .map_err(|e| e.to_string())?;
             sim.do_step(STEP).map_err(|e| e.to_string())?;

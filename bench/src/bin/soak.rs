@@ -1,7 +1,7 @@
 //! Long-run check of the FMU through its C ABI (issue 11 item 3; not a
 //! test, scripts/soak.sh runs it, docs/fuzzing.md records the results):
 //!
-//!     cargo run --release --example soak -- [SECONDS] [TOLERANCE] [CYCLES]
+//!     cargo run --release -p r2r-bench --bin soak -- [SECONDS] [TOLERANCE] [CYCLES]
 //!
 //! uflex in speed regulation following a slowly varying `v_ref` (0 to
 //! 0.1 m/s and back every 10 min, value and rate given at every point) for
@@ -13,8 +13,7 @@
 //! grows by more than 1 MB after the first sample, or the time per step of
 //! the last tenth is above twice that of the first tenth.
 
-#[path = "../tests/soak_support/mod.rs"]
-mod soak;
+use r2r_bench::soak;
 
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();

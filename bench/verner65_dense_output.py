@@ -1,7 +1,7 @@
-"""The continuous extension of Verner's 6(5) pair in src/solver/verner65.rs
-(not a test; standard library only):
+"""The continuous extension of Verner's 6(5) pair in
+crates/core/src/solver/verner65.rs (not a test; standard library only):
 
-    python3 examples/verner65_dense_output.py
+    python3 bench/verner65_dense_output.py
 
 prints the constants W1, W4..W9 of that file. y(t0 + theta*h) is approximated
 by y0 + h * sum_i b_i(theta) k_i over the step's own stages (stage 2, whose
@@ -15,7 +15,8 @@ is continuous across steps), and among those solutions minimise the squared
 residuals of the nine order-5 conditions. The solution is then 4th order
 inside the step, as Dormand-Prince's, without an evaluation more
 (Verner's own interpolants need further stages). The tests in
-src/solver/tests.rs check the order on a linear and a nonlinear problem.
+crates/core/src/solver/tests.rs check the order on a linear and a nonlinear
+problem.
 """
 
 from imaginary_stability import VERNER65

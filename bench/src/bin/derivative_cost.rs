@@ -1,7 +1,7 @@
 //! Cost of the exact derivatives (`model::derivatives`; not a test):
 //!
-//!     cargo run --release --example derivative_cost            # uflex, n = 50
-//!     cargo run --release --example derivative_cost -- two_span 200
+//!     cargo run --release -p r2r-bench --bin derivative_cost            # uflex, n = 50
+//!     cargo run --release -p r2r-bench --bin derivative_cost -- two_span 200
 //!
 //! The operating point is the benchmark's (docs/PERFORMANCE.md): speed
 //! regulation, `v_ref` ramping at 0.5 m/s^2, `b0 = 0.1` m/s on span 1,

@@ -5,12 +5,11 @@
 //! side does nothing (the stage sums and the error norm alone). A
 //! measurement for docs/PERFORMANCE.md, not a test:
 //!
-//!     cargo run --release --example step_cost -- 50
+//!     cargo run --release -p r2r-bench --bin step_cost -- 50
 //!
 //! Thread CPU time from /proc/thread-self/schedstat (Linux); three rounds,
 //! the machine's load shows in their spread.
-#[path = "benchmark_scenario/mod.rs"]
-mod benchmark_scenario;
+use r2r_bench::scenario;
 
 use r2r_core::model::InputValues;
 use r2r_core::simulation::Simulation;
@@ -42,14 +41,14 @@ fn main() -> Result<(), String> {
         .nth(1)
         .and_then(|a| a.parse().ok())
         .unwrap_or(50);
-    let machine = benchmark_scenario::machine("uflex", Some(n))?;
+    let machine = scenario::machine("uflex", Some(n))?;
     let (rolls, spans) = (machine.rolls.len(), machine.spans.len());
     let mut sim = Simulation::new(machine, 0.0, 1e-6).map_err(|e| e.to_string())?;
     let mut value = InputValues::zeros(rolls, spans);
     let mut rate = InputValues::zeros(rolls, spans);
     for k in 0..1000 {
         let t = k as f64 * 1e-3;
-        (value.v_ref, rate.v_ref) = benchmark_scenario::v_ref(t);
+        (value.v_ref, rate.v_ref) = scenario::v_ref(t);
         sim.set_inputs(value.clone(), rate.clone())
             .map_err(|e| e.to_string())?;
         sim.do_step(1e-3).map_err(|e| e.to_string())?;

@@ -1,5 +1,5 @@
 //! How many steps an L-stable linearly implicit method needs on the
-//! benchmark scenario (examples/benchmark.rs: uflex, speed ramp, `b0 = 0.1`
+//! benchmark scenario (src/scenario.rs: uflex, speed ramp, `b0 = 0.1`
 //! on span 1, 1 ms communication steps) with the FMUs' error norm (each state
 //! its own scale, max over the states) and controller. A measurement for
 //! docs/PERFORMANCE.md, not a solver: ROS34PW2 (Rang & Angermann 2005,
@@ -8,7 +8,7 @@
 //! point and a dense LU of `I/(h*gamma) - J` at every step (nalgebra), so
 //! the time it takes (minutes) says nothing; the step count is the result.
 //!
-//!     cargo run --release --example rosenbrock_steps -- 50 1e-6
+//!     cargo run --release -p r2r-bench --bin rosenbrock_steps -- 50 1e-6
 //!
 //! The tableau is the published one (alpha, gamma, b, b-hat), turned into
 //! Hairer & Wanner's form (IV.7.25) without matrix-vector products:
@@ -17,8 +17,7 @@
 //! W-method allows (it is the Jacobian of the autonomous form with a zero
 //! time column).
 use nalgebra::{DMatrix, DVector};
-#[path = "benchmark_scenario/mod.rs"]
-mod benchmark_scenario;
+use r2r_bench::scenario;
 
 use r2r_core::model::{InputRamp, InputValues, Model};
 use r2r_core::solver::System;
@@ -91,7 +90,7 @@ fn main() {
     let rtol: f64 = args.get(1).and_then(|a| a.parse().ok()).unwrap_or(1e-6);
     let (a, c, m, e, al) = tableau();
     println!("A {a:?}\nC {c:?}\nm {m:?}\ne {e:?}\nalpha {al:?}");
-    let machine = benchmark_scenario::machine("uflex", Some(n)).expect("preset");
+    let machine = scenario::machine("uflex", Some(n)).expect("preset");
     let (nr, ns) = (machine.rolls.len(), machine.spans.len());
     let mut model = Model::new(machine).expect("valid preset");
     let len = model.state_len();
@@ -109,7 +108,7 @@ fn main() {
         let tc = k as f64 * 1e-3;
         let mut value = InputValues::zeros(nr, ns);
         let mut rate = InputValues::zeros(nr, ns);
-        (value.v_ref, rate.v_ref) = benchmark_scenario::v_ref(tc);
+        (value.v_ref, rate.v_ref) = scenario::v_ref(tc);
         model
             .set_inputs(InputRamp {
                 t0: tc,

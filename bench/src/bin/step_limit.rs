@@ -1,17 +1,16 @@
 //! Which states hold RK4(3)'s step on the benchmark scenario
-//! (examples/benchmark.rs: uflex, speed ramp, `b0 = 0.1` on span 1, rtol
+//! (src/scenario.rs: uflex, speed ramp, `b0 = 0.1` on span 1, rtol
 //! 1e-6, 1 ms communication steps): the same RK4(3) pair, max norm and
 //! controller as `solver::Rk43`, written out here so that every accepted step
 //! can report the state whose weighted error is the largest. A measurement
 //! for docs/PERFORMANCE.md, not a test:
 //!
-//!     cargo run --release --example step_limit -- 50
+//!     cargo run --release -p r2r-bench --bin step_limit -- 50
 //!
 //! Prints the accepted and rejected steps (equal to the benchmark's), the
 //! kind of the limiting state, its node index along the string and its span,
 //! and a histogram of the step sizes.
-#[path = "benchmark_scenario/mod.rs"]
-mod benchmark_scenario;
+use r2r_bench::scenario;
 
 use r2r_core::model::{InputRamp, InputValues, Model};
 use r2r_core::solver::System;
@@ -20,7 +19,7 @@ fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let n: i64 = args.first().and_then(|a| a.parse().ok()).unwrap_or(50);
     let rtol = 1e-6;
-    let machine = benchmark_scenario::machine("uflex", Some(n)).expect("preset");
+    let machine = scenario::machine("uflex", Some(n)).expect("preset");
     let (nr, ns) = (machine.rolls.len(), machine.spans.len());
     let mut model = Model::new(machine).expect("valid preset");
     let len = model.state_len();
@@ -64,7 +63,7 @@ fn main() {
         let tc = k as f64 * 1e-3;
         let mut value = InputValues::zeros(nr, ns);
         let mut rate = InputValues::zeros(nr, ns);
-        (value.v_ref, rate.v_ref) = benchmark_scenario::v_ref(tc);
+        (value.v_ref, rate.v_ref) = scenario::v_ref(tc);
         model
             .set_inputs(InputRamp {
                 t0: tc,

@@ -5,7 +5,7 @@ rate: CS, ME through fmpy's simulate_fmu, ME through tests/python/me_master.py;
 then the cost of one fmi2GetDerivatives and of one full Jacobian
 (one fmi2GetDirectionalDerivative per state column) on the ME interface.
 
-usage: .venv/bin/python examples/bench_me.py   (after fmu-build)
+usage: .venv/bin/python bench/bench_me.py   (after fmu-build)
 """
 import ctypes
 import sys

@@ -1,9 +1,8 @@
 //! Long runs through the C ABI (the `r2r_fmi2::fmi2Xxx` exports, as an
-//! importer drives the FMU), shared by `examples/soak.rs` (one simulated
+//! importer drives the FMU), shared by the `soak` program (one simulated
 //! hour, scripts/soak.sh, results in docs/fuzzing.md) and the scaled-down
 //! `tests/fmi_soak.rs`. Variables are found by name in the FMU's
 //! modelDescription.xml, as an importer finds them.
-#![allow(dead_code)]
 
 use fmi_sys::fmi2::*;
 use r2r_core::Machine;

@@ -1,6 +1,6 @@
 """Stability of explicit Runge-Kutta pairs on the imaginary axis (not a test):
 
-    python3 examples/imaginary_stability.py
+    python3 bench/imaginary_stability.py
 
 The string modes of the model are undamped (purely imaginary eigenvalues) and
 the idlers' axial modes nearly so (docs/PERFORMANCE.md, "Choice of method"),
@@ -22,7 +22,7 @@ first-same-as-last stage once):
 - Cash-Karp 5(4): Cash & Karp, ACM TOMS 16 (1990) 201-222.
 - Bogacki-Shampine 5(4): Bogacki & Shampine, Comput. Math. Appl. 32 (1996) 15-28.
 - Verner 6(5) "efficient": J. H. Verner, Numer. Algorithms 53 (2010) 383-396
-  (src/solver/verner65.rs, whose tests check the same |R(iy)| values).
+  (crates/core/src/solver/verner65.rs, whose tests check the same |R(iy)| values).
 
 Standard library only.
 """

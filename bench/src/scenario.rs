@@ -1,6 +1,6 @@
 //! The benchmark scenario of docs/PERFORMANCE.md ("Command"), shared by the
-//! examples that measure it (`#[path]`-included, so it is no example of its
-//! own): speed regulation (`control_mode = 1`) on a preset, `b0 = 0.1` m/s
+//! programs that measure it (benchmark, step_limit, rosenbrock_steps,
+//! step_cost, trajectory_digest): speed regulation (`control_mode = 1`) on a preset, `b0 = 0.1` m/s
 //! on span 1, and `v_ref` ramping from 0 to 1 m/s at 0.5 m/s^2, then
 //! constant, given as value and rate at every communication point.
 

@@ -1,6 +1,6 @@
 //! Benchmark of the physics core (issue 2 item 6; not a test):
 //!
-//!     cargo run --release --example benchmark
+//!     cargo run --release -p r2r-bench --bin benchmark
 //!
 //! For each preset at n = 50 and n = 200: 5 s of speed regulation
 //! (`control_mode = 1`), `v_ref` ramping from 0 to 1 m/s in 2 s (value and
@@ -13,7 +13,7 @@
 //! `Simulation::stats`. CPU time comes from /proc/thread-self/schedstat
 //! (Linux, nanoseconds); elsewhere the wall clock stands in.
 //! Optional arguments: preset names and/or n values to run a subset, e.g.
-//! `cargo run --release --example benchmark -- uflex 50`.
+//! `cargo run --release -p r2r-bench --bin benchmark -- uflex 50`.
 //!
 //! `dp54` or `vern65` runs Dormand-Prince 5(4) or Verner 6(5) instead of
 //! the default RK4(3).
@@ -34,8 +34,7 @@
 //! `rtol=A,B,...` replaces the tolerances of either mode (default 1e-4,
 //! 1e-6, 1e-8 for `accuracy`, 1e-6 for `steps`).
 
-#[path = "benchmark_scenario/mod.rs"]
-mod benchmark_scenario;
+use r2r_bench::scenario;
 
 use r2r_core::model::InputValues;
 use r2r_core::simulation::{Simulation, StepOutcome};
@@ -84,7 +83,7 @@ fn run(
     step: f64,
     sample: Option<f64>,
 ) -> Result<Run, String> {
-    let machine = benchmark_scenario::machine(preset, n)?;
+    let machine = scenario::machine(preset, n)?;
     let rolls = machine.rolls.len();
     let spans = machine.spans.len();
     let mut sim =
@@ -101,7 +100,7 @@ fn run(
     let cpu_start = thread_cpu_seconds();
     for k in 0..steps {
         let t = k as f64 * step;
-        (value.v_ref, rate.v_ref) = benchmark_scenario::v_ref(t);
+        (value.v_ref, rate.v_ref) = scenario::v_ref(t);
         sim.set_inputs(value.clone(), rate.clone())
             .expect("inputs of this machine");
         match sim.do_step(step).map_err(|e| e.to_string())? {
