@@ -12,13 +12,14 @@ speed, mid-span displacement and vibration energy of span 1 for both.
 
 import argparse
 import csv
+import sys
 from pathlib import Path
 
 import numpy as np
 from fmpy import simulate_fmu
 
-
-from fmpy_compat import fix_input_derivatives
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))  # the coupling package
+from coupling.fmpy_compat import fix_input_derivatives  # noqa: E402
 
 fix_input_derivatives()
 

@@ -24,6 +24,11 @@ for crate in r2r-core r2r-interface; do
         echo "layers: $crate depends on r2r-fmi2"; status=1
     fi
 done
+# The tests check what the examples do, but import it from where the
+# examples do (coupling/, bench/), never from examples/ itself.
+if grep -rnE '/ *"examples"|examples/[a-z_]+\.py.*(import|spec_from)|#\[path = "[^"]*examples/' tests/; then
+    echo "layers: tests/ must not import from examples/ (shared code goes to coupling/ or bench/)"; status=1
+fi
 # The core builds and its unit tests compile on their own.
 cargo check -q -p r2r-core -p r2r-interface -p fmu-build --all-targets || status=1
 exit "$status"

@@ -9,7 +9,6 @@ from __future__ import annotations
 
 import csv
 import functools
-import importlib.util
 import itertools
 import json
 import math
@@ -39,8 +38,10 @@ from fmpy.simulation import Input
 
 
 ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "examples"))
-from fmpy_compat import fix_input_derivatives  # noqa: E402
+# The coupling package (the fmpy workaround, the closed-loop master, the SSP
+# writer) is shared with the examples; nothing here imports from examples/.
+sys.path.insert(0, str(ROOT))
+from coupling.fmpy_compat import fix_input_derivatives  # noqa: E402
 
 fix_input_derivatives()
 
@@ -66,7 +67,7 @@ def fmu_path(name: str) -> Path:
     return path
 
 
-# The uflex closed loop of examples/closed_loop_fmpy.py: plant, tension PI, drive.
+# The uflex closed loop of coupling/master.py: plant, tension PI, drive.
 CLOSED_LOOP_FMUS = ("r2r_uflex.fmu", "r2r_uflex_tension_pi.fmu", "r2r_drive.fmu")
 
 
@@ -75,14 +76,6 @@ def require_fmus(*files: str) -> None:
     for name in files:
         if not (FMU_DIR / name).is_file():
             pytest.fail(f"{name} missing: run `cargo run --release -p fmu-build`", pytrace=False)
-
-
-def example(name: str):
-    """examples/<name>.py as a module, loaded afresh at each call."""
-    spec = importlib.util.spec_from_file_location(name, ROOT / "examples" / f"{name}.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
 
 
 DATA_DIR = ROOT / "tests" / "data"

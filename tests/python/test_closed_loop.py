@@ -1,12 +1,13 @@
 """Closed loops through the controller and drive FMUs (docs/coupling.md):
 plant, tension PI (or speed law) and drives coupled by the fmpy master of
-examples/closed_loop_fmpy.py."""
+coupling/master.py (examples/closed_loop_fmpy.py runs it)."""
 
 import numpy as np
 import pytest
 from fmpy.fmi1 import FMICallException
 
 import r2r
+from coupling import master as closed_loop, speed_law
 
 FMU_DIR = str(r2r.FMU_DIR)
 
@@ -14,7 +15,7 @@ FMU_DIR = str(r2r.FMU_DIR)
 @pytest.fixture(scope="module")
 def master():
     r2r.require_fmus(*r2r.CLOSED_LOOP_FMUS)
-    return r2r.example("closed_loop_fmpy")
+    return closed_loop
 
 
 def col(columns, data, name):
@@ -105,6 +106,5 @@ def test_a_drive_limit_below_the_holding_torque_is_refused_by_name(master, capfd
 ])
 def test_the_external_speed_law_differs_from_the_builtin_by_percents_at_1_ms(
         master, machine, low, high):
-    m = r2r.example("speed_law_vs_builtin")
-    d = m.difference(FMU_DIR, machine, 1e-3, 3.0)
+    d = speed_law.difference(FMU_DIR, machine, 1e-3, 3.0)
     assert low < d < high, f"{machine}: max |dT|/T_init = {d:.3e}"

@@ -12,6 +12,7 @@ from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import FMU2Slave
 
 import r2r
+from coupling import master as closed_loop
 
 FMU_DIR = str(r2r.FMU_DIR)
 COMPONENTS = ["r2r_uflex_tension_pi.fmu", "r2r_uflex_speed_law.fmu", "r2r_drive.fmu"]
@@ -116,13 +117,13 @@ def test_a_plant_state_is_refused_by_a_component(fmu):
 
 
 def test_the_closed_loop_replays_from_saved_states_across_the_ramp_end():
-    # Plant, tension PI and two drives (examples/closed_loop_fmpy.py's loop,
+    # Plant, tension PI and two drives (coupling/master.py's loop,
     # h = 1 ms): every instance's state saved at t = 1.9 s, the loop run on
     # to 2.1 s (across the ramp's end), then run again from the states, in
     # the same instances and in fresh ones given nothing but the
     # deserialized states (not even the drives' tau_start): the same
     # tensions and torques bit for bit.
-    m = r2r.example("closed_loop_fmpy")
+    m = closed_loop
     r2r.require_fmus(*r2r.CLOSED_LOOP_FMUS)
 
     def instances(configure):

@@ -1,6 +1,7 @@
-"""The SSP package of examples/make_ssp.py (plant, tension PI, two drives):
-valid SSP 1.0, run by fmpy.ssp.simulate_ssp, compared with the fmpy master
-of examples/closed_loop_fmpy.py (docs/coupling.md, "SSP")."""
+"""The SSP package of coupling/ssp.py (plant, tension PI, two drives;
+examples/make_ssp.py writes it): valid SSP 1.0, run by
+fmpy.ssp.simulate_ssp, compared with the fmpy master of coupling/master.py
+(docs/coupling.md, "SSP")."""
 
 import os
 
@@ -9,6 +10,7 @@ import pytest
 from fmpy.fmi1 import FMICallException
 
 import r2r
+from coupling import master as closed_loop, ssp as ssp_package
 
 FMU_DIR = str(r2r.FMU_DIR)
 
@@ -16,7 +18,7 @@ FMU_DIR = str(r2r.FMU_DIR)
 @pytest.fixture(scope="module")
 def make_ssp():
     r2r.require_fmus(*r2r.CLOSED_LOOP_FMUS)
-    return r2r.example("make_ssp")
+    return ssp_package
 
 
 @pytest.fixture(scope="module")
@@ -51,7 +53,7 @@ def test_the_ssd_is_valid_ssp_1_0_and_connects_every_input(ssp):
             if k.kind == "input":
                 assert (c.name, k.name) in ends, f"{c.name}.{k.name} is not connected"
     # Each drive starts at the plant's holding torque (FMU.md start values).
-    bound = {p.name: p.value for p in r2r.example("make_ssp").bindings(ssp).parameters}
+    bound = {p.name: p.value for p in ssp_package.bindings(ssp).parameters}
     assert bound == {"drive_unwinder.tau_start": -4.5, "drive_rewinder.tau_start": 1.2}, bound
 
 
@@ -94,7 +96,7 @@ def test_simulate_ssp_with_fmi_initialization_agrees_with_the_fmpy_master(make_s
     # at t = 2.006 s / 2.005 s, the ramp's end; observed order 0.98); the
     # tensions at t = 3 s agree within 3.8e-4 N (1 ms) and 6.7e-4 N
     # (0.5 ms); span[4] stays within 0.56 % of its set-point after 0.5 s.
-    master = r2r.example("closed_loop_fmpy")
+    master = closed_loop
     d1, final, ssp_error = _difference(make_ssp, ssp, master, 1e-3)
     d2, final2, _ = _difference(make_ssp, ssp, master, 5e-4)
     order = np.log2(d1 / d2)
