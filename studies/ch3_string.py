@@ -179,7 +179,7 @@ def frequency_speed_findings(n):
         f"{n['f1_fmu_max_rel_err']:.1e}.",
         f"All frequencies fall to 0 as v* -> 1 (f1 = {n['f1_at_0_Hz']:.2f} Hz at rest, {n['f1_at_v_star_max_Hz']:.3f} Hz at "
         f"v* = {n['v_star_max']}): the divergence at v* = 1 the thesis states. The discrete modal analysis of the grid "
-        f"(src/analysis/modal.rs) will come from the project's CLI; here the theory is the closed form.",
+        f"(crates/core/src/analysis/modal.rs) will come from the project's CLI; here the theory is the closed form.",
     ]
 
 

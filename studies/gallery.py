@@ -1,7 +1,7 @@
 """docs/studies/README.md, the gallery: written from the records the studies
 leave in docs/studies/meta/<id>.json, so running some studies again keeps
 the others' sections. The machine schematics (SVG) come from the Rust
-function src/schematic.rs through examples/schematic.rs.
+function crates/interface/src/schematic.rs through examples/schematic.rs.
 """
 
 from __future__ import annotations
@@ -45,7 +45,7 @@ the FMUs at the same path (or `R2R_FMU_DIR`).
 
 ## Not in the gallery yet
 
-- **The discrete modal analysis** (`src/analysis/modal.rs`: eigenvalues and
+- **The discrete modal analysis** (`crates/core/src/analysis/modal.rs`: eigenvalues and
   complex mode shapes of the discretised span at any v*, T, n): the studies use
   the closed-form Wickert-Mote theory and the simulations' spectra; the
   project's CLI (`r2r modes`, `r2r frequencies`) is to expose it, as CSV or
@@ -55,7 +55,7 @@ the FMUs at the same path (or `R2R_FMU_DIR`).
 
 MACHINES = """## The machines
 
-Drawn from their descriptions by `src/schematic.rs` (rolls to scale, spans to
+Drawn from their descriptions by `crates/interface/src/schematic.rs` (rolls to scale, spans to
 the same scale between their tangent points, names as the FMUs use them; the
 web travels left to right, unwinder to rewinder; dashed: winder cores).
 """

@@ -370,7 +370,7 @@ def machine_fmu(preset: str, name: str, parameters: dict):
 
     out = r2r.WORK_DIR / "fmu"
     path = out / f"r2r_{name}.fmu"
-    lib = r2r.ROOT / "target" / "release" / "libr2r_web.so"
+    lib = r2r.ROOT / "target" / "release" / "libr2r_fmi2.so"
     if path.is_file() and lib.is_file() and path.stat().st_mtime >= lib.stat().st_mtime:
         return path
     text = (r2r.ROOT / "modelDescription" / f"{preset}.toml").read_text()

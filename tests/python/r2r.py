@@ -387,13 +387,13 @@ RUN_CORE = ROOT / "target" / "release" / "run_core"
 
 @functools.cache
 def run_core_binary() -> Path:
-    """Builds (or confirms up to date) the core CLI (src/bin/run_core.rs)
+    """Builds (or confirms up to date) the core CLI (crates/cli/src/bin/run_core.rs)
     once per session; a release build of it needs no dev-dependency."""
     cargo = shutil.which("cargo") or str(Path.home() / ".cargo" / "bin" / "cargo")
-    r = subprocess.run([cargo, "build", "--release", "-q", "--bin", "run_core"], cwd=ROOT,
+    r = subprocess.run([cargo, "build", "--release", "-q", "-p", "r2r-cli", "--bin", "run_core"], cwd=ROOT,
                        capture_output=True, text=True)
     if r.returncode != 0 or not RUN_CORE.is_file():
-        raise Missing(f"cannot build src/bin/run_core.rs:\n{r.stderr}")
+        raise Missing(f"cannot build crates/cli/src/bin/run_core.rs:\n{r.stderr}")
     return RUN_CORE
 
 
@@ -414,7 +414,7 @@ def read_csv(path: Path) -> dict[str, np.ndarray]:
 
 
 def run_core(machine: str, times, values: dict, rates: dict, params: dict, tolerance: float) -> dict:
-    """The scenario through the Rust core directly (src/bin/run_core.rs)."""
+    """The scenario through the Rust core directly (crates/cli/src/bin/run_core.rs)."""
     binary = run_core_binary()
     WORK_DIR.mkdir(parents=True, exist_ok=True)
     with tempfile.TemporaryDirectory(dir=WORK_DIR) as tmp:

@@ -79,7 +79,7 @@ pub struct MachineParameters {
     pub friction_eps: f64,
     /// Integrator relative tolerance (the importer's tolerance overrides it).
     pub rtol: f64,
-    /// Integration method: 0 RK4(3), 1 Dormand-Prince 5(4)
+    /// Integration method: 0 RK4(3), 1 Dormand-Prince 5(4), 2 Verner 6(5)
     /// (`solver::Method::from_index`; docs/PERFORMANCE.md compares them).
     #[serde(default)]
     pub integrator: i64,
