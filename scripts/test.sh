@@ -79,7 +79,7 @@ step clippy cargo clippy --workspace --all-targets -- -D warnings
 # (no fmi-sys, no libclang); the core forbids unsafe (scripts/check_layers.sh).
 step layers scripts/check_layers.sh
 # The FMUs and the core CLI first: tests/fmi_import.rs and the Python tests use them.
-# (The examples are not built here: clippy --all-targets compiles them, and a
+# (The examples and bench/ are not built here: clippy --all-targets compiles them, and a
 # release build of them would compile the dev-dependencies once more.)
 step fmu-build cargo run --release -q -p fmu-build -- --platforms linux64,win64
 # On CI the machine is thrown away after the run: the cross build's target
