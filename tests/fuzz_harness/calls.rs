@@ -25,7 +25,7 @@ const TIME_MATCH: f64 = 1e-9;
 /// shortened to it): longer steps are legal but only cost simulated time
 /// (uflex under AddressSanitizer needs ~50 ms of CPU for 20 ms simulated),
 /// and the target is after call sequences, not the physics (the long runs
-/// of tests/soak_support are).
+/// of bench/src/soak.rs are).
 const MAX_STEP: f64 = 2e-3;
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
