@@ -8,8 +8,8 @@ import sys
 import numpy as np
 from fmpy import read_model_description, simulate_fmu
 
-sys.path.insert(0, "examples")  # fmpy 0.3's buffer of input derivatives holds 9 inputs:
-from fmpy_compat import fix_input_derivatives  # noqa: E402  (sized to the FMU's here)
+sys.path.insert(0, ".")  # coupling/ of the repository: fmpy 0.3 sizes its input-derivative buffer for 9 inputs,
+from coupling.fmpy_compat import fix_input_derivatives  # noqa: E402  (resized to the FMU's here)
 
 fix_input_derivatives()
 

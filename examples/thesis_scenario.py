@@ -15,13 +15,14 @@ size asks for.
 
 import argparse
 import csv
+import sys
 from pathlib import Path
 
 import numpy as np
 from fmpy import read_model_description, simulate_fmu
 
-
-from fmpy_compat import fix_input_derivatives
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))  # the coupling package
+from coupling.fmpy_compat import fix_input_derivatives  # noqa: E402
 
 fix_input_derivatives()
 

@@ -9,7 +9,6 @@ from __future__ import annotations
 
 import csv
 import functools
-import importlib.util
 import itertools
 import json
 import math
@@ -39,8 +38,10 @@ from fmpy.simulation import Input
 
 
 ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "examples"))
-from fmpy_compat import fix_input_derivatives  # noqa: E402
+# The coupling package (the fmpy workaround, the closed-loop master, the SSP
+# writer) is shared with the examples; nothing here imports from examples/.
+sys.path.insert(0, str(ROOT))
+from coupling.fmpy_compat import fix_input_derivatives  # noqa: E402
 
 fix_input_derivatives()
 
@@ -66,7 +67,7 @@ def fmu_path(name: str) -> Path:
     return path
 
 
-# The uflex closed loop of examples/closed_loop_fmpy.py: plant, tension PI, drive.
+# The uflex closed loop of coupling/master.py: plant, tension PI, drive.
 CLOSED_LOOP_FMUS = ("r2r_uflex.fmu", "r2r_uflex_tension_pi.fmu", "r2r_drive.fmu")
 
 
@@ -75,14 +76,6 @@ def require_fmus(*files: str) -> None:
     for name in files:
         if not (FMU_DIR / name).is_file():
             pytest.fail(f"{name} missing: run `cargo run --release -p fmu-build`", pytrace=False)
-
-
-def example(name: str):
-    """examples/<name>.py as a module, loaded afresh at each call."""
-    spec = importlib.util.spec_from_file_location(name, ROOT / "examples" / f"{name}.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
 
 
 DATA_DIR = ROOT / "tests" / "data"
@@ -394,13 +387,13 @@ RUN_CORE = ROOT / "target" / "release" / "run_core"
 
 @functools.cache
 def run_core_binary() -> Path:
-    """Builds (or confirms up to date) the core CLI (src/bin/run_core.rs)
+    """Builds (or confirms up to date) the core CLI (crates/cli/src/bin/run_core.rs)
     once per session; a release build of it needs no dev-dependency."""
     cargo = shutil.which("cargo") or str(Path.home() / ".cargo" / "bin" / "cargo")
-    r = subprocess.run([cargo, "build", "--release", "-q", "--bin", "run_core"], cwd=ROOT,
+    r = subprocess.run([cargo, "build", "--release", "-q", "-p", "r2r-cli", "--bin", "run_core"], cwd=ROOT,
                        capture_output=True, text=True)
     if r.returncode != 0 or not RUN_CORE.is_file():
-        raise Missing(f"cannot build src/bin/run_core.rs:\n{r.stderr}")
+        raise Missing(f"cannot build crates/cli/src/bin/run_core.rs:\n{r.stderr}")
     return RUN_CORE
 
 
@@ -421,7 +414,7 @@ def read_csv(path: Path) -> dict[str, np.ndarray]:
 
 
 def run_core(machine: str, times, values: dict, rates: dict, params: dict, tolerance: float) -> dict:
-    """The scenario through the Rust core directly (src/bin/run_core.rs)."""
+    """The scenario through the Rust core directly (crates/cli/src/bin/run_core.rs)."""
     binary = run_core_binary()
     WORK_DIR.mkdir(parents=True, exist_ok=True)
     with tempfile.TemporaryDirectory(dir=WORK_DIR) as tmp:
