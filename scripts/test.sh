@@ -78,7 +78,8 @@ step clippy cargo clippy --workspace --all-targets -- -D warnings
 # The layers: the core, the interface and fmu-build need no FMI bindings
 # (no fmi-sys, no libclang); the core forbids unsafe (scripts/check_layers.sh).
 step layers scripts/check_layers.sh
-# The FMUs and the core CLI first: tests/fmi_import.rs and the Python tests use them.
+# The FMUs and the command line (r2r, run_core) first: tests/fmi_import.rs,
+# the Python tests and the documentation test (tests/python/test_docs.py) use them.
 # (The examples and bench/ are not built here: clippy --all-targets compiles them, and a
 # release build of them would compile the dev-dependencies once more.)
 step fmu-build cargo run --release -q -p fmu-build -- --platforms linux64,win64
@@ -89,7 +90,7 @@ if [ "${CI:-}" = true ] && [ -n "${R2R_CROSS_TARGET_DIR:-}" ]; then
     rm -rf "$R2R_CROSS_TARGET_DIR"
     echo "[disk] CI: removed the cross build's target directory after packaging"
 fi
-step core-cli cargo build --release -q -p r2r-cli --bin run_core
+step cli cargo build --release -q -p r2r-cli
 wait "$VENV_PID"
 venv_rc=$?
 cat "$LOGS/venv.log"
