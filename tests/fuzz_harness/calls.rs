@@ -5,7 +5,7 @@
 //!
 //! An oracle of its own follows the FMI 2.0 Co-Simulation state machine
 //! (standard section 4.2.4, with the deviations FMU.md and
-//! src/fmi2/state_machine.rs document). After every call it checks that the
+//! crates/fmi2/src/state_machine.rs document). After every call it checks that the
 //! status is one the standard allows for that call in that state, exactly
 //! where FMU.md says what happens (an illegal call is fmi2Error, an invalid
 //! step is fmi2Error, a refused write applies nothing, a serialized state
@@ -429,8 +429,8 @@ impl Run {
             BadInstantiate::RelativeLocation => uri = c"resources".as_ptr(),
             BadInstantiate::MissingFolder => uri = missing.as_ptr(),
             BadInstantiate::RemoteHost => uri = c"file://server/share/resources".as_ptr(),
-            // Model Exchange is a kind of its own, with its own state
-            // machine (src/fmi2/state_machine_me.rs) that this oracle does
+            // Model Exchange is a kind of its own, with its own states
+            // (crates/fmi2/src/state_machine.rs) that this oracle does
             // not model: it must instantiate, and is freed at once.
             BadInstantiate::ModelExchange => {
                 ty = fmi2Type_fmi2ModelExchange;

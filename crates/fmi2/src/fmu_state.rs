@@ -10,8 +10,7 @@
 //! (`r2r_core::codec`), which also writes the simulation snapshot inside.
 //! No `unsafe` here.
 
-use super::state_machine::FmiState;
-use super::state_machine_me::MeState;
+use super::state_machine::{FmiState, MeState};
 use r2r_core::codec::{CodecError, Reader, Writer};
 use r2r_core::exchange::ExchangeSnapshot;
 use r2r_core::machine::{FieldError, Machine, Value};

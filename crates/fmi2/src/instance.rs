@@ -6,8 +6,7 @@
 
 use super::fmu_state::{Core, FmuState};
 use super::logger::{Category, Logger};
-use super::state_machine::FmiState;
-use super::state_machine_me::MeState;
+use super::state_machine::{FmiState, MeState};
 use fmi_sys::fmi2::fmi2Status;
 use r2r_core::exchange::Exchange;
 use r2r_core::machine::{FieldError, Machine};

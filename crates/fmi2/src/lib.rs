@@ -2,9 +2,8 @@
 //! (`r2r_interface`) to FMI types and value references and holds the
 //! only `unsafe` of the crate (in `exports` and the logger's call into the
 //! importer). Layout: `exports` (the C entry points, split by job),
-//! `state_machine` and `state_machine_me` (which call is legal when, as
-//! tables, one per kind), `instance` (one
-//! FMU instance), `fmu_state` (FMU state copies and their byte format),
+//! `state_machine` (which call is legal when: one table for both kinds),
+//! `instance` (one FMU instance), `fmu_state` (FMU state copies and their byte format),
 //! `resources` (finding the machine description), `logger`, `hosted`
 //! (an instance hosting a controller or drive, `r2r_interface::component`).
 
@@ -19,7 +18,6 @@ pub mod instance;
 pub mod logger;
 pub mod resources;
 pub mod state_machine;
-pub mod state_machine_me;
 
 // Every C export as `r2r_fmi2::fmi2Xxx`, whatever file defines it.
 pub use exports::*;

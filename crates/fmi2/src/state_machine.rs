@@ -1,10 +1,23 @@
-//! The FMI 2.0 Co-Simulation state machine (standard section 4.2.4) as data:
-//! one row per function, the set of states in which it may be called, and
-//! one check. `StepInProgress` and `StepCanceled` never occur: `fmi2DoStep`
-//! is synchronous (it never returns `fmi2Pending`), so `fmi2CancelStep` is
+//! The FMI 2.0 state machines of Co-Simulation (standard section 4.2.4) and
+//! Model Exchange (section 3.2.3) as one table of data: one row per function
+//! that takes an instance, the kinds that have it, the states in which it may
+//! be called, where it leads a Model Exchange instance, and one check per
+//! kind. The functions both kinds have (section 2.1) are written once; the
+//! columns are the states of both machines, each once, so a shared row's
+//! set holds the states of either machine in which the function is legal.
+//!
+//! `StepInProgress` and `StepCanceled` never occur: `fmi2DoStep` is
+//! synchronous (it never returns `fmi2Pending`), so `fmi2CancelStep` is
 //! legal in no reachable state.
+//!
+//! Footnotes of the standard's tables that the caller enforces, not this
+//! table: which variables may be set or read in which state (e.g.
+//! `fmi2SetReal` in Continuous-Time Mode is for continuous-time inputs
+//! only, `fmi2SetInteger`/`fmi2SetBoolean`/`fmi2SetString` in Event Mode
+//! for discrete inputs and tunable parameters only).
 
-/// States of one instance.
+/// States of one Co-Simulation instance. The byte (`to_byte`) is part of
+/// the serialized FMU state.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum FmiState {
     Instantiated,
@@ -20,9 +33,27 @@ pub enum FmiState {
     Fatal,
 }
 
+const CS_STATES: [FmiState; 7] = [
+    FmiState::Instantiated,
+    FmiState::InitializationMode,
+    FmiState::StepComplete,
+    FmiState::StepFailed,
+    FmiState::Terminated,
+    FmiState::Error,
+    FmiState::Fatal,
+];
+
 impl FmiState {
-    const fn bit(self) -> u8 {
-        1 << (self as u8)
+    const fn column(self) -> Column {
+        match self {
+            FmiState::Instantiated => Column::Instantiated,
+            FmiState::InitializationMode => Column::InitializationMode,
+            FmiState::StepComplete => Column::StepComplete,
+            FmiState::StepFailed => Column::StepFailed,
+            FmiState::Terminated => Column::Terminated,
+            FmiState::Error => Column::Error,
+            FmiState::Fatal => Column::Fatal,
+        }
     }
 
     pub fn to_byte(self) -> u8 {
@@ -30,22 +61,82 @@ impl FmiState {
     }
 
     pub fn from_byte(b: u8) -> Option<FmiState> {
-        use FmiState::*;
-        [
-            Instantiated,
-            InitializationMode,
-            StepComplete,
-            StepFailed,
-            Terminated,
-            Error,
-            Fatal,
-        ]
-        .get(b as usize)
-        .copied()
+        CS_STATES.get(b as usize).copied()
     }
 }
 
-/// Every function that takes an instance.
+/// States of one Model Exchange instance. The byte (`to_byte`) is part of
+/// the serialized FMU state.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum MeState {
+    Instantiated,
+    InitializationMode,
+    EventMode,
+    ContinuousTimeMode,
+    /// After `fmi2Terminate`.
+    Terminated,
+    /// After any `fmi2Error`.
+    Error,
+    /// After `fmi2Fatal` (a caught panic).
+    Fatal,
+}
+
+const ME_STATES: [MeState; 7] = [
+    MeState::Instantiated,
+    MeState::InitializationMode,
+    MeState::EventMode,
+    MeState::ContinuousTimeMode,
+    MeState::Terminated,
+    MeState::Error,
+    MeState::Fatal,
+];
+
+impl MeState {
+    const fn column(self) -> Column {
+        match self {
+            MeState::Instantiated => Column::Instantiated,
+            MeState::InitializationMode => Column::InitializationMode,
+            MeState::EventMode => Column::EventMode,
+            MeState::ContinuousTimeMode => Column::ContinuousTimeMode,
+            MeState::Terminated => Column::Terminated,
+            MeState::Error => Column::Error,
+            MeState::Fatal => Column::Fatal,
+        }
+    }
+
+    pub fn to_byte(self) -> u8 {
+        self as u8
+    }
+
+    pub fn from_byte(b: u8) -> Option<MeState> {
+        ME_STATES.get(b as usize).copied()
+    }
+}
+
+/// The columns of the table: the states of both machines, those they share
+/// (instantiated, initialization, terminated, error, fatal) once.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Column {
+    Instantiated,
+    InitializationMode,
+    StepComplete,
+    StepFailed,
+    EventMode,
+    ContinuousTimeMode,
+    Terminated,
+    Error,
+    Fatal,
+}
+
+impl Column {
+    const fn bit(self) -> u16 {
+        1 << (self as u16)
+    }
+}
+
+/// Every function that takes an instance: those of both kinds (section
+/// 2.1), then those of Co-Simulation (4.2), then those of Model Exchange
+/// (3.2), in the order of the table.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Call {
     SetDebugLogging,
@@ -70,6 +161,7 @@ pub enum Call {
     SerializeFMUstate,
     DeSerializeFMUstate,
     GetDirectionalDerivative,
+    // Co-Simulation only.
     SetRealInputDerivatives,
     GetRealOutputDerivatives,
     DoStep,
@@ -79,117 +171,167 @@ pub enum Call {
     GetIntegerStatus,
     GetBooleanStatus,
     GetStringStatus,
+    // Model Exchange only.
+    EnterEventMode,
+    NewDiscreteStates,
+    EnterContinuousTimeMode,
+    CompletedIntegratorStep,
+    SetTime,
+    SetContinuousStates,
+    GetEventIndicators,
+    GetContinuousStates,
+    GetDerivatives,
+    GetNominalsOfContinuousStates,
 }
 
-/// A set of states, as a bit mask.
+/// Which interfaces have a function.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct States(u8);
+pub enum Kinds {
+    Both,
+    CoSimulation,
+    ModelExchange,
+}
+
+/// A set of states (of either machine), as a bit mask over the columns.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct States(u16);
 
 impl States {
-    pub fn contains(self, s: FmiState) -> bool {
-        self.0 & s.bit() != 0
+    pub fn contains_cs(self, s: FmiState) -> bool {
+        self.0 & s.column().bit() != 0
+    }
+
+    pub fn contains_me(self, s: MeState) -> bool {
+        self.0 & s.column().bit() != 0
     }
 }
 
-const fn set(states: &[FmiState]) -> States {
+const fn set(columns: &[Column]) -> States {
     let mut m = 0;
     let mut i = 0;
-    while i < states.len() {
-        m |= states[i].bit();
+    while i < columns.len() {
+        m |= columns[i].bit();
         i += 1;
     }
     States(m)
 }
 
-use FmiState::{
-    Error as E, Fatal as F, InitializationMode as IM, Instantiated as I, StepComplete as SC,
-    StepFailed as SF, Terminated as T,
+/// Where a successful call leaves a Model Exchange instance. A
+/// Co-Simulation instance's state is set by the instance's methods, which
+/// know the step's outcome (`StepComplete` or `StepFailed`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Next {
+    /// The state does not change.
+    Same,
+    To(MeState),
+}
+
+use Column::{
+    ContinuousTimeMode as CT, Error as E, EventMode as EV, Fatal as F, InitializationMode as IM,
+    Instantiated as I, StepComplete as SC, StepFailed as SF, Terminated as T,
 };
+use Kinds::{Both as BOTH, CoSimulation as CS, ModelExchange as ME};
+use Next::Same as SAME;
 
 const NONE: States = set(&[]);
-/// Where instance data may be read (not before initialization).
-const READABLE: States = set(&[IM, SC, SF, T, E]);
+/// Every state.
+const ANY: States = set(&[I, IM, SC, SF, EV, CT, T, E, F]);
 /// Everywhere but the fatal state.
-const ALIVE: States = set(&[I, IM, SC, SF, T, E]);
-/// Where the importer may write values.
-const WRITABLE: States = set(&[I, IM, SC]);
-/// Status functions: after steps and, as FMU.md asks, after an error.
-const STATUS: States = set(&[SC, SF, T, E]);
+const ALIVE: States = set(&[I, IM, SC, SF, EV, CT, T, E]);
+/// Where a state may be taken: not after an error.
+const SNAPSHOT: States = set(&[I, IM, SC, SF, EV, CT, T]);
+/// Where values may be read (not before initialization).
+const READABLE: States = set(&[IM, SC, SF, EV, CT, T, E]);
+/// Where Real inputs and parameters may be written.
+const REAL_IN: States = set(&[I, IM, SC, EV, CT]);
+/// Where discrete values may be written (no Continuous-Time Mode).
+const DISCRETE_IN: States = set(&[I, IM, SC, EV]);
+/// Where input derivatives may be given: before and between steps.
+const RATES_IN: States = set(&[I, IM, SC]);
+/// Where a run is going on: stepping, or the importer integrating.
+const RUNNING: States = set(&[SC, SF, EV, CT]);
+/// After a step: its results and, as FMU.md asks of the status functions,
+/// also after an error.
+const STEPPED: States = set(&[SC, SF, T, E]);
+/// The two modes of a Model Exchange run.
+const ME_RUNNING: States = set(&[EV, CT]);
+/// Where the Model Exchange core exists (from fmi2ExitInitializationMode).
+const EVALUATED: States = set(&[EV, CT, T, E]);
+/// Where state nominals are given: not in Initialization Mode (FMI 2.0).
+const NOMINALS: States = set(&[I, EV, CT, T, E]);
 
-/// Which call is legal in which state. Deviations from the standard's
-/// table, each deliberate: `fmi2FreeInstance` is also accepted after
-/// `fmi2Fatal` (freeing memory can always be done safely here), and
-/// `fmi2GetFMUstate` is refused in the error state (a state taken there
-/// could not be continued from); the status functions are also legal in
-/// the error state (FMU.md).
-pub const TABLE: [(Call, &str, States); 31] = [
-    (Call::SetDebugLogging, "fmi2SetDebugLogging", ALIVE),
-    (
-        Call::FreeInstance,
-        "fmi2FreeInstance",
-        set(&[I, IM, SC, SF, T, E, F]),
-    ),
-    (Call::SetupExperiment, "fmi2SetupExperiment", set(&[I])),
-    (
-        Call::EnterInitializationMode,
-        "fmi2EnterInitializationMode",
-        set(&[I]),
-    ),
-    (
-        Call::ExitInitializationMode,
-        "fmi2ExitInitializationMode",
-        set(&[IM]),
-    ),
-    (Call::Terminate, "fmi2Terminate", set(&[SC, SF])),
-    (Call::Reset, "fmi2Reset", ALIVE),
-    (Call::GetReal, "fmi2GetReal", READABLE),
-    (Call::GetInteger, "fmi2GetInteger", READABLE),
-    (Call::GetBoolean, "fmi2GetBoolean", READABLE),
-    (Call::GetString, "fmi2GetString", READABLE),
-    (Call::SetReal, "fmi2SetReal", WRITABLE),
-    (Call::SetInteger, "fmi2SetInteger", WRITABLE),
-    (Call::SetBoolean, "fmi2SetBoolean", WRITABLE),
-    (Call::SetString, "fmi2SetString", WRITABLE),
-    (
-        Call::GetFMUstate,
-        "fmi2GetFMUstate",
-        set(&[I, IM, SC, SF, T]),
-    ),
-    (Call::SetFMUstate, "fmi2SetFMUstate", ALIVE),
-    (Call::FreeFMUstate, "fmi2FreeFMUstate", ALIVE),
-    (
-        Call::SerializedFMUstateSize,
-        "fmi2SerializedFMUstateSize",
-        ALIVE,
-    ),
-    (Call::SerializeFMUstate, "fmi2SerializeFMUstate", ALIVE),
-    (Call::DeSerializeFMUstate, "fmi2DeSerializeFMUstate", ALIVE),
-    (
-        Call::GetDirectionalDerivative,
-        "fmi2GetDirectionalDerivative",
-        READABLE,
-    ),
-    (
-        Call::SetRealInputDerivatives,
-        "fmi2SetRealInputDerivatives",
-        WRITABLE,
-    ),
-    (
-        Call::GetRealOutputDerivatives,
-        "fmi2GetRealOutputDerivatives",
-        set(&[SC, SF, T, E]),
-    ),
-    (Call::DoStep, "fmi2DoStep", set(&[SC])),
-    (Call::CancelStep, "fmi2CancelStep", NONE),
-    (Call::GetStatus, "fmi2GetStatus", STATUS),
-    (Call::GetRealStatus, "fmi2GetRealStatus", STATUS),
-    (Call::GetIntegerStatus, "fmi2GetIntegerStatus", STATUS),
-    (Call::GetBooleanStatus, "fmi2GetBooleanStatus", STATUS),
-    (Call::GetStringStatus, "fmi2GetStringStatus", STATUS),
+const TO_I: Next = Next::To(MeState::Instantiated);
+const TO_IM: Next = Next::To(MeState::InitializationMode);
+const TO_EV: Next = Next::To(MeState::EventMode);
+const TO_CT: Next = Next::To(MeState::ContinuousTimeMode);
+const TO_T: Next = Next::To(MeState::Terminated);
+
+/// One row: the function, its C name, the kinds that have it, the states
+/// in which it is legal, where it leads a Model Exchange instance.
+pub type Row = (Call, &'static str, Kinds, States, Next);
+
+/// Which call is legal in which state, and where it leads (an `fmi2Error`
+/// leads to `Error`, an `fmi2Fatal` to `Fatal`, whatever the row).
+/// Deviations from the standard's tables, each deliberate (and tested):
+/// `fmi2FreeInstance` is also accepted after `fmi2Fatal` (freeing memory
+/// can always be done safely here); `fmi2GetFMUstate` is refused in the
+/// error state (a state taken there could not be continued from); the
+/// Co-Simulation status functions are also legal in the error state
+/// (FMU.md); `fmi2GetDerivatives` needs the Model Exchange core, so not in
+/// Initialization Mode; `fmi2GetNominalsOfContinuousStates` follows the
+/// table of FMI 2.0 (not in Initialization Mode, which 2.0.3 allows).
+/// `fmi2SetFMUstate` leaves the mode to the FMI layer, which stores it
+/// with the snapshot and sets it (hence `SAME`).
+#[rustfmt::skip]
+pub const TABLE: [Row; 41] = [
+    // Both kinds (section 2.1).
+    (Call::SetDebugLogging,               "fmi2SetDebugLogging",               BOTH, ALIVE,       SAME),
+    (Call::FreeInstance,                  "fmi2FreeInstance",                  BOTH, ANY,         SAME),
+    (Call::SetupExperiment,               "fmi2SetupExperiment",               BOTH, set(&[I]),   SAME),
+    (Call::EnterInitializationMode,       "fmi2EnterInitializationMode",       BOTH, set(&[I]),   TO_IM),
+    (Call::ExitInitializationMode,        "fmi2ExitInitializationMode",        BOTH, set(&[IM]),  TO_EV),
+    (Call::Terminate,                     "fmi2Terminate",                     BOTH, RUNNING,     TO_T),
+    (Call::Reset,                         "fmi2Reset",                         BOTH, ALIVE,       TO_I),
+    (Call::GetReal,                       "fmi2GetReal",                       BOTH, READABLE,    SAME),
+    (Call::GetInteger,                    "fmi2GetInteger",                    BOTH, READABLE,    SAME),
+    (Call::GetBoolean,                    "fmi2GetBoolean",                    BOTH, READABLE,    SAME),
+    (Call::GetString,                     "fmi2GetString",                     BOTH, READABLE,    SAME),
+    (Call::SetReal,                       "fmi2SetReal",                       BOTH, REAL_IN,     SAME),
+    (Call::SetInteger,                    "fmi2SetInteger",                    BOTH, DISCRETE_IN, SAME),
+    (Call::SetBoolean,                    "fmi2SetBoolean",                    BOTH, DISCRETE_IN, SAME),
+    (Call::SetString,                     "fmi2SetString",                     BOTH, DISCRETE_IN, SAME),
+    (Call::GetFMUstate,                   "fmi2GetFMUstate",                   BOTH, SNAPSHOT,    SAME),
+    (Call::SetFMUstate,                   "fmi2SetFMUstate",                   BOTH, ALIVE,       SAME),
+    (Call::FreeFMUstate,                  "fmi2FreeFMUstate",                  BOTH, ALIVE,       SAME),
+    (Call::SerializedFMUstateSize,        "fmi2SerializedFMUstateSize",        BOTH, ALIVE,       SAME),
+    (Call::SerializeFMUstate,             "fmi2SerializeFMUstate",             BOTH, ALIVE,       SAME),
+    (Call::DeSerializeFMUstate,           "fmi2DeSerializeFMUstate",           BOTH, ALIVE,       SAME),
+    (Call::GetDirectionalDerivative,      "fmi2GetDirectionalDerivative",      BOTH, READABLE,    SAME),
+    // Co-Simulation only (section 4.2).
+    (Call::SetRealInputDerivatives,       "fmi2SetRealInputDerivatives",       CS,   RATES_IN,    SAME),
+    (Call::GetRealOutputDerivatives,      "fmi2GetRealOutputDerivatives",      CS,   STEPPED,     SAME),
+    (Call::DoStep,                        "fmi2DoStep",                        CS,   set(&[SC]),  SAME),
+    (Call::CancelStep,                    "fmi2CancelStep",                    CS,   NONE,        SAME),
+    (Call::GetStatus,                     "fmi2GetStatus",                     CS,   STEPPED,     SAME),
+    (Call::GetRealStatus,                 "fmi2GetRealStatus",                 CS,   STEPPED,     SAME),
+    (Call::GetIntegerStatus,              "fmi2GetIntegerStatus",              CS,   STEPPED,     SAME),
+    (Call::GetBooleanStatus,              "fmi2GetBooleanStatus",              CS,   STEPPED,     SAME),
+    (Call::GetStringStatus,               "fmi2GetStringStatus",               CS,   STEPPED,     SAME),
+    // Model Exchange only (section 3.2).
+    (Call::EnterEventMode,                "fmi2EnterEventMode",                ME,   ME_RUNNING,  TO_EV),
+    (Call::NewDiscreteStates,             "fmi2NewDiscreteStates",             ME,   set(&[EV]),  SAME),
+    (Call::EnterContinuousTimeMode,       "fmi2EnterContinuousTimeMode",       ME,   set(&[EV]),  TO_CT),
+    (Call::CompletedIntegratorStep,       "fmi2CompletedIntegratorStep",       ME,   set(&[CT]),  SAME),
+    (Call::SetTime,                       "fmi2SetTime",                       ME,   ME_RUNNING,  SAME),
+    (Call::SetContinuousStates,           "fmi2SetContinuousStates",           ME,   set(&[CT]),  SAME),
+    (Call::GetEventIndicators,            "fmi2GetEventIndicators",            ME,   READABLE,    SAME),
+    (Call::GetContinuousStates,           "fmi2GetContinuousStates",           ME,   READABLE,    SAME),
+    (Call::GetDerivatives,                "fmi2GetDerivatives",                ME,   EVALUATED,   SAME),
+    (Call::GetNominalsOfContinuousStates, "fmi2GetNominalsOfContinuousStates", ME,   NOMINALS,    SAME),
 ];
 
-fn row(call: Call) -> &'static (Call, &'static str, States) {
-    // The table lists the calls in declaration order.
+fn row(call: Call) -> &'static Row {
+    // The table lists the calls in declaration order (tested below).
     &TABLE[call as usize]
 }
 
@@ -198,45 +340,42 @@ pub fn name(call: Call) -> &'static str {
     row(call).1
 }
 
-/// Ok when `call` is legal in `state`, else the log message.
-pub fn check(call: Call, state: FmiState) -> Result<(), String> {
-    let (_, fname, states) = row(call);
-    if states.contains(state) {
+fn illegal(fname: &str, state: impl std::fmt::Debug) -> String {
+    format!("{fname}: Illegal call sequence: {fname} is not allowed in state {state:?}")
+}
+
+/// Ok when `call` is legal on a Co-Simulation instance in `state`, else
+/// the log message.
+pub fn check_cs(call: Call, state: FmiState) -> Result<(), String> {
+    let (_, fname, kinds, states, _) = row(call);
+    if *kinds == Kinds::ModelExchange {
+        Err(format!(
+            "{fname}: {fname} is a Model Exchange function; this instance was instantiated as fmi2CoSimulation"
+        ))
+    } else if states.contains_cs(state) {
         Ok(())
     } else {
+        Err(illegal(fname, state))
+    }
+}
+
+/// Ok with the state after a successful call when `call` is legal on a
+/// Model Exchange instance in `state`, else the log message.
+pub fn check_me(call: Call, state: MeState) -> Result<MeState, String> {
+    let (_, fname, kinds, states, next) = row(call);
+    if *kinds == Kinds::CoSimulation {
         Err(format!(
-            "{fname}: Illegal call sequence: {fname} is not allowed in state {state:?}"
+            "{fname}: {fname} is a Co-Simulation function; this instance was instantiated as fmi2ModelExchange"
         ))
+    } else if states.contains_me(state) {
+        Ok(match next {
+            Next::Same => state,
+            Next::To(s) => *s,
+        })
+    } else {
+        Err(illegal(fname, state))
     }
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn table_is_in_declaration_order() {
-        for (i, (call, _, _)) in TABLE.iter().enumerate() {
-            assert_eq!(*call as usize, i);
-        }
-    }
-
-    #[test]
-    fn some_rows() {
-        assert!(check(Call::DoStep, FmiState::StepComplete).is_ok());
-        assert!(check(Call::DoStep, FmiState::Instantiated).is_err());
-        assert!(check(Call::DoStep, FmiState::StepFailed).is_err());
-        assert!(check(Call::GetReal, FmiState::Instantiated).is_err());
-        assert!(check(Call::GetReal, FmiState::Error).is_ok());
-        assert!(check(Call::SetReal, FmiState::Error).is_err());
-        assert!(check(Call::SetFMUstate, FmiState::Error).is_ok());
-        assert!(check(Call::Reset, FmiState::Fatal).is_err());
-        assert!(check(Call::FreeInstance, FmiState::Fatal).is_ok());
-        let msg = check(Call::CancelStep, FmiState::StepComplete).unwrap_err();
-        assert!(msg.contains("Illegal call sequence") && msg.contains("fmi2CancelStep"));
-        for b in 0..7u8 {
-            assert_eq!(FmiState::from_byte(b).map(|s| s.to_byte()), Some(b));
-        }
-        assert_eq!(FmiState::from_byte(7), None);
-    }
-}
+mod tests;

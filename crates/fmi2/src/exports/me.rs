@@ -1,13 +1,13 @@
 //! The Model Exchange functions (FMI 2.0 section 3.2): time, continuous
 //! states, derivatives, event indicators and the event iteration. Each is
-//! checked against `state_machine_me` by `dispatch`, which also moves the
+//! checked against the Model Exchange states of `state_machine` by `dispatch`, which also moves the
 //! instance to the state the table names.
 
 // Function and parameter names are the standard's.
 #![allow(non_snake_case)]
 
 use super::{dispatch, null_arg, slice, slice_mut};
-use crate::state_machine_me::MeCall;
+use crate::state_machine::Call;
 use fmi_sys::fmi2::*;
 
 /// # Safety
@@ -15,7 +15,7 @@ use fmi_sys::fmi2::*;
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetTime(c: fmi2Component, time: fmi2Real) -> fmi2Status {
     // SAFETY: FMI contract.
-    unsafe { dispatch(c, MeCall::SetTime, |inst| inst.set_time(time)) }
+    unsafe { dispatch(c, Call::SetTime, |inst| inst.set_time(time)) }
 }
 
 /// # Safety
@@ -28,9 +28,9 @@ pub unsafe extern "C" fn fmi2SetContinuousStates(
 ) -> fmi2Status {
     // SAFETY: FMI contract on the pointer.
     unsafe {
-        dispatch(c, MeCall::SetContinuousStates, |inst| match slice(x, nx) {
+        dispatch(c, Call::SetContinuousStates, |inst| match slice(x, nx) {
             Some(x) => inst.set_continuous_states(x),
-            None => null_arg(inst, MeCall::SetContinuousStates, "x"),
+            None => null_arg(inst, Call::SetContinuousStates, "x"),
         })
     }
 }
@@ -40,7 +40,7 @@ pub unsafe extern "C" fn fmi2SetContinuousStates(
 #[no_mangle]
 pub unsafe extern "C" fn fmi2EnterEventMode(c: fmi2Component) -> fmi2Status {
     // SAFETY: FMI contract.
-    unsafe { dispatch(c, MeCall::EnterEventMode, |inst| inst.enter_event_mode()) }
+    unsafe { dispatch(c, Call::EnterEventMode, |inst| inst.enter_event_mode()) }
 }
 
 /// # Safety
@@ -52,9 +52,9 @@ pub unsafe extern "C" fn fmi2NewDiscreteStates(
 ) -> fmi2Status {
     // SAFETY: FMI contract on the pointer.
     unsafe {
-        dispatch(c, MeCall::NewDiscreteStates, |inst| {
+        dispatch(c, Call::NewDiscreteStates, |inst| {
             let Some(info) = fmi2eventInfo.as_mut() else {
-                return null_arg(inst, MeCall::NewDiscreteStates, "fmi2eventInfo");
+                return null_arg(inst, Call::NewDiscreteStates, "fmi2eventInfo");
             };
             let (status, flags) = inst.new_discrete_states();
             // Inputs are held between settings: no time events; the states
@@ -78,7 +78,7 @@ pub unsafe extern "C" fn fmi2NewDiscreteStates(
 pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: fmi2Component) -> fmi2Status {
     // SAFETY: FMI contract.
     unsafe {
-        dispatch(c, MeCall::EnterContinuousTimeMode, |inst| {
+        dispatch(c, Call::EnterContinuousTimeMode, |inst| {
             inst.enter_continuous_time_mode()
         })
     }
@@ -96,12 +96,12 @@ pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
     let _ = noSetFMUStatePriorToCurrentPoint;
     // SAFETY: FMI contract on the pointers.
     unsafe {
-        dispatch(c, MeCall::CompletedIntegratorStep, |inst| {
+        dispatch(c, Call::CompletedIntegratorStep, |inst| {
             let (Some(enter), Some(term)) = (enterEventMode.as_mut(), terminateSimulation.as_mut())
             else {
                 return null_arg(
                     inst,
-                    MeCall::CompletedIntegratorStep,
+                    Call::CompletedIntegratorStep,
                     "enterEventMode or terminateSimulation",
                 );
             };
@@ -123,10 +123,10 @@ pub unsafe extern "C" fn fmi2GetDerivatives(
 ) -> fmi2Status {
     // SAFETY: FMI contract on the pointer.
     unsafe {
-        dispatch(c, MeCall::GetDerivatives, |inst| {
+        dispatch(c, Call::GetDerivatives, |inst| {
             match slice_mut(derivatives, nx) {
                 Some(dx) => inst.get_derivatives(dx),
-                None => null_arg(inst, MeCall::GetDerivatives, "derivatives"),
+                None => null_arg(inst, Call::GetDerivatives, "derivatives"),
             }
         })
     }
@@ -142,10 +142,10 @@ pub unsafe extern "C" fn fmi2GetEventIndicators(
 ) -> fmi2Status {
     // SAFETY: FMI contract on the pointer.
     unsafe {
-        dispatch(c, MeCall::GetEventIndicators, |inst| {
+        dispatch(c, Call::GetEventIndicators, |inst| {
             match slice_mut(eventIndicators, ni) {
                 Some(z) => inst.get_event_indicators(z),
-                None => null_arg(inst, MeCall::GetEventIndicators, "eventIndicators"),
+                None => null_arg(inst, Call::GetEventIndicators, "eventIndicators"),
             }
         })
     }
@@ -161,10 +161,10 @@ pub unsafe extern "C" fn fmi2GetContinuousStates(
 ) -> fmi2Status {
     // SAFETY: FMI contract on the pointer.
     unsafe {
-        dispatch(c, MeCall::GetContinuousStates, |inst| {
+        dispatch(c, Call::GetContinuousStates, |inst| {
             match slice_mut(x, nx) {
                 Some(x) => inst.get_continuous_states(x),
-                None => null_arg(inst, MeCall::GetContinuousStates, "x"),
+                None => null_arg(inst, Call::GetContinuousStates, "x"),
             }
         })
     }
@@ -182,10 +182,10 @@ pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(
     unsafe {
         dispatch(
             c,
-            MeCall::GetNominalsOfContinuousStates,
+            Call::GetNominalsOfContinuousStates,
             |inst| match slice_mut(x_nominal, nx) {
                 Some(x) => inst.get_nominals(x),
-                None => null_arg(inst, MeCall::GetNominalsOfContinuousStates, "x_nominal"),
+                None => null_arg(inst, Call::GetNominalsOfContinuousStates, "x_nominal"),
             },
         )
     }

@@ -14,8 +14,7 @@
 use super::fmu_state::FmuState;
 use super::instance::{Instance, Kind, ERROR, FATAL, OK};
 use super::logger::Category;
-use super::state_machine::{self as sm, Call, FmiState};
-use super::state_machine_me::{self as sm_me, MeCall, MeState};
+use super::state_machine::{self as sm, Call, FmiState, MeState};
 use fmi_sys::fmi2::*;
 use r2r_interface::{Value, VarType};
 use std::ffi::CStr;
@@ -45,64 +44,14 @@ pub(super) fn panic_text(payload: &(dyn std::any::Any + Send)) -> String {
     }
 }
 
-/// A function of the Co-Simulation table, of the Model Exchange table, or
-/// (for the common functions) of both: a common `Call` is checked against
-/// the ME row of the same name on an ME instance.
-#[derive(Debug, Clone, Copy)]
-pub(super) enum Api {
-    Cs(Call),
-    Me(MeCall),
-}
-
-impl From<Call> for Api {
-    fn from(c: Call) -> Api {
-        Api::Cs(c)
-    }
-}
-
-impl From<MeCall> for Api {
-    fn from(c: MeCall) -> Api {
-        Api::Me(c)
-    }
-}
-
-impl Api {
-    fn name(self) -> &'static str {
-        match self {
-            Api::Cs(c) => sm::name(c),
-            Api::Me(c) => sm_me::name(c),
-        }
-    }
-
-    /// The ME row of this call, if the ME interface has it.
-    fn me(self) -> Option<MeCall> {
-        match self {
-            Api::Me(c) => Some(c),
-            Api::Cs(c) => sm_me::TABLE
-                .iter()
-                .find(|row| row.1 == sm::name(c))
-                .map(|row| row.0),
-        }
-    }
-}
-
 /// Where `call` leads on `inst` if legal (None: the state does not
-/// change), or the log message.
-fn legality(inst: &Instance, call: Api) -> Result<Option<MeState>, String> {
-    match (inst.kind, call) {
-        (Kind::CoSimulation, Api::Cs(c)) => sm::check(c, inst.state).map(|()| None),
-        (Kind::CoSimulation, Api::Me(_)) => Err(format!(
-            "{0}: {0} is a Model Exchange function; this instance was instantiated as fmi2CoSimulation",
-            call.name()
-        )),
-        (Kind::ModelExchange, _) => {
-            let Some(c) = call.me() else {
-                return Err(format!(
-                    "{0}: {0} is a Co-Simulation function; this instance was instantiated as fmi2ModelExchange",
-                    call.name()
-                ));
-            };
-            let next = sm_me::check(c, inst.me_state)?;
+/// change), or the log message: checked against the table's states of the
+/// kind the instance was instantiated as.
+fn legality(inst: &Instance, call: Call) -> Result<Option<MeState>, String> {
+    match inst.kind {
+        Kind::CoSimulation => sm::check_cs(call, inst.state).map(|()| None),
+        Kind::ModelExchange => {
+            let next = sm::check_me(call, inst.me_state)?;
             Ok((next != inst.me_state).then_some(next))
         }
     }
@@ -131,10 +80,9 @@ fn enter_error_state(inst: &mut Instance, fatal: bool) {
 /// `c` is NULL or a pointer returned by `fmi2Instantiate` and not freed.
 pub(super) unsafe fn dispatch(
     c: fmi2Component,
-    call: impl Into<Api>,
+    call: Call,
     f: impl FnOnce(&mut Instance) -> fmi2Status,
 ) -> fmi2Status {
-    let call: Api = call.into();
     // SAFETY: guaranteed by the caller (FMI: c comes from fmi2Instantiate).
     let Some(inst) = (unsafe { (c as *mut Instance).as_mut() }) else {
         return ERROR;
@@ -160,7 +108,11 @@ pub(super) unsafe fn dispatch(
         }
         Err(payload) => {
             enter_error_state(inst, true);
-            let msg = format!("{}: internal error: {}", call.name(), panic_text(&*payload));
+            let msg = format!(
+                "{}: internal error: {}",
+                sm::name(call),
+                panic_text(&*payload)
+            );
             // The logger itself could be what panicked: contain a second panic too.
             let _ = catch_unwind(AssertUnwindSafe(|| {
                 inst.logger.log(FATAL, Category::StatusFatal, &msg)
@@ -205,8 +157,8 @@ pub(super) unsafe fn text(s: fmi2String) -> Option<String> {
     (!s.is_null()).then(|| unsafe { CStr::from_ptr(s) }.to_string_lossy().into_owned())
 }
 
-pub(super) fn null_arg(inst: &Instance, call: impl Into<Api>, arg: &str) -> fmi2Status {
-    inst.error(&format!("{}: {arg} is NULL", call.into().name()))
+pub(super) fn null_arg(inst: &Instance, call: Call, arg: &str) -> fmi2Status {
+    inst.error(&format!("{}: {arg} is NULL", sm::name(call)))
 }
 
 /// Common body of fmi2GetReal/Integer/Boolean.

@@ -1,7 +1,8 @@
 //! The Model Exchange methods of an instance (FMI 2.0 section 3): the
 //! importer sets time, states and inputs and reads derivatives, event
 //! indicators and outputs; the work is `r2r_core::exchange::Exchange`'s. The
-//! calls are checked against `state_machine_me` by the exports first.
+//! exports first check the calls against the Model Exchange states of
+//! `state_machine`.
 
 use super::{Instance, Phase, DISCARD, OK, WARNING};
 use crate::logger::Category;
