@@ -1,0 +1,199 @@
+//! The Co-Simulation methods of an instance (FMI 2.0 section 4): input
+//! derivatives, fmi2DoStep on the stepping core and what the status
+//! functions report of the last step.
+
+use super::{Instance, Phase, DISCARD, ERROR, OK, TIME_MATCH, WARNING};
+use crate::logger::Category;
+use crate::state_machine::FmiState;
+use fmi_sys::fmi2::fmi2Status;
+use r2r_core::machine::Machine;
+use r2r_core::model::InputValues;
+use r2r_core::numbers::Short;
+use r2r_core::simulation::{EndReason, NoticeKind, SimError, StepOutcome};
+use r2r_interface::{input_slot, Causality, VarType};
+
+impl Instance {
+    /// First derivatives of Real inputs for the next fmi2DoStep.
+    pub fn set_input_derivatives(
+        &mut self,
+        vrs: &[u32],
+        orders: &[i32],
+        values: &[f64],
+    ) -> fmi2Status {
+        if self.component.is_some() {
+            return self.error("fmi2SetRealInputDerivatives: this component does not interpolate inputs (canInterpolateInputs = false)");
+        }
+        const F: &str = "fmi2SetRealInputDerivatives";
+        let mut refusals = Vec::new();
+        let mut targets = Vec::new();
+        for ((&vr, &order), &x) in vrs.iter().zip(orders).zip(values) {
+            let v = match self.lookup(F, vr, VarType::Real) {
+                Ok(v) => v,
+                Err(msg) => {
+                    refusals.push(msg);
+                    continue;
+                }
+            };
+            if v.causality != Causality::Input {
+                refusals.push(format!("{F}: {} is not an input", v.name));
+            } else if order != 1 {
+                refusals.push(format!(
+                    "{F}: {}: derivative order {order} refused; this FMU interpolates inputs to first order only",
+                    v.name
+                ));
+            } else if !x.is_finite() {
+                refusals.push(format!(
+                    "{F}: {} derivative = {x} refused: the value is not finite",
+                    v.name
+                ));
+            } else {
+                targets.push(v.binding);
+            }
+        }
+        if !refusals.is_empty() {
+            for msg in &refusals {
+                self.error(msg);
+            }
+            return ERROR;
+        }
+        for (binding, &x) in targets.into_iter().zip(values) {
+            if let Some(slot) = input_slot(&mut self.rates, binding) {
+                *slot = x;
+            }
+        }
+        self.inputs_changed();
+        OK
+    }
+
+    pub fn do_step(&mut self, t_c: f64, h: f64) -> fmi2Status {
+        const F: &str = "fmi2DoStep";
+        if self.component.is_some() {
+            return crate::hosted::do_step(self, t_c, h);
+        }
+        let stop_time = self.stop_time;
+        let Phase::Running(sim) = &mut self.phase else {
+            return self.error(&format!("{F}: internal: no simulation"));
+        };
+        let t = sim.time();
+        if !(h.is_finite() && h > 0.0) {
+            return self.error(&format!(
+                "{F}: communicationStepSize = {} must be finite and > 0",
+                Short(h)
+            ));
+        }
+        if !t_c.is_finite() || (t_c - t).abs() > TIME_MATCH * t.abs().max(1.0) {
+            return self.error(&format!(
+                "{F}: currentCommunicationPoint = {} does not match the FMU's time {}",
+                Short(t_c),
+                Short(t)
+            ));
+        }
+        // FMI 2.0 (fmi2SetupExperiment): with a defined stop time the FMU
+        // may not be stepped past it; round-off is accepted as for t_c.
+        if let Some(stop) = stop_time {
+            if t + h > stop + TIME_MATCH * stop.abs().max(1.0) {
+                let msg = format!(
+                    "{F}: the step to t = {} s passes the stop time {} s set by fmi2SetupExperiment",
+                    Short(t + h),
+                    Short(stop)
+                );
+                return self.error(&msg);
+            }
+        }
+        // The derivatives hold for this step only.
+        let zero = InputValues::zeros(self.base.rolls.len(), self.base.spans.len());
+        let rates = std::mem::replace(&mut self.rates, zero);
+        if let Err(e) = sim.set_inputs(self.inputs.clone(), rates) {
+            let msg = format!("{F}: {e}");
+            return self.error(&msg);
+        }
+        let outcome = sim.do_step(h);
+        let t_end = sim.time();
+        let status = match outcome {
+            Ok(StepOutcome::Ok) => {
+                self.last_successful_time = t_end;
+                OK
+            }
+            Ok(StepOutcome::Warning(notices)) => {
+                self.last_successful_time = t_end;
+                for n in notices {
+                    let what = match n.kind {
+                        NoticeKind::Slack => "went slack (it carries no tension)",
+                        NoticeKind::Supercritical => "became supercritical (v* >= 1)",
+                    };
+                    let msg = format!(
+                        "{F}: {} {what} in the step ending at t = {} s",
+                        Machine::span_name(n.span),
+                        Short(t_end)
+                    );
+                    let cat = if self.logger_category_on(Category::StatusWarning) {
+                        Category::StatusWarning
+                    } else {
+                        Category::Events
+                    };
+                    self.logger.log(WARNING, cat, &msg);
+                }
+                WARNING
+            }
+            Ok(StepOutcome::Discard(reason)) => {
+                self.last_successful_time = t_end;
+                self.terminated = true;
+                self.state = FmiState::StepFailed;
+                let why = match reason {
+                    EndReason::WinderAtCore { roll } => format!(
+                        "{} reached its core radius",
+                        self.base
+                            .rolls
+                            .get(roll)
+                            .map_or("a winder", |r| r.name.as_str())
+                    ),
+                    EndReason::NonFinite => "a state became non-finite".to_string(),
+                    EndReason::StepSizeUnderflow => {
+                        "the integrator could not make progress (step size at round-off)"
+                            .to_string()
+                    }
+                };
+                self.logger.log(
+                    DISCARD,
+                    Category::StatusDiscard,
+                    &format!(
+                        "{F}: the run ended at t = {} s: {why}; fmi2Terminated is now true",
+                        Short(t_end)
+                    ),
+                );
+                DISCARD
+            }
+            Err(SimError::Terminated) => self.error(&format!("{F}: the run has already ended")),
+            Err(e) => self.error(&format!("{F}: {e}")),
+        };
+        self.last_step_status = status;
+        status
+    }
+
+    fn logger_category_on(&self, c: Category) -> bool {
+        self.logger.is_enabled(c)
+    }
+
+    /// A status kind this FMU does not provide: fmi2Discard, as the
+    /// standard asks for a status that is not available.
+    pub fn status_unavailable(&self, fname: &str, kind: u32) -> fmi2Status {
+        self.logger.log(
+            DISCARD,
+            Category::StatusDiscard,
+            &format!("{fname}: status kind {kind} is not available from this FMU"),
+        );
+        DISCARD
+    }
+
+    pub fn last_step_status(&self) -> fmi2Status {
+        self.last_step_status
+    }
+
+    pub fn last_successful_time(&self) -> f64 {
+        self.last_successful_time
+    }
+
+    pub fn terminated(&self) -> bool {
+        self.terminated
+    }
+}
