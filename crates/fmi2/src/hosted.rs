@@ -5,18 +5,11 @@
 //! the plant's own code. No `unsafe` here.
 
 use super::fmu_state::{Core, FmuState};
-use super::instance::{Instance, ERROR, OK, TIME_MATCH, WARNING};
+use super::instance::{time_slack, wrong_type, Instance, ERROR, OK, WARNING};
 use super::logger::Category;
 use super::state_machine::FmiState;
 use r2r_core::controllers::BlockError;
 use r2r_interface::{Value, VarType};
-
-fn running(inst: &Instance) -> bool {
-    !matches!(
-        inst.state,
-        FmiState::Instantiated | FmiState::InitializationMode
-    )
-}
 
 pub(super) fn get(
     inst: &mut Instance,
@@ -26,17 +19,8 @@ pub(super) fn get(
 ) -> Result<Vec<Value>, fmi2_status::Status> {
     let mut out = Vec::with_capacity(vrs.len());
     for &vr in vrs {
-        let known = inst.table().get(vr).map(|v| (v.ty, v.name.clone()));
-        match known {
-            Some((t, _)) if t == ty => {}
-            Some((t, name)) => {
-                return Err(inst.error(&format!(
-                    "{fname}: value reference {vr} ({name}) is a {}, not a {}",
-                    t.name(),
-                    ty.name()
-                )))
-            }
-            None => return Err(inst.error(&format!("{fname}: unknown value reference {vr}"))),
+        if let Err(msg) = inst.lookup(fname, vr, ty).map(|_| ()) {
+            return Err(inst.error(&msg));
         }
         match inst.component.as_deref().and_then(|c| c.get(vr)) {
             Some(v) => out.push(v),
@@ -55,18 +39,11 @@ pub(super) fn set(
     values: &[Value],
     ty: VarType,
 ) -> fmi2_status::Status {
-    let run = running(inst);
+    let run = inst.state.initialized();
     for (&vr, &v) in vrs.iter().zip(values) {
-        if let Some(var) = inst.table().get(vr) {
-            if var.ty != ty {
-                let msg = format!(
-                    "{fname}: value reference {vr} ({}) is a {}, not a {}",
-                    var.name,
-                    var.ty.name(),
-                    ty.name()
-                );
-                return inst.error(&msg);
-            }
+        // An unknown reference is the component's to name.
+        if let Some(var) = inst.table().get(vr).filter(|var| var.ty != ty) {
+            return inst.error(&wrong_type(fname, vr, var, ty.name()));
         }
         let result = inst
             .component
@@ -106,7 +83,7 @@ pub(super) fn do_step(inst: &mut Instance, t_c: f64, h: f64) -> fmi2_status::Sta
     const F: &str = "fmi2DoStep";
     let t = inst.component.as_deref().map_or(t_c, |c| c.time());
     if let Some(stop) = inst.stop_time {
-        if t + h > stop + TIME_MATCH * stop.abs().max(1.0) {
+        if t + h > stop + time_slack(stop) {
             return inst.error(&format!(
                 "{F}: the step to t = {} s passes the stop time {stop} s set by fmi2SetupExperiment",
                 t + h
@@ -136,21 +113,23 @@ pub(super) fn do_step(inst: &mut Instance, t_c: f64, h: f64) -> fmi2_status::Sta
     status
 }
 
-/// Whether a state taken in `state` was taken after
-/// fmi2ExitInitializationMode (the component then rebuilds its block).
-fn after_initialization(state: FmiState) -> bool {
-    !matches!(state, FmiState::Instantiated | FmiState::InitializationMode)
+/// The component's bytes of `s`, or why there are none (a plant's state).
+fn component_bytes(s: &FmuState) -> Result<&[u8], String> {
+    match &s.core {
+        Core::Component(bytes) => Ok(bytes),
+        _ => Err("the state is the plant's, not this component's".into()),
+    }
 }
 
-/// fmi2SetFMUstate: the component's own state (`Component::load`); a
-/// plant's state is refused.
+/// fmi2SetFMUstate: the component's own state (`Component::load`, which
+/// rebuilds the block of a state taken after initialization); a plant's
+/// state is refused.
 pub(super) fn set_fmu_state(inst: &mut Instance, s: &FmuState) -> fmi2_status::Status {
     const F: &str = "fmi2SetFMUstate";
-    let running = after_initialization(s.fmi_state);
-    let loaded = match (inst.component.as_deref_mut(), &s.core) {
-        (Some(c), Core::Component(bytes)) => c.load(bytes, running),
-        (Some(_), _) => Err("the state is the plant's, not this component's".into()),
-        (None, _) => Err("no component".into()),
+    let running = s.fmi_state.initialized();
+    let loaded = match inst.component.as_deref_mut() {
+        Some(c) => component_bytes(s).and_then(|bytes| c.load(bytes, running)),
+        None => Err("no component".into()),
     };
     if let Err(why) = loaded {
         return inst.error(&format!("{F}: {why}"));
@@ -164,11 +143,10 @@ pub(super) fn set_fmu_state(inst: &mut Instance, s: &FmuState) -> fmi2_status::S
 /// fmi2SetFMUstate.
 pub(super) fn check_state(inst: &Instance, s: &FmuState) -> Result<(), fmi2_status::Status> {
     const F: &str = "fmi2DeSerializeFMUstate";
-    let running = after_initialization(s.fmi_state);
-    let checked = match (inst.component.as_deref(), &s.core) {
-        (Some(c), Core::Component(bytes)) => c.boxed_clone().load(bytes, running),
-        (Some(_), _) => Err("the state is the plant's, not this component's".into()),
-        (None, _) => Err("no component".into()),
+    let running = s.fmi_state.initialized();
+    let checked = match inst.component.as_deref() {
+        Some(c) => component_bytes(s).and_then(|bytes| c.boxed_clone().load(bytes, running)),
+        None => Err("no component".into()),
     };
     checked.map_err(|why| inst.error(&format!("{F}: {why}")))
 }

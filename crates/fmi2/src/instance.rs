@@ -29,12 +29,20 @@ pub const FATAL: fmi2Status = fmi_sys::fmi2::fmi2Status_fmi2Fatal;
 /// Relative mismatch of `currentCommunicationPoint` accepted as round-off.
 pub const TIME_MATCH: f64 = 1e-9;
 
+/// The round-off accepted at time `t`: `TIME_MATCH` relative, absolute
+/// below 1 s.
+pub fn time_slack(t: f64) -> f64 {
+    TIME_MATCH * t.abs().max(1.0)
+}
+
 mod cosim;
 mod directional;
 mod exchange;
 mod output_rates;
 mod state;
 mod values;
+
+pub(crate) use values::wrong_type;
 
 /// Which interface the importer instantiated (fmi2Instantiate's fmuType):
 /// it decides the state machine the calls are checked against.

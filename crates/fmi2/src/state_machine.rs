@@ -60,6 +60,12 @@ impl FmiState {
         self as u8
     }
 
+    /// Whether fmi2ExitInitializationMode has been passed (fixed
+    /// parameters are frozen then, a hosted component's block is built).
+    pub fn initialized(self) -> bool {
+        !matches!(self, FmiState::Instantiated | FmiState::InitializationMode)
+    }
+
     pub fn from_byte(b: u8) -> Option<FmiState> {
         CS_STATES.get(b as usize).copied()
     }

@@ -2,7 +2,7 @@
 //! derivatives, fmi2DoStep on the stepping core and what the status
 //! functions report of the last step.
 
-use super::{Instance, Phase, DISCARD, ERROR, OK, TIME_MATCH, WARNING};
+use super::{time_slack, Instance, Phase, DISCARD, ERROR, OK, WARNING};
 use crate::logger::Category;
 use crate::state_machine::FmiState;
 use fmi_sys::fmi2::fmi2Status;
@@ -81,7 +81,7 @@ impl Instance {
                 Short(h)
             ));
         }
-        if !t_c.is_finite() || (t_c - t).abs() > TIME_MATCH * t.abs().max(1.0) {
+        if !t_c.is_finite() || (t_c - t).abs() > time_slack(t) {
             return self.error(&format!(
                 "{F}: currentCommunicationPoint = {} does not match the FMU's time {}",
                 Short(t_c),
@@ -91,7 +91,7 @@ impl Instance {
         // FMI 2.0 (fmi2SetupExperiment): with a defined stop time the FMU
         // may not be stepped past it; round-off is accepted as for t_c.
         if let Some(stop) = stop_time {
-            if t + h > stop + TIME_MATCH * stop.abs().max(1.0) {
+            if t + h > stop + time_slack(stop) {
                 let msg = format!(
                     "{F}: the step to t = {} s passes the stop time {} s set by fmi2SetupExperiment",
                     Short(t + h),

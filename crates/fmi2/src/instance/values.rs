@@ -5,7 +5,6 @@
 //! its row and the state.
 
 use super::{Instance, Phase, ERROR, OK};
-use crate::state_machine::FmiState;
 use fmi_sys::fmi2::fmi2Status;
 use r2r_core::machine::FieldError;
 use r2r_core::model::{InputRamp, Model, Outputs};
@@ -14,18 +13,13 @@ use r2r_interface::{
 };
 
 impl Instance {
-    pub(super) fn lookup(&self, fname: &str, vr: u32, ty: VarType) -> Result<&Variable, String> {
+    pub(crate) fn lookup(&self, fname: &str, vr: u32, ty: VarType) -> Result<&Variable, String> {
         let v = self
             .table
             .get(vr)
             .ok_or_else(|| format!("{fname}: unknown value reference {vr}"))?;
         if v.ty != ty {
-            return Err(format!(
-                "{fname}: value reference {vr} ({}) is a {}, not a {}",
-                v.name,
-                v.ty.name(),
-                ty.name()
-            ));
+            return Err(wrong_type(fname, vr, v, ty.name()));
         }
         Ok(v)
     }
@@ -109,11 +103,7 @@ impl Instance {
                 "{fname}: {name} is a continuous state or derivative; states are set with fmi2SetContinuousStates (Model Exchange)"
             ));
         }
-        let before_init = matches!(
-            self.state,
-            FmiState::Instantiated | FmiState::InitializationMode
-        );
-        if v.variability == Variability::Fixed && !before_init {
+        if v.variability == Variability::Fixed && self.state.initialized() {
             return Some(format!(
                 "{fname}: {name} is a fixed parameter and cannot be set after fmi2ExitInitializationMode"
             ));
@@ -215,11 +205,7 @@ impl Instance {
     pub fn no_strings(&self, fname: &str, vrs: &[u32]) -> fmi2Status {
         for &vr in vrs {
             let msg = match self.table.get(vr) {
-                Some(v) => format!(
-                    "{fname}: value reference {vr} ({}) is a {}, not a String",
-                    v.name,
-                    v.ty.name()
-                ),
+                Some(v) => wrong_type(fname, vr, v, "String"),
                 None => format!("{fname}: unknown value reference {vr}"),
             };
             self.error(&msg);
@@ -230,4 +216,13 @@ impl Instance {
             ERROR
         }
     }
+}
+
+/// The refusal of `v` (at `vr`) read or written as a `wanted`.
+pub(crate) fn wrong_type(fname: &str, vr: u32, v: &Variable, wanted: &str) -> String {
+    format!(
+        "{fname}: value reference {vr} ({}) is a {}, not a {wanted}",
+        v.name,
+        v.ty.name()
+    )
 }

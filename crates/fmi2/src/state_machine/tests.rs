@@ -99,56 +99,76 @@ fn printed_legal(cell: u8) -> bool {
     }
 }
 
-/// What the standard's cell says, or the deviation (which must differ
-/// from it: a deviation equal to the standard is a stale entry).
-fn expected<S: PartialEq + Copy>(
+/// One kind's side of a row of `STANDARD`: `cells` (the standard's
+/// columns, of which `columns` are the states in `states`' order, or ""
+/// when the kind has not the function) against `check`, but where
+/// `deviations` say otherwise (each must differ from the standard: one
+/// equal to it is a stale entry). Returns how many deviations it used.
+#[allow(clippy::too_many_arguments)]
+fn check_side<S: Copy + PartialEq + std::fmt::Debug>(
     call: Call,
-    state: S,
-    cell: u8,
+    cells: &str,
+    width: usize,
+    columns: &[usize],
+    states: &[S],
     deviations: &[(Call, S, bool)],
-    used: &mut usize,
-) -> bool {
-    let standard = printed_legal(cell);
-    match deviations.iter().find(|d| d.0 == call && d.1 == state) {
-        Some(&(_, _, here)) => {
-            assert_ne!(here, standard, "{} deviation is the standard", name(call));
-            *used += 1;
-            here
+    other_kind: &str,
+    check: impl Fn(Call, S) -> Result<(), String>,
+) -> usize {
+    let fname = name(call);
+    if cells.is_empty() {
+        for &s in states {
+            let msg = check(call, s).unwrap_err();
+            assert!(msg.contains(other_kind), "{msg}");
         }
-        None => standard,
+        return 0;
     }
+    assert_eq!(cells.len(), width, "{fname}");
+    let mut used = 0;
+    for (&s, &col) in states.iter().zip(columns) {
+        let standard = printed_legal(cells.as_bytes()[col]);
+        let want = match deviations.iter().find(|d| d.0 == call && d.1 == s) {
+            Some(&(_, _, here)) => {
+                assert_ne!(
+                    here, standard,
+                    "{fname} in {s:?}: the deviation is the standard"
+                );
+                used += 1;
+                here
+            }
+            None => standard,
+        };
+        assert_eq!(check(call, s).is_ok(), want, "{fname} in {s:?}");
+    }
+    used
 }
 
 #[test]
 fn every_row_matches_the_standard_but_for_the_deviations() {
     let (mut cs_used, mut me_used) = (0, 0);
-    for (i, (call, cs, me)) in STANDARD.iter().enumerate() {
+    for (i, &(call, cs, me)) in STANDARD.iter().enumerate() {
         // Every function once, none left out.
-        assert_eq!(*call as usize, i, "{}", name(*call));
-        if cs.is_empty() {
-            for s in CS_STATES {
-                let msg = check_cs(*call, s).unwrap_err();
-                assert!(msg.contains("is a Model Exchange function"), "{msg}");
-            }
-        } else {
-            assert_eq!(cs.len(), 9, "{}", name(*call));
-            for (s, col) in CS_STATES.into_iter().zip(CS_COLUMNS) {
-                let want = expected(*call, s, cs.as_bytes()[col], &CS_DEVIATIONS, &mut cs_used);
-                assert_eq!(check_cs(*call, s).is_ok(), want, "{} in {s:?}", name(*call));
-            }
-        }
-        if me.is_empty() {
-            for s in ME_STATES {
-                let msg = check_me(*call, s).unwrap_err();
-                assert!(msg.contains("is a Co-Simulation function"), "{msg}");
-            }
-        } else {
-            assert_eq!(me.len(), 7, "{}", name(*call));
-            for (s, &cell) in ME_STATES.into_iter().zip(me.as_bytes()) {
-                let want = expected(*call, s, cell, &ME_DEVIATIONS, &mut me_used);
-                assert_eq!(check_me(*call, s).is_ok(), want, "{} in {s:?}", name(*call));
-            }
-        }
+        assert_eq!(call as usize, i, "{}", name(call));
+        cs_used += check_side(
+            call,
+            cs,
+            9,
+            &CS_COLUMNS,
+            &CS_STATES,
+            &CS_DEVIATIONS,
+            "is a Model Exchange function",
+            check_cs,
+        );
+        me_used += check_side(
+            call,
+            me,
+            7,
+            &[0, 1, 2, 3, 4, 5, 6],
+            &ME_STATES,
+            &ME_DEVIATIONS,
+            "is a Co-Simulation function",
+            |c, s| check_me(c, s).map(|_| ()),
+        );
     }
     assert_eq!(STANDARD.len(), TABLE.len());
     assert_eq!(
