@@ -4,8 +4,8 @@
 #![allow(non_snake_case)]
 
 use super::{dispatch, null_arg, slice, slice_mut};
-use crate::instance::OK;
-use crate::state_machine::Call;
+use crate::instance::{Instance, OK};
+use crate::state_machine::{name, Call};
 use fmi_sys::fmi2::*;
 
 // ---------------------------------------------------------------------------
@@ -82,6 +82,32 @@ pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
     unsafe { dispatch(c, Call::CancelStep, |_| OK) }
 }
 
+/// Common body of the status functions that provide a kind: `provided`
+/// is read by `read`, any other kind is unavailable.
+///
+/// # Safety
+/// `c` as for `dispatch`; `value` is NULL or writable.
+unsafe fn status<T>(
+    c: fmi2Component,
+    call: Call,
+    s: fmi2StatusKind,
+    value: *mut T,
+    provided: fmi2StatusKind,
+    read: impl FnOnce(&Instance) -> T,
+) -> fmi2Status {
+    // SAFETY: guaranteed by the caller.
+    unsafe {
+        dispatch(c, call, |inst| match value.as_mut() {
+            None => null_arg(inst, call, "value"),
+            Some(v) if s == provided => {
+                *v = read(inst);
+                OK
+            }
+            Some(_) => inst.status_unavailable(name(call), s),
+        })
+    }
+}
+
 /// # Safety
 /// FMI 2.0 calling contract.
 #[no_mangle]
@@ -90,17 +116,9 @@ pub unsafe extern "C" fn fmi2GetStatus(
     s: fmi2StatusKind,
     value: *mut fmi2Status,
 ) -> fmi2Status {
+    let (call, kind) = (Call::GetStatus, fmi2StatusKind_fmi2DoStepStatus);
     // SAFETY: FMI contract.
-    unsafe {
-        dispatch(c, Call::GetStatus, |inst| match (value.as_mut(), s) {
-            (None, _) => null_arg(inst, Call::GetStatus, "value"),
-            (Some(v), fmi2StatusKind_fmi2DoStepStatus) => {
-                *v = inst.last_step_status();
-                OK
-            }
-            _ => inst.status_unavailable("fmi2GetStatus", s),
-        })
-    }
+    unsafe { status(c, call, s, value, kind, |inst| inst.last_step_status()) }
 }
 
 /// # Safety
@@ -111,17 +129,9 @@ pub unsafe extern "C" fn fmi2GetRealStatus(
     s: fmi2StatusKind,
     value: *mut fmi2Real,
 ) -> fmi2Status {
+    let (call, kind) = (Call::GetRealStatus, fmi2StatusKind_fmi2LastSuccessfulTime);
     // SAFETY: FMI contract.
-    unsafe {
-        dispatch(c, Call::GetRealStatus, |inst| match (value.as_mut(), s) {
-            (None, _) => null_arg(inst, Call::GetRealStatus, "value"),
-            (Some(v), fmi2StatusKind_fmi2LastSuccessfulTime) => {
-                *v = inst.last_successful_time();
-                OK
-            }
-            _ => inst.status_unavailable("fmi2GetRealStatus", s),
-        })
-    }
+    unsafe { status(c, call, s, value, kind, |inst| inst.last_successful_time()) }
 }
 
 /// # Safety
@@ -149,17 +159,11 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(
     s: fmi2StatusKind,
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
+    let (call, kind) = (Call::GetBooleanStatus, fmi2StatusKind_fmi2Terminated);
     // SAFETY: FMI contract.
     unsafe {
-        dispatch(c, Call::GetBooleanStatus, |inst| {
-            match (value.as_mut(), s) {
-                (None, _) => null_arg(inst, Call::GetBooleanStatus, "value"),
-                (Some(v), fmi2StatusKind_fmi2Terminated) => {
-                    *v = fmi2Boolean::from(inst.terminated());
-                    OK
-                }
-                _ => inst.status_unavailable("fmi2GetBooleanStatus", s),
-            }
+        status(c, call, s, value, kind, |inst| {
+            fmi2Boolean::from(inst.terminated())
         })
     }
 }

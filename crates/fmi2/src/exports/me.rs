@@ -7,6 +7,7 @@
 #![allow(non_snake_case)]
 
 use super::{dispatch, null_arg, slice, slice_mut};
+use crate::instance::Instance;
 use crate::state_machine::Call;
 use fmi_sys::fmi2::*;
 
@@ -113,6 +114,28 @@ pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
     }
 }
 
+/// Common body of the functions that fill an array of `n` Reals: the
+/// array checked (`arg` names it), then `get` of the instance.
+///
+/// # Safety
+/// `c` as for `dispatch`; `p` is NULL or holds `n` writable values.
+unsafe fn fill_reals(
+    c: fmi2Component,
+    call: Call,
+    p: *mut fmi2Real,
+    n: usize,
+    arg: &str,
+    get: fn(&mut Instance, &mut [f64]) -> fmi2Status,
+) -> fmi2Status {
+    // SAFETY: guaranteed by the caller.
+    unsafe {
+        dispatch(c, call, |inst| match slice_mut(p, n) {
+            Some(values) => get(inst, values),
+            None => null_arg(inst, call, arg),
+        })
+    }
+}
+
 /// # Safety
 /// FMI 2.0 calling contract: `derivatives` holds `nx` values.
 #[no_mangle]
@@ -121,15 +144,9 @@ pub unsafe extern "C" fn fmi2GetDerivatives(
     derivatives: *mut fmi2Real,
     nx: usize,
 ) -> fmi2Status {
+    let (call, get) = (Call::GetDerivatives, Instance::get_derivatives);
     // SAFETY: FMI contract on the pointer.
-    unsafe {
-        dispatch(c, Call::GetDerivatives, |inst| {
-            match slice_mut(derivatives, nx) {
-                Some(dx) => inst.get_derivatives(dx),
-                None => null_arg(inst, Call::GetDerivatives, "derivatives"),
-            }
-        })
-    }
+    unsafe { fill_reals(c, call, derivatives, nx, "derivatives", get) }
 }
 
 /// # Safety
@@ -140,15 +157,9 @@ pub unsafe extern "C" fn fmi2GetEventIndicators(
     eventIndicators: *mut fmi2Real,
     ni: usize,
 ) -> fmi2Status {
+    let (call, get) = (Call::GetEventIndicators, Instance::get_event_indicators);
     // SAFETY: FMI contract on the pointer.
-    unsafe {
-        dispatch(c, Call::GetEventIndicators, |inst| {
-            match slice_mut(eventIndicators, ni) {
-                Some(z) => inst.get_event_indicators(z),
-                None => null_arg(inst, Call::GetEventIndicators, "eventIndicators"),
-            }
-        })
-    }
+    unsafe { fill_reals(c, call, eventIndicators, ni, "eventIndicators", get) }
 }
 
 /// # Safety
@@ -159,15 +170,9 @@ pub unsafe extern "C" fn fmi2GetContinuousStates(
     x: *mut fmi2Real,
     nx: usize,
 ) -> fmi2Status {
+    let (call, get) = (Call::GetContinuousStates, Instance::get_continuous_states);
     // SAFETY: FMI contract on the pointer.
-    unsafe {
-        dispatch(c, Call::GetContinuousStates, |inst| {
-            match slice_mut(x, nx) {
-                Some(x) => inst.get_continuous_states(x),
-                None => null_arg(inst, Call::GetContinuousStates, "x"),
-            }
-        })
-    }
+    unsafe { fill_reals(c, call, x, nx, "x", get) }
 }
 
 /// # Safety
@@ -178,15 +183,7 @@ pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(
     x_nominal: *mut fmi2Real,
     nx: usize,
 ) -> fmi2Status {
+    let (call, get) = (Call::GetNominalsOfContinuousStates, Instance::get_nominals);
     // SAFETY: FMI contract on the pointer.
-    unsafe {
-        dispatch(
-            c,
-            Call::GetNominalsOfContinuousStates,
-            |inst| match slice_mut(x_nominal, nx) {
-                Some(x) => inst.get_nominals(x),
-                None => null_arg(inst, Call::GetNominalsOfContinuousStates, "x_nominal"),
-            },
-        )
-    }
+    unsafe { fill_reals(c, call, x_nominal, nx, "x_nominal", get) }
 }
