@@ -9,7 +9,7 @@ use fmi_sys::fmi2::fmi2Status;
 use r2r_core::machine::Machine;
 use r2r_core::model::InputValues;
 use r2r_core::numbers::Short;
-use r2r_core::simulation::{EndReason, NoticeKind, SimError, StepOutcome};
+use r2r_core::simulation::{EndReason, Notice, NoticeKind, SimError, StepOutcome};
 use r2r_interface::{input_slot, Causality, VarType};
 
 impl Instance {
@@ -116,22 +116,9 @@ impl Instance {
             }
             Ok(StepOutcome::Warning(notices)) => {
                 self.last_successful_time = t_end;
-                for n in notices {
-                    let what = match n.kind {
-                        NoticeKind::Slack => "went slack (it carries no tension)",
-                        NoticeKind::Supercritical => "became supercritical (v* >= 1)",
-                    };
-                    let msg = format!(
-                        "{F}: {} {what} in the step ending at t = {} s",
-                        Machine::span_name(n.span),
-                        Short(t_end)
-                    );
-                    let cat = if self.logger_category_on(Category::StatusWarning) {
-                        Category::StatusWarning
-                    } else {
-                        Category::Events
-                    };
-                    self.logger.log(WARNING, cat, &msg);
+                let when = format!("in the step ending at t = {} s", Short(t_end));
+                for n in &notices {
+                    self.log_notice(F, n, &when);
                 }
                 WARNING
             }
@@ -170,8 +157,20 @@ impl Instance {
         status
     }
 
-    fn logger_category_on(&self, c: Category) -> bool {
-        self.logger.is_enabled(c)
+    /// Logs that a span went slack or supercritical (`when`: at what
+    /// time): in logStatusWarning when that is on, else in logEvents.
+    pub(super) fn log_notice(&self, fname: &str, n: &Notice, when: &str) {
+        let what = match n.kind {
+            NoticeKind::Slack => "went slack (it carries no tension)",
+            NoticeKind::Supercritical => "became supercritical (v* >= 1)",
+        };
+        let msg = format!("{fname}: {} {what} {when}", Machine::span_name(n.span));
+        let cat = if self.logger.is_enabled(Category::StatusWarning) {
+            Category::StatusWarning
+        } else {
+            Category::Events
+        };
+        self.logger.log(WARNING, cat, &msg);
     }
 
     /// A status kind this FMU does not provide: fmi2Discard, as the

@@ -8,9 +8,8 @@ use super::{Instance, Phase, DISCARD, OK, WARNING};
 use crate::logger::Category;
 use fmi_sys::fmi2::fmi2Status;
 use r2r_core::exchange::{events, Exchange, ExchangeError};
-use r2r_core::machine::Machine;
 use r2r_core::model::{InputRamp, Model};
-use r2r_core::simulation::{NoticeKind, SetupError};
+use r2r_core::simulation::SetupError;
 use r2r_core::solver::System;
 use r2r_interface::Binding;
 
@@ -139,16 +138,24 @@ impl Instance {
         }
     }
 
-    pub fn set_time(&mut self, t: f64) -> fmi2Status {
-        const F: &str = "fmi2SetTime";
-        let ex = match self.exchange(F) {
+    /// `f` on the Model Exchange core, its refusal logged as `fname`'s.
+    fn on_exchange(
+        &mut self,
+        fname: &str,
+        f: impl FnOnce(&mut Exchange) -> Result<(), ExchangeError>,
+    ) -> fmi2Status {
+        let ex = match self.exchange(fname) {
             Ok(ex) => ex,
             Err(s) => return s,
         };
-        match ex.set_time(t) {
+        match f(ex) {
             Ok(()) => OK,
-            Err(e) => self.exchange_error(F, e),
+            Err(e) => self.exchange_error(fname, e),
         }
+    }
+
+    pub fn set_time(&mut self, t: f64) -> fmi2Status {
+        self.on_exchange("fmi2SetTime", |ex| ex.set_time(t))
     }
 
     pub fn set_continuous_states(&mut self, x: &[f64]) -> fmi2Status {
@@ -157,14 +164,7 @@ impl Instance {
         if st != OK {
             return st;
         }
-        let ex = match self.exchange(F) {
-            Ok(ex) => ex,
-            Err(s) => return s,
-        };
-        match ex.set_states(x) {
-            Ok(()) => OK,
-            Err(e) => self.exchange_error(F, e),
-        }
+        self.on_exchange(F, |ex| ex.set_states(x))
     }
 
     pub fn get_continuous_states(&mut self, x: &mut [f64]) -> fmi2Status {
@@ -194,14 +194,7 @@ impl Instance {
         if st != OK {
             return st;
         }
-        let ex = match self.exchange(F) {
-            Ok(ex) => ex,
-            Err(s) => return s,
-        };
-        match ex.derivatives(dx) {
-            Ok(()) => OK,
-            Err(e) => self.exchange_error(F, e),
-        }
+        self.on_exchange(F, |ex| ex.derivatives(dx))
     }
 
     /// The number of event indicators (numberOfEventIndicators).
@@ -296,20 +289,7 @@ impl Instance {
         let end_msg = update.end.map(|r| ex.end_message(r));
         let mut status = OK;
         for n in &update.notices {
-            let what = match n.kind {
-                NoticeKind::Slack => "went slack (it carries no tension)",
-                NoticeKind::Supercritical => "became supercritical (v* >= 1)",
-            };
-            let cat = if self.logger.is_enabled(Category::StatusWarning) {
-                Category::StatusWarning
-            } else {
-                Category::Events
-            };
-            self.logger.log(
-                WARNING,
-                cat,
-                &format!("{F}: {} {what} at t = {t} s", Machine::span_name(n.span)),
-            );
+            self.log_notice(F, n, &format!("at t = {t} s"));
             status = WARNING;
         }
         if let Some(msg) = &end_msg {
