@@ -1,13 +1,14 @@
 //! The Model Exchange functions (FMI 2.0 section 3.2): time, continuous
 //! states, derivatives, event indicators and the event iteration. Each is
-//! checked against `state_machine_me` by `dispatch`, which also moves the
+//! checked against the Model Exchange states of `state_machine` by `dispatch`, which also moves the
 //! instance to the state the table names.
 
 // Function and parameter names are the standard's.
 #![allow(non_snake_case)]
 
 use super::{dispatch, null_arg, slice, slice_mut};
-use crate::state_machine_me::MeCall;
+use crate::instance::Instance;
+use crate::state_machine::Call;
 use fmi_sys::fmi2::*;
 
 /// # Safety
@@ -15,7 +16,7 @@ use fmi_sys::fmi2::*;
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetTime(c: fmi2Component, time: fmi2Real) -> fmi2Status {
     // SAFETY: FMI contract.
-    unsafe { dispatch(c, MeCall::SetTime, |inst| inst.set_time(time)) }
+    unsafe { dispatch(c, Call::SetTime, |inst| inst.set_time(time)) }
 }
 
 /// # Safety
@@ -28,9 +29,9 @@ pub unsafe extern "C" fn fmi2SetContinuousStates(
 ) -> fmi2Status {
     // SAFETY: FMI contract on the pointer.
     unsafe {
-        dispatch(c, MeCall::SetContinuousStates, |inst| match slice(x, nx) {
+        dispatch(c, Call::SetContinuousStates, |inst| match slice(x, nx) {
             Some(x) => inst.set_continuous_states(x),
-            None => null_arg(inst, MeCall::SetContinuousStates, "x"),
+            None => null_arg(inst, Call::SetContinuousStates, "x"),
         })
     }
 }
@@ -40,7 +41,7 @@ pub unsafe extern "C" fn fmi2SetContinuousStates(
 #[no_mangle]
 pub unsafe extern "C" fn fmi2EnterEventMode(c: fmi2Component) -> fmi2Status {
     // SAFETY: FMI contract.
-    unsafe { dispatch(c, MeCall::EnterEventMode, |inst| inst.enter_event_mode()) }
+    unsafe { dispatch(c, Call::EnterEventMode, |inst| inst.enter_event_mode()) }
 }
 
 /// # Safety
@@ -52,9 +53,9 @@ pub unsafe extern "C" fn fmi2NewDiscreteStates(
 ) -> fmi2Status {
     // SAFETY: FMI contract on the pointer.
     unsafe {
-        dispatch(c, MeCall::NewDiscreteStates, |inst| {
+        dispatch(c, Call::NewDiscreteStates, |inst| {
             let Some(info) = fmi2eventInfo.as_mut() else {
-                return null_arg(inst, MeCall::NewDiscreteStates, "fmi2eventInfo");
+                return null_arg(inst, Call::NewDiscreteStates, "fmi2eventInfo");
             };
             let (status, flags) = inst.new_discrete_states();
             // Inputs are held between settings: no time events; the states
@@ -78,7 +79,7 @@ pub unsafe extern "C" fn fmi2NewDiscreteStates(
 pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: fmi2Component) -> fmi2Status {
     // SAFETY: FMI contract.
     unsafe {
-        dispatch(c, MeCall::EnterContinuousTimeMode, |inst| {
+        dispatch(c, Call::EnterContinuousTimeMode, |inst| {
             inst.enter_continuous_time_mode()
         })
     }
@@ -96,12 +97,12 @@ pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
     let _ = noSetFMUStatePriorToCurrentPoint;
     // SAFETY: FMI contract on the pointers.
     unsafe {
-        dispatch(c, MeCall::CompletedIntegratorStep, |inst| {
+        dispatch(c, Call::CompletedIntegratorStep, |inst| {
             let (Some(enter), Some(term)) = (enterEventMode.as_mut(), terminateSimulation.as_mut())
             else {
                 return null_arg(
                     inst,
-                    MeCall::CompletedIntegratorStep,
+                    Call::CompletedIntegratorStep,
                     "enterEventMode or terminateSimulation",
                 );
             };
@@ -109,6 +110,28 @@ pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
             *enter = flags.enter_event_mode.into();
             *term = flags.terminate_simulation.into();
             status
+        })
+    }
+}
+
+/// Common body of the functions that fill an array of `n` Reals: the
+/// array checked (`arg` names it), then `get` of the instance.
+///
+/// # Safety
+/// `c` as for `dispatch`; `p` is NULL or holds `n` writable values.
+unsafe fn fill_reals(
+    c: fmi2Component,
+    call: Call,
+    p: *mut fmi2Real,
+    n: usize,
+    arg: &str,
+    get: fn(&mut Instance, &mut [f64]) -> fmi2Status,
+) -> fmi2Status {
+    // SAFETY: guaranteed by the caller.
+    unsafe {
+        dispatch(c, call, |inst| match slice_mut(p, n) {
+            Some(values) => get(inst, values),
+            None => null_arg(inst, call, arg),
         })
     }
 }
@@ -121,15 +144,9 @@ pub unsafe extern "C" fn fmi2GetDerivatives(
     derivatives: *mut fmi2Real,
     nx: usize,
 ) -> fmi2Status {
+    let (call, get) = (Call::GetDerivatives, Instance::get_derivatives);
     // SAFETY: FMI contract on the pointer.
-    unsafe {
-        dispatch(c, MeCall::GetDerivatives, |inst| {
-            match slice_mut(derivatives, nx) {
-                Some(dx) => inst.get_derivatives(dx),
-                None => null_arg(inst, MeCall::GetDerivatives, "derivatives"),
-            }
-        })
-    }
+    unsafe { fill_reals(c, call, derivatives, nx, "derivatives", get) }
 }
 
 /// # Safety
@@ -140,15 +157,9 @@ pub unsafe extern "C" fn fmi2GetEventIndicators(
     eventIndicators: *mut fmi2Real,
     ni: usize,
 ) -> fmi2Status {
+    let (call, get) = (Call::GetEventIndicators, Instance::get_event_indicators);
     // SAFETY: FMI contract on the pointer.
-    unsafe {
-        dispatch(c, MeCall::GetEventIndicators, |inst| {
-            match slice_mut(eventIndicators, ni) {
-                Some(z) => inst.get_event_indicators(z),
-                None => null_arg(inst, MeCall::GetEventIndicators, "eventIndicators"),
-            }
-        })
-    }
+    unsafe { fill_reals(c, call, eventIndicators, ni, "eventIndicators", get) }
 }
 
 /// # Safety
@@ -159,15 +170,9 @@ pub unsafe extern "C" fn fmi2GetContinuousStates(
     x: *mut fmi2Real,
     nx: usize,
 ) -> fmi2Status {
+    let (call, get) = (Call::GetContinuousStates, Instance::get_continuous_states);
     // SAFETY: FMI contract on the pointer.
-    unsafe {
-        dispatch(c, MeCall::GetContinuousStates, |inst| {
-            match slice_mut(x, nx) {
-                Some(x) => inst.get_continuous_states(x),
-                None => null_arg(inst, MeCall::GetContinuousStates, "x"),
-            }
-        })
-    }
+    unsafe { fill_reals(c, call, x, nx, "x", get) }
 }
 
 /// # Safety
@@ -178,15 +183,7 @@ pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(
     x_nominal: *mut fmi2Real,
     nx: usize,
 ) -> fmi2Status {
+    let (call, get) = (Call::GetNominalsOfContinuousStates, Instance::get_nominals);
     // SAFETY: FMI contract on the pointer.
-    unsafe {
-        dispatch(
-            c,
-            MeCall::GetNominalsOfContinuousStates,
-            |inst| match slice_mut(x_nominal, nx) {
-                Some(x) => inst.get_nominals(x),
-                None => null_arg(inst, MeCall::GetNominalsOfContinuousStates, "x_nominal"),
-            },
-        )
-    }
+    unsafe { fill_reals(c, call, x_nominal, nx, "x_nominal", get) }
 }
