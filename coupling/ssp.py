@@ -21,8 +21,9 @@ master in three ways:
   - it sets every connector to 0 before the first step and never
     propagates the FMUs' initial values (SSP 1.0 connectors have no start
     values), so the controller's first inputs are `<roll>.R = 0`,
-    `<roll>.J = 0`, which it refuses (fmi2Error, "unwinder.R = 0 is
-    outside its range"): a radius of 0 is no measurement.
+    `<roll>.J = 0`: a radius of 0 is no measurement. The controller keeps
+    its start values then (fmi2Warning, logged once per input; docs/
+    coupling.md, "SSP"), so the plain call runs, with a lurch at the start.
     `fmi_initialization()` starts every connector at its FMU's value after
     initialization (inputs: their start values, outputs: the initial
     outputs), which is what an FMI master's initialization of the

@@ -6,7 +6,7 @@ couples the plant, the tension controller and one drive per motor roll
         [--out closed_loop_uflex.ssp] [--run --step 1e-3 --stop 3]
 
 The package, its connections and parameter bindings, and how fmpy's
-simulate_ssp is made to start from the FMUs' initial values are
+simulate_ssp is made to start from the FMUs' initial values (it runs without, after a lurch at the start) are
 `coupling/ssp.py`.
 """
 

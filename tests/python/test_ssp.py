@@ -57,13 +57,54 @@ def test_the_ssd_is_valid_ssp_1_0_and_connects_every_input(ssp):
     assert bound == {"drive_unwinder.tau_start": -4.5, "drive_rewinder.tau_start": 1.2}, bound
 
 
-@pytest.mark.xfail(strict=True, raises=FMICallException, reason=(
-    "fmpy 0.3.32's simulate_ssp sets every connector to 0 before the first step and never "
-    "propagates the FMUs' initial values (SSP 1.0 connectors have no start values): the "
-    "controller's first inputs are unwinder.R = 0, unwinder.J = 0, which it refuses "
-    "(fmi2Error 'unwinder.R = 0 is outside its range'), as a radius of 0 is no measurement"))
-def test_fmpy_simulate_ssp_as_it_is(make_ssp, ssp):
-    make_ssp.run(ssp, 1e-3, 0.01, initialize=False)
+def test_fmpy_simulate_ssp_as_it_is_runs_and_says_what_it_substituted(make_ssp, ssp, capfd):
+    # fmpy 0.3's simulate_ssp sets every connector to 0 before the first
+    # step (SSP 1.0 connectors have no start values): the controller's first
+    # measurements are unwinder.R = 0 and unwinder.J = 0, no measurement at
+    # all. The controller takes its start values instead, returns
+    # fmi2Warning and logs each such input once.
+    r = make_ssp.run(ssp, 1e-3, 0.05, initialize=False)
+    out = capfd.readouterr().out
+    assert len(r) > 0
+    for name in ("unwinder.R", "unwinder.J", "rewinder.R", "rewinder.J"):
+        lines = [l for l in out.splitlines() if f"{name} = 0 is outside its range" in l]
+        assert len(lines) == 1, (name, lines, out[-2000:])
+        assert "[WARNING]" in lines[0] and "its start value" in lines[0], lines[0]
+    # The plain call a user types first, with neither bindings nor inputs.
+    from fmpy.ssp.simulation import simulate_ssp
+    simulate_ssp(ssp, stop_time=0.01, step_size=1e-3)
+
+
+def test_strict_inputs_refuses_a_measurement_outside_its_range(make_ssp, ssp):
+    # The strict behaviour stays a parameter: the same start is an error.
+    from fmpy.ssp.simulation import simulate_ssp
+
+    bindings = make_ssp.bindings(ssp)
+    bindings.parameters.append(type(bindings.parameters[0])(name="controller.strict_inputs", value=True))
+    with pytest.raises(FMICallException, match="fmi2DoStep|fmi2SetReal"):
+        simulate_ssp(ssp, stop_time=0.01, step_size=1e-3, parameter_set=bindings,
+                     input={"v_ref": make_ssp.v_ref, "v_ref_rate": make_ssp.v_ref_rate})
+
+
+def test_plain_simulate_ssp_ends_with_the_initialising_runner(make_ssp, ssp):
+    # Started from 0 (the plant's torques too: the drives' first commands
+    # are 0), the line lurches at first: |T_plain - T_init| up to 1.27 T_ref
+    # on span[1], 0.96 on span[4]. Once the controller has real
+    # measurements the runs meet: after 1 s within 4.9e-4 T_ref (span[1])
+    # and 2.7e-4 (span[4]); at 3 s 1.3e-6 and 3.3e-8 (measured, h = 1 ms).
+    plain = make_ssp.run(ssp, 1e-3, 3.0, initialize=False)
+    init = make_ssp.run(ssp, 1e-3, 3.0)
+    t = plain["time"]
+    worst = {}
+    for span in ("span[1].T", "span[4].T"):
+        d = np.abs(plain["plant." + span] - init["plant." + span]) / 30.0
+        worst[span] = (d[t >= 1.0].max(), d[-1])
+    for span, (after, end) in worst.items():
+        assert after < 5e-3, worst  # the issue's 1 %; measured 4.9e-4 at most
+        assert end < 1.3e-5, worst  # measured 1.3e-6 at most
+    # The plain run did start elsewhere (1.27 T_ref measured): the
+    # agreement above is the controller's doing, not the same start.
+    assert max(np.abs(plain["plant.span[1].T"] - init["plant.span[1].T"])) / 30.0 > 0.1
 
 
 def _difference(make_ssp, ssp, master, h):

@@ -9,7 +9,8 @@ use super::instance::{time_slack, wrong_type, Instance, ERROR, OK, WARNING};
 use super::logger::Category;
 use super::state_machine::FmiState;
 use r2r_core::controllers::BlockError;
-use r2r_interface::{Value, VarType};
+use r2r_core::numbers::Short;
+use r2r_interface::{Causality, Value, VarType};
 
 pub(super) fn get(
     inst: &mut Instance,
@@ -40,10 +41,16 @@ pub(super) fn set(
     ty: VarType,
 ) -> fmi2_status::Status {
     let run = inst.state.initialized();
+    let mut status = OK;
     for (&vr, &v) in vrs.iter().zip(values) {
         // An unknown reference is the component's to name.
         if let Some(var) = inst.table().get(vr).filter(|var| var.ty != ty) {
             return inst.error(&wrong_type(fname, vr, var, ty.name()));
+        }
+        if let Some(kept) = outside_measurement(inst, vr, v) {
+            warn_once(inst, fname, vr, v, kept);
+            status = WARNING;
+            continue;
         }
         let result = inst
             .component
@@ -52,8 +59,84 @@ pub(super) fn set(
         if let Err(why) = result {
             return inst.error(&format!("{fname}: {why}"));
         }
+        inst.input_notices.valid.insert(vr);
     }
-    OK
+    status
+}
+
+/// The name of the parameter that makes out-of-range measurements errors.
+pub const STRICT_INPUTS: &str = "strict_inputs";
+
+/// Which measurement inputs have had a value in range, and which have been
+/// warned about, since fmi2Instantiate or fmi2Reset (an episode).
+#[derive(Debug, Default, Clone)]
+pub(crate) struct InputNotices {
+    valid: std::collections::BTreeSet<u32>,
+    warned: std::collections::BTreeSet<u32>,
+}
+
+/// For an input (a measurement of the plant) that `v` puts outside its
+/// range while `strict_inputs` is false: the value the component keeps
+/// (its start value or the last one in range). Masters commonly start every
+/// connector at 0 before the first real values arrive (fmpy's
+/// simulate_ssp does), and a radius of 0 is no measurement: the component
+/// goes on with what it has rather than stopping the whole simulation.
+/// Non-finite values are still refused: no master sends them by default.
+fn outside_measurement(inst: &Instance, vr: u32, v: Value) -> Option<Value> {
+    let var = inst.table().get(vr)?;
+    let x = match v {
+        Value::Real(x) if x.is_finite() => x,
+        Value::Integer(i) => i as f64,
+        _ => return None,
+    };
+    if var.causality != Causality::Input || var.range.contains(x) {
+        return None;
+    }
+    let component = inst.component.as_deref()?;
+    let strict = inst
+        .table()
+        .by_name(STRICT_INPUTS)
+        .and_then(|p| component.get(p.vr));
+    if strict == Some(Value::Boolean(true)) {
+        return None;
+    }
+    component.get(vr)
+}
+
+/// Logs, once per input and episode, that `v` was not taken and `kept` is
+/// used instead (every such set still returns fmi2Warning).
+fn warn_once(inst: &mut Instance, fname: &str, vr: u32, v: Value, kept: Value) {
+    if !inst.input_notices.warned.insert(vr) {
+        return;
+    }
+    let Some(var) = inst.table().get(vr) else {
+        return;
+    };
+    let unit = var.unit.map_or(String::new(), |u| format!(" {u}"));
+    let which = if inst.input_notices.valid.contains(&vr) {
+        "the last value in range"
+    } else {
+        "its start value"
+    };
+    let msg = format!(
+        "{fname}: {} = {} is outside its range ({}): the controller uses {which}, {}{unit}, \
+         until a value in range arrives (logged once per input until fmi2Reset; \
+         {STRICT_INPUTS} = true refuses such values)",
+        var.name,
+        show(v),
+        var.range.rule(var.ty),
+        show(kept),
+    );
+    inst.logger
+        .log_always(WARNING, Category::StatusWarning, &msg);
+}
+
+fn show(v: Value) -> String {
+    match v {
+        Value::Real(x) => Short(x).to_string(),
+        Value::Integer(i) => i.to_string(),
+        Value::Boolean(b) => b.to_string(),
+    }
 }
 
 pub(super) fn exit_initialization_mode(inst: &mut Instance) -> fmi2_status::Status {
@@ -155,6 +238,7 @@ pub(super) fn reset(inst: &mut Instance) {
     if let Some(c) = inst.component.as_deref_mut() {
         c.reset();
     }
+    inst.input_notices = InputNotices::default();
 }
 
 /// fmi2Status under a name this file can use in signatures.

@@ -92,6 +92,8 @@ pub struct Instance {
     pub(super) terminated: bool,
     pub(super) last_successful_time: f64,
     pub(super) last_step_status: fmi2Status,
+    /// A hosted component's out-of-range measurements this episode.
+    pub(super) input_notices: super::hosted::InputNotices,
 }
 
 impl Instance {
@@ -126,6 +128,7 @@ impl Instance {
             terminated: false,
             last_successful_time: 0.0,
             last_step_status: OK,
+            input_notices: Default::default(),
         }
     }
 

@@ -87,7 +87,24 @@ impl Logger {
     /// have been shown); the other categories only when enabled.
     pub fn log(&self, status: fmi2Status, category: Category, message: &str) {
         let always = matches!(category, Category::StatusError | Category::StatusFatal);
-        if always || self.is_enabled(category) {
+        self.log_if(
+            always || self.is_enabled(category),
+            status,
+            category,
+            message,
+        );
+    }
+
+    /// A warning that reaches the importer whatever logging is on: a
+    /// measurement the FMU did not take changes the results, and the run's
+    /// log must say so (it is logged once per input and episode, so it
+    /// cannot flood the log as debug messages would).
+    pub fn log_always(&self, status: fmi2Status, category: Category, message: &str) {
+        self.log_if(true, status, category, message);
+    }
+
+    fn log_if(&self, on: bool, status: fmi2Status, category: Category, message: &str) {
+        if on {
             // SAFETY: callback and env came together from fmi2Instantiate.
             unsafe {
                 emit(
