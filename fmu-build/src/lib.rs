@@ -103,6 +103,14 @@ pub fn load_machine(path: &Path) -> Result<MachineSource, BuildError> {
         path: path.to_path_buf(),
         reason: e.to_string(),
     })?;
+    parse_machine(path, text)
+}
+
+/// Validates the text of a machine description that `path` names (its file
+/// name goes to `resources/`; messages name the path): [`load_machine`]
+/// without the reading, for a description held in memory (the Python
+/// package's `r2r_web.build` of a dict).
+pub fn parse_machine(path: &Path, text: String) -> Result<MachineSource, BuildError> {
     let machine = Machine::from_toml(&text).map_err(|e| match e {
         MachineError::Parse(e) => BuildError::Parse {
             path: path.to_path_buf(),

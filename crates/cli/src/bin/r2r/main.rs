@@ -7,11 +7,10 @@
 //! schematic (`r2r COMMAND --help` for each). Numbers are written in their
 //! shortest exact form (`{:e}`), so they read back bit for bit. The argument
 //! parser is hand-written (src/bin/r2r/args.rs): a few flags per command,
-//! and the binary builds without another dependency.
+//! and the binary builds without another dependency. The commands are the
+//! crate's library (src/lib.rs), which the Python wheel runs too.
 
-mod args;
-mod commands;
-
+use r2r_cli::{args, commands};
 use std::process::ExitCode;
 
 fn main() -> ExitCode {
