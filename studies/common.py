@@ -20,7 +20,8 @@ import numpy as np
 from . import fmu
 
 ROOT = fmu.ROOT
-OUT_DIR = ROOT / "docs" / "studies"
+# From the wheel (fmu.IN_WHEEL): ./studies of the folder it is run in.
+OUT_DIR = Path("studies").resolve() if fmu.IN_WHEEL else ROOT / "docs" / "studies"
 DPI = 100
 
 

@@ -33,6 +33,10 @@ from fmpy.fmi2 import (
 
 ROOT = Path(__file__).resolve().parents[1]
 FMU_DIR = Path(os.environ.get("R2R_FMU_DIR", ROOT / "target" / "fmu"))
+# Run from the wheel (r2r_web.studies: scripts/wheel.sh copies this package
+# into it) there is no repository: the FMUs are the wheel's presets, packed
+# on first use (r2r_web.preset), unless R2R_FMU_DIR names others.
+IN_WHEEL = __name__.startswith("r2r_web.")
 WARNING, DISCARD = 1, 2
 
 # An input: t -> (value, rate). The rate is handed to the FMU as the input's
@@ -50,6 +54,10 @@ class FmuError(RuntimeError):
 
 
 def fmu_path(machine: str) -> Path:
+    if IN_WHEEL and "R2R_FMU_DIR" not in os.environ:
+        import r2r_web
+
+        return r2r_web.preset(machine)
     path = FMU_DIR / f"r2r_{machine}.fmu"
     if not path.is_file():
         raise FileNotFoundError(f"{path} not found: build it with `cargo run --release -p fmu-build`")

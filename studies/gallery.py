@@ -10,6 +10,7 @@ import json
 import subprocess
 from pathlib import Path
 
+from . import fmu
 from .fmu import ROOT
 
 HEADER = """# The thesis's studies, reproduced through the FMUs
@@ -72,7 +73,11 @@ def schematics(out_dir: Path) -> list[str]:
     names = []
     for m in ("one_span", "two_span", "uflex"):
         target = out_dir / f"{m}.svg"
-        if command:
+        if fmu.IN_WHEEL:
+            import r2r_web  # the same Rust function, in the wheel's module
+
+            target.write_text(r2r_web.schematic(m))
+        elif command:
             r = subprocess.run(command + [m], cwd=ROOT, capture_output=True, text=True)
             if r.returncode == 0 and r.stdout.startswith("<svg"):
                 target.write_text(r.stdout)
