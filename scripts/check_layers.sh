@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # The layers as the compiler keeps them (docs/architecture.md): the core, the
-# interface and fmu-build build without FMI bindings (no fmi-sys, no bindgen,
-# so no libclang), and the core forbids unsafe code. Fails naming the crate.
+# interface, fmu-build and the Python wheel (r2r-python) build without FMI
+# bindings (no fmi-sys, no bindgen, so no libclang), and the core forbids
+# unsafe code. Fails naming the crate.
 set -uo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 status=0
-for crate in r2r-core r2r-interface fmu-build; do
+for crate in r2r-core r2r-interface fmu-build r2r-python; do
     # Normal and build dependencies: what building the crate needs.
     if cargo tree -q -p "$crate" -e normal,build --prefix none | grep -E '^(fmi-sys|bindgen|clang-sys) ' >/dev/null; then
         echo "layers: $crate depends on FMI bindings:"

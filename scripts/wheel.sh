@@ -11,7 +11,7 @@
 #    ignored by git), with the studies (studies/ -> r2r_web/studies/).
 # 3. maturin builds the wheel (the pyo3 module r2r_web._native, release) in
 #    the workspace's target directory, so nothing is compiled twice, into
-#    DIR (default <target>/wheels). The last line printed is the wheel's path.
+#    DIR (default dist/). The last line printed is the wheel's path.
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$ROOT"
@@ -30,7 +30,7 @@ done
 TARGET="${CARGO_TARGET_DIR:-$ROOT/target}"
 case "$TARGET" in /*) ;; *) TARGET="$ROOT/$TARGET" ;; esac
 export CARGO_TARGET_DIR="$TARGET"
-OUT="${OUT:-$TARGET/wheels}"
+OUT="${OUT:-$ROOT/dist}"
 STAGE="$TARGET/wheel"
 PKG="$ROOT/crates/python/python/r2r_web"
 mkdir -p "$STAGE" "$OUT"

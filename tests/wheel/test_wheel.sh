@@ -14,7 +14,7 @@ TARGET="${CARGO_TARGET_DIR:-$ROOT/target}"
 case "$TARGET" in /*) ;; *) TARGET="$ROOT/$TARGET" ;; esac
 export CARGO_TARGET_DIR="$TARGET"
 
-WHEEL="$(bash scripts/wheel.sh "$@" | tail -1)"
+WHEEL="$(bash scripts/wheel.sh --out "$TARGET/wheel/dist" "$@" | tail -1)"
 echo "[wheel-test] $WHEEL built after $((SECONDS - start)) s"
 cargo build --release -q -p fmu-build -p r2r-cli --bin fmu-build --bin r2r
 VERSION="$(cargo metadata --no-deps --format-version 1 \

@@ -79,8 +79,8 @@ def build(
     """Builds the FMI 2.0 FMU (Co-Simulation and Model Exchange) of a machine.
 
     ``machine`` is a TOML path, a preset name or a dict of the TOML's tables
-    (docs/contracts/LINES.md). ``out`` is the ``.fmu`` file to write, or a
-    folder for ``r2r_<name>.fmu`` (default: the current folder). With
+    (docs/usage.md, "Describing a machine"). ``out`` is the ``.fmu`` file to
+    write, or a folder for ``r2r_<name>.fmu`` (default: the current folder). With
     ``components``, the machine's controller FMUs and the drive FMU are
     written beside it, as ``fmu-build`` writes them. The FMU has the same
     bytes as ``fmu-build``'s for the same description and binaries, and a

@@ -72,6 +72,7 @@ def simulate(
     outputs: Optional[Sequence[str]] = None,
     output_interval: Optional[float] = None,
     fmi_type: str = "CoSimulation",
+    set_input_derivatives: bool = False,
     progress: Optional[bool] = None,
 ) -> pd.DataFrame:
     """Runs an FMU from t = 0 to ``stop_time`` with fmpy and returns every
@@ -80,7 +81,9 @@ def simulate(
     ``fmu_or_machine`` is an ``.fmu`` path, a preset name, a TOML path or a
     dict (the last two are built first, :func:`build`). ``start_values`` sets
     parameters and inputs by their FMU names; ``inputs`` gives inputs over
-    time (a ``time`` column and one column per input). The unit of each
+    time (a ``time`` column and one column per input; with
+    ``set_input_derivatives`` fmpy hands the FMU each input's slope, see
+    docs/usage.md "Running"). The unit of each
     column is in ``df.attrs["units"]`` (``{"T[1]": "N", ...}``). A progress
     bar (tqdm) shows on runs that last longer than ``PROGRESS_DELAY_S``
     seconds; ``progress=False`` hides it, ``True`` shows it at once.
@@ -109,6 +112,7 @@ def simulate(
                 str(fmu), stop_time=stop_time, start_values=dict(start_values or {}),
                 input=_input_array(inputs), output=list(outputs) if outputs else None,
                 output_interval=output_interval, fmi_type=fmi_type, step_finished=step_finished,
+                set_input_derivatives=set_input_derivatives,
             )
         finally:
             bar.close()
