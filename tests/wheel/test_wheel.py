@@ -299,8 +299,17 @@ def test_console_runs_the_cli_commands(my_line):
         r2r_web.modes("no_such_line.toml")
 
 
-def test_studies_are_listed():
+def test_studies_run_from_the_wheel(tmp_path):
     r = subprocess.run([sys.executable, "-m", "r2r_web.studies", "--help"],
                        capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
     assert "wickert_mote" in r.stdout
+    # Two quick studies (the string theory; a run of the one_span preset
+    # FMU) give the committed tables bit for bit.
+    r = subprocess.run([R2R, "studies", "wickert_mote", "speeds", "--serial", "--out", tmp_path],
+                       capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    committed = Path(os.environ["R2R_ROOT"]) / "docs" / "studies"
+    for study in ("wickert_mote", "speeds"):
+        assert (tmp_path / f"{study}.csv").read_text() == (committed / f"{study}.csv").read_text()
+    assert (tmp_path / "uflex.svg").read_text() == r2r_web.schematic("uflex")

@@ -24,13 +24,15 @@ VENV="$TARGET/wheel/test-venv"
 rm -rf "$TARGET/wheel/cache"
 rm -rf "$VENV"
 python3 -m venv "$VENV"
-"$VENV/bin/pip" install -q --disable-pip-version-check "$WHEEL" pytest
+# matplotlib: the studies' figures (the wheel's extra "studies" without Dask:
+# the test runs them --serial).
+"$VENV/bin/pip" install -q --no-compile --disable-pip-version-check "$WHEEL" pytest matplotlib
 echo "[wheel-test] installed into a fresh venv after $((SECONDS - start)) s"
 
 rc=0
 env -i HOME="$HOME" LANG=C.UTF-8 PATH="$VENV/bin" \
     R2R_FMU_BUILD="$TARGET/release/fmu-build" R2R_CLI="$TARGET/release/r2r" \
-    R2R_TARGET="$TARGET" R2R_VERSION="$VERSION" R2R_WEB_CACHE="$TARGET/wheel/cache" \
+    R2R_TARGET="$TARGET" R2R_ROOT="$ROOT" R2R_VERSION="$VERSION" R2R_WEB_CACHE="$TARGET/wheel/cache" \
     MPLCONFIGDIR="$TARGET/wheel/mpl" \
     "$VENV/bin/python" -m pytest tests/wheel -q -rfEs -p no:cacheprovider --rootdir tests/wheel || rc=$?
 # Exit 5 means pytest collected no test: that is a failure here.
