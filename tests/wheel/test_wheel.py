@@ -183,6 +183,12 @@ def test_preset_is_fmu_builds(reference):
     for name in r2r_web.presets():
         path = r2r_web.preset(name)
         assert path.read_bytes() == (reference / "presets" / f"r2r_{name}.fmu").read_bytes(), name
+    # With the controllers and the drive: every file of fmu-build's target/fmu.
+    ours = sorted(p.name for p in r2r_web.cache_dir().glob("*.fmu"))
+    theirs = sorted(p.name for p in (reference / "presets").glob("*.fmu"))
+    assert ours == theirs and len(theirs) == 3 * 3 + 1, (ours, theirs)  # plant, 2 controllers; drive
+    for name in theirs:
+        assert (r2r_web.cache_dir() / name).read_bytes() == (reference / "presets" / name).read_bytes(), name
 
 
 def test_fmu_validates_and_simulates(reference):

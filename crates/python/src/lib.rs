@@ -43,16 +43,18 @@ fn platform(name: &str) -> PyResult<Platform> {
 /// `text` when given: `path` then only names it, its file name going to
 /// `resources/`) with `binaries` ([(platform, library path)], as
 /// fmu-build's `--lib PLATFORM=PATH`) into `out_dir`; with `components`
-/// also its controller FMUs and the drive, as fmu-build writes them.
+/// also its controller FMUs, with `drive` the drive FMU (fmu-build writes
+/// one, from its first machine), as fmu-build writes them.
 /// Returns the paths written, the plant's first.
 #[pyfunction]
-#[pyo3(signature = (path, text, binaries, out_dir, components=false))]
+#[pyo3(signature = (path, text, binaries, out_dir, components=false, drive=false))]
 fn build_fmu(
     path: PathBuf,
     text: Option<String>,
     binaries: Vec<(String, PathBuf)>,
     out_dir: PathBuf,
     components: bool,
+    drive: bool,
 ) -> PyResult<Vec<PathBuf>> {
     let mut libs = Vec::with_capacity(binaries.len());
     for (name, lib) in binaries {
@@ -66,8 +68,8 @@ fn build_fmu(
     }
     .map_err(refused)?;
     let mut written = vec![write_fmu(&source, &libs, &out_dir).map_err(refused)?];
-    if components {
-        for kind in ComponentKind::ALL {
+    for kind in ComponentKind::ALL {
+        if (kind.per_machine() && components) || (!kind.per_machine() && drive) {
             written.push(write_component_fmu(&source, kind, &libs, &out_dir).map_err(refused)?);
         }
     }

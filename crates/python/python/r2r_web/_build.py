@@ -92,13 +92,13 @@ def build(
     binaries = _binaries()
     target = Path(out) if out is not None else Path.cwd()
     if target.suffix != ".fmu":
-        written = _native.build_fmu(str(path), text, binaries, str(target), components)
+        written = _native.build_fmu(str(path), text, binaries, str(target), components, components)
         return Path(written[0])
     # A named file: pack beside it (same filesystem), then rename, so the
     # file appears complete or not at all (as fmu-build's do).
     target.parent.mkdir(parents=True, exist_ok=True)
     with tempfile.TemporaryDirectory(dir=target.parent, prefix=".r2r-build-") as tmp:
-        written = _native.build_fmu(str(path), text, binaries, tmp, components)
+        written = _native.build_fmu(str(path), text, binaries, tmp, components, components)
         os.replace(written[0], target)
         for other in written[1:]:
             os.replace(other, target.parent / Path(other).name)
@@ -120,8 +120,9 @@ def preset(name: str) -> Path:
     ``uflex``), the same bytes as ``fmu-build``'s ``target/fmu/r2r_<name>.fmu``.
 
     The wheel carries the binaries once, not once per preset: the FMU is
-    packed from them on first use (well under a second) into
-    :func:`cache_dir`, with its controller FMUs and the drive.
+    packed from them on first use (about a second) into :func:`cache_dir`,
+    with its controller FMUs (and, for the first preset, the drive FMU), the
+    files of ``fmu-build``'s ``target/fmu/``.
 
     >>> r2r_web.preset("uflex").name
     'r2r_uflex.fmu'
@@ -134,5 +135,7 @@ def preset(name: str) -> Path:
     # (or older than a binary: a development install rebuilt in place).
     newest = max((Path(lib).stat().st_mtime for _, lib in _binaries()), default=0.0)
     if not fmu.is_file() or fmu.stat().st_mtime < newest:
-        _native.build_fmu(f"{name}.toml", known[name], _binaries(), str(fmu.parent), True)
+        # fmu-build writes the drive from its first machine (one_span).
+        drive = name == next(iter(known))
+        _native.build_fmu(f"{name}.toml", known[name], _binaries(), str(fmu.parent), True, drive)
     return fmu
