@@ -37,5 +37,7 @@ env -i HOME="$HOME" LANG=C.UTF-8 PATH="$VENV/bin" \
     "$VENV/bin/python" -m pytest tests/wheel -q -rfEs -p no:cacheprovider --rootdir tests/wheel || rc=$?
 # Exit 5 means pytest collected no test: that is a failure here.
 [ "$rc" = 5 ] && { echo "pytest collected no tests"; rc=1; }
+# CI's disk: the venv (pandas, matplotlib: about 0.3 GB) is of no use after.
+if [ "${CI:-}" = true ]; then rm -rf "$VENV"; fi
 echo "[wheel-test] exit $rc after $((SECONDS - start)) s"
 exit "$rc"
