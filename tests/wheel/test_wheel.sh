@@ -30,7 +30,7 @@ python3 -m venv "$VENV"
 echo "[wheel-test] installed into a fresh venv after $((SECONDS - start)) s"
 
 rc=0
-env -i HOME="$HOME" LANG=C.UTF-8 PATH="$VENV/bin" \
+env -i HOME="$HOME" LANG=C.UTF-8 PATH="$VENV/bin" PYTHONDONTWRITEBYTECODE=1 \
     R2R_FMU_BUILD="$TARGET/release/fmu-build" R2R_CLI="$TARGET/release/r2r" \
     R2R_TARGET="$TARGET" R2R_ROOT="$ROOT" R2R_VERSION="$VERSION" R2R_WEB_CACHE="$TARGET/wheel/cache" \
     MPLCONFIGDIR="$TARGET/wheel/mpl" \
