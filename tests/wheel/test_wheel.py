@@ -208,6 +208,16 @@ def test_fmu_validates_and_simulates(reference):
     assert df["span[1].T"].iloc[0] == pytest.approx(45.0, rel=1e-6)
 
 
+def test_simulate_takes_inputs_over_time(reference):
+    fmu = reference / "my_line" / "r2r_my_line.fmu"
+    run = lambda **kw: r2r_web.simulate(fmu, 0.1, output_interval=0.01, **kw)  # noqa: E731
+    table = run(inputs={"time": [0.0, 0.1], "rewinder.tau": [0.5, 0.5]})
+    held = run(start_values={"rewinder.tau": 0.5})
+    free = run()
+    assert table.equals(held), (table - held).abs().max().max()
+    assert not table.equals(free)
+
+
 def test_simulate_builds_a_toml_and_shows_progress(my_line, capfd):
     df = r2r_web.simulate(my_line, 0.05, progress=True)
     assert df.attrs["fmu"] == "r2r_my_line.fmu"
