@@ -16,7 +16,7 @@ use pyo3::prelude::*;
 use r2r_cli::args::CliError;
 use r2r_core::machine::PRESETS;
 use r2r_interface::component::ComponentKind;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 pyo3::create_exception!(
     r2r_web,
@@ -108,18 +108,6 @@ fn toml_from_json(json: &str, what: &str) -> PyResult<String> {
     toml::to_string(&value).map_err(|e| PyValueError::new_err(format!("{what}: {e}")))
 }
 
-/// Validates a machine description without packing: fmu-build's message
-/// for a refused one, else the machine's name.
-#[pyfunction]
-fn check_machine(path: PathBuf, text: Option<String>) -> PyResult<String> {
-    let source = match text {
-        Some(text) => parse_machine(&path, text),
-        None => fmu_build::load_machine(Path::new(&path)),
-    }
-    .map_err(refused)?;
-    Ok(source.machine.name)
-}
-
 #[pymodule]
 fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
@@ -128,6 +116,5 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(cli, m)?)?;
     m.add_function(wrap_pyfunction!(presets, m)?)?;
     m.add_function(wrap_pyfunction!(toml_from_json, m)?)?;
-    m.add_function(wrap_pyfunction!(check_machine, m)?)?;
     Ok(())
 }
