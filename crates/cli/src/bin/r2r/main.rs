@@ -8,11 +8,10 @@
 //! shortest form that reads back bit for bit, laid out as Python's `repr`
 //! (`r2r_core::numbers::repr`). The argument
 //! parser is hand-written (src/bin/r2r/args.rs): a few flags per command,
-//! and the binary builds without another dependency.
+//! and the binary builds without another dependency. The commands are the
+//! crate's library (src/lib.rs), which the Python wheel runs too.
 
-mod args;
-mod commands;
-
+use r2r_cli::{args, commands};
 use std::process::ExitCode;
 
 fn main() -> ExitCode {
