@@ -15,9 +15,8 @@
 //! tests/interface_dependencies.rs checks every declaration numerically,
 //! perturbing each input in turn.
 
-use super::inputs::InputKind;
-use super::outputs::{RollOutput, SpanOutput};
 use super::table::Binding;
+use r2r_core::model::{InputKind, RollOutput, SpanOutput};
 
 /// The inputs output `binding` depends on directly (none for other bindings).
 pub fn direct_dependencies(binding: Binding) -> Vec<Binding> {

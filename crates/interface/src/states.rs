@@ -4,7 +4,7 @@
 //! `state.<roll>.Omega`, `state.span[i].T_elastic`, `state.span[i].w[j]`,
 //! `state.span[i].wdot[j]`, `state.span[i].w_end`, and `der(<state>)`.
 
-use r2r_core::machine::Machine;
+use r2r_core::machine::{Machine, Value, N};
 use r2r_core::model::layout::StateLayout;
 
 /// One state of the layout: its name, the units of it and of its
@@ -20,10 +20,12 @@ pub struct StateRow {
 /// The layout of `machine` as it is set (None when `n` is outside its
 /// range; the machine's validation names the field then).
 pub fn layout_of(machine: &Machine) -> Option<StateLayout> {
-    let n = usize::try_from(machine.parameters.n).ok()?;
-    (2..=5000)
-        .contains(&n)
-        .then(|| StateLayout::new(machine, n))
+    // The range is the `n` row's, written there once.
+    let n = machine.parameters.n;
+    if N.refusal(Value::Integer(n)).is_some() {
+        return None;
+    }
+    Some(StateLayout::new(machine, usize::try_from(n).ok()?))
 }
 
 /// Every state of `machine`, in state-vector order (empty if `n` is out of

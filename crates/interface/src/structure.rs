@@ -10,7 +10,7 @@
 
 use super::table::{Binding, Causality, VariableTable};
 use r2r_core::machine::{ControlMode, Machine};
-use r2r_core::model::{start_inputs, InputRamp, InputValues, Model};
+use r2r_core::model::{start_inputs, InputKind, InputRamp, InputValues, Model, OutputKey};
 use std::collections::BTreeSet;
 
 /// Value references each unknown depends on, per unknown's value reference.
@@ -22,6 +22,9 @@ pub struct Structure {
     /// (discrete outputs, whose switch the Jacobian does not see).
     pub outputs: Vec<(u32, Option<Vec<u32>>)>,
 }
+
+/// The Jacobian's input columns and output rows, by key.
+type JacobianKeys = (Vec<(InputKind, usize)>, Vec<OutputKey>);
 
 /// The machines whose union pattern is declared.
 fn variants(machine: &Machine) -> Vec<Machine> {
@@ -59,7 +62,7 @@ pub fn model_structure(machine: &Machine, table: &VariableTable) -> Structure {
     let mut b: BTreeSet<(usize, usize)> = BTreeSet::new();
     let mut c: BTreeSet<(usize, usize)> = BTreeSet::new();
     let mut d: BTreeSet<(usize, usize)> = BTreeSet::new();
-    let mut names: Option<(Vec<String>, Vec<String>)> = None;
+    let mut keys: Option<JacobianKeys> = None;
     for m in variants(machine) {
         let Ok(mut model) = Model::new(m) else {
             continue;
@@ -121,17 +124,18 @@ pub fn model_structure(machine: &Machine, table: &VariableTable) -> Structure {
             nz(&jac.c, &mut c);
             nz(&jac.d, &mut d);
         }
-        names.get_or_insert_with(|| (model.input_names(), model.output_names()));
+        keys.get_or_insert_with(|| (model.input_keys(), model.output_keys()));
     }
-    let Some((input_names, output_names)) = names else {
+    let Some((input_keys, output_keys)) = keys else {
         return Structure::default();
     };
-    // Inputs of the Jacobian that are FMU inputs (idlers have no torque).
-    let input_vr: Vec<Option<u32>> = input_names
+    // Inputs of the Jacobian that are FMU inputs (idlers have no torque),
+    // found by key: no name is compared.
+    let input_vr: Vec<Option<u32>> = input_keys
         .iter()
-        .map(|n| {
+        .map(|&(kind, at)| {
             table
-                .by_name(n)
+                .by_binding(Binding::Input(kind, at))
                 .filter(|v| v.causality == Causality::Input)
                 .map(|v| v.vr)
         })
@@ -159,7 +163,11 @@ pub fn model_structure(machine: &Machine, table: &VariableTable) -> Structure {
     let outputs = table
         .outputs()
         .map(|v| {
-            let row = output_names.iter().position(|n| *n == v.name);
+            // The Jacobian's row of this output's key; none for the
+            // discrete outputs (slack), which the Jacobian does not see.
+            let row = output_keys
+                .iter()
+                .position(|&k| Binding::from(k) == v.binding);
             let list = row.map(|r| {
                 let mut l = deps(r, &c, &d);
                 l.extend(&v.depends_on);
@@ -173,5 +181,56 @@ pub fn model_structure(machine: &Machine, table: &VariableTable) -> Structure {
     Structure {
         derivatives,
         outputs,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use r2r_core::machine::VarType;
+
+    /// The Jacobian's rows and columns, addressed by typed key, are the
+    /// table's Real outputs and its inputs in the same order and under the
+    /// same names: a renamed, reordered or missing row fails here.
+    #[test]
+    fn jacobian_keys_are_the_table_rows_in_order() {
+        for name in ["one_span", "two_span", "uflex"] {
+            let m = Machine::preset(name).expect("preset");
+            let table = VariableTable::new(&m);
+            let model = Model::new(m.clone()).expect("model");
+            let from_keys = |bindings: Vec<Binding>| -> Vec<(String, u32)> {
+                bindings
+                    .into_iter()
+                    .filter_map(|b| table.by_binding(b).map(|v| (v.name.clone(), v.vr)))
+                    .collect()
+            };
+            let outputs = from_keys(model.output_keys().into_iter().map(Binding::from).collect());
+            let real_outputs: Vec<(String, u32)> = table
+                .outputs()
+                .filter(|v| v.ty == VarType::Real)
+                .map(|v| (v.name.clone(), v.vr))
+                .collect();
+            assert_eq!(outputs, real_outputs, "{name}");
+            let names = model.output_names();
+            for (k, key) in model.output_keys().into_iter().enumerate() {
+                if let Some(v) = table.by_binding(key.into()) {
+                    assert_eq!(v.name, names[k], "{name}");
+                }
+            }
+            let inputs = from_keys(
+                model
+                    .input_keys()
+                    .into_iter()
+                    .map(|(k, at)| Binding::Input(k, at))
+                    .collect(),
+            );
+            let table_inputs: Vec<(String, u32)> =
+                table.inputs().map(|v| (v.name.clone(), v.vr)).collect();
+            assert_eq!(inputs, table_inputs, "{name}");
+            // Only the idlers' torques and tau_motor are absent from the FMU.
+            let idlers = m.rolls.iter().filter(|r| !r.kind.has_motor()).count();
+            assert_eq!(model.input_len(), table_inputs.len() + idlers, "{name}");
+            assert_eq!(model.output_len(), real_outputs.len() + idlers, "{name}");
+        }
     }
 }

@@ -4,30 +4,11 @@
 //! the rows. No row is written here.
 
 use super::dependencies::direct_dependencies;
-use super::inputs::{InputKind, INPUTS};
-use super::outputs::{RollOutput, SpanOutput, ROLL_OUTPUTS, SPAN_OUTPUTS};
+use super::inputs::INPUTS;
+use super::outputs::{ROLL_OUTPUTS, SPAN_OUTPUTS};
+pub use r2r_core::machine::Causality;
 use r2r_core::machine::{Machine, ParamRef, Range, Value, VarType, Variability};
-use r2r_core::model::start_inputs;
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Causality {
-    Parameter,
-    Input,
-    Output,
-    /// Continuous states and their derivatives (Model Exchange).
-    Local,
-}
-
-impl Causality {
-    pub fn name(self) -> &'static str {
-        match self {
-            Causality::Parameter => "parameter",
-            Causality::Input => "input",
-            Causality::Output => "output",
-            Causality::Local => "local",
-        }
-    }
-}
+use r2r_core::model::{start_inputs, InputKind, OutputKey, Owner, RollOutput, SpanOutput};
 
 /// Where a variable's value lives.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -44,6 +25,15 @@ pub enum Binding {
     State(usize),
     /// Time derivative of that entry.
     Derivative(usize),
+}
+
+impl From<OutputKey> for Binding {
+    fn from(k: OutputKey) -> Binding {
+        match k {
+            OutputKey::Span(i, o) => Binding::SpanOut(i, o),
+            OutputKey::Roll(k, o) => Binding::RollOut(k, o),
+        }
+    }
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -109,7 +99,7 @@ impl VariableTable {
             push(
                 p.name,
                 r.ty,
-                Causality::Parameter,
+                r.causality,
                 r.variability,
                 r.unit,
                 machine.parameter(p.at),
@@ -121,74 +111,61 @@ impl VariableTable {
 
         let start = start_inputs(machine);
         for row in &INPUTS {
-            let instances: Vec<(String, usize)> = match row.kind {
-                InputKind::Torque => machine
-                    .rolls
-                    .iter()
-                    .enumerate()
-                    .filter(|(_, r)| r.kind.has_motor())
-                    .map(|(k, r)| (format!("{}.{}", r.name, row.name), k))
+            let kind = row.access;
+            let items: Vec<usize> = match kind.owner() {
+                // The FMU has the torques of the rolls with a motor only.
+                Owner::Roll => (0..machine.rolls.len())
+                    .filter(|&k| machine.rolls[k].kind.has_motor())
                     .collect(),
-                InputKind::Disturbance | InputKind::DisturbanceRate => (0..machine.spans.len())
-                    .map(|i| (format!("{}.{}", Machine::span_name(i), row.name), i))
-                    .collect(),
-                InputKind::SpeedReference | InputKind::SpeedReferenceRate => {
-                    vec![(row.name.to_string(), 0)]
-                }
+                Owner::Span => (0..machine.spans.len()).collect(),
+                Owner::Machine => vec![0],
             };
-            for (name, at) in instances {
-                let binding = Binding::Input(row.kind, at);
+            for at in items {
+                let binding = Binding::Input(kind, at);
                 push(
-                    name,
-                    VarType::Real,
-                    Causality::Input,
-                    Variability::Continuous,
-                    Some(row.unit),
+                    kind.owner().variable_name(machine, at, row.name),
+                    row.ty,
+                    row.causality,
+                    row.variability,
+                    row.unit,
                     super::read_input(&start, binding).map(Value::Real),
-                    Range::NONE,
+                    row.range,
                     row.description,
                     binding,
                 );
             }
         }
 
-        let out_variability = |ty| {
-            if ty == VarType::Real {
-                Variability::Continuous
-            } else {
-                Variability::Discrete
-            }
-        };
         for i in 0..machine.spans.len() {
             for row in &SPAN_OUTPUTS {
                 push(
-                    format!("{}.{}", Machine::span_name(i), row.name),
+                    Owner::Span.variable_name(machine, i, row.name),
                     row.ty,
-                    Causality::Output,
-                    out_variability(row.ty),
+                    row.causality,
+                    row.variability,
                     row.unit,
                     None,
-                    Range::NONE,
+                    row.range,
                     row.description,
-                    Binding::SpanOut(i, row.key),
+                    Binding::SpanOut(i, row.access),
                 );
             }
         }
         for (k, roll) in machine.rolls.iter().enumerate() {
             for row in ROLL_OUTPUTS
                 .iter()
-                .filter(|r| !r.motor_only || roll.kind.has_motor())
+                .filter(|r| !r.access.motor_only || roll.kind.has_motor())
             {
                 push(
-                    format!("{}.{}", roll.name, row.name),
+                    Owner::Roll.variable_name(machine, k, row.name),
                     row.ty,
-                    Causality::Output,
-                    out_variability(row.ty),
+                    row.causality,
+                    row.variability,
                     row.unit,
                     None,
-                    Range::NONE,
+                    row.range,
                     row.description,
-                    Binding::RollOut(k, row.key),
+                    Binding::RollOut(k, row.access.key),
                 );
             }
         }
@@ -297,6 +274,11 @@ impl VariableTable {
     pub fn get(&self, vr: u32) -> Option<&Variable> {
         let i = (vr as usize).checked_sub(1)?;
         self.vars.get(i).filter(|v| v.vr == vr)
+    }
+
+    /// The variable bound to `binding`, if the FMU has it.
+    pub fn by_binding(&self, binding: Binding) -> Option<&Variable> {
+        self.vars.iter().find(|v| v.binding == binding)
     }
 
     pub fn by_name(&self, name: &str) -> Option<&Variable> {

@@ -8,11 +8,16 @@
 
 mod error;
 mod parameters;
+pub mod row;
 mod validate;
 mod value;
 
 pub use error::{FieldError, InvalidMachine, MachineError};
-pub use parameters::{parameter_row, Access, ParamRef, Parameter, ParameterRow, Rolls, PARAMETERS};
+pub use parameters::{
+    parameter_row, tolerance_refusal, Access, ParamRef, Parameter, ParameterRow, RollAccess, Rolls,
+    CONTROL_MODE, INTEGRATOR, N, PARAMETERS, RTOL,
+};
+pub use row::{Causality, Row};
 pub use value::{Range, Value, VarType, Variability, WrongType};
 
 use serde::{Deserialize, Serialize};
@@ -97,12 +102,13 @@ pub enum ControlMode {
 }
 
 impl ControlMode {
+    /// Every mode, in the order of its integer.
+    pub const ALL: [ControlMode; 2] = [ControlMode::ExternalTorque, ControlMode::SpeedRegulation];
+
     /// The integer of the TOML files and the FMU variable.
     pub fn index(self) -> i64 {
-        match self {
-            ControlMode::ExternalTorque => 0,
-            ControlMode::SpeedRegulation => 1,
-        }
+        // The declaration order is that of `ALL`.
+        self as i64
     }
 }
 
@@ -114,14 +120,16 @@ impl From<ControlMode> for i64 {
 
 impl TryFrom<i64> for ControlMode {
     type Error = String;
+    /// The mode of integer `i`, refused by the rule of its row
+    /// ([`parameters::CONTROL_MODE`]).
     fn try_from(i: i64) -> Result<ControlMode, String> {
-        match i {
-            0 => Ok(ControlMode::ExternalTorque),
-            1 => Ok(ControlMode::SpeedRegulation),
-            _ => Err(format!(
-                "control_mode = {i}: must be 0 (external torques) or 1 (speed regulation)"
-            )),
-        }
+        parameters::CONTROL_MODE
+            .check("control_mode", Value::Integer(i))
+            .map_err(|e| e.to_string())?;
+        usize::try_from(i)
+            .ok()
+            .and_then(|k| ControlMode::ALL.get(k).copied())
+            .ok_or_else(|| format!("control_mode = {i}: no such mode"))
     }
 }
 
@@ -374,7 +382,9 @@ mod tests {
         assert_eq!(m1.parameters.control_mode, ControlMode::SpeedRegulation);
         match Machine::from_toml(&text.replace("control_mode = 0", "control_mode = 2")) {
             Err(MachineError::Parse(e)) => {
-                assert!(e.to_string().contains("must be 0"), "{e}")
+                // The rule of the row, naming the variable and the value.
+                let want = "control_mode: must be an integer from 0 to 1 (got 2)";
+                assert!(e.to_string().contains(want), "{e}")
             }
             other => panic!("control_mode = 2 gave {other:?}"),
         }

@@ -5,8 +5,10 @@
 //! and documentation/index.html all derive from [`PARAMETERS`]; a range
 //! lives here and nowhere else. docs/architecture.md shows how to add one.
 
+use super::row::Row;
 use super::value::{Range, Value, VarType, Variability, WrongType};
 use super::{ControlMode, FieldError, Machine, Roll, RollKind, Span};
+use crate::solver::Method;
 
 /// Which rolls a roll parameter belongs to.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -38,44 +40,33 @@ pub enum Access {
     /// Machine level; the row's name is the variable's name (`n`, `web.E`).
     Machine(fn(&Machine) -> Value, Set<Machine>),
     /// One per roll of the set, named `<roll>.<name>`.
-    Roll(Rolls, fn(&Roll) -> Option<Value>, Set<Roll>),
+    Roll(RollAccess),
     /// One per span, named `span[i].<name>`.
     Span(fn(&Span) -> Value, Set<Span>),
 }
 
-/// One parameter's facts.
+/// A roll parameter's rolls and accessor.
 #[derive(Clone, Copy)]
-pub struct ParameterRow {
-    pub name: &'static str,
-    pub ty: VarType,
-    pub unit: Option<&'static str>,
-    /// Reals must also be finite.
-    pub range: Range,
-    /// `Fixed` or `Tunable` (may change between steps).
-    pub variability: Variability,
-    pub description: &'static str,
+pub struct RollAccess {
+    pub rolls: Rolls,
     /// A winder's own description, where it differs (`R0`).
     pub winder_description: Option<&'static str>,
-    pub access: Access,
+    pub get: fn(&Roll) -> Option<Value>,
+    pub set: Set<Roll>,
 }
 
-impl std::fmt::Debug for ParameterRow {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("ParameterRow")
-            .field("name", &self.name)
-            .finish_non_exhaustive()
-    }
+const fn roll(rolls: Rolls, get: fn(&Roll) -> Option<Value>, set: Set<Roll>) -> Access {
+    Access::Roll(RollAccess {
+        rolls,
+        winder_description: None,
+        get,
+        set,
+    })
 }
 
-impl ParameterRow {
-    /// Why `value` may not be this parameter's, or `None`.
-    pub fn refusal(&self, value: Value) -> Option<String> {
-        if value.ty() != self.ty {
-            return Some(format!("must be a {}", self.ty.name()));
-        }
-        (!self.range.admits(value)).then(|| self.range.rule(self.ty))
-    }
-}
+/// One parameter's facts: the crate's one row type ([`Row`]) with the
+/// machine's accessor.
+pub type ParameterRow = Row<Access>;
 
 /// One parameter of one machine: row `row` of [`PARAMETERS`], for roll or
 /// span `at` (0 for machine-level rows).
@@ -91,44 +82,88 @@ impl ParamRef {
     }
 }
 
-const FIXED: Variability = Variability::Fixed;
 const TUNABLE: Variability = Variability::Tunable;
-const REAL: VarType = VarType::Real;
 const P: Range = Range::POSITIVE;
 const NN: Range = Range::NON_NEGATIVE;
 
-/// A row with the common defaults (a fixed Real of no range, one
-/// description); each entry below overrides what differs.
+/// A row with the common defaults (a fixed Real of no range); each entry
+/// below overrides what differs.
 const fn row(name: &'static str, unit: &'static str, access: Access) -> ParameterRow {
-    ParameterRow {
-        name,
-        ty: REAL,
-        unit: Some(unit),
-        range: Range::NONE,
-        variability: FIXED,
-        description: "",
-        winder_description: None,
-        access,
-    }
+    super::row::parameter(name, unit, access)
 }
+
+/// `n`: its range is that of every grid (`layout_of` in r2r-interface).
+pub const N: ParameterRow = ParameterRow {
+    ty: VarType::Integer,
+    unit: None,
+    range: Range::closed(2.0, 5000.0),
+    description: "grid intervals per span",
+    ..row(
+        "n",
+        "",
+        Access::Machine(
+            |m| Value::Integer(m.parameters.n),
+            |m, v| v.integer().map(|x| m.parameters.n = x),
+        ),
+    )
+};
+
+/// `control_mode`: its range is that of [`ControlMode`]'s integers.
+pub const CONTROL_MODE: ParameterRow = ParameterRow {
+    ty: VarType::Integer,
+    unit: None,
+    range: Range::closed(0.0, (ControlMode::ALL.len() - 1) as f64),
+    variability: TUNABLE,
+    description: "0: external motor torques <roll>.tau, 1: speed regulation to v_ref",
+    ..row(
+        "control_mode",
+        "",
+        Access::Machine(
+            |m| Value::Integer(m.parameters.control_mode.index()),
+            |m, v| {
+                // The range is checked before any write: the index exists.
+                let i = usize::try_from(v.integer()?).unwrap_or(0);
+                m.parameters.control_mode = ControlMode::ALL[i.min(ControlMode::ALL.len() - 1)];
+                Ok(())
+            },
+        ),
+    )
+};
+
+/// `rtol`: its rule is also the importer's tolerance's ([`tolerance_refusal`]).
+pub const RTOL: ParameterRow = ParameterRow {
+    range: Range::OPEN_UNIT_INTERVAL,
+    description: "integrator relative tolerance (the importer's tolerance replaces it when given)",
+    ..row(
+        "rtol",
+        "1",
+        Access::Machine(
+            |m| Value::Real(m.parameters.rtol),
+            |m, v| v.real().map(|x| m.parameters.rtol = x),
+        ),
+    )
+};
+
+/// `integrator`: one index per [`Method::ALL`].
+pub const INTEGRATOR: ParameterRow = ParameterRow {
+    ty: VarType::Integer,
+    unit: None,
+    range: Range::closed(0.0, (Method::ALL.len() - 1) as f64),
+    description: "integration method: 0 RK4(3) (results independent of the communication step), 1 Dormand-Prince 5(4) (fewer evaluations at tight tolerances; its fast axial modes may then depend on the communication step), 2 Verner 6(5) (6th order, stable on the imaginary axis almost as far as RK4: on coarse string grids fewer evaluations and much smaller errors; on fine grids, n = 200, the top string mode holds its step and it needs more)",
+    ..row(
+        "integrator",
+        "",
+        Access::Machine(
+            |m| Value::Integer(m.parameters.integrator),
+            |m, v| v.integer().map(|x| m.parameters.integrator = x),
+        ),
+    )
+};
 
 /// Every parameter, in the order of the variable table: machine rows, then
 /// per roll (web order) the roll rows, then per span the span rows.
 pub static PARAMETERS: [ParameterRow; 35] = [
-    ParameterRow {
-        ty: VarType::Integer,
-        unit: None,
-        range: Range::closed(2.0, 5000.0),
-        description: "grid intervals per span",
-        ..row(
-            "n",
-            "",
-            Access::Machine(
-                |m| Value::Integer(m.parameters.n),
-                |m, v| v.integer().map(|x| m.parameters.n = x),
-            ),
-        )
-    },
+    N,
     ParameterRow {
         range: NN,
         description: "wound-in tension of the unwind roll (tension of the web entering span 1)",
@@ -163,29 +198,7 @@ pub static PARAMETERS: [ParameterRow; 35] = [
             ),
         )
     },
-    ParameterRow {
-        ty: VarType::Integer,
-        unit: None,
-        range: Range::closed(0.0, 1.0),
-        variability: TUNABLE,
-        description: "0: external motor torques <roll>.tau, 1: speed regulation to v_ref",
-        ..row(
-            "control_mode",
-            "",
-            Access::Machine(
-                |m| Value::Integer(m.parameters.control_mode.index()),
-                |m, v| {
-                    // The range [0, 1] is checked before any write.
-                    m.parameters.control_mode = if v.integer()? == 0 {
-                        ControlMode::ExternalTorque
-                    } else {
-                        ControlMode::SpeedRegulation
-                    };
-                    Ok(())
-                },
-            ),
-        )
-    },
+    CONTROL_MODE,
     ParameterRow {
         range: NN,
         variability: TUNABLE,
@@ -250,33 +263,8 @@ pub static PARAMETERS: [ParameterRow; 35] = [
             ),
         )
     },
-    ParameterRow {
-        range: Range::OPEN_UNIT_INTERVAL,
-        description:
-            "integrator relative tolerance (the importer's tolerance replaces it when given)",
-        ..row(
-            "rtol",
-            "1",
-            Access::Machine(
-                |m| Value::Real(m.parameters.rtol),
-                |m, v| v.real().map(|x| m.parameters.rtol = x),
-            ),
-        )
-    },
-    ParameterRow {
-        ty: VarType::Integer,
-        unit: None,
-        range: Range::closed(0.0, 2.0),
-        description: "integration method: 0 RK4(3) (results independent of the communication step), 1 Dormand-Prince 5(4) (fewer evaluations at tight tolerances; its fast axial modes may then depend on the communication step), 2 Verner 6(5) (6th order, stable on the imaginary axis almost as far as RK4: on coarse string grids fewer evaluations and much smaller errors; on fine grids, n = 200, the top string mode holds its step and it needs more)",
-        ..row(
-            "integrator",
-            "",
-            Access::Machine(
-                |m| Value::Integer(m.parameters.integrator),
-                |m, v| v.integer().map(|x| m.parameters.integrator = x),
-            ),
-        )
-    },
+    RTOL,
+    INTEGRATOR,
     // The web.
     ParameterRow {
         range: P,
@@ -354,15 +342,15 @@ pub static PARAMETERS: [ParameterRow; 35] = [
     ParameterRow {
         range: P,
         description: "radius",
-        winder_description: Some("initial radius"),
         ..row(
             "R0",
             "m",
-            Access::Roll(
-                Rolls::All,
-                |r| Some(Value::Real(r.R0)),
-                |r, v| v.real().map(|x| r.R0 = x),
-            ),
+            Access::Roll(RollAccess {
+                rolls: Rolls::All,
+                winder_description: Some("initial radius"),
+                get: |r| Some(Value::Real(r.R0)),
+                set: |r, v| v.real().map(|x| r.R0 = x),
+            }),
         )
     },
     ParameterRow {
@@ -371,7 +359,7 @@ pub static PARAMETERS: [ParameterRow; 35] = [
         ..row(
             "e",
             "m",
-            Access::Roll(
+            roll(
                 Rolls::All,
                 |r| Some(Value::Real(r.e)),
                 |r, v| v.real().map(|x| r.e = x),
@@ -385,7 +373,7 @@ pub static PARAMETERS: [ParameterRow; 35] = [
         ..row(
             "C",
             "N.m",
-            Access::Roll(
+            roll(
                 Rolls::All,
                 |r| Some(Value::Real(r.C)),
                 |r, v| v.real().map(|x| r.C = x),
@@ -399,7 +387,7 @@ pub static PARAMETERS: [ParameterRow; 35] = [
         ..row(
             "b_v",
             "N.m.s/rad",
-            Access::Roll(
+            roll(
                 Rolls::All,
                 |r| Some(Value::Real(r.b_v)),
                 |r, v| v.real().map(|x| r.b_v = x),
@@ -412,7 +400,7 @@ pub static PARAMETERS: [ParameterRow; 35] = [
         ..row(
             "Rc",
             "m",
-            Access::Roll(
+            roll(
                 Rolls::Winders,
                 |r| r.Rc.map(Value::Real),
                 |r, v| v.real().map(|x| r.Rc = Some(x)),
@@ -425,7 +413,7 @@ pub static PARAMETERS: [ParameterRow; 35] = [
         ..row(
             "rho_r",
             "kg/m3",
-            Access::Roll(
+            roll(
                 Rolls::Winders,
                 |r| r.rho_r.map(Value::Real),
                 |r, v| v.real().map(|x| r.rho_r = Some(x)),
@@ -438,7 +426,7 @@ pub static PARAMETERS: [ParameterRow; 35] = [
         ..row(
             "W",
             "m",
-            Access::Roll(
+            roll(
                 Rolls::Winders,
                 |r| r.W.map(Value::Real),
                 |r, v| v.real().map(|x| r.W = Some(x)),
@@ -451,7 +439,7 @@ pub static PARAMETERS: [ParameterRow; 35] = [
         ..row(
             "J_roll",
             "kg.m2",
-            Access::Roll(
+            roll(
                 Rolls::Others,
                 |r| r.J_roll.map(Value::Real),
                 |r, v| v.real().map(|x| r.J_roll = Some(x)),
@@ -555,6 +543,13 @@ pub static PARAMETERS: [ParameterRow; 35] = [
     },
 ];
 
+/// Why the importer's tolerance `rtol` may not replace the `rtol`
+/// parameter (the rule of [`RTOL`]), or `None`: for `fmi2SetupExperiment`
+/// and [`crate::simulation::Simulation::new`].
+pub fn tolerance_refusal(rtol: f64) -> Option<String> {
+    RTOL.refusal(Value::Real(rtol))
+}
+
 /// The row named `name` (`rtol`, `web.E`, `R0` for every roll's `R0`).
 pub fn parameter_row(name: &str) -> Option<&'static ParameterRow> {
     PARAMETERS.iter().find(|r| r.name == name)
@@ -589,9 +584,9 @@ impl Machine {
         }
         for (k, roll) in self.rolls.iter().enumerate() {
             for (i, r) in PARAMETERS.iter().enumerate() {
-                if let Access::Roll(set, ..) = r.access {
-                    if set.contains(roll.kind) {
-                        let d = match r.winder_description {
+                if let Access::Roll(a) = r.access {
+                    if a.rolls.contains(roll.kind) {
+                        let d = match a.winder_description {
                             Some(w) if roll.kind.is_winder() => w,
                             _ => r.description,
                         };
@@ -620,7 +615,7 @@ impl Machine {
     pub fn parameter(&self, p: ParamRef) -> Option<Value> {
         match p.row().access {
             Access::Machine(get, _) => Some(get(self)),
-            Access::Roll(_, get, _) => self.rolls.get(p.at).and_then(get),
+            Access::Roll(a) => self.rolls.get(p.at).and_then(a.get),
             Access::Span(get, _) => self.spans.get(p.at).map(get),
         }
     }
@@ -644,14 +639,12 @@ impl Machine {
     pub fn set_parameter(&mut self, p: ParamRef, value: Value) -> Result<(), FieldError> {
         let r = p.row();
         let refuse = |m: &Machine, reason: String| FieldError::new(m.parameter_name(p), reason);
-        if let Some(why) = r.refusal(value) {
-            return Err(refuse(self, why));
-        }
+        r.check(&self.parameter_name(p), value)?;
         let missing = || "this machine has no such roll or span".to_string();
         let written = match r.access {
             Access::Machine(_, set) => set(self, value),
-            Access::Roll(rolls, _, set) => match self.rolls.get_mut(p.at) {
-                Some(roll) if rolls.contains(roll.kind) => set(roll, value),
+            Access::Roll(a) => match self.rolls.get_mut(p.at) {
+                Some(roll) if a.rolls.contains(roll.kind) => (a.set)(roll, value),
                 Some(_) => return Err(refuse(self, "not a parameter of this kind of roll".into())),
                 None => return Err(refuse(self, missing())),
             },

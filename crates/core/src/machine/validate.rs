@@ -107,8 +107,8 @@ impl Machine {
         // Every field against its row.
         for p in self.parameter_list() {
             if let Some(value) = self.parameter(p.at) {
-                if let Some(why) = p.row.refusal(value) {
-                    errs.push(FieldError::new(p.name, why));
+                if let Err(e) = p.row.check(&p.name, value) {
+                    errs.push(e);
                 }
             }
         }
@@ -158,8 +158,8 @@ mod tests {
             let row = p.row;
             match (row.access, value) {
                 (super::super::Access::Machine(_, set), v) => set(&mut bad, v).expect("type"),
-                (super::super::Access::Roll(_, _, set), v) => {
-                    set(&mut bad.rolls[p.at.at], v).expect("type")
+                (super::super::Access::Roll(a), v) => {
+                    (a.set)(&mut bad.rolls[p.at.at], v).expect("type")
                 }
                 (super::super::Access::Span(_, set), v) => {
                     set(&mut bad.spans[p.at.at], v).expect("type")

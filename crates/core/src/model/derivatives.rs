@@ -5,7 +5,7 @@
 //! direction per evaluation.
 //!
 //! Inputs, in the order of the columns of [`Jacobian::b`] and
-//! [`Jacobian::d`] ([`Model::input_names`]): every roll's motor torque
+//! [`Jacobian::d`] ([`Model::input_keys`]): every roll's motor torque
 //! `tau` (the columns of idlers, and all of them under `control_mode = 1`,
 //! are zero), every span's `disturbance`, `v_ref`, then the rates the
 //! right-hand side reads: `span[i].disturbance_rate` (the string's source
@@ -26,7 +26,7 @@
 
 use super::evaluation::{derivatives_of, evaluate, outputs_of};
 use super::scalar::Scalar;
-use super::{InputValues, Model, Outputs};
+use super::{InputKind, InputValues, Model, Outputs, RollOutput, SpanOutput};
 use crate::machine::Machine;
 use nalgebra::DMatrix;
 use num_dual::Dual64;
@@ -46,7 +46,7 @@ pub struct Direction {
 
 /// The linearisation at one point: `d(dy/dt) = a*dx + b*du`,
 /// `d(outputs) = c*dx + d*du`, outputs in the order of
-/// [`Model::output_names`], inputs in that of [`Model::input_names`].
+/// [`Model::output_keys`], inputs in that of [`Model::input_keys`].
 #[derive(Debug, Clone, PartialEq)]
 pub struct Jacobian {
     pub a: DMatrix<f64>,
@@ -74,55 +74,36 @@ impl Model {
         }
     }
 
-    /// Number of inputs of [`Model::input_names`].
+    /// Number of inputs of [`Model::input_keys`].
     pub fn input_len(&self) -> usize {
         let (nr, ns) = (self.machine.rolls.len(), self.machine.spans.len());
         nr + 2 * ns + 2
     }
 
-    /// Names of the inputs as in FMU.md (`<roll>.tau`, `span[i].disturbance`,
-    /// `v_ref`), then the rate inputs the right-hand side reads
-    /// (`span[i].disturbance_rate`, `v_ref_rate`).
+    /// Names of the inputs of [`Model::input_keys`] as in FMU.md
+    /// (`<roll>.tau`, `span[i].disturbance`, `v_ref`, ...).
     pub fn input_names(&self) -> Vec<String> {
-        let spans = (0..self.machine.spans.len()).map(Machine::span_name);
-        let mut names: Vec<String> = self
-            .machine
-            .rolls
-            .iter()
-            .map(|r| format!("{}.tau", r.name))
-            .collect();
-        names.extend(spans.clone().map(|s| format!("{s}.disturbance")));
-        names.push("v_ref".to_string());
-        names.extend(spans.map(|s| format!("{s}.disturbance_rate")));
-        names.push("v_ref_rate".to_string());
-        names
+        self.input_keys()
+            .into_iter()
+            .map(|(kind, at)| kind.owner().variable_name(&self.machine, at, kind.name()))
+            .collect()
     }
 
-    /// Number of real outputs of [`Model::output_names`].
+    /// Number of real outputs of [`Model::output_keys`].
     pub fn output_len(&self) -> usize {
         let (nr, ns) = (self.machine.rolls.len(), self.machine.spans.len());
-        ns * super::SpanOutputs::NAMES.len() + nr * super::RollOutputs::NAMES.len()
+        ns * SpanOutput::REAL.len() + nr * RollOutput::ALL.len()
     }
 
-    /// Names of the real outputs as in FMU.md: every span's, then every
-    /// roll's (`tau_motor` of idlers included; it is 0).
+    /// Names of the real outputs of [`Model::output_keys`] as in FMU.md.
     pub fn output_names(&self) -> Vec<String> {
-        let mut names = Vec::with_capacity(self.output_len());
-        for i in 0..self.machine.spans.len() {
-            let s = Machine::span_name(i);
-            names.extend(super::SpanOutputs::NAMES.iter().map(|q| format!("{s}.{q}")));
-        }
-        for r in &self.machine.rolls {
-            names.extend(
-                super::RollOutputs::NAMES
-                    .iter()
-                    .map(|q| format!("{}.{q}", r.name)),
-            );
-        }
-        names
+        self.output_keys()
+            .into_iter()
+            .map(|k| k.name(&self.machine))
+            .collect()
     }
 
-    /// Outputs in the order of [`Model::output_names`].
+    /// Outputs in the order of [`Model::output_keys`].
     pub fn flatten_outputs(out: &Outputs, flat: &mut [f64]) {
         let mut it = flat.iter_mut();
         let spans = out.spans.iter().flat_map(|s| s.values());
@@ -132,19 +113,24 @@ impl Model {
         }
     }
 
-    /// The direction along input `k` of [`Model::input_names`] (unit seed).
-    fn seed_input(&self, dir: &mut Direction, k: usize) {
+    /// The direction along input `k` of [`Model::input_keys`] (unit seed).
+    pub(super) fn seed_input(&self, dir: &mut Direction, k: usize) {
         let (nr, ns) = (self.machine.rolls.len(), self.machine.spans.len());
-        if k < nr {
-            dir.inputs.tau[k] = 1.0;
+        // Index arithmetic over the order of `input_keys` (no allocation
+        // per column); `seeds_follow_the_input_keys` checks the two agree.
+        let (kind, at) = if k < nr {
+            (InputKind::Torque, k)
         } else if k < nr + ns {
-            dir.inputs.disturbance[k - nr] = 1.0;
+            (InputKind::Disturbance, k - nr)
         } else if k == nr + ns {
-            dir.inputs.v_ref = 1.0;
+            (InputKind::SpeedReference, 0)
         } else if k < nr + 2 * ns + 1 {
-            dir.inputs.disturbance_rate[k - nr - ns - 1] = 1.0;
+            (InputKind::DisturbanceRate, k - nr - ns - 1)
         } else {
-            dir.inputs.v_ref_rate = 1.0;
+            (InputKind::SpeedReferenceRate, 0)
+        };
+        if let Some(x) = dir.inputs.slot(kind, at) {
+            *x = 1.0;
         }
     }
 
@@ -357,7 +343,7 @@ impl Model {
         };
         let lay = self.layout.clone();
         let shared = shared_states(&self.machine);
-        let span_outputs = super::SpanOutputs::NAMES.len();
+        let span_outputs = SpanOutput::REAL.len();
         let block_len = |i: usize| {
             let b = lay.strings[i];
             b.w_start

@@ -13,6 +13,7 @@ pub mod control;
 pub mod derivatives;
 pub mod energy;
 mod evaluation;
+pub mod keys;
 pub mod layout;
 pub mod roll;
 pub mod scalar;
@@ -21,6 +22,7 @@ pub mod string;
 pub mod tension;
 
 pub use derivatives::{Direction, Jacobian};
+pub use keys::{InputKind, OutputKey, Owner, RollOutput, SpanOutput};
 pub use layout::{StateKind, StateLayout};
 pub use scalar::Scalar;
 pub use start::{holding_torque, start_inputs};
@@ -123,11 +125,7 @@ pub struct Outputs {
 }
 
 impl SpanOutputs {
-    /// The real outputs in the order of [`SpanOutputs::NAMES`].
-    pub const NAMES: [&'static str; 10] = [
-        "T", "v", "v_star", "w_25", "w_50", "w_75", "w_probe", "w_50_rel", "E", "f1",
-    ];
-
+    /// From the real outputs in the order of [`SpanOutput::REAL`].
     fn from_values(v: [f64; 10], slack: bool) -> SpanOutputs {
         SpanOutputs {
             T: v[0],
@@ -144,7 +142,8 @@ impl SpanOutputs {
         }
     }
 
-    /// The real outputs in the order of [`SpanOutputs::NAMES`].
+    /// The real outputs in the order of [`SpanOutput::REAL`] (tested in
+    /// `keys.rs`).
     pub fn values(&self) -> [f64; 10] {
         [
             self.T,
@@ -162,9 +161,7 @@ impl SpanOutputs {
 }
 
 impl RollOutputs {
-    /// The outputs in the order of [`RollOutputs::values`].
-    pub const NAMES: [&'static str; 6] = ["omega", "theta", "R", "J", "V", "tau_motor"];
-
+    /// From the outputs in the order of [`RollOutput::ALL`].
     fn from_values(v: [f64; 6]) -> RollOutputs {
         RollOutputs {
             omega: v[0],
@@ -176,6 +173,7 @@ impl RollOutputs {
         }
     }
 
+    /// The outputs in the order of [`RollOutput::ALL`].
     pub fn values(&self) -> [f64; 6] {
         [
             self.omega,

@@ -7,7 +7,7 @@ mod snapshot;
 pub(crate) use snapshot::{read_end, read_inputs, write_end, write_inputs};
 pub use snapshot::{Snapshot, SnapshotError};
 
-use crate::machine::{parameter_row, InvalidMachine, Machine, ParamRef, Value};
+use crate::machine::{tolerance_refusal, InvalidMachine, Machine, ParamRef, Value};
 use crate::model::{InputRamp, InputShapeError, InputValues, Model, Outputs, SpanCondition};
 use crate::numbers::Short;
 use crate::solver::{Integrator, Method, Norm, SolverError, SolverStats, Stepper, Tolerances};
@@ -181,9 +181,7 @@ impl Simulation {
             return Err(SetupError::StartTime(start_time));
         }
         // The importer's tolerance obeys the rule of the `rtol` parameter.
-        let refused =
-            parameter_row("rtol").is_none_or(|row| row.refusal(Value::Real(rtol)).is_some());
-        if refused {
+        if tolerance_refusal(rtol).is_some() {
             return Err(SetupError::Tolerance(rtol));
         }
         let model = Model::new(machine)?;
