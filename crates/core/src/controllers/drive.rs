@@ -51,27 +51,17 @@ impl Default for DriveParameters {
 }
 
 impl DriveParameters {
-    /// Every invalid field with its reason.
+    /// Every invalid field with its reason: each against its row
+    /// (`rows::DRIVE_PARAMETERS`), then the start within the limit.
     pub fn validate(&self) -> Result<(), Vec<FieldError>> {
-        let mut errs = Vec::new();
-        let positive = [
-            ("T_i", self.T_i),
-            ("tau_max", self.tau_max),
-            ("rate_max", self.rate_max),
-        ];
-        for (name, v) in positive {
-            if !(v.is_finite() && v > 0.0) {
-                errs.push(field_error(
-                    name,
-                    format!("must be finite and > 0 (got {v})"),
-                ));
-            }
-        }
-        if !self.tau_start.is_finite() || self.tau_start.abs() > self.tau_max {
+        let rows: [&[_]; 1] = [&super::rows::DRIVE_PARAMETERS];
+        let mut errs = super::rows::check_rows(&rows, Some(self), None, None, &[], |_| 1);
+        let both_finite = self.tau_start.is_finite() && self.tau_max.is_finite();
+        if both_finite && self.tau_start.abs() > self.tau_max {
             errs.push(field_error(
                 "tau_start",
                 format!(
-                    "must be finite and within the torque limit +-tau_max (got {}, tau_max {})",
+                    "must be within the torque limit +-tau_max (got {}, tau_max {})",
                     self.tau_start, self.tau_max
                 ),
             ));
@@ -177,12 +167,9 @@ impl Block for Drive {
     }
 
     fn set_inputs(&mut self, inputs: &DriveInputs) -> Result<(), BlockError> {
-        if !inputs.tau_ref.is_finite() {
-            return Err(BlockError::Invalid(vec![field_error(
-                "tau_ref",
-                format!("must be finite (got {})", inputs.tau_ref),
-            )]));
-        }
+        let rows: [&[_]; 1] = [&super::rows::DRIVE_SIGNALS];
+        let errs = super::rows::check_rows(&rows, None, Some(inputs), None, &[], |_| 1);
+        super::all_valid(errs).map_err(BlockError::Invalid)?;
         self.state.inputs = *inputs;
         Ok(())
     }

@@ -15,6 +15,7 @@
 
 pub mod drive;
 pub mod pi;
+pub mod rows;
 pub mod speed_law;
 pub mod tension_pi;
 
@@ -83,33 +84,27 @@ impl LineInputs {
         }
     }
 
-    /// Every non-finite or physically impossible value (radius and inertia
-    /// must be > 0), named as in docs/coupling.md.
+    /// Every value its row refuses (`rows::line_inputs`: finite, radius
+    /// and inertia > 0), named as in docs/coupling.md; the shape first.
     pub(crate) fn validate(
         &self,
         machine: &Machine,
         motors: &[usize],
     ) -> Result<(), Vec<FieldError>> {
         let mut errs = Vec::new();
-        require_finite(&mut errs, &[self.v_ref], |_| "v_ref".into());
-        require_finite(&mut errs, &[self.v_ref_rate], |_| "v_ref_rate".into());
         require_len(&mut errs, "rolls", self.rolls.len(), motors.len());
         require_len(&mut errs, "span[i].T", self.T.len(), machine.spans.len());
-        for (m, &k) in self.rolls.iter().zip(motors) {
-            let name = &machine.rolls[k].name;
-            require_finite(&mut errs, &[m.omega], |_| format!("{name}.omega"));
-            for (field, v) in [("R", m.R), ("J", m.J)] {
-                if !(v.is_finite() && v > 0.0) {
-                    errs.push(field_error(
-                        format!("{name}.{field}"),
-                        format!("must be finite and > 0 (got {v})"),
-                    ));
-                }
-            }
+        if errs.is_empty() {
+            let rows: rows::LineInputRows<(), ()> = rows::line_inputs();
+            errs = rows::check_rows(
+                &rows.groups(),
+                None,
+                Some(self),
+                Some(machine),
+                motors,
+                rows::items(machine, motors),
+            );
         }
-        require_finite(&mut errs, &self.T, |i| {
-            format!("{}.T", Machine::span_name(i))
-        });
         all_valid(errs)
     }
 

@@ -55,25 +55,9 @@ impl PiCommand {
 }
 
 impl Pi {
-    /// Every invalid gain or limit, named `prefix` + the field's suffix
-    /// given in `names` (kp, ki, tt, u_min, u_max).
-    pub fn validate(&self, names: [&str; 5], errs: &mut Vec<FieldError>) {
-        let [kp, ki, tt, u_min, u_max] = names;
-        if !(self.kp.is_finite() && self.kp >= 0.0) {
-            errs.push(field_error(kp, "must be finite and >= 0"));
-        }
-        if !(self.ki.is_finite() && self.ki >= 0.0) {
-            errs.push(field_error(ki, "must be finite and >= 0"));
-        }
-        if !(self.tt.is_finite() && self.tt > 0.0) {
-            errs.push(field_error(tt, "must be finite and > 0"));
-        }
-        if !self.u_min.is_finite() {
-            errs.push(field_error(u_min, "must be finite"));
-        }
-        if !self.u_max.is_finite() {
-            errs.push(field_error(u_max, "must be finite"));
-        }
+    /// The rule between the limits (each gain and limit alone is checked
+    /// by its row, `super::rows`): `u_min < u_max`, named `u_max`.
+    pub fn validate_limits(&self, u_min: &str, u_max: &str, errs: &mut Vec<FieldError>) {
         if self.u_min.is_finite() && self.u_max.is_finite() && self.u_min >= self.u_max {
             errs.push(field_error(
                 u_max,

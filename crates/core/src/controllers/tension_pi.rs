@@ -77,6 +77,9 @@ pub enum TaperMode {
 }
 
 impl LoopMode {
+    /// Every mode, in the order of its integer.
+    pub const ALL: [LoopMode; 2] = [LoopMode::Speed, LoopMode::Tension];
+
     /// The Integer parameter `<roll>.mode` (docs/coupling.md).
     pub fn from_integer(field: &str, value: i64) -> Result<LoopMode, FieldError> {
         match value {
@@ -98,6 +101,9 @@ impl LoopMode {
 }
 
 impl TaperMode {
+    /// Every mode, in the order of its integer.
+    pub const ALL: [TaperMode; 3] = [TaperMode::None, TaperMode::Linear, TaperMode::Hyperbolic];
+
     /// The Integer parameter `taper.mode` (docs/coupling.md).
     pub fn from_integer(value: i64) -> Result<TaperMode, FieldError> {
         match value {
@@ -287,14 +293,19 @@ impl TensionPiParameters {
                 ),
             ));
         }
-        for (i, t) in self.T_ref.iter().enumerate() {
-            if !(t.is_finite() && *t >= 0.0) {
-                errs.push(field_error(
-                    format!("{}.T_ref", Machine::span_name(i)),
-                    format!("must be finite and >= 0 (got {t})"),
-                ));
-            }
+        if !errs.is_empty() {
+            return Err(errs);
         }
+        // Every value against its row (`rows.rs`): gains, Tt, limits,
+        // set-points, filter, taper; the rules between fields follow.
+        errs = super::rows::check_rows(
+            &super::rows::tension_pi_parameters(),
+            Some(self),
+            None,
+            Some(machine),
+            &motors,
+            super::rows::items(machine, &motors),
+        );
         let mut controlled: Vec<Option<&str>> = vec![None; ns];
         for (l, &k) in self.rolls.iter().zip(&motors) {
             let name = machine.rolls[k].name.as_str();
@@ -303,33 +314,8 @@ impl TensionPiParameters {
                 LoopMode::Speed => ("Kp_v", "Ki_v"),
                 LoopMode::Tension => ("Kp_T", "Ki_T"),
             };
-            l.pi(LoopMode::Speed).validate(
-                [
-                    &f("Kp_v"),
-                    &f("Ki_v"),
-                    &f("Tt"),
-                    &f("tau_min"),
-                    &f("tau_max"),
-                ],
-                &mut errs,
-            );
-            let mut tension_errs = Vec::new();
-            l.pi(LoopMode::Tension).validate(
-                [
-                    &f("Kp_T"),
-                    &f("Ki_T"),
-                    &f("Tt"),
-                    &f("tau_min"),
-                    &f("tau_max"),
-                ],
-                &mut tension_errs,
-            );
-            // Tt and the limits are shared: report them once.
-            errs.extend(
-                tension_errs
-                    .into_iter()
-                    .filter(|e| e.field == f("Kp_T") || e.field == f("Ki_T")),
-            );
+            l.pi(l.mode)
+                .validate_limits(&f("tau_min"), &f("tau_max"), &mut errs);
             if l.Kp_v == 0.0 && l.Ki_v == 0.0 && l.mode == LoopMode::Speed
                 || l.Kp_T == 0.0 && l.Ki_T == 0.0 && l.mode == LoopMode::Tension
             {
@@ -368,26 +354,8 @@ impl TensionPiParameters {
                 "no motor roll is in speed control (mode 0): the line speed would be undetermined",
             ));
         }
-        if !(self.T_acc.is_finite() && self.T_acc >= 0.0) {
-            errs.push(field_error(
-                "T_acc",
-                format!("must be finite and >= 0 (got {})", self.T_acc),
-            ));
-        }
         let t = &self.taper;
-        if !(t.k.is_finite() && (0.0..=1.0).contains(&t.k)) {
-            errs.push(field_error(
-                "taper.k",
-                format!("must be in [0, 1] (got {})", t.k),
-            ));
-        }
-        if !(t.R_core.is_finite() && t.R_core > 0.0) {
-            errs.push(field_error(
-                "taper.R_core",
-                format!("must be finite and > 0 (got {})", t.R_core),
-            ));
-        }
-        if !(t.R_max.is_finite() && t.R_max > t.R_core) {
+        if t.R_max.is_finite() && t.R_core.is_finite() && t.R_max <= t.R_core {
             errs.push(field_error(
                 "taper.R_max",
                 format!(

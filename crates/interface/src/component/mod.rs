@@ -1,10 +1,14 @@
 //! Components other than the plant that the same FMU library hosts
 //! (docs/coupling.md): the speed law, the tension PI controller and the
 //! drive of `r2r_core::controllers`, each with its variables declared once as
-//! rows ([`Row`]: name, causality, unit, range, start, description and the
-//! accessor) from which the variable table (`crate`), the
-//! get/set of `crate::fmi2` and the modelDescription.xml
-//! (`crate::description::component_xml`) follow. Which component an FMU
+//! rows (`r2r_core::controllers::rows`, the crate's one [`Row`] type: name,
+//! type, causality, variability, unit, range, description and the access;
+//! the speed law shares the plant's own parameter rows), expanded here per
+//! motor roll and span into [`Entry`]s, from which the variable table
+//! (`crate`), the get/set of r2r-fmi2 and the modelDescription.xml
+//! (`crate::description::component_xml`) follow. A value is checked by its
+//! row alone ([`Row::check`]); the block then checks the rules between
+//! fields. Which component an FMU
 //! holds is named by `resources/component.toml` ([`ComponentSpec`]); the
 //! machine description beside it gives the rolls and spans. No FFI here.
 
@@ -14,8 +18,9 @@ mod state;
 
 use crate::{Binding, Causality, Variable, VariableTable};
 use r2r_core::codec::{CodecError, Reader, Writer};
+use r2r_core::controllers::rows::{ControllerRow, Each, Item, Slot};
 use r2r_core::controllers::{BlockError, LimitNotice};
-use r2r_core::machine::{Machine, Range, Value, VarType, Variability};
+use r2r_core::machine::{Machine, ParamRef, Parameter, Row, Value, VarType, Variability};
 
 /// The file in `resources/` that names the hosted component.
 pub const SPEC_FILE: &str = "component.toml";
@@ -104,31 +109,150 @@ impl ComponentSpec {
     }
 }
 
-/// Reads a value of the component's working data `S` (item `at`).
-pub type Getter<S> = fn(&S, usize) -> Value;
-/// Writes one (item `at`); the whole is validated by the component.
-pub type Setter<S> = fn(&mut S, usize, Value);
+/// A controller row over `S`'s block.
+type RowOf<S> = ControllerRow<<S as Hosted>::Params, <S as Hosted>::Inputs, <S as Hosted>::Outputs>;
 
-/// One variable of a component: everything its table row, its XML and its
-/// documentation need, and how to read and write it.
-pub struct Row<S> {
+/// Where an entry's value lives.
+enum Access<S: Hosted> {
+    /// A controller row (`r2r_core::controllers::rows`) over the block's
+    /// parameters, inputs or outputs.
+    Row(Item<S::Params, S::Inputs, S::Outputs>),
+    /// A parameter of the plant that the component shares (the speed law's
+    /// `lambda`, ...): the plant's own row.
+    Plant(ParamRef),
+}
+
+/// One variable of a component: its row's facts (with the range this
+/// machine gives it), its name and item, and where it lives.
+pub struct Entry<S: Hosted> {
     pub name: String,
-    pub ty: VarType,
-    pub causality: Causality,
-    pub variability: Variability,
-    pub unit: Option<&'static str>,
-    pub range: Range,
-    pub description: String,
-    /// Roll, span or motor index the accessor reads.
+    pub row: Row<()>,
+    /// Motor, span or plant-parameter index the accessor reads.
     pub at: usize,
-    pub get: Getter<S>,
-    /// None for outputs.
-    pub set: Option<Setter<S>>,
+    access: Access<S>,
+}
+
+impl<S: Hosted> Entry<S> {
+    /// The entries of `groups` (rows of one kind of item each; every item's
+    /// rows together, items in order), for `machine` (None: rows of one
+    /// item only, the drive's), its motor rolls and the spans the block
+    /// measures.
+    fn expand(
+        groups: &[&[RowOf<S>]],
+        machine: Option<&Machine>,
+        motors: &[usize],
+        measured: &[usize],
+    ) -> Vec<Entry<S>> {
+        let mut out = Vec::new();
+        for group in groups {
+            let Some(first) = group.first() else { continue };
+            let items: Vec<usize> = match (first.access.each, machine) {
+                (Each::One, _) | (_, None) => vec![0],
+                (Each::MotorRoll, _) => (0..motors.len()).collect(),
+                (Each::Span, Some(m)) => (0..m.spans.len()).collect(),
+                (Each::MeasuredSpan, _) => measured.to_vec(),
+            };
+            for at in items {
+                for r in group.iter() {
+                    let (name, range) = match machine {
+                        Some(m) => (r.access.each.name(m, motors, at, r.name), r.range_in(m)),
+                        None => (r.name.to_string(), r.range),
+                    };
+                    out.push(Entry {
+                        name,
+                        row: Row {
+                            range,
+                            ..r.with(())
+                        },
+                        at,
+                        access: Access::Row(r.access),
+                    });
+                }
+            }
+        }
+        out
+    }
+
+    /// The entry of the plant's parameter `p`, with the plant's row.
+    fn plant(p: &Parameter) -> Entry<S> {
+        Entry {
+            name: p.name.clone(),
+            row: Row {
+                description: p.description,
+                ..p.row.with(())
+            },
+            at: 0,
+            access: Access::Plant(p.at),
+        }
+    }
+
+    fn get(&self, d: &S) -> Value {
+        match self.access {
+            Access::Row(item) => match item.slot {
+                Slot::Parameter(get, _) => get(d.params(), self.at),
+                Slot::Input(get, _) => get(d.inputs(), self.at),
+                Slot::Output(get) => get(&d.outputs(), self.at),
+            },
+            Access::Plant(p) => d
+                .plant()
+                .and_then(|m| m.parameter(p))
+                .unwrap_or(Value::Real(f64::NAN)),
+        }
+    }
+
+    fn settable(&self) -> bool {
+        !matches!(
+            self.access,
+            Access::Row(Item {
+                slot: Slot::Output(_),
+                ..
+            })
+        )
+    }
+
+    /// Writes `v` (already checked against the row).
+    fn set(&self, d: &mut S, v: Value) {
+        match self.access {
+            Access::Row(item) => match item.slot {
+                Slot::Parameter(_, set) => {
+                    set(d.params_mut(), self.at, v);
+                    d.wrote(self.row.name);
+                }
+                Slot::Input(_, set) => set(d.inputs_mut(), self.at, v),
+                Slot::Output(_) => {}
+            },
+            Access::Plant(p) => {
+                if let Some(m) = d.plant_mut() {
+                    // Checked against the same row before: cannot fail.
+                    let _ = m.set_parameter(p, v);
+                }
+            }
+        }
+    }
 }
 
 /// The working data of a component: its parameters and inputs, and the
 /// block they make.
 pub trait Hosted: Clone {
+    type Params;
+    type Inputs;
+    type Outputs;
+    fn params(&self) -> &Self::Params;
+    fn params_mut(&mut self) -> &mut Self::Params;
+    fn inputs(&self) -> &Self::Inputs;
+    fn inputs_mut(&mut self) -> &mut Self::Inputs;
+    /// The block's outputs now.
+    fn outputs(&self) -> Self::Outputs;
+    /// The plant description whose parameters the component shares.
+    fn plant(&self) -> Option<&Machine> {
+        None
+    }
+    fn plant_mut(&mut self) -> Option<&mut Machine> {
+        None
+    }
+    /// After parameter `name` was written (the drive starts its command at
+    /// `tau_start`).
+    fn wrote(&mut self, _name: &'static str) {}
     /// Rebuilds or updates the block from the parameters (validated as a
     /// whole) and the inputs, at time `t0` when `restart`.
     fn apply(&mut self, restart: Option<f64>) -> Result<(), BlockError>;
@@ -168,30 +292,30 @@ pub trait Component {
     fn load(&mut self, bytes: &[u8], running: bool) -> Result<(), String>;
 }
 
-/// A component as its rows and its working data.
-pub struct Table<S> {
+/// A component as its entries and its working data.
+pub struct Table<S: Hosted> {
     kind: ComponentKind,
-    rows: std::sync::Arc<Vec<Row<S>>>,
+    rows: std::sync::Arc<Vec<Entry<S>>>,
     table: VariableTable,
     data: S,
     base: S,
 }
 
 impl<S: Hosted> Table<S> {
-    fn new(kind: ComponentKind, rows: Vec<Row<S>>, data: S) -> Table<S> {
+    fn new(kind: ComponentKind, rows: Vec<Entry<S>>, data: S) -> Table<S> {
         let vars = rows
             .iter()
             .enumerate()
             .map(|(i, r)| Variable {
                 name: r.name.clone(),
                 vr: i as u32 + 1,
-                ty: r.ty,
-                causality: r.causality,
-                variability: r.variability,
-                unit: r.unit,
-                start: (r.causality != Causality::Output).then(|| (r.get)(&data, r.at)),
-                range: r.range,
-                description: r.description.clone(),
+                ty: r.row.ty,
+                causality: r.row.causality,
+                variability: r.row.variability,
+                unit: r.row.unit,
+                start: (r.row.causality != Causality::Output).then(|| r.get(&data)),
+                range: r.row.range,
+                description: r.row.description.to_string(),
                 binding: Binding::Component(i),
                 depends_on: Vec::new(),
                 derivative_of: None,
@@ -219,14 +343,14 @@ impl<S: Hosted> Table<S> {
         }
     }
 
-    fn row(&self, vr: u32) -> Option<&Row<S>> {
+    fn row(&self, vr: u32) -> Option<&Entry<S>> {
         self.rows.get((vr as usize).checked_sub(1)?)
     }
 
-    /// The rows an importer sets (parameters and inputs): what a state
+    /// The entries an importer sets (parameters and inputs): what a state
     /// holds besides the block's own.
-    fn settable(&self) -> impl Iterator<Item = (&Row<S>, Setter<S>)> {
-        self.rows.iter().filter_map(|r| r.set.map(|s| (r, s)))
+    fn settable(&self) -> impl Iterator<Item = &Entry<S>> {
+        self.rows.iter().filter(|r| r.settable())
     }
 
     fn read_state(&self, bytes: &[u8], running: bool) -> Result<S, String> {
@@ -240,17 +364,17 @@ impl<S: Hosted> Table<S> {
                 "the component state has {n} parameters and inputs, this component {expected}"
             ));
         }
-        for (row, set) in self.settable() {
+        for row in self.settable() {
             let v = r.value().map_err(bad)?;
-            if v.ty() != row.ty {
+            if v.ty() != row.row.ty {
                 return Err(format!(
                     "the component state gives {} a {}, not a {}",
                     row.name,
                     v.ty().name(),
-                    row.ty.name()
+                    row.row.ty.name()
                 ));
             }
-            set(&mut next, row.at, v);
+            row.set(&mut next, v);
         }
         if running {
             next.apply(Some(0.0))
@@ -270,38 +394,24 @@ impl<S: Hosted + Send + 'static> Component for Table<S> {
         &self.table
     }
     fn get(&self, vr: u32) -> Option<Value> {
-        let r = self.row(vr)?;
-        Some((r.get)(&self.data, r.at))
+        Some(self.row(vr)?.get(&self.data))
     }
     fn set(&mut self, vr: u32, v: Value, running: bool) -> Result<(), String> {
         let Some(r) = self.row(vr) else {
             return Err(format!("no variable has value reference {vr}"));
         };
-        let Some(set) = r.set else {
+        if !r.settable() {
             return Err(format!("{} is an output and cannot be set", r.name));
-        };
-        if v.ty() != r.ty {
-            return Err(format!("{} must be a {}", r.name, r.ty.name()));
         }
-        if let Value::Real(x) = v {
-            if !x.is_finite() {
-                return Err(format!("{} must be finite (got {x})", r.name));
-            }
-        }
-        let x = match v {
-            Value::Real(x) => x,
-            Value::Integer(i) => i as f64,
-            Value::Boolean(_) => 0.0,
-        };
-        if r.ty != VarType::Boolean && !r.range.contains(x) {
-            return Err(format!("{} = {x} is outside its range", r.name));
-        }
-        if running && r.causality == Causality::Parameter && r.variability == Variability::Fixed {
+        // The row's rule and message: type, finiteness, range.
+        r.row.check(&r.name, v).map_err(|e| e.to_string())?;
+        let fixed = r.row.variability == Variability::Fixed;
+        if running && r.row.causality == Causality::Parameter && fixed {
             return Err(format!("{} is fixed after initialization", r.name));
         }
         let mut next = self.data.clone();
-        set(&mut next, r.at, v);
-        if running || r.causality == Causality::Input {
+        r.set(&mut next, v);
+        if running || r.row.causality == Causality::Input {
             next.apply(None).map_err(|e| e.to_string())?;
         }
         self.data = next;
@@ -331,8 +441,8 @@ impl<S: Hosted + Send + 'static> Component for Table<S> {
     fn save(&self) -> Vec<u8> {
         let mut w = Writer::new();
         w.len(self.settable().count());
-        for (row, _) in self.settable() {
-            w.value((row.get)(&self.data, row.at));
+        for row in self.settable() {
+            w.value(row.get(&self.data));
         }
         self.data.write_block(&mut w);
         w.into_bytes()
@@ -359,23 +469,6 @@ pub fn build(
         ComponentKind::SpeedLaw => Box::new(line::speed_law_table(machine)?),
         ComponentKind::TensionPi => Box::new(line::tension_pi_table(machine)?),
     })
-}
-
-/// A real-valued range `min <= x` or `min < x`.
-pub(crate) fn above(min: f64, exclusive: bool) -> Range {
-    Range {
-        min: Some(min),
-        min_exclusive: exclusive,
-        ..Range::NONE
-    }
-}
-
-pub(crate) fn real(v: Value) -> f64 {
-    match v {
-        Value::Real(x) => x,
-        Value::Integer(i) => i as f64,
-        Value::Boolean(b) => f64::from(u8::from(b)),
-    }
 }
 
 /// The base of the component FMU's GUID (`VariableTable::guid` adds its
