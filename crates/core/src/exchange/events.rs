@@ -19,9 +19,61 @@
 //! without restarting, and a roll at rest (the default `v0 = 0`) would sit
 //! on such an indicator's zero for the whole start-up.
 
-use crate::machine::CORE_RADIUS_MARGIN;
+use crate::machine::row::parameter;
+use crate::machine::{Causality, Row, Variability, CORE_RADIUS_MARGIN};
 use crate::model::energy::MIN_WAVE_SPEED;
+use crate::model::Owner;
 use crate::model::{roll, Model};
+
+/// The kinds of indicator, in the order of [`indicators`]: the access of
+/// their rows ([`INDICATORS`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum IndicatorKind {
+    /// One per span: `span[i].taut`.
+    Taut,
+    /// One per span: `span[i].subcritical`.
+    Subcritical,
+    /// One per winder with a core: `<roll>.web_left`.
+    WebLeft,
+}
+
+const fn indicator(
+    name: &'static str,
+    unit: &'static str,
+    description: &'static str,
+    kind: IndicatorKind,
+) -> Row<IndicatorKind> {
+    Row {
+        causality: Causality::Local,
+        variability: Variability::Continuous,
+        description,
+        ..parameter(name, unit, kind)
+    }
+}
+
+/// The event indicators' rows (the same row type as every variable's,
+/// `crate::machine::row`): FMI 2.0 declares only their number; a face
+/// that declares them as variables names them `span[i].taut`, ...
+pub static INDICATORS: [Row<IndicatorKind>; 3] = [
+    indicator(
+        "taut",
+        "N",
+        "tension margin min(T~, T~ + D*dV/L): the span is slack where it is <= 0",
+        IndicatorKind::Taut,
+    ),
+    indicator(
+        "subcritical",
+        "m/s",
+        "max(c, 1e-9 m/s) - |v|: the span is supercritical (v* >= 1) where it is <= 0",
+        IndicatorKind::Subcritical,
+    ),
+    indicator(
+        "web_left",
+        "m",
+        "R - (Rc - margin): the winder has reached its core radius where it is <= 0",
+        IndicatorKind::WebLeft,
+    ),
+];
 
 /// What one indicator watches.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -35,33 +87,59 @@ pub enum Indicator {
 }
 
 impl Indicator {
+    /// Its row.
+    pub fn row(&self) -> &'static Row<IndicatorKind> {
+        let kind = match self {
+            Indicator::Taut { .. } => IndicatorKind::Taut,
+            Indicator::Subcritical { .. } => IndicatorKind::Subcritical,
+            Indicator::WebLeft { .. } => IndicatorKind::WebLeft,
+        };
+        // Every kind has its row (`indicators_follow_their_rows`).
+        INDICATORS
+            .iter()
+            .find(|r| r.access == kind)
+            .unwrap_or(&INDICATORS[0])
+    }
+
+    /// Its name in `model`'s machine: `span[1].taut`, `unwinder.web_left`.
+    pub fn name(&self, model: &Model) -> String {
+        let name = self.row().name;
+        match *self {
+            Indicator::Taut { span } | Indicator::Subcritical { span } => {
+                Owner::Span.variable_name(model.machine(), span, name)
+            }
+            Indicator::WebLeft { roll } => Owner::Roll.variable_name(model.machine(), roll, name),
+        }
+    }
+
     /// A short description for logs and the FMU documentation.
     pub fn describe(&self, model: &Model) -> String {
-        match *self {
-            Indicator::Taut { span } => format!("span[{}] taut", span + 1),
-            Indicator::Subcritical { span } => format!("span[{}] subcritical", span + 1),
-            Indicator::WebLeft { roll } => {
-                format!("{} above its core radius", model.machine().rolls[roll].name)
-            }
-        }
+        format!("{}: {}", self.name(model), self.row().description)
     }
 }
 
-/// The indicators of one machine, in a fixed order: every span's `Taut`,
-/// then every span's `Subcritical`, then every winder's `WebLeft`.
+/// The indicators of one machine, in the order of their rows: every span's
+/// `Taut`, then every span's `Subcritical`, then every winder's `WebLeft`.
 pub fn indicators(model: &Model) -> Vec<Indicator> {
     let machine = model.machine();
     let spans = machine.spans.len();
-    let mut list: Vec<Indicator> = (0..spans).map(|span| Indicator::Taut { span }).collect();
-    list.extend((0..spans).map(|span| Indicator::Subcritical { span }));
-    list.extend(
-        machine
-            .rolls
-            .iter()
-            .enumerate()
-            .filter(|(_, r)| r.kind.is_winder() && r.Rc.is_some())
-            .map(|(roll, _)| Indicator::WebLeft { roll }),
-    );
+    let mut list = Vec::new();
+    for row in &INDICATORS {
+        match row.access {
+            IndicatorKind::Taut => list.extend((0..spans).map(|span| Indicator::Taut { span })),
+            IndicatorKind::Subcritical => {
+                list.extend((0..spans).map(|span| Indicator::Subcritical { span }))
+            }
+            IndicatorKind::WebLeft => list.extend(
+                machine
+                    .rolls
+                    .iter()
+                    .enumerate()
+                    .filter(|(_, r)| r.kind.is_winder() && r.Rc.is_some())
+                    .map(|(roll, _)| Indicator::WebLeft { roll }),
+            ),
+        }
+    }
     list
 }
 
@@ -86,5 +164,38 @@ pub fn value(model: &Model, which: Indicator, t: f64, y: &[f64]) -> f64 {
 pub fn values(model: &Model, list: &[Indicator], t: f64, y: &[f64], z: &mut [f64]) {
     for (zi, which) in z.iter_mut().zip(list) {
         *zi = value(model, *which, t, y);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::machine::Machine;
+
+    /// Each indicator has its own row, and their names are distinct.
+    #[test]
+    fn indicators_follow_their_rows() {
+        let model = Model::new(Machine::preset("uflex").expect("preset")).expect("model");
+        let list = indicators(&model);
+        let mut names: Vec<String> = list.iter().map(|i| i.name(&model)).collect();
+        assert_eq!(names[0], "span[1].taut");
+        assert_eq!(names.last().map(String::as_str), Some("rewinder.web_left"));
+        for i in &list {
+            assert_eq!(i.row().causality, Causality::Local);
+            assert!(i.describe(&model).starts_with(&i.name(&model)));
+        }
+        let kinds: Vec<IndicatorKind> = INDICATORS.iter().map(|r| r.access).collect();
+        assert_eq!(
+            kinds,
+            [
+                IndicatorKind::Taut,
+                IndicatorKind::Subcritical,
+                IndicatorKind::WebLeft
+            ]
+        );
+        let n = names.len();
+        names.sort_unstable();
+        names.dedup();
+        assert_eq!(names.len(), n);
     }
 }

@@ -527,6 +527,76 @@ mod tests {
         }
     }
 
+    /// A value just outside a variable's declared range, of its type.
+    fn outside(v: &Variable) -> Option<Value> {
+        let r = v.range;
+        let x = match (r.min, r.max) {
+            (Some(a), _) if r.min_exclusive => a,
+            (Some(a), _) => a - 1.0,
+            (None, Some(b)) => b + 1.0,
+            (None, None) => return None,
+        };
+        match v.ty {
+            VarType::Real => Some(Value::Real(x)),
+            VarType::Integer => Some(Value::Integer(x as i64)),
+            VarType::Boolean => None,
+        }
+    }
+
+    /// Every bounded variable of every table (the plant's and each
+    /// component's, for every preset) refuses a value just outside its
+    /// bound, with a message naming the variable and the value; and every
+    /// table has some (the loop cannot pass by finding none).
+    #[test]
+    fn every_bounded_row_of_every_table_refuses_its_bound_by_name_and_value() {
+        let shown = |v: Value| match v {
+            Value::Real(x) => r2r_core::numbers::Short(x).to_string(),
+            Value::Integer(i) => i.to_string(),
+            Value::Boolean(b) => b.to_string(),
+        };
+        for name in ["one_span", "two_span", "uflex"] {
+            let m = Machine::preset(name).expect("preset");
+            let plant = VariableTable::new(&m);
+            let mut checked = 0;
+            for v in plant.parameters() {
+                let (Some(bad), Binding::Parameter(p)) = (outside(v), v.binding) else {
+                    continue;
+                };
+                let err = m
+                    .clone()
+                    .set_parameter(p, bad)
+                    .expect_err(&v.name)
+                    .to_string();
+                let got = format!("(got {})", shown(bad));
+                assert!(err.contains(&v.name) && err.contains(&got), "{err}");
+                checked += 1;
+            }
+            // uflex: 61 bounded parameters (n, rtol, the web, every roll's
+            // and span's).
+            eprintln!("COUNT {name} plant {checked}");
+            assert!(checked > 15, "{name}: {checked} plant rows");
+            for kind in ComponentKind::ALL {
+                let mut c = build(kind, &m).expect("component");
+                let t = c.table().clone();
+                let mut checked = 0;
+                for v in t.variables() {
+                    if v.causality == Causality::Output {
+                        continue;
+                    }
+                    let Some(bad) = outside(v) else { continue };
+                    let err = c.set(v.vr, bad, false).expect_err(&v.name);
+                    let got = format!("(got {})", shown(bad));
+                    assert!(err.contains(&v.name) && err.contains(&got), "{err}");
+                    checked += 1;
+                }
+                // The drive has 3 (T_i, tau_max, rate_max); the speed law
+                // shares lambda, friction_eps and the motor rolls' friction.
+                eprintln!("COUNT {name} {} {checked}", kind.name());
+                assert!(checked >= 3, "{name} {}: {checked} rows", kind.name());
+            }
+        }
+    }
+
     #[test]
     fn the_drive_follows_its_command_through_the_table() {
         let m = Machine::preset("one_span").expect("preset");
