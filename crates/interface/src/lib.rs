@@ -6,11 +6,22 @@
 //! command, fmu-build, tools and tests) maps these tables. No FMI types
 //! and no unsafe here.
 //!
-//! The interface-neutral description of an FMU's variables: one table per
-//! machine, built from the parameter rows (`r2r_core::machine::PARAMETERS`),
-//! the input rows (`inputs.rs`) and the output rows (`outputs.rs`), with the
-//! declared output-on-input dependencies (`dependencies.rs`). Every face —
-//! FMI 2.0 in `r2r-fmi2`, the XML and HTML in
+//! Every variable of every FMU is one row of the one row type,
+//! `r2r_core::machine::Row<A>` (name, type, unit, range, causality,
+//! variability, description, and `access: A`, where the value lives), and
+//! is checked by it alone (`Row::check`: the rule and the message naming the
+//! variable and the value). The rows: the plant's parameters
+//! (`r2r_core::machine::PARAMETERS`), inputs ([`INPUTS`], access the typed
+//! key [`InputKind`]) and outputs ([`SPAN_OUTPUTS`], [`ROLL_OUTPUTS`], keys
+//! [`SpanOutput`], [`RollOutput`]), the event indicators
+//! (`r2r_core::exchange::events::INDICATORS`) and the hosted controllers'
+//! (`r2r_core::controllers::rows`, expanded per roll and span by
+//! [`component`]). The keys own the names; the Jacobian
+//! (`r2r_core::model::Model::output_keys`, `input_keys`) and the
+//! ModelStructure ([`model_structure`]) address outputs and inputs by key,
+//! never by name. One table per machine ([`VariableTable`]) numbers them,
+//! with the declared output-on-input dependencies (`dependencies.rs`).
+//! Every face — FMI 2.0 in `r2r-fmi2`, the XML and HTML in
 //! `crate::description`, tools and tests — maps this table; none declares a
 //! variable of its own. No FMI types here.
 
