@@ -4,11 +4,99 @@
 //! `state.<roll>.Omega`, `state.span[i].T_elastic`, `state.span[i].w[j]`,
 //! `state.span[i].wdot[j]`, `state.span[i].w_end`, and `der(<state>)`.
 
-use r2r_core::machine::{Machine, Value, N};
+use r2r_core::machine::row::parameter;
+use r2r_core::machine::{Causality, Machine, Row, Value, Variability, N};
 use r2r_core::model::layout::StateLayout;
+use r2r_core::model::Owner;
 
-/// One state of the layout: its name, the units of it and of its
-/// derivative, and what it is.
+/// Where a state's row applies: each roll's or each span's, at each
+/// interior grid node (`[j]`) or once; and its derivative's unit.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct StateSlot {
+    pub of: Owner,
+    pub per_node: bool,
+    pub der_unit: &'static str,
+}
+
+const fn state(
+    name: &'static str,
+    unit: &'static str,
+    der_unit: &'static str,
+    of: Owner,
+    per_node: bool,
+    description: &'static str,
+) -> Row<StateSlot> {
+    Row {
+        causality: Causality::Local,
+        variability: Variability::Continuous,
+        description,
+        ..parameter(
+            name,
+            unit,
+            StateSlot {
+                of,
+                per_node,
+                der_unit,
+            },
+        )
+    }
+}
+
+/// The rows of the states (the one row type, `Row`): `{item}` in a
+/// description is the roll's or span's name, `{node}` the grid node.
+pub static STATES: [Row<StateSlot>; 6] = [
+    state(
+        "theta",
+        "rad",
+        "rad/s",
+        Owner::Roll,
+        false,
+        "angle of roll {item} (MODEL.md §4)",
+    ),
+    state(
+        "Omega",
+        "rad/s",
+        "rad/s2",
+        Owner::Roll,
+        false,
+        "angular speed of roll {item} (MODEL.md §4)",
+    ),
+    state(
+        "T_elastic",
+        "N",
+        "N/s",
+        Owner::Span,
+        false,
+        "elastic tension of {item} (MODEL.md §4)",
+    ),
+    state(
+        "w",
+        "m",
+        "m/s",
+        Owner::Span,
+        true,
+        "transverse displacement of {item} at grid node {node}",
+    ),
+    state(
+        "wdot",
+        "m/s",
+        "m/s2",
+        Owner::Span,
+        true,
+        "transverse velocity of {item} at grid node {node}",
+    ),
+    state(
+        "w_end",
+        "m",
+        "m/s",
+        Owner::Span,
+        false,
+        "downstream end displacement of {item} (boundary control)",
+    ),
+];
+
+/// One state of the layout, its row expanded: its name, the units of it
+/// and of its derivative, and what it is.
 #[derive(Debug, Clone, PartialEq)]
 pub struct StateRow {
     pub name: String,
@@ -43,63 +131,43 @@ pub fn state_rows(machine: &Machine) -> Vec<StateRow> {
         };
         l.len()
     ];
-    let mut put = |j: usize, name: String, unit, der_unit, description: String| {
+    // Row `r` of STATES for item `at` (roll or span) at grid node `node`,
+    // into entry `j` of the state vector.
+    let mut put = |j: usize, r: usize, at: usize, node: usize| {
+        let row = &STATES[r];
+        let item = match row.access.of {
+            Owner::Roll => machine.rolls[at].name.clone(),
+            _ => Machine::span_name(at),
+        };
+        let mut name = format!(
+            "state.{}",
+            row.access.of.variable_name(machine, at, row.name)
+        );
+        if row.access.per_node {
+            name.push_str(&format!("[{node}]"));
+        }
         rows[j] = StateRow {
             name,
-            unit,
-            der_unit,
-            description,
+            unit: row.unit.unwrap_or("1"),
+            der_unit: row.access.der_unit,
+            description: row
+                .description
+                .replace("{item}", &item)
+                .replace("{node}", &node.to_string()),
         };
     };
-    for (k, r) in machine.rolls.iter().enumerate() {
-        put(
-            l.theta(k),
-            format!("state.{}.theta", r.name),
-            "rad",
-            "rad/s",
-            format!("angle of roll {} (MODEL.md §4)", r.name),
-        );
-        put(
-            l.omega(k),
-            format!("state.{}.Omega", r.name),
-            "rad/s",
-            "rad/s2",
-            format!("angular speed of roll {} (MODEL.md §4)", r.name),
-        );
+    for k in 0..machine.rolls.len() {
+        put(l.theta(k), 0, k, 0);
+        put(l.omega(k), 1, k, 0);
     }
     for (i, b) in l.strings.iter().enumerate() {
-        let span = Machine::span_name(i);
-        put(
-            l.tension(i),
-            format!("state.{span}.T_elastic"),
-            "N",
-            "N/s",
-            format!("elastic tension of {span} (MODEL.md §4)"),
-        );
+        put(l.tension(i), 2, i, 0);
         for j in 1..l.n {
-            put(
-                b.w + j - 1,
-                format!("state.{span}.w[{j}]"),
-                "m",
-                "m/s",
-                format!("transverse displacement of {span} at grid node {j}"),
-            );
-            put(
-                b.wdot + j - 1,
-                format!("state.{span}.wdot[{j}]"),
-                "m/s",
-                "m/s2",
-                format!("transverse velocity of {span} at grid node {j}"),
-            );
+            put(b.w + j - 1, 3, i, j);
+            put(b.wdot + j - 1, 4, i, j);
         }
         if let Some(e) = b.w_end {
-            put(
-                e,
-                format!("state.{span}.w_end"),
-                "m",
-                "m/s",
-                format!("downstream end displacement of {span} (boundary control)"),
-            );
+            put(e, 5, i, 0);
         }
     }
     rows
