@@ -15,7 +15,8 @@ mod value;
 pub use error::{FieldError, InvalidMachine, MachineError};
 pub use parameters::{
     parameter_row, tolerance_refusal, Access, ParamRef, Parameter, ParameterRow, RollAccess, Rolls,
-    CONTROL_MODE, INTEGRATOR, N, PARAMETERS, RTOL,
+    CONTROL_MODE, COULOMB_FRICTION, FRICTION_EPS, INERTIA_RATE_TERM, INTEGRATOR, LAMBDA, N,
+    PARAMETERS, RTOL, VISCOUS_FRICTION,
 };
 pub use row::{Causality, Row};
 pub use value::{Range, Value, VarType, Variability, WrongType};

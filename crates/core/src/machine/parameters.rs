@@ -160,6 +160,82 @@ pub const INTEGRATOR: ParameterRow = ParameterRow {
     )
 };
 
+/// `lambda`: shared by the speed-law FMU.
+pub const LAMBDA: ParameterRow = ParameterRow {
+    range: NN,
+    variability: TUNABLE,
+    description: "speed-error decay rate of the speed regulation",
+    ..row(
+        "lambda",
+        "1/s",
+        Access::Machine(
+            |m| Value::Real(m.parameters.lambda),
+            |m, v| v.real().map(|x| m.parameters.lambda = x),
+        ),
+    )
+};
+
+/// `friction_eps`: shared by the speed-law FMU.
+pub const FRICTION_EPS: ParameterRow = ParameterRow {
+    range: P,
+    description: "regularisation of sgn(Omega) in the Coulomb friction",
+    ..row(
+        "friction_eps",
+        "rad/s",
+        Access::Machine(
+            |m| Value::Real(m.parameters.friction_eps),
+            |m, v| v.real().map(|x| m.parameters.friction_eps = x),
+        ),
+    )
+};
+
+/// `inertia_rate_term`: shared by the speed-law FMU.
+pub const INERTIA_RATE_TERM: ParameterRow = ParameterRow {
+    ty: VarType::Boolean,
+    unit: None,
+    description: "true keeps the seed's -(dJ/dt)*Omega term in the winder equations",
+    ..row(
+        "inertia_rate_term",
+        "",
+        Access::Machine(
+            |m| Value::Boolean(m.parameters.inertia_rate_term),
+            |m, v| v.boolean().map(|x| m.parameters.inertia_rate_term = x),
+        ),
+    )
+};
+
+/// `<roll>.C`: shared by the speed-law FMU for its motor rolls.
+pub const COULOMB_FRICTION: ParameterRow = ParameterRow {
+    range: NN,
+    variability: TUNABLE,
+    description: "Coulomb friction torque",
+    ..row(
+        "C",
+        "N.m",
+        roll(
+            Rolls::All,
+            |r| Some(Value::Real(r.C)),
+            |r, v| v.real().map(|x| r.C = x),
+        ),
+    )
+};
+
+/// `<roll>.b_v`: shared by the speed-law FMU for its motor rolls.
+pub const VISCOUS_FRICTION: ParameterRow = ParameterRow {
+    range: NN,
+    variability: TUNABLE,
+    description: "viscous friction coefficient",
+    ..row(
+        "b_v",
+        "N.m.s/rad",
+        roll(
+            Rolls::All,
+            |r| Some(Value::Real(r.b_v)),
+            |r, v| v.real().map(|x| r.b_v = x),
+        ),
+    )
+};
+
 /// Every parameter, in the order of the variable table: machine rows, then
 /// per roll (web order) the roll rows, then per span the span rows.
 pub static PARAMETERS: [ParameterRow; 35] = [
@@ -199,19 +275,7 @@ pub static PARAMETERS: [ParameterRow; 35] = [
         )
     },
     CONTROL_MODE,
-    ParameterRow {
-        range: NN,
-        variability: TUNABLE,
-        description: "speed-error decay rate of the speed regulation",
-        ..row(
-            "lambda",
-            "1/s",
-            Access::Machine(
-                |m| Value::Real(m.parameters.lambda),
-                |m, v| v.real().map(|x| m.parameters.lambda = x),
-            ),
-        )
-    },
+    LAMBDA,
     ParameterRow {
         ty: VarType::Boolean,
         unit: None,
@@ -225,19 +289,7 @@ pub static PARAMETERS: [ParameterRow; 35] = [
             ),
         )
     },
-    ParameterRow {
-        ty: VarType::Boolean,
-        unit: None,
-        description: "true keeps the seed's -(dJ/dt)*Omega term in the winder equations",
-        ..row(
-            "inertia_rate_term",
-            "",
-            Access::Machine(
-                |m| Value::Boolean(m.parameters.inertia_rate_term),
-                |m, v| v.boolean().map(|x| m.parameters.inertia_rate_term = x),
-            ),
-        )
-    },
+    INERTIA_RATE_TERM,
     ParameterRow {
         ty: VarType::Boolean,
         unit: None,
@@ -251,18 +303,7 @@ pub static PARAMETERS: [ParameterRow; 35] = [
             ),
         )
     },
-    ParameterRow {
-        range: P,
-        description: "regularisation of sgn(Omega) in the Coulomb friction",
-        ..row(
-            "friction_eps",
-            "rad/s",
-            Access::Machine(
-                |m| Value::Real(m.parameters.friction_eps),
-                |m, v| v.real().map(|x| m.parameters.friction_eps = x),
-            ),
-        )
-    },
+    FRICTION_EPS,
     RTOL,
     INTEGRATOR,
     // The web.
@@ -366,34 +407,8 @@ pub static PARAMETERS: [ParameterRow; 35] = [
             ),
         )
     },
-    ParameterRow {
-        range: NN,
-        variability: TUNABLE,
-        description: "Coulomb friction torque",
-        ..row(
-            "C",
-            "N.m",
-            roll(
-                Rolls::All,
-                |r| Some(Value::Real(r.C)),
-                |r, v| v.real().map(|x| r.C = x),
-            ),
-        )
-    },
-    ParameterRow {
-        range: NN,
-        variability: TUNABLE,
-        description: "viscous friction coefficient",
-        ..row(
-            "b_v",
-            "N.m.s/rad",
-            roll(
-                Rolls::All,
-                |r| Some(Value::Real(r.b_v)),
-                |r, v| v.real().map(|x| r.b_v = x),
-            ),
-        )
-    },
+    COULOMB_FRICTION,
+    VISCOUS_FRICTION,
     ParameterRow {
         range: P,
         description: "core radius",

@@ -13,7 +13,10 @@ use r2r_core::controllers::rows::{
 use r2r_core::controllers::speed_law::{SpeedLaw, SpeedLawOutputs};
 use r2r_core::controllers::tension_pi::{TensionPi, TensionPiOutputs, TensionPiParameters};
 use r2r_core::controllers::{motor_rolls, Block, BlockError, LimitNotice, LineInputs};
-use r2r_core::machine::Machine;
+use r2r_core::machine::{
+    Machine, Parameter, ParameterRow, COULOMB_FRICTION, FRICTION_EPS, INERTIA_RATE_TERM, LAMBDA,
+    VISCOUS_FRICTION,
+};
 
 /// Held inputs in a state that an importer could not have set.
 fn held_inputs(e: BlockError) -> CodecError {
@@ -88,24 +91,24 @@ pub fn speed_law_table(machine: &Machine) -> Result<Table<SpeedLawData>, BlockEr
     let motors = block.motors().to_vec();
     // The law's parameters are the plant's own rows (same names, units,
     // ranges, checks): `lambda`, `friction_eps`, `inertia_rate_term` and the
-    // friction of the motor rolls.
+    // friction of the motor rolls, found by row (its name is the row's).
     let plant = machine.parameter_list();
-    let shared = |name: &str| plant.iter().find(|p| p.name == name);
-    let mut names = vec![
-        "lambda".to_string(),
-        "friction_eps".into(),
-        "inertia_rate_term".into(),
-    ];
+    let of = |row: &ParameterRow, at: Option<usize>| {
+        plant
+            .iter()
+            .find(|p| p.row.name == row.name && at.is_none_or(|k| p.at.at == k))
+    };
+    let mut shared: Vec<Option<&Parameter>> = [LAMBDA, FRICTION_EPS, INERTIA_RATE_TERM]
+        .iter()
+        .map(|r| of(r, None))
+        .collect();
     for &k in &motors {
-        for p in ["C", "b_v"] {
-            names.push(format!("{}.{p}", machine.rolls[k].name));
+        for r in [COULOMB_FRICTION, VISCOUS_FRICTION] {
+            shared.push(of(&r, Some(k)));
         }
     }
-    let mut rows: Vec<Entry<SpeedLawData>> = names
-        .iter()
-        .filter_map(|n| shared(n))
-        .map(Entry::plant)
-        .collect();
+    let mut rows: Vec<Entry<SpeedLawData>> =
+        shared.into_iter().flatten().map(Entry::plant).collect();
     let data = SpeedLawData {
         machine: machine.clone(),
         inputs: block.snapshot().inputs,
