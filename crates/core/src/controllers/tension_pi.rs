@@ -80,23 +80,23 @@ impl LoopMode {
     /// Every mode, in the order of its integer.
     pub const ALL: [LoopMode; 2] = [LoopMode::Speed, LoopMode::Tension];
 
-    /// The Integer parameter `<roll>.mode` (docs/coupling.md).
+    /// The Integer parameter `<roll>.mode` (docs/coupling.md): the index
+    /// in [`LoopMode::ALL`] (its row's range, `rows.rs`, follows from it).
     pub fn from_integer(field: &str, value: i64) -> Result<LoopMode, FieldError> {
-        match value {
-            0 => Ok(LoopMode::Speed),
-            1 => Ok(LoopMode::Tension),
-            v => Err(field_error(
-                field,
-                format!("must be 0 (speed control) or 1 (tension control), got {v}"),
-            )),
-        }
+        usize::try_from(value)
+            .ok()
+            .and_then(|i| LoopMode::ALL.get(i).copied())
+            .ok_or_else(|| {
+                field_error(
+                    field,
+                    format!("must be 0 (speed control) or 1 (tension control), got {value}"),
+                )
+            })
     }
 
     pub fn to_integer(self) -> i64 {
-        match self {
-            LoopMode::Speed => 0,
-            LoopMode::Tension => 1,
-        }
+        // The declaration order is that of `ALL`.
+        self as i64
     }
 }
 
@@ -104,25 +104,23 @@ impl TaperMode {
     /// Every mode, in the order of its integer.
     pub const ALL: [TaperMode; 3] = [TaperMode::None, TaperMode::Linear, TaperMode::Hyperbolic];
 
-    /// The Integer parameter `taper.mode` (docs/coupling.md).
+    /// The Integer parameter `taper.mode` (docs/coupling.md): the index in
+    /// [`TaperMode::ALL`] (its row's range, `rows.rs`, follows from it).
     pub fn from_integer(value: i64) -> Result<TaperMode, FieldError> {
-        match value {
-            0 => Ok(TaperMode::None),
-            1 => Ok(TaperMode::Linear),
-            2 => Ok(TaperMode::Hyperbolic),
-            v => Err(field_error(
-                "taper.mode",
-                format!("must be 0 (none), 1 (linear) or 2 (hyperbolic), got {v}"),
-            )),
-        }
+        usize::try_from(value)
+            .ok()
+            .and_then(|i| TaperMode::ALL.get(i).copied())
+            .ok_or_else(|| {
+                field_error(
+                    "taper.mode",
+                    format!("must be 0 (none), 1 (linear) or 2 (hyperbolic), got {value}"),
+                )
+            })
     }
 
     pub fn to_integer(self) -> i64 {
-        match self {
-            TaperMode::None => 0,
-            TaperMode::Linear => 1,
-            TaperMode::Hyperbolic => 2,
-        }
+        // The declaration order is that of `ALL`.
+        self as i64
     }
 }
 
