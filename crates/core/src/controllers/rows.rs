@@ -683,4 +683,74 @@ mod tests {
             assert_eq!(r.causality, causality_of(r.access.slot), "{}", r.name);
         }
     }
+
+    /// A value just outside `range`, of type `ty`.
+    fn outside(range: Range, ty: VarType) -> Option<Value> {
+        let x = match (range.min, range.max) {
+            (Some(a), _) if range.min_exclusive => a,
+            (Some(a), _) => a - 1.0,
+            (None, Some(b)) => b + 1.0,
+            (None, None) => return None,
+        };
+        match ty {
+            VarType::Real => Some(Value::Real(x)),
+            VarType::Integer => Some(Value::Integer(x as i64)),
+            VarType::Boolean => None,
+        }
+    }
+
+    /// The blocks themselves refuse every bounded parameter of theirs just
+    /// outside its row's bound, naming the variable and the value (the
+    /// rows are their only range check).
+    #[test]
+    fn the_blocks_refuse_each_row_bound_by_name_and_value() {
+        use crate::controllers::drive::Drive;
+        use crate::controllers::motor_rolls;
+        use crate::controllers::tension_pi::TensionPi;
+        let mut checked = 0;
+        for r in &DRIVE_PARAMETERS {
+            let (Some(bad), Slot::Parameter(_, set)) = (outside(r.range, r.ty), r.access.slot)
+            else {
+                continue;
+            };
+            let mut p = DriveParameters::default();
+            set(&mut p, 0, bad);
+            let err = Drive::new(p).expect_err(r.name).to_string();
+            let want = format!("{}: {} (got {})", r.name, r.range.rule(r.ty), bad.to_f64());
+            assert!(err.contains(&want), "{err} lacks {want}");
+            checked += 1;
+        }
+        assert_eq!(checked, 3, "T_i, tau_max, rate_max");
+        let machine = Machine::preset("uflex").expect("preset");
+        let motors = motor_rolls(&machine);
+        let base = TensionPiParameters::for_machine(&machine).expect("tuning");
+        let mut checked = 0;
+        for group in tension_pi_parameters() {
+            for r in group {
+                let range = r.range_in(&machine);
+                let (Some(bad), Slot::Parameter(_, set)) = (outside(range, r.ty), r.access.slot)
+                else {
+                    continue;
+                };
+                let mut p = base.clone();
+                set(&mut p, 0, bad);
+                let err = match TensionPi::new(machine.clone(), p, 0.0) {
+                    Err(e) => e.to_string(),
+                    // The enum setters keep their value and `span` 0 saturates
+                    // to the first span (1-based in, 0-based held): the
+                    // block cannot hold those values, the FMU's set refuses
+                    // them by the row.
+                    Ok(_) if r.ty == VarType::Integer => continue,
+                    Ok(_) => panic!("{} = {bad:?} accepted", r.name),
+                };
+                let name = r.access.each.name(&machine, &motors, 0, r.name);
+                let want = format!("{name}: {} (got {})", range.rule(r.ty), bad.to_f64());
+                assert!(err.contains(&want), "{err} lacks {want}");
+                checked += 1;
+            }
+        }
+        // T_ref, Kp_T, Ki_T, Kp_v, Ki_v, Tt, T_acc, taper.k, taper.R_core,
+        // taper.R_max (mode, span and taper.mode: above).
+        assert_eq!(checked, 10);
+    }
 }
