@@ -5,7 +5,7 @@
 //! `state.span[i].wdot[j]`, `state.span[i].w_end`, and `der(<state>)`.
 
 use r2r_core::machine::row::parameter;
-use r2r_core::machine::{Causality, Machine, Row, Value, Variability, N};
+use r2r_core::machine::{Causality, Machine, Range, Row, Value, VarType, Variability, N};
 use r2r_core::model::layout::StateLayout;
 use r2r_core::model::Owner;
 
@@ -100,6 +100,12 @@ pub static STATES: [Row<StateSlot>; 6] = [
 #[derive(Debug, Clone, PartialEq)]
 pub struct StateRow {
     pub name: String,
+    /// The row's facts (a continuous local Real of no range); the
+    /// derivative shares them.
+    pub ty: VarType,
+    pub causality: Causality,
+    pub variability: Variability,
+    pub range: Range,
     pub unit: &'static str,
     pub der_unit: &'static str,
     pub description: String,
@@ -125,6 +131,10 @@ pub fn state_rows(machine: &Machine) -> Vec<StateRow> {
     let mut rows = vec![
         StateRow {
             name: String::new(),
+            ty: VarType::Real,
+            causality: Causality::Local,
+            variability: Variability::Continuous,
+            range: Range::NONE,
             unit: "1",
             der_unit: "1",
             description: String::new(),
@@ -148,6 +158,10 @@ pub fn state_rows(machine: &Machine) -> Vec<StateRow> {
         }
         rows[j] = StateRow {
             name,
+            ty: row.ty,
+            causality: row.causality,
+            variability: row.variability,
+            range: row.range,
             unit: row.unit.unwrap_or("1"),
             der_unit: row.access.der_unit,
             description: row

@@ -175,12 +175,12 @@ impl VariableTable {
         for (j, s) in states.iter().enumerate() {
             push(
                 s.name.clone(),
-                VarType::Real,
-                Causality::Local,
-                Variability::Continuous,
+                s.ty,
+                s.causality,
+                s.variability,
                 Some(s.unit),
                 None,
-                Range::NONE,
+                s.range,
                 &s.description,
                 Binding::State(j),
             );
@@ -188,12 +188,12 @@ impl VariableTable {
         for (j, s) in states.iter().enumerate() {
             push(
                 format!("der({})", s.name),
-                VarType::Real,
-                Causality::Local,
-                Variability::Continuous,
+                s.ty,
+                s.causality,
+                s.variability,
                 Some(s.der_unit),
                 None,
-                Range::NONE,
+                s.range,
                 &format!("time derivative of {}", s.name),
                 Binding::Derivative(j),
             );
