@@ -96,8 +96,8 @@ def test_an_invalid_gain_is_refused_by_name(master, capfd):
         master.run(FMU_DIR, "uflex", "tension_pi", 1e-3, 0.01,
                    ctrl_params={"rewinder.Kp_T": -1.0})
     out = capfd.readouterr().out
-    # Measured: "fmi2SetReal: rewinder.Kp_T = -1 is outside its range".
-    assert re.search(r"fmi2SetReal: rewinder\.Kp_T = -1 is outside its range", out), out
+    # Measured: "fmi2SetReal: rewinder.Kp_T: must be finite and >= 0 (got -1)".
+    assert re.search(r"fmi2SetReal: rewinder\.Kp_T: must be finite and >= 0 \(got -1\)", out), out
 
 
 def test_a_drive_limit_below_the_holding_torque_is_refused_by_name(master, capfd):

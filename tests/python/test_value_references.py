@@ -100,9 +100,12 @@ def test_a_refused_set_by_the_xml_reference_names_the_xml_variable(slaves, name)
         checked += 1
     print(f"{name}: {checked} of {len(settable)} parameters and inputs refused by name")
     # Every Real parameter and input can be refused (NaN), the bounded
-    # Integers too; only Booleans are left out. Measured: 44 of 47 (one_span)
-    # .. 5 of 5 (drive), at least 93 %.
-    assert checked >= 0.9 * len(settable), (checked, len(settable))
+    # Integers too; only Booleans are left out (measured: 44 of 47 one_span,
+    # 16 of 18 speed law, 5 of 5 drive): an unbounded Integer or a variable
+    # of another type would be a row this test cannot reach.
+    skipped = [(v.name, v.type) for v in settable if _refusable(v) is None]
+    assert all(t == "Boolean" for _, t in skipped), skipped
+    assert checked == len(settable) - len(skipped) and checked > 0, (checked, len(settable))
 
 
 PLANTS = [n for n in FMUS if n in ("one_span", "two_span", "uflex")]

@@ -10,6 +10,7 @@ use super::logger::Category;
 use super::state_machine::FmiState;
 use r2r_core::controllers::BlockError;
 use r2r_core::numbers::Short;
+use r2r_interface::component::STRICT_INPUTS;
 use r2r_interface::{Causality, Value, VarType};
 
 pub(super) fn get(
@@ -64,9 +65,6 @@ pub(super) fn set(
     status
 }
 
-/// The name of the parameter that makes out-of-range measurements errors.
-pub const STRICT_INPUTS: &str = "strict_inputs";
-
 /// Which measurement inputs have had a value in range, and which have been
 /// warned about, since fmi2Instantiate or fmi2Reset (an episode).
 #[derive(Debug, Default, Clone)]
@@ -95,7 +93,7 @@ fn outside_measurement(inst: &Instance, vr: u32, v: Value) -> Option<Value> {
     let component = inst.component.as_deref()?;
     let strict = inst
         .table()
-        .by_name(STRICT_INPUTS)
+        .by_name(STRICT_INPUTS.name)
         .and_then(|p| component.get(p.vr));
     if strict == Some(Value::Boolean(true)) {
         return None;
@@ -121,11 +119,12 @@ fn warn_once(inst: &mut Instance, fname: &str, vr: u32, v: Value, kept: Value) {
     let msg = format!(
         "{fname}: {} = {} is outside its range ({}): the controller uses {which}, {}{unit}, \
          until a value in range arrives (logged once per input until fmi2Reset; \
-         {STRICT_INPUTS} = true refuses such values)",
+         {} = true refuses such values)",
         var.name,
         show(v),
         var.range.rule(var.ty),
         show(kept),
+        STRICT_INPUTS.name,
     );
     inst.logger
         .log_always(WARNING, Category::StatusWarning, &msg);

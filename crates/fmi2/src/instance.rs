@@ -18,7 +18,7 @@ use r2r_core::machine::{FieldError, Machine};
 use r2r_core::model::{InputValues, Outputs};
 use r2r_core::numbers::Short;
 use r2r_core::simulation::Simulation;
-use r2r_interface::{start_inputs, Value, VariableTable};
+use r2r_interface::{start_inputs, VariableTable};
 
 pub const OK: fmi2Status = fmi_sys::fmi2::fmi2Status_fmi2OK;
 pub const WARNING: fmi2Status = fmi_sys::fmi2::fmi2Status_fmi2Warning;
@@ -209,11 +209,7 @@ impl Instance {
     ) -> fmi2Status {
         if let Some(tol) = tolerance {
             // The importer's tolerance replaces `rtol`: the same rule.
-            if let Some(why) = r2r_core::machine::parameter_row("rtol")
-                .map_or(Some("must be in (0, 1)".into()), |r| {
-                    r.refusal(Value::Real(tol))
-                })
-            {
+            if let Some(why) = r2r_core::machine::tolerance_refusal(tol) {
                 return self.error(&format!(
                     "fmi2SetupExperiment: tolerance = {} {why}",
                     Short(tol)

@@ -32,6 +32,8 @@ pub struct SpeedLawData {
     machine: Machine,
     inputs: LineInputs,
     block: SpeedLaw,
+    /// [`super::STRICT_INPUTS`].
+    strict_inputs: bool,
 }
 
 impl Hosted for SpeedLawData {
@@ -52,6 +54,12 @@ impl Hosted for SpeedLawData {
     }
     fn outputs(&self) -> SpeedLawOutputs {
         self.block.outputs()
+    }
+    fn strict_inputs(&self) -> Option<bool> {
+        Some(self.strict_inputs)
+    }
+    fn strict_inputs_mut(&mut self) -> Option<&mut bool> {
+        Some(&mut self.strict_inputs)
     }
     fn plant(&self) -> Option<&Machine> {
         Some(&self.machine)
@@ -113,10 +121,12 @@ pub fn speed_law_table(machine: &Machine) -> Result<Table<SpeedLawData>, BlockEr
         machine: machine.clone(),
         inputs: block.snapshot().inputs,
         block,
+        strict_inputs: false,
     };
     let line = LAW_INPUTS.groups();
     let groups = [line[0], line[1], line[2], &LAW_TORQUES[..]];
     rows.extend(Entry::expand(&groups, Some(machine), &motors, &spans));
+    super::push_parameter(&mut rows, Entry::strict_inputs());
     Ok(Table::new(ComponentKind::SpeedLaw, rows, data))
 }
 
@@ -130,6 +140,8 @@ pub struct TensionPiData {
     params: TensionPiParameters,
     inputs: LineInputs,
     block: TensionPi,
+    /// [`super::STRICT_INPUTS`].
+    strict_inputs: bool,
 }
 
 impl Hosted for TensionPiData {
@@ -150,6 +162,12 @@ impl Hosted for TensionPiData {
     }
     fn outputs(&self) -> TensionPiOutputs {
         self.block.outputs()
+    }
+    fn strict_inputs(&self) -> Option<bool> {
+        Some(self.strict_inputs)
+    }
+    fn strict_inputs_mut(&mut self) -> Option<&mut bool> {
+        Some(&mut self.strict_inputs)
     }
     fn apply(&mut self, restart: Option<f64>) -> Result<(), BlockError> {
         match restart {
@@ -202,12 +220,14 @@ pub fn tension_pi_table(machine: &Machine) -> Result<Table<TensionPiData>, Block
         &PI_LIMITED[..],
         &PI_SET_POINTS_IN_EFFECT[..],
     ];
-    let rows = Entry::expand(&groups, Some(machine), &motors, &spans);
+    let mut rows = Entry::expand(&groups, Some(machine), &motors, &spans);
+    super::push_parameter(&mut rows, Entry::strict_inputs());
     let data = TensionPiData {
         machine: machine.clone(),
         params,
         inputs: block.snapshot().inputs,
         block,
+        strict_inputs: false,
     };
     Ok(Table::new(ComponentKind::TensionPi, rows, data))
 }

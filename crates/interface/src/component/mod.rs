@@ -120,7 +120,23 @@ enum Access<S: Hosted> {
     /// A parameter of the plant that the component shares (the speed law's
     /// `lambda`, ...): the plant's own row.
     Plant(ParamRef),
+    /// [`STRICT_INPUTS`]: how the FMU treats a measurement outside its
+    /// range (read by the FMI layer when an input is set).
+    StrictInputs,
 }
+
+/// The controllers' `strict_inputs` parameter. Masters commonly start
+/// every connector at 0 before the first real values arrive (fmpy's
+/// simulate_ssp does), and a radius of 0 is no measurement: by default
+/// the FMU keeps the input's start value (or its last value in range) and
+/// warns; with `strict_inputs = true` such a value is an error.
+pub const STRICT_INPUTS: Row<()> = Row {
+    ty: VarType::Boolean,
+    unit: None,
+    description: "true: a measurement input outside its range is refused (fmi2Error); \
+                  false: it is kept at its start value or last value in range, with fmi2Warning",
+    ..r2r_core::machine::row::parameter("strict_inputs", "", ())
+};
 
 /// One variable of a component: its row's facts (with the range this
 /// machine gives it), its name and item, and where it lives.
@@ -197,6 +213,17 @@ impl<S: Hosted> Entry<S> {
                 .plant()
                 .and_then(|m| m.parameter(p))
                 .unwrap_or(Value::Real(f64::NAN)),
+            Access::StrictInputs => Value::Boolean(d.strict_inputs().unwrap_or(true)),
+        }
+    }
+
+    /// The entry of [`STRICT_INPUTS`] (components whose data hold it).
+    fn strict_inputs() -> Entry<S> {
+        Entry {
+            name: STRICT_INPUTS.name.to_string(),
+            row: STRICT_INPUTS,
+            at: 0,
+            access: Access::StrictInputs,
         }
     }
 
@@ -227,8 +254,23 @@ impl<S: Hosted> Entry<S> {
                     let _ = m.set_parameter(p, v);
                 }
             }
+            Access::StrictInputs => {
+                if let Some(on) = d.strict_inputs_mut() {
+                    *on = v == Value::Boolean(true);
+                }
+            }
         }
     }
+}
+
+/// Adds `entry` after the last parameter of `rows`: the table lists
+/// parameters, then inputs, then outputs (docs/fmi.md).
+fn push_parameter<S: Hosted>(rows: &mut Vec<Entry<S>>, entry: Entry<S>) {
+    let at = rows
+        .iter()
+        .position(|r| r.row.causality != Causality::Parameter)
+        .unwrap_or(rows.len());
+    rows.insert(at, entry);
 }
 
 /// The working data of a component: its parameters and inputs, and the
@@ -253,6 +295,14 @@ pub trait Hosted: Clone {
     /// After parameter `name` was written (the drive starts its command at
     /// `tau_start`).
     fn wrote(&mut self, _name: &'static str) {}
+    /// [`STRICT_INPUTS`] of a component that measures the plant (None: the
+    /// component has no bounded input, as the drive).
+    fn strict_inputs(&self) -> Option<bool> {
+        None
+    }
+    fn strict_inputs_mut(&mut self) -> Option<&mut bool> {
+        None
+    }
     /// Rebuilds or updates the block from the parameters (validated as a
     /// whole) and the inputs, at time `t0` when `restart`.
     fn apply(&mut self, restart: Option<f64>) -> Result<(), BlockError>;
