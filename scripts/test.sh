@@ -98,6 +98,9 @@ echo "==== venv: exit $venv_rc"
 STEPS+=(venv); RESULTS+=("$venv_rc")
 step cargo-test cargo test --workspace --no-fail-fast
 step pytest pytest_step
+# The Python wheel (docs/python.md): built from the binaries fmu-build packed,
+# installed in a fresh venv without Rust, compared with fmu-build and r2r.
+step wheel bash tests/wheel/test_wheel.sh --no-build
 # Valgrind memcheck of one FMU (C driver and one fmpy run, ~20 s; every
 # preset: scripts/memcheck.sh without --ci).
 step memcheck scripts/memcheck.sh --ci
@@ -117,12 +120,16 @@ cargo_failed=$(grep -hE '^test result:' "$LOGS/cargo-test.log" 2>/dev/null | sum
 py_line=$(grep -E '(passed|failed|error|no tests ran).* in [0-9.]+s' "$LOGS/pytest.log" 2>/dev/null | tail -1)
 py_passed=$(echo "$py_line" | sum_of passed)
 py_failed=$(echo "$py_line" | grep -oE '[0-9]+ (failed|errors?)' | awk '{s+=$1} END {print s+0}')
+wheel_line=$(grep -E '(passed|failed|error|no tests ran).* in [0-9.]+s' "$LOGS/wheel.log" 2>/dev/null | tail -1)
+wheel_passed=$(echo "$wheel_line" | sum_of passed)
+wheel_failed=$(echo "$wheel_line" | grep -oE '[0-9]+ (failed|errors?)' | awk '{s+=$1} END {print s+0}')
 echo "  cargo test: $cargo_passed passed, $cargo_failed failed"
 echo "  pytest:     ${py_line:-no summary line}"
-total_failed=$((cargo_failed + py_failed))
+echo "  wheel:      ${wheel_line:-no summary line}"
+total_failed=$((cargo_failed + py_failed + wheel_failed))
 # A failed step without a failed test (fmt, clippy, a build) still counts.
 if [ "$failed_steps" -gt 0 ] && [ "$total_failed" = 0 ]; then total_failed=$failed_steps; fi
 cpu_now
 echo "  wall time:  $SECONDS s (setup included), CPU $CPU_NOW s"
-echo "total: $((cargo_passed + py_passed)) passed, $total_failed failed"
+echo "total: $((cargo_passed + py_passed + wheel_passed)) passed, $total_failed failed"
 [ "$failed_steps" = 0 ]

@@ -329,3 +329,21 @@ def test_studies_run_from_the_wheel(tmp_path):
     for study in ("wickert_mote", "speeds"):
         assert (tmp_path / f"{study}.csv").read_text() == (committed / f"{study}.csv").read_text()
     assert (tmp_path / "uflex.svg").read_text() == r2r_web.schematic("uflex")
+
+
+def test_the_readme_block_builds_and_simulates_my_line(my_line, reference, tmp_path, monkeypatch):
+    """README.md's "Python, without Rust" block, as a user runs it: in a
+    directory holding my_line.toml, with the wheel installed and no Rust."""
+    readme = (Path(os.environ["R2R_ROOT"]) / "README.md").read_text()
+    section = readme[readme.index("## Python, without Rust"):]
+    block = section[section.index("```python\n") + len("```python\n"):]
+    block = block[:block.index("```\n")]
+    assert "r2r_web.build(\"my_line.toml\")" in block, block
+    shutil.copy(my_line, tmp_path / "my_line.toml")
+    monkeypatch.chdir(tmp_path)
+    scope: dict = {}
+    exec(compile(block, "README.md", "exec"), scope)
+    fmu, df = Path(scope["fmu"]), scope["df"]
+    assert fmu.name == "r2r_my_line.fmu"
+    assert fmu.read_bytes() == (reference / "my_line" / "r2r_my_line.fmu").read_bytes()
+    assert df.index[-1] == pytest.approx(5.0) and df.attrs["units"]["span[1].T"] == "N"
