@@ -21,6 +21,7 @@ pub mod analysis;
 pub mod codec;
 pub mod controllers;
 pub mod exchange;
+pub mod geometry;
 pub mod machine;
 pub mod math;
 pub mod model;

@@ -67,6 +67,13 @@ pub fn log2(x: f64) -> f64 {
     libm::log2(x)
 }
 
+/// The angle of the point `(x, y)` from the positive x axis, in `[-pi, pi]`
+/// (the span directions of `geometry`).
+#[inline]
+pub fn atan2(y: f64, x: f64) -> f64 {
+    libm::atan2(y, x)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -124,6 +131,30 @@ mod tests {
             }
         }
         assert!(differ * 100 < total * 6, "{differ} of {total} differ");
+    }
+
+    /// `atan2` against the C library over all four quadrants and the
+    /// magnitudes of span directions (unit vectors) and centre offsets.
+    /// Measured on linux64: every value within 1 ulp.
+    #[test]
+    fn atan2_agrees_with_the_c_library_to_one_ulp() {
+        let mut prev = 0.3;
+        for u in arguments() {
+            let (y, x) = ((u - 0.5) * 20.0, (prev - 0.5) * 20.0);
+            prev = u;
+            let (ours, c_lib) = (atan2(y, x), y.atan2(x));
+            assert!(ours.abs() <= std::f64::consts::PI, "{ours}");
+            if ours != 0.0 {
+                assert!(
+                    ulps(ours, c_lib) <= 1,
+                    "atan2({y}, {x}) = {ours:e} vs {c_lib:e}"
+                );
+            }
+        }
+        assert_eq!(atan2(0.0, 1.0), 0.0);
+        assert_eq!(atan2(1.0, 0.0), std::f64::consts::FRAC_PI_2);
+        assert_eq!(atan2(0.0, -1.0), std::f64::consts::PI);
+        assert_eq!(atan2(-0.0, -1.0), -std::f64::consts::PI);
     }
 
     #[test]
