@@ -7,6 +7,7 @@ mod data;
 
 mod analysis_modal;
 mod analysis_wickert_mote;
+mod geometry_dancer;
 mod geometry_span;
 mod model_alloc;
 mod model_both_ends;
