@@ -13,6 +13,7 @@
 pub mod dancer;
 pub mod rates;
 pub mod span;
+pub mod span_equation;
 
 pub use dancer::DancerGuide;
 pub use rates::{RollMotion, SpanRates};

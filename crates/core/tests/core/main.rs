@@ -9,6 +9,7 @@ mod analysis_modal;
 mod analysis_wickert_mote;
 mod geometry_dancer;
 mod geometry_span;
+mod geometry_span_equation;
 mod model_alloc;
 mod model_both_ends;
 mod model_machine;
