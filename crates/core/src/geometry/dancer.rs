@@ -2,7 +2,9 @@
 //!
 //! A dancer's centre moves with one coordinate `q`; the equation of `q`
 //!
-//!     M_q*q'' = F_web . dc/dq + Q_in - k_d*(q - q_0) - c_d*q' + m_g*(g . dc/dq)
+//! ```text
+//! M_q*q'' = F_web . dc/dq + Q_in - k_d*(q - q_0) - c_d*q' + m_g*(g . dc/dq)
+//! ```
 //!
 //! needs `c(q)`, `dc/dq` (the generalised forces are the forces' components
 //! along it, by virtual work) and, for the centre's acceleration that moves
@@ -206,6 +208,11 @@ impl DancerDynamics {
 /// each adjacent span a spring `EA/L_i` stretched by `dL_i/dq` per unit `q`
 /// (the tension's geometric stiffness `T*d2L/dq2` and the roll's spin
 /// neglected, as LINES.md §2 states). `spans` gives `(dL_i/dq, L_i)`.
+/// With the rolls held, the moving-end span equation stretches span `i` by
+/// `d_i.dD_i/dq` instead (the tangent points slide over the held rolls):
+/// pass that for the equation's own frequency. The two agree when the spans
+/// run along the guide (`dphi/dq = 0`); `tests/core/geometry_dancer.rs`
+/// measures how far apart they are otherwise.
 /// `None` when the stiffness or `M_q` is not positive (no oscillation).
 pub fn free_oscillation_frequency(
     stiffness: f64,

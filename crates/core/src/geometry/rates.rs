@@ -6,11 +6,15 @@
 //! Closed forms from `D = l*d + Delta*n` with `d = (cos phi, sin phi)`,
 //! `n = R90*d`, so `d' = phi'*n` and `n' = -phi'*d`:
 //!
-//!     D' = (l' - Delta*phi')*d + (l*phi' + Delta')*n
+//! ```text
+//! D' = (l' - Delta*phi')*d + (l*phi' + Delta')*n
+//! ```
 //!
 //! and projecting on `n` and on `d`:
 //!
-//!     phi' = (n.D' - Delta')/l,     l' = d.D' + Delta*phi'.
+//! ```text
+//! phi' = (n.D' - Delta')/l,     l' = d.D' + Delta*phi'.
+//! ```
 
 use super::{RollCircle, Span, Vec2};
 use crate::model::scalar::Scalar;

@@ -11,7 +11,9 @@ use crate::model::scalar::Scalar;
 /// `V'_i >= 0`, else the span's `T`; `carried_out` the span's `T` when
 /// `V'_{i+1} >= 0`, else the next span's):
 ///
-///     L*dT~/dt = EA*(V'_{i+1} - V'_i) + carried_in*V'_i - carried_out*V'_{i+1} + (EA - T~)*dL/dt
+/// ```text
+/// L*dT~/dt = EA*(V'_{i+1} - V'_i) + carried_in*V'_i - carried_out*V'_{i+1} + (EA - T~)*dL/dt
+/// ```
 ///
 /// The stretching term carries the elastic `T~`, not the transmitted
 /// tension: it is the rate of the stored unstretched length `L*(1 -

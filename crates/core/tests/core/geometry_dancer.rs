@@ -382,3 +382,68 @@ fn dancer_acceleration_derivative_is_exact_on_dual_numbers() {
         assert!(rel < 3e-9, "q = {q}: {exact} vs {fd} ({rel:e})");
     }
 }
+
+/// What the moving-end span equation makes of the frequency formula: with
+/// every roll held (`Omega = 0`; `T/L` neglected as in the formula), the
+/// equation's `L*dT~/dt = EA*(V'_{i+1} - V'_i + L')` is `EA*d_i.D_i'`
+/// (the tangent points slide over held rolls without stretching the span),
+/// so its stiffness is `sum EA*(d_i.dc/dq)^2/L_i`. That is LINES.md's
+/// `sum EA*(dL_i/dq)^2/L_i` exactly when the spans run along the guide
+/// (`dphi/dq = 0`, the dancer_line preset), and differs by the slide
+/// `Delta_i*dphi_i/dq` otherwise: measured here, for the wiring's 1 % check.
+#[test]
+fn span_equation_stiffness_against_the_frequency_formula() {
+    use r2r_core::geometry::rates::relative_end_speed;
+    use r2r_core::geometry::span_equation::elastic_tension_rate;
+    let hanging = DancerGuide::linear(v(0.1, -1.0), -90.0).expect("guide");
+    let hanging_line = |q: f64| {
+        let c = |x, y| Vec2::cst(x, y);
+        vec![
+            roll(c(-1.0, 0.3), 0.3, Sense::Cw),
+            roll(c(0.0, 0.0), 0.05, Sense::Cw),
+            roll(hanging.centre(q), 0.05, Sense::Ccw),
+            roll(c(0.2, 0.0), 0.05, Sense::Cw),
+            roll(c(1.2, 0.3), 0.3, Sense::Cw),
+        ]
+    };
+    for (name, guide, rolls) in [
+        ("hanging", hanging, hanging_line(0.02)),
+        ("pendulum", pendulum(), line(&pendulum(), 0.02, 0.25)),
+        (
+            "linear",
+            slanted_linear(),
+            line(&slanted_linear(), 0.02, 0.25),
+        ),
+    ] {
+        let g = line_geometry(&rolls).expect("geometry");
+        let mut motions = vec![RollMotion::at_rest(); rolls.len()];
+        motions[2] = guide.motion_per_unit_rate(0.02);
+        let rates = line_rates(&g.spans, &rolls, &motions);
+        let (mut equation, mut formula) = (0.0, 0.0);
+        for i in [1, 2] {
+            let (span, rate) = (&g.spans[i], &rates[i]);
+            let up = relative_end_speed(0.0, &rolls[i], rate.angle_rate);
+            let down = relative_end_speed(0.0, &rolls[i + 1], rate.angle_rate);
+            let dt_dq =
+                elastic_tension_rate(EA, span.length, rate.length_rate, up, down, 0.0, 0.0, 0.0);
+            let along = span
+                .direction
+                .dot(motions[i + 1].velocity - motions[i].velocity);
+            assert!(
+                (dt_dq - EA * along / span.length).abs() < 1e-9 * EA,
+                "{name} span {i}"
+            );
+            equation += EA * along * along / span.length;
+            formula += EA * rate.length_rate * rate.length_rate / span.length;
+        }
+        let rel = (formula - equation) / equation;
+        // Measured: 0 (hanging), +0.547 (pendulum: 24 % in frequency),
+        // -0.069 (slanted linear: 3.5 %).
+        let (low, high) = match name {
+            "hanging" => (0.0, 1e-12),
+            "pendulum" => (0.2, 2.0),
+            _ => (0.02, 0.3),
+        };
+        assert!(rel.abs() >= low && rel.abs() <= high, "{name}: {rel:e}");
+    }
+}
