@@ -17,7 +17,7 @@ pub mod span_equation;
 
 pub use dancer::DancerGuide;
 pub use rates::{RollMotion, SpanRates};
-pub use span::{line_geometry, tangent_span, wrap_angle, LineGeometry, Span};
+pub use span::{check_rolls_apart, line_geometry, tangent_span, wrap_angle, LineGeometry, Span};
 
 use crate::math;
 use crate::model::scalar::Scalar;
@@ -144,6 +144,15 @@ pub enum GeometryError {
         quantity: &'static str,
         value: f64,
     },
+    /// Two rolls' circles overlap: no real line has them.
+    Overlap {
+        first: usize,
+        second: usize,
+        /// `|D|` (m).
+        distance: f64,
+        /// `r_first + r_second` (m).
+        radii: f64,
+    },
     /// A line has at least its two winders.
     TooFewRolls { rolls: usize },
 }
@@ -185,6 +194,18 @@ impl fmt::Display for GeometryError {
                 } else {
                     ""
                 }
+            ),
+            GeometryError::Overlap {
+                first,
+                second,
+                distance,
+                radii,
+            } => write!(
+                f,
+                "rolls {first} and {second} overlap: their centres are {} m apart, less \
+                 than the sum of their radii, {} m",
+                Short(distance),
+                Short(radii)
             ),
             GeometryError::TooFewRolls { rolls } => write!(
                 f,

@@ -157,3 +157,25 @@ pub fn line_geometry<S: Scalar>(rolls: &[RollCircle<S>]) -> Result<LineGeometry<
         .collect();
     Ok(LineGeometry { spans, wraps })
 }
+
+/// Refuses any two rolls whose circles overlap (touching is allowed: a
+/// nip). The tangent construction does not need this (equal senses have a
+/// tangent however close the rolls are), so [`line_geometry`] does not call
+/// it: a machine's validation does, once, over every pair.
+pub fn check_rolls_apart(rolls: &[RollCircle<f64>]) -> Result<(), GeometryError> {
+    for (i, a) in rolls.iter().enumerate() {
+        for (j, b) in rolls.iter().enumerate().skip(i + 1) {
+            let distance = (b.centre - a.centre).norm();
+            let radii = a.radius + b.radius;
+            if distance < radii {
+                return Err(GeometryError::Overlap {
+                    first: i,
+                    second: j,
+                    distance,
+                    radii,
+                });
+            }
+        }
+    }
+    Ok(())
+}

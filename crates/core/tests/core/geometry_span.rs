@@ -8,7 +8,8 @@ use r2r_core::geometry::rates::{
     wrap_rate,
 };
 use r2r_core::geometry::{
-    line_geometry, tangent_span, GeometryError, RollCircle, RollMotion, Sense, Vec2,
+    check_rolls_apart, line_geometry, tangent_span, GeometryError, RollCircle, RollMotion, Sense,
+    Vec2,
 };
 use std::f64::consts::{FRAC_PI_6, PI};
 
@@ -395,4 +396,38 @@ fn relative_end_speed_subtracts_the_tangent_points_slide() {
     let still = RollMotion::at_rest();
     let rates = span_rates(&s, &a, &b, &still, &still);
     assert_eq!((rates.length_rate, rates.angle_rate), (0.0, 0.0));
+}
+
+/// Overlapping rolls are refused by index and both numbers, whichever two
+/// of the line they are; touching rolls (a nip) are not.
+#[test]
+fn overlapping_rolls_are_refused_by_index_and_value() {
+    let line = [
+        roll(0.0, 0.0, 0.2, Sense::Cw),
+        roll(1.0, 0.0, 0.1, Sense::Cw),
+        roll(2.0, 0.0, 0.1, Sense::Ccw),
+        roll(0.25, 0.0, 0.1, Sense::Cw),
+    ];
+    let e = check_rolls_apart(&line).expect_err("rolls 0 and 3 overlap");
+    assert_eq!(
+        e,
+        GeometryError::Overlap {
+            first: 0,
+            second: 3,
+            distance: 0.25,
+            radii: 0.30000000000000004
+        }
+    );
+    assert_eq!(
+        e.to_string(),
+        "rolls 0 and 3 overlap: their centres are 0.25 m apart, less than the sum of their radii, 0.3 m"
+    );
+    // Equal senses still have a tangent: the construction alone would pass them.
+    assert!(tangent_span(&line[0], &line[3], 0).is_ok());
+    let nip = [
+        roll(0.0, 0.0, 0.1, Sense::Cw),
+        roll(0.25, 0.0, 0.15, Sense::Ccw),
+    ];
+    assert!(check_rolls_apart(&nip).is_ok());
+    assert!(check_rolls_apart(&line[..3]).is_ok());
 }
