@@ -78,6 +78,15 @@ step clippy cargo clippy --workspace --all-targets -- -D warnings
 # The layers: the core, the interface and fmu-build need no FMI bindings
 # (no fmi-sys, no libclang); the core forbids unsafe (scripts/check_layers.sh).
 step layers scripts/check_layers.sh
+wait "$VENV_PID"
+venv_rc=$?
+cat "$LOGS/venv.log"
+echo "==== venv: exit $venv_rc"
+STEPS+=(venv); RESULTS+=("$venv_rc")
+# The main job as the README gives it, this machine's platform only: the
+# FMUs, the r2r command line and the thesis scenario's plot (its cross part
+# is the next step, which repacks the same FMUs with win64 too).
+step main-job scripts/main.sh --host-only
 # The FMUs and the command line (r2r, run_core) first: tests/fmi_import.rs,
 # the Python tests and the documentation test (tests/python/test_docs.py) use them.
 # (The examples and bench/ are not built here: clippy --all-targets compiles them, and a
@@ -91,11 +100,6 @@ if [ "${CI:-}" = true ] && [ -n "${R2R_CROSS_TARGET_DIR:-}" ]; then
     echo "[disk] CI: removed the cross build's target directory after packaging"
 fi
 step cli cargo build --release -q -p r2r-cli
-wait "$VENV_PID"
-venv_rc=$?
-cat "$LOGS/venv.log"
-echo "==== venv: exit $venv_rc"
-STEPS+=(venv); RESULTS+=("$venv_rc")
 step cargo-test cargo test --workspace --no-fail-fast
 step pytest pytest_step
 # The Python wheel (docs/python.md): built from the binaries fmu-build packed,
