@@ -16,6 +16,7 @@
 //! communication point after the last row (the golden files' `stop_time`).
 
 use r2r_core::model::{InputValues, Outputs};
+use r2r_core::numbers::repr;
 use r2r_core::simulation::{Simulation, StepOutcome};
 use r2r_core::Machine;
 use r2r_interface::{input_slot, read_output, start_inputs, Binding, Causality, VariableTable};
@@ -231,13 +232,14 @@ fn header(vars: &VariableTable) -> String {
     h
 }
 
-/// One row; `{:e}` of an f64 is its shortest exact round-trip form
-/// (Booleans as 0 and 1).
+/// One row, each number in its shortest round-trip form as a person
+/// reads it (`numbers::repr`; Booleans as 0 and 1).
 fn write_row(out: &mut String, vars: &VariableTable, t: f64, o: &Outputs) {
-    let _ = write!(out, "{t:e}");
+    out.push_str(&repr(t));
     for v in vars.outputs() {
         let x = read_output(o, v.binding).map_or(f64::NAN, |x| x.to_f64());
-        let _ = write!(out, ",{x:e}");
+        out.push(',');
+        out.push_str(&repr(x));
     }
     out.push('\n');
 }
