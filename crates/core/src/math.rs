@@ -221,6 +221,8 @@ mod tests {
             core.join("solver"),
             core.join("simulation"),
             core.join("exchange"),
+            // Not yet on an FMU's path, but written for it (LINES.md §1-2).
+            core.join("geometry"),
             interface.join("component"),
         ] {
             let mut stack = vec![dir];

@@ -9,7 +9,7 @@ use super::instance::{time_slack, wrong_type, Instance, ERROR, OK, WARNING};
 use super::logger::Category;
 use super::state_machine::FmiState;
 use r2r_core::controllers::BlockError;
-use r2r_core::numbers::Short;
+use r2r_core::machine::row::shown;
 use r2r_interface::component::STRICT_INPUTS;
 use r2r_interface::{Causality, Value, VarType};
 
@@ -121,21 +121,13 @@ fn warn_once(inst: &mut Instance, fname: &str, vr: u32, v: Value, kept: Value) {
          until a value in range arrives (logged once per input until fmi2Reset; \
          {} = true refuses such values)",
         var.name,
-        show(v),
+        shown(v),
         var.range.rule(var.ty),
-        show(kept),
+        shown(kept),
         STRICT_INPUTS.name,
     );
     inst.logger
         .log_always(WARNING, Category::StatusWarning, &msg);
-}
-
-fn show(v: Value) -> String {
-    match v {
-        Value::Real(x) => Short(x).to_string(),
-        Value::Integer(i) => i.to_string(),
-        Value::Boolean(b) => b.to_string(),
-    }
 }
 
 pub(super) fn exit_initialization_mode(inst: &mut Instance) -> fmi2_status::Status {

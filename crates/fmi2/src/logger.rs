@@ -87,36 +87,27 @@ impl Logger {
     /// have been shown); the other categories only when enabled.
     pub fn log(&self, status: fmi2Status, category: Category, message: &str) {
         let always = matches!(category, Category::StatusError | Category::StatusFatal);
-        self.log_if(
-            always || self.is_enabled(category),
-            status,
-            category,
-            message,
-        );
-    }
-
-    /// A warning that reaches the importer whatever logging is on: a
-    /// measurement the FMU did not take changes the results, and the run's
-    /// log must say so (it is logged once per input and episode, so it
-    /// cannot flood the log as debug messages would).
-    pub fn log_always(&self, status: fmi2Status, category: Category, message: &str) {
-        self.log_if(true, status, category, message);
-    }
-
-    fn log_if(&self, on: bool, status: fmi2Status, category: Category, message: &str) {
-        if on {
-            // SAFETY: callback and env came together from fmi2Instantiate.
-            unsafe {
-                emit(
-                    self.callback,
-                    self.env,
-                    &self.instance_name,
-                    status,
-                    category.name(),
-                    message,
-                )
-            };
+        if always || self.is_enabled(category) {
+            self.log_always(status, category, message);
         }
+    }
+
+    /// A message that reaches the importer whatever logging is on: errors,
+    /// and the warning that a measurement was not taken, which changes the
+    /// results, so the run's log must say so (it is logged once per input
+    /// and episode, so it cannot flood the log as debug messages would).
+    pub fn log_always(&self, status: fmi2Status, category: Category, message: &str) {
+        // SAFETY: callback and env came together from fmi2Instantiate.
+        unsafe {
+            emit(
+                self.callback,
+                self.env,
+                &self.instance_name,
+                status,
+                category.name(),
+                message,
+            )
+        };
     }
 }
 

@@ -247,42 +247,4 @@ mod tests {
             assert!((d.eps - want).abs() <= 1e-15 * want.abs().max(1.0));
         }
     }
-
-    /// The geometry will run on the f64 path of every FMU, so it keeps off
-    /// the platform's math as `math::tests::f64_path_calls_no_platform_math`
-    /// checks for the model's folders.
-    #[test]
-    fn geometry_calls_no_platform_math() {
-        let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("src/geometry");
-        let calls = [
-            ".sin(",
-            ".cos(",
-            ".tan(",
-            ".sin_cos(",
-            ".exp(",
-            ".ln(",
-            ".log(",
-            ".powf(",
-            ".asin(",
-            ".acos(",
-            ".atan(",
-            ".atan2(",
-            ".hypot(",
-            ".cbrt(",
-        ];
-        let mut files = 0;
-        for entry in std::fs::read_dir(&dir).expect("src/geometry") {
-            let p = entry.expect("entry").path();
-            let text = std::fs::read_to_string(&p).expect("source");
-            files += 1;
-            let code = text.split("#[cfg(test)]").next().unwrap_or("");
-            for (i, line) in code.lines().enumerate() {
-                let line = line.split("//").next().unwrap_or("");
-                for c in calls {
-                    assert!(!line.contains(c), "{}:{}: {c}", p.display(), i + 1);
-                }
-            }
-        }
-        assert!(files >= 4, "only {files} files in src/geometry");
-    }
 }

@@ -103,7 +103,7 @@ impl<A> Row<A> {
 }
 
 /// A value as a message shows it (`-1`, `NaN`, `true`).
-fn shown(v: Value) -> String {
+pub fn shown(v: Value) -> String {
     match v {
         Value::Real(x) if x.is_finite() => Short(x).to_string(),
         Value::Real(x) => x.to_string(),
