@@ -1,5 +1,7 @@
 //! The right-hand side allocates nothing (issue 2 item 3): a counting global
-//! allocator watches this thread across many evaluations of every preset,
+//! allocator watches each test's own thread (the count is per thread too:
+//! the tests of this binary run in parallel, and one test's watched sizing
+//! call must not show in another's count) across many evaluations of every preset,
 //! in every mode that takes a different path through the model; nor does
 //! a step of any integration method.
 
@@ -9,19 +11,27 @@ use r2r_core::solver::{Integrator, Method, Norm, Stepper, System, Tolerances};
 use r2r_core::Machine;
 use std::alloc::{GlobalAlloc, Layout, System as Heap};
 use std::cell::Cell;
-use std::sync::atomic::{AtomicUsize, Ordering};
 
 struct Counting;
 
-static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
 thread_local! {
     static WATCHED: Cell<bool> = const { Cell::new(false) };
+    /// Allocations of this thread while it was watched.
+    static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
+}
+
+fn reset_allocations() {
+    ALLOCATIONS.with(|n| n.set(0));
+}
+
+fn allocations() -> usize {
+    ALLOCATIONS.with(|n| n.get())
 }
 
 unsafe impl GlobalAlloc for Counting {
     unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
         if WATCHED.with(|w| w.get()) {
-            ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
+            ALLOCATIONS.with(|n| n.set(n.get() + 1));
         }
         unsafe { Heap.alloc(layout) }
     }
@@ -52,7 +62,7 @@ fn rhs_does_not_allocate() {
             }
             let (mut model, mut y) = ramping(m);
             let mut dy = vec![0.0; y.len()];
-            ALLOCATIONS.store(0, Ordering::Relaxed);
+            reset_allocations();
             WATCHED.with(|w| w.set(true));
             for step in 0..100 {
                 model.rhs(step as f64 * 1e-3, &y, &mut dy);
@@ -60,7 +70,7 @@ fn rhs_does_not_allocate() {
             }
             WATCHED.with(|w| w.set(false));
             assert_eq!(
-                ALLOCATIONS.load(Ordering::Relaxed),
+                allocations(),
                 0,
                 "{name} coupled={coupled} mode={mode:?}: rhs allocated"
             );
@@ -91,19 +101,19 @@ fn rhs_jvp_does_not_allocate_after_the_first_call() {
             dir.inputs.v_ref = 1.0;
             let (mut dy, mut jvp) = (vec![0.0; y.len()], vec![0.0; y.len()]);
             model.rhs_jvp(0.0, &y, &dir, &mut dy, &mut jvp);
-            ALLOCATIONS.store(0, Ordering::Relaxed);
+            reset_allocations();
             WATCHED.with(|w| w.set(true));
             for step in 0..20 {
                 model.rhs_jvp(step as f64 * 1e-3, &y, &dir, &mut dy, &mut jvp);
             }
             let mut sum = 0.0;
             model.state_jacobian_entries(0.0, &y, |_, _, v| sum += v);
-            ALLOCATIONS.store(0, Ordering::Relaxed);
+            reset_allocations();
             model.state_jacobian_entries(0.0, &y, |_, _, v| sum += v);
             assert!(sum.is_finite());
             WATCHED.with(|w| w.set(false));
             assert_eq!(
-                ALLOCATIONS.load(Ordering::Relaxed),
+                allocations(),
                 0,
                 "{name} coupled={coupled} mode={mode:?}: rhs_jvp or state_jacobian_entries allocated"
             );
@@ -149,17 +159,13 @@ fn integrator_steps_do_not_allocate() {
         stepper.set_stop_time(1.0);
         let mut t = 0.0;
         stepper.step(&mut model, &mut t, &mut y).expect("step");
-        ALLOCATIONS.store(0, Ordering::Relaxed);
+        reset_allocations();
         WATCHED.with(|w| w.set(true));
         for _ in 0..200 {
             stepper.step(&mut model, &mut t, &mut y).expect("step");
         }
         WATCHED.with(|w| w.set(false));
         assert!(stepper.stats().accepted >= 201, "{method:?}");
-        assert_eq!(
-            ALLOCATIONS.load(Ordering::Relaxed),
-            0,
-            "{method:?}: a step allocated"
-        );
+        assert_eq!(allocations(), 0, "{method:?}: a step allocated");
     }
 }
