@@ -7,6 +7,8 @@
 //! validation message names the same thing the importer sees.
 
 mod error;
+mod line;
+mod line_rows;
 mod parameters;
 pub mod row;
 mod validate;
@@ -18,6 +20,7 @@ pub use parameters::{
     CONTROL_MODE, COULOMB_FRICTION, FRICTION_EPS, INERTIA_RATE_TERM, INTEGRATOR, LAMBDA, N,
     PARAMETERS, RTOL, VISCOUS_FRICTION,
 };
+pub use line::{DancerType, Wrap, LENGTH_AGREEMENT};
 pub use row::{Causality, Row};
 pub use value::{Range, Value, VarType, Variability, WrongType};
 
@@ -89,6 +92,10 @@ pub struct MachineParameters {
     /// (`solver::Method::from_index`; docs/PERFORMANCE.md compares them).
     #[serde(default)]
     pub integrator: i64,
+    /// Gravity on the dancers (LINES.md §2; default true, machines with
+    /// dancers only).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub gravity: Option<bool>,
 }
 
 /// Who sets the motor torques (MODEL.md §5). Written as the integer 0 or 1
@@ -151,6 +158,9 @@ pub struct Web {
     pub D: f64,
     /// Transverse air damping (N.s/m2).
     pub d: f64,
+    /// Breaking stress (Pa; LINES.md §5): absent, the web never breaks.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub sigma_break: Option<f64>,
 }
 
 impl Web {
@@ -179,15 +189,27 @@ pub enum RollKind {
     Idler,
     /// Motor-driven roll of constant radius and inertia.
     Driven,
+    /// An idler whose centre moves with one coordinate (LINES.md §2).
+    Dancer,
 }
 
 impl RollKind {
+    /// The name the TOML key `kind` spells.
+    pub fn name(self) -> &'static str {
+        match self {
+            RollKind::Unwinder => "unwinder",
+            RollKind::Rewinder => "rewinder",
+            RollKind::Idler => "idler",
+            RollKind::Driven => "driven",
+            RollKind::Dancer => "dancer",
+        }
+    }
     pub fn is_winder(self) -> bool {
         matches!(self, RollKind::Unwinder | RollKind::Rewinder)
     }
     /// Rolls with a motor torque input `<roll>.tau`.
     pub fn has_motor(self) -> bool {
-        !matches!(self, RollKind::Idler)
+        !matches!(self, RollKind::Idler | RollKind::Dancer)
     }
 }
 
@@ -220,6 +242,57 @@ pub struct Roll {
     /// Moment of inertia (kg.m2), idlers and driven rolls.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub J_roll: Option<f64>,
+    // The real line (LINES.md §1, §2, §4); `machine/line.rs` has the rules.
+    /// Centre (m; y up), all rolls or none.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub x: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub y: Option<f64>,
+    /// The sense the web turns round the roll.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub wrap: Option<Wrap>,
+    /// A dancer's guide (kind = "dancer").
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub dancer: Option<DancerType>,
+    /// Linear guide's direction (degrees from the x axis).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub angle: Option<f64>,
+    /// Linear dancer's moving mass (kg).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub M: Option<f64>,
+    /// Pendulum's inertia about its pivot (kg.m2), roll included.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub J_arm: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub pivot_x: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub pivot_y: Option<f64>,
+    /// Spring stiffness (N/m or N.m/rad), default 0.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub k_d: Option<f64>,
+    /// The spring's free position (m or rad), default 0.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub q_0: Option<f64>,
+    /// Damper (N.s/m or N.m.s/rad), default 0.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub c_d: Option<f64>,
+    /// The mass gravity acts on (kg): default M (linear), 0 (pendulum).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub m_g: Option<f64>,
+    /// End stops (required for a dancer).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub q_min: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub q_max: Option<f64>,
+    /// Start position, default 0.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub q_init: Option<f64>,
+    /// A load cell's measuring axis (degrees from the x axis).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub load_cell_angle: Option<f64>,
+    /// The load cell's first-order lag (s), default 0 = none.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub tau_lc: Option<f64>,
 }
 
 /// One free span between roll `i` and roll `i+1`.
@@ -227,7 +300,9 @@ pub struct Roll {
 #[serde(deny_unknown_fields)]
 #[allow(non_snake_case)]
 pub struct Span {
-    /// Free length (m).
+    /// Free length (m); with geometry, the geometry's at the start when
+    /// left out ([`Machine::resolve_lengths`]).
+    #[serde(default = "line::length_from_geometry")]
     pub L: f64,
     /// Initial displacement amplitude (m).
     #[serde(default)]
@@ -278,7 +353,8 @@ impl Span {
 impl Machine {
     /// Parses and validates a TOML machine description.
     pub fn from_toml(text: &str) -> Result<Machine, MachineError> {
-        let m: Machine = toml::from_str(text).map_err(MachineError::Parse)?;
+        let mut m: Machine = toml::from_str(text).map_err(MachineError::Parse)?;
+        m.resolve_lengths();
         m.validate()?;
         Ok(m)
     }

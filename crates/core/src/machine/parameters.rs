@@ -7,7 +7,8 @@
 
 use super::row::Row;
 use super::value::{Range, Value, VarType, Variability, WrongType};
-use super::{ControlMode, FieldError, Machine, Roll, RollKind, Span};
+use super::line_rows;
+use super::{ControlMode, DancerType, FieldError, Machine, Roll, Span};
 use crate::solver::Method;
 
 /// Which rolls a roll parameter belongs to.
@@ -16,21 +17,37 @@ pub enum Rolls {
     All,
     /// Unwinder and rewinder (core geometry).
     Winders,
-    /// Idlers and driven rolls (constant inertia).
+    /// Idlers, dancers and driven rolls (constant inertia).
     Others,
+    /// Every roll of a machine with geometry (LINES.md §1).
+    Geometry,
+    /// Dancers of either kind (LINES.md §2).
+    Dancers,
+    LinearDancers,
+    PendulumDancers,
+    /// Rolls with a load cell (LINES.md §4).
+    LoadCells,
 }
 
 impl Rolls {
-    pub fn contains(self, kind: RollKind) -> bool {
+    pub fn contains(self, roll: &Roll) -> bool {
+        let kind = roll.kind;
         match self {
             Rolls::All => true,
             Rolls::Winders => kind.is_winder(),
             Rolls::Others => !kind.is_winder(),
+            Rolls::Geometry => roll.has_geometry_keys(),
+            Rolls::Dancers => roll.is_dancer(),
+            Rolls::LinearDancers => roll.dancer_type() == Some(DancerType::Linear),
+            Rolls::PendulumDancers => roll.dancer_type() == Some(DancerType::Pendulum),
+            Rolls::LoadCells => roll.has_load_cell(),
         }
     }
 }
 
 type Set<T> = fn(&mut T, Value) -> Result<(), WrongType>;
+/// A roll parameter's writer.
+pub type SetRoll = Set<Roll>;
 
 /// Where a parameter lives: its owner and how to read and write it there.
 /// Roll getters return `None` for an optional field a description leaves
@@ -39,6 +56,9 @@ type Set<T> = fn(&mut T, Value) -> Result<(), WrongType>;
 pub enum Access {
     /// Machine level; the row's name is the variable's name (`n`, `web.E`).
     Machine(fn(&Machine) -> Value, Set<Machine>),
+    /// Machine level, in the table only where the getter gives a value
+    /// (`web.sigma_break` when given, `gravity` with dancers).
+    MachineIf(fn(&Machine) -> Option<Value>, Set<Machine>),
     /// One per roll of the set, named `<roll>.<name>`.
     Roll(RollAccess),
     /// One per span, named `span[i].<name>`.
@@ -238,7 +258,7 @@ pub const VISCOUS_FRICTION: ParameterRow = ParameterRow {
 
 /// Every parameter, in the order of the variable table: machine rows, then
 /// per roll (web order) the roll rows, then per span the span rows.
-pub static PARAMETERS: [ParameterRow; 35] = [
+pub static PARAMETERS: [ParameterRow; 53] = [
     N,
     ParameterRow {
         range: NN,
@@ -306,6 +326,7 @@ pub static PARAMETERS: [ParameterRow; 35] = [
     FRICTION_EPS,
     RTOL,
     INTEGRATOR,
+    line_rows::GRAVITY,
     // The web.
     ParameterRow {
         range: P,
@@ -379,6 +400,7 @@ pub static PARAMETERS: [ParameterRow; 35] = [
             ),
         )
     },
+    line_rows::SIGMA_BREAK,
     // Per roll.
     ParameterRow {
         range: P,
@@ -461,6 +483,22 @@ pub static PARAMETERS: [ParameterRow; 35] = [
             ),
         )
     },
+    line_rows::X,
+    line_rows::Y,
+    line_rows::ANGLE,
+    line_rows::MASS,
+    line_rows::J_ARM,
+    line_rows::PIVOT_X,
+    line_rows::PIVOT_Y,
+    line_rows::K_D,
+    line_rows::Q_0,
+    line_rows::C_D,
+    line_rows::M_G,
+    line_rows::Q_MIN,
+    line_rows::Q_MAX,
+    line_rows::Q_INIT,
+    line_rows::LOAD_CELL_ANGLE,
+    line_rows::TAU_LC,
     // Per span.
     ParameterRow {
         range: P,
@@ -593,14 +631,18 @@ impl Machine {
             })
         };
         for (i, r) in PARAMETERS.iter().enumerate() {
-            if let Access::Machine(..) = r.access {
-                push(i, 0, r.name.to_string(), r.description);
+            match r.access {
+                Access::Machine(..) => push(i, 0, r.name.to_string(), r.description),
+                Access::MachineIf(get, _) if get(self).is_some() => {
+                    push(i, 0, r.name.to_string(), r.description)
+                }
+                _ => {}
             }
         }
         for (k, roll) in self.rolls.iter().enumerate() {
             for (i, r) in PARAMETERS.iter().enumerate() {
                 if let Access::Roll(a) = r.access {
-                    if a.rolls.contains(roll.kind) {
+                    if a.rolls.contains(roll) {
                         let d = match a.winder_description {
                             Some(w) if roll.kind.is_winder() => w,
                             _ => r.description,
@@ -630,6 +672,7 @@ impl Machine {
     pub fn parameter(&self, p: ParamRef) -> Option<Value> {
         match p.row().access {
             Access::Machine(get, _) => Some(get(self)),
+            Access::MachineIf(get, _) => get(self),
             Access::Roll(a) => self.rolls.get(p.at).and_then(a.get),
             Access::Span(get, _) => self.spans.get(p.at).map(get),
         }
@@ -639,7 +682,7 @@ impl Machine {
     pub fn parameter_name(&self, p: ParamRef) -> String {
         let r = p.row();
         match r.access {
-            Access::Machine(..) => r.name.to_string(),
+            Access::Machine(..) | Access::MachineIf(..) => r.name.to_string(),
             Access::Roll(..) => match self.rolls.get(p.at) {
                 Some(roll) => format!("{}.{}", roll.name, r.name),
                 None => format!("roll[{}].{}", p.at + 1, r.name),
@@ -657,9 +700,9 @@ impl Machine {
         r.check(&self.parameter_name(p), value)?;
         let missing = || "this machine has no such roll or span".to_string();
         let written = match r.access {
-            Access::Machine(_, set) => set(self, value),
+            Access::Machine(_, set) | Access::MachineIf(_, set) => set(self, value),
             Access::Roll(a) => match self.rolls.get_mut(p.at) {
-                Some(roll) if a.rolls.contains(roll.kind) => (a.set)(roll, value),
+                Some(roll) if a.rolls.contains(roll) => (a.set)(roll, value),
                 Some(_) => return Err(refuse(self, "not a parameter of this kind of roll".into())),
                 None => return Err(refuse(self, missing())),
             },

@@ -104,9 +104,19 @@ impl Machine {
             }
         }
 
+        // The line's geometry, dancers and load cells (LINES.md).
+        self.validate_line(&mut |field, reason| {
+            errs.push(super::line::field_error(field, reason))
+        });
+        let geometry = self.has_geometry();
+
         // Every field against its row.
         for p in self.parameter_list() {
             if let Some(value) = self.parameter(p.at) {
+                // A length the geometry could not give is reported by it.
+                if geometry && matches!(value, super::Value::Real(x) if x.is_nan()) {
+                    continue;
+                }
                 if let Err(e) = p.row.check(&p.name, value) {
                     errs.push(e);
                 }
@@ -157,7 +167,8 @@ mod tests {
             // Written around the row check, validation must catch it too.
             let row = p.row;
             match (row.access, value) {
-                (super::super::Access::Machine(_, set), v) => set(&mut bad, v).expect("type"),
+                (super::super::Access::Machine(_, set), v)
+                | (super::super::Access::MachineIf(_, set), v) => set(&mut bad, v).expect("type"),
                 (super::super::Access::Roll(a), v) => {
                     (a.set)(&mut bad.rolls[p.at.at], v).expect("type")
                 }

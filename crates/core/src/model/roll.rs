@@ -11,7 +11,7 @@ pub fn radius<T: Scalar>(roll: &Roll, h: f64, theta: T) -> T {
     match roll.kind {
         RollKind::Unwinder => T::cst(roll.R0) - theta * h / (2.0 * PI),
         RollKind::Rewinder => theta * h / (2.0 * PI) + roll.R0,
-        RollKind::Idler | RollKind::Driven => T::cst(roll.R0),
+        RollKind::Idler | RollKind::Driven | RollKind::Dancer => T::cst(roll.R0),
     }
 }
 
@@ -20,7 +20,7 @@ pub fn radius_rate<T: Scalar>(roll: &Roll, h: f64, omega: T) -> T {
     match roll.kind {
         RollKind::Unwinder => omega * -h / (2.0 * PI),
         RollKind::Rewinder => omega * h / (2.0 * PI),
-        RollKind::Idler | RollKind::Driven => T::cst(0.0),
+        RollKind::Idler | RollKind::Driven | RollKind::Dancer => T::cst(0.0),
     }
 }
 

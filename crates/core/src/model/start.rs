@@ -13,7 +13,7 @@ pub fn holding_torque(roll: &Roll, t_init: f64) -> f64 {
     match roll.kind {
         RollKind::Unwinder => -roll.R0 * t_init,
         RollKind::Rewinder => roll.R0 * t_init,
-        RollKind::Idler | RollKind::Driven => 0.0,
+        RollKind::Idler | RollKind::Driven | RollKind::Dancer => 0.0,
     }
 }
 
