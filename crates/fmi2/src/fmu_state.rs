@@ -163,6 +163,7 @@ fn write_values(w: &mut Writer, u: &InputValues) {
     w.f64(u.v_ref);
     w.f64s(&u.disturbance_rate);
     w.f64(u.v_ref_rate);
+    w.f64s(&u.load);
 }
 
 fn read_vec(r: &mut Reader, expected: usize, what: &'static str) -> Result<Vec<f64>, StateError> {
@@ -184,6 +185,7 @@ fn read_values(r: &mut Reader, rolls: usize, spans: usize) -> Result<InputValues
         v_ref: r.f64()?,
         disturbance_rate: read_vec(r, spans, "disturbance rates")?,
         v_ref_rate: r.f64()?,
+        load: read_vec(r, rolls, "loads")?,
     })
 }
 

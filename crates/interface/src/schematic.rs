@@ -62,6 +62,7 @@ fn kind_name(kind: RollKind) -> &'static str {
         RollKind::Rewinder => "rewinder",
         RollKind::Idler => "idler",
         RollKind::Driven => "driven",
+        RollKind::Dancer => "dancer",
     }
 }
 

@@ -99,6 +99,7 @@ pub fn model_structure(machine: &Machine, table: &VariableTable) -> Structure {
                 v_ref: perturbed(u0.v_ref, 200, 0.05 * point as f64, 1.0),
                 disturbance_rate: shift(&u0.disturbance_rate, 300),
                 v_ref_rate: perturbed(u0.v_ref_rate, 400, 0.05 * point as f64, 1.0),
+                load: shift(&u0.load, 500),
             };
             let (nr, ns) = (u0.tau.len(), u0.disturbance.len());
             model

@@ -8,7 +8,9 @@ use super::inputs::INPUTS;
 use super::outputs::{ROLL_OUTPUTS, SPAN_OUTPUTS};
 pub use r2r_core::machine::Causality;
 use r2r_core::machine::{Machine, ParamRef, Range, Value, VarType, Variability};
-use r2r_core::model::{start_inputs, InputKind, OutputKey, Owner, RollOutput, SpanOutput};
+use r2r_core::model::{
+    start_inputs, DancerOutput, InputKind, LoadCellOutput, OutputKey, Owner, RollOutput, SpanOutput,
+};
 
 /// Where a variable's value lives.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -19,6 +21,9 @@ pub enum Binding {
     Input(InputKind, usize),
     SpanOut(usize, SpanOutput),
     RollOut(usize, RollOutput),
+    /// An output of the dancer or the load cell on roll `k` (LINES.md §2, §4).
+    DancerOut(usize, DancerOutput),
+    CellOut(usize, LoadCellOutput),
     /// A variable of a hosted component (`crate::component`): its row.
     Component(usize),
     /// Entry of the state vector (`r2r_core::model::layout`).
@@ -32,6 +37,8 @@ impl From<OutputKey> for Binding {
         match k {
             OutputKey::Span(i, o) => Binding::SpanOut(i, o),
             OutputKey::Roll(k, o) => Binding::RollOut(k, o),
+            OutputKey::Dancer(k, o) => Binding::DancerOut(k, o),
+            OutputKey::LoadCell(k, o) => Binding::CellOut(k, o),
         }
     }
 }

@@ -277,7 +277,17 @@ impl Machine {
                     .into(),
             );
         }
-        if self.rolls.iter().any(|r| r.wrap.is_none()) || self.rolls.iter().any(|r| r.x.is_none() || r.y.is_none()) {
+        if !self.parameters.r2r_coupled && self.dancers().next().is_some() {
+            err(
+                "r2r_coupled".into(),
+                "false is not available with dancers: prescribed transport holds the \
+                 tensions, and a dancer moves with them"
+                    .into(),
+            );
+        }
+        if self.rolls.iter().any(|r| r.wrap.is_none())
+            || self.rolls.iter().any(|r| r.x.is_none() || r.y.is_none())
+        {
             return;
         }
         if self.dancers().any(|k| self.rolls[k].guide().is_none()) {
@@ -287,6 +297,8 @@ impl Machine {
     }
 
     fn validate_dancer(&self, k: usize, err: &mut dyn FnMut(String, String)) {
+        // A key's name and value.
+        type Key<'a> = (&'a str, Option<f64>);
         let r = &self.rolls[k];
         let f = |key: &str| format!("{}.{}", r.name, key);
         if !self.has_geometry() {
@@ -302,13 +314,21 @@ impl Machine {
             );
             return;
         };
-        let (needed, foreign): (&[(&str, Option<f64>)], &[(&str, Option<f64>)]) = match kind {
+        let (needed, foreign): (&[Key], &[Key]) = match kind {
             DancerType::Linear => (
                 &[("angle", r.angle), ("M", r.M)],
-                &[("J_arm", r.J_arm), ("pivot_x", r.pivot_x), ("pivot_y", r.pivot_y)],
+                &[
+                    ("J_arm", r.J_arm),
+                    ("pivot_x", r.pivot_x),
+                    ("pivot_y", r.pivot_y),
+                ],
             ),
             DancerType::Pendulum => (
-                &[("J_arm", r.J_arm), ("pivot_x", r.pivot_x), ("pivot_y", r.pivot_y)],
+                &[
+                    ("J_arm", r.J_arm),
+                    ("pivot_x", r.pivot_x),
+                    ("pivot_y", r.pivot_y),
+                ],
                 &[("angle", r.angle), ("M", r.M)],
             ),
         };
@@ -342,7 +362,10 @@ impl Machine {
             (None, _) | (_, None) => {
                 for (key, v) in [("q_min", r.q_min), ("q_max", r.q_max)] {
                     if v.is_none() {
-                        err(f(key), "required: a dancer's stroke has two end stops".into());
+                        err(
+                            f(key),
+                            "required: a dancer's stroke has two end stops".into(),
+                        );
                     }
                 }
             }
@@ -400,14 +423,17 @@ impl Machine {
                 GeometryError::Overlap { second, .. } => {
                     (format!("{}.x", names[*second]), e.to_string())
                 }
-                GeometryError::BadRoll { roll, .. } => (format!("{}.x", names[*roll]), e.to_string()),
+                GeometryError::BadRoll { roll, .. } => {
+                    (format!("{}.x", names[*roll]), e.to_string())
+                }
                 GeometryError::TooFewRolls { .. } => ("roll".into(), e.to_string()),
             };
             // The geometry names rolls by index; the message by name too.
             let what = rename_rolls(&what, &names);
             err(field, format!("{what} ({at})"));
         };
-        let mut cases: Vec<(String, Vec<RollCircle<f64>>)> = vec![("at the start".into(), start.clone())];
+        let mut cases: Vec<(String, Vec<RollCircle<f64>>)> =
+            vec![("at the start".into(), start.clone())];
         for k in self.dancers() {
             let r = &self.rolls[k];
             if let Some((lo, hi)) = r.stops() {
@@ -475,8 +501,16 @@ impl Machine {
 /// idler, roll 2 is dancer)".
 fn rename_rolls(text: &str, names: &[&str]) -> String {
     let named: Vec<String> = match text.split_whitespace().collect::<Vec<_>>()[..] {
-        ["rolls", a, "and", b, ..] => [a, b].iter().filter_map(|s| s.parse::<usize>().ok()).collect::<Vec<_>>(),
-        ["roll", a, ..] => a.trim_end_matches(':').parse::<usize>().ok().into_iter().collect(),
+        ["rolls", a, "and", b, ..] => [a, b]
+            .iter()
+            .filter_map(|s| s.parse::<usize>().ok())
+            .collect::<Vec<_>>(),
+        ["roll", a, ..] => a
+            .trim_end_matches(':')
+            .parse::<usize>()
+            .ok()
+            .into_iter()
+            .collect(),
         _ => Vec::new(),
     }
     .into_iter()

@@ -15,12 +15,12 @@ mod validate;
 mod value;
 
 pub use error::{FieldError, InvalidMachine, MachineError};
+pub use line::{DancerType, Wrap, LENGTH_AGREEMENT};
 pub use parameters::{
     parameter_row, tolerance_refusal, Access, ParamRef, Parameter, ParameterRow, RollAccess, Rolls,
     CONTROL_MODE, COULOMB_FRICTION, FRICTION_EPS, INERTIA_RATE_TERM, INTEGRATOR, LAMBDA, N,
     PARAMETERS, RTOL, VISCOUS_FRICTION,
 };
-pub use line::{DancerType, Wrap, LENGTH_AGREEMENT};
 pub use row::{Causality, Row};
 pub use value::{Range, Value, VarType, Variability, WrongType};
 

@@ -25,6 +25,7 @@
 //! (`2*rolls + spans + 2n - 1` evaluations).
 
 use super::evaluation::{derivatives_of, evaluate, outputs_of};
+use super::keys::{DancerOutput, LoadCellOutput};
 use super::scalar::Scalar;
 use super::{InputKind, InputValues, Model, Outputs, RollOutput, SpanOutput};
 use crate::machine::Machine;
@@ -77,7 +78,7 @@ impl Model {
     /// Number of inputs of [`Model::input_keys`].
     pub fn input_len(&self) -> usize {
         let (nr, ns) = (self.machine.rolls.len(), self.machine.spans.len());
-        nr + 2 * ns + 2
+        nr + 2 * ns + 2 + self.machine.dancers().count()
     }
 
     /// Names of the inputs of [`Model::input_keys`] as in FMU.md
@@ -92,7 +93,10 @@ impl Model {
     /// Number of real outputs of [`Model::output_keys`].
     pub fn output_len(&self) -> usize {
         let (nr, ns) = (self.machine.rolls.len(), self.machine.spans.len());
-        ns * SpanOutput::REAL.len() + nr * RollOutput::ALL.len()
+        ns * SpanOutput::REAL.len()
+            + nr * RollOutput::ALL.len()
+            + self.layout.dancers.len() * DancerOutput::REAL.len()
+            + self.layout.cells.len() * LoadCellOutput::ALL.len()
     }
 
     /// Names of the real outputs of [`Model::output_keys`] as in FMU.md.
@@ -108,7 +112,9 @@ impl Model {
         let mut it = flat.iter_mut();
         let spans = out.spans.iter().flat_map(|s| s.values());
         let rolls = out.rolls.iter().flat_map(|r| r.values());
-        for (slot, v) in (&mut it).zip(spans.chain(rolls)) {
+        let dancers = out.dancers.iter().flat_map(|d| d.values());
+        let cells = out.load_cells.iter().flat_map(|c| c.values());
+        for (slot, v) in (&mut it).zip(spans.chain(rolls).chain(dancers).chain(cells)) {
             *slot = v;
         }
     }
@@ -126,8 +132,27 @@ impl Model {
             (InputKind::SpeedReference, 0)
         } else if k < nr + 2 * ns + 1 {
             (InputKind::DisturbanceRate, k - nr - ns - 1)
-        } else {
+        } else if k == nr + 2 * ns + 1 {
             (InputKind::SpeedReferenceRate, 0)
+        } else {
+            // The dancers' loading inputs: the linear ones, then the
+            // pendulums (few: found by search).
+            let j = k - (nr + 2 * ns + 2);
+            let m = &self.machine;
+            let linear = m
+                .dancers()
+                .filter(|&r| InputKind::DancerForce.applies(m, r));
+            let pendulum = m
+                .dancers()
+                .filter(|&r| InputKind::DancerTorque.applies(m, r));
+            match linear
+                .map(|r| (InputKind::DancerForce, r))
+                .chain(pendulum.map(|r| (InputKind::DancerTorque, r)))
+                .nth(j)
+            {
+                Some(key) => key,
+                None => return,
+            }
         };
         if let Some(x) = dir.inputs.slot(kind, at) {
             *x = 1.0;
@@ -147,6 +172,8 @@ impl Model {
         );
         evaluate(
             &self.machine,
+            self.line.as_ref(),
+            &self.modes,
             &self.inertia,
             &self.grids,
             &self.layout,
@@ -167,7 +194,13 @@ impl Model {
         self.evaluate_dual(t, y, dir);
         let sc = &mut self.scratch;
         sc.dual_dy.resize(y.len(), Dual64::cst(0.0));
-        derivatives_of(&self.layout, &sc.dual, &sc.dual_y, &mut sc.dual_dy);
+        derivatives_of(
+            self.line.as_ref(),
+            &self.layout,
+            &sc.dual,
+            &sc.dual_y,
+            &mut sc.dual_dy,
+        );
         for ((d, j), x) in dy.iter_mut().zip(jvp.iter_mut()).zip(&sc.dual_dy) {
             *d = x.re;
             *j = x.eps;
@@ -188,6 +221,8 @@ impl Model {
         let sc = &self.scratch;
         outputs_of(
             &self.machine,
+            self.line.as_ref(),
+            &self.modes,
             &self.layout,
             &sc.dual,
             &sc.dual_y,
@@ -217,13 +252,21 @@ impl Model {
         self.evaluate_dual(t, y, dir);
         let sc = &mut self.scratch;
         sc.dual_dy.resize(y.len(), Dual64::cst(0.0));
-        derivatives_of(&self.layout, &sc.dual, &sc.dual_y, &mut sc.dual_dy);
+        derivatives_of(
+            self.line.as_ref(),
+            &self.layout,
+            &sc.dual,
+            &sc.dual_y,
+            &mut sc.dual_dy,
+        );
         for (j, x) in jvp.iter_mut().zip(&sc.dual_dy) {
             *j = x.eps;
         }
         let (out, d_out) = &mut sc.dual_outputs;
         outputs_of(
             &self.machine,
+            self.line.as_ref(),
+            &self.modes,
             &self.layout,
             &sc.dual,
             &sc.dual_y,

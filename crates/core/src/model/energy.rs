@@ -14,12 +14,20 @@ pub fn v_star<T: Scalar>(v: T, c: T) -> T {
 
 /// First natural frequency (Wickert and Mote, fixed ends):
 /// `f1 = c/(2L)*(1 - v*^2)` Hz, 0 when slack or supercritical.
-pub fn first_frequency<T: Scalar>(v: T, c: T, length: f64, tension: T) -> T {
+pub fn first_frequency<
+    T: Scalar + std::ops::Div<L, Output = T>,
+    L: Copy + std::ops::Mul<f64, Output = L>,
+>(
+    v: T,
+    c: T,
+    length: L,
+    tension: T,
+) -> T {
     let vs = v_star(v, c);
     if tension.re() <= 0.0 || vs.re() >= 1.0 {
         T::cst(0.0)
     } else {
-        c / (2.0 * length) * (T::cst(1.0) - vs * vs)
+        c / (length * 2.0) * (T::cst(1.0) - vs * vs)
     }
 }
 
@@ -39,15 +47,19 @@ fn node<T: Scalar>(a: &[T], a0: T, an: T, j: usize) -> T {
 /// `w_x = (w_{j+1} - w_j)/dx`, `w_t = (wdot_{j+1} + wdot_j)/2`; the end
 /// nodes' rates are the boundary rates.
 #[allow(clippy::too_many_arguments)]
-pub fn span_energy<T: Scalar>(
+pub fn span_energy<T, L>(
     m: f64,
     tension: T,
     v: T,
-    dx: f64,
+    dx: L,
     w: &[T],
     wdot: &[T],
     ends: &super::string::EndNodes<T>,
-) -> T {
+) -> T
+where
+    T: Scalar + std::ops::Div<L, Output = T> + std::ops::Mul<L, Output = T>,
+    L: Copy,
+{
     let n = w.len() + 1;
     let mut kinetic = T::cst(0.0);
     let mut strain = T::cst(0.0);

@@ -3,22 +3,25 @@
 //! right-hand side ([`derivatives_of`]) or the outputs ([`outputs_of`]).
 //! `Model` runs them on `f64`, `derivatives` on dual numbers.
 
+use super::line::{LineData, Modes};
 use super::scalar::Scalar;
 use super::{
-    control, energy, ramp, roll, string, tension, Buffers, InputRamp, InputValues, Outputs,
-    RollOutputs, RollState, SpanOutputs, StateLayout,
+    control, energy, line_rhs, ramp, roll, string, tension, Buffers, DancerOutputs, InputRamp,
+    InputValues, LoadCellOutputs, Outputs, RollOutputs, RollState, SpanOutputs, SpanState,
+    StateLayout,
 };
+use crate::geometry::Vec2;
 use crate::machine::{ControlMode, Machine};
 use string::EndNodes;
 
 /// Value at `t` of input `value` moving in direction `du` (0 when `du` has
 /// no entry `k`, as for the `f64` evaluation).
-fn input<T: Scalar>(value: f64, du: &[f64], k: usize) -> T {
+pub(super) fn input<T: Scalar>(value: f64, du: &[f64], k: usize) -> T {
     T::seeded(value, direction(du, k))
 }
 
 /// Entry `k` of a direction (0 when absent, as for the `f64` evaluation).
-fn direction(du: &[f64], k: usize) -> f64 {
+pub(super) fn direction(du: &[f64], k: usize) -> f64 {
     du.get(k).copied().unwrap_or(0.0)
 }
 
@@ -29,6 +32,8 @@ fn direction(du: &[f64], k: usize) -> f64 {
 #[allow(clippy::too_many_arguments)]
 pub(super) fn evaluate<T: Scalar>(
     machine: &Machine,
+    line: Option<&LineData>,
+    modes: &Modes,
     inertia: &[roll::Inertia],
     grids: &[string::Grid],
     lay: &StateLayout,
@@ -88,58 +93,29 @@ pub(super) fn evaluate<T: Scalar>(
         };
     }
 
+    if let Some(line) = line {
+        line_rhs::evaluate_line(
+            machine,
+            line,
+            modes,
+            lay,
+            inputs,
+            (du, du_rate),
+            dt,
+            y,
+            sc,
+            (v_ref, v_ref_rate),
+        );
+        return;
+    }
+
     if p.r2r_coupled {
         // Transmitted tensions (§3).
         for (i, span) in machine.spans.iter().enumerate() {
             spans[i].tension =
                 tension::transmitted(y[lay.tension(i)], web.D, rolls[i].v, rolls[i + 1].v, span.L);
         }
-        // Roll accelerations (§2), torque from §5 or the input.
-        for (k, roll) in machine.rolls.iter().enumerate() {
-            let t_down = if k < ns { spans[k].tension } else { zero };
-            let t_up = if k > 0 { spans[k - 1].tension } else { zero };
-            let st = &mut rolls[k];
-            let friction = roll::friction_torque(roll, st.omega, p.friction_eps);
-            let tau = if !roll.kind.has_motor() {
-                zero
-            } else if p.control_mode == ControlMode::SpeedRegulation {
-                control::computed_torque(
-                    &control::RollDynamics {
-                        r: st.r,
-                        dr: st.dr,
-                        j: st.j,
-                        dj: st.dj,
-                        v: st.v,
-                        t_down,
-                        t_up,
-                        friction,
-                    },
-                    v_ref,
-                    v_ref_rate,
-                    p.lambda,
-                    p.inertia_rate_term,
-                )
-            } else {
-                input(
-                    ramp(&inputs.value.tau, &inputs.rate.tau, k, dt).0,
-                    &du.tau,
-                    k,
-                )
-            };
-            st.tau = tau;
-            st.domega = roll::acceleration(
-                st.j,
-                st.r,
-                t_down,
-                t_up,
-                tau,
-                friction,
-                st.dj,
-                st.omega,
-                p.inertia_rate_term,
-            );
-            st.dv = st.r * st.domega + st.omega * st.dr;
-        }
+        accelerate_rolls(machine, rolls, spans, inputs, du, dt, (v_ref, v_ref_rate));
         // Span tension rates with upwind transport (§3).
         for (i, span) in machine.spans.iter().enumerate() {
             let t_in = if i == 0 {
@@ -180,11 +156,10 @@ pub(super) fn evaluate<T: Scalar>(
 
     // End nodes of every string (§4): roll-borne sources, the
     // disturbance input upstream, boundary control at either end.
-    let n = lay.n;
     for (i, span) in machine.spans.iter().enumerate() {
         let (up, down) = (&machine.rolls[i], &machine.rolls[i + 1]);
         let (at_up, at_down) = (&rolls[i], &rolls[i + 1]);
-        let (mut w0, mut w0_rate) = string::roll_boundary(
+        let source_up = string::roll_boundary(
             up.kind.is_winder(),
             p.radius_coupling,
             at_up.r,
@@ -194,64 +169,8 @@ pub(super) fn evaluate<T: Scalar>(
             y[lay.theta(i)],
             at_up.omega,
         );
-        let (dist, dist_rate) = ramp(&inputs.value.disturbance, &inputs.rate.disturbance, i, dt);
-        w0 += input(dist, &du.disturbance, i);
-        w0_rate += input(dist_rate, &du_rate.disturbance, i);
-        // The input disturbance_rate adds to the disturbance's rate, as
-        // v_ref_rate does to v_ref's (Model Exchange has no input derivatives).
-        let given = ramp(
-            &inputs.value.disturbance_rate,
-            &inputs.rate.disturbance_rate,
-            i,
-            dt,
-        )
-        .0;
-        w0_rate += T::seeded(
-            given,
-            direction(&du.disturbance_rate, i) + direction(&du_rate.disturbance_rate, i) * dt,
-        );
-        let b = lay.strings[i];
-        let dx = grids[i].dx;
-        let st = &mut spans[i];
-        // Upstream control displaces the contact point from its roll-borne
-        // position (MODEL.md §4): w_0 = source + disturbance + z_0.
-        let mut z0_rate = zero;
-        if let Some(e) = b.w_start {
-            w0 += y[e];
-            if st.tension.re() > 0.0 {
-                let c = (st.tension / m).sqrt();
-                z0_rate = string::upstream_control_rate(
-                    span.g_v_up,
-                    span.g_c_up,
-                    st.speed,
-                    c,
-                    w0,
-                    y[b.w],
-                    dx,
-                );
-            }
-            w0_rate += z0_rate;
-        }
-        let (wn, wn_rate) = match b.w_end {
-            Some(e) => {
-                let wn = y[e];
-                let rate = if st.tension.re() > 0.0 {
-                    let c = (st.tension / m).sqrt();
-                    string::boundary_control_rate(
-                        span.g_v,
-                        span.g_c,
-                        st.speed,
-                        c,
-                        wn,
-                        y[b.w + n - 2],
-                        dx,
-                    )
-                } else {
-                    zero
-                };
-                (wn, rate)
-            }
-            None => string::roll_boundary(
+        let source_down = || {
+            string::roll_boundary(
                 down.kind.is_winder(),
                 p.radius_coupling,
                 at_down.r,
@@ -260,15 +179,22 @@ pub(super) fn evaluate<T: Scalar>(
                 down.e,
                 y[lay.theta(i + 1)],
                 at_down.omega,
-            ),
+            )
         };
-        st.ends = EndNodes {
-            w0,
-            w0_rate,
-            wn,
-            wn_rate,
-            z0_rate,
-        };
+        let dx = grids[i].dx;
+        let st = &mut spans[i];
+        st.ends = end_nodes(
+            span,
+            lay,
+            i,
+            y,
+            (st.tension, st.speed),
+            m,
+            source_up,
+            source_down,
+            disturbance(inputs, (du, du_rate), i, dt),
+            dx,
+        );
         // For every span here, before any span's nodes (`derivatives_of`):
         // the spans' divisions then overlap.
         st.stencil = string::StringCoefficients {
@@ -282,11 +208,181 @@ pub(super) fn evaluate<T: Scalar>(
     }
 }
 
+/// Span `i`'s disturbance input at `t`: its value, its rate as an input
+/// derivative and the rate given as the input `disturbance_rate` (Model
+/// Exchange has no input derivatives), each seeded with its direction.
+pub(super) fn disturbance<T: Scalar>(
+    inputs: &InputRamp,
+    (du, du_rate): (&InputValues, &InputValues),
+    i: usize,
+    dt: f64,
+) -> (T, T, T) {
+    let (dist, dist_rate) = ramp(&inputs.value.disturbance, &inputs.rate.disturbance, i, dt);
+    let given = ramp(
+        &inputs.value.disturbance_rate,
+        &inputs.rate.disturbance_rate,
+        i,
+        dt,
+    )
+    .0;
+    (
+        input(dist, &du.disturbance, i),
+        input(dist_rate, &du_rate.disturbance, i),
+        T::seeded(
+            given,
+            direction(&du.disturbance_rate, i) + direction(&du_rate.disturbance_rate, i) * dt,
+        ),
+    )
+}
+
+/// The end nodes of span `i`'s string (MODEL.md §4): the roll-borne
+/// source upstream plus the disturbance (value, rate, given rate) plus the
+/// upstream control displacement `z_0`; downstream the control state `w_n`
+/// or the roll-borne source. `dx` is the grid interval (`f64` on a fixed
+/// length, `T` on a line whose spans change length).
+#[allow(clippy::too_many_arguments)]
+pub(super) fn end_nodes<T, D>(
+    span: &crate::machine::Span,
+    lay: &StateLayout,
+    i: usize,
+    y: &[T],
+    (tension, speed): (T, T),
+    m: f64,
+    (mut w0, mut w0_rate): (T, T),
+    source_down: impl FnOnce() -> (T, T),
+    (dist, dist_rate, given): (T, T, T),
+    dx: D,
+) -> EndNodes<T>
+where
+    T: Scalar + std::ops::Div<D, Output = T>,
+    D: Copy,
+{
+    let zero = T::cst(0.0);
+    let n = lay.n;
+    w0 += dist;
+    w0_rate += dist_rate;
+    w0_rate += given;
+    let b = lay.strings[i];
+    // Upstream control displaces the contact point from its roll-borne
+    // position (MODEL.md §4): w_0 = source + disturbance + z_0.
+    let mut z0_rate = zero;
+    if let Some(e) = b.w_start {
+        w0 += y[e];
+        if tension.re() > 0.0 {
+            let c = (tension / m).sqrt();
+            z0_rate =
+                string::upstream_control_rate(span.g_v_up, span.g_c_up, speed, c, w0, y[b.w], dx);
+        }
+        w0_rate += z0_rate;
+    }
+    let (wn, wn_rate) = match b.w_end {
+        Some(e) => {
+            let wn = y[e];
+            let rate = if tension.re() > 0.0 {
+                let c = (tension / m).sqrt();
+                string::boundary_control_rate(span.g_v, span.g_c, speed, c, wn, y[b.w + n - 2], dx)
+            } else {
+                zero
+            };
+            (wn, rate)
+        }
+        None => source_down(),
+    };
+    EndNodes {
+        w0,
+        w0_rate,
+        wn,
+        wn_rate,
+        z0_rate,
+    }
+}
+
+/// Roll accelerations (MODEL.md §2) from the spans' transmitted tensions,
+/// the torque from §5 or the input.
+pub(super) fn accelerate_rolls<T: Scalar>(
+    machine: &Machine,
+    rolls: &mut [RollState<T>],
+    spans: &[SpanState<T>],
+    inputs: &InputRamp,
+    du: &InputValues,
+    dt: f64,
+    (v_ref, v_ref_rate): (T, T),
+) {
+    let p = &machine.parameters;
+    let ns = spans.len();
+    let zero = T::cst(0.0);
+    for (k, roll) in machine.rolls.iter().enumerate() {
+        let t_down = if k < ns { spans[k].tension } else { zero };
+        let t_up = if k > 0 { spans[k - 1].tension } else { zero };
+        let st = &mut rolls[k];
+        let friction = roll::friction_torque(roll, st.omega, p.friction_eps);
+        let tau = if !roll.kind.has_motor() {
+            zero
+        } else if p.control_mode == ControlMode::SpeedRegulation {
+            control::computed_torque(
+                &control::RollDynamics {
+                    r: st.r,
+                    dr: st.dr,
+                    j: st.j,
+                    dj: st.dj,
+                    v: st.v,
+                    t_down,
+                    t_up,
+                    friction,
+                },
+                v_ref,
+                v_ref_rate,
+                p.lambda,
+                p.inertia_rate_term,
+            )
+        } else {
+            input(
+                ramp(&inputs.value.tau, &inputs.rate.tau, k, dt).0,
+                &du.tau,
+                k,
+            )
+        };
+        st.tau = tau;
+        st.domega = roll::acceleration(
+            st.j,
+            st.r,
+            t_down,
+            t_up,
+            tau,
+            friction,
+            st.dj,
+            st.omega,
+            p.inertia_rate_term,
+        );
+        st.dv = st.r * st.domega + st.omega * st.dr;
+    }
+}
+
 /// The right-hand side `dy` from an evaluated `sc` at state `y`.
-pub(super) fn derivatives_of<T: Scalar>(lay: &StateLayout, sc: &Buffers<T>, y: &[T], dy: &mut [T]) {
+pub(super) fn derivatives_of<T: Scalar>(
+    line: Option<&LineData>,
+    lay: &StateLayout,
+    sc: &Buffers<T>,
+    y: &[T],
+    dy: &mut [T],
+) {
     for (k, st) in sc.rolls.iter().enumerate() {
         dy[lay.theta(k)] = st.omega;
         dy[lay.omega(k)] = st.domega;
+    }
+    if let Some(line) = line {
+        // LINES.md §2: q' and q'' (0 at a stop, where q' is 0 too).
+        for (st, &q) in sc.dancers.iter().zip(&lay.dancers) {
+            dy[q] = st.q_rate;
+            dy[q + 1] = st.q_accel;
+        }
+        // LINES.md §4: tau_lc*F_lc' = F_web.a - F_lc.
+        for ((cell, f), at) in line.cells.iter().zip(&sc.cells).zip(&lay.cells) {
+            if let Some(at) = *at {
+                let along = f.dot(Vec2::cst(cell.axis.x, cell.axis.y));
+                dy[at] = (along - y[at]) / cell.lag;
+            }
+        }
     }
     for (i, st) in sc.spans.iter().enumerate() {
         dy[lay.tension(i)] = st.dtension;
@@ -327,8 +423,11 @@ pub(super) fn derivatives_of<T: Scalar>(lay: &StateLayout, sc: &Buffers<T>, y: &
 
 /// Every output from an evaluated `sc` at state `y`: the real parts into
 /// `out`, the derivative parts into `d_out` when given.
+#[allow(clippy::too_many_arguments)]
 pub(super) fn outputs_of<T: Scalar>(
     machine: &Machine,
+    line: Option<&LineData>,
+    modes: &Modes,
     lay: &StateLayout,
     sc: &Buffers<T>,
     y: &[T],
@@ -336,12 +435,19 @@ pub(super) fn outputs_of<T: Scalar>(
     mut d_out: Option<&mut Outputs>,
 ) {
     let (nr, ns) = (machine.rolls.len(), machine.spans.len());
+    let (nd, nc) = line.map_or((0, 0), |l| (l.dancers.len(), l.cells.len()));
     for o in std::iter::once(&mut *out).chain(d_out.as_deref_mut()) {
         if o.rolls.len() != nr {
             o.rolls = vec![RollOutputs::default(); nr];
         }
         if o.spans.len() != ns {
             o.spans = vec![SpanOutputs::default(); ns];
+        }
+        if o.dancers.len() != nd {
+            o.dancers = vec![DancerOutputs::default(); nd];
+        }
+        if o.load_cells.len() != nc {
+            o.load_cells = vec![LoadCellOutputs::default(); nc];
         }
     }
     let m = machine.web.mass_per_length();
@@ -364,6 +470,20 @@ pub(super) fn outputs_of<T: Scalar>(
         let c = (tension / m).sqrt();
         let v = st.speed;
         let at = |s: f64| string::interpolate(w, ends.w0, ends.wn, s);
+        let (energy, f1) = match line {
+            // On the span's current length (LINES.md §1).
+            Some(_) => {
+                let length = sc.paths[i].span.length;
+                (
+                    energy::span_energy(m, tension, v, length / n as f64, w, wdot, ends),
+                    energy::first_frequency(v, c, length, tension),
+                )
+            }
+            None => (
+                energy::span_energy(m, tension, v, span.L / n as f64, w, wdot, ends),
+                energy::first_frequency(v, c, span.L, tension),
+            ),
+        };
         let values = [
             tension,
             v,
@@ -373,13 +493,39 @@ pub(super) fn outputs_of<T: Scalar>(
             at(0.75),
             at(span.x_probe),
             at(0.5) - (ends.w0 + ends.wn) * 0.5,
-            energy::span_energy(m, tension, v, span.L / n as f64, w, wdot, ends),
-            energy::first_frequency(v, c, span.L, tension),
+            energy,
+            f1,
         ];
         let slack = tension.re() <= 0.0;
-        out.spans[i] = SpanOutputs::from_values(values.map(T::re), slack);
+        let broken = modes.broken.get(i).copied().unwrap_or(false);
+        out.spans[i] = SpanOutputs::from_values(values.map(T::re), slack, broken);
         if let Some(d) = d_out.as_deref_mut() {
-            d.spans[i] = SpanOutputs::from_values(values.map(T::eps), false);
+            d.spans[i] = SpanOutputs::from_values(values.map(T::eps), false, false);
+        }
+    }
+    let Some(line) = line else { return };
+    for (d, st) in sc.dancers.iter().enumerate() {
+        let values = [st.q, st.q_rate, st.generalised_web_force];
+        let stop = i32::from(modes.stops[d]);
+        out.dancers[d] = DancerOutputs::from_values(values.map(T::re), stop);
+        if let Some(o) = d_out.as_deref_mut() {
+            o.dancers[d] = DancerOutputs::from_values(values.map(T::eps), 0);
+        }
+    }
+    for (c, (cell, f)) in line.cells.iter().zip(&sc.cells).enumerate() {
+        let axis = Vec2::cst(cell.axis.x, cell.axis.y);
+        let measured = match lay.cells[c] {
+            Some(at) => y[at],
+            None => f.dot(axis),
+        };
+        // An indicator calibrated for equal tensions T either side reads
+        // F_lc/|(d_out - d_in).a| (LINES.md §4).
+        let (d_in, d_out_dir) = super::line::roll_directions(&sc.paths, cell.roll);
+        let gain = (d_out_dir - d_in).dot(axis).abs();
+        let values = [f.x, f.y, measured, measured / gain];
+        out.load_cells[c] = LoadCellOutputs::from_values(values.map(T::re));
+        if let Some(o) = d_out.as_deref_mut() {
+            o.load_cells[c] = LoadCellOutputs::from_values(values.map(T::eps));
         }
     }
 }

@@ -5,8 +5,8 @@
 //! its ModelStructure all address them by key, so a rename changes every
 //! user at once and a missing or extra key is a compile error in a `match`.
 
-use super::{InputValues, Model, RollOutputs, SpanOutputs};
-use crate::machine::{Machine, Value};
+use super::{DancerOutputs, InputValues, LoadCellOutputs, Model, RollOutputs, SpanOutputs};
+use crate::machine::{DancerType, Machine, Value};
 
 /// The outputs of a span, in FMU.md order; the Real ones first, in the
 /// order of [`SpanOutputs::values`].
@@ -23,6 +23,84 @@ pub enum SpanOutput {
     E,
     F1,
     Slack,
+    /// `span[i].broken` (Boolean; LINES.md §5): only in the table of a
+    /// machine whose web can break, so not in [`SpanOutput::ALL`].
+    Broken,
+}
+
+/// The outputs of a dancer (LINES.md §2), in FMU.md order.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum DancerOutput {
+    Q,
+    QDot,
+    FWeb,
+    /// Integer -1, 0, +1.
+    AtStop,
+}
+
+impl DancerOutput {
+    pub const ALL: [DancerOutput; 4] = [
+        DancerOutput::Q,
+        DancerOutput::QDot,
+        DancerOutput::FWeb,
+        DancerOutput::AtStop,
+    ];
+    /// The Real ones: the Jacobian's rows of one dancer.
+    pub const REAL: [DancerOutput; 3] = [DancerOutput::Q, DancerOutput::QDot, DancerOutput::FWeb];
+
+    pub const fn name(self) -> &'static str {
+        match self {
+            DancerOutput::Q => "q",
+            DancerOutput::QDot => "qdot",
+            DancerOutput::FWeb => "F_web",
+            DancerOutput::AtStop => "at_stop",
+        }
+    }
+
+    pub fn get(self, d: &DancerOutputs) -> Value {
+        Value::Real(match self {
+            DancerOutput::Q => d.q,
+            DancerOutput::QDot => d.qdot,
+            DancerOutput::FWeb => d.F_web,
+            DancerOutput::AtStop => return Value::Integer(i64::from(d.at_stop)),
+        })
+    }
+}
+
+/// The outputs of a load cell (LINES.md §4), in FMU.md order.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum LoadCellOutput {
+    Fx,
+    Fy,
+    Flc,
+    TInd,
+}
+
+impl LoadCellOutput {
+    pub const ALL: [LoadCellOutput; 4] = [
+        LoadCellOutput::Fx,
+        LoadCellOutput::Fy,
+        LoadCellOutput::Flc,
+        LoadCellOutput::TInd,
+    ];
+
+    pub const fn name(self) -> &'static str {
+        match self {
+            LoadCellOutput::Fx => "F_x",
+            LoadCellOutput::Fy => "F_y",
+            LoadCellOutput::Flc => "F_lc",
+            LoadCellOutput::TInd => "T_ind",
+        }
+    }
+
+    pub fn get(self, c: &LoadCellOutputs) -> Value {
+        Value::Real(match self {
+            LoadCellOutput::Fx => c.F_x,
+            LoadCellOutput::Fy => c.F_y,
+            LoadCellOutput::Flc => c.F_lc,
+            LoadCellOutput::TInd => c.T_ind,
+        })
+    }
 }
 
 /// The outputs of a roll, in FMU.md order (that of [`RollOutputs::values`]).
@@ -78,6 +156,7 @@ impl SpanOutput {
             SpanOutput::E => "E",
             SpanOutput::F1 => "f1",
             SpanOutput::Slack => "slack",
+            SpanOutput::Broken => "broken",
         }
     }
 
@@ -95,6 +174,7 @@ impl SpanOutput {
             SpanOutput::E => s.E,
             SpanOutput::F1 => s.f1,
             SpanOutput::Slack => return Value::Boolean(s.slack),
+            SpanOutput::Broken => return Value::Boolean(s.broken),
         })
     }
 }
@@ -139,6 +219,10 @@ impl RollOutput {
 pub enum OutputKey {
     Span(usize, SpanOutput),
     Roll(usize, RollOutput),
+    /// Of the dancer on roll `k` (named `<roll>.q`).
+    Dancer(usize, DancerOutput),
+    /// Of the load cell on roll `k` (named `<roll>.F_x`).
+    LoadCell(usize, LoadCellOutput),
 }
 
 /// The kinds of input (FMU.md "Inputs"), in the order of the variable
@@ -156,6 +240,11 @@ pub enum InputKind {
     DisturbanceRate,
     /// `v_ref_rate`, one per machine: `v_ref`'s rate as a value.
     SpeedReferenceRate,
+    /// `<roll>.F`, the loading force of each linear dancer (LINES.md §2).
+    DancerForce,
+    /// `<roll>.tau`, the loading torque of each pendulum dancer (a dancer
+    /// has no motor, so the name is free).
+    DancerTorque,
 }
 
 /// Whose an input (or any per-item variable) is: the machine's (one), each
@@ -168,13 +257,27 @@ pub enum Owner {
 }
 
 impl InputKind {
-    pub const ALL: [InputKind; 5] = [
+    pub const ALL: [InputKind; 7] = [
         InputKind::Torque,
         InputKind::Disturbance,
         InputKind::SpeedReference,
         InputKind::DisturbanceRate,
         InputKind::SpeedReferenceRate,
+        InputKind::DancerForce,
+        InputKind::DancerTorque,
     ];
+
+    /// Whether item `at` of `machine` has this input: every roll has a
+    /// torque column (idlers' are zero, as before), but only a dancer of
+    /// the right kind has a loading input.
+    pub fn applies(self, machine: &Machine, at: usize) -> bool {
+        let dancer = || machine.rolls.get(at).and_then(|r| r.dancer_type());
+        match self {
+            InputKind::DancerForce => dancer() == Some(DancerType::Linear),
+            InputKind::DancerTorque => dancer() == Some(DancerType::Pendulum),
+            _ => true,
+        }
+    }
 
     /// The name's last part (`tau`), or the whole name (`v_ref`).
     pub const fn name(self) -> &'static str {
@@ -184,12 +287,14 @@ impl InputKind {
             InputKind::SpeedReference => "v_ref",
             InputKind::DisturbanceRate => "disturbance_rate",
             InputKind::SpeedReferenceRate => "v_ref_rate",
+            InputKind::DancerForce => "F",
+            InputKind::DancerTorque => "tau",
         }
     }
 
     pub const fn owner(self) -> Owner {
         match self {
-            InputKind::Torque => Owner::Roll,
+            InputKind::Torque | InputKind::DancerForce | InputKind::DancerTorque => Owner::Roll,
             InputKind::Disturbance | InputKind::DisturbanceRate => Owner::Span,
             InputKind::SpeedReference | InputKind::SpeedReferenceRate => Owner::Machine,
         }
@@ -216,6 +321,8 @@ impl OutputKey {
         match self {
             OutputKey::Span(i, o) => Owner::Span.variable_name(machine, i, o.name()),
             OutputKey::Roll(k, o) => Owner::Roll.variable_name(machine, k, o.name()),
+            OutputKey::Dancer(k, o) => Owner::Roll.variable_name(machine, k, o.name()),
+            OutputKey::LoadCell(k, o) => Owner::Roll.variable_name(machine, k, o.name()),
         }
     }
 }
@@ -229,6 +336,7 @@ impl InputValues {
             InputKind::SpeedReference => Some(self.v_ref),
             InputKind::DisturbanceRate => self.disturbance_rate.get(at).copied(),
             InputKind::SpeedReferenceRate => Some(self.v_ref_rate),
+            InputKind::DancerForce | InputKind::DancerTorque => self.load.get(at).copied(),
         }
     }
 
@@ -240,6 +348,7 @@ impl InputValues {
             InputKind::SpeedReference => Some(&mut self.v_ref),
             InputKind::DisturbanceRate => self.disturbance_rate.get_mut(at),
             InputKind::SpeedReferenceRate => Some(&mut self.v_ref_rate),
+            InputKind::DancerForce | InputKind::DancerTorque => self.load.get_mut(at),
         }
     }
 }
@@ -258,7 +367,9 @@ impl Model {
                     Owner::Roll => m.rolls.len(),
                     Owner::Span => m.spans.len(),
                 };
-                (0..count).map(move |at| (kind, at))
+                (0..count)
+                    .filter(move |&at| kind.applies(m, at))
+                    .map(move |at| (kind, at))
             })
             .collect()
     }
@@ -272,7 +383,16 @@ impl Model {
             .flat_map(|i| SpanOutput::REAL.map(|o| OutputKey::Span(i, o)));
         let rolls = (0..self.machine.rolls.len())
             .flat_map(|k| RollOutput::ALL.map(|o| OutputKey::Roll(k, o)));
-        spans.chain(rolls).collect()
+        // The real line's after the thesis line's, so those keep their rows.
+        let dancers = self
+            .machine
+            .dancers()
+            .flat_map(|k| DancerOutput::REAL.map(|o| OutputKey::Dancer(k, o)));
+        let cells = self
+            .machine
+            .load_cells()
+            .flat_map(|k| LoadCellOutput::ALL.map(|o| OutputKey::LoadCell(k, o)));
+        spans.chain(rolls).chain(dancers).chain(cells).collect()
     }
 }
 
@@ -295,11 +415,12 @@ mod tests {
             E: 9.0,
             f1: 10.0,
             slack: true,
+            broken: false,
         };
         for (k, x) in SpanOutput::REAL.iter().zip(s.values()) {
             assert_eq!(k.get(&s), Value::Real(x), "{}", k.name());
         }
-        assert_eq!(SpanOutputs::from_values(s.values(), true), s);
+        assert_eq!(SpanOutputs::from_values(s.values(), true, false), s);
         let r = RollOutputs {
             omega: 1.0,
             theta: 2.0,

@@ -16,6 +16,12 @@ pub enum StateKind {
     Tension,
     Displacement,
     Velocity,
+    /// A dancer's coordinate `q` (m or rad).
+    DancerPosition,
+    /// Its rate `q'`.
+    DancerSpeed,
+    /// A load cell's lagged force `F_lc` (N).
+    Force,
 }
 
 /// Offsets of one span's string block.
@@ -40,6 +46,10 @@ pub struct StateLayout {
     pub spans: usize,
     /// One block per span.
     pub strings: Vec<StringBlock>,
+    /// Each dancer's `q` (its `q'` follows), in web order (LINES.md §2).
+    pub dancers: Vec<usize>,
+    /// Each load cell's lagged force, when it has a lag (LINES.md §4).
+    pub cells: Vec<Option<usize>>,
     len: usize,
 }
 
@@ -75,11 +85,29 @@ impl StateLayout {
                 w_start,
             });
         }
+        // The real line's states come after every state of the thesis's
+        // line, so a machine without them has the layout it had.
+        let mut dancers = Vec::new();
+        for _ in machine.dancers() {
+            dancers.push(next);
+            next += 2;
+        }
+        let mut cells = Vec::new();
+        for k in machine.load_cells() {
+            if machine.rolls[k].tau_lc.unwrap_or(0.0) > 0.0 {
+                cells.push(Some(next));
+                next += 1;
+            } else {
+                cells.push(None);
+            }
+        }
         StateLayout {
             n,
             rolls,
             spans,
             strings,
+            dancers,
+            cells,
             len: next,
         }
     }
@@ -120,6 +148,13 @@ impl StateLayout {
             for j in 0..self.n - 1 {
                 kinds[b.wdot + j] = StateKind::Velocity;
             }
+        }
+        for &q in &self.dancers {
+            kinds[q] = StateKind::DancerPosition;
+            kinds[q + 1] = StateKind::DancerSpeed;
+        }
+        for &f in self.cells.iter().flatten() {
+            kinds[f] = StateKind::Force;
         }
         kinds
     }

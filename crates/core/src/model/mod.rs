@@ -15,6 +15,8 @@ pub mod energy;
 mod evaluation;
 pub mod keys;
 pub mod layout;
+pub mod line;
+mod line_rhs;
 pub mod roll;
 pub mod scalar;
 pub mod start;
@@ -22,11 +24,12 @@ pub mod string;
 pub mod tension;
 
 pub use derivatives::{Direction, Jacobian};
-pub use keys::{InputKind, OutputKey, Owner, RollOutput, SpanOutput};
+pub use keys::{DancerOutput, InputKind, LoadCellOutput, OutputKey, Owner, RollOutput, SpanOutput};
 pub use layout::{StateKind, StateLayout};
 pub use scalar::Scalar;
 pub use start::{holding_torque, start_inputs};
 
+use crate::geometry;
 use crate::machine::{
     FieldError, InvalidMachine, Machine, ParamRef, Value, Variability, CORE_RADIUS_MARGIN,
 };
@@ -51,6 +54,9 @@ pub struct InputValues {
     /// Rate of `v_ref` given as a value (m/s2), added to the rate of
     /// `v_ref` (the speed law's feed-forward, MODEL.md §5).
     pub v_ref_rate: f64,
+    /// Loading force or torque per roll, in web order (LINES.md §2: the
+    /// input `<dancer>.F` or `<dancer>.tau`); read only for dancers.
+    pub load: Vec<f64>,
 }
 
 impl InputValues {
@@ -61,6 +67,7 @@ impl InputValues {
             v_ref: 0.0,
             disturbance_rate: vec![0.0; spans],
             v_ref_rate: 0.0,
+            load: vec![0.0; rolls],
         }
     }
 
@@ -69,6 +76,7 @@ impl InputValues {
         self.tau.len() == rolls
             && self.disturbance.len() == spans
             && self.disturbance_rate.len() == spans
+            && self.load.len() == rolls
     }
 
     /// Every value, for finiteness checks.
@@ -77,6 +85,7 @@ impl InputValues {
             .iter()
             .chain(&self.disturbance)
             .chain(&self.disturbance_rate)
+            .chain(&self.load)
             .chain([&self.v_ref, &self.v_ref_rate])
     }
 }
@@ -104,6 +113,66 @@ pub struct SpanOutputs {
     pub E: f64,
     pub f1: f64,
     pub slack: bool,
+    /// The span has broken (LINES.md §5).
+    pub broken: bool,
+}
+
+/// Outputs of one dancer (LINES.md §2).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[allow(non_snake_case)]
+pub struct DancerOutputs {
+    pub q: f64,
+    pub qdot: f64,
+    /// The web's force along `dc/dq` (N, or N m for a pendulum).
+    pub F_web: f64,
+    /// -1 at `q_min`, 0 free, +1 at `q_max`.
+    pub at_stop: i32,
+}
+
+impl DancerOutputs {
+    /// From the real outputs in the order of [`DancerOutput::REAL`].
+    fn from_values(v: [f64; 3], at_stop: i32) -> DancerOutputs {
+        DancerOutputs {
+            q: v[0],
+            qdot: v[1],
+            F_web: v[2],
+            at_stop,
+        }
+    }
+
+    /// The real outputs in the order of [`DancerOutput::REAL`].
+    pub fn values(&self) -> [f64; 3] {
+        [self.q, self.qdot, self.F_web]
+    }
+}
+
+/// Outputs of one load cell (LINES.md §4).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[allow(non_snake_case)]
+pub struct LoadCellOutputs {
+    /// The web's force on the roll (N).
+    pub F_x: f64,
+    pub F_y: f64,
+    /// Its component along the measuring axis, after the lag.
+    pub F_lc: f64,
+    /// The tension an indicator calibrated for equal tensions shows.
+    pub T_ind: f64,
+}
+
+impl LoadCellOutputs {
+    fn from_values(v: [f64; 4]) -> LoadCellOutputs {
+        LoadCellOutputs {
+            F_x: v[0],
+            F_y: v[1],
+            F_lc: v[2],
+            T_ind: v[3],
+        }
+    }
+
+    /// The outputs in the order of [`LoadCellOutput::ALL`].
+    pub fn values(&self) -> [f64; 4] {
+        [self.F_x, self.F_y, self.F_lc, self.T_ind]
+    }
 }
 
 /// Outputs of one roll (FMU.md "Outputs"); `tau_motor` is 0 for idlers.
@@ -122,11 +191,15 @@ pub struct RollOutputs {
 pub struct Outputs {
     pub spans: Vec<SpanOutputs>,
     pub rolls: Vec<RollOutputs>,
+    /// One per dancer, in web order (empty without dancers).
+    pub dancers: Vec<DancerOutputs>,
+    /// One per load cell, in web order.
+    pub load_cells: Vec<LoadCellOutputs>,
 }
 
 impl SpanOutputs {
     /// From the real outputs in the order of [`SpanOutput::REAL`].
-    fn from_values(v: [f64; 10], slack: bool) -> SpanOutputs {
+    fn from_values(v: [f64; 10], slack: bool, broken: bool) -> SpanOutputs {
         SpanOutputs {
             T: v[0],
             v: v[1],
@@ -139,6 +212,7 @@ impl SpanOutputs {
             E: v[8],
             f1: v[9],
             slack,
+            broken,
         }
     }
 
@@ -246,11 +320,20 @@ struct SpanState<T> {
 struct Buffers<T> {
     rolls: Vec<RollState<T>>,
     spans: Vec<SpanState<T>>,
+    /// The real line's (empty without geometry): each span's path, each
+    /// dancer's quantities, each load cell's web force.
+    paths: Vec<line::PathState<T>>,
+    dancers: Vec<line::DancerState<T>>,
+    cells: Vec<geometry::Vec2<T>>,
 }
 
 impl<T: Scalar> Buffers<T> {
-    fn new(rolls: usize, spans: usize) -> Buffers<T> {
+    fn new(rolls: usize, spans: usize, line: Option<&line::LineData>) -> Buffers<T> {
         let zero = T::cst(0.0);
+        let (paths, dancers, cells) = match line {
+            Some(l) => (spans, l.dancers.len(), l.cells.len()),
+            None => (0, 0, 0),
+        };
         Buffers {
             rolls: vec![
                 RollState {
@@ -288,6 +371,9 @@ impl<T: Scalar> Buffers<T> {
                 };
                 spans
             ],
+            paths: vec![line::PathState::zero(); paths],
+            dancers: vec![line::DancerState::zero(); dancers],
+            cells: vec![geometry::Vec2::new(zero, zero); cells],
         }
     }
 }
@@ -307,10 +393,10 @@ struct Scratch {
 }
 
 impl Scratch {
-    fn new(rolls: usize, spans: usize) -> Scratch {
+    fn new(rolls: usize, spans: usize, line: Option<&line::LineData>) -> Scratch {
         Scratch {
-            real: Buffers::new(rolls, spans),
-            dual: Buffers::new(rolls, spans),
+            real: Buffers::new(rolls, spans, line),
+            dual: Buffers::new(rolls, spans, line),
             dual_y: Vec::new(),
             dual_dy: Vec::new(),
             dual_outputs: Default::default(),
@@ -326,6 +412,7 @@ static NO_INPUT_DIRECTION: InputValues = InputValues {
     v_ref: 0.0,
     disturbance_rate: Vec::new(),
     v_ref_rate: 0.0,
+    load: Vec::new(),
 };
 
 /// The model of one machine: parameters, state layout, current inputs and
@@ -339,6 +426,10 @@ pub struct Model {
     grids: Vec<string::Grid>,
     layout: StateLayout,
     inputs: InputRamp,
+    /// The real line's fixed data (`None` without geometry) and its
+    /// discrete state (dancer stops, breaks), which events change.
+    line: Option<line::LineData>,
+    modes: line::Modes,
     scratch: Scratch,
 }
 
@@ -363,6 +454,47 @@ fn ramp(values: &[f64], rates: &[f64], k: usize, dt: f64) -> (f64, f64) {
 pub struct SpanCondition {
     pub taut_margin: f64,
     pub v_star: f64,
+}
+
+/// One span's ends on a line with geometry ([`Model::line_span`]).
+#[derive(Debug, Clone, Copy)]
+struct LineSpan {
+    v_up: f64,
+    v_down: f64,
+    length: f64,
+    length_rate: f64,
+    broken: bool,
+}
+
+impl LineSpan {
+    /// LINES.md §1: Kelvin-Voigt on the strain rate with moving ends; a
+    /// broken span carries nothing (§5).
+    fn tension(&self, elastic: f64, damping: f64) -> f64 {
+        if self.broken {
+            return 0.0;
+        }
+        tension::transmitted_stretching(elastic, damping, self.stretching(), self.length)
+    }
+
+    /// As [`line::PathState::stretching_speed`] forms it.
+    fn stretching(&self) -> f64 {
+        self.v_down - self.v_up + self.length_rate
+    }
+
+    /// [`Model::taut_margin`]'s expression with moving ends (0 once broken:
+    /// a broken span is slack for good).
+    fn taut_margin(&self, elastic: f64, damping: f64) -> f64 {
+        if self.broken {
+            return 0.0;
+        }
+        let damped = elastic + self.stretching() * damping / self.length;
+        elastic.min(damped)
+    }
+
+    fn v_star(&self, elastic: f64, web: &crate::machine::Web) -> f64 {
+        let c = (self.tension(elastic, web.D) / web.mass_per_length()).sqrt();
+        energy::v_star(0.5 * (self.v_up + self.v_down), c)
+    }
 }
 
 /// Inputs shaped for another machine than the model's.
@@ -410,13 +542,22 @@ impl Model {
             value: InputValues::zeros(nr, ns),
             rate: InputValues::zeros(nr, ns),
         };
+        let line = line::LineData::of(&machine);
+        if machine.has_geometry() && line.is_none() {
+            // Validation has checked every key LineData reads.
+            return Err(FieldError::new("x", "the line's geometry could not be formed").into());
+        }
+        let modes = line::Modes::new(layout.dancers.len(), ns);
+        let scratch = Scratch::new(nr, ns, line.as_ref());
         Ok(Model {
             machine,
             inertia,
             grids,
             layout,
             inputs,
-            scratch: Scratch::new(nr, ns),
+            line,
+            modes,
+            scratch,
         })
     }
 
@@ -483,6 +624,45 @@ impl Model {
                 y[e] = 0.0;
             }
         }
+        // LINES.md §2, §4: each dancer at rest at `q_init`, each lagged
+        // load cell at the force of the start state.
+        if let Some(line) = &self.line {
+            for (d, &q) in line.dancers.iter().zip(&self.layout.dancers) {
+                y[q] = d.q_init;
+                y[q + 1] = 0.0;
+            }
+            for (cell, f) in line.cells.iter().zip(&self.layout.cells) {
+                if let Some(f) = *f {
+                    y[f] = line.start_force(cell.roll, p.T_init).dot(cell.axis);
+                }
+            }
+        }
+    }
+
+    /// The real line's fixed data, if the machine has geometry.
+    pub fn line(&self) -> Option<&line::LineData> {
+        self.line.as_ref()
+    }
+
+    /// The discrete state of the real line: dancer stops, breaks.
+    pub fn modes(&self) -> &line::Modes {
+        &self.modes
+    }
+
+    /// Replaces the discrete state (an FMU state being restored); refused
+    /// when shaped for another machine.
+    pub fn set_modes(&mut self, modes: line::Modes) -> Result<(), InputShapeError> {
+        if modes.stops.len() != self.modes.stops.len()
+            || modes.broken.len() != self.modes.broken.len()
+            || modes.stops.iter().any(|s| !(-1..=1).contains(s))
+        {
+            return Err(InputShapeError {
+                rolls: self.machine.rolls.len(),
+                spans: self.machine.spans.len(),
+            });
+        }
+        self.modes = modes;
+        Ok(())
     }
 
     /// The scales behind [`Model::abs_tolerances`].
@@ -532,13 +712,26 @@ impl Model {
                 StateKind::Tension => s.tension,
                 StateKind::Displacement => s.displacement,
                 StateKind::Velocity => s.velocity,
-                // per roll below
-                StateKind::Angle | StateKind::Speed => 0.0,
+                StateKind::Force => s.tension,
+                // per roll and per dancer below
+                StateKind::Angle
+                | StateKind::Speed
+                | StateKind::DancerPosition
+                | StateKind::DancerSpeed => 0.0,
             })
             .collect();
         for k in 0..self.layout.rolls {
             atol[self.layout.theta(k)] = s.angle[k];
             atol[self.layout.omega(k)] = s.omega[k];
+        }
+        // A dancer's coordinate as a roll's surface: the displacement and
+        // the surface speed scales, per radian of arm for a pendulum.
+        if let Some(line) = &self.line {
+            for (d, &q) in line.dancers.iter().zip(&self.layout.dancers) {
+                let per = d.guide.centre_rate(d.q_init).norm();
+                atol[q] = s.displacement / per;
+                atol[q + 1] = s.surface_speed / per;
+            }
         }
         atol.iter_mut().for_each(|a| *a *= rtol);
         atol
@@ -608,6 +801,7 @@ impl Model {
                 &ov.disturbance_rate,
                 &or.disturbance_rate,
             )
+            && all_same(&nv.load, &nr.load, &ov.load, &or.load)
     }
 
     /// `v_ref` at time `t` and its rate (the input derivative plus the
@@ -635,8 +829,54 @@ impl Model {
         }
     }
 
+    /// Span `i`'s ends on a line with geometry (LINES.md §1): the web's
+    /// speeds relative to its moving tangent points, its length and the
+    /// length's rate, at (t, y). `None` without geometry.
+    fn line_span(&self, t: f64, i: usize, y: &[f64]) -> Option<LineSpan> {
+        let line = self.line.as_ref()?;
+        let h = self.machine.web.h;
+        let roll_at = |k: usize| {
+            let roll = &self.machine.rolls[k];
+            let r = roll::radius(roll, h, y[self.layout.theta(k)]);
+            let v = self.surface_speed(t, k, y);
+            let omega = if self.machine.parameters.r2r_coupled {
+                y[self.layout.omega(k)]
+            } else {
+                v / r
+            };
+            let (q, q_rate, rate) = match line.dancer_of[k] {
+                Some(d) => {
+                    let at = self.layout.dancers[d];
+                    let (q, q_rate) = (y[at], y[at + 1]);
+                    (q, q_rate, line.dancers[d].guide.centre_rate(q))
+                }
+                None => (0.0, 0.0, geometry::Vec2::cst(0.0, 0.0)),
+            };
+            let circle = line.circle(k, r, q);
+            let motion = geometry::rates::RollMotion {
+                velocity: rate.scale(q_rate),
+                radius_rate: roll::radius_rate(roll, h, omega),
+            };
+            (circle, motion, v)
+        };
+        let (a, ma, va) = roll_at(i);
+        let (b, mb, vb) = roll_at(i + 1);
+        let span = geometry::tangent_span(&a, &b, i).unwrap_or(line.reference[i]);
+        let rates = geometry::rates::span_rates(&span, &a, &b, &ma, &mb);
+        Some(LineSpan {
+            v_up: geometry::rates::relative_end_speed(va, &a, rates.angle_rate),
+            v_down: geometry::rates::relative_end_speed(vb, &b, rates.angle_rate),
+            length: span.length,
+            length_rate: rates.length_rate,
+            broken: self.modes.broken[i],
+        })
+    }
+
     /// Transmitted tension of span `i` (MODEL.md §3) at (t, y).
     pub fn span_tension(&self, t: f64, i: usize, y: &[f64]) -> f64 {
+        if let Some(e) = self.line_span(t, i, y) {
+            return e.tension(y[self.layout.tension(i)], self.machine.web.D);
+        }
         let (v_up, v_down) = (self.surface_speed(t, i, y), self.surface_speed(t, i + 1, y));
         self.tension_between(i, y, v_up, v_down)
     }
@@ -665,6 +905,9 @@ impl Model {
     /// (src/exchange/events.rs) and of the switches Co-Simulation locates
     /// (src/simulation/mod.rs).
     pub fn taut_margin(&self, t: f64, i: usize, y: &[f64]) -> f64 {
+        if let Some(e) = self.line_span(t, i, y) {
+            return e.taut_margin(y[self.layout.tension(i)], self.machine.web.D);
+        }
         let (v_up, v_down) = (self.surface_speed(t, i, y), self.surface_speed(t, i + 1, y));
         self.margin_between(i, y, v_up, v_down)
     }
@@ -679,11 +922,17 @@ impl Model {
     /// Transport speed of span `i`: `(V_i + V_{i+1})/2`, or `v_ref` under
     /// prescribed transport.
     pub fn span_speed(&self, t: f64, i: usize, y: &[f64]) -> f64 {
+        if let Some(e) = self.line_span(t, i, y) {
+            return 0.5 * (e.v_up + e.v_down);
+        }
         0.5 * (self.surface_speed(t, i, y) + self.surface_speed(t, i + 1, y))
     }
 
     /// `v* = |v|/max(c, 1e-9 m/s)` of span `i` at (t, y).
     pub fn v_star(&self, t: f64, i: usize, y: &[f64]) -> f64 {
+        if let Some(e) = self.line_span(t, i, y) {
+            return e.v_star(y[self.layout.tension(i)], &self.machine.web);
+        }
         let (v_up, v_down) = (self.surface_speed(t, i, y), self.surface_speed(t, i + 1, y));
         self.v_star_between(i, y, v_up, v_down)
     }
@@ -700,6 +949,13 @@ impl Model {
     /// [`Model::v_star`], bit for bit. What Co-Simulation checks after
     /// every step.
     pub fn span_condition(&self, t: f64, i: usize, y: &[f64]) -> SpanCondition {
+        if let Some(e) = self.line_span(t, i, y) {
+            let elastic = y[self.layout.tension(i)];
+            return SpanCondition {
+                taut_margin: e.taut_margin(elastic, self.machine.web.D),
+                v_star: e.v_star(elastic, &self.machine.web),
+            };
+        }
         let (v_up, v_down) = (self.surface_speed(t, i, y), self.surface_speed(t, i + 1, y));
         SpanCondition {
             taut_margin: self.margin_between(i, y, v_up, v_down),
@@ -712,6 +968,8 @@ impl Model {
     fn evaluate(&mut self, t: f64, y: &[f64]) {
         evaluate(
             &self.machine,
+            self.line.as_ref(),
+            &self.modes,
             &self.inertia,
             &self.grids,
             &self.layout,
@@ -728,6 +986,8 @@ impl Model {
         self.evaluate(t, y);
         outputs_of(
             &self.machine,
+            self.line.as_ref(),
+            &self.modes,
             &self.layout,
             &self.scratch.real,
             y,
@@ -773,6 +1033,6 @@ impl System for Model {
 
     fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) {
         self.evaluate(t, y);
-        derivatives_of(&self.layout, &self.scratch.real, y, dy);
+        derivatives_of(self.line.as_ref(), &self.layout, &self.scratch.real, y, dy);
     }
 }

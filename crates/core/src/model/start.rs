@@ -3,6 +3,7 @@
 //! `v0`. One function, used by every interface, `Simulation::new` and the
 //! examples alike.
 
+use super::line::{holding_input, LineData};
 use super::InputValues;
 use crate::machine::{Machine, Roll, RollKind};
 
@@ -17,13 +18,20 @@ pub fn holding_torque(roll: &Roll, t_init: f64) -> f64 {
     }
 }
 
-/// Start values of every input of `machine`.
+/// Start values of every input of `machine`: the holding torques and
+/// loads, no disturbance, `v_ref = v0`.
 pub fn start_inputs(machine: &Machine) -> InputValues {
     let mut u = InputValues::zeros(machine.rolls.len(), machine.spans.len());
     for (tau, roll) in u.tau.iter_mut().zip(&machine.rolls) {
         *tau = holding_torque(roll, machine.parameters.T_init);
     }
     u.v_ref = machine.parameters.v0;
+    // LINES.md §2: each dancer's loading holds it at `q_init` under T_init.
+    if let Some(line) = LineData::of(machine) {
+        for d in &line.dancers {
+            u.load[d.roll] = holding_input(&line, d, machine.parameters.T_init);
+        }
+    }
     u
 }
 

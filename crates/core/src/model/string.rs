@@ -50,6 +50,22 @@ impl<T: Scalar> StringCoefficients<T> {
     }
 }
 
+impl<T: Scalar> Stencil<T> {
+    /// The factors of [`StringCoefficients::stencil`] on a grid whose
+    /// interval `dx = L(t)/n` moves with the span's length (LINES.md §1;
+    /// `v`, `dv` are then the web's speed relative to the stretching grid
+    /// and its rate, docs/model.md "Real lines").
+    pub fn on_length(v: T, dv: T, c2: T, damping: f64, dx: T) -> Stencil<T> {
+        let inv2dx = T::cst(0.5) / dx;
+        Stencil {
+            slope: -(dv + v * damping) * inv2dx,
+            mixed: v * -2.0 * inv2dx,
+            curvature: -(v * v - c2) / (dx * dx),
+            damping,
+        }
+    }
+}
+
 /// The grid of one span: the interval `dx = L/n` and the factors of the
 /// stencil that depend on it alone, formed once per model rather than in
 /// every evaluation (the same operations, so the same bits).
@@ -118,15 +134,10 @@ pub fn roll_boundary<T: Scalar>(
 /// Boundary control at the downstream end (seed 6.13, 6.23):
 /// `dw_n/dt = -max(g_v*v + g_c*c, 0)*(w_n - w_{n-1})/dx`.
 /// The gain `max(., 0)` has derivative 0 where the f64 branch takes 0.
-pub fn boundary_control_rate<T: Scalar>(
-    g_v: f64,
-    g_c: f64,
-    v: T,
-    c: T,
-    wn: T,
-    wn1: T,
-    dx: f64,
-) -> T {
+pub fn boundary_control_rate<T, D>(g_v: f64, g_c: f64, v: T, c: T, wn: T, wn1: T, dx: D) -> T
+where
+    T: Scalar + std::ops::Div<D, Output = T>,
+{
     -(v * g_v + c * g_c).max(0.0) * (wn - wn1) / dx
 }
 
@@ -136,15 +147,10 @@ pub fn boundary_control_rate<T: Scalar>(
 /// [`boundary_control_rate`] (`c -> -c`, forward difference: upwind for the
 /// wave leaving through `x = 0` at speed `c - v`). `g_v_up = g_c_up = 1` is
 /// the characteristic condition `w_t = (c - v)*w_x`.
-pub fn upstream_control_rate<T: Scalar>(
-    g_v_up: f64,
-    g_c_up: f64,
-    v: T,
-    c: T,
-    w0: T,
-    w1: T,
-    dx: f64,
-) -> T {
+pub fn upstream_control_rate<T, D>(g_v_up: f64, g_c_up: f64, v: T, c: T, w0: T, w1: T, dx: D) -> T
+where
+    T: Scalar + std::ops::Div<D, Output = T>,
+{
     (c * g_c_up - v * g_v_up).max(0.0) * (w1 - w0) / dx
 }
 

@@ -14,6 +14,22 @@ pub fn transmitted<T: Scalar>(t_elastic: T, damping: f64, v_up: T, v_down: T, le
     }
 }
 
+/// [`transmitted`] with moving ends (LINES.md §1): the Kelvin-Voigt term
+/// on the strain rate `stretching/L`, `stretching = V'_down - V'_up +
+/// dL/dt`, on the current length.
+pub fn transmitted_stretching<T: Scalar>(
+    t_elastic: T,
+    damping: f64,
+    stretching: T,
+    length: T,
+) -> T {
+    if t_elastic.re() > 0.0 {
+        (t_elastic + stretching * damping / length).max(0.0)
+    } else {
+        T::cst(0.0)
+    }
+}
+
 /// Tension transported across a roll of surface speed `v`, taken upwind:
 /// the tension of the material arriving at the roll. `t_before` is the
 /// tension upstream of the roll, `t_after` downstream.

@@ -67,8 +67,10 @@ impl From<CodecError> for SnapshotError {
 }
 
 /// Version 2: the method and the tolerances are part of the snapshot;
-/// version 3: the rate inputs (`disturbance_rate`, `v_ref_rate`).
-pub const SNAPSHOT_VERSION: u64 = 3;
+/// version 3: the rate inputs (`disturbance_rate`, `v_ref_rate`);
+/// version 4: the dancers' loading inputs and the line's modes (dancer
+/// stops, breaks: LINES.md §2, §5).
+pub const SNAPSHOT_VERSION: u64 = 4;
 
 pub(crate) fn write_inputs(w: &mut Writer, v: &InputValues) {
     w.f64s(&v.tau);
@@ -76,6 +78,7 @@ pub(crate) fn write_inputs(w: &mut Writer, v: &InputValues) {
     w.f64(v.v_ref);
     w.f64s(&v.disturbance_rate);
     w.f64(v.v_ref_rate);
+    w.f64s(&v.load);
 }
 
 pub(crate) fn read_inputs(r: &mut Reader) -> Result<InputValues, CodecError> {
@@ -85,6 +88,7 @@ pub(crate) fn read_inputs(r: &mut Reader) -> Result<InputValues, CodecError> {
         v_ref: r.f64()?,
         disturbance_rate: r.f64s()?,
         v_ref_rate: r.f64()?,
+        load: r.f64s()?,
     })
 }
 

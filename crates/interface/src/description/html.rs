@@ -15,6 +15,9 @@ fn kind_name(k: StateKind) -> &'static str {
         StateKind::Tension => "elastic tension T~ (N)",
         StateKind::Displacement => "transverse displacement w (m)",
         StateKind::Velocity => "transverse velocity wdot (m/s)",
+        StateKind::DancerPosition => "dancer coordinate q (m or rad)",
+        StateKind::DancerSpeed => "dancer rate qdot (m/s or rad/s)",
+        StateKind::Force => "load cell force F_lc after its lag (N)",
     }
 }
 
