@@ -21,6 +21,7 @@ pub mod roll;
 pub mod scalar;
 pub mod start;
 pub mod string;
+mod switches;
 pub mod tension;
 
 pub use derivatives::{Direction, Jacobian};
@@ -28,6 +29,7 @@ pub use keys::{DancerOutput, InputKind, LoadCellOutput, OutputKey, Owner, RollOu
 pub use layout::{StateKind, StateLayout};
 pub use scalar::Scalar;
 pub use start::{holding_torque, start_inputs};
+pub use switches::{LineEvent, LineSwitch};
 
 use crate::geometry;
 use crate::machine::{
@@ -463,6 +465,8 @@ struct LineSpan {
     v_down: f64,
     length: f64,
     length_rate: f64,
+    /// The span's direction of travel.
+    direction: geometry::Vec2<f64>,
     broken: bool,
 }
 
@@ -868,6 +872,7 @@ impl Model {
             v_down: geometry::rates::relative_end_speed(vb, &b, rates.angle_rate),
             length: span.length,
             length_rate: rates.length_rate,
+            direction: span.direction,
             broken: self.modes.broken[i],
         })
     }

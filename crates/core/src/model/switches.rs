@@ -1,0 +1,168 @@
+//! The real line's switches (LINES.md §2, §5): a dancer reaching or
+//! leaving an end stop, a span breaking. Each is a function of (t, y)
+//! whose sign changes where the switch does, the one source of Model
+//! Exchange's indicators (`exchange::events`) and of the switches
+//! Co-Simulation locates (`simulation`), as the taut margin is for slack;
+//! [`Model::apply_line_switches`] is what happens there.
+
+use super::line::LineData;
+use super::{ramp, Model};
+use crate::geometry::dancer::{gravity_generalised_force, web_force};
+use crate::geometry::Vec2;
+
+/// One switch of the line.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum LineSwitch {
+    /// Dancer `dancer` (index in web order): while free,
+    /// `min(q - q_min, q_max - q)`; held at a stop, the net generalised
+    /// force pushing it into the stop (`-Q` at `q_min`, `Q` at `q_max`).
+    Stop { dancer: usize },
+    /// Span `span` while intact: `sigma_break*A - T` (LINES.md §5); once
+    /// broken a negative constant.
+    Break { span: usize },
+}
+
+/// What [`Model::apply_line_switches`] changed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum LineEvent {
+    /// The dancer reached a stop (-1 `q_min`, +1 `q_max`) and stays there.
+    Stopped { dancer: usize, stop: i8 },
+    /// The net force pulls the dancer off its stop: free again.
+    Released { dancer: usize },
+    /// The span broke: it carries no tension from now on.
+    Broke { span: usize },
+}
+
+/// A dancer within this fraction of its stroke beyond a stop is at it:
+/// an importer's event location lands within its tolerance of the
+/// crossing, on either side.
+const AT_STOP: f64 = 1e-9;
+
+impl Model {
+    /// Every switch of the machine: each dancer's, then each span's break
+    /// when the web can break (empty for a machine without them).
+    pub fn line_switches(&self) -> Vec<LineSwitch> {
+        let Some(line) = &self.line else {
+            return Vec::new();
+        };
+        let stops = (0..line.dancers.len()).map(|dancer| LineSwitch::Stop { dancer });
+        let breaks = line
+            .breaking_tension
+            .map(|_| self.machine.spans.len())
+            .unwrap_or(0);
+        stops
+            .chain((0..breaks).map(|span| LineSwitch::Break { span }))
+            .collect()
+    }
+
+    /// The value of `which` at (t, y): its sign changes where it switches.
+    pub fn line_indicator(&self, t: f64, which: LineSwitch, y: &[f64]) -> f64 {
+        let Some(line) = &self.line else {
+            return 1.0;
+        };
+        match which {
+            LineSwitch::Stop { dancer } => {
+                let d = &line.dancers[dancer];
+                let q = y[self.layout.dancers[dancer]];
+                match self.modes.stops[dancer] {
+                    0 => (q - d.q_min).min(d.q_max - q),
+                    -1 => -self.dancer_net_force(line, t, dancer, y),
+                    _ => self.dancer_net_force(line, t, dancer, y),
+                }
+            }
+            LineSwitch::Break { span } => {
+                let limit = line.breaking_tension.unwrap_or(f64::INFINITY);
+                if self.modes.broken[span] {
+                    -limit
+                } else {
+                    limit - self.span_tension(t, span, y)
+                }
+            }
+        }
+    }
+
+    /// The net generalised force on dancer `d` off its stops at (t, y):
+    /// the right-hand side of its equation (LINES.md §2), `M_q*q''` if free.
+    fn dancer_net_force(&self, line: &LineData, t: f64, d: usize, y: &[f64]) -> f64 {
+        let data = &line.dancers[d];
+        let k = data.roll;
+        let at = self.layout.dancers[d];
+        let (q, q_rate) = (y[at], y[at + 1]);
+        // A dancer is never a winder: spans k-1 and k exist (validation).
+        let side = |i: usize| {
+            self.line_span(t, i, y)
+                .map(|s| {
+                    (
+                        s.tension(y[self.layout.tension(i)], self.machine.web.D),
+                        s.direction,
+                    )
+                })
+                .unwrap_or((0.0, Vec2::cst(0.0, 0.0)))
+        };
+        let (t_in, d_in) = side(k - 1);
+        let (t_out, d_out) = side(k);
+        let rate = data.guide.centre_rate(q);
+        let dd = &data.dynamics;
+        let i = &self.inputs;
+        let (q_in, _) = ramp(&i.value.load, &i.rate.load, k, t - i.t0);
+        web_force(t_in, d_in, t_out, d_out).dot(rate) + q_in
+            - (q - dd.free_position) * dd.stiffness
+            - q_rate * dd.damping
+            + gravity_generalised_force(dd.gravity_mass, rate)
+    }
+
+    /// At a switch: clamps a dancer that has reached a stop there (`q` at
+    /// the stop, `q' = 0`: a plastic stop) while the net force pushes it in,
+    /// frees one the net force pulls off, breaks a span whose tension has
+    /// reached `sigma_break*A` (its `T~ := 0`). Changes `y` and the modes;
+    /// the integrator must restart after any event.
+    pub fn apply_line_switches(&mut self, t: f64, y: &mut [f64]) -> Vec<LineEvent> {
+        let mut events = Vec::new();
+        let Some(line) = self.line.take() else {
+            return events;
+        };
+        if let Some(limit) = line.breaking_tension {
+            for span in 0..self.machine.spans.len() {
+                if !self.modes.broken[span] && self.span_tension(t, span, y) >= limit {
+                    self.modes.broken[span] = true;
+                    y[self.layout.tension(span)] = 0.0;
+                    events.push(LineEvent::Broke { span });
+                }
+            }
+        }
+        for (dancer, d) in line.dancers.iter().enumerate() {
+            let at = self.layout.dancers[dancer];
+            let near = AT_STOP * (d.q_max - d.q_min);
+            if self.modes.stops[dancer] == 0 {
+                let (q, q_rate) = (y[at], y[at + 1]);
+                let stop = if q <= d.q_min + near && q_rate <= 0.0 {
+                    -1
+                } else if q >= d.q_max - near && q_rate >= 0.0 {
+                    1
+                } else {
+                    continue;
+                };
+                y[at] = if stop < 0 { d.q_min } else { d.q_max };
+                y[at + 1] = 0.0;
+                // Held only while the net force pushes into the stop.
+                let net = self.dancer_net_force(&line, t, dancer, y);
+                events.push(LineEvent::Stopped { dancer, stop });
+                if net * f64::from(stop) > 0.0 {
+                    self.modes.stops[dancer] = stop;
+                } else {
+                    // Stopped dead, and pulled off at once: free, at rest.
+                    events.push(LineEvent::Released { dancer });
+                }
+            } else {
+                let stop = self.modes.stops[dancer];
+                let net = self.dancer_net_force(&line, t, dancer, y);
+                if net * f64::from(stop) < 0.0 {
+                    self.modes.stops[dancer] = 0;
+                    events.push(LineEvent::Released { dancer });
+                }
+            }
+        }
+        self.line = Some(line);
+        events
+    }
+}
