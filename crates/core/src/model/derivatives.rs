@@ -368,8 +368,28 @@ impl Model {
                 }
             }
         }
+        // The real line's states (dancers, lagged load cells) move the
+        // path, so every row: one evaluation each, as the rolls.
+        let line = self.line_states();
+        for &c in &line {
+            dir.states.fill(0.0);
+            dir.states[c] = 1.0;
+            self.rhs_jvp(t, y, &dir, &mut dy, &mut jvp);
+            for (r, v) in jvp.iter().enumerate() {
+                put(r, c, *v);
+            }
+        }
         self.scratch.columns = (dir, dy, jvp);
-        shared + 6
+        shared + 6 + line.len()
+    }
+
+    /// The states of the real line (LINES.md §2, §4): each dancer's `q`,
+    /// `q'`, each lagged load cell's force.
+    fn line_states(&self) -> Vec<usize> {
+        let dancers = self.layout.dancers.iter().flat_map(|&q| [q, q + 1]);
+        dancers
+            .chain(self.layout.cells.iter().flatten().copied())
+            .collect()
     }
 
     /// `A, B, C, D` at (t, y): the state columns compressed by span (string
@@ -430,6 +450,14 @@ impl Model {
                     .view_mut((outputs.start, col), (outputs.len(), 1))
                     .copy_from_slice(&d_flat[outputs]);
             }
+        }
+        for c in self.line_states() {
+            dir.states.fill(0.0);
+            dir.states[c] = 1.0;
+            self.jvp_all(t, y, &dir, &mut jvp, &mut d_flat);
+            jac.evaluations += 1;
+            jac.a.column_mut(c).copy_from_slice(&jvp);
+            jac.c.column_mut(c).copy_from_slice(&d_flat);
         }
         dir.states.fill(0.0);
         for k in 0..nu {
