@@ -44,6 +44,9 @@ pub enum DancerType {
 }
 
 /// Relative agreement a given `[[span]] L` must have with the geometry.
+/// The smallest `|(d_out - d_in).a|` a load cell's indicator divides by.
+pub const LOAD_CELL_MIN_GAIN: f64 = 1e-9;
+
 pub const LENGTH_AGREEMENT: f64 = 1e-9;
 
 /// What a span length absent from the TOML reads as until the geometry
@@ -261,6 +264,14 @@ impl Machine {
                     );
                 }
             }
+            if self.web.sigma_break.is_some() {
+                err(
+                    "web.sigma_break".into(),
+                    "a web break needs the line's geometry (x, y, wrap on every roll): the \
+                     thesis's line without it cannot break (LINES.md §5)"
+                        .into(),
+                );
+            }
             if self.parameters.gravity.is_some() && self.dancers().next().is_none() {
                 err(
                     "gravity".into(),
@@ -276,6 +287,21 @@ impl Machine {
                  the geometry puts them, at the winders' current radii"
                     .into(),
             );
+        }
+        if let Some(sigma) = self.web.sigma_break {
+            let limit = sigma * self.web.area();
+            let start = self.parameters.T_init.max(self.parameters.T_unwind);
+            if start >= limit {
+                err(
+                    "web.sigma_break".into(),
+                    format!(
+                        "{} Pa breaks the web at {} N, and the run starts at {} N",
+                        Short(sigma),
+                        Short(limit),
+                        Short(start)
+                    ),
+                );
+            }
         }
         if !self.parameters.r2r_coupled && self.dancers().next().is_some() {
             err(
@@ -463,6 +489,41 @@ impl Machine {
                     report(e, at);
                     return;
                 }
+            }
+        }
+        // LINES.md §4: the indicator divides by |(d_out - d_in).a| on the
+        // path at the start (its calibration); an axis across the
+        // resultant's direction measures nothing of the tension.
+        for (k, r) in self.rolls.iter().enumerate() {
+            let Some(angle) = r.load_cell_angle else {
+                continue;
+            };
+            let dirs: Vec<_> = start
+                .windows(2)
+                .enumerate()
+                .filter_map(|(i, p)| tangent_span(&p[0], &p[1], i).ok())
+                .map(|s| s.direction)
+                .collect();
+            let zero = crate::geometry::Vec2::cst(0.0, 0.0);
+            let d_in = k
+                .checked_sub(1)
+                .and_then(|i| dirs.get(i))
+                .copied()
+                .unwrap_or(zero);
+            let d_out = dirs.get(k).copied().unwrap_or(zero);
+            let (sa, ca) = crate::math::sin_cos(angle.to_radians());
+            let gain = ((d_out.x - d_in.x) * ca + (d_out.y - d_in.y) * sa).abs();
+            if gain < LOAD_CELL_MIN_GAIN {
+                err(
+                    format!("{}.load_cell_angle", r.name),
+                    format!(
+                        "{} degrees is across the web's force on the roll at the start: \
+                         the cell would read {} of the tension (at least {} needed)",
+                        Short(angle),
+                        Short(gain),
+                        Short(LOAD_CELL_MIN_GAIN)
+                    ),
+                );
             }
         }
         if let Some(lengths) = self.geometric_lengths() {

@@ -519,10 +519,8 @@ pub(super) fn outputs_of<T: Scalar>(
             None => f.dot(axis),
         };
         // An indicator calibrated for equal tensions T either side reads
-        // F_lc/|(d_out - d_in).a| (LINES.md §4).
-        let (d_in, d_out_dir) = super::line::roll_directions(&sc.paths, cell.roll);
-        let gain = (d_out_dir - d_in).dot(axis).abs();
-        let values = [f.x, f.y, measured, measured / gain];
+        // F_lc/|(d_out - d_in).a| on the path at the start (LINES.md §4).
+        let values = [f.x, f.y, measured, measured / cell.gain];
         out.load_cells[c] = LoadCellOutputs::from_values(values.map(T::re));
         if let Some(o) = d_out.as_deref_mut() {
             o.load_cells[c] = LoadCellOutputs::from_values(values.map(T::eps));

@@ -37,6 +37,9 @@ pub struct LoadCellData {
     pub axis: Vec2<f64>,
     /// `tau_lc` (s); 0: no lag (no state).
     pub lag: f64,
+    /// `|(d_out - d_in).a|` on the path at the start: the indicator's
+    /// calibration for equal tensions, held as a real one is.
+    pub gain: f64,
 }
 
 /// What the description of a line with geometry fixes.
@@ -112,6 +115,12 @@ impl LineData {
                 dancer_of.push(None);
             }
         }
+        let circles = machine.initial_circles()?;
+        let reference = circles
+            .windows(2)
+            .enumerate()
+            .map(|(i, p)| tangent_span(&p[0], &p[1], i).ok())
+            .collect::<Option<Vec<_>>>()?;
         let cells = machine
             .rolls
             .iter()
@@ -119,19 +128,18 @@ impl LineData {
             .filter_map(|(k, r)| {
                 let angle = r.load_cell_angle?;
                 let (s, c) = math::sin_cos(angle.to_radians());
+                let axis = Vec2 { x: c, y: s };
+                let zero = Vec2::cst(0.0, 0.0);
+                let d_in = k.checked_sub(1).map_or(zero, |i| reference[i].direction);
+                let d_out = reference.get(k).map_or(zero, |s| s.direction);
                 Some(LoadCellData {
                     roll: k,
-                    axis: Vec2 { x: c, y: s },
+                    axis,
                     lag: r.tau_lc.unwrap_or(0.0),
+                    gain: (d_out - d_in).dot(axis).abs(),
                 })
             })
             .collect();
-        let circles = machine.initial_circles()?;
-        let reference = circles
-            .windows(2)
-            .enumerate()
-            .map(|(i, p)| tangent_span(&p[0], &p[1], i).ok())
-            .collect::<Option<Vec<_>>>()?;
         Some(LineData {
             centres,
             senses,
