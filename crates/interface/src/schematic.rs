@@ -10,7 +10,7 @@
 //! straight path is the layout (wrap angles are not drawn). Arrows give the
 //! direction of travel, unwinder to rewinder.
 
-use r2r_core::machine::{Machine, RollKind};
+use r2r_core::machine::Machine;
 use std::fmt::Write;
 
 /// Pixels per metre of the drawing.
@@ -54,15 +54,6 @@ fn layout(machine: &Machine) -> Layout {
         })
         .collect();
     Layout { centres, spans }
-}
-
-fn kind_name(kind: RollKind) -> &'static str {
-    match kind {
-        RollKind::Unwinder => "unwinder",
-        RollKind::Rewinder => "rewinder",
-        RollKind::Idler => "idler",
-        RollKind::Driven => "driven",
-    }
 }
 
 /// Escapes the characters XML reserves in text and attribute values.
@@ -130,7 +121,7 @@ pub fn svg(machine: &Machine) -> String {
             s,
             r##"<text x="{cx:.2}" y="{:.2}" text-anchor="middle" fill="#555" font-size="10">{}, R0 = {} m</text>"##,
             py(-r_max) + 30.0,
-            kind_name(roll.kind),
+            roll.kind.name(),
             roll.R0
         );
     }

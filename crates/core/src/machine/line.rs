@@ -43,6 +43,9 @@ pub enum DancerType {
     Pendulum,
 }
 
+/// Some of a roll's optional keys, by name.
+type Keys<'a> = &'a [(&'a str, Option<f64>)];
+
 /// Relative agreement a given `[[span]] L` must have with the geometry.
 pub const LENGTH_AGREEMENT: f64 = 1e-9;
 
@@ -277,7 +280,9 @@ impl Machine {
                     .into(),
             );
         }
-        if self.rolls.iter().any(|r| r.wrap.is_none()) || self.rolls.iter().any(|r| r.x.is_none() || r.y.is_none()) {
+        if self.rolls.iter().any(|r| r.wrap.is_none())
+            || self.rolls.iter().any(|r| r.x.is_none() || r.y.is_none())
+        {
             return;
         }
         if self.dancers().any(|k| self.rolls[k].guide().is_none()) {
@@ -302,13 +307,21 @@ impl Machine {
             );
             return;
         };
-        let (needed, foreign): (&[(&str, Option<f64>)], &[(&str, Option<f64>)]) = match kind {
+        let (needed, foreign): (Keys, Keys) = match kind {
             DancerType::Linear => (
                 &[("angle", r.angle), ("M", r.M)],
-                &[("J_arm", r.J_arm), ("pivot_x", r.pivot_x), ("pivot_y", r.pivot_y)],
+                &[
+                    ("J_arm", r.J_arm),
+                    ("pivot_x", r.pivot_x),
+                    ("pivot_y", r.pivot_y),
+                ],
             ),
             DancerType::Pendulum => (
-                &[("J_arm", r.J_arm), ("pivot_x", r.pivot_x), ("pivot_y", r.pivot_y)],
+                &[
+                    ("J_arm", r.J_arm),
+                    ("pivot_x", r.pivot_x),
+                    ("pivot_y", r.pivot_y),
+                ],
                 &[("angle", r.angle), ("M", r.M)],
             ),
         };
@@ -342,7 +355,10 @@ impl Machine {
             (None, _) | (_, None) => {
                 for (key, v) in [("q_min", r.q_min), ("q_max", r.q_max)] {
                     if v.is_none() {
-                        err(f(key), "required: a dancer's stroke has two end stops".into());
+                        err(
+                            f(key),
+                            "required: a dancer's stroke has two end stops".into(),
+                        );
                     }
                 }
             }
@@ -400,14 +416,17 @@ impl Machine {
                 GeometryError::Overlap { second, .. } => {
                     (format!("{}.x", names[*second]), e.to_string())
                 }
-                GeometryError::BadRoll { roll, .. } => (format!("{}.x", names[*roll]), e.to_string()),
+                GeometryError::BadRoll { roll, .. } => {
+                    (format!("{}.x", names[*roll]), e.to_string())
+                }
                 GeometryError::TooFewRolls { .. } => ("roll".into(), e.to_string()),
             };
             // The geometry names rolls by index; the message by name too.
             let what = rename_rolls(&what, &names);
             err(field, format!("{what} ({at})"));
         };
-        let mut cases: Vec<(String, Vec<RollCircle<f64>>)> = vec![("at the start".into(), start.clone())];
+        let mut cases: Vec<(String, Vec<RollCircle<f64>>)> =
+            vec![("at the start".into(), start.clone())];
         for k in self.dancers() {
             let r = &self.rolls[k];
             if let Some((lo, hi)) = r.stops() {
@@ -475,8 +494,16 @@ impl Machine {
 /// idler, roll 2 is dancer)".
 fn rename_rolls(text: &str, names: &[&str]) -> String {
     let named: Vec<String> = match text.split_whitespace().collect::<Vec<_>>()[..] {
-        ["rolls", a, "and", b, ..] => [a, b].iter().filter_map(|s| s.parse::<usize>().ok()).collect::<Vec<_>>(),
-        ["roll", a, ..] => a.trim_end_matches(':').parse::<usize>().ok().into_iter().collect(),
+        ["rolls", a, "and", b, ..] => [a, b]
+            .iter()
+            .filter_map(|s| s.parse::<usize>().ok())
+            .collect::<Vec<_>>(),
+        ["roll", a, ..] => a
+            .trim_end_matches(':')
+            .parse::<usize>()
+            .ok()
+            .into_iter()
+            .collect(),
         _ => Vec::new(),
     }
     .into_iter()

@@ -13,7 +13,11 @@ const fn row(name: &'static str, unit: &'static str, access: Access) -> Paramete
     super::row::parameter(name, unit, access)
 }
 
-const fn on(rolls: Rolls, get: fn(&super::Roll) -> Option<Value>, set: super::parameters::SetRoll) -> Access {
+const fn on(
+    rolls: Rolls,
+    get: fn(&super::Roll) -> Option<Value>,
+    set: super::parameters::SetRoll,
+) -> Access {
     Access::Roll(RollAccess {
         rolls,
         winder_description: None,
@@ -72,38 +76,156 @@ fn zero(_: &super::Roll) -> f64 {
     0.0
 }
 
-pub const X: ParameterRow = roll_row!("x", "m", Rolls::Geometry, x, Range::NONE, FIXED,
-    "x of the roll's centre (a dancer's: at q = 0) in the schematic's plane");
-pub const Y: ParameterRow = roll_row!("y", "m", Rolls::Geometry, y, Range::NONE, FIXED,
-    "y of the roll's centre (y up; a dancer's: at q = 0)");
-pub const ANGLE: ParameterRow = roll_row!("angle", "deg", Rolls::LinearDancers, angle, Range::NONE, FIXED,
-    "direction u = (cos, sin) of the linear dancer's guide, degrees from the x axis");
-pub const MASS: ParameterRow = roll_row!("M", "kg", Rolls::LinearDancers, M, Range::POSITIVE, FIXED,
-    "moving mass of the linear dancer (carriage and roll)");
-pub const J_ARM: ParameterRow = roll_row!("J_arm", "kg.m2", Rolls::PendulumDancers, J_arm, Range::POSITIVE, FIXED,
-    "inertia of the pendulum dancer about its pivot, roll included");
-pub const PIVOT_X: ParameterRow = roll_row!("pivot_x", "m", Rolls::PendulumDancers, pivot_x, Range::NONE, FIXED,
-    "x of the pendulum's pivot");
-pub const PIVOT_Y: ParameterRow = roll_row!("pivot_y", "m", Rolls::PendulumDancers, pivot_y, Range::NONE, FIXED,
-    "y of the pendulum's pivot");
-pub const K_D: ParameterRow = defaulted_row!("k_d", "N/m", Rolls::Dancers, k_d, zero, Range::NON_NEGATIVE, TUNABLE,
-    "dancer spring stiffness (N/m linear, N.m/rad pendulum)");
-pub const Q_0: ParameterRow = defaulted_row!("q_0", "m", Rolls::Dancers, q_0, zero, Range::NONE, TUNABLE,
-    "the spring's free position (m linear, rad pendulum)");
-pub const C_D: ParameterRow = defaulted_row!("c_d", "N.s/m", Rolls::Dancers, c_d, zero, Range::NON_NEGATIVE, TUNABLE,
-    "dancer damper (N.s/m linear, N.m.s/rad pendulum)");
-pub const M_G: ParameterRow = defaulted_row!("m_g", "kg", Rolls::Dancers, m_g, super::Roll::gravity_mass, Range::NON_NEGATIVE, FIXED,
-    "the mass gravity acts on (default M for a linear dancer, 0 for a pendulum)");
-pub const Q_MIN: ParameterRow = roll_row!("q_min", "m", Rolls::Dancers, q_min, Range::NONE, FIXED,
-    "lower end stop of the dancer (m linear, rad pendulum)");
-pub const Q_MAX: ParameterRow = roll_row!("q_max", "m", Rolls::Dancers, q_max, Range::NONE, FIXED,
-    "upper end stop of the dancer (m linear, rad pendulum)");
-pub const Q_INIT: ParameterRow = defaulted_row!("q_init", "m", Rolls::Dancers, q_init, zero, Range::NONE, FIXED,
-    "start position of the dancer, between the stops (m linear, rad pendulum)");
-pub const LOAD_CELL_ANGLE: ParameterRow = roll_row!("load_cell_angle", "deg", Rolls::LoadCells, load_cell_angle, Range::NONE, FIXED,
-    "the load cell's measuring axis, degrees from the x axis");
-pub const TAU_LC: ParameterRow = defaulted_row!("tau_lc", "s", Rolls::LoadCells, tau_lc, zero, Range::NON_NEGATIVE, FIXED,
-    "first-order lag of the load cell and its amplifier (0: none)");
+pub const X: ParameterRow = roll_row!(
+    "x",
+    "m",
+    Rolls::Geometry,
+    x,
+    Range::NONE,
+    FIXED,
+    "x of the roll's centre (a dancer's: at q = 0) in the schematic's plane"
+);
+pub const Y: ParameterRow = roll_row!(
+    "y",
+    "m",
+    Rolls::Geometry,
+    y,
+    Range::NONE,
+    FIXED,
+    "y of the roll's centre (y up; a dancer's: at q = 0)"
+);
+pub const ANGLE: ParameterRow = roll_row!(
+    "angle",
+    "deg",
+    Rolls::LinearDancers,
+    angle,
+    Range::NONE,
+    FIXED,
+    "direction u = (cos, sin) of the linear dancer's guide, degrees from the x axis"
+);
+pub const MASS: ParameterRow = roll_row!(
+    "M",
+    "kg",
+    Rolls::LinearDancers,
+    M,
+    Range::POSITIVE,
+    FIXED,
+    "moving mass of the linear dancer (carriage and roll)"
+);
+pub const J_ARM: ParameterRow = roll_row!(
+    "J_arm",
+    "kg.m2",
+    Rolls::PendulumDancers,
+    J_arm,
+    Range::POSITIVE,
+    FIXED,
+    "inertia of the pendulum dancer about its pivot, roll included"
+);
+pub const PIVOT_X: ParameterRow = roll_row!(
+    "pivot_x",
+    "m",
+    Rolls::PendulumDancers,
+    pivot_x,
+    Range::NONE,
+    FIXED,
+    "x of the pendulum's pivot"
+);
+pub const PIVOT_Y: ParameterRow = roll_row!(
+    "pivot_y",
+    "m",
+    Rolls::PendulumDancers,
+    pivot_y,
+    Range::NONE,
+    FIXED,
+    "y of the pendulum's pivot"
+);
+pub const K_D: ParameterRow = defaulted_row!(
+    "k_d",
+    "N/m",
+    Rolls::Dancers,
+    k_d,
+    zero,
+    Range::NON_NEGATIVE,
+    TUNABLE,
+    "dancer spring stiffness (N/m linear, N.m/rad pendulum)"
+);
+pub const Q_0: ParameterRow = defaulted_row!(
+    "q_0",
+    "m",
+    Rolls::Dancers,
+    q_0,
+    zero,
+    Range::NONE,
+    TUNABLE,
+    "the spring's free position (m linear, rad pendulum)"
+);
+pub const C_D: ParameterRow = defaulted_row!(
+    "c_d",
+    "N.s/m",
+    Rolls::Dancers,
+    c_d,
+    zero,
+    Range::NON_NEGATIVE,
+    TUNABLE,
+    "dancer damper (N.s/m linear, N.m.s/rad pendulum)"
+);
+pub const M_G: ParameterRow = defaulted_row!(
+    "m_g",
+    "kg",
+    Rolls::Dancers,
+    m_g,
+    super::Roll::gravity_mass,
+    Range::NON_NEGATIVE,
+    FIXED,
+    "the mass gravity acts on (default M for a linear dancer, 0 for a pendulum)"
+);
+pub const Q_MIN: ParameterRow = roll_row!(
+    "q_min",
+    "m",
+    Rolls::Dancers,
+    q_min,
+    Range::NONE,
+    FIXED,
+    "lower end stop of the dancer (m linear, rad pendulum)"
+);
+pub const Q_MAX: ParameterRow = roll_row!(
+    "q_max",
+    "m",
+    Rolls::Dancers,
+    q_max,
+    Range::NONE,
+    FIXED,
+    "upper end stop of the dancer (m linear, rad pendulum)"
+);
+pub const Q_INIT: ParameterRow = defaulted_row!(
+    "q_init",
+    "m",
+    Rolls::Dancers,
+    q_init,
+    zero,
+    Range::NONE,
+    FIXED,
+    "start position of the dancer, between the stops (m linear, rad pendulum)"
+);
+pub const LOAD_CELL_ANGLE: ParameterRow = roll_row!(
+    "load_cell_angle",
+    "deg",
+    Rolls::LoadCells,
+    load_cell_angle,
+    Range::NONE,
+    FIXED,
+    "the load cell's measuring axis, degrees from the x axis"
+);
+pub const TAU_LC: ParameterRow = defaulted_row!(
+    "tau_lc",
+    "s",
+    Rolls::LoadCells,
+    tau_lc,
+    zero,
+    Range::NON_NEGATIVE,
+    FIXED,
+    "first-order lag of the load cell and its amplifier (0: none)"
+);
 
 /// `web.sigma_break`: in the table when the description gives it.
 pub const SIGMA_BREAK: ParameterRow = ParameterRow {

@@ -5,9 +5,9 @@
 //! and documentation/index.html all derive from [`PARAMETERS`]; a range
 //! lives here and nowhere else. docs/architecture.md shows how to add one.
 
+use super::line_rows;
 use super::row::Row;
 use super::value::{Range, Value, VarType, Variability, WrongType};
-use super::line_rows;
 use super::{ControlMode, DancerType, FieldError, Machine, Roll, Span};
 use crate::solver::Method;
 

@@ -105,9 +105,7 @@ impl Machine {
         }
 
         // The line's geometry, dancers and load cells (LINES.md).
-        self.validate_line(&mut |field, reason| {
-            errs.push(super::line::field_error(field, reason))
-        });
+        self.validate_line(&mut |field, reason| errs.push(super::line::field_error(field, reason)));
         let geometry = self.has_geometry();
 
         // Every field against its row.
