@@ -2,8 +2,8 @@
 //!
 //! Builds the release library of r2r-web for each platform (linux64 natively,
 //! win64 with the cross toolchain of `fmu_build::cross`) and packs one FMU per
-//! machine description into `target/fmu/` (default: the three presets in
-//! `modelDescription/`). Every machine is read and validated before anything
+//! machine description into `target/fmu/` (default: every preset of
+//! `r2r_core::machine::PRESETS`, read from its file in `modelDescription/`). Every machine is read and validated before anything
 //! is built, so a typo costs no compile time, and all errors are reported.
 
 use fmu_build::cross::{self, CrossToolchain};
@@ -20,7 +20,8 @@ usage: fmu-build [--platforms LIST] [--no-build] [--lib [PLATFORM=]PATH] [--out 
 
 Builds the r2r-web release library for each platform and writes
 target/fmu/r2r_<name>.fmu for each machine description
-(default: modelDescription/{one_span,two_span,uflex}.toml).
+(default: the presets, modelDescription/{one_span,two_span,uflex,
+dancer_line,pendulum_dancer}.toml).
 
   --platforms LIST  comma-separated, of linux64 and win64; a platform that
                     cannot be built is an error. Default: linux64 and win64,
@@ -35,8 +36,6 @@ target/fmu/r2r_<name>.fmu for each machine description
 Environment: R2R_CROSS_TARGET_DIR (the cross build's target directory,
 default <target>/cross), R2R_CROSS_CARGO, R2R_CROSS_RUSTC (default
 /usr/bin/cargo, /usr/bin/rustc: Debian's cargo-web, rustc-web).";
-
-const PRESETS: [&str; 3] = ["one_span.toml", "two_span.toml", "uflex.toml"];
 
 struct Args {
     build: bool,
@@ -202,9 +201,10 @@ fn build_cross(
 fn run(args: Args) -> Result<Vec<PathBuf>, Vec<String>> {
     let root = workspace_root();
     let machines: Vec<PathBuf> = if args.machines.is_empty() {
-        PRESETS
+        // The core's list, so a preset added there gets its FMU here.
+        r2r_core::machine::PRESETS
             .iter()
-            .map(|f| root.join("modelDescription").join(f))
+            .map(|(name, _)| root.join("modelDescription").join(format!("{name}.toml")))
             .collect()
     } else {
         args.machines.clone()

@@ -186,7 +186,7 @@ def test_preset_is_fmu_builds(reference):
     # With the controllers and the drive: every file of fmu-build's target/fmu.
     ours = sorted(p.name for p in r2r_web.cache_dir().glob("*.fmu"))
     theirs = sorted(p.name for p in (reference / "presets").glob("*.fmu"))
-    assert ours == theirs and len(theirs) == 3 * 3 + 1, (ours, theirs)  # plant, 2 controllers; drive
+    assert ours == theirs and len(theirs) == len(r2r_web.presets()) * 3 + 1, (ours, theirs)  # plant, 2 controllers; drive
     for name in theirs:
         assert (r2r_web.cache_dir() / name).read_bytes() == (reference / "presets" / name).read_bytes(), name
 

@@ -15,20 +15,21 @@ mod validate;
 mod value;
 
 pub use error::{FieldError, InvalidMachine, MachineError};
+pub use line::{DancerType, Wrap, LENGTH_AGREEMENT};
 pub use parameters::{
     parameter_row, tolerance_refusal, Access, ParamRef, Parameter, ParameterRow, RollAccess, Rolls,
     CONTROL_MODE, COULOMB_FRICTION, FRICTION_EPS, INERTIA_RATE_TERM, INTEGRATOR, LAMBDA, N,
     PARAMETERS, RTOL, VISCOUS_FRICTION,
 };
-pub use line::{DancerType, Wrap, LENGTH_AGREEMENT};
 pub use row::{Causality, Row};
 pub use value::{Range, Value, VarType, Variability, WrongType};
 
 use serde::{Deserialize, Serialize};
 use sha2::{Digest, Sha256};
 
-/// The three thesis machines, by name, with their TOML text.
-pub const PRESETS: [(&str, &str); 3] = [
+/// The machines of `modelDescription/`, by name, with their TOML text: the
+/// three thesis machines first, then the real lines of LINES.md §6.
+pub const PRESETS: [(&str, &str); 5] = [
     (
         "one_span",
         include_str!("../../../../modelDescription/one_span.toml"),
@@ -40,6 +41,14 @@ pub const PRESETS: [(&str, &str); 3] = [
     (
         "uflex",
         include_str!("../../../../modelDescription/uflex.toml"),
+    ),
+    (
+        "dancer_line",
+        include_str!("../../../../modelDescription/dancer_line.toml"),
+    ),
+    (
+        "pendulum_dancer",
+        include_str!("../../../../modelDescription/pendulum_dancer.toml"),
     ),
 ];
 
@@ -365,7 +374,7 @@ impl Machine {
         toml::to_string(self).unwrap_or_default()
     }
 
-    /// One of the thesis presets (`one_span`, `two_span`, `uflex`).
+    /// One of the [`PRESETS`], by name.
     pub fn preset(name: &str) -> Option<Machine> {
         PRESETS
             .iter()

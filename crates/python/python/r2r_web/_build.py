@@ -43,10 +43,11 @@ def _binaries() -> list[tuple[str, str]]:
 
 
 def presets() -> dict[str, str]:
-    """The preset machines (``one_span``, ``two_span``, ``uflex``) with their TOML text.
+    """The preset machines (the thesis's ``one_span``, ``two_span``, ``uflex``
+    and the dancer lines ``dancer_line``, ``pendulum_dancer``) with their TOML text.
 
     >>> sorted(r2r_web.presets())
-    ['one_span', 'two_span', 'uflex']
+    ['dancer_line', 'one_span', 'pendulum_dancer', 'two_span', 'uflex']
     """
     return dict(_native.presets())
 
@@ -116,8 +117,8 @@ def cache_dir() -> Path:
 
 
 def preset(name: str) -> Path:
-    """The path of the FMU of a preset machine (``one_span``, ``two_span``,
-    ``uflex``), the same bytes as ``fmu-build``'s ``target/fmu/r2r_<name>.fmu``.
+    """The path of the FMU of a preset machine (one of :func:`presets`), the
+    same bytes as ``fmu-build``'s ``target/fmu/r2r_<name>.fmu``.
 
     The wheel carries the binaries once, not once per preset: the FMU is
     packed from them on first use (about a second) into :func:`cache_dir`,

@@ -1,0 +1,5450 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="r2r_dancer_line" guid="{486513ba-b2b9-8572-527c-8cc31dc00b21}" description="Unwinder, idler, linear dancer hanging below the two idlers (180 degree wrap on a vertical guide), idler with a load cell, rewinder: the Pagilla-style test line (LINES.md §2, §6); the thesis&apos;s web and rolls, span lengths from the geometry" generationTool="r2r-web 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="10">
+  <ModelExchange modelIdentifier="r2r_dancer_line" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
+  <CoSimulation modelIdentifier="r2r_dancer_line" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
+  <UnitDefinitions>
+    <Unit name="1">
+      <BaseUnit/>
+    </Unit>
+    <Unit name="1/s">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="Hz">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="J">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="N.m.s/rad">
+      <BaseUnit kg="1" m="2" s="-1" rad="-1"/>
+    </Unit>
+    <Unit name="N.s">
+      <BaseUnit kg="1" m="1" s="-1"/>
+    </Unit>
+    <Unit name="N/s">
+      <BaseUnit kg="1" m="1" s="-3"/>
+    </Unit>
+    <Unit name="N.s/m2">
+      <BaseUnit kg="1" m="-1" s="-1"/>
+    </Unit>
+    <Unit name="Pa">
+      <BaseUnit kg="1" m="-1" s="-2"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="kg/m3">
+      <BaseUnit kg="1" m="-3"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="slack and supercritical episodes, end of run"/>
+    <Category name="logStatusWarning" description="calls returning fmi2Warning"/>
+    <Category name="logStatusDiscard" description="calls returning fmi2Discard"/>
+    <Category name="logStatusError" description="calls returning fmi2Error"/>
+    <Category name="logStatusFatal" description="calls returning fmi2Fatal"/>
+    <Category name="logAll" description="every message"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="10" tolerance="1e-6" stepSize="0.001"/>
+  <ModelVariables>
+    <!-- 1 -->
+    <ScalarVariable name="n" valueReference="1" causality="parameter" variability="fixed" initial="exact" description="grid intervals per span">
+      <Integer min="2" max="5000" start="50"/>
+    </ScalarVariable>
+    <!-- 2 -->
+    <ScalarVariable name="T_unwind" valueReference="2" causality="parameter" variability="fixed" initial="exact" description="wound-in tension of the unwind roll (tension of the web entering span 1)">
+      <Real unit="N" min="0" start="30"/>
+    </ScalarVariable>
+    <!-- 3 -->
+    <ScalarVariable name="T_init" valueReference="3" causality="parameter" variability="fixed" initial="exact" description="initial elastic tension of every span">
+      <Real unit="N" start="30"/>
+    </ScalarVariable>
+    <!-- 4 -->
+    <ScalarVariable name="v0" valueReference="4" causality="parameter" variability="fixed" initial="exact" description="initial surface speed of every roll">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <!-- 5 -->
+    <ScalarVariable name="control_mode" valueReference="5" causality="parameter" variability="tunable" initial="exact" description="0: external motor torques &lt;roll&gt;.tau, 1: speed regulation to v_ref">
+      <Integer min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <!-- 6 -->
+    <ScalarVariable name="lambda" valueReference="6" causality="parameter" variability="tunable" initial="exact" description="speed-error decay rate of the speed regulation">
+      <Real unit="1/s" min="0" start="10"/>
+    </ScalarVariable>
+    <!-- 7 -->
+    <ScalarVariable name="r2r_coupled" valueReference="7" causality="parameter" variability="fixed" initial="exact" description="true: coupled roll/tension dynamics; false: prescribed transport at v_ref">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- 8 -->
+    <ScalarVariable name="inertia_rate_term" valueReference="8" causality="parameter" variability="fixed" initial="exact" description="true keeps the seed&apos;s -(dJ/dt)*Omega term in the winder equations">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- 9 -->
+    <ScalarVariable name="radius_coupling" valueReference="9" causality="parameter" variability="fixed" initial="exact" description="winder contact points move with the radius">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- 10 -->
+    <ScalarVariable name="friction_eps" valueReference="10" causality="parameter" variability="fixed" initial="exact" description="regularisation of sgn(Omega) in the Coulomb friction">
+      <Real unit="rad/s" min="0" start="0.001"/>
+    </ScalarVariable>
+    <!-- 11 -->
+    <ScalarVariable name="rtol" valueReference="11" causality="parameter" variability="fixed" initial="exact" description="integrator relative tolerance (the importer&apos;s tolerance replaces it when given)">
+      <Real unit="1" min="0" max="1" start="1e-6"/>
+    </ScalarVariable>
+    <!-- 12 -->
+    <ScalarVariable name="integrator" valueReference="12" causality="parameter" variability="fixed" initial="exact" description="integration method: 0 RK4(3) (results independent of the communication step), 1 Dormand-Prince 5(4) (fewer evaluations at tight tolerances; its fast axial modes may then depend on the communication step), 2 Verner 6(5) (6th order, stable on the imaginary axis almost as far as RK4: on coarse string grids fewer evaluations and much smaller errors; on fine grids, n = 200, the top string mode holds its step and it needs more)">
+      <Integer min="0" max="2" start="0"/>
+    </ScalarVariable>
+    <!-- 13 -->
+    <ScalarVariable name="gravity" valueReference="13" causality="parameter" variability="fixed" initial="exact" description="gravity acts on the dancers (m_g*g along the guide)">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- 14 -->
+    <ScalarVariable name="web.E" valueReference="14" causality="parameter" variability="fixed" initial="exact" description="Young&apos;s modulus of the web">
+      <Real unit="Pa" min="0" start="117000000000"/>
+    </ScalarVariable>
+    <!-- 15 -->
+    <ScalarVariable name="web.h" valueReference="15" causality="parameter" variability="fixed" initial="exact" description="web thickness">
+      <Real unit="m" min="0" start="0.000275"/>
+    </ScalarVariable>
+    <!-- 16 -->
+    <ScalarVariable name="web.b" valueReference="16" causality="parameter" variability="fixed" initial="exact" description="web width">
+      <Real unit="m" min="0" start="0.1"/>
+    </ScalarVariable>
+    <!-- 17 -->
+    <ScalarVariable name="web.rho" valueReference="17" causality="parameter" variability="fixed" initial="exact" description="web density">
+      <Real unit="kg/m3" min="0" start="8190"/>
+    </ScalarVariable>
+    <!-- 18 -->
+    <ScalarVariable name="web.D" valueReference="18" causality="parameter" variability="fixed" initial="exact" description="Kelvin-Voigt material damping of the web">
+      <Real unit="N.s" min="0" start="100"/>
+    </ScalarVariable>
+    <!-- 19 -->
+    <ScalarVariable name="web.d" valueReference="19" causality="parameter" variability="fixed" initial="exact" description="transverse air damping of the web">
+      <Real unit="N.s/m2" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- 20 -->
+    <ScalarVariable name="web.sigma_break" valueReference="20" causality="parameter" variability="fixed" initial="exact" description="breaking stress of the web: a span whose transmitted tension reaches sigma_break*A breaks (LINES.md §5)">
+      <Real unit="Pa" min="0" start="400000000"/>
+    </ScalarVariable>
+    <!-- 21 -->
+    <ScalarVariable name="unwinder.R0" valueReference="21" causality="parameter" variability="fixed" initial="exact" description="initial radius">
+      <Real unit="m" min="0" start="0.15"/>
+    </ScalarVariable>
+    <!-- 22 -->
+    <ScalarVariable name="unwinder.e" valueReference="22" causality="parameter" variability="fixed" initial="exact" description="eccentricity (out-of-roundness) of the roll">
+      <Real unit="m" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- 23 -->
+    <ScalarVariable name="unwinder.C" valueReference="23" causality="parameter" variability="tunable" initial="exact" description="Coulomb friction torque">
+      <Real unit="N.m" min="0" start="0.004"/>
+    </ScalarVariable>
+    <!-- 24 -->
+    <ScalarVariable name="unwinder.b_v" valueReference="24" causality="parameter" variability="tunable" initial="exact" description="viscous friction coefficient">
+      <Real unit="N.m.s/rad" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- 25 -->
+    <ScalarVariable name="unwinder.Rc" valueReference="25" causality="parameter" variability="fixed" initial="exact" description="core radius">
+      <Real unit="m" min="0" start="0.04"/>
+    </ScalarVariable>
+    <!-- 26 -->
+    <ScalarVariable name="unwinder.rho_r" valueReference="26" causality="parameter" variability="fixed" initial="exact" description="core density">
+      <Real unit="kg/m3" min="0" start="8050"/>
+    </ScalarVariable>
+    <!-- 27 -->
+    <ScalarVariable name="unwinder.W" valueReference="27" causality="parameter" variability="fixed" initial="exact" description="roll width">
+      <Real unit="m" min="0" start="0.1"/>
+    </ScalarVariable>
+    <!-- 28 -->
+    <ScalarVariable name="unwinder.x" valueReference="28" causality="parameter" variability="fixed" initial="exact" description="x of the roll&apos;s centre (a dancer&apos;s: at q = 0) in the schematic&apos;s plane">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <!-- 29 -->
+    <ScalarVariable name="unwinder.y" valueReference="29" causality="parameter" variability="fixed" initial="exact" description="y of the roll&apos;s centre (y up; a dancer&apos;s: at q = 0)">
+      <Real unit="m" start="0.45"/>
+    </ScalarVariable>
+    <!-- 30 -->
+    <ScalarVariable name="idler1.R0" valueReference="30" causality="parameter" variability="fixed" initial="exact" description="radius">
+      <Real unit="m" min="0" start="0.038"/>
+    </ScalarVariable>
+    <!-- 31 -->
+    <ScalarVariable name="idler1.e" valueReference="31" causality="parameter" variability="fixed" initial="exact" description="eccentricity (out-of-roundness) of the roll">
+      <Real unit="m" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- 32 -->
+    <ScalarVariable name="idler1.C" valueReference="32" causality="parameter" variability="tunable" initial="exact" description="Coulomb friction torque">
+      <Real unit="N.m" min="0" start="0.004"/>
+    </ScalarVariable>
+    <!-- 33 -->
+    <ScalarVariable name="idler1.b_v" valueReference="33" causality="parameter" variability="tunable" initial="exact" description="viscous friction coefficient">
+      <Real unit="N.m.s/rad" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- 34 -->
+    <ScalarVariable name="idler1.J_roll" valueReference="34" causality="parameter" variability="fixed" initial="exact" description="moment of inertia">
+      <Real unit="kg.m2" min="0" start="0.001"/>
+    </ScalarVariable>
+    <!-- 35 -->
+    <ScalarVariable name="idler1.x" valueReference="35" causality="parameter" variability="fixed" initial="exact" description="x of the roll&apos;s centre (a dancer&apos;s: at q = 0) in the schematic&apos;s plane">
+      <Real unit="m" start="0.8"/>
+    </ScalarVariable>
+    <!-- 36 -->
+    <ScalarVariable name="idler1.y" valueReference="36" causality="parameter" variability="fixed" initial="exact" description="y of the roll&apos;s centre (y up; a dancer&apos;s: at q = 0)">
+      <Real unit="m" start="0.6"/>
+    </ScalarVariable>
+    <!-- 37 -->
+    <ScalarVariable name="dancer.R0" valueReference="37" causality="parameter" variability="fixed" initial="exact" description="radius">
+      <Real unit="m" min="0" start="0.05"/>
+    </ScalarVariable>
+    <!-- 38 -->
+    <ScalarVariable name="dancer.e" valueReference="38" causality="parameter" variability="fixed" initial="exact" description="eccentricity (out-of-roundness) of the roll">
+      <Real unit="m" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- 39 -->
+    <ScalarVariable name="dancer.C" valueReference="39" causality="parameter" variability="tunable" initial="exact" description="Coulomb friction torque">
+      <Real unit="N.m" min="0" start="0.004"/>
+    </ScalarVariable>
+    <!-- 40 -->
+    <ScalarVariable name="dancer.b_v" valueReference="40" causality="parameter" variability="tunable" initial="exact" description="viscous friction coefficient">
+      <Real unit="N.m.s/rad" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- 41 -->
+    <ScalarVariable name="dancer.J_roll" valueReference="41" causality="parameter" variability="fixed" initial="exact" description="moment of inertia">
+      <Real unit="kg.m2" min="0" start="0.002"/>
+    </ScalarVariable>
+    <!-- 42 -->
+    <ScalarVariable name="dancer.x" valueReference="42" causality="parameter" variability="fixed" initial="exact" description="x of the roll&apos;s centre (a dancer&apos;s: at q = 0) in the schematic&apos;s plane">
+      <Real unit="m" start="0.888"/>
+    </ScalarVariable>
+    <!-- 43 -->
+    <ScalarVariable name="dancer.y" valueReference="43" causality="parameter" variability="fixed" initial="exact" description="y of the roll&apos;s centre (y up; a dancer&apos;s: at q = 0)">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <!-- 44 -->
+    <ScalarVariable name="dancer.angle" valueReference="44" causality="parameter" variability="fixed" initial="exact" description="direction u = (cos, sin) of the linear dancer&apos;s guide, degrees from the x axis">
+      <Real unit="deg" start="-90"/>
+    </ScalarVariable>
+    <!-- 45 -->
+    <ScalarVariable name="dancer.M" valueReference="45" causality="parameter" variability="fixed" initial="exact" description="moving mass of the linear dancer (carriage and roll)">
+      <Real unit="kg" min="0" start="2.5"/>
+    </ScalarVariable>
+    <!-- 46 -->
+    <ScalarVariable name="dancer.k_d" valueReference="46" causality="parameter" variability="tunable" initial="exact" description="dancer spring stiffness (N/m linear, N.m/rad pendulum)">
+      <Real unit="N/m" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- 47 -->
+    <ScalarVariable name="dancer.q_0" valueReference="47" causality="parameter" variability="tunable" initial="exact" description="the spring&apos;s free position (m linear, rad pendulum)">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <!-- 48 -->
+    <ScalarVariable name="dancer.c_d" valueReference="48" causality="parameter" variability="tunable" initial="exact" description="dancer damper (N.s/m linear, N.m.s/rad pendulum)">
+      <Real unit="N.s/m" min="0" start="50"/>
+    </ScalarVariable>
+    <!-- 49 -->
+    <ScalarVariable name="dancer.m_g" valueReference="49" causality="parameter" variability="fixed" initial="exact" description="the mass gravity acts on (default M for a linear dancer, 0 for a pendulum)">
+      <Real unit="kg" min="0" start="2.5"/>
+    </ScalarVariable>
+    <!-- 50 -->
+    <ScalarVariable name="dancer.q_min" valueReference="50" causality="parameter" variability="fixed" initial="exact" description="lower end stop of the dancer (m linear, rad pendulum)">
+      <Real unit="m" start="-0.05"/>
+    </ScalarVariable>
+    <!-- 51 -->
+    <ScalarVariable name="dancer.q_max" valueReference="51" causality="parameter" variability="fixed" initial="exact" description="upper end stop of the dancer (m linear, rad pendulum)">
+      <Real unit="m" start="0.05"/>
+    </ScalarVariable>
+    <!-- 52 -->
+    <ScalarVariable name="dancer.q_init" valueReference="52" causality="parameter" variability="fixed" initial="exact" description="start position of the dancer, between the stops (m linear, rad pendulum)">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <!-- 53 -->
+    <ScalarVariable name="idler2.R0" valueReference="53" causality="parameter" variability="fixed" initial="exact" description="radius">
+      <Real unit="m" min="0" start="0.038"/>
+    </ScalarVariable>
+    <!-- 54 -->
+    <ScalarVariable name="idler2.e" valueReference="54" causality="parameter" variability="fixed" initial="exact" description="eccentricity (out-of-roundness) of the roll">
+      <Real unit="m" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- 55 -->
+    <ScalarVariable name="idler2.C" valueReference="55" causality="parameter" variability="tunable" initial="exact" description="Coulomb friction torque">
+      <Real unit="N.m" min="0" start="0.004"/>
+    </ScalarVariable>
+    <!-- 56 -->
+    <ScalarVariable name="idler2.b_v" valueReference="56" causality="parameter" variability="tunable" initial="exact" description="viscous friction coefficient">
+      <Real unit="N.m.s/rad" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- 57 -->
+    <ScalarVariable name="idler2.J_roll" valueReference="57" causality="parameter" variability="fixed" initial="exact" description="moment of inertia">
+      <Real unit="kg.m2" min="0" start="0.001"/>
+    </ScalarVariable>
+    <!-- 58 -->
+    <ScalarVariable name="idler2.x" valueReference="58" causality="parameter" variability="fixed" initial="exact" description="x of the roll&apos;s centre (a dancer&apos;s: at q = 0) in the schematic&apos;s plane">
+      <Real unit="m" start="0.976"/>
+    </ScalarVariable>
+    <!-- 59 -->
+    <ScalarVariable name="idler2.y" valueReference="59" causality="parameter" variability="fixed" initial="exact" description="y of the roll&apos;s centre (y up; a dancer&apos;s: at q = 0)">
+      <Real unit="m" start="0.6"/>
+    </ScalarVariable>
+    <!-- 60 -->
+    <ScalarVariable name="idler2.load_cell_angle" valueReference="60" causality="parameter" variability="fixed" initial="exact" description="the load cell&apos;s measuring axis, degrees from the x axis">
+      <Real unit="deg" start="-45"/>
+    </ScalarVariable>
+    <!-- 61 -->
+    <ScalarVariable name="idler2.tau_lc" valueReference="61" causality="parameter" variability="fixed" initial="exact" description="first-order lag of the load cell and its amplifier (0: none)">
+      <Real unit="s" min="0" start="0.005"/>
+    </ScalarVariable>
+    <!-- 62 -->
+    <ScalarVariable name="rewinder.R0" valueReference="62" causality="parameter" variability="fixed" initial="exact" description="initial radius">
+      <Real unit="m" min="0" start="0.04"/>
+    </ScalarVariable>
+    <!-- 63 -->
+    <ScalarVariable name="rewinder.e" valueReference="63" causality="parameter" variability="fixed" initial="exact" description="eccentricity (out-of-roundness) of the roll">
+      <Real unit="m" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- 64 -->
+    <ScalarVariable name="rewinder.C" valueReference="64" causality="parameter" variability="tunable" initial="exact" description="Coulomb friction torque">
+      <Real unit="N.m" min="0" start="0.004"/>
+    </ScalarVariable>
+    <!-- 65 -->
+    <ScalarVariable name="rewinder.b_v" valueReference="65" causality="parameter" variability="tunable" initial="exact" description="viscous friction coefficient">
+      <Real unit="N.m.s/rad" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- 66 -->
+    <ScalarVariable name="rewinder.Rc" valueReference="66" causality="parameter" variability="fixed" initial="exact" description="core radius">
+      <Real unit="m" min="0" start="0.04"/>
+    </ScalarVariable>
+    <!-- 67 -->
+    <ScalarVariable name="rewinder.rho_r" valueReference="67" causality="parameter" variability="fixed" initial="exact" description="core density">
+      <Real unit="kg/m3" min="0" start="8050"/>
+    </ScalarVariable>
+    <!-- 68 -->
+    <ScalarVariable name="rewinder.W" valueReference="68" causality="parameter" variability="fixed" initial="exact" description="roll width">
+      <Real unit="m" min="0" start="0.1"/>
+    </ScalarVariable>
+    <!-- 69 -->
+    <ScalarVariable name="rewinder.x" valueReference="69" causality="parameter" variability="fixed" initial="exact" description="x of the roll&apos;s centre (a dancer&apos;s: at q = 0) in the schematic&apos;s plane">
+      <Real unit="m" start="1.776"/>
+    </ScalarVariable>
+    <!-- 70 -->
+    <ScalarVariable name="rewinder.y" valueReference="70" causality="parameter" variability="fixed" initial="exact" description="y of the roll&apos;s centre (y up; a dancer&apos;s: at q = 0)">
+      <Real unit="m" start="0.45"/>
+    </ScalarVariable>
+    <!-- 71 -->
+    <ScalarVariable name="span[1].L" valueReference="71" causality="parameter" variability="fixed" initial="exact" description="free length of the span">
+      <Real unit="m" min="0" start="0.8061984867264389"/>
+    </ScalarVariable>
+    <!-- 72 -->
+    <ScalarVariable name="span[1].a0" valueReference="72" causality="parameter" variability="fixed" initial="exact" description="initial displacement amplitude a0*sin(a0_mode*pi*x/L)">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <!-- 73 -->
+    <ScalarVariable name="span[1].a0_mode" valueReference="73" causality="parameter" variability="fixed" initial="exact" description="mode number of the initial displacement">
+      <Integer min="1" start="1"/>
+    </ScalarVariable>
+    <!-- 74 -->
+    <ScalarVariable name="span[1].b0" valueReference="74" causality="parameter" variability="fixed" initial="exact" description="initial velocity amplitude b0*exp(x/L)*sin(pi*x/L)">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <!-- 75 -->
+    <ScalarVariable name="span[1].g_v" valueReference="75" causality="parameter" variability="fixed" initial="exact" description="boundary-control gain on the transport speed (downstream end)">
+      <Real unit="1" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- 76 -->
+    <ScalarVariable name="span[1].g_c" valueReference="76" causality="parameter" variability="fixed" initial="exact" description="boundary-control gain on the wave speed (downstream end)">
+      <Real unit="1" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- 77 -->
+    <ScalarVariable name="span[1].g_v_up" valueReference="77" causality="parameter" variability="fixed" initial="exact" description="boundary-control gain on the transport speed (upstream end)">
+      <Real unit="1" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- 78 -->
+    <ScalarVariable name="span[1].g_c_up" valueReference="78" causality="parameter" variability="fixed" initial="exact" description="boundary-control gain on the wave speed (upstream end)">
+      <Real unit="1" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- 79 -->
+    <ScalarVariable name="span[1].x_probe" valueReference="79" causality="parameter" variability="tunable" initial="exact" description="position of the movable displacement sensor, fraction of L">
+      <Real unit="1" min="0" max="1" start="0.5"/>
+    </ScalarVariable>
+    <!-- 80 -->
+    <ScalarVariable name="span[2].L" valueReference="80" causality="parameter" variability="fixed" initial="exact" description="free length of the span">
+      <Real unit="m" min="0" start="0.6"/>
+    </ScalarVariable>
+    <!-- 81 -->
+    <ScalarVariable name="span[2].a0" valueReference="81" causality="parameter" variability="fixed" initial="exact" description="initial displacement amplitude a0*sin(a0_mode*pi*x/L)">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <!-- 82 -->
+    <ScalarVariable name="span[2].a0_mode" valueReference="82" causality="parameter" variability="fixed" initial="exact" description="mode number of the initial displacement">
+      <Integer min="1" start="1"/>
+    </ScalarVariable>
+    <!-- 83 -->
+    <ScalarVariable name="span[2].b0" valueReference="83" causality="parameter" variability="fixed" initial="exact" description="initial velocity amplitude b0*exp(x/L)*sin(pi*x/L)">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <!-- 84 -->
+    <ScalarVariable name="span[2].g_v" valueReference="84" causality="parameter" variability="fixed" initial="exact" description="boundary-control gain on the transport speed (downstream end)">
+      <Real unit="1" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- 85 -->
+    <ScalarVariable name="span[2].g_c" valueReference="85" causality="parameter" variability="fixed" initial="exact" description="boundary-control gain on the wave speed (downstream end)">
+      <Real unit="1" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- 86 -->
+    <ScalarVariable name="span[2].g_v_up" valueReference="86" causality="parameter" variability="fixed" initial="exact" description="boundary-control gain on the transport speed (upstream end)">
+      <Real unit="1" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- 87 -->
+    <ScalarVariable name="span[2].g_c_up" valueReference="87" causality="parameter" variability="fixed" initial="exact" description="boundary-control gain on the wave speed (upstream end)">
+      <Real unit="1" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- 88 -->
+    <ScalarVariable name="span[2].x_probe" valueReference="88" causality="parameter" variability="tunable" initial="exact" description="position of the movable displacement sensor, fraction of L">
+      <Real unit="1" min="0" max="1" start="0.5"/>
+    </ScalarVariable>
+    <!-- 89 -->
+    <ScalarVariable name="span[3].L" valueReference="89" causality="parameter" variability="fixed" initial="exact" description="free length of the span">
+      <Real unit="m" min="0" start="0.6"/>
+    </ScalarVariable>
+    <!-- 90 -->
+    <ScalarVariable name="span[3].a0" valueReference="90" causality="parameter" variability="fixed" initial="exact" description="initial displacement amplitude a0*sin(a0_mode*pi*x/L)">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <!-- 91 -->
+    <ScalarVariable name="span[3].a0_mode" valueReference="91" causality="parameter" variability="fixed" initial="exact" description="mode number of the initial displacement">
+      <Integer min="1" start="1"/>
+    </ScalarVariable>
+    <!-- 92 -->
+    <ScalarVariable name="span[3].b0" valueReference="92" causality="parameter" variability="fixed" initial="exact" description="initial velocity amplitude b0*exp(x/L)*sin(pi*x/L)">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <!-- 93 -->
+    <ScalarVariable name="span[3].g_v" valueReference="93" causality="parameter" variability="fixed" initial="exact" description="boundary-control gain on the transport speed (downstream end)">
+      <Real unit="1" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- 94 -->
+    <ScalarVariable name="span[3].g_c" valueReference="94" causality="parameter" variability="fixed" initial="exact" description="boundary-control gain on the wave speed (downstream end)">
+      <Real unit="1" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- 95 -->
+    <ScalarVariable name="span[3].g_v_up" valueReference="95" causality="parameter" variability="fixed" initial="exact" description="boundary-control gain on the transport speed (upstream end)">
+      <Real unit="1" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- 96 -->
+    <ScalarVariable name="span[3].g_c_up" valueReference="96" causality="parameter" variability="fixed" initial="exact" description="boundary-control gain on the wave speed (upstream end)">
+      <Real unit="1" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- 97 -->
+    <ScalarVariable name="span[3].x_probe" valueReference="97" causality="parameter" variability="tunable" initial="exact" description="position of the movable displacement sensor, fraction of L">
+      <Real unit="1" min="0" max="1" start="0.5"/>
+    </ScalarVariable>
+    <!-- 98 -->
+    <ScalarVariable name="span[4].L" valueReference="98" causality="parameter" variability="fixed" initial="exact" description="free length of the span">
+      <Real unit="m" min="0" start="0.813938572620809"/>
+    </ScalarVariable>
+    <!-- 99 -->
+    <ScalarVariable name="span[4].a0" valueReference="99" causality="parameter" variability="fixed" initial="exact" description="initial displacement amplitude a0*sin(a0_mode*pi*x/L)">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <!-- 100 -->
+    <ScalarVariable name="span[4].a0_mode" valueReference="100" causality="parameter" variability="fixed" initial="exact" description="mode number of the initial displacement">
+      <Integer min="1" start="1"/>
+    </ScalarVariable>
+    <!-- 101 -->
+    <ScalarVariable name="span[4].b0" valueReference="101" causality="parameter" variability="fixed" initial="exact" description="initial velocity amplitude b0*exp(x/L)*sin(pi*x/L)">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <!-- 102 -->
+    <ScalarVariable name="span[4].g_v" valueReference="102" causality="parameter" variability="fixed" initial="exact" description="boundary-control gain on the transport speed (downstream end)">
+      <Real unit="1" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- 103 -->
+    <ScalarVariable name="span[4].g_c" valueReference="103" causality="parameter" variability="fixed" initial="exact" description="boundary-control gain on the wave speed (downstream end)">
+      <Real unit="1" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- 104 -->
+    <ScalarVariable name="span[4].g_v_up" valueReference="104" causality="parameter" variability="fixed" initial="exact" description="boundary-control gain on the transport speed (upstream end)">
+      <Real unit="1" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- 105 -->
+    <ScalarVariable name="span[4].g_c_up" valueReference="105" causality="parameter" variability="fixed" initial="exact" description="boundary-control gain on the wave speed (upstream end)">
+      <Real unit="1" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- 106 -->
+    <ScalarVariable name="span[4].x_probe" valueReference="106" causality="parameter" variability="tunable" initial="exact" description="position of the movable displacement sensor, fraction of L">
+      <Real unit="1" min="0" max="1" start="0.5"/>
+    </ScalarVariable>
+    <!-- 107 -->
+    <ScalarVariable name="unwinder.tau" valueReference="107" causality="input" variability="continuous" description="motor torque (control_mode = 0; ignored with control_mode = 1)">
+      <Real unit="N.m" start="-4.5"/>
+    </ScalarVariable>
+    <!-- 108 -->
+    <ScalarVariable name="rewinder.tau" valueReference="108" causality="input" variability="continuous" description="motor torque (control_mode = 0; ignored with control_mode = 1)">
+      <Real unit="N.m" start="1.2"/>
+    </ScalarVariable>
+    <!-- 109 -->
+    <ScalarVariable name="span[1].disturbance" valueReference="109" causality="input" variability="continuous" description="transverse displacement imposed at the span&apos;s upstream end">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <!-- 110 -->
+    <ScalarVariable name="span[2].disturbance" valueReference="110" causality="input" variability="continuous" description="transverse displacement imposed at the span&apos;s upstream end">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <!-- 111 -->
+    <ScalarVariable name="span[3].disturbance" valueReference="111" causality="input" variability="continuous" description="transverse displacement imposed at the span&apos;s upstream end">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <!-- 112 -->
+    <ScalarVariable name="span[4].disturbance" valueReference="112" causality="input" variability="continuous" description="transverse displacement imposed at the span&apos;s upstream end">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <!-- 113 -->
+    <ScalarVariable name="v_ref" valueReference="113" causality="input" variability="continuous" description="speed set-point (control_mode = 1) or prescribed speed (r2r_coupled = false)">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <!-- 114 -->
+    <ScalarVariable name="span[1].disturbance_rate" valueReference="114" causality="input" variability="continuous" description="rate of the disturbance, added to its input derivative (for Model Exchange, which has none)">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <!-- 115 -->
+    <ScalarVariable name="span[2].disturbance_rate" valueReference="115" causality="input" variability="continuous" description="rate of the disturbance, added to its input derivative (for Model Exchange, which has none)">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <!-- 116 -->
+    <ScalarVariable name="span[3].disturbance_rate" valueReference="116" causality="input" variability="continuous" description="rate of the disturbance, added to its input derivative (for Model Exchange, which has none)">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <!-- 117 -->
+    <ScalarVariable name="span[4].disturbance_rate" valueReference="117" causality="input" variability="continuous" description="rate of the disturbance, added to its input derivative (for Model Exchange, which has none)">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <!-- 118 -->
+    <ScalarVariable name="v_ref_rate" valueReference="118" causality="input" variability="continuous" description="rate of v_ref, added to its input derivative (for Model Exchange, which has none): the speed law&apos;s feed-forward and the prescribed acceleration">
+      <Real unit="m/s2" start="0"/>
+    </ScalarVariable>
+    <!-- 119 -->
+    <ScalarVariable name="span[1].T" valueReference="119" causality="output" variability="continuous" initial="calculated" description="transmitted tension">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- 120 -->
+    <ScalarVariable name="span[1].v" valueReference="120" causality="output" variability="continuous" initial="calculated" description="transport speed">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 121 -->
+    <ScalarVariable name="span[1].v_star" valueReference="121" causality="output" variability="continuous" initial="calculated" description="dimensionless speed abs(v)/max(c, 1e-9 m/s); &gt;= 1 is supercritical">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 122 -->
+    <ScalarVariable name="span[1].w_25" valueReference="122" causality="output" variability="continuous" initial="calculated" description="transverse displacement at x = 0.25 L">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 123 -->
+    <ScalarVariable name="span[1].w_50" valueReference="123" causality="output" variability="continuous" initial="calculated" description="transverse displacement at x = 0.5 L">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 124 -->
+    <ScalarVariable name="span[1].w_75" valueReference="124" causality="output" variability="continuous" initial="calculated" description="transverse displacement at x = 0.75 L">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 125 -->
+    <ScalarVariable name="span[1].w_probe" valueReference="125" causality="output" variability="continuous" initial="calculated" description="transverse displacement at x = x_probe*L">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 126 -->
+    <ScalarVariable name="span[1].w_50_rel" valueReference="126" causality="output" variability="continuous" initial="calculated" description="mid-span displacement relative to the chord between the contact points">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 127 -->
+    <ScalarVariable name="span[1].E" valueReference="127" causality="output" variability="continuous" initial="calculated" description="vibration energy of the span">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- 128 -->
+    <ScalarVariable name="span[1].f1" valueReference="128" causality="output" variability="continuous" initial="calculated" description="first natural frequency at the current v, T (0 when slack or supercritical)">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <!-- 129 -->
+    <ScalarVariable name="span[1].slack" valueReference="129" causality="output" variability="discrete" initial="calculated" description="true while the span carries no tension">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- 130 -->
+    <ScalarVariable name="span[2].T" valueReference="130" causality="output" variability="continuous" initial="calculated" description="transmitted tension">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- 131 -->
+    <ScalarVariable name="span[2].v" valueReference="131" causality="output" variability="continuous" initial="calculated" description="transport speed">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 132 -->
+    <ScalarVariable name="span[2].v_star" valueReference="132" causality="output" variability="continuous" initial="calculated" description="dimensionless speed abs(v)/max(c, 1e-9 m/s); &gt;= 1 is supercritical">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 133 -->
+    <ScalarVariable name="span[2].w_25" valueReference="133" causality="output" variability="continuous" initial="calculated" description="transverse displacement at x = 0.25 L">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 134 -->
+    <ScalarVariable name="span[2].w_50" valueReference="134" causality="output" variability="continuous" initial="calculated" description="transverse displacement at x = 0.5 L">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 135 -->
+    <ScalarVariable name="span[2].w_75" valueReference="135" causality="output" variability="continuous" initial="calculated" description="transverse displacement at x = 0.75 L">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 136 -->
+    <ScalarVariable name="span[2].w_probe" valueReference="136" causality="output" variability="continuous" initial="calculated" description="transverse displacement at x = x_probe*L">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 137 -->
+    <ScalarVariable name="span[2].w_50_rel" valueReference="137" causality="output" variability="continuous" initial="calculated" description="mid-span displacement relative to the chord between the contact points">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 138 -->
+    <ScalarVariable name="span[2].E" valueReference="138" causality="output" variability="continuous" initial="calculated" description="vibration energy of the span">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- 139 -->
+    <ScalarVariable name="span[2].f1" valueReference="139" causality="output" variability="continuous" initial="calculated" description="first natural frequency at the current v, T (0 when slack or supercritical)">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <!-- 140 -->
+    <ScalarVariable name="span[2].slack" valueReference="140" causality="output" variability="discrete" initial="calculated" description="true while the span carries no tension">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- 141 -->
+    <ScalarVariable name="span[3].T" valueReference="141" causality="output" variability="continuous" initial="calculated" description="transmitted tension">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- 142 -->
+    <ScalarVariable name="span[3].v" valueReference="142" causality="output" variability="continuous" initial="calculated" description="transport speed">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 143 -->
+    <ScalarVariable name="span[3].v_star" valueReference="143" causality="output" variability="continuous" initial="calculated" description="dimensionless speed abs(v)/max(c, 1e-9 m/s); &gt;= 1 is supercritical">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 144 -->
+    <ScalarVariable name="span[3].w_25" valueReference="144" causality="output" variability="continuous" initial="calculated" description="transverse displacement at x = 0.25 L">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 145 -->
+    <ScalarVariable name="span[3].w_50" valueReference="145" causality="output" variability="continuous" initial="calculated" description="transverse displacement at x = 0.5 L">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 146 -->
+    <ScalarVariable name="span[3].w_75" valueReference="146" causality="output" variability="continuous" initial="calculated" description="transverse displacement at x = 0.75 L">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 147 -->
+    <ScalarVariable name="span[3].w_probe" valueReference="147" causality="output" variability="continuous" initial="calculated" description="transverse displacement at x = x_probe*L">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 148 -->
+    <ScalarVariable name="span[3].w_50_rel" valueReference="148" causality="output" variability="continuous" initial="calculated" description="mid-span displacement relative to the chord between the contact points">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 149 -->
+    <ScalarVariable name="span[3].E" valueReference="149" causality="output" variability="continuous" initial="calculated" description="vibration energy of the span">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- 150 -->
+    <ScalarVariable name="span[3].f1" valueReference="150" causality="output" variability="continuous" initial="calculated" description="first natural frequency at the current v, T (0 when slack or supercritical)">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <!-- 151 -->
+    <ScalarVariable name="span[3].slack" valueReference="151" causality="output" variability="discrete" initial="calculated" description="true while the span carries no tension">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- 152 -->
+    <ScalarVariable name="span[4].T" valueReference="152" causality="output" variability="continuous" initial="calculated" description="transmitted tension">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- 153 -->
+    <ScalarVariable name="span[4].v" valueReference="153" causality="output" variability="continuous" initial="calculated" description="transport speed">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 154 -->
+    <ScalarVariable name="span[4].v_star" valueReference="154" causality="output" variability="continuous" initial="calculated" description="dimensionless speed abs(v)/max(c, 1e-9 m/s); &gt;= 1 is supercritical">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 155 -->
+    <ScalarVariable name="span[4].w_25" valueReference="155" causality="output" variability="continuous" initial="calculated" description="transverse displacement at x = 0.25 L">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 156 -->
+    <ScalarVariable name="span[4].w_50" valueReference="156" causality="output" variability="continuous" initial="calculated" description="transverse displacement at x = 0.5 L">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 157 -->
+    <ScalarVariable name="span[4].w_75" valueReference="157" causality="output" variability="continuous" initial="calculated" description="transverse displacement at x = 0.75 L">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 158 -->
+    <ScalarVariable name="span[4].w_probe" valueReference="158" causality="output" variability="continuous" initial="calculated" description="transverse displacement at x = x_probe*L">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 159 -->
+    <ScalarVariable name="span[4].w_50_rel" valueReference="159" causality="output" variability="continuous" initial="calculated" description="mid-span displacement relative to the chord between the contact points">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 160 -->
+    <ScalarVariable name="span[4].E" valueReference="160" causality="output" variability="continuous" initial="calculated" description="vibration energy of the span">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- 161 -->
+    <ScalarVariable name="span[4].f1" valueReference="161" causality="output" variability="continuous" initial="calculated" description="first natural frequency at the current v, T (0 when slack or supercritical)">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <!-- 162 -->
+    <ScalarVariable name="span[4].slack" valueReference="162" causality="output" variability="discrete" initial="calculated" description="true while the span carries no tension">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- 163 -->
+    <ScalarVariable name="unwinder.omega" valueReference="163" causality="output" variability="continuous" initial="calculated" description="angular speed">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- 164 -->
+    <ScalarVariable name="unwinder.theta" valueReference="164" causality="output" variability="continuous" initial="calculated" description="angle turned since the start">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- 165 -->
+    <ScalarVariable name="unwinder.R" valueReference="165" causality="output" variability="continuous" initial="calculated" description="radius">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 166 -->
+    <ScalarVariable name="unwinder.J" valueReference="166" causality="output" variability="continuous" initial="calculated" description="moment of inertia">
+      <Real unit="kg.m2"/>
+    </ScalarVariable>
+    <!-- 167 -->
+    <ScalarVariable name="unwinder.V" valueReference="167" causality="output" variability="continuous" initial="calculated" description="surface speed R*omega">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 168 -->
+    <ScalarVariable name="unwinder.tau_motor" valueReference="168" causality="output" variability="continuous" initial="calculated" description="motor torque actually applied">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- 169 -->
+    <ScalarVariable name="idler1.omega" valueReference="169" causality="output" variability="continuous" initial="calculated" description="angular speed">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- 170 -->
+    <ScalarVariable name="idler1.theta" valueReference="170" causality="output" variability="continuous" initial="calculated" description="angle turned since the start">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- 171 -->
+    <ScalarVariable name="idler1.R" valueReference="171" causality="output" variability="continuous" initial="calculated" description="radius">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 172 -->
+    <ScalarVariable name="idler1.J" valueReference="172" causality="output" variability="continuous" initial="calculated" description="moment of inertia">
+      <Real unit="kg.m2"/>
+    </ScalarVariable>
+    <!-- 173 -->
+    <ScalarVariable name="idler1.V" valueReference="173" causality="output" variability="continuous" initial="calculated" description="surface speed R*omega">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 174 -->
+    <ScalarVariable name="dancer.omega" valueReference="174" causality="output" variability="continuous" initial="calculated" description="angular speed">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- 175 -->
+    <ScalarVariable name="dancer.theta" valueReference="175" causality="output" variability="continuous" initial="calculated" description="angle turned since the start">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- 176 -->
+    <ScalarVariable name="dancer.R" valueReference="176" causality="output" variability="continuous" initial="calculated" description="radius">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 177 -->
+    <ScalarVariable name="dancer.J" valueReference="177" causality="output" variability="continuous" initial="calculated" description="moment of inertia">
+      <Real unit="kg.m2"/>
+    </ScalarVariable>
+    <!-- 178 -->
+    <ScalarVariable name="dancer.V" valueReference="178" causality="output" variability="continuous" initial="calculated" description="surface speed R*omega">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 179 -->
+    <ScalarVariable name="idler2.omega" valueReference="179" causality="output" variability="continuous" initial="calculated" description="angular speed">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- 180 -->
+    <ScalarVariable name="idler2.theta" valueReference="180" causality="output" variability="continuous" initial="calculated" description="angle turned since the start">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- 181 -->
+    <ScalarVariable name="idler2.R" valueReference="181" causality="output" variability="continuous" initial="calculated" description="radius">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 182 -->
+    <ScalarVariable name="idler2.J" valueReference="182" causality="output" variability="continuous" initial="calculated" description="moment of inertia">
+      <Real unit="kg.m2"/>
+    </ScalarVariable>
+    <!-- 183 -->
+    <ScalarVariable name="idler2.V" valueReference="183" causality="output" variability="continuous" initial="calculated" description="surface speed R*omega">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 184 -->
+    <ScalarVariable name="rewinder.omega" valueReference="184" causality="output" variability="continuous" initial="calculated" description="angular speed">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- 185 -->
+    <ScalarVariable name="rewinder.theta" valueReference="185" causality="output" variability="continuous" initial="calculated" description="angle turned since the start">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- 186 -->
+    <ScalarVariable name="rewinder.R" valueReference="186" causality="output" variability="continuous" initial="calculated" description="radius">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 187 -->
+    <ScalarVariable name="rewinder.J" valueReference="187" causality="output" variability="continuous" initial="calculated" description="moment of inertia">
+      <Real unit="kg.m2"/>
+    </ScalarVariable>
+    <!-- 188 -->
+    <ScalarVariable name="rewinder.V" valueReference="188" causality="output" variability="continuous" initial="calculated" description="surface speed R*omega">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 189 -->
+    <ScalarVariable name="rewinder.tau_motor" valueReference="189" causality="output" variability="continuous" initial="calculated" description="motor torque actually applied">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- 190 -->
+    <ScalarVariable name="state.unwinder.theta" valueReference="190" causality="local" variability="continuous" initial="calculated" description="angle of roll unwinder (MODEL.md §4)">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- 191 -->
+    <ScalarVariable name="state.unwinder.Omega" valueReference="191" causality="local" variability="continuous" initial="calculated" description="angular speed of roll unwinder (MODEL.md §4)">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- 192 -->
+    <ScalarVariable name="state.idler1.theta" valueReference="192" causality="local" variability="continuous" initial="calculated" description="angle of roll idler1 (MODEL.md §4)">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- 193 -->
+    <ScalarVariable name="state.idler1.Omega" valueReference="193" causality="local" variability="continuous" initial="calculated" description="angular speed of roll idler1 (MODEL.md §4)">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- 194 -->
+    <ScalarVariable name="state.dancer.theta" valueReference="194" causality="local" variability="continuous" initial="calculated" description="angle of roll dancer (MODEL.md §4)">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- 195 -->
+    <ScalarVariable name="state.dancer.Omega" valueReference="195" causality="local" variability="continuous" initial="calculated" description="angular speed of roll dancer (MODEL.md §4)">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- 196 -->
+    <ScalarVariable name="state.idler2.theta" valueReference="196" causality="local" variability="continuous" initial="calculated" description="angle of roll idler2 (MODEL.md §4)">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- 197 -->
+    <ScalarVariable name="state.idler2.Omega" valueReference="197" causality="local" variability="continuous" initial="calculated" description="angular speed of roll idler2 (MODEL.md §4)">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- 198 -->
+    <ScalarVariable name="state.rewinder.theta" valueReference="198" causality="local" variability="continuous" initial="calculated" description="angle of roll rewinder (MODEL.md §4)">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- 199 -->
+    <ScalarVariable name="state.rewinder.Omega" valueReference="199" causality="local" variability="continuous" initial="calculated" description="angular speed of roll rewinder (MODEL.md §4)">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- 200 -->
+    <ScalarVariable name="state.span[1].T_elastic" valueReference="200" causality="local" variability="continuous" initial="calculated" description="elastic tension of span[1] (MODEL.md §4)">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- 201 -->
+    <ScalarVariable name="state.span[2].T_elastic" valueReference="201" causality="local" variability="continuous" initial="calculated" description="elastic tension of span[2] (MODEL.md §4)">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- 202 -->
+    <ScalarVariable name="state.span[3].T_elastic" valueReference="202" causality="local" variability="continuous" initial="calculated" description="elastic tension of span[3] (MODEL.md §4)">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- 203 -->
+    <ScalarVariable name="state.span[4].T_elastic" valueReference="203" causality="local" variability="continuous" initial="calculated" description="elastic tension of span[4] (MODEL.md §4)">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- 204 -->
+    <ScalarVariable name="state.span[1].w[1]" valueReference="204" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 1">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 205 -->
+    <ScalarVariable name="state.span[1].w[2]" valueReference="205" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 2">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 206 -->
+    <ScalarVariable name="state.span[1].w[3]" valueReference="206" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 3">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 207 -->
+    <ScalarVariable name="state.span[1].w[4]" valueReference="207" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 4">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 208 -->
+    <ScalarVariable name="state.span[1].w[5]" valueReference="208" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 5">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 209 -->
+    <ScalarVariable name="state.span[1].w[6]" valueReference="209" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 6">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 210 -->
+    <ScalarVariable name="state.span[1].w[7]" valueReference="210" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 7">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 211 -->
+    <ScalarVariable name="state.span[1].w[8]" valueReference="211" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 8">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 212 -->
+    <ScalarVariable name="state.span[1].w[9]" valueReference="212" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 9">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 213 -->
+    <ScalarVariable name="state.span[1].w[10]" valueReference="213" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 10">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 214 -->
+    <ScalarVariable name="state.span[1].w[11]" valueReference="214" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 11">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 215 -->
+    <ScalarVariable name="state.span[1].w[12]" valueReference="215" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 12">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 216 -->
+    <ScalarVariable name="state.span[1].w[13]" valueReference="216" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 13">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 217 -->
+    <ScalarVariable name="state.span[1].w[14]" valueReference="217" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 14">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 218 -->
+    <ScalarVariable name="state.span[1].w[15]" valueReference="218" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 15">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 219 -->
+    <ScalarVariable name="state.span[1].w[16]" valueReference="219" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 16">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 220 -->
+    <ScalarVariable name="state.span[1].w[17]" valueReference="220" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 17">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 221 -->
+    <ScalarVariable name="state.span[1].w[18]" valueReference="221" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 18">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 222 -->
+    <ScalarVariable name="state.span[1].w[19]" valueReference="222" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 19">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 223 -->
+    <ScalarVariable name="state.span[1].w[20]" valueReference="223" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 20">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 224 -->
+    <ScalarVariable name="state.span[1].w[21]" valueReference="224" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 21">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 225 -->
+    <ScalarVariable name="state.span[1].w[22]" valueReference="225" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 22">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 226 -->
+    <ScalarVariable name="state.span[1].w[23]" valueReference="226" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 23">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 227 -->
+    <ScalarVariable name="state.span[1].w[24]" valueReference="227" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 24">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 228 -->
+    <ScalarVariable name="state.span[1].w[25]" valueReference="228" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 25">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 229 -->
+    <ScalarVariable name="state.span[1].w[26]" valueReference="229" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 26">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 230 -->
+    <ScalarVariable name="state.span[1].w[27]" valueReference="230" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 27">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 231 -->
+    <ScalarVariable name="state.span[1].w[28]" valueReference="231" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 28">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 232 -->
+    <ScalarVariable name="state.span[1].w[29]" valueReference="232" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 29">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 233 -->
+    <ScalarVariable name="state.span[1].w[30]" valueReference="233" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 30">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 234 -->
+    <ScalarVariable name="state.span[1].w[31]" valueReference="234" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 31">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 235 -->
+    <ScalarVariable name="state.span[1].w[32]" valueReference="235" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 32">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 236 -->
+    <ScalarVariable name="state.span[1].w[33]" valueReference="236" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 33">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 237 -->
+    <ScalarVariable name="state.span[1].w[34]" valueReference="237" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 34">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 238 -->
+    <ScalarVariable name="state.span[1].w[35]" valueReference="238" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 35">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 239 -->
+    <ScalarVariable name="state.span[1].w[36]" valueReference="239" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 36">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 240 -->
+    <ScalarVariable name="state.span[1].w[37]" valueReference="240" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 37">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 241 -->
+    <ScalarVariable name="state.span[1].w[38]" valueReference="241" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 38">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 242 -->
+    <ScalarVariable name="state.span[1].w[39]" valueReference="242" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 39">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 243 -->
+    <ScalarVariable name="state.span[1].w[40]" valueReference="243" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 40">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 244 -->
+    <ScalarVariable name="state.span[1].w[41]" valueReference="244" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 41">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 245 -->
+    <ScalarVariable name="state.span[1].w[42]" valueReference="245" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 42">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 246 -->
+    <ScalarVariable name="state.span[1].w[43]" valueReference="246" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 43">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 247 -->
+    <ScalarVariable name="state.span[1].w[44]" valueReference="247" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 44">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 248 -->
+    <ScalarVariable name="state.span[1].w[45]" valueReference="248" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 45">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 249 -->
+    <ScalarVariable name="state.span[1].w[46]" valueReference="249" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 46">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 250 -->
+    <ScalarVariable name="state.span[1].w[47]" valueReference="250" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 47">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 251 -->
+    <ScalarVariable name="state.span[1].w[48]" valueReference="251" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 48">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 252 -->
+    <ScalarVariable name="state.span[1].w[49]" valueReference="252" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 49">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 253 -->
+    <ScalarVariable name="state.span[1].wdot[1]" valueReference="253" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 1">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 254 -->
+    <ScalarVariable name="state.span[1].wdot[2]" valueReference="254" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 2">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 255 -->
+    <ScalarVariable name="state.span[1].wdot[3]" valueReference="255" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 3">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 256 -->
+    <ScalarVariable name="state.span[1].wdot[4]" valueReference="256" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 4">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 257 -->
+    <ScalarVariable name="state.span[1].wdot[5]" valueReference="257" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 5">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 258 -->
+    <ScalarVariable name="state.span[1].wdot[6]" valueReference="258" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 6">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 259 -->
+    <ScalarVariable name="state.span[1].wdot[7]" valueReference="259" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 7">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 260 -->
+    <ScalarVariable name="state.span[1].wdot[8]" valueReference="260" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 8">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 261 -->
+    <ScalarVariable name="state.span[1].wdot[9]" valueReference="261" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 9">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 262 -->
+    <ScalarVariable name="state.span[1].wdot[10]" valueReference="262" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 10">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 263 -->
+    <ScalarVariable name="state.span[1].wdot[11]" valueReference="263" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 11">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 264 -->
+    <ScalarVariable name="state.span[1].wdot[12]" valueReference="264" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 12">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 265 -->
+    <ScalarVariable name="state.span[1].wdot[13]" valueReference="265" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 13">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 266 -->
+    <ScalarVariable name="state.span[1].wdot[14]" valueReference="266" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 14">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 267 -->
+    <ScalarVariable name="state.span[1].wdot[15]" valueReference="267" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 15">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 268 -->
+    <ScalarVariable name="state.span[1].wdot[16]" valueReference="268" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 16">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 269 -->
+    <ScalarVariable name="state.span[1].wdot[17]" valueReference="269" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 17">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 270 -->
+    <ScalarVariable name="state.span[1].wdot[18]" valueReference="270" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 18">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 271 -->
+    <ScalarVariable name="state.span[1].wdot[19]" valueReference="271" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 19">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 272 -->
+    <ScalarVariable name="state.span[1].wdot[20]" valueReference="272" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 20">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 273 -->
+    <ScalarVariable name="state.span[1].wdot[21]" valueReference="273" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 21">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 274 -->
+    <ScalarVariable name="state.span[1].wdot[22]" valueReference="274" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 22">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 275 -->
+    <ScalarVariable name="state.span[1].wdot[23]" valueReference="275" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 23">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 276 -->
+    <ScalarVariable name="state.span[1].wdot[24]" valueReference="276" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 24">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 277 -->
+    <ScalarVariable name="state.span[1].wdot[25]" valueReference="277" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 25">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 278 -->
+    <ScalarVariable name="state.span[1].wdot[26]" valueReference="278" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 26">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 279 -->
+    <ScalarVariable name="state.span[1].wdot[27]" valueReference="279" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 27">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 280 -->
+    <ScalarVariable name="state.span[1].wdot[28]" valueReference="280" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 28">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 281 -->
+    <ScalarVariable name="state.span[1].wdot[29]" valueReference="281" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 29">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 282 -->
+    <ScalarVariable name="state.span[1].wdot[30]" valueReference="282" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 30">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 283 -->
+    <ScalarVariable name="state.span[1].wdot[31]" valueReference="283" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 31">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 284 -->
+    <ScalarVariable name="state.span[1].wdot[32]" valueReference="284" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 32">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 285 -->
+    <ScalarVariable name="state.span[1].wdot[33]" valueReference="285" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 33">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 286 -->
+    <ScalarVariable name="state.span[1].wdot[34]" valueReference="286" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 34">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 287 -->
+    <ScalarVariable name="state.span[1].wdot[35]" valueReference="287" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 35">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 288 -->
+    <ScalarVariable name="state.span[1].wdot[36]" valueReference="288" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 36">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 289 -->
+    <ScalarVariable name="state.span[1].wdot[37]" valueReference="289" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 37">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 290 -->
+    <ScalarVariable name="state.span[1].wdot[38]" valueReference="290" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 38">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 291 -->
+    <ScalarVariable name="state.span[1].wdot[39]" valueReference="291" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 39">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 292 -->
+    <ScalarVariable name="state.span[1].wdot[40]" valueReference="292" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 40">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 293 -->
+    <ScalarVariable name="state.span[1].wdot[41]" valueReference="293" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 41">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 294 -->
+    <ScalarVariable name="state.span[1].wdot[42]" valueReference="294" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 42">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 295 -->
+    <ScalarVariable name="state.span[1].wdot[43]" valueReference="295" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 43">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 296 -->
+    <ScalarVariable name="state.span[1].wdot[44]" valueReference="296" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 44">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 297 -->
+    <ScalarVariable name="state.span[1].wdot[45]" valueReference="297" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 45">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 298 -->
+    <ScalarVariable name="state.span[1].wdot[46]" valueReference="298" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 46">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 299 -->
+    <ScalarVariable name="state.span[1].wdot[47]" valueReference="299" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 47">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 300 -->
+    <ScalarVariable name="state.span[1].wdot[48]" valueReference="300" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 48">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 301 -->
+    <ScalarVariable name="state.span[1].wdot[49]" valueReference="301" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 49">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 302 -->
+    <ScalarVariable name="state.span[2].w[1]" valueReference="302" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 1">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 303 -->
+    <ScalarVariable name="state.span[2].w[2]" valueReference="303" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 2">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 304 -->
+    <ScalarVariable name="state.span[2].w[3]" valueReference="304" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 3">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 305 -->
+    <ScalarVariable name="state.span[2].w[4]" valueReference="305" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 4">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 306 -->
+    <ScalarVariable name="state.span[2].w[5]" valueReference="306" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 5">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 307 -->
+    <ScalarVariable name="state.span[2].w[6]" valueReference="307" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 6">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 308 -->
+    <ScalarVariable name="state.span[2].w[7]" valueReference="308" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 7">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 309 -->
+    <ScalarVariable name="state.span[2].w[8]" valueReference="309" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 8">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 310 -->
+    <ScalarVariable name="state.span[2].w[9]" valueReference="310" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 9">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 311 -->
+    <ScalarVariable name="state.span[2].w[10]" valueReference="311" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 10">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 312 -->
+    <ScalarVariable name="state.span[2].w[11]" valueReference="312" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 11">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 313 -->
+    <ScalarVariable name="state.span[2].w[12]" valueReference="313" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 12">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 314 -->
+    <ScalarVariable name="state.span[2].w[13]" valueReference="314" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 13">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 315 -->
+    <ScalarVariable name="state.span[2].w[14]" valueReference="315" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 14">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 316 -->
+    <ScalarVariable name="state.span[2].w[15]" valueReference="316" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 15">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 317 -->
+    <ScalarVariable name="state.span[2].w[16]" valueReference="317" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 16">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 318 -->
+    <ScalarVariable name="state.span[2].w[17]" valueReference="318" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 17">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 319 -->
+    <ScalarVariable name="state.span[2].w[18]" valueReference="319" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 18">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 320 -->
+    <ScalarVariable name="state.span[2].w[19]" valueReference="320" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 19">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 321 -->
+    <ScalarVariable name="state.span[2].w[20]" valueReference="321" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 20">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 322 -->
+    <ScalarVariable name="state.span[2].w[21]" valueReference="322" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 21">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 323 -->
+    <ScalarVariable name="state.span[2].w[22]" valueReference="323" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 22">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 324 -->
+    <ScalarVariable name="state.span[2].w[23]" valueReference="324" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 23">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 325 -->
+    <ScalarVariable name="state.span[2].w[24]" valueReference="325" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 24">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 326 -->
+    <ScalarVariable name="state.span[2].w[25]" valueReference="326" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 25">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 327 -->
+    <ScalarVariable name="state.span[2].w[26]" valueReference="327" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 26">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 328 -->
+    <ScalarVariable name="state.span[2].w[27]" valueReference="328" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 27">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 329 -->
+    <ScalarVariable name="state.span[2].w[28]" valueReference="329" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 28">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 330 -->
+    <ScalarVariable name="state.span[2].w[29]" valueReference="330" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 29">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 331 -->
+    <ScalarVariable name="state.span[2].w[30]" valueReference="331" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 30">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 332 -->
+    <ScalarVariable name="state.span[2].w[31]" valueReference="332" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 31">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 333 -->
+    <ScalarVariable name="state.span[2].w[32]" valueReference="333" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 32">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 334 -->
+    <ScalarVariable name="state.span[2].w[33]" valueReference="334" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 33">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 335 -->
+    <ScalarVariable name="state.span[2].w[34]" valueReference="335" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 34">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 336 -->
+    <ScalarVariable name="state.span[2].w[35]" valueReference="336" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 35">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 337 -->
+    <ScalarVariable name="state.span[2].w[36]" valueReference="337" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 36">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 338 -->
+    <ScalarVariable name="state.span[2].w[37]" valueReference="338" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 37">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 339 -->
+    <ScalarVariable name="state.span[2].w[38]" valueReference="339" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 38">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 340 -->
+    <ScalarVariable name="state.span[2].w[39]" valueReference="340" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 39">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 341 -->
+    <ScalarVariable name="state.span[2].w[40]" valueReference="341" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 40">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 342 -->
+    <ScalarVariable name="state.span[2].w[41]" valueReference="342" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 41">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 343 -->
+    <ScalarVariable name="state.span[2].w[42]" valueReference="343" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 42">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 344 -->
+    <ScalarVariable name="state.span[2].w[43]" valueReference="344" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 43">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 345 -->
+    <ScalarVariable name="state.span[2].w[44]" valueReference="345" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 44">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 346 -->
+    <ScalarVariable name="state.span[2].w[45]" valueReference="346" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 45">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 347 -->
+    <ScalarVariable name="state.span[2].w[46]" valueReference="347" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 46">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 348 -->
+    <ScalarVariable name="state.span[2].w[47]" valueReference="348" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 47">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 349 -->
+    <ScalarVariable name="state.span[2].w[48]" valueReference="349" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 48">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 350 -->
+    <ScalarVariable name="state.span[2].w[49]" valueReference="350" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 49">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 351 -->
+    <ScalarVariable name="state.span[2].wdot[1]" valueReference="351" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 1">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 352 -->
+    <ScalarVariable name="state.span[2].wdot[2]" valueReference="352" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 2">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 353 -->
+    <ScalarVariable name="state.span[2].wdot[3]" valueReference="353" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 3">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 354 -->
+    <ScalarVariable name="state.span[2].wdot[4]" valueReference="354" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 4">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 355 -->
+    <ScalarVariable name="state.span[2].wdot[5]" valueReference="355" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 5">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 356 -->
+    <ScalarVariable name="state.span[2].wdot[6]" valueReference="356" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 6">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 357 -->
+    <ScalarVariable name="state.span[2].wdot[7]" valueReference="357" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 7">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 358 -->
+    <ScalarVariable name="state.span[2].wdot[8]" valueReference="358" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 8">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 359 -->
+    <ScalarVariable name="state.span[2].wdot[9]" valueReference="359" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 9">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 360 -->
+    <ScalarVariable name="state.span[2].wdot[10]" valueReference="360" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 10">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 361 -->
+    <ScalarVariable name="state.span[2].wdot[11]" valueReference="361" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 11">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 362 -->
+    <ScalarVariable name="state.span[2].wdot[12]" valueReference="362" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 12">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 363 -->
+    <ScalarVariable name="state.span[2].wdot[13]" valueReference="363" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 13">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 364 -->
+    <ScalarVariable name="state.span[2].wdot[14]" valueReference="364" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 14">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 365 -->
+    <ScalarVariable name="state.span[2].wdot[15]" valueReference="365" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 15">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 366 -->
+    <ScalarVariable name="state.span[2].wdot[16]" valueReference="366" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 16">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 367 -->
+    <ScalarVariable name="state.span[2].wdot[17]" valueReference="367" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 17">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 368 -->
+    <ScalarVariable name="state.span[2].wdot[18]" valueReference="368" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 18">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 369 -->
+    <ScalarVariable name="state.span[2].wdot[19]" valueReference="369" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 19">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 370 -->
+    <ScalarVariable name="state.span[2].wdot[20]" valueReference="370" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 20">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 371 -->
+    <ScalarVariable name="state.span[2].wdot[21]" valueReference="371" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 21">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 372 -->
+    <ScalarVariable name="state.span[2].wdot[22]" valueReference="372" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 22">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 373 -->
+    <ScalarVariable name="state.span[2].wdot[23]" valueReference="373" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 23">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 374 -->
+    <ScalarVariable name="state.span[2].wdot[24]" valueReference="374" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 24">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 375 -->
+    <ScalarVariable name="state.span[2].wdot[25]" valueReference="375" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 25">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 376 -->
+    <ScalarVariable name="state.span[2].wdot[26]" valueReference="376" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 26">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 377 -->
+    <ScalarVariable name="state.span[2].wdot[27]" valueReference="377" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 27">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 378 -->
+    <ScalarVariable name="state.span[2].wdot[28]" valueReference="378" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 28">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 379 -->
+    <ScalarVariable name="state.span[2].wdot[29]" valueReference="379" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 29">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 380 -->
+    <ScalarVariable name="state.span[2].wdot[30]" valueReference="380" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 30">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 381 -->
+    <ScalarVariable name="state.span[2].wdot[31]" valueReference="381" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 31">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 382 -->
+    <ScalarVariable name="state.span[2].wdot[32]" valueReference="382" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 32">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 383 -->
+    <ScalarVariable name="state.span[2].wdot[33]" valueReference="383" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 33">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 384 -->
+    <ScalarVariable name="state.span[2].wdot[34]" valueReference="384" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 34">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 385 -->
+    <ScalarVariable name="state.span[2].wdot[35]" valueReference="385" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 35">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 386 -->
+    <ScalarVariable name="state.span[2].wdot[36]" valueReference="386" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 36">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 387 -->
+    <ScalarVariable name="state.span[2].wdot[37]" valueReference="387" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 37">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 388 -->
+    <ScalarVariable name="state.span[2].wdot[38]" valueReference="388" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 38">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 389 -->
+    <ScalarVariable name="state.span[2].wdot[39]" valueReference="389" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 39">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 390 -->
+    <ScalarVariable name="state.span[2].wdot[40]" valueReference="390" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 40">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 391 -->
+    <ScalarVariable name="state.span[2].wdot[41]" valueReference="391" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 41">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 392 -->
+    <ScalarVariable name="state.span[2].wdot[42]" valueReference="392" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 42">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 393 -->
+    <ScalarVariable name="state.span[2].wdot[43]" valueReference="393" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 43">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 394 -->
+    <ScalarVariable name="state.span[2].wdot[44]" valueReference="394" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 44">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 395 -->
+    <ScalarVariable name="state.span[2].wdot[45]" valueReference="395" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 45">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 396 -->
+    <ScalarVariable name="state.span[2].wdot[46]" valueReference="396" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 46">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 397 -->
+    <ScalarVariable name="state.span[2].wdot[47]" valueReference="397" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 47">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 398 -->
+    <ScalarVariable name="state.span[2].wdot[48]" valueReference="398" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 48">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 399 -->
+    <ScalarVariable name="state.span[2].wdot[49]" valueReference="399" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 49">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 400 -->
+    <ScalarVariable name="state.span[3].w[1]" valueReference="400" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 1">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 401 -->
+    <ScalarVariable name="state.span[3].w[2]" valueReference="401" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 2">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 402 -->
+    <ScalarVariable name="state.span[3].w[3]" valueReference="402" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 3">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 403 -->
+    <ScalarVariable name="state.span[3].w[4]" valueReference="403" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 4">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 404 -->
+    <ScalarVariable name="state.span[3].w[5]" valueReference="404" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 5">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 405 -->
+    <ScalarVariable name="state.span[3].w[6]" valueReference="405" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 6">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 406 -->
+    <ScalarVariable name="state.span[3].w[7]" valueReference="406" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 7">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 407 -->
+    <ScalarVariable name="state.span[3].w[8]" valueReference="407" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 8">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 408 -->
+    <ScalarVariable name="state.span[3].w[9]" valueReference="408" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 9">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 409 -->
+    <ScalarVariable name="state.span[3].w[10]" valueReference="409" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 10">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 410 -->
+    <ScalarVariable name="state.span[3].w[11]" valueReference="410" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 11">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 411 -->
+    <ScalarVariable name="state.span[3].w[12]" valueReference="411" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 12">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 412 -->
+    <ScalarVariable name="state.span[3].w[13]" valueReference="412" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 13">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 413 -->
+    <ScalarVariable name="state.span[3].w[14]" valueReference="413" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 14">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 414 -->
+    <ScalarVariable name="state.span[3].w[15]" valueReference="414" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 15">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 415 -->
+    <ScalarVariable name="state.span[3].w[16]" valueReference="415" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 16">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 416 -->
+    <ScalarVariable name="state.span[3].w[17]" valueReference="416" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 17">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 417 -->
+    <ScalarVariable name="state.span[3].w[18]" valueReference="417" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 18">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 418 -->
+    <ScalarVariable name="state.span[3].w[19]" valueReference="418" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 19">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 419 -->
+    <ScalarVariable name="state.span[3].w[20]" valueReference="419" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 20">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 420 -->
+    <ScalarVariable name="state.span[3].w[21]" valueReference="420" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 21">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 421 -->
+    <ScalarVariable name="state.span[3].w[22]" valueReference="421" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 22">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 422 -->
+    <ScalarVariable name="state.span[3].w[23]" valueReference="422" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 23">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 423 -->
+    <ScalarVariable name="state.span[3].w[24]" valueReference="423" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 24">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 424 -->
+    <ScalarVariable name="state.span[3].w[25]" valueReference="424" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 25">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 425 -->
+    <ScalarVariable name="state.span[3].w[26]" valueReference="425" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 26">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 426 -->
+    <ScalarVariable name="state.span[3].w[27]" valueReference="426" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 27">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 427 -->
+    <ScalarVariable name="state.span[3].w[28]" valueReference="427" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 28">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 428 -->
+    <ScalarVariable name="state.span[3].w[29]" valueReference="428" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 29">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 429 -->
+    <ScalarVariable name="state.span[3].w[30]" valueReference="429" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 30">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 430 -->
+    <ScalarVariable name="state.span[3].w[31]" valueReference="430" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 31">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 431 -->
+    <ScalarVariable name="state.span[3].w[32]" valueReference="431" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 32">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 432 -->
+    <ScalarVariable name="state.span[3].w[33]" valueReference="432" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 33">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 433 -->
+    <ScalarVariable name="state.span[3].w[34]" valueReference="433" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 34">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 434 -->
+    <ScalarVariable name="state.span[3].w[35]" valueReference="434" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 35">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 435 -->
+    <ScalarVariable name="state.span[3].w[36]" valueReference="435" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 36">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 436 -->
+    <ScalarVariable name="state.span[3].w[37]" valueReference="436" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 37">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 437 -->
+    <ScalarVariable name="state.span[3].w[38]" valueReference="437" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 38">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 438 -->
+    <ScalarVariable name="state.span[3].w[39]" valueReference="438" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 39">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 439 -->
+    <ScalarVariable name="state.span[3].w[40]" valueReference="439" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 40">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 440 -->
+    <ScalarVariable name="state.span[3].w[41]" valueReference="440" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 41">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 441 -->
+    <ScalarVariable name="state.span[3].w[42]" valueReference="441" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 42">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 442 -->
+    <ScalarVariable name="state.span[3].w[43]" valueReference="442" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 43">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 443 -->
+    <ScalarVariable name="state.span[3].w[44]" valueReference="443" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 44">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 444 -->
+    <ScalarVariable name="state.span[3].w[45]" valueReference="444" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 45">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 445 -->
+    <ScalarVariable name="state.span[3].w[46]" valueReference="445" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 46">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 446 -->
+    <ScalarVariable name="state.span[3].w[47]" valueReference="446" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 47">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 447 -->
+    <ScalarVariable name="state.span[3].w[48]" valueReference="447" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 48">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 448 -->
+    <ScalarVariable name="state.span[3].w[49]" valueReference="448" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 49">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 449 -->
+    <ScalarVariable name="state.span[3].wdot[1]" valueReference="449" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 1">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 450 -->
+    <ScalarVariable name="state.span[3].wdot[2]" valueReference="450" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 2">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 451 -->
+    <ScalarVariable name="state.span[3].wdot[3]" valueReference="451" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 3">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 452 -->
+    <ScalarVariable name="state.span[3].wdot[4]" valueReference="452" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 4">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 453 -->
+    <ScalarVariable name="state.span[3].wdot[5]" valueReference="453" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 5">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 454 -->
+    <ScalarVariable name="state.span[3].wdot[6]" valueReference="454" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 6">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 455 -->
+    <ScalarVariable name="state.span[3].wdot[7]" valueReference="455" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 7">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 456 -->
+    <ScalarVariable name="state.span[3].wdot[8]" valueReference="456" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 8">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 457 -->
+    <ScalarVariable name="state.span[3].wdot[9]" valueReference="457" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 9">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 458 -->
+    <ScalarVariable name="state.span[3].wdot[10]" valueReference="458" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 10">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 459 -->
+    <ScalarVariable name="state.span[3].wdot[11]" valueReference="459" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 11">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 460 -->
+    <ScalarVariable name="state.span[3].wdot[12]" valueReference="460" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 12">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 461 -->
+    <ScalarVariable name="state.span[3].wdot[13]" valueReference="461" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 13">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 462 -->
+    <ScalarVariable name="state.span[3].wdot[14]" valueReference="462" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 14">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 463 -->
+    <ScalarVariable name="state.span[3].wdot[15]" valueReference="463" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 15">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 464 -->
+    <ScalarVariable name="state.span[3].wdot[16]" valueReference="464" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 16">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 465 -->
+    <ScalarVariable name="state.span[3].wdot[17]" valueReference="465" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 17">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 466 -->
+    <ScalarVariable name="state.span[3].wdot[18]" valueReference="466" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 18">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 467 -->
+    <ScalarVariable name="state.span[3].wdot[19]" valueReference="467" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 19">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 468 -->
+    <ScalarVariable name="state.span[3].wdot[20]" valueReference="468" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 20">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 469 -->
+    <ScalarVariable name="state.span[3].wdot[21]" valueReference="469" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 21">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 470 -->
+    <ScalarVariable name="state.span[3].wdot[22]" valueReference="470" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 22">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 471 -->
+    <ScalarVariable name="state.span[3].wdot[23]" valueReference="471" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 23">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 472 -->
+    <ScalarVariable name="state.span[3].wdot[24]" valueReference="472" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 24">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 473 -->
+    <ScalarVariable name="state.span[3].wdot[25]" valueReference="473" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 25">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 474 -->
+    <ScalarVariable name="state.span[3].wdot[26]" valueReference="474" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 26">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 475 -->
+    <ScalarVariable name="state.span[3].wdot[27]" valueReference="475" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 27">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 476 -->
+    <ScalarVariable name="state.span[3].wdot[28]" valueReference="476" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 28">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 477 -->
+    <ScalarVariable name="state.span[3].wdot[29]" valueReference="477" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 29">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 478 -->
+    <ScalarVariable name="state.span[3].wdot[30]" valueReference="478" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 30">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 479 -->
+    <ScalarVariable name="state.span[3].wdot[31]" valueReference="479" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 31">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 480 -->
+    <ScalarVariable name="state.span[3].wdot[32]" valueReference="480" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 32">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 481 -->
+    <ScalarVariable name="state.span[3].wdot[33]" valueReference="481" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 33">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 482 -->
+    <ScalarVariable name="state.span[3].wdot[34]" valueReference="482" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 34">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 483 -->
+    <ScalarVariable name="state.span[3].wdot[35]" valueReference="483" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 35">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 484 -->
+    <ScalarVariable name="state.span[3].wdot[36]" valueReference="484" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 36">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 485 -->
+    <ScalarVariable name="state.span[3].wdot[37]" valueReference="485" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 37">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 486 -->
+    <ScalarVariable name="state.span[3].wdot[38]" valueReference="486" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 38">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 487 -->
+    <ScalarVariable name="state.span[3].wdot[39]" valueReference="487" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 39">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 488 -->
+    <ScalarVariable name="state.span[3].wdot[40]" valueReference="488" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 40">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 489 -->
+    <ScalarVariable name="state.span[3].wdot[41]" valueReference="489" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 41">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 490 -->
+    <ScalarVariable name="state.span[3].wdot[42]" valueReference="490" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 42">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 491 -->
+    <ScalarVariable name="state.span[3].wdot[43]" valueReference="491" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 43">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 492 -->
+    <ScalarVariable name="state.span[3].wdot[44]" valueReference="492" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 44">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 493 -->
+    <ScalarVariable name="state.span[3].wdot[45]" valueReference="493" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 45">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 494 -->
+    <ScalarVariable name="state.span[3].wdot[46]" valueReference="494" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 46">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 495 -->
+    <ScalarVariable name="state.span[3].wdot[47]" valueReference="495" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 47">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 496 -->
+    <ScalarVariable name="state.span[3].wdot[48]" valueReference="496" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 48">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 497 -->
+    <ScalarVariable name="state.span[3].wdot[49]" valueReference="497" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 49">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 498 -->
+    <ScalarVariable name="state.span[4].w[1]" valueReference="498" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 1">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 499 -->
+    <ScalarVariable name="state.span[4].w[2]" valueReference="499" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 2">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 500 -->
+    <ScalarVariable name="state.span[4].w[3]" valueReference="500" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 3">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 501 -->
+    <ScalarVariable name="state.span[4].w[4]" valueReference="501" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 4">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 502 -->
+    <ScalarVariable name="state.span[4].w[5]" valueReference="502" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 5">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 503 -->
+    <ScalarVariable name="state.span[4].w[6]" valueReference="503" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 6">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 504 -->
+    <ScalarVariable name="state.span[4].w[7]" valueReference="504" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 7">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 505 -->
+    <ScalarVariable name="state.span[4].w[8]" valueReference="505" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 8">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 506 -->
+    <ScalarVariable name="state.span[4].w[9]" valueReference="506" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 9">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 507 -->
+    <ScalarVariable name="state.span[4].w[10]" valueReference="507" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 10">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 508 -->
+    <ScalarVariable name="state.span[4].w[11]" valueReference="508" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 11">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 509 -->
+    <ScalarVariable name="state.span[4].w[12]" valueReference="509" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 12">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 510 -->
+    <ScalarVariable name="state.span[4].w[13]" valueReference="510" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 13">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 511 -->
+    <ScalarVariable name="state.span[4].w[14]" valueReference="511" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 14">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 512 -->
+    <ScalarVariable name="state.span[4].w[15]" valueReference="512" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 15">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 513 -->
+    <ScalarVariable name="state.span[4].w[16]" valueReference="513" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 16">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 514 -->
+    <ScalarVariable name="state.span[4].w[17]" valueReference="514" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 17">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 515 -->
+    <ScalarVariable name="state.span[4].w[18]" valueReference="515" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 18">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 516 -->
+    <ScalarVariable name="state.span[4].w[19]" valueReference="516" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 19">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 517 -->
+    <ScalarVariable name="state.span[4].w[20]" valueReference="517" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 20">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 518 -->
+    <ScalarVariable name="state.span[4].w[21]" valueReference="518" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 21">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 519 -->
+    <ScalarVariable name="state.span[4].w[22]" valueReference="519" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 22">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 520 -->
+    <ScalarVariable name="state.span[4].w[23]" valueReference="520" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 23">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 521 -->
+    <ScalarVariable name="state.span[4].w[24]" valueReference="521" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 24">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 522 -->
+    <ScalarVariable name="state.span[4].w[25]" valueReference="522" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 25">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 523 -->
+    <ScalarVariable name="state.span[4].w[26]" valueReference="523" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 26">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 524 -->
+    <ScalarVariable name="state.span[4].w[27]" valueReference="524" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 27">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 525 -->
+    <ScalarVariable name="state.span[4].w[28]" valueReference="525" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 28">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 526 -->
+    <ScalarVariable name="state.span[4].w[29]" valueReference="526" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 29">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 527 -->
+    <ScalarVariable name="state.span[4].w[30]" valueReference="527" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 30">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 528 -->
+    <ScalarVariable name="state.span[4].w[31]" valueReference="528" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 31">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 529 -->
+    <ScalarVariable name="state.span[4].w[32]" valueReference="529" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 32">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 530 -->
+    <ScalarVariable name="state.span[4].w[33]" valueReference="530" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 33">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 531 -->
+    <ScalarVariable name="state.span[4].w[34]" valueReference="531" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 34">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 532 -->
+    <ScalarVariable name="state.span[4].w[35]" valueReference="532" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 35">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 533 -->
+    <ScalarVariable name="state.span[4].w[36]" valueReference="533" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 36">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 534 -->
+    <ScalarVariable name="state.span[4].w[37]" valueReference="534" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 37">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 535 -->
+    <ScalarVariable name="state.span[4].w[38]" valueReference="535" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 38">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 536 -->
+    <ScalarVariable name="state.span[4].w[39]" valueReference="536" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 39">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 537 -->
+    <ScalarVariable name="state.span[4].w[40]" valueReference="537" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 40">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 538 -->
+    <ScalarVariable name="state.span[4].w[41]" valueReference="538" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 41">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 539 -->
+    <ScalarVariable name="state.span[4].w[42]" valueReference="539" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 42">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 540 -->
+    <ScalarVariable name="state.span[4].w[43]" valueReference="540" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 43">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 541 -->
+    <ScalarVariable name="state.span[4].w[44]" valueReference="541" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 44">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 542 -->
+    <ScalarVariable name="state.span[4].w[45]" valueReference="542" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 45">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 543 -->
+    <ScalarVariable name="state.span[4].w[46]" valueReference="543" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 46">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 544 -->
+    <ScalarVariable name="state.span[4].w[47]" valueReference="544" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 47">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 545 -->
+    <ScalarVariable name="state.span[4].w[48]" valueReference="545" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 48">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 546 -->
+    <ScalarVariable name="state.span[4].w[49]" valueReference="546" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 49">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 547 -->
+    <ScalarVariable name="state.span[4].wdot[1]" valueReference="547" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 1">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 548 -->
+    <ScalarVariable name="state.span[4].wdot[2]" valueReference="548" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 2">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 549 -->
+    <ScalarVariable name="state.span[4].wdot[3]" valueReference="549" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 3">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 550 -->
+    <ScalarVariable name="state.span[4].wdot[4]" valueReference="550" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 4">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 551 -->
+    <ScalarVariable name="state.span[4].wdot[5]" valueReference="551" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 5">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 552 -->
+    <ScalarVariable name="state.span[4].wdot[6]" valueReference="552" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 6">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 553 -->
+    <ScalarVariable name="state.span[4].wdot[7]" valueReference="553" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 7">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 554 -->
+    <ScalarVariable name="state.span[4].wdot[8]" valueReference="554" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 8">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 555 -->
+    <ScalarVariable name="state.span[4].wdot[9]" valueReference="555" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 9">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 556 -->
+    <ScalarVariable name="state.span[4].wdot[10]" valueReference="556" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 10">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 557 -->
+    <ScalarVariable name="state.span[4].wdot[11]" valueReference="557" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 11">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 558 -->
+    <ScalarVariable name="state.span[4].wdot[12]" valueReference="558" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 12">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 559 -->
+    <ScalarVariable name="state.span[4].wdot[13]" valueReference="559" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 13">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 560 -->
+    <ScalarVariable name="state.span[4].wdot[14]" valueReference="560" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 14">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 561 -->
+    <ScalarVariable name="state.span[4].wdot[15]" valueReference="561" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 15">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 562 -->
+    <ScalarVariable name="state.span[4].wdot[16]" valueReference="562" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 16">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 563 -->
+    <ScalarVariable name="state.span[4].wdot[17]" valueReference="563" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 17">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 564 -->
+    <ScalarVariable name="state.span[4].wdot[18]" valueReference="564" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 18">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 565 -->
+    <ScalarVariable name="state.span[4].wdot[19]" valueReference="565" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 19">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 566 -->
+    <ScalarVariable name="state.span[4].wdot[20]" valueReference="566" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 20">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 567 -->
+    <ScalarVariable name="state.span[4].wdot[21]" valueReference="567" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 21">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 568 -->
+    <ScalarVariable name="state.span[4].wdot[22]" valueReference="568" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 22">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 569 -->
+    <ScalarVariable name="state.span[4].wdot[23]" valueReference="569" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 23">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 570 -->
+    <ScalarVariable name="state.span[4].wdot[24]" valueReference="570" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 24">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 571 -->
+    <ScalarVariable name="state.span[4].wdot[25]" valueReference="571" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 25">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 572 -->
+    <ScalarVariable name="state.span[4].wdot[26]" valueReference="572" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 26">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 573 -->
+    <ScalarVariable name="state.span[4].wdot[27]" valueReference="573" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 27">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 574 -->
+    <ScalarVariable name="state.span[4].wdot[28]" valueReference="574" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 28">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 575 -->
+    <ScalarVariable name="state.span[4].wdot[29]" valueReference="575" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 29">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 576 -->
+    <ScalarVariable name="state.span[4].wdot[30]" valueReference="576" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 30">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 577 -->
+    <ScalarVariable name="state.span[4].wdot[31]" valueReference="577" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 31">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 578 -->
+    <ScalarVariable name="state.span[4].wdot[32]" valueReference="578" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 32">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 579 -->
+    <ScalarVariable name="state.span[4].wdot[33]" valueReference="579" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 33">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 580 -->
+    <ScalarVariable name="state.span[4].wdot[34]" valueReference="580" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 34">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 581 -->
+    <ScalarVariable name="state.span[4].wdot[35]" valueReference="581" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 35">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 582 -->
+    <ScalarVariable name="state.span[4].wdot[36]" valueReference="582" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 36">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 583 -->
+    <ScalarVariable name="state.span[4].wdot[37]" valueReference="583" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 37">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 584 -->
+    <ScalarVariable name="state.span[4].wdot[38]" valueReference="584" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 38">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 585 -->
+    <ScalarVariable name="state.span[4].wdot[39]" valueReference="585" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 39">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 586 -->
+    <ScalarVariable name="state.span[4].wdot[40]" valueReference="586" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 40">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 587 -->
+    <ScalarVariable name="state.span[4].wdot[41]" valueReference="587" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 41">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 588 -->
+    <ScalarVariable name="state.span[4].wdot[42]" valueReference="588" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 42">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 589 -->
+    <ScalarVariable name="state.span[4].wdot[43]" valueReference="589" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 43">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 590 -->
+    <ScalarVariable name="state.span[4].wdot[44]" valueReference="590" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 44">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 591 -->
+    <ScalarVariable name="state.span[4].wdot[45]" valueReference="591" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 45">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 592 -->
+    <ScalarVariable name="state.span[4].wdot[46]" valueReference="592" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 46">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 593 -->
+    <ScalarVariable name="state.span[4].wdot[47]" valueReference="593" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 47">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 594 -->
+    <ScalarVariable name="state.span[4].wdot[48]" valueReference="594" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 48">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 595 -->
+    <ScalarVariable name="state.span[4].wdot[49]" valueReference="595" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 49">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 596 -->
+    <ScalarVariable name="der(state.unwinder.theta)" valueReference="596" causality="local" variability="continuous" initial="calculated" description="time derivative of state.unwinder.theta">
+      <Real unit="rad/s" derivative="190"/>
+    </ScalarVariable>
+    <!-- 597 -->
+    <ScalarVariable name="der(state.unwinder.Omega)" valueReference="597" causality="local" variability="continuous" initial="calculated" description="time derivative of state.unwinder.Omega">
+      <Real unit="rad/s2" derivative="191"/>
+    </ScalarVariable>
+    <!-- 598 -->
+    <ScalarVariable name="der(state.idler1.theta)" valueReference="598" causality="local" variability="continuous" initial="calculated" description="time derivative of state.idler1.theta">
+      <Real unit="rad/s" derivative="192"/>
+    </ScalarVariable>
+    <!-- 599 -->
+    <ScalarVariable name="der(state.idler1.Omega)" valueReference="599" causality="local" variability="continuous" initial="calculated" description="time derivative of state.idler1.Omega">
+      <Real unit="rad/s2" derivative="193"/>
+    </ScalarVariable>
+    <!-- 600 -->
+    <ScalarVariable name="der(state.dancer.theta)" valueReference="600" causality="local" variability="continuous" initial="calculated" description="time derivative of state.dancer.theta">
+      <Real unit="rad/s" derivative="194"/>
+    </ScalarVariable>
+    <!-- 601 -->
+    <ScalarVariable name="der(state.dancer.Omega)" valueReference="601" causality="local" variability="continuous" initial="calculated" description="time derivative of state.dancer.Omega">
+      <Real unit="rad/s2" derivative="195"/>
+    </ScalarVariable>
+    <!-- 602 -->
+    <ScalarVariable name="der(state.idler2.theta)" valueReference="602" causality="local" variability="continuous" initial="calculated" description="time derivative of state.idler2.theta">
+      <Real unit="rad/s" derivative="196"/>
+    </ScalarVariable>
+    <!-- 603 -->
+    <ScalarVariable name="der(state.idler2.Omega)" valueReference="603" causality="local" variability="continuous" initial="calculated" description="time derivative of state.idler2.Omega">
+      <Real unit="rad/s2" derivative="197"/>
+    </ScalarVariable>
+    <!-- 604 -->
+    <ScalarVariable name="der(state.rewinder.theta)" valueReference="604" causality="local" variability="continuous" initial="calculated" description="time derivative of state.rewinder.theta">
+      <Real unit="rad/s" derivative="198"/>
+    </ScalarVariable>
+    <!-- 605 -->
+    <ScalarVariable name="der(state.rewinder.Omega)" valueReference="605" causality="local" variability="continuous" initial="calculated" description="time derivative of state.rewinder.Omega">
+      <Real unit="rad/s2" derivative="199"/>
+    </ScalarVariable>
+    <!-- 606 -->
+    <ScalarVariable name="der(state.span[1].T_elastic)" valueReference="606" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].T_elastic">
+      <Real unit="N/s" derivative="200"/>
+    </ScalarVariable>
+    <!-- 607 -->
+    <ScalarVariable name="der(state.span[2].T_elastic)" valueReference="607" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].T_elastic">
+      <Real unit="N/s" derivative="201"/>
+    </ScalarVariable>
+    <!-- 608 -->
+    <ScalarVariable name="der(state.span[3].T_elastic)" valueReference="608" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].T_elastic">
+      <Real unit="N/s" derivative="202"/>
+    </ScalarVariable>
+    <!-- 609 -->
+    <ScalarVariable name="der(state.span[4].T_elastic)" valueReference="609" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].T_elastic">
+      <Real unit="N/s" derivative="203"/>
+    </ScalarVariable>
+    <!-- 610 -->
+    <ScalarVariable name="der(state.span[1].w[1])" valueReference="610" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[1]">
+      <Real unit="m/s" derivative="204"/>
+    </ScalarVariable>
+    <!-- 611 -->
+    <ScalarVariable name="der(state.span[1].w[2])" valueReference="611" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[2]">
+      <Real unit="m/s" derivative="205"/>
+    </ScalarVariable>
+    <!-- 612 -->
+    <ScalarVariable name="der(state.span[1].w[3])" valueReference="612" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[3]">
+      <Real unit="m/s" derivative="206"/>
+    </ScalarVariable>
+    <!-- 613 -->
+    <ScalarVariable name="der(state.span[1].w[4])" valueReference="613" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[4]">
+      <Real unit="m/s" derivative="207"/>
+    </ScalarVariable>
+    <!-- 614 -->
+    <ScalarVariable name="der(state.span[1].w[5])" valueReference="614" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[5]">
+      <Real unit="m/s" derivative="208"/>
+    </ScalarVariable>
+    <!-- 615 -->
+    <ScalarVariable name="der(state.span[1].w[6])" valueReference="615" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[6]">
+      <Real unit="m/s" derivative="209"/>
+    </ScalarVariable>
+    <!-- 616 -->
+    <ScalarVariable name="der(state.span[1].w[7])" valueReference="616" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[7]">
+      <Real unit="m/s" derivative="210"/>
+    </ScalarVariable>
+    <!-- 617 -->
+    <ScalarVariable name="der(state.span[1].w[8])" valueReference="617" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[8]">
+      <Real unit="m/s" derivative="211"/>
+    </ScalarVariable>
+    <!-- 618 -->
+    <ScalarVariable name="der(state.span[1].w[9])" valueReference="618" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[9]">
+      <Real unit="m/s" derivative="212"/>
+    </ScalarVariable>
+    <!-- 619 -->
+    <ScalarVariable name="der(state.span[1].w[10])" valueReference="619" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[10]">
+      <Real unit="m/s" derivative="213"/>
+    </ScalarVariable>
+    <!-- 620 -->
+    <ScalarVariable name="der(state.span[1].w[11])" valueReference="620" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[11]">
+      <Real unit="m/s" derivative="214"/>
+    </ScalarVariable>
+    <!-- 621 -->
+    <ScalarVariable name="der(state.span[1].w[12])" valueReference="621" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[12]">
+      <Real unit="m/s" derivative="215"/>
+    </ScalarVariable>
+    <!-- 622 -->
+    <ScalarVariable name="der(state.span[1].w[13])" valueReference="622" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[13]">
+      <Real unit="m/s" derivative="216"/>
+    </ScalarVariable>
+    <!-- 623 -->
+    <ScalarVariable name="der(state.span[1].w[14])" valueReference="623" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[14]">
+      <Real unit="m/s" derivative="217"/>
+    </ScalarVariable>
+    <!-- 624 -->
+    <ScalarVariable name="der(state.span[1].w[15])" valueReference="624" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[15]">
+      <Real unit="m/s" derivative="218"/>
+    </ScalarVariable>
+    <!-- 625 -->
+    <ScalarVariable name="der(state.span[1].w[16])" valueReference="625" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[16]">
+      <Real unit="m/s" derivative="219"/>
+    </ScalarVariable>
+    <!-- 626 -->
+    <ScalarVariable name="der(state.span[1].w[17])" valueReference="626" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[17]">
+      <Real unit="m/s" derivative="220"/>
+    </ScalarVariable>
+    <!-- 627 -->
+    <ScalarVariable name="der(state.span[1].w[18])" valueReference="627" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[18]">
+      <Real unit="m/s" derivative="221"/>
+    </ScalarVariable>
+    <!-- 628 -->
+    <ScalarVariable name="der(state.span[1].w[19])" valueReference="628" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[19]">
+      <Real unit="m/s" derivative="222"/>
+    </ScalarVariable>
+    <!-- 629 -->
+    <ScalarVariable name="der(state.span[1].w[20])" valueReference="629" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[20]">
+      <Real unit="m/s" derivative="223"/>
+    </ScalarVariable>
+    <!-- 630 -->
+    <ScalarVariable name="der(state.span[1].w[21])" valueReference="630" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[21]">
+      <Real unit="m/s" derivative="224"/>
+    </ScalarVariable>
+    <!-- 631 -->
+    <ScalarVariable name="der(state.span[1].w[22])" valueReference="631" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[22]">
+      <Real unit="m/s" derivative="225"/>
+    </ScalarVariable>
+    <!-- 632 -->
+    <ScalarVariable name="der(state.span[1].w[23])" valueReference="632" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[23]">
+      <Real unit="m/s" derivative="226"/>
+    </ScalarVariable>
+    <!-- 633 -->
+    <ScalarVariable name="der(state.span[1].w[24])" valueReference="633" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[24]">
+      <Real unit="m/s" derivative="227"/>
+    </ScalarVariable>
+    <!-- 634 -->
+    <ScalarVariable name="der(state.span[1].w[25])" valueReference="634" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[25]">
+      <Real unit="m/s" derivative="228"/>
+    </ScalarVariable>
+    <!-- 635 -->
+    <ScalarVariable name="der(state.span[1].w[26])" valueReference="635" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[26]">
+      <Real unit="m/s" derivative="229"/>
+    </ScalarVariable>
+    <!-- 636 -->
+    <ScalarVariable name="der(state.span[1].w[27])" valueReference="636" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[27]">
+      <Real unit="m/s" derivative="230"/>
+    </ScalarVariable>
+    <!-- 637 -->
+    <ScalarVariable name="der(state.span[1].w[28])" valueReference="637" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[28]">
+      <Real unit="m/s" derivative="231"/>
+    </ScalarVariable>
+    <!-- 638 -->
+    <ScalarVariable name="der(state.span[1].w[29])" valueReference="638" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[29]">
+      <Real unit="m/s" derivative="232"/>
+    </ScalarVariable>
+    <!-- 639 -->
+    <ScalarVariable name="der(state.span[1].w[30])" valueReference="639" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[30]">
+      <Real unit="m/s" derivative="233"/>
+    </ScalarVariable>
+    <!-- 640 -->
+    <ScalarVariable name="der(state.span[1].w[31])" valueReference="640" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[31]">
+      <Real unit="m/s" derivative="234"/>
+    </ScalarVariable>
+    <!-- 641 -->
+    <ScalarVariable name="der(state.span[1].w[32])" valueReference="641" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[32]">
+      <Real unit="m/s" derivative="235"/>
+    </ScalarVariable>
+    <!-- 642 -->
+    <ScalarVariable name="der(state.span[1].w[33])" valueReference="642" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[33]">
+      <Real unit="m/s" derivative="236"/>
+    </ScalarVariable>
+    <!-- 643 -->
+    <ScalarVariable name="der(state.span[1].w[34])" valueReference="643" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[34]">
+      <Real unit="m/s" derivative="237"/>
+    </ScalarVariable>
+    <!-- 644 -->
+    <ScalarVariable name="der(state.span[1].w[35])" valueReference="644" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[35]">
+      <Real unit="m/s" derivative="238"/>
+    </ScalarVariable>
+    <!-- 645 -->
+    <ScalarVariable name="der(state.span[1].w[36])" valueReference="645" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[36]">
+      <Real unit="m/s" derivative="239"/>
+    </ScalarVariable>
+    <!-- 646 -->
+    <ScalarVariable name="der(state.span[1].w[37])" valueReference="646" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[37]">
+      <Real unit="m/s" derivative="240"/>
+    </ScalarVariable>
+    <!-- 647 -->
+    <ScalarVariable name="der(state.span[1].w[38])" valueReference="647" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[38]">
+      <Real unit="m/s" derivative="241"/>
+    </ScalarVariable>
+    <!-- 648 -->
+    <ScalarVariable name="der(state.span[1].w[39])" valueReference="648" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[39]">
+      <Real unit="m/s" derivative="242"/>
+    </ScalarVariable>
+    <!-- 649 -->
+    <ScalarVariable name="der(state.span[1].w[40])" valueReference="649" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[40]">
+      <Real unit="m/s" derivative="243"/>
+    </ScalarVariable>
+    <!-- 650 -->
+    <ScalarVariable name="der(state.span[1].w[41])" valueReference="650" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[41]">
+      <Real unit="m/s" derivative="244"/>
+    </ScalarVariable>
+    <!-- 651 -->
+    <ScalarVariable name="der(state.span[1].w[42])" valueReference="651" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[42]">
+      <Real unit="m/s" derivative="245"/>
+    </ScalarVariable>
+    <!-- 652 -->
+    <ScalarVariable name="der(state.span[1].w[43])" valueReference="652" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[43]">
+      <Real unit="m/s" derivative="246"/>
+    </ScalarVariable>
+    <!-- 653 -->
+    <ScalarVariable name="der(state.span[1].w[44])" valueReference="653" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[44]">
+      <Real unit="m/s" derivative="247"/>
+    </ScalarVariable>
+    <!-- 654 -->
+    <ScalarVariable name="der(state.span[1].w[45])" valueReference="654" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[45]">
+      <Real unit="m/s" derivative="248"/>
+    </ScalarVariable>
+    <!-- 655 -->
+    <ScalarVariable name="der(state.span[1].w[46])" valueReference="655" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[46]">
+      <Real unit="m/s" derivative="249"/>
+    </ScalarVariable>
+    <!-- 656 -->
+    <ScalarVariable name="der(state.span[1].w[47])" valueReference="656" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[47]">
+      <Real unit="m/s" derivative="250"/>
+    </ScalarVariable>
+    <!-- 657 -->
+    <ScalarVariable name="der(state.span[1].w[48])" valueReference="657" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[48]">
+      <Real unit="m/s" derivative="251"/>
+    </ScalarVariable>
+    <!-- 658 -->
+    <ScalarVariable name="der(state.span[1].w[49])" valueReference="658" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[49]">
+      <Real unit="m/s" derivative="252"/>
+    </ScalarVariable>
+    <!-- 659 -->
+    <ScalarVariable name="der(state.span[1].wdot[1])" valueReference="659" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[1]">
+      <Real unit="m/s2" derivative="253"/>
+    </ScalarVariable>
+    <!-- 660 -->
+    <ScalarVariable name="der(state.span[1].wdot[2])" valueReference="660" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[2]">
+      <Real unit="m/s2" derivative="254"/>
+    </ScalarVariable>
+    <!-- 661 -->
+    <ScalarVariable name="der(state.span[1].wdot[3])" valueReference="661" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[3]">
+      <Real unit="m/s2" derivative="255"/>
+    </ScalarVariable>
+    <!-- 662 -->
+    <ScalarVariable name="der(state.span[1].wdot[4])" valueReference="662" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[4]">
+      <Real unit="m/s2" derivative="256"/>
+    </ScalarVariable>
+    <!-- 663 -->
+    <ScalarVariable name="der(state.span[1].wdot[5])" valueReference="663" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[5]">
+      <Real unit="m/s2" derivative="257"/>
+    </ScalarVariable>
+    <!-- 664 -->
+    <ScalarVariable name="der(state.span[1].wdot[6])" valueReference="664" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[6]">
+      <Real unit="m/s2" derivative="258"/>
+    </ScalarVariable>
+    <!-- 665 -->
+    <ScalarVariable name="der(state.span[1].wdot[7])" valueReference="665" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[7]">
+      <Real unit="m/s2" derivative="259"/>
+    </ScalarVariable>
+    <!-- 666 -->
+    <ScalarVariable name="der(state.span[1].wdot[8])" valueReference="666" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[8]">
+      <Real unit="m/s2" derivative="260"/>
+    </ScalarVariable>
+    <!-- 667 -->
+    <ScalarVariable name="der(state.span[1].wdot[9])" valueReference="667" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[9]">
+      <Real unit="m/s2" derivative="261"/>
+    </ScalarVariable>
+    <!-- 668 -->
+    <ScalarVariable name="der(state.span[1].wdot[10])" valueReference="668" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[10]">
+      <Real unit="m/s2" derivative="262"/>
+    </ScalarVariable>
+    <!-- 669 -->
+    <ScalarVariable name="der(state.span[1].wdot[11])" valueReference="669" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[11]">
+      <Real unit="m/s2" derivative="263"/>
+    </ScalarVariable>
+    <!-- 670 -->
+    <ScalarVariable name="der(state.span[1].wdot[12])" valueReference="670" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[12]">
+      <Real unit="m/s2" derivative="264"/>
+    </ScalarVariable>
+    <!-- 671 -->
+    <ScalarVariable name="der(state.span[1].wdot[13])" valueReference="671" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[13]">
+      <Real unit="m/s2" derivative="265"/>
+    </ScalarVariable>
+    <!-- 672 -->
+    <ScalarVariable name="der(state.span[1].wdot[14])" valueReference="672" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[14]">
+      <Real unit="m/s2" derivative="266"/>
+    </ScalarVariable>
+    <!-- 673 -->
+    <ScalarVariable name="der(state.span[1].wdot[15])" valueReference="673" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[15]">
+      <Real unit="m/s2" derivative="267"/>
+    </ScalarVariable>
+    <!-- 674 -->
+    <ScalarVariable name="der(state.span[1].wdot[16])" valueReference="674" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[16]">
+      <Real unit="m/s2" derivative="268"/>
+    </ScalarVariable>
+    <!-- 675 -->
+    <ScalarVariable name="der(state.span[1].wdot[17])" valueReference="675" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[17]">
+      <Real unit="m/s2" derivative="269"/>
+    </ScalarVariable>
+    <!-- 676 -->
+    <ScalarVariable name="der(state.span[1].wdot[18])" valueReference="676" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[18]">
+      <Real unit="m/s2" derivative="270"/>
+    </ScalarVariable>
+    <!-- 677 -->
+    <ScalarVariable name="der(state.span[1].wdot[19])" valueReference="677" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[19]">
+      <Real unit="m/s2" derivative="271"/>
+    </ScalarVariable>
+    <!-- 678 -->
+    <ScalarVariable name="der(state.span[1].wdot[20])" valueReference="678" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[20]">
+      <Real unit="m/s2" derivative="272"/>
+    </ScalarVariable>
+    <!-- 679 -->
+    <ScalarVariable name="der(state.span[1].wdot[21])" valueReference="679" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[21]">
+      <Real unit="m/s2" derivative="273"/>
+    </ScalarVariable>
+    <!-- 680 -->
+    <ScalarVariable name="der(state.span[1].wdot[22])" valueReference="680" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[22]">
+      <Real unit="m/s2" derivative="274"/>
+    </ScalarVariable>
+    <!-- 681 -->
+    <ScalarVariable name="der(state.span[1].wdot[23])" valueReference="681" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[23]">
+      <Real unit="m/s2" derivative="275"/>
+    </ScalarVariable>
+    <!-- 682 -->
+    <ScalarVariable name="der(state.span[1].wdot[24])" valueReference="682" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[24]">
+      <Real unit="m/s2" derivative="276"/>
+    </ScalarVariable>
+    <!-- 683 -->
+    <ScalarVariable name="der(state.span[1].wdot[25])" valueReference="683" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[25]">
+      <Real unit="m/s2" derivative="277"/>
+    </ScalarVariable>
+    <!-- 684 -->
+    <ScalarVariable name="der(state.span[1].wdot[26])" valueReference="684" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[26]">
+      <Real unit="m/s2" derivative="278"/>
+    </ScalarVariable>
+    <!-- 685 -->
+    <ScalarVariable name="der(state.span[1].wdot[27])" valueReference="685" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[27]">
+      <Real unit="m/s2" derivative="279"/>
+    </ScalarVariable>
+    <!-- 686 -->
+    <ScalarVariable name="der(state.span[1].wdot[28])" valueReference="686" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[28]">
+      <Real unit="m/s2" derivative="280"/>
+    </ScalarVariable>
+    <!-- 687 -->
+    <ScalarVariable name="der(state.span[1].wdot[29])" valueReference="687" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[29]">
+      <Real unit="m/s2" derivative="281"/>
+    </ScalarVariable>
+    <!-- 688 -->
+    <ScalarVariable name="der(state.span[1].wdot[30])" valueReference="688" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[30]">
+      <Real unit="m/s2" derivative="282"/>
+    </ScalarVariable>
+    <!-- 689 -->
+    <ScalarVariable name="der(state.span[1].wdot[31])" valueReference="689" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[31]">
+      <Real unit="m/s2" derivative="283"/>
+    </ScalarVariable>
+    <!-- 690 -->
+    <ScalarVariable name="der(state.span[1].wdot[32])" valueReference="690" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[32]">
+      <Real unit="m/s2" derivative="284"/>
+    </ScalarVariable>
+    <!-- 691 -->
+    <ScalarVariable name="der(state.span[1].wdot[33])" valueReference="691" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[33]">
+      <Real unit="m/s2" derivative="285"/>
+    </ScalarVariable>
+    <!-- 692 -->
+    <ScalarVariable name="der(state.span[1].wdot[34])" valueReference="692" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[34]">
+      <Real unit="m/s2" derivative="286"/>
+    </ScalarVariable>
+    <!-- 693 -->
+    <ScalarVariable name="der(state.span[1].wdot[35])" valueReference="693" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[35]">
+      <Real unit="m/s2" derivative="287"/>
+    </ScalarVariable>
+    <!-- 694 -->
+    <ScalarVariable name="der(state.span[1].wdot[36])" valueReference="694" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[36]">
+      <Real unit="m/s2" derivative="288"/>
+    </ScalarVariable>
+    <!-- 695 -->
+    <ScalarVariable name="der(state.span[1].wdot[37])" valueReference="695" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[37]">
+      <Real unit="m/s2" derivative="289"/>
+    </ScalarVariable>
+    <!-- 696 -->
+    <ScalarVariable name="der(state.span[1].wdot[38])" valueReference="696" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[38]">
+      <Real unit="m/s2" derivative="290"/>
+    </ScalarVariable>
+    <!-- 697 -->
+    <ScalarVariable name="der(state.span[1].wdot[39])" valueReference="697" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[39]">
+      <Real unit="m/s2" derivative="291"/>
+    </ScalarVariable>
+    <!-- 698 -->
+    <ScalarVariable name="der(state.span[1].wdot[40])" valueReference="698" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[40]">
+      <Real unit="m/s2" derivative="292"/>
+    </ScalarVariable>
+    <!-- 699 -->
+    <ScalarVariable name="der(state.span[1].wdot[41])" valueReference="699" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[41]">
+      <Real unit="m/s2" derivative="293"/>
+    </ScalarVariable>
+    <!-- 700 -->
+    <ScalarVariable name="der(state.span[1].wdot[42])" valueReference="700" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[42]">
+      <Real unit="m/s2" derivative="294"/>
+    </ScalarVariable>
+    <!-- 701 -->
+    <ScalarVariable name="der(state.span[1].wdot[43])" valueReference="701" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[43]">
+      <Real unit="m/s2" derivative="295"/>
+    </ScalarVariable>
+    <!-- 702 -->
+    <ScalarVariable name="der(state.span[1].wdot[44])" valueReference="702" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[44]">
+      <Real unit="m/s2" derivative="296"/>
+    </ScalarVariable>
+    <!-- 703 -->
+    <ScalarVariable name="der(state.span[1].wdot[45])" valueReference="703" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[45]">
+      <Real unit="m/s2" derivative="297"/>
+    </ScalarVariable>
+    <!-- 704 -->
+    <ScalarVariable name="der(state.span[1].wdot[46])" valueReference="704" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[46]">
+      <Real unit="m/s2" derivative="298"/>
+    </ScalarVariable>
+    <!-- 705 -->
+    <ScalarVariable name="der(state.span[1].wdot[47])" valueReference="705" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[47]">
+      <Real unit="m/s2" derivative="299"/>
+    </ScalarVariable>
+    <!-- 706 -->
+    <ScalarVariable name="der(state.span[1].wdot[48])" valueReference="706" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[48]">
+      <Real unit="m/s2" derivative="300"/>
+    </ScalarVariable>
+    <!-- 707 -->
+    <ScalarVariable name="der(state.span[1].wdot[49])" valueReference="707" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[49]">
+      <Real unit="m/s2" derivative="301"/>
+    </ScalarVariable>
+    <!-- 708 -->
+    <ScalarVariable name="der(state.span[2].w[1])" valueReference="708" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[1]">
+      <Real unit="m/s" derivative="302"/>
+    </ScalarVariable>
+    <!-- 709 -->
+    <ScalarVariable name="der(state.span[2].w[2])" valueReference="709" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[2]">
+      <Real unit="m/s" derivative="303"/>
+    </ScalarVariable>
+    <!-- 710 -->
+    <ScalarVariable name="der(state.span[2].w[3])" valueReference="710" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[3]">
+      <Real unit="m/s" derivative="304"/>
+    </ScalarVariable>
+    <!-- 711 -->
+    <ScalarVariable name="der(state.span[2].w[4])" valueReference="711" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[4]">
+      <Real unit="m/s" derivative="305"/>
+    </ScalarVariable>
+    <!-- 712 -->
+    <ScalarVariable name="der(state.span[2].w[5])" valueReference="712" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[5]">
+      <Real unit="m/s" derivative="306"/>
+    </ScalarVariable>
+    <!-- 713 -->
+    <ScalarVariable name="der(state.span[2].w[6])" valueReference="713" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[6]">
+      <Real unit="m/s" derivative="307"/>
+    </ScalarVariable>
+    <!-- 714 -->
+    <ScalarVariable name="der(state.span[2].w[7])" valueReference="714" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[7]">
+      <Real unit="m/s" derivative="308"/>
+    </ScalarVariable>
+    <!-- 715 -->
+    <ScalarVariable name="der(state.span[2].w[8])" valueReference="715" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[8]">
+      <Real unit="m/s" derivative="309"/>
+    </ScalarVariable>
+    <!-- 716 -->
+    <ScalarVariable name="der(state.span[2].w[9])" valueReference="716" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[9]">
+      <Real unit="m/s" derivative="310"/>
+    </ScalarVariable>
+    <!-- 717 -->
+    <ScalarVariable name="der(state.span[2].w[10])" valueReference="717" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[10]">
+      <Real unit="m/s" derivative="311"/>
+    </ScalarVariable>
+    <!-- 718 -->
+    <ScalarVariable name="der(state.span[2].w[11])" valueReference="718" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[11]">
+      <Real unit="m/s" derivative="312"/>
+    </ScalarVariable>
+    <!-- 719 -->
+    <ScalarVariable name="der(state.span[2].w[12])" valueReference="719" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[12]">
+      <Real unit="m/s" derivative="313"/>
+    </ScalarVariable>
+    <!-- 720 -->
+    <ScalarVariable name="der(state.span[2].w[13])" valueReference="720" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[13]">
+      <Real unit="m/s" derivative="314"/>
+    </ScalarVariable>
+    <!-- 721 -->
+    <ScalarVariable name="der(state.span[2].w[14])" valueReference="721" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[14]">
+      <Real unit="m/s" derivative="315"/>
+    </ScalarVariable>
+    <!-- 722 -->
+    <ScalarVariable name="der(state.span[2].w[15])" valueReference="722" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[15]">
+      <Real unit="m/s" derivative="316"/>
+    </ScalarVariable>
+    <!-- 723 -->
+    <ScalarVariable name="der(state.span[2].w[16])" valueReference="723" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[16]">
+      <Real unit="m/s" derivative="317"/>
+    </ScalarVariable>
+    <!-- 724 -->
+    <ScalarVariable name="der(state.span[2].w[17])" valueReference="724" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[17]">
+      <Real unit="m/s" derivative="318"/>
+    </ScalarVariable>
+    <!-- 725 -->
+    <ScalarVariable name="der(state.span[2].w[18])" valueReference="725" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[18]">
+      <Real unit="m/s" derivative="319"/>
+    </ScalarVariable>
+    <!-- 726 -->
+    <ScalarVariable name="der(state.span[2].w[19])" valueReference="726" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[19]">
+      <Real unit="m/s" derivative="320"/>
+    </ScalarVariable>
+    <!-- 727 -->
+    <ScalarVariable name="der(state.span[2].w[20])" valueReference="727" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[20]">
+      <Real unit="m/s" derivative="321"/>
+    </ScalarVariable>
+    <!-- 728 -->
+    <ScalarVariable name="der(state.span[2].w[21])" valueReference="728" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[21]">
+      <Real unit="m/s" derivative="322"/>
+    </ScalarVariable>
+    <!-- 729 -->
+    <ScalarVariable name="der(state.span[2].w[22])" valueReference="729" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[22]">
+      <Real unit="m/s" derivative="323"/>
+    </ScalarVariable>
+    <!-- 730 -->
+    <ScalarVariable name="der(state.span[2].w[23])" valueReference="730" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[23]">
+      <Real unit="m/s" derivative="324"/>
+    </ScalarVariable>
+    <!-- 731 -->
+    <ScalarVariable name="der(state.span[2].w[24])" valueReference="731" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[24]">
+      <Real unit="m/s" derivative="325"/>
+    </ScalarVariable>
+    <!-- 732 -->
+    <ScalarVariable name="der(state.span[2].w[25])" valueReference="732" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[25]">
+      <Real unit="m/s" derivative="326"/>
+    </ScalarVariable>
+    <!-- 733 -->
+    <ScalarVariable name="der(state.span[2].w[26])" valueReference="733" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[26]">
+      <Real unit="m/s" derivative="327"/>
+    </ScalarVariable>
+    <!-- 734 -->
+    <ScalarVariable name="der(state.span[2].w[27])" valueReference="734" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[27]">
+      <Real unit="m/s" derivative="328"/>
+    </ScalarVariable>
+    <!-- 735 -->
+    <ScalarVariable name="der(state.span[2].w[28])" valueReference="735" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[28]">
+      <Real unit="m/s" derivative="329"/>
+    </ScalarVariable>
+    <!-- 736 -->
+    <ScalarVariable name="der(state.span[2].w[29])" valueReference="736" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[29]">
+      <Real unit="m/s" derivative="330"/>
+    </ScalarVariable>
+    <!-- 737 -->
+    <ScalarVariable name="der(state.span[2].w[30])" valueReference="737" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[30]">
+      <Real unit="m/s" derivative="331"/>
+    </ScalarVariable>
+    <!-- 738 -->
+    <ScalarVariable name="der(state.span[2].w[31])" valueReference="738" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[31]">
+      <Real unit="m/s" derivative="332"/>
+    </ScalarVariable>
+    <!-- 739 -->
+    <ScalarVariable name="der(state.span[2].w[32])" valueReference="739" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[32]">
+      <Real unit="m/s" derivative="333"/>
+    </ScalarVariable>
+    <!-- 740 -->
+    <ScalarVariable name="der(state.span[2].w[33])" valueReference="740" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[33]">
+      <Real unit="m/s" derivative="334"/>
+    </ScalarVariable>
+    <!-- 741 -->
+    <ScalarVariable name="der(state.span[2].w[34])" valueReference="741" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[34]">
+      <Real unit="m/s" derivative="335"/>
+    </ScalarVariable>
+    <!-- 742 -->
+    <ScalarVariable name="der(state.span[2].w[35])" valueReference="742" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[35]">
+      <Real unit="m/s" derivative="336"/>
+    </ScalarVariable>
+    <!-- 743 -->
+    <ScalarVariable name="der(state.span[2].w[36])" valueReference="743" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[36]">
+      <Real unit="m/s" derivative="337"/>
+    </ScalarVariable>
+    <!-- 744 -->
+    <ScalarVariable name="der(state.span[2].w[37])" valueReference="744" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[37]">
+      <Real unit="m/s" derivative="338"/>
+    </ScalarVariable>
+    <!-- 745 -->
+    <ScalarVariable name="der(state.span[2].w[38])" valueReference="745" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[38]">
+      <Real unit="m/s" derivative="339"/>
+    </ScalarVariable>
+    <!-- 746 -->
+    <ScalarVariable name="der(state.span[2].w[39])" valueReference="746" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[39]">
+      <Real unit="m/s" derivative="340"/>
+    </ScalarVariable>
+    <!-- 747 -->
+    <ScalarVariable name="der(state.span[2].w[40])" valueReference="747" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[40]">
+      <Real unit="m/s" derivative="341"/>
+    </ScalarVariable>
+    <!-- 748 -->
+    <ScalarVariable name="der(state.span[2].w[41])" valueReference="748" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[41]">
+      <Real unit="m/s" derivative="342"/>
+    </ScalarVariable>
+    <!-- 749 -->
+    <ScalarVariable name="der(state.span[2].w[42])" valueReference="749" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[42]">
+      <Real unit="m/s" derivative="343"/>
+    </ScalarVariable>
+    <!-- 750 -->
+    <ScalarVariable name="der(state.span[2].w[43])" valueReference="750" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[43]">
+      <Real unit="m/s" derivative="344"/>
+    </ScalarVariable>
+    <!-- 751 -->
+    <ScalarVariable name="der(state.span[2].w[44])" valueReference="751" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[44]">
+      <Real unit="m/s" derivative="345"/>
+    </ScalarVariable>
+    <!-- 752 -->
+    <ScalarVariable name="der(state.span[2].w[45])" valueReference="752" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[45]">
+      <Real unit="m/s" derivative="346"/>
+    </ScalarVariable>
+    <!-- 753 -->
+    <ScalarVariable name="der(state.span[2].w[46])" valueReference="753" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[46]">
+      <Real unit="m/s" derivative="347"/>
+    </ScalarVariable>
+    <!-- 754 -->
+    <ScalarVariable name="der(state.span[2].w[47])" valueReference="754" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[47]">
+      <Real unit="m/s" derivative="348"/>
+    </ScalarVariable>
+    <!-- 755 -->
+    <ScalarVariable name="der(state.span[2].w[48])" valueReference="755" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[48]">
+      <Real unit="m/s" derivative="349"/>
+    </ScalarVariable>
+    <!-- 756 -->
+    <ScalarVariable name="der(state.span[2].w[49])" valueReference="756" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[49]">
+      <Real unit="m/s" derivative="350"/>
+    </ScalarVariable>
+    <!-- 757 -->
+    <ScalarVariable name="der(state.span[2].wdot[1])" valueReference="757" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[1]">
+      <Real unit="m/s2" derivative="351"/>
+    </ScalarVariable>
+    <!-- 758 -->
+    <ScalarVariable name="der(state.span[2].wdot[2])" valueReference="758" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[2]">
+      <Real unit="m/s2" derivative="352"/>
+    </ScalarVariable>
+    <!-- 759 -->
+    <ScalarVariable name="der(state.span[2].wdot[3])" valueReference="759" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[3]">
+      <Real unit="m/s2" derivative="353"/>
+    </ScalarVariable>
+    <!-- 760 -->
+    <ScalarVariable name="der(state.span[2].wdot[4])" valueReference="760" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[4]">
+      <Real unit="m/s2" derivative="354"/>
+    </ScalarVariable>
+    <!-- 761 -->
+    <ScalarVariable name="der(state.span[2].wdot[5])" valueReference="761" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[5]">
+      <Real unit="m/s2" derivative="355"/>
+    </ScalarVariable>
+    <!-- 762 -->
+    <ScalarVariable name="der(state.span[2].wdot[6])" valueReference="762" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[6]">
+      <Real unit="m/s2" derivative="356"/>
+    </ScalarVariable>
+    <!-- 763 -->
+    <ScalarVariable name="der(state.span[2].wdot[7])" valueReference="763" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[7]">
+      <Real unit="m/s2" derivative="357"/>
+    </ScalarVariable>
+    <!-- 764 -->
+    <ScalarVariable name="der(state.span[2].wdot[8])" valueReference="764" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[8]">
+      <Real unit="m/s2" derivative="358"/>
+    </ScalarVariable>
+    <!-- 765 -->
+    <ScalarVariable name="der(state.span[2].wdot[9])" valueReference="765" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[9]">
+      <Real unit="m/s2" derivative="359"/>
+    </ScalarVariable>
+    <!-- 766 -->
+    <ScalarVariable name="der(state.span[2].wdot[10])" valueReference="766" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[10]">
+      <Real unit="m/s2" derivative="360"/>
+    </ScalarVariable>
+    <!-- 767 -->
+    <ScalarVariable name="der(state.span[2].wdot[11])" valueReference="767" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[11]">
+      <Real unit="m/s2" derivative="361"/>
+    </ScalarVariable>
+    <!-- 768 -->
+    <ScalarVariable name="der(state.span[2].wdot[12])" valueReference="768" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[12]">
+      <Real unit="m/s2" derivative="362"/>
+    </ScalarVariable>
+    <!-- 769 -->
+    <ScalarVariable name="der(state.span[2].wdot[13])" valueReference="769" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[13]">
+      <Real unit="m/s2" derivative="363"/>
+    </ScalarVariable>
+    <!-- 770 -->
+    <ScalarVariable name="der(state.span[2].wdot[14])" valueReference="770" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[14]">
+      <Real unit="m/s2" derivative="364"/>
+    </ScalarVariable>
+    <!-- 771 -->
+    <ScalarVariable name="der(state.span[2].wdot[15])" valueReference="771" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[15]">
+      <Real unit="m/s2" derivative="365"/>
+    </ScalarVariable>
+    <!-- 772 -->
+    <ScalarVariable name="der(state.span[2].wdot[16])" valueReference="772" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[16]">
+      <Real unit="m/s2" derivative="366"/>
+    </ScalarVariable>
+    <!-- 773 -->
+    <ScalarVariable name="der(state.span[2].wdot[17])" valueReference="773" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[17]">
+      <Real unit="m/s2" derivative="367"/>
+    </ScalarVariable>
+    <!-- 774 -->
+    <ScalarVariable name="der(state.span[2].wdot[18])" valueReference="774" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[18]">
+      <Real unit="m/s2" derivative="368"/>
+    </ScalarVariable>
+    <!-- 775 -->
+    <ScalarVariable name="der(state.span[2].wdot[19])" valueReference="775" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[19]">
+      <Real unit="m/s2" derivative="369"/>
+    </ScalarVariable>
+    <!-- 776 -->
+    <ScalarVariable name="der(state.span[2].wdot[20])" valueReference="776" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[20]">
+      <Real unit="m/s2" derivative="370"/>
+    </ScalarVariable>
+    <!-- 777 -->
+    <ScalarVariable name="der(state.span[2].wdot[21])" valueReference="777" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[21]">
+      <Real unit="m/s2" derivative="371"/>
+    </ScalarVariable>
+    <!-- 778 -->
+    <ScalarVariable name="der(state.span[2].wdot[22])" valueReference="778" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[22]">
+      <Real unit="m/s2" derivative="372"/>
+    </ScalarVariable>
+    <!-- 779 -->
+    <ScalarVariable name="der(state.span[2].wdot[23])" valueReference="779" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[23]">
+      <Real unit="m/s2" derivative="373"/>
+    </ScalarVariable>
+    <!-- 780 -->
+    <ScalarVariable name="der(state.span[2].wdot[24])" valueReference="780" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[24]">
+      <Real unit="m/s2" derivative="374"/>
+    </ScalarVariable>
+    <!-- 781 -->
+    <ScalarVariable name="der(state.span[2].wdot[25])" valueReference="781" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[25]">
+      <Real unit="m/s2" derivative="375"/>
+    </ScalarVariable>
+    <!-- 782 -->
+    <ScalarVariable name="der(state.span[2].wdot[26])" valueReference="782" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[26]">
+      <Real unit="m/s2" derivative="376"/>
+    </ScalarVariable>
+    <!-- 783 -->
+    <ScalarVariable name="der(state.span[2].wdot[27])" valueReference="783" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[27]">
+      <Real unit="m/s2" derivative="377"/>
+    </ScalarVariable>
+    <!-- 784 -->
+    <ScalarVariable name="der(state.span[2].wdot[28])" valueReference="784" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[28]">
+      <Real unit="m/s2" derivative="378"/>
+    </ScalarVariable>
+    <!-- 785 -->
+    <ScalarVariable name="der(state.span[2].wdot[29])" valueReference="785" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[29]">
+      <Real unit="m/s2" derivative="379"/>
+    </ScalarVariable>
+    <!-- 786 -->
+    <ScalarVariable name="der(state.span[2].wdot[30])" valueReference="786" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[30]">
+      <Real unit="m/s2" derivative="380"/>
+    </ScalarVariable>
+    <!-- 787 -->
+    <ScalarVariable name="der(state.span[2].wdot[31])" valueReference="787" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[31]">
+      <Real unit="m/s2" derivative="381"/>
+    </ScalarVariable>
+    <!-- 788 -->
+    <ScalarVariable name="der(state.span[2].wdot[32])" valueReference="788" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[32]">
+      <Real unit="m/s2" derivative="382"/>
+    </ScalarVariable>
+    <!-- 789 -->
+    <ScalarVariable name="der(state.span[2].wdot[33])" valueReference="789" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[33]">
+      <Real unit="m/s2" derivative="383"/>
+    </ScalarVariable>
+    <!-- 790 -->
+    <ScalarVariable name="der(state.span[2].wdot[34])" valueReference="790" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[34]">
+      <Real unit="m/s2" derivative="384"/>
+    </ScalarVariable>
+    <!-- 791 -->
+    <ScalarVariable name="der(state.span[2].wdot[35])" valueReference="791" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[35]">
+      <Real unit="m/s2" derivative="385"/>
+    </ScalarVariable>
+    <!-- 792 -->
+    <ScalarVariable name="der(state.span[2].wdot[36])" valueReference="792" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[36]">
+      <Real unit="m/s2" derivative="386"/>
+    </ScalarVariable>
+    <!-- 793 -->
+    <ScalarVariable name="der(state.span[2].wdot[37])" valueReference="793" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[37]">
+      <Real unit="m/s2" derivative="387"/>
+    </ScalarVariable>
+    <!-- 794 -->
+    <ScalarVariable name="der(state.span[2].wdot[38])" valueReference="794" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[38]">
+      <Real unit="m/s2" derivative="388"/>
+    </ScalarVariable>
+    <!-- 795 -->
+    <ScalarVariable name="der(state.span[2].wdot[39])" valueReference="795" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[39]">
+      <Real unit="m/s2" derivative="389"/>
+    </ScalarVariable>
+    <!-- 796 -->
+    <ScalarVariable name="der(state.span[2].wdot[40])" valueReference="796" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[40]">
+      <Real unit="m/s2" derivative="390"/>
+    </ScalarVariable>
+    <!-- 797 -->
+    <ScalarVariable name="der(state.span[2].wdot[41])" valueReference="797" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[41]">
+      <Real unit="m/s2" derivative="391"/>
+    </ScalarVariable>
+    <!-- 798 -->
+    <ScalarVariable name="der(state.span[2].wdot[42])" valueReference="798" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[42]">
+      <Real unit="m/s2" derivative="392"/>
+    </ScalarVariable>
+    <!-- 799 -->
+    <ScalarVariable name="der(state.span[2].wdot[43])" valueReference="799" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[43]">
+      <Real unit="m/s2" derivative="393"/>
+    </ScalarVariable>
+    <!-- 800 -->
+    <ScalarVariable name="der(state.span[2].wdot[44])" valueReference="800" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[44]">
+      <Real unit="m/s2" derivative="394"/>
+    </ScalarVariable>
+    <!-- 801 -->
+    <ScalarVariable name="der(state.span[2].wdot[45])" valueReference="801" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[45]">
+      <Real unit="m/s2" derivative="395"/>
+    </ScalarVariable>
+    <!-- 802 -->
+    <ScalarVariable name="der(state.span[2].wdot[46])" valueReference="802" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[46]">
+      <Real unit="m/s2" derivative="396"/>
+    </ScalarVariable>
+    <!-- 803 -->
+    <ScalarVariable name="der(state.span[2].wdot[47])" valueReference="803" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[47]">
+      <Real unit="m/s2" derivative="397"/>
+    </ScalarVariable>
+    <!-- 804 -->
+    <ScalarVariable name="der(state.span[2].wdot[48])" valueReference="804" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[48]">
+      <Real unit="m/s2" derivative="398"/>
+    </ScalarVariable>
+    <!-- 805 -->
+    <ScalarVariable name="der(state.span[2].wdot[49])" valueReference="805" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[49]">
+      <Real unit="m/s2" derivative="399"/>
+    </ScalarVariable>
+    <!-- 806 -->
+    <ScalarVariable name="der(state.span[3].w[1])" valueReference="806" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[1]">
+      <Real unit="m/s" derivative="400"/>
+    </ScalarVariable>
+    <!-- 807 -->
+    <ScalarVariable name="der(state.span[3].w[2])" valueReference="807" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[2]">
+      <Real unit="m/s" derivative="401"/>
+    </ScalarVariable>
+    <!-- 808 -->
+    <ScalarVariable name="der(state.span[3].w[3])" valueReference="808" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[3]">
+      <Real unit="m/s" derivative="402"/>
+    </ScalarVariable>
+    <!-- 809 -->
+    <ScalarVariable name="der(state.span[3].w[4])" valueReference="809" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[4]">
+      <Real unit="m/s" derivative="403"/>
+    </ScalarVariable>
+    <!-- 810 -->
+    <ScalarVariable name="der(state.span[3].w[5])" valueReference="810" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[5]">
+      <Real unit="m/s" derivative="404"/>
+    </ScalarVariable>
+    <!-- 811 -->
+    <ScalarVariable name="der(state.span[3].w[6])" valueReference="811" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[6]">
+      <Real unit="m/s" derivative="405"/>
+    </ScalarVariable>
+    <!-- 812 -->
+    <ScalarVariable name="der(state.span[3].w[7])" valueReference="812" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[7]">
+      <Real unit="m/s" derivative="406"/>
+    </ScalarVariable>
+    <!-- 813 -->
+    <ScalarVariable name="der(state.span[3].w[8])" valueReference="813" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[8]">
+      <Real unit="m/s" derivative="407"/>
+    </ScalarVariable>
+    <!-- 814 -->
+    <ScalarVariable name="der(state.span[3].w[9])" valueReference="814" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[9]">
+      <Real unit="m/s" derivative="408"/>
+    </ScalarVariable>
+    <!-- 815 -->
+    <ScalarVariable name="der(state.span[3].w[10])" valueReference="815" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[10]">
+      <Real unit="m/s" derivative="409"/>
+    </ScalarVariable>
+    <!-- 816 -->
+    <ScalarVariable name="der(state.span[3].w[11])" valueReference="816" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[11]">
+      <Real unit="m/s" derivative="410"/>
+    </ScalarVariable>
+    <!-- 817 -->
+    <ScalarVariable name="der(state.span[3].w[12])" valueReference="817" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[12]">
+      <Real unit="m/s" derivative="411"/>
+    </ScalarVariable>
+    <!-- 818 -->
+    <ScalarVariable name="der(state.span[3].w[13])" valueReference="818" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[13]">
+      <Real unit="m/s" derivative="412"/>
+    </ScalarVariable>
+    <!-- 819 -->
+    <ScalarVariable name="der(state.span[3].w[14])" valueReference="819" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[14]">
+      <Real unit="m/s" derivative="413"/>
+    </ScalarVariable>
+    <!-- 820 -->
+    <ScalarVariable name="der(state.span[3].w[15])" valueReference="820" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[15]">
+      <Real unit="m/s" derivative="414"/>
+    </ScalarVariable>
+    <!-- 821 -->
+    <ScalarVariable name="der(state.span[3].w[16])" valueReference="821" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[16]">
+      <Real unit="m/s" derivative="415"/>
+    </ScalarVariable>
+    <!-- 822 -->
+    <ScalarVariable name="der(state.span[3].w[17])" valueReference="822" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[17]">
+      <Real unit="m/s" derivative="416"/>
+    </ScalarVariable>
+    <!-- 823 -->
+    <ScalarVariable name="der(state.span[3].w[18])" valueReference="823" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[18]">
+      <Real unit="m/s" derivative="417"/>
+    </ScalarVariable>
+    <!-- 824 -->
+    <ScalarVariable name="der(state.span[3].w[19])" valueReference="824" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[19]">
+      <Real unit="m/s" derivative="418"/>
+    </ScalarVariable>
+    <!-- 825 -->
+    <ScalarVariable name="der(state.span[3].w[20])" valueReference="825" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[20]">
+      <Real unit="m/s" derivative="419"/>
+    </ScalarVariable>
+    <!-- 826 -->
+    <ScalarVariable name="der(state.span[3].w[21])" valueReference="826" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[21]">
+      <Real unit="m/s" derivative="420"/>
+    </ScalarVariable>
+    <!-- 827 -->
+    <ScalarVariable name="der(state.span[3].w[22])" valueReference="827" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[22]">
+      <Real unit="m/s" derivative="421"/>
+    </ScalarVariable>
+    <!-- 828 -->
+    <ScalarVariable name="der(state.span[3].w[23])" valueReference="828" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[23]">
+      <Real unit="m/s" derivative="422"/>
+    </ScalarVariable>
+    <!-- 829 -->
+    <ScalarVariable name="der(state.span[3].w[24])" valueReference="829" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[24]">
+      <Real unit="m/s" derivative="423"/>
+    </ScalarVariable>
+    <!-- 830 -->
+    <ScalarVariable name="der(state.span[3].w[25])" valueReference="830" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[25]">
+      <Real unit="m/s" derivative="424"/>
+    </ScalarVariable>
+    <!-- 831 -->
+    <ScalarVariable name="der(state.span[3].w[26])" valueReference="831" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[26]">
+      <Real unit="m/s" derivative="425"/>
+    </ScalarVariable>
+    <!-- 832 -->
+    <ScalarVariable name="der(state.span[3].w[27])" valueReference="832" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[27]">
+      <Real unit="m/s" derivative="426"/>
+    </ScalarVariable>
+    <!-- 833 -->
+    <ScalarVariable name="der(state.span[3].w[28])" valueReference="833" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[28]">
+      <Real unit="m/s" derivative="427"/>
+    </ScalarVariable>
+    <!-- 834 -->
+    <ScalarVariable name="der(state.span[3].w[29])" valueReference="834" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[29]">
+      <Real unit="m/s" derivative="428"/>
+    </ScalarVariable>
+    <!-- 835 -->
+    <ScalarVariable name="der(state.span[3].w[30])" valueReference="835" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[30]">
+      <Real unit="m/s" derivative="429"/>
+    </ScalarVariable>
+    <!-- 836 -->
+    <ScalarVariable name="der(state.span[3].w[31])" valueReference="836" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[31]">
+      <Real unit="m/s" derivative="430"/>
+    </ScalarVariable>
+    <!-- 837 -->
+    <ScalarVariable name="der(state.span[3].w[32])" valueReference="837" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[32]">
+      <Real unit="m/s" derivative="431"/>
+    </ScalarVariable>
+    <!-- 838 -->
+    <ScalarVariable name="der(state.span[3].w[33])" valueReference="838" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[33]">
+      <Real unit="m/s" derivative="432"/>
+    </ScalarVariable>
+    <!-- 839 -->
+    <ScalarVariable name="der(state.span[3].w[34])" valueReference="839" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[34]">
+      <Real unit="m/s" derivative="433"/>
+    </ScalarVariable>
+    <!-- 840 -->
+    <ScalarVariable name="der(state.span[3].w[35])" valueReference="840" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[35]">
+      <Real unit="m/s" derivative="434"/>
+    </ScalarVariable>
+    <!-- 841 -->
+    <ScalarVariable name="der(state.span[3].w[36])" valueReference="841" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[36]">
+      <Real unit="m/s" derivative="435"/>
+    </ScalarVariable>
+    <!-- 842 -->
+    <ScalarVariable name="der(state.span[3].w[37])" valueReference="842" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[37]">
+      <Real unit="m/s" derivative="436"/>
+    </ScalarVariable>
+    <!-- 843 -->
+    <ScalarVariable name="der(state.span[3].w[38])" valueReference="843" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[38]">
+      <Real unit="m/s" derivative="437"/>
+    </ScalarVariable>
+    <!-- 844 -->
+    <ScalarVariable name="der(state.span[3].w[39])" valueReference="844" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[39]">
+      <Real unit="m/s" derivative="438"/>
+    </ScalarVariable>
+    <!-- 845 -->
+    <ScalarVariable name="der(state.span[3].w[40])" valueReference="845" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[40]">
+      <Real unit="m/s" derivative="439"/>
+    </ScalarVariable>
+    <!-- 846 -->
+    <ScalarVariable name="der(state.span[3].w[41])" valueReference="846" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[41]">
+      <Real unit="m/s" derivative="440"/>
+    </ScalarVariable>
+    <!-- 847 -->
+    <ScalarVariable name="der(state.span[3].w[42])" valueReference="847" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[42]">
+      <Real unit="m/s" derivative="441"/>
+    </ScalarVariable>
+    <!-- 848 -->
+    <ScalarVariable name="der(state.span[3].w[43])" valueReference="848" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[43]">
+      <Real unit="m/s" derivative="442"/>
+    </ScalarVariable>
+    <!-- 849 -->
+    <ScalarVariable name="der(state.span[3].w[44])" valueReference="849" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[44]">
+      <Real unit="m/s" derivative="443"/>
+    </ScalarVariable>
+    <!-- 850 -->
+    <ScalarVariable name="der(state.span[3].w[45])" valueReference="850" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[45]">
+      <Real unit="m/s" derivative="444"/>
+    </ScalarVariable>
+    <!-- 851 -->
+    <ScalarVariable name="der(state.span[3].w[46])" valueReference="851" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[46]">
+      <Real unit="m/s" derivative="445"/>
+    </ScalarVariable>
+    <!-- 852 -->
+    <ScalarVariable name="der(state.span[3].w[47])" valueReference="852" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[47]">
+      <Real unit="m/s" derivative="446"/>
+    </ScalarVariable>
+    <!-- 853 -->
+    <ScalarVariable name="der(state.span[3].w[48])" valueReference="853" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[48]">
+      <Real unit="m/s" derivative="447"/>
+    </ScalarVariable>
+    <!-- 854 -->
+    <ScalarVariable name="der(state.span[3].w[49])" valueReference="854" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[49]">
+      <Real unit="m/s" derivative="448"/>
+    </ScalarVariable>
+    <!-- 855 -->
+    <ScalarVariable name="der(state.span[3].wdot[1])" valueReference="855" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[1]">
+      <Real unit="m/s2" derivative="449"/>
+    </ScalarVariable>
+    <!-- 856 -->
+    <ScalarVariable name="der(state.span[3].wdot[2])" valueReference="856" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[2]">
+      <Real unit="m/s2" derivative="450"/>
+    </ScalarVariable>
+    <!-- 857 -->
+    <ScalarVariable name="der(state.span[3].wdot[3])" valueReference="857" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[3]">
+      <Real unit="m/s2" derivative="451"/>
+    </ScalarVariable>
+    <!-- 858 -->
+    <ScalarVariable name="der(state.span[3].wdot[4])" valueReference="858" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[4]">
+      <Real unit="m/s2" derivative="452"/>
+    </ScalarVariable>
+    <!-- 859 -->
+    <ScalarVariable name="der(state.span[3].wdot[5])" valueReference="859" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[5]">
+      <Real unit="m/s2" derivative="453"/>
+    </ScalarVariable>
+    <!-- 860 -->
+    <ScalarVariable name="der(state.span[3].wdot[6])" valueReference="860" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[6]">
+      <Real unit="m/s2" derivative="454"/>
+    </ScalarVariable>
+    <!-- 861 -->
+    <ScalarVariable name="der(state.span[3].wdot[7])" valueReference="861" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[7]">
+      <Real unit="m/s2" derivative="455"/>
+    </ScalarVariable>
+    <!-- 862 -->
+    <ScalarVariable name="der(state.span[3].wdot[8])" valueReference="862" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[8]">
+      <Real unit="m/s2" derivative="456"/>
+    </ScalarVariable>
+    <!-- 863 -->
+    <ScalarVariable name="der(state.span[3].wdot[9])" valueReference="863" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[9]">
+      <Real unit="m/s2" derivative="457"/>
+    </ScalarVariable>
+    <!-- 864 -->
+    <ScalarVariable name="der(state.span[3].wdot[10])" valueReference="864" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[10]">
+      <Real unit="m/s2" derivative="458"/>
+    </ScalarVariable>
+    <!-- 865 -->
+    <ScalarVariable name="der(state.span[3].wdot[11])" valueReference="865" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[11]">
+      <Real unit="m/s2" derivative="459"/>
+    </ScalarVariable>
+    <!-- 866 -->
+    <ScalarVariable name="der(state.span[3].wdot[12])" valueReference="866" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[12]">
+      <Real unit="m/s2" derivative="460"/>
+    </ScalarVariable>
+    <!-- 867 -->
+    <ScalarVariable name="der(state.span[3].wdot[13])" valueReference="867" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[13]">
+      <Real unit="m/s2" derivative="461"/>
+    </ScalarVariable>
+    <!-- 868 -->
+    <ScalarVariable name="der(state.span[3].wdot[14])" valueReference="868" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[14]">
+      <Real unit="m/s2" derivative="462"/>
+    </ScalarVariable>
+    <!-- 869 -->
+    <ScalarVariable name="der(state.span[3].wdot[15])" valueReference="869" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[15]">
+      <Real unit="m/s2" derivative="463"/>
+    </ScalarVariable>
+    <!-- 870 -->
+    <ScalarVariable name="der(state.span[3].wdot[16])" valueReference="870" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[16]">
+      <Real unit="m/s2" derivative="464"/>
+    </ScalarVariable>
+    <!-- 871 -->
+    <ScalarVariable name="der(state.span[3].wdot[17])" valueReference="871" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[17]">
+      <Real unit="m/s2" derivative="465"/>
+    </ScalarVariable>
+    <!-- 872 -->
+    <ScalarVariable name="der(state.span[3].wdot[18])" valueReference="872" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[18]">
+      <Real unit="m/s2" derivative="466"/>
+    </ScalarVariable>
+    <!-- 873 -->
+    <ScalarVariable name="der(state.span[3].wdot[19])" valueReference="873" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[19]">
+      <Real unit="m/s2" derivative="467"/>
+    </ScalarVariable>
+    <!-- 874 -->
+    <ScalarVariable name="der(state.span[3].wdot[20])" valueReference="874" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[20]">
+      <Real unit="m/s2" derivative="468"/>
+    </ScalarVariable>
+    <!-- 875 -->
+    <ScalarVariable name="der(state.span[3].wdot[21])" valueReference="875" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[21]">
+      <Real unit="m/s2" derivative="469"/>
+    </ScalarVariable>
+    <!-- 876 -->
+    <ScalarVariable name="der(state.span[3].wdot[22])" valueReference="876" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[22]">
+      <Real unit="m/s2" derivative="470"/>
+    </ScalarVariable>
+    <!-- 877 -->
+    <ScalarVariable name="der(state.span[3].wdot[23])" valueReference="877" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[23]">
+      <Real unit="m/s2" derivative="471"/>
+    </ScalarVariable>
+    <!-- 878 -->
+    <ScalarVariable name="der(state.span[3].wdot[24])" valueReference="878" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[24]">
+      <Real unit="m/s2" derivative="472"/>
+    </ScalarVariable>
+    <!-- 879 -->
+    <ScalarVariable name="der(state.span[3].wdot[25])" valueReference="879" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[25]">
+      <Real unit="m/s2" derivative="473"/>
+    </ScalarVariable>
+    <!-- 880 -->
+    <ScalarVariable name="der(state.span[3].wdot[26])" valueReference="880" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[26]">
+      <Real unit="m/s2" derivative="474"/>
+    </ScalarVariable>
+    <!-- 881 -->
+    <ScalarVariable name="der(state.span[3].wdot[27])" valueReference="881" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[27]">
+      <Real unit="m/s2" derivative="475"/>
+    </ScalarVariable>
+    <!-- 882 -->
+    <ScalarVariable name="der(state.span[3].wdot[28])" valueReference="882" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[28]">
+      <Real unit="m/s2" derivative="476"/>
+    </ScalarVariable>
+    <!-- 883 -->
+    <ScalarVariable name="der(state.span[3].wdot[29])" valueReference="883" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[29]">
+      <Real unit="m/s2" derivative="477"/>
+    </ScalarVariable>
+    <!-- 884 -->
+    <ScalarVariable name="der(state.span[3].wdot[30])" valueReference="884" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[30]">
+      <Real unit="m/s2" derivative="478"/>
+    </ScalarVariable>
+    <!-- 885 -->
+    <ScalarVariable name="der(state.span[3].wdot[31])" valueReference="885" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[31]">
+      <Real unit="m/s2" derivative="479"/>
+    </ScalarVariable>
+    <!-- 886 -->
+    <ScalarVariable name="der(state.span[3].wdot[32])" valueReference="886" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[32]">
+      <Real unit="m/s2" derivative="480"/>
+    </ScalarVariable>
+    <!-- 887 -->
+    <ScalarVariable name="der(state.span[3].wdot[33])" valueReference="887" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[33]">
+      <Real unit="m/s2" derivative="481"/>
+    </ScalarVariable>
+    <!-- 888 -->
+    <ScalarVariable name="der(state.span[3].wdot[34])" valueReference="888" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[34]">
+      <Real unit="m/s2" derivative="482"/>
+    </ScalarVariable>
+    <!-- 889 -->
+    <ScalarVariable name="der(state.span[3].wdot[35])" valueReference="889" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[35]">
+      <Real unit="m/s2" derivative="483"/>
+    </ScalarVariable>
+    <!-- 890 -->
+    <ScalarVariable name="der(state.span[3].wdot[36])" valueReference="890" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[36]">
+      <Real unit="m/s2" derivative="484"/>
+    </ScalarVariable>
+    <!-- 891 -->
+    <ScalarVariable name="der(state.span[3].wdot[37])" valueReference="891" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[37]">
+      <Real unit="m/s2" derivative="485"/>
+    </ScalarVariable>
+    <!-- 892 -->
+    <ScalarVariable name="der(state.span[3].wdot[38])" valueReference="892" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[38]">
+      <Real unit="m/s2" derivative="486"/>
+    </ScalarVariable>
+    <!-- 893 -->
+    <ScalarVariable name="der(state.span[3].wdot[39])" valueReference="893" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[39]">
+      <Real unit="m/s2" derivative="487"/>
+    </ScalarVariable>
+    <!-- 894 -->
+    <ScalarVariable name="der(state.span[3].wdot[40])" valueReference="894" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[40]">
+      <Real unit="m/s2" derivative="488"/>
+    </ScalarVariable>
+    <!-- 895 -->
+    <ScalarVariable name="der(state.span[3].wdot[41])" valueReference="895" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[41]">
+      <Real unit="m/s2" derivative="489"/>
+    </ScalarVariable>
+    <!-- 896 -->
+    <ScalarVariable name="der(state.span[3].wdot[42])" valueReference="896" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[42]">
+      <Real unit="m/s2" derivative="490"/>
+    </ScalarVariable>
+    <!-- 897 -->
+    <ScalarVariable name="der(state.span[3].wdot[43])" valueReference="897" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[43]">
+      <Real unit="m/s2" derivative="491"/>
+    </ScalarVariable>
+    <!-- 898 -->
+    <ScalarVariable name="der(state.span[3].wdot[44])" valueReference="898" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[44]">
+      <Real unit="m/s2" derivative="492"/>
+    </ScalarVariable>
+    <!-- 899 -->
+    <ScalarVariable name="der(state.span[3].wdot[45])" valueReference="899" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[45]">
+      <Real unit="m/s2" derivative="493"/>
+    </ScalarVariable>
+    <!-- 900 -->
+    <ScalarVariable name="der(state.span[3].wdot[46])" valueReference="900" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[46]">
+      <Real unit="m/s2" derivative="494"/>
+    </ScalarVariable>
+    <!-- 901 -->
+    <ScalarVariable name="der(state.span[3].wdot[47])" valueReference="901" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[47]">
+      <Real unit="m/s2" derivative="495"/>
+    </ScalarVariable>
+    <!-- 902 -->
+    <ScalarVariable name="der(state.span[3].wdot[48])" valueReference="902" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[48]">
+      <Real unit="m/s2" derivative="496"/>
+    </ScalarVariable>
+    <!-- 903 -->
+    <ScalarVariable name="der(state.span[3].wdot[49])" valueReference="903" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[49]">
+      <Real unit="m/s2" derivative="497"/>
+    </ScalarVariable>
+    <!-- 904 -->
+    <ScalarVariable name="der(state.span[4].w[1])" valueReference="904" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[1]">
+      <Real unit="m/s" derivative="498"/>
+    </ScalarVariable>
+    <!-- 905 -->
+    <ScalarVariable name="der(state.span[4].w[2])" valueReference="905" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[2]">
+      <Real unit="m/s" derivative="499"/>
+    </ScalarVariable>
+    <!-- 906 -->
+    <ScalarVariable name="der(state.span[4].w[3])" valueReference="906" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[3]">
+      <Real unit="m/s" derivative="500"/>
+    </ScalarVariable>
+    <!-- 907 -->
+    <ScalarVariable name="der(state.span[4].w[4])" valueReference="907" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[4]">
+      <Real unit="m/s" derivative="501"/>
+    </ScalarVariable>
+    <!-- 908 -->
+    <ScalarVariable name="der(state.span[4].w[5])" valueReference="908" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[5]">
+      <Real unit="m/s" derivative="502"/>
+    </ScalarVariable>
+    <!-- 909 -->
+    <ScalarVariable name="der(state.span[4].w[6])" valueReference="909" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[6]">
+      <Real unit="m/s" derivative="503"/>
+    </ScalarVariable>
+    <!-- 910 -->
+    <ScalarVariable name="der(state.span[4].w[7])" valueReference="910" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[7]">
+      <Real unit="m/s" derivative="504"/>
+    </ScalarVariable>
+    <!-- 911 -->
+    <ScalarVariable name="der(state.span[4].w[8])" valueReference="911" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[8]">
+      <Real unit="m/s" derivative="505"/>
+    </ScalarVariable>
+    <!-- 912 -->
+    <ScalarVariable name="der(state.span[4].w[9])" valueReference="912" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[9]">
+      <Real unit="m/s" derivative="506"/>
+    </ScalarVariable>
+    <!-- 913 -->
+    <ScalarVariable name="der(state.span[4].w[10])" valueReference="913" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[10]">
+      <Real unit="m/s" derivative="507"/>
+    </ScalarVariable>
+    <!-- 914 -->
+    <ScalarVariable name="der(state.span[4].w[11])" valueReference="914" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[11]">
+      <Real unit="m/s" derivative="508"/>
+    </ScalarVariable>
+    <!-- 915 -->
+    <ScalarVariable name="der(state.span[4].w[12])" valueReference="915" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[12]">
+      <Real unit="m/s" derivative="509"/>
+    </ScalarVariable>
+    <!-- 916 -->
+    <ScalarVariable name="der(state.span[4].w[13])" valueReference="916" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[13]">
+      <Real unit="m/s" derivative="510"/>
+    </ScalarVariable>
+    <!-- 917 -->
+    <ScalarVariable name="der(state.span[4].w[14])" valueReference="917" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[14]">
+      <Real unit="m/s" derivative="511"/>
+    </ScalarVariable>
+    <!-- 918 -->
+    <ScalarVariable name="der(state.span[4].w[15])" valueReference="918" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[15]">
+      <Real unit="m/s" derivative="512"/>
+    </ScalarVariable>
+    <!-- 919 -->
+    <ScalarVariable name="der(state.span[4].w[16])" valueReference="919" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[16]">
+      <Real unit="m/s" derivative="513"/>
+    </ScalarVariable>
+    <!-- 920 -->
+    <ScalarVariable name="der(state.span[4].w[17])" valueReference="920" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[17]">
+      <Real unit="m/s" derivative="514"/>
+    </ScalarVariable>
+    <!-- 921 -->
+    <ScalarVariable name="der(state.span[4].w[18])" valueReference="921" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[18]">
+      <Real unit="m/s" derivative="515"/>
+    </ScalarVariable>
+    <!-- 922 -->
+    <ScalarVariable name="der(state.span[4].w[19])" valueReference="922" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[19]">
+      <Real unit="m/s" derivative="516"/>
+    </ScalarVariable>
+    <!-- 923 -->
+    <ScalarVariable name="der(state.span[4].w[20])" valueReference="923" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[20]">
+      <Real unit="m/s" derivative="517"/>
+    </ScalarVariable>
+    <!-- 924 -->
+    <ScalarVariable name="der(state.span[4].w[21])" valueReference="924" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[21]">
+      <Real unit="m/s" derivative="518"/>
+    </ScalarVariable>
+    <!-- 925 -->
+    <ScalarVariable name="der(state.span[4].w[22])" valueReference="925" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[22]">
+      <Real unit="m/s" derivative="519"/>
+    </ScalarVariable>
+    <!-- 926 -->
+    <ScalarVariable name="der(state.span[4].w[23])" valueReference="926" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[23]">
+      <Real unit="m/s" derivative="520"/>
+    </ScalarVariable>
+    <!-- 927 -->
+    <ScalarVariable name="der(state.span[4].w[24])" valueReference="927" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[24]">
+      <Real unit="m/s" derivative="521"/>
+    </ScalarVariable>
+    <!-- 928 -->
+    <ScalarVariable name="der(state.span[4].w[25])" valueReference="928" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[25]">
+      <Real unit="m/s" derivative="522"/>
+    </ScalarVariable>
+    <!-- 929 -->
+    <ScalarVariable name="der(state.span[4].w[26])" valueReference="929" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[26]">
+      <Real unit="m/s" derivative="523"/>
+    </ScalarVariable>
+    <!-- 930 -->
+    <ScalarVariable name="der(state.span[4].w[27])" valueReference="930" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[27]">
+      <Real unit="m/s" derivative="524"/>
+    </ScalarVariable>
+    <!-- 931 -->
+    <ScalarVariable name="der(state.span[4].w[28])" valueReference="931" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[28]">
+      <Real unit="m/s" derivative="525"/>
+    </ScalarVariable>
+    <!-- 932 -->
+    <ScalarVariable name="der(state.span[4].w[29])" valueReference="932" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[29]">
+      <Real unit="m/s" derivative="526"/>
+    </ScalarVariable>
+    <!-- 933 -->
+    <ScalarVariable name="der(state.span[4].w[30])" valueReference="933" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[30]">
+      <Real unit="m/s" derivative="527"/>
+    </ScalarVariable>
+    <!-- 934 -->
+    <ScalarVariable name="der(state.span[4].w[31])" valueReference="934" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[31]">
+      <Real unit="m/s" derivative="528"/>
+    </ScalarVariable>
+    <!-- 935 -->
+    <ScalarVariable name="der(state.span[4].w[32])" valueReference="935" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[32]">
+      <Real unit="m/s" derivative="529"/>
+    </ScalarVariable>
+    <!-- 936 -->
+    <ScalarVariable name="der(state.span[4].w[33])" valueReference="936" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[33]">
+      <Real unit="m/s" derivative="530"/>
+    </ScalarVariable>
+    <!-- 937 -->
+    <ScalarVariable name="der(state.span[4].w[34])" valueReference="937" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[34]">
+      <Real unit="m/s" derivative="531"/>
+    </ScalarVariable>
+    <!-- 938 -->
+    <ScalarVariable name="der(state.span[4].w[35])" valueReference="938" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[35]">
+      <Real unit="m/s" derivative="532"/>
+    </ScalarVariable>
+    <!-- 939 -->
+    <ScalarVariable name="der(state.span[4].w[36])" valueReference="939" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[36]">
+      <Real unit="m/s" derivative="533"/>
+    </ScalarVariable>
+    <!-- 940 -->
+    <ScalarVariable name="der(state.span[4].w[37])" valueReference="940" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[37]">
+      <Real unit="m/s" derivative="534"/>
+    </ScalarVariable>
+    <!-- 941 -->
+    <ScalarVariable name="der(state.span[4].w[38])" valueReference="941" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[38]">
+      <Real unit="m/s" derivative="535"/>
+    </ScalarVariable>
+    <!-- 942 -->
+    <ScalarVariable name="der(state.span[4].w[39])" valueReference="942" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[39]">
+      <Real unit="m/s" derivative="536"/>
+    </ScalarVariable>
+    <!-- 943 -->
+    <ScalarVariable name="der(state.span[4].w[40])" valueReference="943" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[40]">
+      <Real unit="m/s" derivative="537"/>
+    </ScalarVariable>
+    <!-- 944 -->
+    <ScalarVariable name="der(state.span[4].w[41])" valueReference="944" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[41]">
+      <Real unit="m/s" derivative="538"/>
+    </ScalarVariable>
+    <!-- 945 -->
+    <ScalarVariable name="der(state.span[4].w[42])" valueReference="945" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[42]">
+      <Real unit="m/s" derivative="539"/>
+    </ScalarVariable>
+    <!-- 946 -->
+    <ScalarVariable name="der(state.span[4].w[43])" valueReference="946" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[43]">
+      <Real unit="m/s" derivative="540"/>
+    </ScalarVariable>
+    <!-- 947 -->
+    <ScalarVariable name="der(state.span[4].w[44])" valueReference="947" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[44]">
+      <Real unit="m/s" derivative="541"/>
+    </ScalarVariable>
+    <!-- 948 -->
+    <ScalarVariable name="der(state.span[4].w[45])" valueReference="948" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[45]">
+      <Real unit="m/s" derivative="542"/>
+    </ScalarVariable>
+    <!-- 949 -->
+    <ScalarVariable name="der(state.span[4].w[46])" valueReference="949" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[46]">
+      <Real unit="m/s" derivative="543"/>
+    </ScalarVariable>
+    <!-- 950 -->
+    <ScalarVariable name="der(state.span[4].w[47])" valueReference="950" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[47]">
+      <Real unit="m/s" derivative="544"/>
+    </ScalarVariable>
+    <!-- 951 -->
+    <ScalarVariable name="der(state.span[4].w[48])" valueReference="951" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[48]">
+      <Real unit="m/s" derivative="545"/>
+    </ScalarVariable>
+    <!-- 952 -->
+    <ScalarVariable name="der(state.span[4].w[49])" valueReference="952" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[49]">
+      <Real unit="m/s" derivative="546"/>
+    </ScalarVariable>
+    <!-- 953 -->
+    <ScalarVariable name="der(state.span[4].wdot[1])" valueReference="953" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[1]">
+      <Real unit="m/s2" derivative="547"/>
+    </ScalarVariable>
+    <!-- 954 -->
+    <ScalarVariable name="der(state.span[4].wdot[2])" valueReference="954" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[2]">
+      <Real unit="m/s2" derivative="548"/>
+    </ScalarVariable>
+    <!-- 955 -->
+    <ScalarVariable name="der(state.span[4].wdot[3])" valueReference="955" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[3]">
+      <Real unit="m/s2" derivative="549"/>
+    </ScalarVariable>
+    <!-- 956 -->
+    <ScalarVariable name="der(state.span[4].wdot[4])" valueReference="956" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[4]">
+      <Real unit="m/s2" derivative="550"/>
+    </ScalarVariable>
+    <!-- 957 -->
+    <ScalarVariable name="der(state.span[4].wdot[5])" valueReference="957" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[5]">
+      <Real unit="m/s2" derivative="551"/>
+    </ScalarVariable>
+    <!-- 958 -->
+    <ScalarVariable name="der(state.span[4].wdot[6])" valueReference="958" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[6]">
+      <Real unit="m/s2" derivative="552"/>
+    </ScalarVariable>
+    <!-- 959 -->
+    <ScalarVariable name="der(state.span[4].wdot[7])" valueReference="959" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[7]">
+      <Real unit="m/s2" derivative="553"/>
+    </ScalarVariable>
+    <!-- 960 -->
+    <ScalarVariable name="der(state.span[4].wdot[8])" valueReference="960" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[8]">
+      <Real unit="m/s2" derivative="554"/>
+    </ScalarVariable>
+    <!-- 961 -->
+    <ScalarVariable name="der(state.span[4].wdot[9])" valueReference="961" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[9]">
+      <Real unit="m/s2" derivative="555"/>
+    </ScalarVariable>
+    <!-- 962 -->
+    <ScalarVariable name="der(state.span[4].wdot[10])" valueReference="962" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[10]">
+      <Real unit="m/s2" derivative="556"/>
+    </ScalarVariable>
+    <!-- 963 -->
+    <ScalarVariable name="der(state.span[4].wdot[11])" valueReference="963" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[11]">
+      <Real unit="m/s2" derivative="557"/>
+    </ScalarVariable>
+    <!-- 964 -->
+    <ScalarVariable name="der(state.span[4].wdot[12])" valueReference="964" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[12]">
+      <Real unit="m/s2" derivative="558"/>
+    </ScalarVariable>
+    <!-- 965 -->
+    <ScalarVariable name="der(state.span[4].wdot[13])" valueReference="965" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[13]">
+      <Real unit="m/s2" derivative="559"/>
+    </ScalarVariable>
+    <!-- 966 -->
+    <ScalarVariable name="der(state.span[4].wdot[14])" valueReference="966" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[14]">
+      <Real unit="m/s2" derivative="560"/>
+    </ScalarVariable>
+    <!-- 967 -->
+    <ScalarVariable name="der(state.span[4].wdot[15])" valueReference="967" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[15]">
+      <Real unit="m/s2" derivative="561"/>
+    </ScalarVariable>
+    <!-- 968 -->
+    <ScalarVariable name="der(state.span[4].wdot[16])" valueReference="968" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[16]">
+      <Real unit="m/s2" derivative="562"/>
+    </ScalarVariable>
+    <!-- 969 -->
+    <ScalarVariable name="der(state.span[4].wdot[17])" valueReference="969" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[17]">
+      <Real unit="m/s2" derivative="563"/>
+    </ScalarVariable>
+    <!-- 970 -->
+    <ScalarVariable name="der(state.span[4].wdot[18])" valueReference="970" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[18]">
+      <Real unit="m/s2" derivative="564"/>
+    </ScalarVariable>
+    <!-- 971 -->
+    <ScalarVariable name="der(state.span[4].wdot[19])" valueReference="971" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[19]">
+      <Real unit="m/s2" derivative="565"/>
+    </ScalarVariable>
+    <!-- 972 -->
+    <ScalarVariable name="der(state.span[4].wdot[20])" valueReference="972" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[20]">
+      <Real unit="m/s2" derivative="566"/>
+    </ScalarVariable>
+    <!-- 973 -->
+    <ScalarVariable name="der(state.span[4].wdot[21])" valueReference="973" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[21]">
+      <Real unit="m/s2" derivative="567"/>
+    </ScalarVariable>
+    <!-- 974 -->
+    <ScalarVariable name="der(state.span[4].wdot[22])" valueReference="974" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[22]">
+      <Real unit="m/s2" derivative="568"/>
+    </ScalarVariable>
+    <!-- 975 -->
+    <ScalarVariable name="der(state.span[4].wdot[23])" valueReference="975" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[23]">
+      <Real unit="m/s2" derivative="569"/>
+    </ScalarVariable>
+    <!-- 976 -->
+    <ScalarVariable name="der(state.span[4].wdot[24])" valueReference="976" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[24]">
+      <Real unit="m/s2" derivative="570"/>
+    </ScalarVariable>
+    <!-- 977 -->
+    <ScalarVariable name="der(state.span[4].wdot[25])" valueReference="977" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[25]">
+      <Real unit="m/s2" derivative="571"/>
+    </ScalarVariable>
+    <!-- 978 -->
+    <ScalarVariable name="der(state.span[4].wdot[26])" valueReference="978" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[26]">
+      <Real unit="m/s2" derivative="572"/>
+    </ScalarVariable>
+    <!-- 979 -->
+    <ScalarVariable name="der(state.span[4].wdot[27])" valueReference="979" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[27]">
+      <Real unit="m/s2" derivative="573"/>
+    </ScalarVariable>
+    <!-- 980 -->
+    <ScalarVariable name="der(state.span[4].wdot[28])" valueReference="980" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[28]">
+      <Real unit="m/s2" derivative="574"/>
+    </ScalarVariable>
+    <!-- 981 -->
+    <ScalarVariable name="der(state.span[4].wdot[29])" valueReference="981" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[29]">
+      <Real unit="m/s2" derivative="575"/>
+    </ScalarVariable>
+    <!-- 982 -->
+    <ScalarVariable name="der(state.span[4].wdot[30])" valueReference="982" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[30]">
+      <Real unit="m/s2" derivative="576"/>
+    </ScalarVariable>
+    <!-- 983 -->
+    <ScalarVariable name="der(state.span[4].wdot[31])" valueReference="983" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[31]">
+      <Real unit="m/s2" derivative="577"/>
+    </ScalarVariable>
+    <!-- 984 -->
+    <ScalarVariable name="der(state.span[4].wdot[32])" valueReference="984" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[32]">
+      <Real unit="m/s2" derivative="578"/>
+    </ScalarVariable>
+    <!-- 985 -->
+    <ScalarVariable name="der(state.span[4].wdot[33])" valueReference="985" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[33]">
+      <Real unit="m/s2" derivative="579"/>
+    </ScalarVariable>
+    <!-- 986 -->
+    <ScalarVariable name="der(state.span[4].wdot[34])" valueReference="986" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[34]">
+      <Real unit="m/s2" derivative="580"/>
+    </ScalarVariable>
+    <!-- 987 -->
+    <ScalarVariable name="der(state.span[4].wdot[35])" valueReference="987" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[35]">
+      <Real unit="m/s2" derivative="581"/>
+    </ScalarVariable>
+    <!-- 988 -->
+    <ScalarVariable name="der(state.span[4].wdot[36])" valueReference="988" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[36]">
+      <Real unit="m/s2" derivative="582"/>
+    </ScalarVariable>
+    <!-- 989 -->
+    <ScalarVariable name="der(state.span[4].wdot[37])" valueReference="989" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[37]">
+      <Real unit="m/s2" derivative="583"/>
+    </ScalarVariable>
+    <!-- 990 -->
+    <ScalarVariable name="der(state.span[4].wdot[38])" valueReference="990" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[38]">
+      <Real unit="m/s2" derivative="584"/>
+    </ScalarVariable>
+    <!-- 991 -->
+    <ScalarVariable name="der(state.span[4].wdot[39])" valueReference="991" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[39]">
+      <Real unit="m/s2" derivative="585"/>
+    </ScalarVariable>
+    <!-- 992 -->
+    <ScalarVariable name="der(state.span[4].wdot[40])" valueReference="992" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[40]">
+      <Real unit="m/s2" derivative="586"/>
+    </ScalarVariable>
+    <!-- 993 -->
+    <ScalarVariable name="der(state.span[4].wdot[41])" valueReference="993" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[41]">
+      <Real unit="m/s2" derivative="587"/>
+    </ScalarVariable>
+    <!-- 994 -->
+    <ScalarVariable name="der(state.span[4].wdot[42])" valueReference="994" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[42]">
+      <Real unit="m/s2" derivative="588"/>
+    </ScalarVariable>
+    <!-- 995 -->
+    <ScalarVariable name="der(state.span[4].wdot[43])" valueReference="995" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[43]">
+      <Real unit="m/s2" derivative="589"/>
+    </ScalarVariable>
+    <!-- 996 -->
+    <ScalarVariable name="der(state.span[4].wdot[44])" valueReference="996" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[44]">
+      <Real unit="m/s2" derivative="590"/>
+    </ScalarVariable>
+    <!-- 997 -->
+    <ScalarVariable name="der(state.span[4].wdot[45])" valueReference="997" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[45]">
+      <Real unit="m/s2" derivative="591"/>
+    </ScalarVariable>
+    <!-- 998 -->
+    <ScalarVariable name="der(state.span[4].wdot[46])" valueReference="998" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[46]">
+      <Real unit="m/s2" derivative="592"/>
+    </ScalarVariable>
+    <!-- 999 -->
+    <ScalarVariable name="der(state.span[4].wdot[47])" valueReference="999" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[47]">
+      <Real unit="m/s2" derivative="593"/>
+    </ScalarVariable>
+    <!-- 1000 -->
+    <ScalarVariable name="der(state.span[4].wdot[48])" valueReference="1000" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[48]">
+      <Real unit="m/s2" derivative="594"/>
+    </ScalarVariable>
+    <!-- 1001 -->
+    <ScalarVariable name="der(state.span[4].wdot[49])" valueReference="1001" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[49]">
+      <Real unit="m/s2" derivative="595"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="119" dependencies="190 191 193 200"/>
+      <Unknown index="120" dependencies="113 190 191 193"/>
+      <Unknown index="121" dependencies="113 190 191 193 200"/>
+      <Unknown index="122" dependencies="109 215 216"/>
+      <Unknown index="123" dependencies="228"/>
+      <Unknown index="124" dependencies="240 241"/>
+      <Unknown index="125" dependencies="109 228"/>
+      <Unknown index="126" dependencies="109 190 228"/>
+      <Unknown index="127" dependencies="109 113 114 190 191 193 200 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 289 290 291 292 293 294 295 296 297 298 299 300 301"/>
+      <Unknown index="128" dependencies="113 190 191 193 200"/>
+      <Unknown index="129"/>
+      <Unknown index="130" dependencies="193 195 201"/>
+      <Unknown index="131" dependencies="113 193 195"/>
+      <Unknown index="132" dependencies="113 193 195 201"/>
+      <Unknown index="133" dependencies="110 313 314"/>
+      <Unknown index="134" dependencies="326"/>
+      <Unknown index="135" dependencies="338 339"/>
+      <Unknown index="136" dependencies="110 326"/>
+      <Unknown index="137" dependencies="110 326"/>
+      <Unknown index="138" dependencies="110 113 115 193 195 201 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 327 328 329 330 331 332 333 334 335 336 337 338 339 340 341 342 343 344 345 346 347 348 349 350 351 352 353 354 355 356 357 358 359 360 361 362 363 364 365 366 367 368 369 370 371 372 373 374 375 376 377 378 379 380 381 382 383 384 385 386 387 388 389 390 391 392 393 394 395 396 397 398 399"/>
+      <Unknown index="139" dependencies="113 193 195 201"/>
+      <Unknown index="140"/>
+      <Unknown index="141" dependencies="195 197 202"/>
+      <Unknown index="142" dependencies="113 195 197"/>
+      <Unknown index="143" dependencies="113 195 197 202"/>
+      <Unknown index="144" dependencies="111 411 412"/>
+      <Unknown index="145" dependencies="424"/>
+      <Unknown index="146" dependencies="436 437"/>
+      <Unknown index="147" dependencies="111 424"/>
+      <Unknown index="148" dependencies="111 424"/>
+      <Unknown index="149" dependencies="111 113 116 195 197 202 400 401 402 403 404 405 406 407 408 409 410 411 412 413 414 415 416 417 418 419 420 421 422 423 424 425 426 427 428 429 430 431 432 433 434 435 436 437 438 439 440 441 442 443 444 445 446 447 448 449 450 451 452 453 454 455 456 457 458 459 460 461 462 463 464 465 466 467 468 469 470 471 472 473 474 475 476 477 478 479 480 481 482 483 484 485 486 487 488 489 490 491 492 493 494 495 496 497"/>
+      <Unknown index="150" dependencies="113 195 197 202"/>
+      <Unknown index="151"/>
+      <Unknown index="152" dependencies="197 198 199 203"/>
+      <Unknown index="153" dependencies="113 197 198 199"/>
+      <Unknown index="154" dependencies="113 197 198 199 203"/>
+      <Unknown index="155" dependencies="112 509 510"/>
+      <Unknown index="156" dependencies="522"/>
+      <Unknown index="157" dependencies="534 535"/>
+      <Unknown index="158" dependencies="112 522"/>
+      <Unknown index="159" dependencies="112 198 522"/>
+      <Unknown index="160" dependencies="112 113 117 197 198 199 203 498 499 500 501 502 503 504 505 506 507 508 509 510 511 512 513 514 515 516 517 518 519 520 521 522 523 524 525 526 527 528 529 530 531 532 533 534 535 536 537 538 539 540 541 542 543 544 545 546 547 548 549 550 551 552 553 554 555 556 557 558 559 560 561 562 563 564 565 566 567 568 569 570 571 572 573 574 575 576 577 578 579 580 581 582 583 584 585 586 587 588 589 590 591 592 593 594 595"/>
+      <Unknown index="161" dependencies="113 197 198 199 203"/>
+      <Unknown index="162"/>
+      <Unknown index="163" dependencies="113 190 191"/>
+      <Unknown index="164" dependencies="190"/>
+      <Unknown index="165" dependencies="190"/>
+      <Unknown index="166" dependencies="190"/>
+      <Unknown index="167" dependencies="113 190 191"/>
+      <Unknown index="168" dependencies="107 113 118 190 191 193 200"/>
+      <Unknown index="169" dependencies="113 193"/>
+      <Unknown index="170" dependencies="192"/>
+      <Unknown index="171" dependencies=""/>
+      <Unknown index="172" dependencies=""/>
+      <Unknown index="173" dependencies="113 193"/>
+      <Unknown index="174" dependencies="113 195"/>
+      <Unknown index="175" dependencies="194"/>
+      <Unknown index="176" dependencies=""/>
+      <Unknown index="177" dependencies=""/>
+      <Unknown index="178" dependencies="113 195"/>
+      <Unknown index="179" dependencies="113 197"/>
+      <Unknown index="180" dependencies="196"/>
+      <Unknown index="181" dependencies=""/>
+      <Unknown index="182" dependencies=""/>
+      <Unknown index="183" dependencies="113 197"/>
+      <Unknown index="184" dependencies="113 198 199"/>
+      <Unknown index="185" dependencies="198"/>
+      <Unknown index="186" dependencies="198"/>
+      <Unknown index="187" dependencies="198"/>
+      <Unknown index="188" dependencies="113 198 199"/>
+      <Unknown index="189" dependencies="108 113 118 197 198 199 203"/>
+    </Outputs>
+    <Derivatives>
+      <Unknown index="596" dependencies="113 190 191"/>
+      <Unknown index="597" dependencies="107 113 118 190 191 193 200"/>
+      <Unknown index="598" dependencies="113 193"/>
+      <Unknown index="599" dependencies="118 190 191 193 195 200 201"/>
+      <Unknown index="600" dependencies="113 195"/>
+      <Unknown index="601" dependencies="118 193 195 197 201 202"/>
+      <Unknown index="602" dependencies="113 197"/>
+      <Unknown index="603" dependencies="118 195 197 198 199 202 203"/>
+      <Unknown index="604" dependencies="113 198 199"/>
+      <Unknown index="605" dependencies="108 113 118 197 198 199 203"/>
+      <Unknown index="606" dependencies="190 191 193 200"/>
+      <Unknown index="607" dependencies="190 191 193 195 200 201"/>
+      <Unknown index="608" dependencies="193 195 197 201 202"/>
+      <Unknown index="609" dependencies="195 197 198 199 202 203"/>
+      <Unknown index="610" dependencies="253"/>
+      <Unknown index="611" dependencies="254"/>
+      <Unknown index="612" dependencies="255"/>
+      <Unknown index="613" dependencies="256"/>
+      <Unknown index="614" dependencies="257"/>
+      <Unknown index="615" dependencies="258"/>
+      <Unknown index="616" dependencies="259"/>
+      <Unknown index="617" dependencies="260"/>
+      <Unknown index="618" dependencies="261"/>
+      <Unknown index="619" dependencies="262"/>
+      <Unknown index="620" dependencies="263"/>
+      <Unknown index="621" dependencies="264"/>
+      <Unknown index="622" dependencies="265"/>
+      <Unknown index="623" dependencies="266"/>
+      <Unknown index="624" dependencies="267"/>
+      <Unknown index="625" dependencies="268"/>
+      <Unknown index="626" dependencies="269"/>
+      <Unknown index="627" dependencies="270"/>
+      <Unknown index="628" dependencies="271"/>
+      <Unknown index="629" dependencies="272"/>
+      <Unknown index="630" dependencies="273"/>
+      <Unknown index="631" dependencies="274"/>
+      <Unknown index="632" dependencies="275"/>
+      <Unknown index="633" dependencies="276"/>
+      <Unknown index="634" dependencies="277"/>
+      <Unknown index="635" dependencies="278"/>
+      <Unknown index="636" dependencies="279"/>
+      <Unknown index="637" dependencies="280"/>
+      <Unknown index="638" dependencies="281"/>
+      <Unknown index="639" dependencies="282"/>
+      <Unknown index="640" dependencies="283"/>
+      <Unknown index="641" dependencies="284"/>
+      <Unknown index="642" dependencies="285"/>
+      <Unknown index="643" dependencies="286"/>
+      <Unknown index="644" dependencies="287"/>
+      <Unknown index="645" dependencies="288"/>
+      <Unknown index="646" dependencies="289"/>
+      <Unknown index="647" dependencies="290"/>
+      <Unknown index="648" dependencies="291"/>
+      <Unknown index="649" dependencies="292"/>
+      <Unknown index="650" dependencies="293"/>
+      <Unknown index="651" dependencies="294"/>
+      <Unknown index="652" dependencies="295"/>
+      <Unknown index="653" dependencies="296"/>
+      <Unknown index="654" dependencies="297"/>
+      <Unknown index="655" dependencies="298"/>
+      <Unknown index="656" dependencies="299"/>
+      <Unknown index="657" dependencies="300"/>
+      <Unknown index="658" dependencies="301"/>
+      <Unknown index="659" dependencies="107 109 113 114 118 190 191 193 195 200 201 204 205 254"/>
+      <Unknown index="660" dependencies="107 113 118 190 191 193 195 200 201 204 205 206 253 255"/>
+      <Unknown index="661" dependencies="107 113 118 190 191 193 195 200 201 205 206 207 254 256"/>
+      <Unknown index="662" dependencies="107 113 118 190 191 193 195 200 201 206 207 208 255 257"/>
+      <Unknown index="663" dependencies="107 113 118 190 191 193 195 200 201 207 208 209 256 258"/>
+      <Unknown index="664" dependencies="107 113 118 190 191 193 195 200 201 208 209 210 257 259"/>
+      <Unknown index="665" dependencies="107 113 118 190 191 193 195 200 201 209 210 211 258 260"/>
+      <Unknown index="666" dependencies="107 113 118 190 191 193 195 200 201 210 211 212 259 261"/>
+      <Unknown index="667" dependencies="107 113 118 190 191 193 195 200 201 211 212 213 260 262"/>
+      <Unknown index="668" dependencies="107 113 118 190 191 193 195 200 201 212 213 214 261 263"/>
+      <Unknown index="669" dependencies="107 113 118 190 191 193 195 200 201 213 214 215 262 264"/>
+      <Unknown index="670" dependencies="107 113 118 190 191 193 195 200 201 214 215 216 263 265"/>
+      <Unknown index="671" dependencies="107 113 118 190 191 193 195 200 201 215 216 217 264 266"/>
+      <Unknown index="672" dependencies="107 113 118 190 191 193 195 200 201 216 217 218 265 267"/>
+      <Unknown index="673" dependencies="107 113 118 190 191 193 195 200 201 217 218 219 266 268"/>
+      <Unknown index="674" dependencies="107 113 118 190 191 193 195 200 201 218 219 220 267 269"/>
+      <Unknown index="675" dependencies="107 113 118 190 191 193 195 200 201 219 220 221 268 270"/>
+      <Unknown index="676" dependencies="107 113 118 190 191 193 195 200 201 220 221 222 269 271"/>
+      <Unknown index="677" dependencies="107 113 118 190 191 193 195 200 201 221 222 223 270 272"/>
+      <Unknown index="678" dependencies="107 113 118 190 191 193 195 200 201 222 223 224 271 273"/>
+      <Unknown index="679" dependencies="107 113 118 190 191 193 195 200 201 223 224 225 272 274"/>
+      <Unknown index="680" dependencies="107 113 118 190 191 193 195 200 201 224 225 226 273 275"/>
+      <Unknown index="681" dependencies="107 113 118 190 191 193 195 200 201 225 226 227 274 276"/>
+      <Unknown index="682" dependencies="107 113 118 190 191 193 195 200 201 226 227 228 275 277"/>
+      <Unknown index="683" dependencies="107 113 118 190 191 193 195 200 201 227 228 229 276 278"/>
+      <Unknown index="684" dependencies="107 113 118 190 191 193 195 200 201 228 229 230 277 279"/>
+      <Unknown index="685" dependencies="107 113 118 190 191 193 195 200 201 229 230 231 278 280"/>
+      <Unknown index="686" dependencies="107 113 118 190 191 193 195 200 201 230 231 232 279 281"/>
+      <Unknown index="687" dependencies="107 113 118 190 191 193 195 200 201 231 232 233 280 282"/>
+      <Unknown index="688" dependencies="107 113 118 190 191 193 195 200 201 232 233 234 281 283"/>
+      <Unknown index="689" dependencies="107 113 118 190 191 193 195 200 201 233 234 235 282 284"/>
+      <Unknown index="690" dependencies="107 113 118 190 191 193 195 200 201 234 235 236 283 285"/>
+      <Unknown index="691" dependencies="107 113 118 190 191 193 195 200 201 235 236 237 284 286"/>
+      <Unknown index="692" dependencies="107 113 118 190 191 193 195 200 201 236 237 238 285 287"/>
+      <Unknown index="693" dependencies="107 113 118 190 191 193 195 200 201 237 238 239 286 288"/>
+      <Unknown index="694" dependencies="107 113 118 190 191 193 195 200 201 238 239 240 287 289"/>
+      <Unknown index="695" dependencies="107 113 118 190 191 193 195 200 201 239 240 241 288 290"/>
+      <Unknown index="696" dependencies="107 113 118 190 191 193 195 200 201 240 241 242 289 291"/>
+      <Unknown index="697" dependencies="107 113 118 190 191 193 195 200 201 241 242 243 290 292"/>
+      <Unknown index="698" dependencies="107 113 118 190 191 193 195 200 201 242 243 244 291 293"/>
+      <Unknown index="699" dependencies="107 113 118 190 191 193 195 200 201 243 244 245 292 294"/>
+      <Unknown index="700" dependencies="107 113 118 190 191 193 195 200 201 244 245 246 293 295"/>
+      <Unknown index="701" dependencies="107 113 118 190 191 193 195 200 201 245 246 247 294 296"/>
+      <Unknown index="702" dependencies="107 113 118 190 191 193 195 200 201 246 247 248 295 297"/>
+      <Unknown index="703" dependencies="107 113 118 190 191 193 195 200 201 247 248 249 296 298"/>
+      <Unknown index="704" dependencies="107 113 118 190 191 193 195 200 201 248 249 250 297 299"/>
+      <Unknown index="705" dependencies="107 113 118 190 191 193 195 200 201 249 250 251 298 300"/>
+      <Unknown index="706" dependencies="107 113 118 190 191 193 195 200 201 250 251 252 299 301"/>
+      <Unknown index="707" dependencies="107 113 118 190 191 193 195 200 201 251 252 300"/>
+      <Unknown index="708" dependencies="351"/>
+      <Unknown index="709" dependencies="352"/>
+      <Unknown index="710" dependencies="353"/>
+      <Unknown index="711" dependencies="354"/>
+      <Unknown index="712" dependencies="355"/>
+      <Unknown index="713" dependencies="356"/>
+      <Unknown index="714" dependencies="357"/>
+      <Unknown index="715" dependencies="358"/>
+      <Unknown index="716" dependencies="359"/>
+      <Unknown index="717" dependencies="360"/>
+      <Unknown index="718" dependencies="361"/>
+      <Unknown index="719" dependencies="362"/>
+      <Unknown index="720" dependencies="363"/>
+      <Unknown index="721" dependencies="364"/>
+      <Unknown index="722" dependencies="365"/>
+      <Unknown index="723" dependencies="366"/>
+      <Unknown index="724" dependencies="367"/>
+      <Unknown index="725" dependencies="368"/>
+      <Unknown index="726" dependencies="369"/>
+      <Unknown index="727" dependencies="370"/>
+      <Unknown index="728" dependencies="371"/>
+      <Unknown index="729" dependencies="372"/>
+      <Unknown index="730" dependencies="373"/>
+      <Unknown index="731" dependencies="374"/>
+      <Unknown index="732" dependencies="375"/>
+      <Unknown index="733" dependencies="376"/>
+      <Unknown index="734" dependencies="377"/>
+      <Unknown index="735" dependencies="378"/>
+      <Unknown index="736" dependencies="379"/>
+      <Unknown index="737" dependencies="380"/>
+      <Unknown index="738" dependencies="381"/>
+      <Unknown index="739" dependencies="382"/>
+      <Unknown index="740" dependencies="383"/>
+      <Unknown index="741" dependencies="384"/>
+      <Unknown index="742" dependencies="385"/>
+      <Unknown index="743" dependencies="386"/>
+      <Unknown index="744" dependencies="387"/>
+      <Unknown index="745" dependencies="388"/>
+      <Unknown index="746" dependencies="389"/>
+      <Unknown index="747" dependencies="390"/>
+      <Unknown index="748" dependencies="391"/>
+      <Unknown index="749" dependencies="392"/>
+      <Unknown index="750" dependencies="393"/>
+      <Unknown index="751" dependencies="394"/>
+      <Unknown index="752" dependencies="395"/>
+      <Unknown index="753" dependencies="396"/>
+      <Unknown index="754" dependencies="397"/>
+      <Unknown index="755" dependencies="398"/>
+      <Unknown index="756" dependencies="399"/>
+      <Unknown index="757" dependencies="110 113 115 118 190 191 193 195 197 200 201 202 302 303 352"/>
+      <Unknown index="758" dependencies="113 118 190 191 193 195 197 200 201 202 302 303 304 351 353"/>
+      <Unknown index="759" dependencies="113 118 190 191 193 195 197 200 201 202 303 304 305 352 354"/>
+      <Unknown index="760" dependencies="113 118 190 191 193 195 197 200 201 202 304 305 306 353 355"/>
+      <Unknown index="761" dependencies="113 118 190 191 193 195 197 200 201 202 305 306 307 354 356"/>
+      <Unknown index="762" dependencies="113 118 190 191 193 195 197 200 201 202 306 307 308 355 357"/>
+      <Unknown index="763" dependencies="113 118 190 191 193 195 197 200 201 202 307 308 309 356 358"/>
+      <Unknown index="764" dependencies="113 118 190 191 193 195 197 200 201 202 308 309 310 357 359"/>
+      <Unknown index="765" dependencies="113 118 190 191 193 195 197 200 201 202 309 310 311 358 360"/>
+      <Unknown index="766" dependencies="113 118 190 191 193 195 197 200 201 202 310 311 312 359 361"/>
+      <Unknown index="767" dependencies="113 118 190 191 193 195 197 200 201 202 311 312 313 360 362"/>
+      <Unknown index="768" dependencies="113 118 190 191 193 195 197 200 201 202 312 313 314 361 363"/>
+      <Unknown index="769" dependencies="113 118 190 191 193 195 197 200 201 202 313 314 315 362 364"/>
+      <Unknown index="770" dependencies="113 118 190 191 193 195 197 200 201 202 314 315 316 363 365"/>
+      <Unknown index="771" dependencies="113 118 190 191 193 195 197 200 201 202 315 316 317 364 366"/>
+      <Unknown index="772" dependencies="113 118 190 191 193 195 197 200 201 202 316 317 318 365 367"/>
+      <Unknown index="773" dependencies="113 118 190 191 193 195 197 200 201 202 317 318 319 366 368"/>
+      <Unknown index="774" dependencies="113 118 190 191 193 195 197 200 201 202 318 319 320 367 369"/>
+      <Unknown index="775" dependencies="113 118 190 191 193 195 197 200 201 202 319 320 321 368 370"/>
+      <Unknown index="776" dependencies="113 118 190 191 193 195 197 200 201 202 320 321 322 369 371"/>
+      <Unknown index="777" dependencies="113 118 190 191 193 195 197 200 201 202 321 322 323 370 372"/>
+      <Unknown index="778" dependencies="113 118 190 191 193 195 197 200 201 202 322 323 324 371 373"/>
+      <Unknown index="779" dependencies="113 118 190 191 193 195 197 200 201 202 323 324 325 372 374"/>
+      <Unknown index="780" dependencies="113 118 190 191 193 195 197 200 201 202 324 325 326 373 375"/>
+      <Unknown index="781" dependencies="113 118 190 191 193 195 197 200 201 202 325 326 327 374 376"/>
+      <Unknown index="782" dependencies="113 118 190 191 193 195 197 200 201 202 326 327 328 375 377"/>
+      <Unknown index="783" dependencies="113 118 190 191 193 195 197 200 201 202 327 328 329 376 378"/>
+      <Unknown index="784" dependencies="113 118 190 191 193 195 197 200 201 202 328 329 330 377 379"/>
+      <Unknown index="785" dependencies="113 118 190 191 193 195 197 200 201 202 329 330 331 378 380"/>
+      <Unknown index="786" dependencies="113 118 190 191 193 195 197 200 201 202 330 331 332 379 381"/>
+      <Unknown index="787" dependencies="113 118 190 191 193 195 197 200 201 202 331 332 333 380 382"/>
+      <Unknown index="788" dependencies="113 118 190 191 193 195 197 200 201 202 332 333 334 381 383"/>
+      <Unknown index="789" dependencies="113 118 190 191 193 195 197 200 201 202 333 334 335 382 384"/>
+      <Unknown index="790" dependencies="113 118 190 191 193 195 197 200 201 202 334 335 336 383 385"/>
+      <Unknown index="791" dependencies="113 118 190 191 193 195 197 200 201 202 335 336 337 384 386"/>
+      <Unknown index="792" dependencies="113 118 190 191 193 195 197 200 201 202 336 337 338 385 387"/>
+      <Unknown index="793" dependencies="113 118 190 191 193 195 197 200 201 202 337 338 339 386 388"/>
+      <Unknown index="794" dependencies="113 118 190 191 193 195 197 200 201 202 338 339 340 387 389"/>
+      <Unknown index="795" dependencies="113 118 190 191 193 195 197 200 201 202 339 340 341 388 390"/>
+      <Unknown index="796" dependencies="113 118 190 191 193 195 197 200 201 202 340 341 342 389 391"/>
+      <Unknown index="797" dependencies="113 118 190 191 193 195 197 200 201 202 341 342 343 390 392"/>
+      <Unknown index="798" dependencies="113 118 190 191 193 195 197 200 201 202 342 343 344 391 393"/>
+      <Unknown index="799" dependencies="113 118 190 191 193 195 197 200 201 202 343 344 345 392 394"/>
+      <Unknown index="800" dependencies="113 118 190 191 193 195 197 200 201 202 344 345 346 393 395"/>
+      <Unknown index="801" dependencies="113 118 190 191 193 195 197 200 201 202 345 346 347 394 396"/>
+      <Unknown index="802" dependencies="113 118 190 191 193 195 197 200 201 202 346 347 348 395 397"/>
+      <Unknown index="803" dependencies="113 118 190 191 193 195 197 200 201 202 347 348 349 396 398"/>
+      <Unknown index="804" dependencies="113 118 190 191 193 195 197 200 201 202 348 349 350 397 399"/>
+      <Unknown index="805" dependencies="113 118 190 191 193 195 197 200 201 202 349 350 398"/>
+      <Unknown index="806" dependencies="449"/>
+      <Unknown index="807" dependencies="450"/>
+      <Unknown index="808" dependencies="451"/>
+      <Unknown index="809" dependencies="452"/>
+      <Unknown index="810" dependencies="453"/>
+      <Unknown index="811" dependencies="454"/>
+      <Unknown index="812" dependencies="455"/>
+      <Unknown index="813" dependencies="456"/>
+      <Unknown index="814" dependencies="457"/>
+      <Unknown index="815" dependencies="458"/>
+      <Unknown index="816" dependencies="459"/>
+      <Unknown index="817" dependencies="460"/>
+      <Unknown index="818" dependencies="461"/>
+      <Unknown index="819" dependencies="462"/>
+      <Unknown index="820" dependencies="463"/>
+      <Unknown index="821" dependencies="464"/>
+      <Unknown index="822" dependencies="465"/>
+      <Unknown index="823" dependencies="466"/>
+      <Unknown index="824" dependencies="467"/>
+      <Unknown index="825" dependencies="468"/>
+      <Unknown index="826" dependencies="469"/>
+      <Unknown index="827" dependencies="470"/>
+      <Unknown index="828" dependencies="471"/>
+      <Unknown index="829" dependencies="472"/>
+      <Unknown index="830" dependencies="473"/>
+      <Unknown index="831" dependencies="474"/>
+      <Unknown index="832" dependencies="475"/>
+      <Unknown index="833" dependencies="476"/>
+      <Unknown index="834" dependencies="477"/>
+      <Unknown index="835" dependencies="478"/>
+      <Unknown index="836" dependencies="479"/>
+      <Unknown index="837" dependencies="480"/>
+      <Unknown index="838" dependencies="481"/>
+      <Unknown index="839" dependencies="482"/>
+      <Unknown index="840" dependencies="483"/>
+      <Unknown index="841" dependencies="484"/>
+      <Unknown index="842" dependencies="485"/>
+      <Unknown index="843" dependencies="486"/>
+      <Unknown index="844" dependencies="487"/>
+      <Unknown index="845" dependencies="488"/>
+      <Unknown index="846" dependencies="489"/>
+      <Unknown index="847" dependencies="490"/>
+      <Unknown index="848" dependencies="491"/>
+      <Unknown index="849" dependencies="492"/>
+      <Unknown index="850" dependencies="493"/>
+      <Unknown index="851" dependencies="494"/>
+      <Unknown index="852" dependencies="495"/>
+      <Unknown index="853" dependencies="496"/>
+      <Unknown index="854" dependencies="497"/>
+      <Unknown index="855" dependencies="111 113 116 118 193 195 197 198 199 201 202 203 400 401 450"/>
+      <Unknown index="856" dependencies="113 118 193 195 197 198 199 201 202 203 400 401 402 449 451"/>
+      <Unknown index="857" dependencies="113 118 193 195 197 198 199 201 202 203 401 402 403 450 452"/>
+      <Unknown index="858" dependencies="113 118 193 195 197 198 199 201 202 203 402 403 404 451 453"/>
+      <Unknown index="859" dependencies="113 118 193 195 197 198 199 201 202 203 403 404 405 452 454"/>
+      <Unknown index="860" dependencies="113 118 193 195 197 198 199 201 202 203 404 405 406 453 455"/>
+      <Unknown index="861" dependencies="113 118 193 195 197 198 199 201 202 203 405 406 407 454 456"/>
+      <Unknown index="862" dependencies="113 118 193 195 197 198 199 201 202 203 406 407 408 455 457"/>
+      <Unknown index="863" dependencies="113 118 193 195 197 198 199 201 202 203 407 408 409 456 458"/>
+      <Unknown index="864" dependencies="113 118 193 195 197 198 199 201 202 203 408 409 410 457 459"/>
+      <Unknown index="865" dependencies="113 118 193 195 197 198 199 201 202 203 409 410 411 458 460"/>
+      <Unknown index="866" dependencies="113 118 193 195 197 198 199 201 202 203 410 411 412 459 461"/>
+      <Unknown index="867" dependencies="113 118 193 195 197 198 199 201 202 203 411 412 413 460 462"/>
+      <Unknown index="868" dependencies="113 118 193 195 197 198 199 201 202 203 412 413 414 461 463"/>
+      <Unknown index="869" dependencies="113 118 193 195 197 198 199 201 202 203 413 414 415 462 464"/>
+      <Unknown index="870" dependencies="113 118 193 195 197 198 199 201 202 203 414 415 416 463 465"/>
+      <Unknown index="871" dependencies="113 118 193 195 197 198 199 201 202 203 415 416 417 464 466"/>
+      <Unknown index="872" dependencies="113 118 193 195 197 198 199 201 202 203 416 417 418 465 467"/>
+      <Unknown index="873" dependencies="113 118 193 195 197 198 199 201 202 203 417 418 419 466 468"/>
+      <Unknown index="874" dependencies="113 118 193 195 197 198 199 201 202 203 418 419 420 467 469"/>
+      <Unknown index="875" dependencies="113 118 193 195 197 198 199 201 202 203 419 420 421 468 470"/>
+      <Unknown index="876" dependencies="113 118 193 195 197 198 199 201 202 203 420 421 422 469 471"/>
+      <Unknown index="877" dependencies="113 118 193 195 197 198 199 201 202 203 421 422 423 470 472"/>
+      <Unknown index="878" dependencies="113 118 193 195 197 198 199 201 202 203 422 423 424 471 473"/>
+      <Unknown index="879" dependencies="113 118 193 195 197 198 199 201 202 203 423 424 425 472 474"/>
+      <Unknown index="880" dependencies="113 118 193 195 197 198 199 201 202 203 424 425 426 473 475"/>
+      <Unknown index="881" dependencies="113 118 193 195 197 198 199 201 202 203 425 426 427 474 476"/>
+      <Unknown index="882" dependencies="113 118 193 195 197 198 199 201 202 203 426 427 428 475 477"/>
+      <Unknown index="883" dependencies="113 118 193 195 197 198 199 201 202 203 427 428 429 476 478"/>
+      <Unknown index="884" dependencies="113 118 193 195 197 198 199 201 202 203 428 429 430 477 479"/>
+      <Unknown index="885" dependencies="113 118 193 195 197 198 199 201 202 203 429 430 431 478 480"/>
+      <Unknown index="886" dependencies="113 118 193 195 197 198 199 201 202 203 430 431 432 479 481"/>
+      <Unknown index="887" dependencies="113 118 193 195 197 198 199 201 202 203 431 432 433 480 482"/>
+      <Unknown index="888" dependencies="113 118 193 195 197 198 199 201 202 203 432 433 434 481 483"/>
+      <Unknown index="889" dependencies="113 118 193 195 197 198 199 201 202 203 433 434 435 482 484"/>
+      <Unknown index="890" dependencies="113 118 193 195 197 198 199 201 202 203 434 435 436 483 485"/>
+      <Unknown index="891" dependencies="113 118 193 195 197 198 199 201 202 203 435 436 437 484 486"/>
+      <Unknown index="892" dependencies="113 118 193 195 197 198 199 201 202 203 436 437 438 485 487"/>
+      <Unknown index="893" dependencies="113 118 193 195 197 198 199 201 202 203 437 438 439 486 488"/>
+      <Unknown index="894" dependencies="113 118 193 195 197 198 199 201 202 203 438 439 440 487 489"/>
+      <Unknown index="895" dependencies="113 118 193 195 197 198 199 201 202 203 439 440 441 488 490"/>
+      <Unknown index="896" dependencies="113 118 193 195 197 198 199 201 202 203 440 441 442 489 491"/>
+      <Unknown index="897" dependencies="113 118 193 195 197 198 199 201 202 203 441 442 443 490 492"/>
+      <Unknown index="898" dependencies="113 118 193 195 197 198 199 201 202 203 442 443 444 491 493"/>
+      <Unknown index="899" dependencies="113 118 193 195 197 198 199 201 202 203 443 444 445 492 494"/>
+      <Unknown index="900" dependencies="113 118 193 195 197 198 199 201 202 203 444 445 446 493 495"/>
+      <Unknown index="901" dependencies="113 118 193 195 197 198 199 201 202 203 445 446 447 494 496"/>
+      <Unknown index="902" dependencies="113 118 193 195 197 198 199 201 202 203 446 447 448 495 497"/>
+      <Unknown index="903" dependencies="113 118 193 195 197 198 199 201 202 203 447 448 496"/>
+      <Unknown index="904" dependencies="547"/>
+      <Unknown index="905" dependencies="548"/>
+      <Unknown index="906" dependencies="549"/>
+      <Unknown index="907" dependencies="550"/>
+      <Unknown index="908" dependencies="551"/>
+      <Unknown index="909" dependencies="552"/>
+      <Unknown index="910" dependencies="553"/>
+      <Unknown index="911" dependencies="554"/>
+      <Unknown index="912" dependencies="555"/>
+      <Unknown index="913" dependencies="556"/>
+      <Unknown index="914" dependencies="557"/>
+      <Unknown index="915" dependencies="558"/>
+      <Unknown index="916" dependencies="559"/>
+      <Unknown index="917" dependencies="560"/>
+      <Unknown index="918" dependencies="561"/>
+      <Unknown index="919" dependencies="562"/>
+      <Unknown index="920" dependencies="563"/>
+      <Unknown index="921" dependencies="564"/>
+      <Unknown index="922" dependencies="565"/>
+      <Unknown index="923" dependencies="566"/>
+      <Unknown index="924" dependencies="567"/>
+      <Unknown index="925" dependencies="568"/>
+      <Unknown index="926" dependencies="569"/>
+      <Unknown index="927" dependencies="570"/>
+      <Unknown index="928" dependencies="571"/>
+      <Unknown index="929" dependencies="572"/>
+      <Unknown index="930" dependencies="573"/>
+      <Unknown index="931" dependencies="574"/>
+      <Unknown index="932" dependencies="575"/>
+      <Unknown index="933" dependencies="576"/>
+      <Unknown index="934" dependencies="577"/>
+      <Unknown index="935" dependencies="578"/>
+      <Unknown index="936" dependencies="579"/>
+      <Unknown index="937" dependencies="580"/>
+      <Unknown index="938" dependencies="581"/>
+      <Unknown index="939" dependencies="582"/>
+      <Unknown index="940" dependencies="583"/>
+      <Unknown index="941" dependencies="584"/>
+      <Unknown index="942" dependencies="585"/>
+      <Unknown index="943" dependencies="586"/>
+      <Unknown index="944" dependencies="587"/>
+      <Unknown index="945" dependencies="588"/>
+      <Unknown index="946" dependencies="589"/>
+      <Unknown index="947" dependencies="590"/>
+      <Unknown index="948" dependencies="591"/>
+      <Unknown index="949" dependencies="592"/>
+      <Unknown index="950" dependencies="593"/>
+      <Unknown index="951" dependencies="594"/>
+      <Unknown index="952" dependencies="595"/>
+      <Unknown index="953" dependencies="108 112 113 117 118 195 197 198 199 202 203 498 499 548"/>
+      <Unknown index="954" dependencies="108 113 118 195 197 198 199 202 203 498 499 500 547 549"/>
+      <Unknown index="955" dependencies="108 113 118 195 197 198 199 202 203 499 500 501 548 550"/>
+      <Unknown index="956" dependencies="108 113 118 195 197 198 199 202 203 500 501 502 549 551"/>
+      <Unknown index="957" dependencies="108 113 118 195 197 198 199 202 203 501 502 503 550 552"/>
+      <Unknown index="958" dependencies="108 113 118 195 197 198 199 202 203 502 503 504 551 553"/>
+      <Unknown index="959" dependencies="108 113 118 195 197 198 199 202 203 503 504 505 552 554"/>
+      <Unknown index="960" dependencies="108 113 118 195 197 198 199 202 203 504 505 506 553 555"/>
+      <Unknown index="961" dependencies="108 113 118 195 197 198 199 202 203 505 506 507 554 556"/>
+      <Unknown index="962" dependencies="108 113 118 195 197 198 199 202 203 506 507 508 555 557"/>
+      <Unknown index="963" dependencies="108 113 118 195 197 198 199 202 203 507 508 509 556 558"/>
+      <Unknown index="964" dependencies="108 113 118 195 197 198 199 202 203 508 509 510 557 559"/>
+      <Unknown index="965" dependencies="108 113 118 195 197 198 199 202 203 509 510 511 558 560"/>
+      <Unknown index="966" dependencies="108 113 118 195 197 198 199 202 203 510 511 512 559 561"/>
+      <Unknown index="967" dependencies="108 113 118 195 197 198 199 202 203 511 512 513 560 562"/>
+      <Unknown index="968" dependencies="108 113 118 195 197 198 199 202 203 512 513 514 561 563"/>
+      <Unknown index="969" dependencies="108 113 118 195 197 198 199 202 203 513 514 515 562 564"/>
+      <Unknown index="970" dependencies="108 113 118 195 197 198 199 202 203 514 515 516 563 565"/>
+      <Unknown index="971" dependencies="108 113 118 195 197 198 199 202 203 515 516 517 564 566"/>
+      <Unknown index="972" dependencies="108 113 118 195 197 198 199 202 203 516 517 518 565 567"/>
+      <Unknown index="973" dependencies="108 113 118 195 197 198 199 202 203 517 518 519 566 568"/>
+      <Unknown index="974" dependencies="108 113 118 195 197 198 199 202 203 518 519 520 567 569"/>
+      <Unknown index="975" dependencies="108 113 118 195 197 198 199 202 203 519 520 521 568 570"/>
+      <Unknown index="976" dependencies="108 113 118 195 197 198 199 202 203 520 521 522 569 571"/>
+      <Unknown index="977" dependencies="108 113 118 195 197 198 199 202 203 521 522 523 570 572"/>
+      <Unknown index="978" dependencies="108 113 118 195 197 198 199 202 203 522 523 524 571 573"/>
+      <Unknown index="979" dependencies="108 113 118 195 197 198 199 202 203 523 524 525 572 574"/>
+      <Unknown index="980" dependencies="108 113 118 195 197 198 199 202 203 524 525 526 573 575"/>
+      <Unknown index="981" dependencies="108 113 118 195 197 198 199 202 203 525 526 527 574 576"/>
+      <Unknown index="982" dependencies="108 113 118 195 197 198 199 202 203 526 527 528 575 577"/>
+      <Unknown index="983" dependencies="108 113 118 195 197 198 199 202 203 527 528 529 576 578"/>
+      <Unknown index="984" dependencies="108 113 118 195 197 198 199 202 203 528 529 530 577 579"/>
+      <Unknown index="985" dependencies="108 113 118 195 197 198 199 202 203 529 530 531 578 580"/>
+      <Unknown index="986" dependencies="108 113 118 195 197 198 199 202 203 530 531 532 579 581"/>
+      <Unknown index="987" dependencies="108 113 118 195 197 198 199 202 203 531 532 533 580 582"/>
+      <Unknown index="988" dependencies="108 113 118 195 197 198 199 202 203 532 533 534 581 583"/>
+      <Unknown index="989" dependencies="108 113 118 195 197 198 199 202 203 533 534 535 582 584"/>
+      <Unknown index="990" dependencies="108 113 118 195 197 198 199 202 203 534 535 536 583 585"/>
+      <Unknown index="991" dependencies="108 113 118 195 197 198 199 202 203 535 536 537 584 586"/>
+      <Unknown index="992" dependencies="108 113 118 195 197 198 199 202 203 536 537 538 585 587"/>
+      <Unknown index="993" dependencies="108 113 118 195 197 198 199 202 203 537 538 539 586 588"/>
+      <Unknown index="994" dependencies="108 113 118 195 197 198 199 202 203 538 539 540 587 589"/>
+      <Unknown index="995" dependencies="108 113 118 195 197 198 199 202 203 539 540 541 588 590"/>
+      <Unknown index="996" dependencies="108 113 118 195 197 198 199 202 203 540 541 542 589 591"/>
+      <Unknown index="997" dependencies="108 113 118 195 197 198 199 202 203 541 542 543 590 592"/>
+      <Unknown index="998" dependencies="108 113 118 195 197 198 199 202 203 542 543 544 591 593"/>
+      <Unknown index="999" dependencies="108 113 118 195 197 198 199 202 203 543 544 545 592 594"/>
+      <Unknown index="1000" dependencies="108 113 118 195 197 198 199 202 203 544 545 546 593 595"/>
+      <Unknown index="1001" dependencies="108 113 118 195 197 198 199 202 203 545 546 594"/>
+    </Derivatives>
+    <InitialUnknowns>
+      <Unknown index="119"/>
+      <Unknown index="120"/>
+      <Unknown index="121"/>
+      <Unknown index="122"/>
+      <Unknown index="123"/>
+      <Unknown index="124"/>
+      <Unknown index="125"/>
+      <Unknown index="126"/>
+      <Unknown index="127"/>
+      <Unknown index="128"/>
+      <Unknown index="129"/>
+      <Unknown index="130"/>
+      <Unknown index="131"/>
+      <Unknown index="132"/>
+      <Unknown index="133"/>
+      <Unknown index="134"/>
+      <Unknown index="135"/>
+      <Unknown index="136"/>
+      <Unknown index="137"/>
+      <Unknown index="138"/>
+      <Unknown index="139"/>
+      <Unknown index="140"/>
+      <Unknown index="141"/>
+      <Unknown index="142"/>
+      <Unknown index="143"/>
+      <Unknown index="144"/>
+      <Unknown index="145"/>
+      <Unknown index="146"/>
+      <Unknown index="147"/>
+      <Unknown index="148"/>
+      <Unknown index="149"/>
+      <Unknown index="150"/>
+      <Unknown index="151"/>
+      <Unknown index="152"/>
+      <Unknown index="153"/>
+      <Unknown index="154"/>
+      <Unknown index="155"/>
+      <Unknown index="156"/>
+      <Unknown index="157"/>
+      <Unknown index="158"/>
+      <Unknown index="159"/>
+      <Unknown index="160"/>
+      <Unknown index="161"/>
+      <Unknown index="162"/>
+      <Unknown index="163"/>
+      <Unknown index="164"/>
+      <Unknown index="165"/>
+      <Unknown index="166"/>
+      <Unknown index="167"/>
+      <Unknown index="168"/>
+      <Unknown index="169"/>
+      <Unknown index="170"/>
+      <Unknown index="171"/>
+      <Unknown index="172"/>
+      <Unknown index="173"/>
+      <Unknown index="174"/>
+      <Unknown index="175"/>
+      <Unknown index="176"/>
+      <Unknown index="177"/>
+      <Unknown index="178"/>
+      <Unknown index="179"/>
+      <Unknown index="180"/>
+      <Unknown index="181"/>
+      <Unknown index="182"/>
+      <Unknown index="183"/>
+      <Unknown index="184"/>
+      <Unknown index="185"/>
+      <Unknown index="186"/>
+      <Unknown index="187"/>
+      <Unknown index="188"/>
+      <Unknown index="189"/>
+      <Unknown index="190"/>
+      <Unknown index="191"/>
+      <Unknown index="192"/>
+      <Unknown index="193"/>
+      <Unknown index="194"/>
+      <Unknown index="195"/>
+      <Unknown index="196"/>
+      <Unknown index="197"/>
+      <Unknown index="198"/>
+      <Unknown index="199"/>
+      <Unknown index="200"/>
+      <Unknown index="201"/>
+      <Unknown index="202"/>
+      <Unknown index="203"/>
+      <Unknown index="204"/>
+      <Unknown index="205"/>
+      <Unknown index="206"/>
+      <Unknown index="207"/>
+      <Unknown index="208"/>
+      <Unknown index="209"/>
+      <Unknown index="210"/>
+      <Unknown index="211"/>
+      <Unknown index="212"/>
+      <Unknown index="213"/>
+      <Unknown index="214"/>
+      <Unknown index="215"/>
+      <Unknown index="216"/>
+      <Unknown index="217"/>
+      <Unknown index="218"/>
+      <Unknown index="219"/>
+      <Unknown index="220"/>
+      <Unknown index="221"/>
+      <Unknown index="222"/>
+      <Unknown index="223"/>
+      <Unknown index="224"/>
+      <Unknown index="225"/>
+      <Unknown index="226"/>
+      <Unknown index="227"/>
+      <Unknown index="228"/>
+      <Unknown index="229"/>
+      <Unknown index="230"/>
+      <Unknown index="231"/>
+      <Unknown index="232"/>
+      <Unknown index="233"/>
+      <Unknown index="234"/>
+      <Unknown index="235"/>
+      <Unknown index="236"/>
+      <Unknown index="237"/>
+      <Unknown index="238"/>
+      <Unknown index="239"/>
+      <Unknown index="240"/>
+      <Unknown index="241"/>
+      <Unknown index="242"/>
+      <Unknown index="243"/>
+      <Unknown index="244"/>
+      <Unknown index="245"/>
+      <Unknown index="246"/>
+      <Unknown index="247"/>
+      <Unknown index="248"/>
+      <Unknown index="249"/>
+      <Unknown index="250"/>
+      <Unknown index="251"/>
+      <Unknown index="252"/>
+      <Unknown index="253"/>
+      <Unknown index="254"/>
+      <Unknown index="255"/>
+      <Unknown index="256"/>
+      <Unknown index="257"/>
+      <Unknown index="258"/>
+      <Unknown index="259"/>
+      <Unknown index="260"/>
+      <Unknown index="261"/>
+      <Unknown index="262"/>
+      <Unknown index="263"/>
+      <Unknown index="264"/>
+      <Unknown index="265"/>
+      <Unknown index="266"/>
+      <Unknown index="267"/>
+      <Unknown index="268"/>
+      <Unknown index="269"/>
+      <Unknown index="270"/>
+      <Unknown index="271"/>
+      <Unknown index="272"/>
+      <Unknown index="273"/>
+      <Unknown index="274"/>
+      <Unknown index="275"/>
+      <Unknown index="276"/>
+      <Unknown index="277"/>
+      <Unknown index="278"/>
+      <Unknown index="279"/>
+      <Unknown index="280"/>
+      <Unknown index="281"/>
+      <Unknown index="282"/>
+      <Unknown index="283"/>
+      <Unknown index="284"/>
+      <Unknown index="285"/>
+      <Unknown index="286"/>
+      <Unknown index="287"/>
+      <Unknown index="288"/>
+      <Unknown index="289"/>
+      <Unknown index="290"/>
+      <Unknown index="291"/>
+      <Unknown index="292"/>
+      <Unknown index="293"/>
+      <Unknown index="294"/>
+      <Unknown index="295"/>
+      <Unknown index="296"/>
+      <Unknown index="297"/>
+      <Unknown index="298"/>
+      <Unknown index="299"/>
+      <Unknown index="300"/>
+      <Unknown index="301"/>
+      <Unknown index="302"/>
+      <Unknown index="303"/>
+      <Unknown index="304"/>
+      <Unknown index="305"/>
+      <Unknown index="306"/>
+      <Unknown index="307"/>
+      <Unknown index="308"/>
+      <Unknown index="309"/>
+      <Unknown index="310"/>
+      <Unknown index="311"/>
+      <Unknown index="312"/>
+      <Unknown index="313"/>
+      <Unknown index="314"/>
+      <Unknown index="315"/>
+      <Unknown index="316"/>
+      <Unknown index="317"/>
+      <Unknown index="318"/>
+      <Unknown index="319"/>
+      <Unknown index="320"/>
+      <Unknown index="321"/>
+      <Unknown index="322"/>
+      <Unknown index="323"/>
+      <Unknown index="324"/>
+      <Unknown index="325"/>
+      <Unknown index="326"/>
+      <Unknown index="327"/>
+      <Unknown index="328"/>
+      <Unknown index="329"/>
+      <Unknown index="330"/>
+      <Unknown index="331"/>
+      <Unknown index="332"/>
+      <Unknown index="333"/>
+      <Unknown index="334"/>
+      <Unknown index="335"/>
+      <Unknown index="336"/>
+      <Unknown index="337"/>
+      <Unknown index="338"/>
+      <Unknown index="339"/>
+      <Unknown index="340"/>
+      <Unknown index="341"/>
+      <Unknown index="342"/>
+      <Unknown index="343"/>
+      <Unknown index="344"/>
+      <Unknown index="345"/>
+      <Unknown index="346"/>
+      <Unknown index="347"/>
+      <Unknown index="348"/>
+      <Unknown index="349"/>
+      <Unknown index="350"/>
+      <Unknown index="351"/>
+      <Unknown index="352"/>
+      <Unknown index="353"/>
+      <Unknown index="354"/>
+      <Unknown index="355"/>
+      <Unknown index="356"/>
+      <Unknown index="357"/>
+      <Unknown index="358"/>
+      <Unknown index="359"/>
+      <Unknown index="360"/>
+      <Unknown index="361"/>
+      <Unknown index="362"/>
+      <Unknown index="363"/>
+      <Unknown index="364"/>
+      <Unknown index="365"/>
+      <Unknown index="366"/>
+      <Unknown index="367"/>
+      <Unknown index="368"/>
+      <Unknown index="369"/>
+      <Unknown index="370"/>
+      <Unknown index="371"/>
+      <Unknown index="372"/>
+      <Unknown index="373"/>
+      <Unknown index="374"/>
+      <Unknown index="375"/>
+      <Unknown index="376"/>
+      <Unknown index="377"/>
+      <Unknown index="378"/>
+      <Unknown index="379"/>
+      <Unknown index="380"/>
+      <Unknown index="381"/>
+      <Unknown index="382"/>
+      <Unknown index="383"/>
+      <Unknown index="384"/>
+      <Unknown index="385"/>
+      <Unknown index="386"/>
+      <Unknown index="387"/>
+      <Unknown index="388"/>
+      <Unknown index="389"/>
+      <Unknown index="390"/>
+      <Unknown index="391"/>
+      <Unknown index="392"/>
+      <Unknown index="393"/>
+      <Unknown index="394"/>
+      <Unknown index="395"/>
+      <Unknown index="396"/>
+      <Unknown index="397"/>
+      <Unknown index="398"/>
+      <Unknown index="399"/>
+      <Unknown index="400"/>
+      <Unknown index="401"/>
+      <Unknown index="402"/>
+      <Unknown index="403"/>
+      <Unknown index="404"/>
+      <Unknown index="405"/>
+      <Unknown index="406"/>
+      <Unknown index="407"/>
+      <Unknown index="408"/>
+      <Unknown index="409"/>
+      <Unknown index="410"/>
+      <Unknown index="411"/>
+      <Unknown index="412"/>
+      <Unknown index="413"/>
+      <Unknown index="414"/>
+      <Unknown index="415"/>
+      <Unknown index="416"/>
+      <Unknown index="417"/>
+      <Unknown index="418"/>
+      <Unknown index="419"/>
+      <Unknown index="420"/>
+      <Unknown index="421"/>
+      <Unknown index="422"/>
+      <Unknown index="423"/>
+      <Unknown index="424"/>
+      <Unknown index="425"/>
+      <Unknown index="426"/>
+      <Unknown index="427"/>
+      <Unknown index="428"/>
+      <Unknown index="429"/>
+      <Unknown index="430"/>
+      <Unknown index="431"/>
+      <Unknown index="432"/>
+      <Unknown index="433"/>
+      <Unknown index="434"/>
+      <Unknown index="435"/>
+      <Unknown index="436"/>
+      <Unknown index="437"/>
+      <Unknown index="438"/>
+      <Unknown index="439"/>
+      <Unknown index="440"/>
+      <Unknown index="441"/>
+      <Unknown index="442"/>
+      <Unknown index="443"/>
+      <Unknown index="444"/>
+      <Unknown index="445"/>
+      <Unknown index="446"/>
+      <Unknown index="447"/>
+      <Unknown index="448"/>
+      <Unknown index="449"/>
+      <Unknown index="450"/>
+      <Unknown index="451"/>
+      <Unknown index="452"/>
+      <Unknown index="453"/>
+      <Unknown index="454"/>
+      <Unknown index="455"/>
+      <Unknown index="456"/>
+      <Unknown index="457"/>
+      <Unknown index="458"/>
+      <Unknown index="459"/>
+      <Unknown index="460"/>
+      <Unknown index="461"/>
+      <Unknown index="462"/>
+      <Unknown index="463"/>
+      <Unknown index="464"/>
+      <Unknown index="465"/>
+      <Unknown index="466"/>
+      <Unknown index="467"/>
+      <Unknown index="468"/>
+      <Unknown index="469"/>
+      <Unknown index="470"/>
+      <Unknown index="471"/>
+      <Unknown index="472"/>
+      <Unknown index="473"/>
+      <Unknown index="474"/>
+      <Unknown index="475"/>
+      <Unknown index="476"/>
+      <Unknown index="477"/>
+      <Unknown index="478"/>
+      <Unknown index="479"/>
+      <Unknown index="480"/>
+      <Unknown index="481"/>
+      <Unknown index="482"/>
+      <Unknown index="483"/>
+      <Unknown index="484"/>
+      <Unknown index="485"/>
+      <Unknown index="486"/>
+      <Unknown index="487"/>
+      <Unknown index="488"/>
+      <Unknown index="489"/>
+      <Unknown index="490"/>
+      <Unknown index="491"/>
+      <Unknown index="492"/>
+      <Unknown index="493"/>
+      <Unknown index="494"/>
+      <Unknown index="495"/>
+      <Unknown index="496"/>
+      <Unknown index="497"/>
+      <Unknown index="498"/>
+      <Unknown index="499"/>
+      <Unknown index="500"/>
+      <Unknown index="501"/>
+      <Unknown index="502"/>
+      <Unknown index="503"/>
+      <Unknown index="504"/>
+      <Unknown index="505"/>
+      <Unknown index="506"/>
+      <Unknown index="507"/>
+      <Unknown index="508"/>
+      <Unknown index="509"/>
+      <Unknown index="510"/>
+      <Unknown index="511"/>
+      <Unknown index="512"/>
+      <Unknown index="513"/>
+      <Unknown index="514"/>
+      <Unknown index="515"/>
+      <Unknown index="516"/>
+      <Unknown index="517"/>
+      <Unknown index="518"/>
+      <Unknown index="519"/>
+      <Unknown index="520"/>
+      <Unknown index="521"/>
+      <Unknown index="522"/>
+      <Unknown index="523"/>
+      <Unknown index="524"/>
+      <Unknown index="525"/>
+      <Unknown index="526"/>
+      <Unknown index="527"/>
+      <Unknown index="528"/>
+      <Unknown index="529"/>
+      <Unknown index="530"/>
+      <Unknown index="531"/>
+      <Unknown index="532"/>
+      <Unknown index="533"/>
+      <Unknown index="534"/>
+      <Unknown index="535"/>
+      <Unknown index="536"/>
+      <Unknown index="537"/>
+      <Unknown index="538"/>
+      <Unknown index="539"/>
+      <Unknown index="540"/>
+      <Unknown index="541"/>
+      <Unknown index="542"/>
+      <Unknown index="543"/>
+      <Unknown index="544"/>
+      <Unknown index="545"/>
+      <Unknown index="546"/>
+      <Unknown index="547"/>
+      <Unknown index="548"/>
+      <Unknown index="549"/>
+      <Unknown index="550"/>
+      <Unknown index="551"/>
+      <Unknown index="552"/>
+      <Unknown index="553"/>
+      <Unknown index="554"/>
+      <Unknown index="555"/>
+      <Unknown index="556"/>
+      <Unknown index="557"/>
+      <Unknown index="558"/>
+      <Unknown index="559"/>
+      <Unknown index="560"/>
+      <Unknown index="561"/>
+      <Unknown index="562"/>
+      <Unknown index="563"/>
+      <Unknown index="564"/>
+      <Unknown index="565"/>
+      <Unknown index="566"/>
+      <Unknown index="567"/>
+      <Unknown index="568"/>
+      <Unknown index="569"/>
+      <Unknown index="570"/>
+      <Unknown index="571"/>
+      <Unknown index="572"/>
+      <Unknown index="573"/>
+      <Unknown index="574"/>
+      <Unknown index="575"/>
+      <Unknown index="576"/>
+      <Unknown index="577"/>
+      <Unknown index="578"/>
+      <Unknown index="579"/>
+      <Unknown index="580"/>
+      <Unknown index="581"/>
+      <Unknown index="582"/>
+      <Unknown index="583"/>
+      <Unknown index="584"/>
+      <Unknown index="585"/>
+      <Unknown index="586"/>
+      <Unknown index="587"/>
+      <Unknown index="588"/>
+      <Unknown index="589"/>
+      <Unknown index="590"/>
+      <Unknown index="591"/>
+      <Unknown index="592"/>
+      <Unknown index="593"/>
+      <Unknown index="594"/>
+      <Unknown index="595"/>
+      <Unknown index="596"/>
+      <Unknown index="597"/>
+      <Unknown index="598"/>
+      <Unknown index="599"/>
+      <Unknown index="600"/>
+      <Unknown index="601"/>
+      <Unknown index="602"/>
+      <Unknown index="603"/>
+      <Unknown index="604"/>
+      <Unknown index="605"/>
+      <Unknown index="606"/>
+      <Unknown index="607"/>
+      <Unknown index="608"/>
+      <Unknown index="609"/>
+      <Unknown index="610"/>
+      <Unknown index="611"/>
+      <Unknown index="612"/>
+      <Unknown index="613"/>
+      <Unknown index="614"/>
+      <Unknown index="615"/>
+      <Unknown index="616"/>
+      <Unknown index="617"/>
+      <Unknown index="618"/>
+      <Unknown index="619"/>
+      <Unknown index="620"/>
+      <Unknown index="621"/>
+      <Unknown index="622"/>
+      <Unknown index="623"/>
+      <Unknown index="624"/>
+      <Unknown index="625"/>
+      <Unknown index="626"/>
+      <Unknown index="627"/>
+      <Unknown index="628"/>
+      <Unknown index="629"/>
+      <Unknown index="630"/>
+      <Unknown index="631"/>
+      <Unknown index="632"/>
+      <Unknown index="633"/>
+      <Unknown index="634"/>
+      <Unknown index="635"/>
+      <Unknown index="636"/>
+      <Unknown index="637"/>
+      <Unknown index="638"/>
+      <Unknown index="639"/>
+      <Unknown index="640"/>
+      <Unknown index="641"/>
+      <Unknown index="642"/>
+      <Unknown index="643"/>
+      <Unknown index="644"/>
+      <Unknown index="645"/>
+      <Unknown index="646"/>
+      <Unknown index="647"/>
+      <Unknown index="648"/>
+      <Unknown index="649"/>
+      <Unknown index="650"/>
+      <Unknown index="651"/>
+      <Unknown index="652"/>
+      <Unknown index="653"/>
+      <Unknown index="654"/>
+      <Unknown index="655"/>
+      <Unknown index="656"/>
+      <Unknown index="657"/>
+      <Unknown index="658"/>
+      <Unknown index="659"/>
+      <Unknown index="660"/>
+      <Unknown index="661"/>
+      <Unknown index="662"/>
+      <Unknown index="663"/>
+      <Unknown index="664"/>
+      <Unknown index="665"/>
+      <Unknown index="666"/>
+      <Unknown index="667"/>
+      <Unknown index="668"/>
+      <Unknown index="669"/>
+      <Unknown index="670"/>
+      <Unknown index="671"/>
+      <Unknown index="672"/>
+      <Unknown index="673"/>
+      <Unknown index="674"/>
+      <Unknown index="675"/>
+      <Unknown index="676"/>
+      <Unknown index="677"/>
+      <Unknown index="678"/>
+      <Unknown index="679"/>
+      <Unknown index="680"/>
+      <Unknown index="681"/>
+      <Unknown index="682"/>
+      <Unknown index="683"/>
+      <Unknown index="684"/>
+      <Unknown index="685"/>
+      <Unknown index="686"/>
+      <Unknown index="687"/>
+      <Unknown index="688"/>
+      <Unknown index="689"/>
+      <Unknown index="690"/>
+      <Unknown index="691"/>
+      <Unknown index="692"/>
+      <Unknown index="693"/>
+      <Unknown index="694"/>
+      <Unknown index="695"/>
+      <Unknown index="696"/>
+      <Unknown index="697"/>
+      <Unknown index="698"/>
+      <Unknown index="699"/>
+      <Unknown index="700"/>
+      <Unknown index="701"/>
+      <Unknown index="702"/>
+      <Unknown index="703"/>
+      <Unknown index="704"/>
+      <Unknown index="705"/>
+      <Unknown index="706"/>
+      <Unknown index="707"/>
+      <Unknown index="708"/>
+      <Unknown index="709"/>
+      <Unknown index="710"/>
+      <Unknown index="711"/>
+      <Unknown index="712"/>
+      <Unknown index="713"/>
+      <Unknown index="714"/>
+      <Unknown index="715"/>
+      <Unknown index="716"/>
+      <Unknown index="717"/>
+      <Unknown index="718"/>
+      <Unknown index="719"/>
+      <Unknown index="720"/>
+      <Unknown index="721"/>
+      <Unknown index="722"/>
+      <Unknown index="723"/>
+      <Unknown index="724"/>
+      <Unknown index="725"/>
+      <Unknown index="726"/>
+      <Unknown index="727"/>
+      <Unknown index="728"/>
+      <Unknown index="729"/>
+      <Unknown index="730"/>
+      <Unknown index="731"/>
+      <Unknown index="732"/>
+      <Unknown index="733"/>
+      <Unknown index="734"/>
+      <Unknown index="735"/>
+      <Unknown index="736"/>
+      <Unknown index="737"/>
+      <Unknown index="738"/>
+      <Unknown index="739"/>
+      <Unknown index="740"/>
+      <Unknown index="741"/>
+      <Unknown index="742"/>
+      <Unknown index="743"/>
+      <Unknown index="744"/>
+      <Unknown index="745"/>
+      <Unknown index="746"/>
+      <Unknown index="747"/>
+      <Unknown index="748"/>
+      <Unknown index="749"/>
+      <Unknown index="750"/>
+      <Unknown index="751"/>
+      <Unknown index="752"/>
+      <Unknown index="753"/>
+      <Unknown index="754"/>
+      <Unknown index="755"/>
+      <Unknown index="756"/>
+      <Unknown index="757"/>
+      <Unknown index="758"/>
+      <Unknown index="759"/>
+      <Unknown index="760"/>
+      <Unknown index="761"/>
+      <Unknown index="762"/>
+      <Unknown index="763"/>
+      <Unknown index="764"/>
+      <Unknown index="765"/>
+      <Unknown index="766"/>
+      <Unknown index="767"/>
+      <Unknown index="768"/>
+      <Unknown index="769"/>
+      <Unknown index="770"/>
+      <Unknown index="771"/>
+      <Unknown index="772"/>
+      <Unknown index="773"/>
+      <Unknown index="774"/>
+      <Unknown index="775"/>
+      <Unknown index="776"/>
+      <Unknown index="777"/>
+      <Unknown index="778"/>
+      <Unknown index="779"/>
+      <Unknown index="780"/>
+      <Unknown index="781"/>
+      <Unknown index="782"/>
+      <Unknown index="783"/>
+      <Unknown index="784"/>
+      <Unknown index="785"/>
+      <Unknown index="786"/>
+      <Unknown index="787"/>
+      <Unknown index="788"/>
+      <Unknown index="789"/>
+      <Unknown index="790"/>
+      <Unknown index="791"/>
+      <Unknown index="792"/>
+      <Unknown index="793"/>
+      <Unknown index="794"/>
+      <Unknown index="795"/>
+      <Unknown index="796"/>
+      <Unknown index="797"/>
+      <Unknown index="798"/>
+      <Unknown index="799"/>
+      <Unknown index="800"/>
+      <Unknown index="801"/>
+      <Unknown index="802"/>
+      <Unknown index="803"/>
+      <Unknown index="804"/>
+      <Unknown index="805"/>
+      <Unknown index="806"/>
+      <Unknown index="807"/>
+      <Unknown index="808"/>
+      <Unknown index="809"/>
+      <Unknown index="810"/>
+      <Unknown index="811"/>
+      <Unknown index="812"/>
+      <Unknown index="813"/>
+      <Unknown index="814"/>
+      <Unknown index="815"/>
+      <Unknown index="816"/>
+      <Unknown index="817"/>
+      <Unknown index="818"/>
+      <Unknown index="819"/>
+      <Unknown index="820"/>
+      <Unknown index="821"/>
+      <Unknown index="822"/>
+      <Unknown index="823"/>
+      <Unknown index="824"/>
+      <Unknown index="825"/>
+      <Unknown index="826"/>
+      <Unknown index="827"/>
+      <Unknown index="828"/>
+      <Unknown index="829"/>
+      <Unknown index="830"/>
+      <Unknown index="831"/>
+      <Unknown index="832"/>
+      <Unknown index="833"/>
+      <Unknown index="834"/>
+      <Unknown index="835"/>
+      <Unknown index="836"/>
+      <Unknown index="837"/>
+      <Unknown index="838"/>
+      <Unknown index="839"/>
+      <Unknown index="840"/>
+      <Unknown index="841"/>
+      <Unknown index="842"/>
+      <Unknown index="843"/>
+      <Unknown index="844"/>
+      <Unknown index="845"/>
+      <Unknown index="846"/>
+      <Unknown index="847"/>
+      <Unknown index="848"/>
+      <Unknown index="849"/>
+      <Unknown index="850"/>
+      <Unknown index="851"/>
+      <Unknown index="852"/>
+      <Unknown index="853"/>
+      <Unknown index="854"/>
+      <Unknown index="855"/>
+      <Unknown index="856"/>
+      <Unknown index="857"/>
+      <Unknown index="858"/>
+      <Unknown index="859"/>
+      <Unknown index="860"/>
+      <Unknown index="861"/>
+      <Unknown index="862"/>
+      <Unknown index="863"/>
+      <Unknown index="864"/>
+      <Unknown index="865"/>
+      <Unknown index="866"/>
+      <Unknown index="867"/>
+      <Unknown index="868"/>
+      <Unknown index="869"/>
+      <Unknown index="870"/>
+      <Unknown index="871"/>
+      <Unknown index="872"/>
+      <Unknown index="873"/>
+      <Unknown index="874"/>
+      <Unknown index="875"/>
+      <Unknown index="876"/>
+      <Unknown index="877"/>
+      <Unknown index="878"/>
+      <Unknown index="879"/>
+      <Unknown index="880"/>
+      <Unknown index="881"/>
+      <Unknown index="882"/>
+      <Unknown index="883"/>
+      <Unknown index="884"/>
+      <Unknown index="885"/>
+      <Unknown index="886"/>
+      <Unknown index="887"/>
+      <Unknown index="888"/>
+      <Unknown index="889"/>
+      <Unknown index="890"/>
+      <Unknown index="891"/>
+      <Unknown index="892"/>
+      <Unknown index="893"/>
+      <Unknown index="894"/>
+      <Unknown index="895"/>
+      <Unknown index="896"/>
+      <Unknown index="897"/>
+      <Unknown index="898"/>
+      <Unknown index="899"/>
+      <Unknown index="900"/>
+      <Unknown index="901"/>
+      <Unknown index="902"/>
+      <Unknown index="903"/>
+      <Unknown index="904"/>
+      <Unknown index="905"/>
+      <Unknown index="906"/>
+      <Unknown index="907"/>
+      <Unknown index="908"/>
+      <Unknown index="909"/>
+      <Unknown index="910"/>
+      <Unknown index="911"/>
+      <Unknown index="912"/>
+      <Unknown index="913"/>
+      <Unknown index="914"/>
+      <Unknown index="915"/>
+      <Unknown index="916"/>
+      <Unknown index="917"/>
+      <Unknown index="918"/>
+      <Unknown index="919"/>
+      <Unknown index="920"/>
+      <Unknown index="921"/>
+      <Unknown index="922"/>
+      <Unknown index="923"/>
+      <Unknown index="924"/>
+      <Unknown index="925"/>
+      <Unknown index="926"/>
+      <Unknown index="927"/>
+      <Unknown index="928"/>
+      <Unknown index="929"/>
+      <Unknown index="930"/>
+      <Unknown index="931"/>
+      <Unknown index="932"/>
+      <Unknown index="933"/>
+      <Unknown index="934"/>
+      <Unknown index="935"/>
+      <Unknown index="936"/>
+      <Unknown index="937"/>
+      <Unknown index="938"/>
+      <Unknown index="939"/>
+      <Unknown index="940"/>
+      <Unknown index="941"/>
+      <Unknown index="942"/>
+      <Unknown index="943"/>
+      <Unknown index="944"/>
+      <Unknown index="945"/>
+      <Unknown index="946"/>
+      <Unknown index="947"/>
+      <Unknown index="948"/>
+      <Unknown index="949"/>
+      <Unknown index="950"/>
+      <Unknown index="951"/>
+      <Unknown index="952"/>
+      <Unknown index="953"/>
+      <Unknown index="954"/>
+      <Unknown index="955"/>
+      <Unknown index="956"/>
+      <Unknown index="957"/>
+      <Unknown index="958"/>
+      <Unknown index="959"/>
+      <Unknown index="960"/>
+      <Unknown index="961"/>
+      <Unknown index="962"/>
+      <Unknown index="963"/>
+      <Unknown index="964"/>
+      <Unknown index="965"/>
+      <Unknown index="966"/>
+      <Unknown index="967"/>
+      <Unknown index="968"/>
+      <Unknown index="969"/>
+      <Unknown index="970"/>
+      <Unknown index="971"/>
+      <Unknown index="972"/>
+      <Unknown index="973"/>
+      <Unknown index="974"/>
+      <Unknown index="975"/>
+      <Unknown index="976"/>
+      <Unknown index="977"/>
+      <Unknown index="978"/>
+      <Unknown index="979"/>
+      <Unknown index="980"/>
+      <Unknown index="981"/>
+      <Unknown index="982"/>
+      <Unknown index="983"/>
+      <Unknown index="984"/>
+      <Unknown index="985"/>
+      <Unknown index="986"/>
+      <Unknown index="987"/>
+      <Unknown index="988"/>
+      <Unknown index="989"/>
+      <Unknown index="990"/>
+      <Unknown index="991"/>
+      <Unknown index="992"/>
+      <Unknown index="993"/>
+      <Unknown index="994"/>
+      <Unknown index="995"/>
+      <Unknown index="996"/>
+      <Unknown index="997"/>
+      <Unknown index="998"/>
+      <Unknown index="999"/>
+      <Unknown index="1000"/>
+      <Unknown index="1001"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>
