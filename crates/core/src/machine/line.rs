@@ -254,6 +254,13 @@ impl Machine {
                 );
             }
         }
+        // With geometry too: its table has no `gravity` without dancers.
+        if self.parameters.gravity.is_some() && self.dancers().next().is_none() {
+            err(
+                "gravity".into(),
+                "only a machine with dancers uses gravity".into(),
+            );
+        }
         if !geometry {
             for (i, s) in self.spans.iter().enumerate() {
                 if s.L.is_nan() {
@@ -263,12 +270,6 @@ impl Machine {
                             .into(),
                     );
                 }
-            }
-            if self.parameters.gravity.is_some() && self.dancers().next().is_none() {
-                err(
-                    "gravity".into(),
-                    "only a machine with dancers uses gravity".into(),
-                );
             }
             return;
         }
@@ -408,7 +409,9 @@ impl Machine {
             return;
         };
         let names: Vec<&str> = self.rolls.iter().map(|r| r.name.as_str()).collect();
-        let mut report = |e: GeometryError, at: &str| {
+        // `stop`: the dancer's stop that takes the path there, which is the
+        // key to change, rather than the roll the geometry trips over.
+        let mut report = |e: GeometryError, at: &str, stop: &Option<String>| {
             let (field, what) = match &e {
                 GeometryError::NoTangent { downstream, .. } => {
                     (format!("{}.x", names[*downstream]), e.to_string())
@@ -423,10 +426,10 @@ impl Machine {
             };
             // The geometry names rolls by index; the message by name too.
             let what = rename_rolls(&what, &names);
-            err(field, format!("{what} ({at})"));
+            err(stop.clone().unwrap_or(field), format!("{what} ({at})"));
         };
-        let mut cases: Vec<(String, Vec<RollCircle<f64>>)> =
-            vec![("at the start".into(), start.clone())];
+        let mut cases: Vec<(String, Option<String>, Vec<RollCircle<f64>>)> =
+            vec![("at the start".into(), None, start.clone())];
         for k in self.dancers() {
             let r = &self.rolls[k];
             if let Some((lo, hi)) = r.stops() {
@@ -434,7 +437,11 @@ impl Machine {
                     let mut c = start.clone();
                     if let Some(circle) = self.circle(k, r.R0, q) {
                         c[k] = circle;
-                        cases.push((format!("with {} at {stop} = {}", r.name, Short(q)), c));
+                        cases.push((
+                            format!("with {} at {stop} = {}", r.name, Short(q)),
+                            Some(format!("{}.{stop}", r.name)),
+                            c,
+                        ));
                     }
                 }
             }
@@ -444,16 +451,20 @@ impl Machine {
             let mut c = start.clone();
             c[0].radius = full_unwinder;
             c[last].radius = full_rewinder;
-            cases.push(("at the end of the run, the unwinder at its core".into(), c));
+            cases.push((
+                "at the end of the run, the unwinder at its core".into(),
+                None,
+                c,
+            ));
         }
-        for (at, circles) in &cases {
+        for (at, stop, circles) in &cases {
             if let Err(e) = check_rolls_apart(circles) {
-                report(e, at);
+                report(e, at, stop);
                 return;
             }
             for (i, p) in circles.windows(2).enumerate() {
                 if let Err(e) = tangent_span(&p[0], &p[1], i) {
-                    report(e, at);
+                    report(e, at, stop);
                     return;
                 }
             }

@@ -106,13 +106,17 @@ impl Machine {
 
         // The line's geometry, dancers and load cells (LINES.md).
         self.validate_line(&mut |field, reason| errs.push(super::line::field_error(field, reason)));
-        let geometry = self.has_geometry();
+        // A span length left to a geometry that has no web path is NaN, and
+        // the path's own error says why; only that NaN is passed over (any
+        // other NaN, a dancer's M or a roll's x, its row refuses).
+        let no_path = self.has_geometry() && self.geometric_lengths().is_none();
 
         // Every field against its row.
         for p in self.parameter_list() {
             if let Some(value) = self.parameter(p.at) {
-                // A length the geometry could not give is reported by it.
-                if geometry && matches!(value, super::Value::Real(x) if x.is_nan()) {
+                let is_length =
+                    matches!(p.row.access, super::Access::Span(..)) && p.row.name == "L";
+                if no_path && is_length && matches!(value, super::Value::Real(x) if x.is_nan()) {
                     continue;
                 }
                 if let Err(e) = p.row.check(&p.name, value) {
