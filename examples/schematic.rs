@@ -2,7 +2,7 @@
 //!
 //!     cargo run --release --example schematic -- MACHINE > MACHINE.svg
 //!
-//! MACHINE is a preset name (one_span, two_span, uflex) or a TOML path.
+//! MACHINE is a preset name (one of r2r_core::machine::PRESETS) or a TOML path.
 
 use r2r_core::Machine;
 use std::process::ExitCode;

@@ -54,11 +54,19 @@ the FMUs at the same path (or `R2R_FMU_DIR`).
   and `frequency_speed`/`modes` will add it as a third source.
 """
 
+#: The presets drawn, in the order of r2r_core::machine::PRESETS.
+PRESETS = ("one_span", "two_span", "uflex", "dancer_line", "pendulum_dancer")
+
 MACHINES = """## The machines
 
 Drawn from their descriptions by `crates/interface/src/schematic.rs` (rolls to scale, spans to
 the same scale between their tangent points, names as the FMUs use them; the
-web travels left to right, unwinder to rewinder; dashed: winder cores).
+web travels left to right, unwinder to rewinder; dashed: winder cores). The
+lines with geometry (`dancer_line`, `pendulum_dancer`) are drawn where their
+rolls stand, the web along its real path at the start (wrap arcs in each
+roll's sense); a dancer at `q_init` with its stroke from `q_min` to `q_max`
+(dotted: the roll at either stop; a pendulum's arm and pivot), a load cell's
+axis as a blue arrow.
 """
 
 
@@ -71,7 +79,7 @@ def schematics(out_dir: Path) -> list[str]:
     command = [str(built)] if built.is_file() else (
         [cargo, "run", "--release", "-q", "--example", "schematic", "--"] if cargo else None)
     names = []
-    for m in ("one_span", "two_span", "uflex"):
+    for m in PRESETS:
         target = out_dir / f"{m}.svg"
         if fmu.IN_WHEEL:
             import r2r_web  # the same Rust function, in the wheel's module

@@ -9,6 +9,12 @@
 //! tangent exactly `L` long. The description has no roll positions, so the
 //! straight path is the layout (wrap angles are not drawn). Arrows give the
 //! direction of travel, unwinder to rewinder.
+//!
+//! A machine with geometry (LINES.md §1) is drawn as it stands instead, its
+//! web along the real path, with its dancers' strokes and load cells
+//! ([`real_line`]).
+
+mod real_line;
 
 use r2r_core::machine::Machine;
 use std::fmt::Write;
@@ -66,6 +72,12 @@ fn xml(text: &str) -> String {
 
 /// The SVG schematic of `machine` (a complete, standalone SVG document).
 pub fn svg(machine: &Machine) -> String {
+    if machine.has_geometry() {
+        // Without a web path (refused by validation) the row below is drawn.
+        if let Some(s) = real_line::svg(machine) {
+            return s;
+        }
+    }
     let geo = layout(machine);
     let r_max = machine.rolls.iter().map(|r| r.R0).fold(0.0, f64::max);
     let first_r = machine.rolls.first().map_or(0.0, |r| r.R0);
@@ -157,7 +169,7 @@ mod tests {
     use super::*;
 
     /// The value of `attr="..."` in each element of `class` in the SVG.
-    fn attrs(svg: &str, class: &str, attr: &str) -> Vec<String> {
+    pub(super) fn attrs(svg: &str, class: &str, attr: &str) -> Vec<String> {
         svg.lines()
             .filter(|l| l.contains(&format!(r#"class="{class}""#)))
             .filter_map(|l| {
@@ -168,7 +180,7 @@ mod tests {
             .collect()
     }
 
-    fn num(v: &[String]) -> Vec<f64> {
+    pub(super) fn num(v: &[String]) -> Vec<f64> {
         v.iter()
             .map(|s| s.parse::<f64>().expect("number"))
             .collect()
@@ -178,6 +190,9 @@ mod tests {
     fn rolls_are_circles_to_scale_and_spans_have_their_lengths() {
         for (name, _) in r2r_core::machine::PRESETS {
             let mut m = Machine::preset(name).expect("preset");
+            if m.has_geometry() {
+                continue; // drawn where it stands: real_line's tests
+            }
             // Perturbed radii and lengths, so the check cannot pass on the presets' symmetry.
             for (k, r) in m.rolls.iter_mut().enumerate() {
                 r.R0 *= 1.0 + 0.1 * k as f64;
@@ -258,6 +273,34 @@ mod tests {
                 "{name}: two winder cores"
             );
         }
+    }
+
+    /// Every preset is drawn as the gallery shows it: docs/studies/<preset>.svg
+    /// (studies/gallery.py writes them through examples/schematic.rs). So a
+    /// machine without geometry keeps the drawing it had before the real
+    /// line's was added, to the byte. After a deliberate change of the
+    /// drawing, `REGENERATE=1 cargo test -p r2r-interface schematic` writes
+    /// the files and then fails on purpose; review them and rerun without it.
+    #[test]
+    fn presets_are_drawn_as_in_the_gallery() {
+        let regenerate = std::env::var_os("REGENERATE").is_some();
+        let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../docs/studies");
+        let mut stale = Vec::new();
+        for (name, _) in r2r_core::machine::PRESETS {
+            let drawn = svg(&Machine::preset(name).expect("preset"));
+            let path = dir.join(format!("{name}.svg"));
+            if regenerate {
+                std::fs::write(&path, &drawn).expect("write");
+                stale.push(format!("{} (regenerated)", path.display()));
+            } else if std::fs::read_to_string(&path).ok().as_deref() != Some(drawn.as_str()) {
+                stale.push(path.display().to_string());
+            }
+        }
+        assert!(
+            !regenerate,
+            "REGENERATE is set: wrote {stale:?}; review and rerun without it"
+        );
+        assert!(stale.is_empty(), "the drawing differs from {stale:?}");
     }
 
     #[test]
