@@ -47,6 +47,19 @@ fn errors(mut m: Machine, keep_lengths: bool) -> Vec<FieldError> {
     direct
 }
 
+/// Applies `change` to `preset` and checks that the description, its span
+/// lengths left to the geometry, is accepted.
+fn accepted(preset_name: &str, change: impl Fn(&mut Machine)) {
+    let mut m = preset(preset_name);
+    change(&mut m);
+    for s in &mut m.spans {
+        s.L = f64::NAN;
+    }
+    if let Err(e) = Machine::from_toml(&m.to_toml()) {
+        panic!("{preset_name}: refused: {e}");
+    }
+}
+
 /// Applies `change` to `preset` and checks that the description is refused
 /// with an error on `field` whose reason contains every one of `parts`;
 /// returns that reason.
@@ -276,12 +289,7 @@ fn the_stops_are_ordered_and_hold_the_start() {
     }
     // Either stop itself is a start.
     for q in [-0.05, 0.05] {
-        let mut m = preset(LINEAR);
-        m.rolls[DANCER].q_init = Some(q);
-        for s in &mut m.spans {
-            s.L = f64::NAN;
-        }
-        assert!(Machine::from_toml(&m.to_toml()).is_ok(), "q_init = {q}");
+        accepted(LINEAR, |m| m.rolls[DANCER].q_init = Some(q));
     }
 }
 
@@ -294,13 +302,19 @@ fn a_pendulum_turns_less_than_once() {
         &["below one turn", "6.4 rad"],
     );
     assert!(reason.contains("q_max - q_min"), "{reason}");
-    // A linear stroke has no such limit (here 1 m down, where nothing is).
-    let mut m = preset(LINEAR);
-    m.rolls[DANCER].q_max = Some(7.0);
-    for s in &mut m.spans {
-        s.L = f64::NAN;
-    }
-    assert!(Machine::from_toml(&m.to_toml()).is_ok());
+    // Exactly one turn is refused; just below it the arm may swing round.
+    let pi = std::f64::consts::PI;
+    refused(
+        PENDULUM,
+        |m| (m.rolls[DANCER].q_min, m.rolls[DANCER].q_max) = (Some(-pi), Some(pi)),
+        "dancer.q_max",
+        &["below one turn"],
+    );
+    accepted(PENDULUM, |m| {
+        (m.rolls[DANCER].q_min, m.rolls[DANCER].q_max) = (Some(-3.1), Some(3.1))
+    });
+    // A linear stroke has no such limit (here 7 m down, where nothing is).
+    accepted(LINEAR, |m| m.rolls[DANCER].q_max = Some(7.0));
 }
 
 #[test]
@@ -322,21 +336,11 @@ fn the_web_path_is_checked_at_both_stops_and_at_the_end_of_the_run() {
         "{reason}"
     );
     // The same guide with a short stroke is a valid line.
-    let mut short = preset(LINEAR);
-    short.rolls[DANCER].angle = Some(80.0);
-    for s in &mut short.spans {
-        s.L = f64::NAN;
-    }
-    assert!(Machine::from_toml(&short.to_toml()).is_ok());
+    accepted(LINEAR, |m| m.rolls[DANCER].angle = Some(80.0));
     // On the vertical guide the dancer passes beside the idlers (its
     // centre 0.088 m from theirs, the sum of the radii): a long stroke up
     // is a web path still, wrapping the idlers the other way.
-    let mut long = preset(LINEAR);
-    long.rolls[DANCER].q_min = Some(-0.5);
-    for s in &mut long.spans {
-        s.L = f64::NAN;
-    }
-    assert!(Machine::from_toml(&long.to_toml()).is_ok());
+    accepted(LINEAR, |m| m.rolls[DANCER].q_min = Some(-0.5));
     // The rewinder close to idler2: apart at its R0 = 0.04 m (0.159 m
     // apart, 0.078 m of radii), overlapping at the end of the run, when it
     // has grown to 0.15 m (0.188 m of radii).
