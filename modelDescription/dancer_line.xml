@@ -27,6 +27,12 @@
     <Unit name="N.s">
       <BaseUnit kg="1" m="1" s="-1"/>
     </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+    </Unit>
     <Unit name="N/s">
       <BaseUnit kg="1" m="1" s="-3"/>
     </Unit>
@@ -35,6 +41,9 @@
     </Unit>
     <Unit name="Pa">
       <BaseUnit kg="1" m="-1" s="-2"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
     </Unit>
     <Unit name="kg.m2">
       <BaseUnit kg="1" m="2"/>
@@ -53,6 +62,9 @@
     </Unit>
     <Unit name="rad">
       <BaseUnit rad="1"/>
+    </Unit>
+    <Unit name="deg">
+      <BaseUnit rad="1" factor="0.017453292519943295"/>
     </Unit>
     <Unit name="s">
       <BaseUnit s="1"/>
@@ -255,15 +267,15 @@
       <Real unit="kg" min="0" start="2.5"/>
     </ScalarVariable>
     <!-- 46 -->
-    <ScalarVariable name="dancer.k_d" valueReference="46" causality="parameter" variability="tunable" initial="exact" description="dancer spring stiffness (N/m linear, N.m/rad pendulum)">
+    <ScalarVariable name="dancer.k_d" valueReference="46" causality="parameter" variability="tunable" initial="exact" description="dancer spring stiffness along the guide">
       <Real unit="N/m" min="0" start="0"/>
     </ScalarVariable>
     <!-- 47 -->
-    <ScalarVariable name="dancer.q_0" valueReference="47" causality="parameter" variability="tunable" initial="exact" description="the spring&apos;s free position (m linear, rad pendulum)">
+    <ScalarVariable name="dancer.q_0" valueReference="47" causality="parameter" variability="tunable" initial="exact" description="the spring&apos;s free position">
       <Real unit="m" start="0"/>
     </ScalarVariable>
     <!-- 48 -->
-    <ScalarVariable name="dancer.c_d" valueReference="48" causality="parameter" variability="tunable" initial="exact" description="dancer damper (N.s/m linear, N.m.s/rad pendulum)">
+    <ScalarVariable name="dancer.c_d" valueReference="48" causality="parameter" variability="tunable" initial="exact" description="dancer damper along the guide">
       <Real unit="N.s/m" min="0" start="50"/>
     </ScalarVariable>
     <!-- 49 -->
@@ -271,15 +283,15 @@
       <Real unit="kg" min="0" start="2.5"/>
     </ScalarVariable>
     <!-- 50 -->
-    <ScalarVariable name="dancer.q_min" valueReference="50" causality="parameter" variability="fixed" initial="exact" description="lower end stop of the dancer (m linear, rad pendulum)">
+    <ScalarVariable name="dancer.q_min" valueReference="50" causality="parameter" variability="fixed" initial="exact" description="lower end stop of the dancer">
       <Real unit="m" start="-0.05"/>
     </ScalarVariable>
     <!-- 51 -->
-    <ScalarVariable name="dancer.q_max" valueReference="51" causality="parameter" variability="fixed" initial="exact" description="upper end stop of the dancer (m linear, rad pendulum)">
+    <ScalarVariable name="dancer.q_max" valueReference="51" causality="parameter" variability="fixed" initial="exact" description="upper end stop of the dancer">
       <Real unit="m" start="0.05"/>
     </ScalarVariable>
     <!-- 52 -->
-    <ScalarVariable name="dancer.q_init" valueReference="52" causality="parameter" variability="fixed" initial="exact" description="start position of the dancer, between the stops (m linear, rad pendulum)">
+    <ScalarVariable name="dancer.q_init" valueReference="52" causality="parameter" variability="fixed" initial="exact" description="start position of the dancer, between the stops">
       <Real unit="m" start="0"/>
     </ScalarVariable>
     <!-- 53 -->

@@ -21,6 +21,9 @@
     <Unit name="N.m">
       <BaseUnit kg="1" m="2" s="-2"/>
     </Unit>
+    <Unit name="N.m/rad">
+      <BaseUnit kg="1" m="2" s="-2" rad="-1"/>
+    </Unit>
     <Unit name="N.m.s/rad">
       <BaseUnit kg="1" m="2" s="-1" rad="-1"/>
     </Unit>
@@ -35,6 +38,9 @@
     </Unit>
     <Unit name="Pa">
       <BaseUnit kg="1" m="-1" s="-2"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
     </Unit>
     <Unit name="kg.m2">
       <BaseUnit kg="1" m="2"/>
@@ -53,6 +59,9 @@
     </Unit>
     <Unit name="rad">
       <BaseUnit rad="1"/>
+    </Unit>
+    <Unit name="deg">
+      <BaseUnit rad="1" factor="0.017453292519943295"/>
     </Unit>
     <Unit name="s">
       <BaseUnit s="1"/>
@@ -259,32 +268,32 @@
       <Real unit="m" start="0"/>
     </ScalarVariable>
     <!-- 47 -->
-    <ScalarVariable name="dancer.k_d" valueReference="47" causality="parameter" variability="tunable" initial="exact" description="dancer spring stiffness (N/m linear, N.m/rad pendulum)">
-      <Real unit="N/m" min="0" start="0"/>
+    <ScalarVariable name="dancer.k_d" valueReference="47" causality="parameter" variability="tunable" initial="exact" description="dancer spring stiffness about the pivot">
+      <Real unit="N.m/rad" min="0" start="0"/>
     </ScalarVariable>
     <!-- 48 -->
-    <ScalarVariable name="dancer.q_0" valueReference="48" causality="parameter" variability="tunable" initial="exact" description="the spring&apos;s free position (m linear, rad pendulum)">
-      <Real unit="m" start="0"/>
+    <ScalarVariable name="dancer.q_0" valueReference="48" causality="parameter" variability="tunable" initial="exact" description="the spring&apos;s free angle">
+      <Real unit="rad" start="0"/>
     </ScalarVariable>
     <!-- 49 -->
-    <ScalarVariable name="dancer.c_d" valueReference="49" causality="parameter" variability="tunable" initial="exact" description="dancer damper (N.s/m linear, N.m.s/rad pendulum)">
-      <Real unit="N.s/m" min="0" start="4.5"/>
+    <ScalarVariable name="dancer.c_d" valueReference="49" causality="parameter" variability="tunable" initial="exact" description="dancer damper about the pivot">
+      <Real unit="N.m.s/rad" min="0" start="4.5"/>
     </ScalarVariable>
     <!-- 50 -->
     <ScalarVariable name="dancer.m_g" valueReference="50" causality="parameter" variability="fixed" initial="exact" description="the mass gravity acts on (default M for a linear dancer, 0 for a pendulum)">
       <Real unit="kg" min="0" start="1.5"/>
     </ScalarVariable>
     <!-- 51 -->
-    <ScalarVariable name="dancer.q_min" valueReference="51" causality="parameter" variability="fixed" initial="exact" description="lower end stop of the dancer (m linear, rad pendulum)">
-      <Real unit="m" start="-0.15"/>
+    <ScalarVariable name="dancer.q_min" valueReference="51" causality="parameter" variability="fixed" initial="exact" description="lower end stop of the arm&apos;s angle">
+      <Real unit="rad" start="-0.15"/>
     </ScalarVariable>
     <!-- 52 -->
-    <ScalarVariable name="dancer.q_max" valueReference="52" causality="parameter" variability="fixed" initial="exact" description="upper end stop of the dancer (m linear, rad pendulum)">
-      <Real unit="m" start="0.15"/>
+    <ScalarVariable name="dancer.q_max" valueReference="52" causality="parameter" variability="fixed" initial="exact" description="upper end stop of the arm&apos;s angle">
+      <Real unit="rad" start="0.15"/>
     </ScalarVariable>
     <!-- 53 -->
-    <ScalarVariable name="dancer.q_init" valueReference="53" causality="parameter" variability="fixed" initial="exact" description="start position of the dancer, between the stops (m linear, rad pendulum)">
-      <Real unit="m" start="0"/>
+    <ScalarVariable name="dancer.q_init" valueReference="53" causality="parameter" variability="fixed" initial="exact" description="start angle of the arm from rest, between the stops">
+      <Real unit="rad" start="0"/>
     </ScalarVariable>
     <!-- 54 -->
     <ScalarVariable name="idler2.R0" valueReference="54" causality="parameter" variability="fixed" initial="exact" description="radius">

@@ -337,7 +337,7 @@ mod tests {
 
     #[test]
     fn names_are_unique_and_vrs_sequential() {
-        for name in ["one_span", "two_span", "uflex"] {
+        for (name, _) in r2r_core::machine::PRESETS {
             let m = Machine::preset(name).expect("preset");
             let t = VariableTable::new(&m);
             let mut names: Vec<&str> = t.variables().iter().map(|v| v.name.as_str()).collect();

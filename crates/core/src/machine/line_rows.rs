@@ -69,6 +69,30 @@ macro_rules! defaulted_row {
     };
 }
 
+/// A linear dancer's row as a pendulum has it: the same key and field,
+/// with the unit of an angle where the linear one has a length (`q` is the
+/// arm's angle, LINES.md §2), so an importer shows and converts it right.
+const fn pendulum(
+    row: ParameterRow,
+    unit: &'static str,
+    description: &'static str,
+) -> ParameterRow {
+    let access = match row.access {
+        Access::Roll(a) => Access::Roll(RollAccess {
+            rolls: Rolls::PendulumDancers,
+            ..a
+        }),
+        // Evaluated at compile time: a misuse does not build.
+        _ => panic!("pendulum(): a roll's row"),
+    };
+    ParameterRow {
+        unit: Some(unit),
+        description,
+        access,
+        ..row
+    }
+}
+
 const FIXED: Variability = Variability::Fixed;
 const TUNABLE: Variability = Variability::Tunable;
 
@@ -142,33 +166,37 @@ pub const PIVOT_Y: ParameterRow = roll_row!(
 pub const K_D: ParameterRow = defaulted_row!(
     "k_d",
     "N/m",
-    Rolls::Dancers,
+    Rolls::LinearDancers,
     k_d,
     zero,
     Range::NON_NEGATIVE,
     TUNABLE,
-    "dancer spring stiffness (N/m linear, N.m/rad pendulum)"
+    "dancer spring stiffness along the guide"
 );
+pub const K_D_PENDULUM: ParameterRow =
+    pendulum(K_D, "N.m/rad", "dancer spring stiffness about the pivot");
 pub const Q_0: ParameterRow = defaulted_row!(
     "q_0",
     "m",
-    Rolls::Dancers,
+    Rolls::LinearDancers,
     q_0,
     zero,
     Range::NONE,
     TUNABLE,
-    "the spring's free position (m linear, rad pendulum)"
+    "the spring's free position"
 );
+pub const Q_0_PENDULUM: ParameterRow = pendulum(Q_0, "rad", "the spring's free angle");
 pub const C_D: ParameterRow = defaulted_row!(
     "c_d",
     "N.s/m",
-    Rolls::Dancers,
+    Rolls::LinearDancers,
     c_d,
     zero,
     Range::NON_NEGATIVE,
     TUNABLE,
-    "dancer damper (N.s/m linear, N.m.s/rad pendulum)"
+    "dancer damper along the guide"
 );
+pub const C_D_PENDULUM: ParameterRow = pendulum(C_D, "N.m.s/rad", "dancer damper about the pivot");
 pub const M_G: ParameterRow = defaulted_row!(
     "m_g",
     "kg",
@@ -182,30 +210,39 @@ pub const M_G: ParameterRow = defaulted_row!(
 pub const Q_MIN: ParameterRow = roll_row!(
     "q_min",
     "m",
-    Rolls::Dancers,
+    Rolls::LinearDancers,
     q_min,
     Range::NONE,
     FIXED,
-    "lower end stop of the dancer (m linear, rad pendulum)"
+    "lower end stop of the dancer"
 );
+pub const Q_MIN_PENDULUM: ParameterRow =
+    pendulum(Q_MIN, "rad", "lower end stop of the arm's angle");
 pub const Q_MAX: ParameterRow = roll_row!(
     "q_max",
     "m",
-    Rolls::Dancers,
+    Rolls::LinearDancers,
     q_max,
     Range::NONE,
     FIXED,
-    "upper end stop of the dancer (m linear, rad pendulum)"
+    "upper end stop of the dancer"
 );
+pub const Q_MAX_PENDULUM: ParameterRow =
+    pendulum(Q_MAX, "rad", "upper end stop of the arm's angle");
 pub const Q_INIT: ParameterRow = defaulted_row!(
     "q_init",
     "m",
-    Rolls::Dancers,
+    Rolls::LinearDancers,
     q_init,
     zero,
     Range::NONE,
     FIXED,
-    "start position of the dancer, between the stops (m linear, rad pendulum)"
+    "start position of the dancer, between the stops"
+);
+pub const Q_INIT_PENDULUM: ParameterRow = pendulum(
+    Q_INIT,
+    "rad",
+    "start angle of the arm from rest, between the stops",
 );
 pub const LOAD_CELL_ANGLE: ParameterRow = roll_row!(
     "load_cell_angle",

@@ -258,7 +258,7 @@ pub const VISCOUS_FRICTION: ParameterRow = ParameterRow {
 
 /// Every parameter, in the order of the variable table: machine rows, then
 /// per roll (web order) the roll rows, then per span the span rows.
-pub static PARAMETERS: [ParameterRow; 53] = [
+pub static PARAMETERS: [ParameterRow; 59] = [
     N,
     ParameterRow {
         range: NN,
@@ -490,13 +490,20 @@ pub static PARAMETERS: [ParameterRow; 53] = [
     line_rows::J_ARM,
     line_rows::PIVOT_X,
     line_rows::PIVOT_Y,
+    // A dancer has one of each pair: the linear's or the pendulum's unit.
     line_rows::K_D,
+    line_rows::K_D_PENDULUM,
     line_rows::Q_0,
+    line_rows::Q_0_PENDULUM,
     line_rows::C_D,
+    line_rows::C_D_PENDULUM,
     line_rows::M_G,
     line_rows::Q_MIN,
+    line_rows::Q_MIN_PENDULUM,
     line_rows::Q_MAX,
+    line_rows::Q_MAX_PENDULUM,
     line_rows::Q_INIT,
+    line_rows::Q_INIT_PENDULUM,
     line_rows::LOAD_CELL_ANGLE,
     line_rows::TAU_LC,
     // Per span.

@@ -558,3 +558,26 @@ fn every_new_row_refuses_a_value_outside_its_range() {
     ];
     assert_eq!(seen, want);
 }
+
+/// A pendulum's coordinate is an angle (LINES.md §2): its rows carry the
+/// units of one, where a linear dancer's carry lengths.
+#[test]
+fn a_pendulums_rows_are_in_angles() {
+    for (name, units) in [
+        (LINEAR, ["m", "m", "m", "m", "N/m", "N.s/m"]),
+        (
+            PENDULUM,
+            ["rad", "rad", "rad", "rad", "N.m/rad", "N.m.s/rad"],
+        ),
+    ] {
+        let list = preset(name).parameter_list();
+        for (key, unit) in ["q_min", "q_max", "q_init", "q_0", "k_d", "c_d"]
+            .iter()
+            .zip(units)
+        {
+            let field = format!("dancer.{key}");
+            let p = list.iter().find(|p| p.name == field).expect(&field);
+            assert_eq!(p.row.unit, Some(unit), "{name}: {field}");
+        }
+    }
+}

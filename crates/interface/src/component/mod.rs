@@ -543,7 +543,7 @@ mod tests {
 
     #[test]
     fn every_component_table_is_complete_and_refuses_by_name() {
-        for name in ["one_span", "two_span", "uflex"] {
+        for (name, _) in r2r_core::machine::PRESETS {
             let m = Machine::preset(name).expect("preset");
             for kind in ComponentKind::ALL {
                 let mut c = build(kind, &m).expect("component");

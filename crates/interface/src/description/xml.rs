@@ -166,6 +166,9 @@ pub(super) fn units_to_variables(x: &mut String, table: &VariableTable) {
                 let _ = write!(x, " {attr}=\"{e}\"");
             }
         }
+        if let Some(f) = crate::units::factor(name) {
+            let _ = write!(x, " factor=\"{f}\"");
+        }
         x.push_str("/>\n    </Unit>\n");
     }
     x.push_str("  </UnitDefinitions>\n");
