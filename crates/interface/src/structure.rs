@@ -194,7 +194,7 @@ mod tests {
     /// same names: a renamed, reordered or missing row fails here.
     #[test]
     fn jacobian_keys_are_the_table_rows_in_order() {
-        for name in ["one_span", "two_span", "uflex"] {
+        for (name, _) in r2r_core::machine::PRESETS {
             let m = Machine::preset(name).expect("preset");
             let table = VariableTable::new(&m);
             let model = Model::new(m.clone()).expect("model");

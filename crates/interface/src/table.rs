@@ -381,7 +381,7 @@ mod tests {
     /// into the preset through the table, and the two must then be equal.
     #[test]
     fn parameters_round_trip_from_a_perturbed_machine() {
-        for name in ["one_span", "two_span", "uflex"] {
+        for (name, _) in r2r_core::machine::PRESETS {
             let base = Machine::preset(name).expect("preset");
             let t = VariableTable::new(&base);
             let mut perturbed = base.clone();

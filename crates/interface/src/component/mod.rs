@@ -604,7 +604,7 @@ mod tests {
             Value::Integer(i) => i.to_string(),
             Value::Boolean(b) => b.to_string(),
         };
-        for name in ["one_span", "two_span", "uflex"] {
+        for (name, _) in r2r_core::machine::PRESETS {
             let m = Machine::preset(name).expect("preset");
             let plant = VariableTable::new(&m);
             let mut checked = 0;
