@@ -48,6 +48,10 @@ fix_input_derivatives()
 FMU_DIR = ROOT / "target" / "fmu"
 WORK_DIR = ROOT / "target" / "pytest-work"
 PRESETS = ["one_span", "two_span", "uflex"]
+# Every preset fmu-build packs (r2r_core::machine::PRESETS: the thesis's
+# three, then the real lines of the geometry), for the tests of the archive
+# and its XML that hold for any machine.
+ALL_PRESETS = PRESETS + ["dancer_line", "pendulum_dancer"]
 
 OK, WARNING, DISCARD, ERROR, FATAL = 0, 1, 2, 3, 4
 LAST_SUCCESSFUL_TIME, TERMINATED = 2, 3  # fmi2StatusKind

@@ -9,13 +9,13 @@ from fmpy.validation import validate_fmu
 import r2r
 
 
-@pytest.mark.parametrize("name", r2r.PRESETS)
+@pytest.mark.parametrize("name", r2r.ALL_PRESETS)
 def test_fmpy_validation_reports_no_problems(name):
     problems = validate_fmu(str(r2r.fmu_path(name)))
     assert problems == [], "\n".join(problems)
 
 
-@pytest.mark.parametrize("name", r2r.PRESETS)
+@pytest.mark.parametrize("name", r2r.ALL_PRESETS)
 def test_archive_layout(name):
     with zipfile.ZipFile(r2r.fmu_path(name)) as zf:
         files = sorted(zf.namelist())
@@ -34,7 +34,7 @@ def test_archive_layout(name):
     assert files == sorted(expected)
 
 
-@pytest.mark.parametrize("name", r2r.PRESETS)
+@pytest.mark.parametrize("name", r2r.ALL_PRESETS)
 def test_capabilities(name):
     _, md = r2r.unpacked(name)
     cs = md.coSimulation
