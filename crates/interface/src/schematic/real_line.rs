@@ -106,6 +106,7 @@ fn box_beside(anchor: P, dir: P, w: f64, h: f64) -> (P, P) {
     (P::cst(x0, y0), P::cst(x0 + w, y0 + h))
 }
 
+/// `v` of length 1; a zero `v` (no direction to prefer) points down.
 fn unit(v: P) -> P {
     let n = v.norm();
     if n > 0.0 {
@@ -115,7 +116,8 @@ fn unit(v: P) -> P {
     }
 }
 
-/// The first free place of the candidates `(anchor, dir)`, or the first.
+/// The first free place of the candidates `(anchor, dir)`, or the first
+/// (the callers give 6 or 8, never none).
 fn place(
     candidates: &[(P, P)],
     lines: Vec<(f64, String, &'static str)>,
