@@ -11,6 +11,7 @@ mod geometry_dancer;
 mod geometry_span;
 mod geometry_span_equation;
 mod line_model;
+mod line_validation;
 mod model_alloc;
 mod model_both_ends;
 mod model_machine;
