@@ -12,7 +12,7 @@ use data::golden_text;
 use r2r_core::model::{InputValues, Outputs};
 use r2r_core::simulation::{Simulation, StepOutcome};
 use r2r_core::Machine;
-use r2r_interface::{input_slot, read_output, Variable, VariableTable};
+use r2r_interface::{input_slot, Variable, VariableTable};
 
 struct Table {
     header: Vec<String>,
@@ -98,7 +98,8 @@ fn variable<'a>(table: &'a VariableTable, name: &str) -> &'a Variable {
 }
 
 fn output(table: &VariableTable, out: &Outputs, name: &str) -> f64 {
-    read_output(out, variable(table, name).binding)
+    table
+        .read_output(out, variable(table, name).binding)
         .unwrap_or_else(|| panic!("{name} is not an output"))
         .to_f64()
 }

@@ -7,7 +7,7 @@
 
 use r2r_core::machine::{ControlMode, Machine};
 use r2r_core::model::{InputRamp, InputValues, Model, Outputs};
-use r2r_interface::{input_slot, read_output, start_inputs, Value, VariableTable};
+use r2r_interface::{input_slot, start_inputs, Value, VariableTable};
 use std::collections::BTreeSet;
 
 /// The configurations that expose each kind of feedthrough: as described,
@@ -23,12 +23,16 @@ fn configurations(base: &Machine) -> Vec<(&'static str, Machine)> {
     for s in &mut coarse.spans {
         s.x_probe = 0.1;
     }
-    vec![
+    let mut all = vec![
         ("as described", base.clone()),
         ("speed regulation", regulated),
         ("prescribed transport", prescribed),
         ("n = 3, x_probe = 0.1", coarse),
-    ]
+    ];
+    // A machine with dancers refuses prescribed transport (it would hold
+    // the tensions a dancer moves with).
+    all.retain(|(_, m)| m.validate().is_ok());
+    all
 }
 
 fn outputs(model: &mut Model, t: f64, y: &[f64], value: &InputValues) -> Outputs {
@@ -45,10 +49,28 @@ fn outputs(model: &mut Model, t: f64, y: &[f64], value: &InputValues) -> Outputs
     out
 }
 
+/// The thesis presets and the real lines (LINES.md §2, §4, §5: a linear
+/// and a pendulum dancer, a load cell with a lag).
+fn machines() -> Vec<Machine> {
+    let real_lines = ["dancer_line", "pendulum_dancer"].map(|name| {
+        let path = format!(
+            "{}/modelDescription/{name}.toml",
+            env!("CARGO_MANIFEST_DIR")
+        );
+        let text = std::fs::read_to_string(&path).expect("machine description");
+        Machine::from_toml(&text).expect("valid machine")
+    });
+    ["one_span", "two_span", "uflex"]
+        .map(|name| Machine::preset(name).expect("preset"))
+        .into_iter()
+        .chain(real_lines)
+        .collect()
+}
+
 #[test]
 fn declared_dependencies_match_perturbed_inputs() {
-    for name in ["one_span", "two_span", "uflex"] {
-        let base = Machine::preset(name).expect("preset");
+    for base in machines() {
+        let name = base.name.clone();
         // Every declared (output, input) pair, by value reference.
         let declared: BTreeSet<(u32, u32)> = VariableTable::new(&base)
             .outputs()
@@ -77,8 +99,8 @@ fn declared_dependencies_match_perturbed_inputs() {
                 *slot += 1e-3 * (1.0 + slot.abs());
                 let moved = outputs(&mut model, t, &y, &w);
                 for o in table.outputs() {
-                    let a = read_output(&reference, o.binding).expect("output");
-                    let b = read_output(&moved, o.binding).expect("output");
+                    let a = table.read_output(&reference, o.binding).expect("output");
+                    let b = table.read_output(&moved, o.binding).expect("output");
                     // Exact comparison: an output that does not use the
                     // input is computed from identical numbers.
                     let changed = match (a, b) {

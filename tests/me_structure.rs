@@ -10,12 +10,25 @@ use r2r_core::machine::{Machine, RollKind};
 use r2r_core::model::{InputRamp, InputValues, Model, Outputs};
 use r2r_core::solver::System;
 use r2r_interface::Value;
-use r2r_interface::{model_structure, read_output, start_inputs, VariableTable};
+use r2r_interface::{model_structure, start_inputs, VariableTable};
 
 #[test]
 fn every_dependency_on_a_state_that_moves_is_declared() {
-    for name in ["one_span", "two_span"] {
-        let m = Machine::preset(name).expect("preset");
+    // The real lines (LINES.md §2, §4): dancer and load-cell states.
+    let real_lines = ["dancer_line", "pendulum_dancer"].map(|name| {
+        let path = format!(
+            "{}/modelDescription/{name}.toml",
+            env!("CARGO_MANIFEST_DIR")
+        );
+        let text = std::fs::read_to_string(&path).expect("machine description");
+        Machine::from_toml(&text).expect("valid machine")
+    });
+    let machines = ["one_span", "two_span"]
+        .map(|name| Machine::preset(name).expect("preset"))
+        .into_iter()
+        .chain(real_lines);
+    for m in machines {
+        let name = m.name.as_str();
         let table = VariableTable::new(&m);
         let structure = model_structure(&m, &table);
         let states: Vec<u32> = table.states().map(|v| v.vr).collect();
@@ -51,7 +64,7 @@ fn every_dependency_on_a_state_that_moves_is_declared() {
         // matching the model's outputs fails here, not silently.
         let mut real_outputs = 0;
         for (v, (_, deps)) in outputs.iter().zip(&structure.outputs) {
-            match read_output(&o0, v.binding) {
+            match table.read_output(&o0, v.binding) {
                 Some(Value::Real(_)) => {
                     assert!(
                         deps.is_some(),
@@ -85,9 +98,10 @@ fn every_dependency_on_a_state_that_moves_is_declared() {
                 }
             }
             for (i, (v, (_, deps))) in outputs.iter().zip(&structure.outputs).enumerate() {
-                let (Some(Value::Real(a)), Some(Value::Real(b))) =
-                    (read_output(&o0, v.binding), read_output(&o1, v.binding))
-                else {
+                let (Some(Value::Real(a)), Some(Value::Real(b))) = (
+                    table.read_output(&o0, v.binding),
+                    table.read_output(&o1, v.binding),
+                ) else {
                     continue; // discrete: checked above
                 };
                 if a != b {
@@ -116,10 +130,14 @@ fn every_dependency_on_a_state_that_moves_is_declared() {
         // and inertia of idlers and driven rolls; and the Boolean slack.
         let constant = |n: &str| {
             n.ends_with(".slack")
+                || n.ends_with(".broken")
+                || n.ends_with(".at_stop")
                 || n.ends_with(".tau_motor")
                 || m.rolls.iter().any(|r| {
-                    matches!(r.kind, RollKind::Idler | RollKind::Driven)
-                        && (n == format!("{}.R", r.name) || n == format!("{}.J", r.name))
+                    matches!(
+                        r.kind,
+                        RollKind::Idler | RollKind::Driven | RollKind::Dancer
+                    ) && (n == format!("{}.R", r.name) || n == format!("{}.J", r.name))
                 })
         };
         let unexpected: Vec<&&str> = still.iter().filter(|n| !constant(n)).collect();
@@ -127,10 +145,12 @@ fn every_dependency_on_a_state_that_moves_is_declared() {
             unexpected.is_empty(),
             "{name}: outputs that move with no state: {unexpected:?}"
         );
-        // Measured: 552 and 143 (one_span), 1295 and 265 (two_span).
+        // Measured: 552 and 143 (one_span), 1295 and 265 (two_span), 2952
+        // and 546 (dancer_line), 3004 and 560 (pendulum_dancer).
         let (der_min, out_min) = match name {
             "one_span" => (55, 14),
-            _ => (130, 26),
+            "two_span" => (130, 26),
+            _ => (295, 54),
         };
         assert!(
             der_checked > der_min,

@@ -5,7 +5,14 @@
 //!   `v_ref_rate` (the computed torque of control_mode 1 uses v_d and its
 //!   rate);
 //! - with prescribed transport (r2r_coupled = false) every speed is set by
-//!   `v_ref`: omega, V, span v, v_star, f1 and E depend on it;
+//!   `v_ref`: omega, V, span v, v_star, f1 and E depend on it; a machine
+//!   with dancers refuses prescribed transport (`machine/line.rs`), so
+//!   there they do not;
+//! - a dancer's q, qdot and F_web and a load cell's forces read states
+//!   only (the transmitted tensions from the rolls' and the dancers'
+//!   speeds and positions; F_lc through its lag or directly), so they
+//!   declare no input; `at_stop` and `broken` are discrete, listed with no
+//!   `dependencies` attribute as `slack` is;
 //! - span i's upstream boundary node w_0 is its `disturbance`: w_50_rel
 //!   (chord), E (end-cell slope and boundary rate), w_probe (x_probe may be
 //!   0) and w_25 (inside the first cell when n < 4) depend on it. w_50 and
@@ -16,24 +23,30 @@
 //! perturbing each input in turn.
 
 use super::table::Binding;
+use r2r_core::machine::Machine;
 use r2r_core::model::{InputKind, RollOutput, SpanOutput};
 
-/// The inputs output `binding` depends on directly (none for other bindings).
-pub fn direct_dependencies(binding: Binding) -> Vec<Binding> {
+/// The inputs output `binding` of `machine` depends on directly (none for
+/// other bindings).
+pub fn direct_dependencies(machine: &Machine, binding: Binding) -> Vec<Binding> {
     let v_ref = Binding::Input(InputKind::SpeedReference, 0);
+    // Whether an importer may choose prescribed transport.
+    let prescribable = machine.dancers().next().is_none();
     match binding {
         Binding::RollOut(k, RollOutput::TauMotor) => vec![
             Binding::Input(InputKind::Torque, k),
             v_ref,
             Binding::Input(InputKind::SpeedReferenceRate, 0),
         ],
-        Binding::RollOut(_, RollOutput::Omega | RollOutput::V) => vec![v_ref],
+        Binding::RollOut(_, RollOutput::Omega | RollOutput::V) if prescribable => vec![v_ref],
         Binding::SpanOut(i, o) => {
             let mut d = Vec::new();
-            if matches!(
-                o,
-                SpanOutput::V | SpanOutput::VStar | SpanOutput::F1 | SpanOutput::E
-            ) {
+            if prescribable
+                && matches!(
+                    o,
+                    SpanOutput::V | SpanOutput::VStar | SpanOutput::F1 | SpanOutput::E
+                )
+            {
                 d.push(v_ref);
             }
             if matches!(

@@ -16,12 +16,13 @@ const fn row(kind: InputKind, unit: &'static str, description: &'static str) -> 
 }
 
 /// Every input, in table order (that of [`InputKind::ALL`]): torques (web
-/// order), disturbances, v_ref, then the rate inputs. A rate input adds to
+/// order), disturbances, v_ref, the rate inputs, then the dancers' loading
+/// (LINES.md §2: each linear dancer's `F`, then each pendulum's `tau`). A rate input adds to
 /// the Co-Simulation input derivative of its input (MODEL.md §4, §5 read
 /// "the rate"; see docs/contract-notes.md): Model Exchange has no input
 /// derivatives, so an importer ramping `v_ref` or moving a disturbance
 /// gives the rate here.
-pub static INPUTS: [Row<InputKind>; 5] = [
+pub static INPUTS: [Row<InputKind>; 7] = [
     row(
         InputKind::Torque,
         "N.m",
@@ -46,6 +47,16 @@ pub static INPUTS: [Row<InputKind>; 5] = [
         InputKind::SpeedReferenceRate,
         "m/s2",
         "rate of v_ref, added to its input derivative (for Model Exchange, which has none): the speed law's feed-forward and the prescribed acceleration",
+    ),
+    row(
+        InputKind::DancerForce,
+        "N",
+        "loading force on the linear dancer along its guide u (a cylinder or a weight set by a controller); starts at the force that holds the dancer at q_init under T_init",
+    ),
+    row(
+        InputKind::DancerTorque,
+        "N.m",
+        "loading torque on the pendulum dancer's arm about its pivot, ccw positive; starts at the torque that holds the dancer at q_init under T_init",
     ),
 ];
 

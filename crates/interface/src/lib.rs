@@ -42,10 +42,15 @@ mod units;
 
 pub use inputs::{input_slot, read_input, INPUTS};
 pub use log::LOG_CATEGORIES;
-pub use outputs::{read_output, RollOutputAccess, ROLL_OUTPUTS, SPAN_OUTPUTS};
+pub use outputs::{
+    dancer_outputs, RollOutputAccess, LINEAR_DANCER_OUTPUTS, LOAD_CELL_OUTPUTS,
+    PENDULUM_DANCER_OUTPUTS, ROLL_OUTPUTS, SPAN_BROKEN, SPAN_OUTPUTS,
+};
 pub use r2r_core::machine::{Range, Row, Value, VarType, Variability};
 pub use r2r_core::model::start_inputs;
-pub use r2r_core::model::{InputKind, OutputKey, RollOutput, SpanOutput};
+pub use r2r_core::model::{
+    DancerOutput, InputKind, LoadCellOutput, OutputKey, RollOutput, SpanOutput,
+};
 pub use states::{layout_of, state_rows, StateRow};
 pub use structure::{model_structure, Structure};
 pub use table::{read_parameter, Binding, Causality, Variable, VariableTable};

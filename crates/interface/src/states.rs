@@ -2,10 +2,14 @@
 //! of the state vector (`r2r_core::model::StateLayout`, MODEL.md §4) and one
 //! for its time derivative. Names follow the layout: `state.<roll>.theta`,
 //! `state.<roll>.Omega`, `state.span[i].T_elastic`, `state.span[i].w[j]`,
-//! `state.span[i].wdot[j]`, `state.span[i].w_end`, and `der(<state>)`.
+//! `state.span[i].wdot[j]`, `state.span[i].w_end`, `state.span[i].z_0`,
+//! `state.<dancer>.q`, `state.<dancer>.qdot`, `state.<roll>.F_lc` (a load
+//! cell with a lag), and `der(<state>)`.
 
 use r2r_core::machine::row::parameter;
-use r2r_core::machine::{Causality, Machine, Range, Row, Value, VarType, Variability, N};
+use r2r_core::machine::{
+    Causality, DancerType, Machine, Range, Row, Value, VarType, Variability, N,
+};
 use r2r_core::model::layout::StateLayout;
 use r2r_core::model::Owner;
 
@@ -43,8 +47,11 @@ const fn state(
 }
 
 /// The rows of the states (the one row type, `Row`): `{item}` in a
-/// description is the roll's or span's name, `{node}` the grid node.
-pub static STATES: [Row<StateSlot>; 6] = [
+/// description is the roll's or span's name, `{node}` the grid node. The
+/// real line's (LINES.md §2, §4) follow the thesis line's, as in the layout:
+/// a dancer's coordinate in its own units (linear m, pendulum rad), a load
+/// cell's lagged force.
+pub static STATES: [Row<StateSlot>; 12] = [
     state(
         "theta",
         "rad",
@@ -92,6 +99,54 @@ pub static STATES: [Row<StateSlot>; 6] = [
         Owner::Span,
         false,
         "downstream end displacement of {item} (boundary control)",
+    ),
+    state(
+        "z_0",
+        "m",
+        "m/s",
+        Owner::Span,
+        false,
+        "upstream end's control displacement of {item} (upstream boundary control)",
+    ),
+    state(
+        "q",
+        "m",
+        "m/s",
+        Owner::Roll,
+        false,
+        "position along its guide of the linear dancer on roll {item} (LINES.md §2)",
+    ),
+    state(
+        "qdot",
+        "m/s",
+        "m/s2",
+        Owner::Roll,
+        false,
+        "speed along its guide of the linear dancer on roll {item}",
+    ),
+    state(
+        "q",
+        "rad",
+        "rad/s",
+        Owner::Roll,
+        false,
+        "arm angle of the pendulum dancer on roll {item} (LINES.md §2)",
+    ),
+    state(
+        "qdot",
+        "rad/s",
+        "rad/s2",
+        Owner::Roll,
+        false,
+        "arm angular speed of the pendulum dancer on roll {item}",
+    ),
+    state(
+        "F_lc",
+        "N",
+        "N/s",
+        Owner::Roll,
+        false,
+        "lagged force of the load cell on {item} (LINES.md §4)",
     ),
 ];
 
@@ -182,6 +237,22 @@ pub fn state_rows(machine: &Machine) -> Vec<StateRow> {
         }
         if let Some(e) = b.w_end {
             put(e, 5, i, 0);
+        }
+        if let Some(z) = b.w_start {
+            put(z, 6, i, 0);
+        }
+    }
+    for (&q, k) in l.dancers.iter().zip(machine.dancers()) {
+        let r = match machine.rolls[k].dancer_type() {
+            Some(DancerType::Pendulum) => 9,
+            _ => 7,
+        };
+        put(q, r, k, 0);
+        put(q + 1, r + 1, k, 0);
+    }
+    for (f, k) in l.cells.iter().zip(machine.load_cells()) {
+        if let Some(f) = *f {
+            put(f, 11, k, 0);
         }
     }
     rows

@@ -5,11 +5,12 @@
 
 use super::dependencies::direct_dependencies;
 use super::inputs::INPUTS;
-use super::outputs::{ROLL_OUTPUTS, SPAN_OUTPUTS};
+use super::outputs::{dancer_outputs, LOAD_CELL_OUTPUTS, ROLL_OUTPUTS, SPAN_BROKEN, SPAN_OUTPUTS};
 pub use r2r_core::machine::Causality;
 use r2r_core::machine::{Machine, ParamRef, Range, Value, VarType, Variability};
 use r2r_core::model::{
-    start_inputs, DancerOutput, InputKind, LoadCellOutput, OutputKey, Owner, RollOutput, SpanOutput,
+    start_inputs, DancerOutput, InputKind, LoadCellOutput, OutputKey, Outputs, Owner, RollOutput,
+    SpanOutput,
 };
 
 /// Where a variable's value lives.
@@ -67,6 +68,10 @@ pub struct Variable {
 #[derive(Debug, Clone, PartialEq)]
 pub struct VariableTable {
     vars: Vec<Variable>,
+    /// The roll indices of the machine's dancers and load cells, in web
+    /// order: where their outputs sit in `Outputs` ([`Self::read_output`]).
+    dancers: Vec<usize>,
+    cells: Vec<usize>,
 }
 
 impl VariableTable {
@@ -120,9 +125,13 @@ impl VariableTable {
         for row in &INPUTS {
             let kind = row.access;
             let items: Vec<usize> = match kind.owner() {
-                // The FMU has the torques of the rolls with a motor only.
+                // The FMU has the torques of the rolls with a motor only,
+                // and a dancer's loading where its kind applies.
                 Owner::Roll => (0..machine.rolls.len())
-                    .filter(|&k| machine.rolls[k].kind.has_motor())
+                    .filter(|&k| match kind {
+                        InputKind::Torque => machine.rolls[k].kind.has_motor(),
+                        _ => kind.applies(machine, k),
+                    })
                     .collect(),
                 Owner::Span => (0..machine.spans.len()).collect(),
                 Owner::Machine => vec![0],
@@ -143,8 +152,10 @@ impl VariableTable {
             }
         }
 
+        // `broken` only where the web can break (LINES.md §5), after `slack`.
+        let broken = machine.web.sigma_break.map(|_| &SPAN_BROKEN);
         for i in 0..machine.spans.len() {
-            for row in &SPAN_OUTPUTS {
+            for row in SPAN_OUTPUTS.iter().chain(broken) {
                 push(
                     Owner::Span.variable_name(machine, i, row.name),
                     row.ty,
@@ -173,6 +184,43 @@ impl VariableTable {
                     row.range,
                     row.description,
                     Binding::RollOut(k, row.access.key),
+                );
+            }
+        }
+
+        // The real line's after the thesis line's (LINES.md §2, §4), in the
+        // order of `Model::output_keys`: every dancer's, then every load
+        // cell's, in web order.
+        for k in machine.dancers() {
+            let Some(kind) = machine.rolls[k].dancer_type() else {
+                continue;
+            };
+            for row in dancer_outputs(kind) {
+                push(
+                    Owner::Roll.variable_name(machine, k, row.name),
+                    row.ty,
+                    row.causality,
+                    row.variability,
+                    row.unit,
+                    None,
+                    row.range,
+                    row.description,
+                    Binding::DancerOut(k, row.access),
+                );
+            }
+        }
+        for k in machine.load_cells() {
+            for row in &LOAD_CELL_OUTPUTS {
+                push(
+                    Owner::Roll.variable_name(machine, k, row.name),
+                    row.ty,
+                    row.causality,
+                    row.variability,
+                    row.unit,
+                    None,
+                    row.range,
+                    row.description,
+                    Binding::CellOut(k, row.access),
                 );
             }
         }
@@ -224,7 +272,7 @@ impl VariableTable {
         let deps: Vec<Vec<u32>> = vars
             .iter()
             .map(|v| {
-                let mut d: Vec<u32> = direct_dependencies(v.binding)
+                let mut d: Vec<u32> = direct_dependencies(machine, v.binding)
                     .into_iter()
                     .filter_map(|b| vars.iter().find(|u| u.binding == b).map(|u| u.vr))
                     .collect();
@@ -236,13 +284,27 @@ impl VariableTable {
         for (v, d) in vars.iter_mut().zip(deps) {
             v.depends_on = d;
         }
-        VariableTable { vars }
+        VariableTable {
+            vars,
+            dancers: machine.dancers().collect(),
+            cells: machine.load_cells().collect(),
+        }
     }
 
     /// A table of already numbered variables (a hosted component's,
     /// `crate::component`).
     pub fn from_variables(vars: Vec<Variable>) -> VariableTable {
-        VariableTable { vars }
+        VariableTable {
+            vars,
+            dancers: Vec::new(),
+            cells: Vec::new(),
+        }
+    }
+
+    /// The value of output `binding` in `out` (the outputs of this table's
+    /// machine, or their derivatives); None for any other binding.
+    pub fn read_output(&self, out: &Outputs, binding: Binding) -> Option<Value> {
+        super::outputs::read_output(out, binding, &self.dancers, &self.cells)
     }
 
     /// Sets every variable's direct dependencies to `deps(variable)`.
@@ -341,6 +403,7 @@ pub fn read_parameter(m: &Machine, binding: Binding) -> Option<Value> {
 mod tests {
     use super::*;
     use crate::UNITS;
+    use r2r_core::machine::DancerType;
 
     #[test]
     fn names_are_unique_and_vrs_sequential() {
@@ -381,6 +444,135 @@ mod tests {
         assert!(t.by_name("idler.tau").is_none());
         assert!(t.by_name("idler.J_roll").is_some());
         assert!(t.by_name("idler.Rc").is_none());
+    }
+
+    fn machine(toml: &str) -> Machine {
+        Machine::from_toml(toml).expect("valid machine")
+    }
+    const DANCER_LINE: &str = include_str!("../../../modelDescription/dancer_line.toml");
+    const PENDULUM_DANCER: &str = include_str!("../../../modelDescription/pendulum_dancer.toml");
+
+    /// The real line's variables (LINES.md §2, §4, §5): the dancer's
+    /// loading input of its own kind, starting at the holding value; its
+    /// outputs; the load cell's; `broken` where the web can break.
+    #[test]
+    fn a_dancer_line_has_its_dancer_load_cell_and_break_variables() {
+        for (toml, input, unit, q_unit, f_unit) in [
+            (DANCER_LINE, "dancer.F", "N", "m", "N"),
+            (PENDULUM_DANCER, "dancer.tau", "N.m", "rad", "N.m"),
+        ] {
+            let m = machine(toml);
+            let t = VariableTable::new(&m);
+            let var = |n: &str| t.by_name(n).unwrap_or_else(|| panic!("{}: no {n}", m.name));
+            let k = m.dancers().next().expect("a dancer");
+            let v = var(input);
+            assert_eq!(
+                (v.causality, v.ty, v.variability, v.unit),
+                (
+                    Causality::Input,
+                    VarType::Real,
+                    Variability::Continuous,
+                    Some(unit)
+                ),
+                "{input}"
+            );
+            assert_eq!(v.start, Some(Value::Real(start_inputs(&m).load[k])));
+            // The holding value against the machines' own statics at rest
+            // (both spans vertical, T_init each, `dc/dq` (0, -1) or (0, -0.3 m)):
+            // linear F = 2*T - M*g, pendulum tau = (2*T - m_g*g)*0.3 m.
+            let r = &m.rolls[k];
+            let g = 9.81;
+            let t_init = m.parameters.T_init;
+            let expected = match r.dancer_type() {
+                Some(DancerType::Linear) => 2.0 * t_init - r.gravity_mass() * g,
+                _ => (2.0 * t_init - r.gravity_mass() * g) * 0.3,
+            };
+            let Some(Value::Real(start)) = v.start else {
+                panic!("{input}: no Real start")
+            };
+            assert!(
+                (start - expected).abs() < 1e-9 * expected.abs(),
+                "{input}: {start} vs {expected}"
+            );
+            // The other kind's input and a motor torque are not there.
+            let other = if input == "dancer.F" {
+                "dancer.tau"
+            } else {
+                "dancer.F"
+            };
+            assert!(t.by_name(other).is_none(), "{other}");
+            assert_eq!(
+                t.inputs().filter(|v| v.name.starts_with("dancer.")).count(),
+                1,
+                "{}",
+                m.name
+            );
+            for (name, ty, unit) in [
+                ("dancer.q", VarType::Real, Some(q_unit)),
+                ("dancer.F_web", VarType::Real, Some(f_unit)),
+                ("dancer.at_stop", VarType::Integer, None),
+                ("idler2.F_x", VarType::Real, Some("N")),
+                ("idler2.F_y", VarType::Real, Some("N")),
+                ("idler2.F_lc", VarType::Real, Some("N")),
+                ("idler2.T_ind", VarType::Real, Some("N")),
+            ] {
+                let v = var(name);
+                assert_eq!(
+                    (v.causality, v.ty, v.unit),
+                    (Causality::Output, ty, unit),
+                    "{name}"
+                );
+                assert!(v.start.is_none(), "{name}");
+            }
+            assert!(var("dancer.qdot").unit.is_some());
+            let at_stop = var("dancer.at_stop");
+            assert_eq!(at_stop.variability, Variability::Discrete);
+            assert_eq!(
+                (at_stop.range.min, at_stop.range.max),
+                (Some(-1.0), Some(1.0))
+            );
+            assert!(t.by_name("idler1.F_x").is_none(), "idler1 has no load cell");
+            for i in 0..m.spans.len() {
+                let v = var(&format!("span[{}].broken", i + 1));
+                assert_eq!(
+                    (v.causality, v.ty, v.variability),
+                    (Causality::Output, VarType::Boolean, Variability::Discrete)
+                );
+            }
+            // Every output of the thesis rows is there as before, and the
+            // new ones follow their group: `broken` after the span's
+            // `slack`, the dancer's and the cell's after every roll's.
+            let names: Vec<&str> = t.outputs().map(|v| v.name.as_str()).collect();
+            let at = |n: &str| names.iter().position(|x| *x == n).expect(n);
+            assert_eq!(at("span[1].broken"), at("span[1].slack") + 1);
+            assert!(at("dancer.q") > at("rewinder.tau_motor"));
+            assert!(at("idler2.F_x") > at("dancer.at_stop"));
+
+            let mut unbreakable = m.clone();
+            unbreakable.web.sigma_break = None;
+            let t = VariableTable::new(&unbreakable);
+            assert!(t.variables().iter().all(|v| !v.name.ends_with(".broken")));
+        }
+    }
+
+    #[test]
+    fn names_are_unique_and_units_declared_on_the_dancer_lines() {
+        for toml in [DANCER_LINE, PENDULUM_DANCER] {
+            let m = machine(toml);
+            let t = VariableTable::new(&m);
+            let mut names: Vec<&str> = t.variables().iter().map(|v| v.name.as_str()).collect();
+            let n = names.len();
+            names.sort_unstable();
+            names.dedup();
+            assert_eq!(names.len(), n, "{}: duplicate variable names", m.name);
+            for v in t.variables() {
+                if matches!(v.causality, Causality::Input | Causality::Output) {
+                    if let Some(u) = v.unit {
+                        assert!(UNITS.iter().any(|(n, _)| *n == u), "unit {u} of {}", v.name);
+                    }
+                }
+            }
+        }
     }
 
     /// Every parameter written through the table lands in its own field: a

@@ -19,7 +19,7 @@ use r2r_core::model::{InputValues, Outputs};
 use r2r_core::numbers::repr;
 use r2r_core::simulation::{Simulation, StepOutcome};
 use r2r_core::Machine;
-use r2r_interface::{input_slot, read_output, start_inputs, Binding, Causality, VariableTable};
+use r2r_interface::{input_slot, start_inputs, Binding, Causality, VariableTable};
 use std::fmt::Write as _;
 use std::process::ExitCode;
 
@@ -237,7 +237,9 @@ fn header(vars: &VariableTable) -> String {
 fn write_row(out: &mut String, vars: &VariableTable, t: f64, o: &Outputs) {
     out.push_str(&repr(t));
     for v in vars.outputs() {
-        let x = read_output(o, v.binding).map_or(f64::NAN, |x| x.to_f64());
+        let x = vars
+            .read_output(o, v.binding)
+            .map_or(f64::NAN, |x| x.to_f64());
         out.push(',');
         out.push_str(&repr(x));
     }

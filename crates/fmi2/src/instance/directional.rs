@@ -7,7 +7,7 @@
 use super::{Instance, Kind, Phase, OK};
 use fmi_sys::fmi2::fmi2Status;
 use r2r_core::model::{Model, Outputs};
-use r2r_interface::{input_slot, read_output, Binding, Causality, Value, VarType};
+use r2r_interface::{input_slot, Binding, Causality, Value, VarType};
 
 const F: &str = "fmi2GetDirectionalDerivative";
 
@@ -108,7 +108,7 @@ impl Instance {
             };
             *slot = match v.binding {
                 Binding::Derivative(j) => jvp.get(j).copied().unwrap_or(0.0),
-                b => match read_output(&d_out, b) {
+                b => match self.table.read_output(&d_out, b) {
                     Some(Value::Real(x)) => x,
                     _ => return self.error(&format!("{F}: internal: no derivative of {}", v.name)),
                 },

@@ -14,7 +14,7 @@
 
 use super::{Instance, Phase, OK};
 use fmi_sys::fmi2::fmi2Status;
-use r2r_interface::{read_output, Causality, Value, VarType, OUTPUT_DERIVATIVE_ORDER};
+use r2r_interface::{Causality, Value, VarType, OUTPUT_DERIVATIVE_ORDER};
 
 const F: &str = "fmi2GetRealOutputDerivatives";
 
@@ -74,7 +74,7 @@ impl Instance {
         };
         let rates = sim.output_rates();
         for (slot, binding) in values.iter_mut().zip(bindings) {
-            match read_output(&rates, binding) {
+            match self.table.read_output(&rates, binding) {
                 Some(Value::Real(x)) => *slot = x,
                 _ => return self.error(&format!("{F}: internal: no rate for {binding:?}")),
             }

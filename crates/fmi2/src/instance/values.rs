@@ -7,9 +7,9 @@
 use super::{Instance, Phase, ERROR, OK};
 use fmi_sys::fmi2::fmi2Status;
 use r2r_core::machine::FieldError;
-use r2r_core::model::{InputRamp, Model, Outputs};
+use r2r_core::model::{InputRamp, InputValues, Model, Outputs};
 use r2r_interface::{
-    input_slot, read_input, read_output, Binding, Causality, Value, VarType, Variability, Variable,
+    input_slot, read_input, Binding, Causality, Value, VarType, Variability, Variable,
 };
 
 impl Instance {
@@ -25,10 +25,16 @@ impl Instance {
     }
 
     /// Outputs at the current time for the current inputs and parameters:
-    /// from the core, or before it exists from the initial state.
-    fn outputs(&mut self) -> Result<&Outputs, String> {
-        let t = self.start_time;
-        match &mut self.phase {
+    /// from the core, or before it exists from the initial state. A free
+    /// function of the fields it needs, so that the table can read them
+    /// beside it.
+    fn outputs<'a>(
+        phase: &'a mut Phase,
+        t: f64,
+        inputs: &InputValues,
+        rates: &InputValues,
+    ) -> Result<&'a Outputs, String> {
+        match phase {
             Phase::Running(sim) => Ok(sim.outputs()),
             Phase::Exchange(ex) => Ok(ex.outputs()),
             Phase::Setup { machine, preview } => {
@@ -40,8 +46,8 @@ impl Instance {
                     model
                         .set_inputs(InputRamp {
                             t0: t,
-                            value: self.inputs.clone(),
-                            rate: self.rates.clone(),
+                            value: inputs.clone(),
+                            rate: rates.clone(),
                         })
                         .map_err(|e| format!("outputs cannot be computed: {e}"))?;
                     let mut out = Outputs::default();
@@ -73,8 +79,13 @@ impl Instance {
                 (Causality::Parameter, Binding::Parameter(p)) => self.machine().parameter(p),
                 (Causality::Parameter, _) => None,
                 (Causality::Input, _) => read_input(&self.inputs, binding).map(Value::Real),
-                (Causality::Output, _) => match self.outputs() {
-                    Ok(out) => read_output(out, binding),
+                (Causality::Output, _) => match Instance::outputs(
+                    &mut self.phase,
+                    self.start_time,
+                    &self.inputs,
+                    &self.rates,
+                ) {
+                    Ok(out) => self.table.read_output(out, binding),
                     Err(msg) => return Err(self.error(&format!("{fname}: {msg}"))),
                 },
                 (Causality::Local, _) => match self.local_value(binding) {

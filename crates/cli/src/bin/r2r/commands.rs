@@ -8,7 +8,7 @@ use r2r_core::analysis::modal::{modes, SpanParameters};
 use r2r_core::analysis::wickert_mote::WickertMote;
 use r2r_core::simulation::{Simulation, StepOutcome};
 use r2r_core::Machine;
-use r2r_interface::{read_output, VariableTable};
+use r2r_interface::VariableTable;
 use std::f64::consts::PI;
 
 const USAGE: &str = "\
@@ -277,10 +277,10 @@ fn cmd_simulate(argv: &[String]) -> Result<String, CliError> {
     let row = |t: f64, sim: &mut Simulation| -> Vec<f64> {
         let o = sim.outputs();
         std::iter::once(t)
-            .chain(
-                vars.outputs()
-                    .map(|v| read_output(o, v.binding).map_or(f64::NAN, |x| x.to_f64())),
-            )
+            .chain(vars.outputs().map(|v| {
+                vars.read_output(o, v.binding)
+                    .map_or(f64::NAN, |x| x.to_f64())
+            }))
             .collect()
     };
     // The last step ends on `stop` even where `stop` is no multiple of `h`
