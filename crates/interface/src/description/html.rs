@@ -2,9 +2,9 @@
 //! in brief, the tolerances and every variable of the table.
 
 use super::{xml_escape, DEFAULT_TOLERANCE};
-use crate::{Value, VariableTable, LOG_CATEGORIES};
-use r2r_core::machine::Machine;
-use r2r_core::model::{Model, StateKind};
+use crate::{Binding, Value, VariableTable, LOG_CATEGORIES};
+use r2r_core::machine::{DancerType, Machine};
+use r2r_core::model::{DancerOutput, InputKind, LoadCellOutput, Model, StateKind};
 use r2r_core::numbers::{short, significant};
 use std::fmt::Write;
 
@@ -35,6 +35,9 @@ fn tolerance_rows(machine: &Machine, rtol: f64) -> Vec<(StateKind, f64, f64)> {
         StateKind::Tension,
         StateKind::Displacement,
         StateKind::Velocity,
+        StateKind::DancerPosition,
+        StateKind::DancerSpeed,
+        StateKind::Force,
     ] {
         let vals: Vec<f64> = kinds
             .iter()
@@ -50,6 +53,69 @@ fn tolerance_rows(machine: &Machine, rtol: f64) -> Vec<(StateKind, f64, f64)> {
         }
     }
     rows
+}
+
+/// The dancers and load cells of a machine with geometry (LINES.md §2,
+/// §4): each with its keys and the names of its input and outputs, taken
+/// from the table (nothing for a machine without them).
+fn real_line(h: &mut String, machine: &Machine, table: &VariableTable) {
+    let e = xml_escape;
+    let names = |bindings: &mut dyn Iterator<Item = Binding>| -> String {
+        bindings
+            .filter_map(|b| table.by_binding(b))
+            .map(|v| format!("<code>{}</code>", e(&v.name)))
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    if machine.dancers().next().is_some() {
+        h.push_str("<h3>Dancers</h3>\n<p>M_q*q'' = F_web . dc/dq + Q_in - k_d*(q - q_0) - c_d*q' + m_g*(g . dc/dq), with plastic end stops q_min &lt;= q &lt;= q_max (a held dancer stays while the net force pushes into its stop).</p>\n<table>\n<tr><th>roll</th><th>dancer</th><th>q</th><th>stops</th><th>q_init</th><th>loading input (start)</th><th>outputs</th></tr>\n");
+        for k in machine.dancers() {
+            let r = &machine.rolls[k];
+            let (kind, unit, input) = match r.dancer_type() {
+                Some(DancerType::Linear) => ("linear", "m", InputKind::DancerForce),
+                Some(DancerType::Pendulum) => ("pendulum", "rad", InputKind::DancerTorque),
+                None => continue,
+            };
+            let stops = r
+                .stops()
+                .map(|(lo, hi)| format!("{} .. {} {unit}", short(lo), short(hi)))
+                .unwrap_or_default();
+            let loading = table
+                .by_binding(Binding::Input(input, k))
+                .map(|v| {
+                    let start = v.start.as_ref().map(start_text).unwrap_or_default();
+                    format!(
+                        "<code>{}</code> ({start} {})",
+                        e(&v.name),
+                        e(v.unit.unwrap_or(""))
+                    )
+                })
+                .unwrap_or_default();
+            let outputs = names(&mut DancerOutput::ALL.iter().map(|&o| Binding::DancerOut(k, o)));
+            let _ = writeln!(
+                h,
+                "<tr><td>{}</td><td>{kind}</td><td>{unit}</td><td>{stops}</td><td>{} {unit}</td><td>{loading}</td><td>{outputs}</td></tr>",
+                e(&r.name),
+                short(r.initial_position())
+            );
+        }
+        h.push_str("</table>\n");
+    }
+    if machine.load_cells().next().is_some() {
+        h.push_str("<h3>Load cells</h3>\n<p>Each measures the web's force on its roll, F_web = T_out*d_out - T_in*d_in, along its axis a (after a first-order lag tau_lc when it is > 0); T_ind = F_lc/|(d_out - d_in) . a| is the tension an indicator calibrated for equal tensions shows.</p>\n<table>\n<tr><th>roll</th><th>axis (deg)</th><th>tau_lc (s)</th><th>outputs</th></tr>\n");
+        for k in machine.load_cells() {
+            let r = &machine.rolls[k];
+            let outputs = names(&mut LoadCellOutput::ALL.iter().map(|&o| Binding::CellOut(k, o)));
+            let _ = writeln!(
+                h,
+                "<tr><td>{}</td><td>{}</td><td>{}</td><td>{outputs}</td></tr>",
+                e(&r.name),
+                r.load_cell_angle.map(short).unwrap_or_default(),
+                short(r.tau_lc.unwrap_or(0.0))
+            );
+        }
+        h.push_str("</table>\n");
+    }
 }
 
 fn start_text(v: &Value) -> String {
@@ -89,6 +155,7 @@ pub fn documentation_html(machine: &Machine) -> String {
     h.push_str(
         "</table>\n<p>Span <code>span[i]</code> is the free web between roll i and roll i+1.</p>\n",
     );
+    real_line(&mut h, machine, &table);
     // The drawing of src/schematic.rs, inline (HTML5 takes SVG as is).
     h.push_str("<figure>\n");
     h.push_str(&crate::schematic::svg(machine));
