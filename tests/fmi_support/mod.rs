@@ -308,6 +308,26 @@ impl Fmu {
         })
     }
 
+    /// A Model Exchange instance, as [`Fmu::instantiate`].
+    pub fn instantiate_me(
+        uri: &str,
+        guid_text: &str,
+        machine: &Machine,
+    ) -> Result<Fmu, Vec<LogLine>> {
+        let (c, lines, log, env) =
+            try_instantiate(Some(uri), Some(guid_text), fmi2Type_fmi2ModelExchange);
+        if c.is_null() {
+            return Err(lines);
+        }
+        Ok(Fmu {
+            c,
+            log,
+            env,
+            table: VariableTable::new(machine),
+            machine: machine.clone(),
+        })
+    }
+
     pub fn vr(&self, name: &str) -> u32 {
         self.table
             .by_name(name)
