@@ -270,5 +270,28 @@ fn a_dancer_load_set_in_model_exchange_moves_its_acceleration() {
                 assert_eq!(a, b, "{name}: state {i}");
             }
         }
+        // The exact directional derivative says the same: 1/M_q.
+        let unknown = [f.vr("der(state.dancer.qdot)")];
+        let known = [f.vr(input)];
+        let mut dv = [f64::NAN];
+        // SAFETY: FMI contract; the arrays outlive the call.
+        let s = unsafe {
+            (api().fmi2GetDirectionalDerivative.unwrap())(
+                f.c,
+                unknown.as_ptr(),
+                1,
+                known.as_ptr(),
+                1,
+                [1.0].as_ptr(),
+                dv.as_mut_ptr(),
+            )
+        };
+        assert_eq!(s, OK, "{:?}", f.take_log());
+        assert!(
+            (dv[0] - 1.0 / inertia).abs() < 1e-12 / inertia,
+            "{name}: {} vs {}",
+            dv[0],
+            1.0 / inertia
+        );
     }
 }
