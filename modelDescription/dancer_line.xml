@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="r2r_dancer_line" guid="{486513ba-b2b9-8572-527c-8cc31dc00b21}" description="Unwinder, idler, linear dancer hanging below the two idlers (180 degree wrap on a vertical guide), idler with a load cell, rewinder: the Pagilla-style test line (LINES.md §2, §6); the thesis&apos;s web and rolls, span lengths from the geometry" generationTool="r2r-web 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="10">
+<fmiModelDescription fmiVersion="2.0" modelName="r2r_dancer_line" guid="{3bf973b1-531e-abbc-2683-4990b1d476de}" description="Unwinder, idler, linear dancer hanging below the two idlers (180 degree wrap on a vertical guide), idler with a load cell, rewinder: the Pagilla-style test line (LINES.md §2, §6); the thesis&apos;s web and rolls, span lengths from the geometry" generationTool="r2r-web 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="10">
   <ModelExchange modelIdentifier="r2r_dancer_line" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="r2r_dancer_line" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -559,4022 +559,4112 @@
       <Real unit="m/s2" start="0"/>
     </ScalarVariable>
     <!-- 119 -->
-    <ScalarVariable name="span[1].T" valueReference="119" causality="output" variability="continuous" initial="calculated" description="transmitted tension">
-      <Real unit="N"/>
+    <ScalarVariable name="dancer.F" valueReference="119" causality="input" variability="continuous" description="loading force on the linear dancer along its guide u (a cylinder or a weight set by a controller); starts at the force that holds the dancer at q_init under T_init">
+      <Real unit="N" start="35.474999999999994"/>
     </ScalarVariable>
     <!-- 120 -->
-    <ScalarVariable name="span[1].v" valueReference="120" causality="output" variability="continuous" initial="calculated" description="transport speed">
-      <Real unit="m/s"/>
+    <ScalarVariable name="span[1].T" valueReference="120" causality="output" variability="continuous" initial="calculated" description="transmitted tension">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- 121 -->
-    <ScalarVariable name="span[1].v_star" valueReference="121" causality="output" variability="continuous" initial="calculated" description="dimensionless speed abs(v)/max(c, 1e-9 m/s); &gt;= 1 is supercritical">
-      <Real unit="1"/>
+    <ScalarVariable name="span[1].v" valueReference="121" causality="output" variability="continuous" initial="calculated" description="transport speed">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 122 -->
-    <ScalarVariable name="span[1].w_25" valueReference="122" causality="output" variability="continuous" initial="calculated" description="transverse displacement at x = 0.25 L">
-      <Real unit="m"/>
+    <ScalarVariable name="span[1].v_star" valueReference="122" causality="output" variability="continuous" initial="calculated" description="dimensionless speed abs(v)/max(c, 1e-9 m/s); &gt;= 1 is supercritical">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- 123 -->
-    <ScalarVariable name="span[1].w_50" valueReference="123" causality="output" variability="continuous" initial="calculated" description="transverse displacement at x = 0.5 L">
+    <ScalarVariable name="span[1].w_25" valueReference="123" causality="output" variability="continuous" initial="calculated" description="transverse displacement at x = 0.25 L">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 124 -->
-    <ScalarVariable name="span[1].w_75" valueReference="124" causality="output" variability="continuous" initial="calculated" description="transverse displacement at x = 0.75 L">
+    <ScalarVariable name="span[1].w_50" valueReference="124" causality="output" variability="continuous" initial="calculated" description="transverse displacement at x = 0.5 L">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 125 -->
-    <ScalarVariable name="span[1].w_probe" valueReference="125" causality="output" variability="continuous" initial="calculated" description="transverse displacement at x = x_probe*L">
+    <ScalarVariable name="span[1].w_75" valueReference="125" causality="output" variability="continuous" initial="calculated" description="transverse displacement at x = 0.75 L">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 126 -->
-    <ScalarVariable name="span[1].w_50_rel" valueReference="126" causality="output" variability="continuous" initial="calculated" description="mid-span displacement relative to the chord between the contact points">
+    <ScalarVariable name="span[1].w_probe" valueReference="126" causality="output" variability="continuous" initial="calculated" description="transverse displacement at x = x_probe*L">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 127 -->
-    <ScalarVariable name="span[1].E" valueReference="127" causality="output" variability="continuous" initial="calculated" description="vibration energy of the span">
-      <Real unit="J"/>
+    <ScalarVariable name="span[1].w_50_rel" valueReference="127" causality="output" variability="continuous" initial="calculated" description="mid-span displacement relative to the chord between the contact points">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 128 -->
-    <ScalarVariable name="span[1].f1" valueReference="128" causality="output" variability="continuous" initial="calculated" description="first natural frequency at the current v, T (0 when slack or supercritical)">
-      <Real unit="Hz"/>
+    <ScalarVariable name="span[1].E" valueReference="128" causality="output" variability="continuous" initial="calculated" description="vibration energy of the span">
+      <Real unit="J"/>
     </ScalarVariable>
     <!-- 129 -->
-    <ScalarVariable name="span[1].slack" valueReference="129" causality="output" variability="discrete" initial="calculated" description="true while the span carries no tension">
-      <Boolean/>
+    <ScalarVariable name="span[1].f1" valueReference="129" causality="output" variability="continuous" initial="calculated" description="first natural frequency at the current v, T (0 when slack or supercritical)">
+      <Real unit="Hz"/>
     </ScalarVariable>
     <!-- 130 -->
-    <ScalarVariable name="span[2].T" valueReference="130" causality="output" variability="continuous" initial="calculated" description="transmitted tension">
-      <Real unit="N"/>
+    <ScalarVariable name="span[1].slack" valueReference="130" causality="output" variability="discrete" initial="calculated" description="true while the span carries no tension">
+      <Boolean/>
     </ScalarVariable>
     <!-- 131 -->
-    <ScalarVariable name="span[2].v" valueReference="131" causality="output" variability="continuous" initial="calculated" description="transport speed">
-      <Real unit="m/s"/>
+    <ScalarVariable name="span[1].broken" valueReference="131" causality="output" variability="discrete" initial="calculated" description="true once the span has broken (its tension reached web.sigma_break*A): it carries no tension from then on; only fmi2Reset undoes it">
+      <Boolean/>
     </ScalarVariable>
     <!-- 132 -->
-    <ScalarVariable name="span[2].v_star" valueReference="132" causality="output" variability="continuous" initial="calculated" description="dimensionless speed abs(v)/max(c, 1e-9 m/s); &gt;= 1 is supercritical">
-      <Real unit="1"/>
+    <ScalarVariable name="span[2].T" valueReference="132" causality="output" variability="continuous" initial="calculated" description="transmitted tension">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- 133 -->
-    <ScalarVariable name="span[2].w_25" valueReference="133" causality="output" variability="continuous" initial="calculated" description="transverse displacement at x = 0.25 L">
-      <Real unit="m"/>
+    <ScalarVariable name="span[2].v" valueReference="133" causality="output" variability="continuous" initial="calculated" description="transport speed">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 134 -->
-    <ScalarVariable name="span[2].w_50" valueReference="134" causality="output" variability="continuous" initial="calculated" description="transverse displacement at x = 0.5 L">
-      <Real unit="m"/>
+    <ScalarVariable name="span[2].v_star" valueReference="134" causality="output" variability="continuous" initial="calculated" description="dimensionless speed abs(v)/max(c, 1e-9 m/s); &gt;= 1 is supercritical">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- 135 -->
-    <ScalarVariable name="span[2].w_75" valueReference="135" causality="output" variability="continuous" initial="calculated" description="transverse displacement at x = 0.75 L">
+    <ScalarVariable name="span[2].w_25" valueReference="135" causality="output" variability="continuous" initial="calculated" description="transverse displacement at x = 0.25 L">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 136 -->
-    <ScalarVariable name="span[2].w_probe" valueReference="136" causality="output" variability="continuous" initial="calculated" description="transverse displacement at x = x_probe*L">
+    <ScalarVariable name="span[2].w_50" valueReference="136" causality="output" variability="continuous" initial="calculated" description="transverse displacement at x = 0.5 L">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 137 -->
-    <ScalarVariable name="span[2].w_50_rel" valueReference="137" causality="output" variability="continuous" initial="calculated" description="mid-span displacement relative to the chord between the contact points">
+    <ScalarVariable name="span[2].w_75" valueReference="137" causality="output" variability="continuous" initial="calculated" description="transverse displacement at x = 0.75 L">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 138 -->
-    <ScalarVariable name="span[2].E" valueReference="138" causality="output" variability="continuous" initial="calculated" description="vibration energy of the span">
-      <Real unit="J"/>
+    <ScalarVariable name="span[2].w_probe" valueReference="138" causality="output" variability="continuous" initial="calculated" description="transverse displacement at x = x_probe*L">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 139 -->
-    <ScalarVariable name="span[2].f1" valueReference="139" causality="output" variability="continuous" initial="calculated" description="first natural frequency at the current v, T (0 when slack or supercritical)">
-      <Real unit="Hz"/>
+    <ScalarVariable name="span[2].w_50_rel" valueReference="139" causality="output" variability="continuous" initial="calculated" description="mid-span displacement relative to the chord between the contact points">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 140 -->
-    <ScalarVariable name="span[2].slack" valueReference="140" causality="output" variability="discrete" initial="calculated" description="true while the span carries no tension">
-      <Boolean/>
+    <ScalarVariable name="span[2].E" valueReference="140" causality="output" variability="continuous" initial="calculated" description="vibration energy of the span">
+      <Real unit="J"/>
     </ScalarVariable>
     <!-- 141 -->
-    <ScalarVariable name="span[3].T" valueReference="141" causality="output" variability="continuous" initial="calculated" description="transmitted tension">
-      <Real unit="N"/>
+    <ScalarVariable name="span[2].f1" valueReference="141" causality="output" variability="continuous" initial="calculated" description="first natural frequency at the current v, T (0 when slack or supercritical)">
+      <Real unit="Hz"/>
     </ScalarVariable>
     <!-- 142 -->
-    <ScalarVariable name="span[3].v" valueReference="142" causality="output" variability="continuous" initial="calculated" description="transport speed">
-      <Real unit="m/s"/>
+    <ScalarVariable name="span[2].slack" valueReference="142" causality="output" variability="discrete" initial="calculated" description="true while the span carries no tension">
+      <Boolean/>
     </ScalarVariable>
     <!-- 143 -->
-    <ScalarVariable name="span[3].v_star" valueReference="143" causality="output" variability="continuous" initial="calculated" description="dimensionless speed abs(v)/max(c, 1e-9 m/s); &gt;= 1 is supercritical">
-      <Real unit="1"/>
+    <ScalarVariable name="span[2].broken" valueReference="143" causality="output" variability="discrete" initial="calculated" description="true once the span has broken (its tension reached web.sigma_break*A): it carries no tension from then on; only fmi2Reset undoes it">
+      <Boolean/>
     </ScalarVariable>
     <!-- 144 -->
-    <ScalarVariable name="span[3].w_25" valueReference="144" causality="output" variability="continuous" initial="calculated" description="transverse displacement at x = 0.25 L">
-      <Real unit="m"/>
+    <ScalarVariable name="span[3].T" valueReference="144" causality="output" variability="continuous" initial="calculated" description="transmitted tension">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- 145 -->
-    <ScalarVariable name="span[3].w_50" valueReference="145" causality="output" variability="continuous" initial="calculated" description="transverse displacement at x = 0.5 L">
-      <Real unit="m"/>
+    <ScalarVariable name="span[3].v" valueReference="145" causality="output" variability="continuous" initial="calculated" description="transport speed">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 146 -->
-    <ScalarVariable name="span[3].w_75" valueReference="146" causality="output" variability="continuous" initial="calculated" description="transverse displacement at x = 0.75 L">
-      <Real unit="m"/>
+    <ScalarVariable name="span[3].v_star" valueReference="146" causality="output" variability="continuous" initial="calculated" description="dimensionless speed abs(v)/max(c, 1e-9 m/s); &gt;= 1 is supercritical">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- 147 -->
-    <ScalarVariable name="span[3].w_probe" valueReference="147" causality="output" variability="continuous" initial="calculated" description="transverse displacement at x = x_probe*L">
+    <ScalarVariable name="span[3].w_25" valueReference="147" causality="output" variability="continuous" initial="calculated" description="transverse displacement at x = 0.25 L">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 148 -->
-    <ScalarVariable name="span[3].w_50_rel" valueReference="148" causality="output" variability="continuous" initial="calculated" description="mid-span displacement relative to the chord between the contact points">
+    <ScalarVariable name="span[3].w_50" valueReference="148" causality="output" variability="continuous" initial="calculated" description="transverse displacement at x = 0.5 L">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 149 -->
-    <ScalarVariable name="span[3].E" valueReference="149" causality="output" variability="continuous" initial="calculated" description="vibration energy of the span">
-      <Real unit="J"/>
+    <ScalarVariable name="span[3].w_75" valueReference="149" causality="output" variability="continuous" initial="calculated" description="transverse displacement at x = 0.75 L">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 150 -->
-    <ScalarVariable name="span[3].f1" valueReference="150" causality="output" variability="continuous" initial="calculated" description="first natural frequency at the current v, T (0 when slack or supercritical)">
-      <Real unit="Hz"/>
+    <ScalarVariable name="span[3].w_probe" valueReference="150" causality="output" variability="continuous" initial="calculated" description="transverse displacement at x = x_probe*L">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 151 -->
-    <ScalarVariable name="span[3].slack" valueReference="151" causality="output" variability="discrete" initial="calculated" description="true while the span carries no tension">
-      <Boolean/>
+    <ScalarVariable name="span[3].w_50_rel" valueReference="151" causality="output" variability="continuous" initial="calculated" description="mid-span displacement relative to the chord between the contact points">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 152 -->
-    <ScalarVariable name="span[4].T" valueReference="152" causality="output" variability="continuous" initial="calculated" description="transmitted tension">
-      <Real unit="N"/>
+    <ScalarVariable name="span[3].E" valueReference="152" causality="output" variability="continuous" initial="calculated" description="vibration energy of the span">
+      <Real unit="J"/>
     </ScalarVariable>
     <!-- 153 -->
-    <ScalarVariable name="span[4].v" valueReference="153" causality="output" variability="continuous" initial="calculated" description="transport speed">
-      <Real unit="m/s"/>
+    <ScalarVariable name="span[3].f1" valueReference="153" causality="output" variability="continuous" initial="calculated" description="first natural frequency at the current v, T (0 when slack or supercritical)">
+      <Real unit="Hz"/>
     </ScalarVariable>
     <!-- 154 -->
-    <ScalarVariable name="span[4].v_star" valueReference="154" causality="output" variability="continuous" initial="calculated" description="dimensionless speed abs(v)/max(c, 1e-9 m/s); &gt;= 1 is supercritical">
-      <Real unit="1"/>
+    <ScalarVariable name="span[3].slack" valueReference="154" causality="output" variability="discrete" initial="calculated" description="true while the span carries no tension">
+      <Boolean/>
     </ScalarVariable>
     <!-- 155 -->
-    <ScalarVariable name="span[4].w_25" valueReference="155" causality="output" variability="continuous" initial="calculated" description="transverse displacement at x = 0.25 L">
-      <Real unit="m"/>
+    <ScalarVariable name="span[3].broken" valueReference="155" causality="output" variability="discrete" initial="calculated" description="true once the span has broken (its tension reached web.sigma_break*A): it carries no tension from then on; only fmi2Reset undoes it">
+      <Boolean/>
     </ScalarVariable>
     <!-- 156 -->
-    <ScalarVariable name="span[4].w_50" valueReference="156" causality="output" variability="continuous" initial="calculated" description="transverse displacement at x = 0.5 L">
-      <Real unit="m"/>
+    <ScalarVariable name="span[4].T" valueReference="156" causality="output" variability="continuous" initial="calculated" description="transmitted tension">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- 157 -->
-    <ScalarVariable name="span[4].w_75" valueReference="157" causality="output" variability="continuous" initial="calculated" description="transverse displacement at x = 0.75 L">
-      <Real unit="m"/>
+    <ScalarVariable name="span[4].v" valueReference="157" causality="output" variability="continuous" initial="calculated" description="transport speed">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 158 -->
-    <ScalarVariable name="span[4].w_probe" valueReference="158" causality="output" variability="continuous" initial="calculated" description="transverse displacement at x = x_probe*L">
-      <Real unit="m"/>
+    <ScalarVariable name="span[4].v_star" valueReference="158" causality="output" variability="continuous" initial="calculated" description="dimensionless speed abs(v)/max(c, 1e-9 m/s); &gt;= 1 is supercritical">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- 159 -->
-    <ScalarVariable name="span[4].w_50_rel" valueReference="159" causality="output" variability="continuous" initial="calculated" description="mid-span displacement relative to the chord between the contact points">
+    <ScalarVariable name="span[4].w_25" valueReference="159" causality="output" variability="continuous" initial="calculated" description="transverse displacement at x = 0.25 L">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 160 -->
-    <ScalarVariable name="span[4].E" valueReference="160" causality="output" variability="continuous" initial="calculated" description="vibration energy of the span">
-      <Real unit="J"/>
+    <ScalarVariable name="span[4].w_50" valueReference="160" causality="output" variability="continuous" initial="calculated" description="transverse displacement at x = 0.5 L">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 161 -->
-    <ScalarVariable name="span[4].f1" valueReference="161" causality="output" variability="continuous" initial="calculated" description="first natural frequency at the current v, T (0 when slack or supercritical)">
-      <Real unit="Hz"/>
+    <ScalarVariable name="span[4].w_75" valueReference="161" causality="output" variability="continuous" initial="calculated" description="transverse displacement at x = 0.75 L">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 162 -->
-    <ScalarVariable name="span[4].slack" valueReference="162" causality="output" variability="discrete" initial="calculated" description="true while the span carries no tension">
-      <Boolean/>
+    <ScalarVariable name="span[4].w_probe" valueReference="162" causality="output" variability="continuous" initial="calculated" description="transverse displacement at x = x_probe*L">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 163 -->
-    <ScalarVariable name="unwinder.omega" valueReference="163" causality="output" variability="continuous" initial="calculated" description="angular speed">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="span[4].w_50_rel" valueReference="163" causality="output" variability="continuous" initial="calculated" description="mid-span displacement relative to the chord between the contact points">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 164 -->
-    <ScalarVariable name="unwinder.theta" valueReference="164" causality="output" variability="continuous" initial="calculated" description="angle turned since the start">
-      <Real unit="rad"/>
+    <ScalarVariable name="span[4].E" valueReference="164" causality="output" variability="continuous" initial="calculated" description="vibration energy of the span">
+      <Real unit="J"/>
     </ScalarVariable>
     <!-- 165 -->
-    <ScalarVariable name="unwinder.R" valueReference="165" causality="output" variability="continuous" initial="calculated" description="radius">
-      <Real unit="m"/>
+    <ScalarVariable name="span[4].f1" valueReference="165" causality="output" variability="continuous" initial="calculated" description="first natural frequency at the current v, T (0 when slack or supercritical)">
+      <Real unit="Hz"/>
     </ScalarVariable>
     <!-- 166 -->
-    <ScalarVariable name="unwinder.J" valueReference="166" causality="output" variability="continuous" initial="calculated" description="moment of inertia">
-      <Real unit="kg.m2"/>
+    <ScalarVariable name="span[4].slack" valueReference="166" causality="output" variability="discrete" initial="calculated" description="true while the span carries no tension">
+      <Boolean/>
     </ScalarVariable>
     <!-- 167 -->
-    <ScalarVariable name="unwinder.V" valueReference="167" causality="output" variability="continuous" initial="calculated" description="surface speed R*omega">
-      <Real unit="m/s"/>
+    <ScalarVariable name="span[4].broken" valueReference="167" causality="output" variability="discrete" initial="calculated" description="true once the span has broken (its tension reached web.sigma_break*A): it carries no tension from then on; only fmi2Reset undoes it">
+      <Boolean/>
     </ScalarVariable>
     <!-- 168 -->
-    <ScalarVariable name="unwinder.tau_motor" valueReference="168" causality="output" variability="continuous" initial="calculated" description="motor torque actually applied">
-      <Real unit="N.m"/>
-    </ScalarVariable>
-    <!-- 169 -->
-    <ScalarVariable name="idler1.omega" valueReference="169" causality="output" variability="continuous" initial="calculated" description="angular speed">
+    <ScalarVariable name="unwinder.omega" valueReference="168" causality="output" variability="continuous" initial="calculated" description="angular speed">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <!-- 170 -->
-    <ScalarVariable name="idler1.theta" valueReference="170" causality="output" variability="continuous" initial="calculated" description="angle turned since the start">
+    <!-- 169 -->
+    <ScalarVariable name="unwinder.theta" valueReference="169" causality="output" variability="continuous" initial="calculated" description="angle turned since the start">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- 171 -->
-    <ScalarVariable name="idler1.R" valueReference="171" causality="output" variability="continuous" initial="calculated" description="radius">
+    <!-- 170 -->
+    <ScalarVariable name="unwinder.R" valueReference="170" causality="output" variability="continuous" initial="calculated" description="radius">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 172 -->
-    <ScalarVariable name="idler1.J" valueReference="172" causality="output" variability="continuous" initial="calculated" description="moment of inertia">
+    <!-- 171 -->
+    <ScalarVariable name="unwinder.J" valueReference="171" causality="output" variability="continuous" initial="calculated" description="moment of inertia">
       <Real unit="kg.m2"/>
     </ScalarVariable>
-    <!-- 173 -->
-    <ScalarVariable name="idler1.V" valueReference="173" causality="output" variability="continuous" initial="calculated" description="surface speed R*omega">
+    <!-- 172 -->
+    <ScalarVariable name="unwinder.V" valueReference="172" causality="output" variability="continuous" initial="calculated" description="surface speed R*omega">
       <Real unit="m/s"/>
     </ScalarVariable>
+    <!-- 173 -->
+    <ScalarVariable name="unwinder.tau_motor" valueReference="173" causality="output" variability="continuous" initial="calculated" description="motor torque actually applied">
+      <Real unit="N.m"/>
+    </ScalarVariable>
     <!-- 174 -->
-    <ScalarVariable name="dancer.omega" valueReference="174" causality="output" variability="continuous" initial="calculated" description="angular speed">
+    <ScalarVariable name="idler1.omega" valueReference="174" causality="output" variability="continuous" initial="calculated" description="angular speed">
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- 175 -->
-    <ScalarVariable name="dancer.theta" valueReference="175" causality="output" variability="continuous" initial="calculated" description="angle turned since the start">
+    <ScalarVariable name="idler1.theta" valueReference="175" causality="output" variability="continuous" initial="calculated" description="angle turned since the start">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- 176 -->
-    <ScalarVariable name="dancer.R" valueReference="176" causality="output" variability="continuous" initial="calculated" description="radius">
+    <ScalarVariable name="idler1.R" valueReference="176" causality="output" variability="continuous" initial="calculated" description="radius">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 177 -->
-    <ScalarVariable name="dancer.J" valueReference="177" causality="output" variability="continuous" initial="calculated" description="moment of inertia">
+    <ScalarVariable name="idler1.J" valueReference="177" causality="output" variability="continuous" initial="calculated" description="moment of inertia">
       <Real unit="kg.m2"/>
     </ScalarVariable>
     <!-- 178 -->
-    <ScalarVariable name="dancer.V" valueReference="178" causality="output" variability="continuous" initial="calculated" description="surface speed R*omega">
+    <ScalarVariable name="idler1.V" valueReference="178" causality="output" variability="continuous" initial="calculated" description="surface speed R*omega">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 179 -->
-    <ScalarVariable name="idler2.omega" valueReference="179" causality="output" variability="continuous" initial="calculated" description="angular speed">
+    <ScalarVariable name="dancer.omega" valueReference="179" causality="output" variability="continuous" initial="calculated" description="angular speed">
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- 180 -->
-    <ScalarVariable name="idler2.theta" valueReference="180" causality="output" variability="continuous" initial="calculated" description="angle turned since the start">
+    <ScalarVariable name="dancer.theta" valueReference="180" causality="output" variability="continuous" initial="calculated" description="angle turned since the start">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- 181 -->
-    <ScalarVariable name="idler2.R" valueReference="181" causality="output" variability="continuous" initial="calculated" description="radius">
+    <ScalarVariable name="dancer.R" valueReference="181" causality="output" variability="continuous" initial="calculated" description="radius">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 182 -->
-    <ScalarVariable name="idler2.J" valueReference="182" causality="output" variability="continuous" initial="calculated" description="moment of inertia">
+    <ScalarVariable name="dancer.J" valueReference="182" causality="output" variability="continuous" initial="calculated" description="moment of inertia">
       <Real unit="kg.m2"/>
     </ScalarVariable>
     <!-- 183 -->
-    <ScalarVariable name="idler2.V" valueReference="183" causality="output" variability="continuous" initial="calculated" description="surface speed R*omega">
+    <ScalarVariable name="dancer.V" valueReference="183" causality="output" variability="continuous" initial="calculated" description="surface speed R*omega">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 184 -->
-    <ScalarVariable name="rewinder.omega" valueReference="184" causality="output" variability="continuous" initial="calculated" description="angular speed">
+    <ScalarVariable name="idler2.omega" valueReference="184" causality="output" variability="continuous" initial="calculated" description="angular speed">
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- 185 -->
-    <ScalarVariable name="rewinder.theta" valueReference="185" causality="output" variability="continuous" initial="calculated" description="angle turned since the start">
+    <ScalarVariable name="idler2.theta" valueReference="185" causality="output" variability="continuous" initial="calculated" description="angle turned since the start">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- 186 -->
-    <ScalarVariable name="rewinder.R" valueReference="186" causality="output" variability="continuous" initial="calculated" description="radius">
+    <ScalarVariable name="idler2.R" valueReference="186" causality="output" variability="continuous" initial="calculated" description="radius">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 187 -->
-    <ScalarVariable name="rewinder.J" valueReference="187" causality="output" variability="continuous" initial="calculated" description="moment of inertia">
+    <ScalarVariable name="idler2.J" valueReference="187" causality="output" variability="continuous" initial="calculated" description="moment of inertia">
       <Real unit="kg.m2"/>
     </ScalarVariable>
     <!-- 188 -->
-    <ScalarVariable name="rewinder.V" valueReference="188" causality="output" variability="continuous" initial="calculated" description="surface speed R*omega">
+    <ScalarVariable name="idler2.V" valueReference="188" causality="output" variability="continuous" initial="calculated" description="surface speed R*omega">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 189 -->
-    <ScalarVariable name="rewinder.tau_motor" valueReference="189" causality="output" variability="continuous" initial="calculated" description="motor torque actually applied">
-      <Real unit="N.m"/>
+    <ScalarVariable name="rewinder.omega" valueReference="189" causality="output" variability="continuous" initial="calculated" description="angular speed">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- 190 -->
-    <ScalarVariable name="state.unwinder.theta" valueReference="190" causality="local" variability="continuous" initial="calculated" description="angle of roll unwinder (MODEL.md §4)">
+    <ScalarVariable name="rewinder.theta" valueReference="190" causality="output" variability="continuous" initial="calculated" description="angle turned since the start">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- 191 -->
-    <ScalarVariable name="state.unwinder.Omega" valueReference="191" causality="local" variability="continuous" initial="calculated" description="angular speed of roll unwinder (MODEL.md §4)">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="rewinder.R" valueReference="191" causality="output" variability="continuous" initial="calculated" description="radius">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 192 -->
-    <ScalarVariable name="state.idler1.theta" valueReference="192" causality="local" variability="continuous" initial="calculated" description="angle of roll idler1 (MODEL.md §4)">
-      <Real unit="rad"/>
+    <ScalarVariable name="rewinder.J" valueReference="192" causality="output" variability="continuous" initial="calculated" description="moment of inertia">
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <!-- 193 -->
-    <ScalarVariable name="state.idler1.Omega" valueReference="193" causality="local" variability="continuous" initial="calculated" description="angular speed of roll idler1 (MODEL.md §4)">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="rewinder.V" valueReference="193" causality="output" variability="continuous" initial="calculated" description="surface speed R*omega">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 194 -->
-    <ScalarVariable name="state.dancer.theta" valueReference="194" causality="local" variability="continuous" initial="calculated" description="angle of roll dancer (MODEL.md §4)">
-      <Real unit="rad"/>
+    <ScalarVariable name="rewinder.tau_motor" valueReference="194" causality="output" variability="continuous" initial="calculated" description="motor torque actually applied">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- 195 -->
-    <ScalarVariable name="state.dancer.Omega" valueReference="195" causality="local" variability="continuous" initial="calculated" description="angular speed of roll dancer (MODEL.md §4)">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="dancer.q" valueReference="195" causality="output" variability="continuous" initial="calculated" description="position of the dancer along its guide u, from its rest centre">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 196 -->
-    <ScalarVariable name="state.idler2.theta" valueReference="196" causality="local" variability="continuous" initial="calculated" description="angle of roll idler2 (MODEL.md §4)">
-      <Real unit="rad"/>
+    <ScalarVariable name="dancer.qdot" valueReference="196" causality="output" variability="continuous" initial="calculated" description="speed of the dancer along its guide">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 197 -->
-    <ScalarVariable name="state.idler2.Omega" valueReference="197" causality="local" variability="continuous" initial="calculated" description="angular speed of roll idler2 (MODEL.md §4)">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="dancer.F_web" valueReference="197" causality="output" variability="continuous" initial="calculated" description="the web&apos;s force on the roll along the guide u (F_web . dc/dq)">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- 198 -->
-    <ScalarVariable name="state.rewinder.theta" valueReference="198" causality="local" variability="continuous" initial="calculated" description="angle of roll rewinder (MODEL.md §4)">
-      <Real unit="rad"/>
+    <ScalarVariable name="dancer.at_stop" valueReference="198" causality="output" variability="discrete" initial="calculated" description="-1 held at the stop q_min, 0 free, +1 held at q_max">
+      <Integer min="-1" max="1"/>
     </ScalarVariable>
     <!-- 199 -->
-    <ScalarVariable name="state.rewinder.Omega" valueReference="199" causality="local" variability="continuous" initial="calculated" description="angular speed of roll rewinder (MODEL.md §4)">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="idler2.F_x" valueReference="199" causality="output" variability="continuous" initial="calculated" description="x component of the web&apos;s force on the roll">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- 200 -->
-    <ScalarVariable name="state.span[1].T_elastic" valueReference="200" causality="local" variability="continuous" initial="calculated" description="elastic tension of span[1] (MODEL.md §4)">
+    <ScalarVariable name="idler2.F_y" valueReference="200" causality="output" variability="continuous" initial="calculated" description="y component of the web&apos;s force on the roll">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- 201 -->
-    <ScalarVariable name="state.span[2].T_elastic" valueReference="201" causality="local" variability="continuous" initial="calculated" description="elastic tension of span[2] (MODEL.md §4)">
+    <ScalarVariable name="idler2.F_lc" valueReference="201" causality="output" variability="continuous" initial="calculated" description="the web&apos;s force along the load cell&apos;s axis (load_cell_angle), after its lag tau_lc">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- 202 -->
-    <ScalarVariable name="state.span[3].T_elastic" valueReference="202" causality="local" variability="continuous" initial="calculated" description="elastic tension of span[3] (MODEL.md §4)">
+    <ScalarVariable name="idler2.T_ind" valueReference="202" causality="output" variability="continuous" initial="calculated" description="the tension an indicator calibrated for equal tensions shows: F_lc/|(d_out - d_in).a|">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- 203 -->
-    <ScalarVariable name="state.span[4].T_elastic" valueReference="203" causality="local" variability="continuous" initial="calculated" description="elastic tension of span[4] (MODEL.md §4)">
-      <Real unit="N"/>
+    <ScalarVariable name="state.unwinder.theta" valueReference="203" causality="local" variability="continuous" initial="calculated" description="angle of roll unwinder (MODEL.md §4)">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- 204 -->
-    <ScalarVariable name="state.span[1].w[1]" valueReference="204" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 1">
-      <Real unit="m"/>
+    <ScalarVariable name="state.unwinder.Omega" valueReference="204" causality="local" variability="continuous" initial="calculated" description="angular speed of roll unwinder (MODEL.md §4)">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- 205 -->
-    <ScalarVariable name="state.span[1].w[2]" valueReference="205" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 2">
-      <Real unit="m"/>
+    <ScalarVariable name="state.idler1.theta" valueReference="205" causality="local" variability="continuous" initial="calculated" description="angle of roll idler1 (MODEL.md §4)">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- 206 -->
-    <ScalarVariable name="state.span[1].w[3]" valueReference="206" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 3">
-      <Real unit="m"/>
+    <ScalarVariable name="state.idler1.Omega" valueReference="206" causality="local" variability="continuous" initial="calculated" description="angular speed of roll idler1 (MODEL.md §4)">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- 207 -->
-    <ScalarVariable name="state.span[1].w[4]" valueReference="207" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 4">
-      <Real unit="m"/>
+    <ScalarVariable name="state.dancer.theta" valueReference="207" causality="local" variability="continuous" initial="calculated" description="angle of roll dancer (MODEL.md §4)">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- 208 -->
-    <ScalarVariable name="state.span[1].w[5]" valueReference="208" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 5">
-      <Real unit="m"/>
+    <ScalarVariable name="state.dancer.Omega" valueReference="208" causality="local" variability="continuous" initial="calculated" description="angular speed of roll dancer (MODEL.md §4)">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- 209 -->
-    <ScalarVariable name="state.span[1].w[6]" valueReference="209" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 6">
-      <Real unit="m"/>
+    <ScalarVariable name="state.idler2.theta" valueReference="209" causality="local" variability="continuous" initial="calculated" description="angle of roll idler2 (MODEL.md §4)">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- 210 -->
-    <ScalarVariable name="state.span[1].w[7]" valueReference="210" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 7">
-      <Real unit="m"/>
+    <ScalarVariable name="state.idler2.Omega" valueReference="210" causality="local" variability="continuous" initial="calculated" description="angular speed of roll idler2 (MODEL.md §4)">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- 211 -->
-    <ScalarVariable name="state.span[1].w[8]" valueReference="211" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 8">
-      <Real unit="m"/>
+    <ScalarVariable name="state.rewinder.theta" valueReference="211" causality="local" variability="continuous" initial="calculated" description="angle of roll rewinder (MODEL.md §4)">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- 212 -->
-    <ScalarVariable name="state.span[1].w[9]" valueReference="212" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 9">
-      <Real unit="m"/>
+    <ScalarVariable name="state.rewinder.Omega" valueReference="212" causality="local" variability="continuous" initial="calculated" description="angular speed of roll rewinder (MODEL.md §4)">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- 213 -->
-    <ScalarVariable name="state.span[1].w[10]" valueReference="213" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 10">
-      <Real unit="m"/>
+    <ScalarVariable name="state.span[1].T_elastic" valueReference="213" causality="local" variability="continuous" initial="calculated" description="elastic tension of span[1] (MODEL.md §4)">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- 214 -->
-    <ScalarVariable name="state.span[1].w[11]" valueReference="214" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 11">
-      <Real unit="m"/>
+    <ScalarVariable name="state.span[2].T_elastic" valueReference="214" causality="local" variability="continuous" initial="calculated" description="elastic tension of span[2] (MODEL.md §4)">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- 215 -->
-    <ScalarVariable name="state.span[1].w[12]" valueReference="215" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 12">
-      <Real unit="m"/>
+    <ScalarVariable name="state.span[3].T_elastic" valueReference="215" causality="local" variability="continuous" initial="calculated" description="elastic tension of span[3] (MODEL.md §4)">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- 216 -->
-    <ScalarVariable name="state.span[1].w[13]" valueReference="216" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 13">
-      <Real unit="m"/>
+    <ScalarVariable name="state.span[4].T_elastic" valueReference="216" causality="local" variability="continuous" initial="calculated" description="elastic tension of span[4] (MODEL.md §4)">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- 217 -->
-    <ScalarVariable name="state.span[1].w[14]" valueReference="217" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 14">
+    <ScalarVariable name="state.span[1].w[1]" valueReference="217" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 1">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 218 -->
-    <ScalarVariable name="state.span[1].w[15]" valueReference="218" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 15">
+    <ScalarVariable name="state.span[1].w[2]" valueReference="218" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 2">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 219 -->
-    <ScalarVariable name="state.span[1].w[16]" valueReference="219" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 16">
+    <ScalarVariable name="state.span[1].w[3]" valueReference="219" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 3">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 220 -->
-    <ScalarVariable name="state.span[1].w[17]" valueReference="220" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 17">
+    <ScalarVariable name="state.span[1].w[4]" valueReference="220" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 4">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 221 -->
-    <ScalarVariable name="state.span[1].w[18]" valueReference="221" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 18">
+    <ScalarVariable name="state.span[1].w[5]" valueReference="221" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 5">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 222 -->
-    <ScalarVariable name="state.span[1].w[19]" valueReference="222" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 19">
+    <ScalarVariable name="state.span[1].w[6]" valueReference="222" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 6">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 223 -->
-    <ScalarVariable name="state.span[1].w[20]" valueReference="223" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 20">
+    <ScalarVariable name="state.span[1].w[7]" valueReference="223" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 7">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 224 -->
-    <ScalarVariable name="state.span[1].w[21]" valueReference="224" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 21">
+    <ScalarVariable name="state.span[1].w[8]" valueReference="224" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 8">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 225 -->
-    <ScalarVariable name="state.span[1].w[22]" valueReference="225" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 22">
+    <ScalarVariable name="state.span[1].w[9]" valueReference="225" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 9">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 226 -->
-    <ScalarVariable name="state.span[1].w[23]" valueReference="226" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 23">
+    <ScalarVariable name="state.span[1].w[10]" valueReference="226" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 10">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 227 -->
-    <ScalarVariable name="state.span[1].w[24]" valueReference="227" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 24">
+    <ScalarVariable name="state.span[1].w[11]" valueReference="227" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 11">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 228 -->
-    <ScalarVariable name="state.span[1].w[25]" valueReference="228" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 25">
+    <ScalarVariable name="state.span[1].w[12]" valueReference="228" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 12">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 229 -->
-    <ScalarVariable name="state.span[1].w[26]" valueReference="229" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 26">
+    <ScalarVariable name="state.span[1].w[13]" valueReference="229" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 13">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 230 -->
-    <ScalarVariable name="state.span[1].w[27]" valueReference="230" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 27">
+    <ScalarVariable name="state.span[1].w[14]" valueReference="230" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 14">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 231 -->
-    <ScalarVariable name="state.span[1].w[28]" valueReference="231" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 28">
+    <ScalarVariable name="state.span[1].w[15]" valueReference="231" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 15">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 232 -->
-    <ScalarVariable name="state.span[1].w[29]" valueReference="232" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 29">
+    <ScalarVariable name="state.span[1].w[16]" valueReference="232" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 16">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 233 -->
-    <ScalarVariable name="state.span[1].w[30]" valueReference="233" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 30">
+    <ScalarVariable name="state.span[1].w[17]" valueReference="233" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 17">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 234 -->
-    <ScalarVariable name="state.span[1].w[31]" valueReference="234" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 31">
+    <ScalarVariable name="state.span[1].w[18]" valueReference="234" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 18">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 235 -->
-    <ScalarVariable name="state.span[1].w[32]" valueReference="235" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 32">
+    <ScalarVariable name="state.span[1].w[19]" valueReference="235" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 19">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 236 -->
-    <ScalarVariable name="state.span[1].w[33]" valueReference="236" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 33">
+    <ScalarVariable name="state.span[1].w[20]" valueReference="236" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 20">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 237 -->
-    <ScalarVariable name="state.span[1].w[34]" valueReference="237" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 34">
+    <ScalarVariable name="state.span[1].w[21]" valueReference="237" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 21">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 238 -->
-    <ScalarVariable name="state.span[1].w[35]" valueReference="238" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 35">
+    <ScalarVariable name="state.span[1].w[22]" valueReference="238" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 22">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 239 -->
-    <ScalarVariable name="state.span[1].w[36]" valueReference="239" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 36">
+    <ScalarVariable name="state.span[1].w[23]" valueReference="239" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 23">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 240 -->
-    <ScalarVariable name="state.span[1].w[37]" valueReference="240" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 37">
+    <ScalarVariable name="state.span[1].w[24]" valueReference="240" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 24">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 241 -->
-    <ScalarVariable name="state.span[1].w[38]" valueReference="241" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 38">
+    <ScalarVariable name="state.span[1].w[25]" valueReference="241" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 25">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 242 -->
-    <ScalarVariable name="state.span[1].w[39]" valueReference="242" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 39">
+    <ScalarVariable name="state.span[1].w[26]" valueReference="242" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 26">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 243 -->
-    <ScalarVariable name="state.span[1].w[40]" valueReference="243" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 40">
+    <ScalarVariable name="state.span[1].w[27]" valueReference="243" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 27">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 244 -->
-    <ScalarVariable name="state.span[1].w[41]" valueReference="244" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 41">
+    <ScalarVariable name="state.span[1].w[28]" valueReference="244" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 28">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 245 -->
-    <ScalarVariable name="state.span[1].w[42]" valueReference="245" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 42">
+    <ScalarVariable name="state.span[1].w[29]" valueReference="245" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 29">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 246 -->
-    <ScalarVariable name="state.span[1].w[43]" valueReference="246" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 43">
+    <ScalarVariable name="state.span[1].w[30]" valueReference="246" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 30">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 247 -->
-    <ScalarVariable name="state.span[1].w[44]" valueReference="247" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 44">
+    <ScalarVariable name="state.span[1].w[31]" valueReference="247" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 31">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 248 -->
-    <ScalarVariable name="state.span[1].w[45]" valueReference="248" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 45">
+    <ScalarVariable name="state.span[1].w[32]" valueReference="248" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 32">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 249 -->
-    <ScalarVariable name="state.span[1].w[46]" valueReference="249" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 46">
+    <ScalarVariable name="state.span[1].w[33]" valueReference="249" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 33">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 250 -->
-    <ScalarVariable name="state.span[1].w[47]" valueReference="250" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 47">
+    <ScalarVariable name="state.span[1].w[34]" valueReference="250" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 34">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 251 -->
-    <ScalarVariable name="state.span[1].w[48]" valueReference="251" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 48">
+    <ScalarVariable name="state.span[1].w[35]" valueReference="251" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 35">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 252 -->
-    <ScalarVariable name="state.span[1].w[49]" valueReference="252" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 49">
+    <ScalarVariable name="state.span[1].w[36]" valueReference="252" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 36">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 253 -->
-    <ScalarVariable name="state.span[1].wdot[1]" valueReference="253" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 1">
-      <Real unit="m/s"/>
+    <ScalarVariable name="state.span[1].w[37]" valueReference="253" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 37">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 254 -->
-    <ScalarVariable name="state.span[1].wdot[2]" valueReference="254" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 2">
-      <Real unit="m/s"/>
+    <ScalarVariable name="state.span[1].w[38]" valueReference="254" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 38">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 255 -->
-    <ScalarVariable name="state.span[1].wdot[3]" valueReference="255" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 3">
-      <Real unit="m/s"/>
+    <ScalarVariable name="state.span[1].w[39]" valueReference="255" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 39">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 256 -->
-    <ScalarVariable name="state.span[1].wdot[4]" valueReference="256" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 4">
-      <Real unit="m/s"/>
+    <ScalarVariable name="state.span[1].w[40]" valueReference="256" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 40">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 257 -->
-    <ScalarVariable name="state.span[1].wdot[5]" valueReference="257" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 5">
-      <Real unit="m/s"/>
+    <ScalarVariable name="state.span[1].w[41]" valueReference="257" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 41">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 258 -->
-    <ScalarVariable name="state.span[1].wdot[6]" valueReference="258" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 6">
-      <Real unit="m/s"/>
+    <ScalarVariable name="state.span[1].w[42]" valueReference="258" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 42">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 259 -->
-    <ScalarVariable name="state.span[1].wdot[7]" valueReference="259" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 7">
-      <Real unit="m/s"/>
+    <ScalarVariable name="state.span[1].w[43]" valueReference="259" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 43">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 260 -->
-    <ScalarVariable name="state.span[1].wdot[8]" valueReference="260" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 8">
-      <Real unit="m/s"/>
+    <ScalarVariable name="state.span[1].w[44]" valueReference="260" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 44">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 261 -->
-    <ScalarVariable name="state.span[1].wdot[9]" valueReference="261" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 9">
-      <Real unit="m/s"/>
+    <ScalarVariable name="state.span[1].w[45]" valueReference="261" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 45">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 262 -->
-    <ScalarVariable name="state.span[1].wdot[10]" valueReference="262" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 10">
-      <Real unit="m/s"/>
+    <ScalarVariable name="state.span[1].w[46]" valueReference="262" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 46">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 263 -->
-    <ScalarVariable name="state.span[1].wdot[11]" valueReference="263" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 11">
-      <Real unit="m/s"/>
+    <ScalarVariable name="state.span[1].w[47]" valueReference="263" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 47">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 264 -->
-    <ScalarVariable name="state.span[1].wdot[12]" valueReference="264" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 12">
-      <Real unit="m/s"/>
+    <ScalarVariable name="state.span[1].w[48]" valueReference="264" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 48">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 265 -->
-    <ScalarVariable name="state.span[1].wdot[13]" valueReference="265" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 13">
-      <Real unit="m/s"/>
+    <ScalarVariable name="state.span[1].w[49]" valueReference="265" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 49">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 266 -->
-    <ScalarVariable name="state.span[1].wdot[14]" valueReference="266" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 14">
+    <ScalarVariable name="state.span[1].wdot[1]" valueReference="266" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 1">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 267 -->
-    <ScalarVariable name="state.span[1].wdot[15]" valueReference="267" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 15">
+    <ScalarVariable name="state.span[1].wdot[2]" valueReference="267" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 2">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 268 -->
-    <ScalarVariable name="state.span[1].wdot[16]" valueReference="268" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 16">
+    <ScalarVariable name="state.span[1].wdot[3]" valueReference="268" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 3">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 269 -->
-    <ScalarVariable name="state.span[1].wdot[17]" valueReference="269" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 17">
+    <ScalarVariable name="state.span[1].wdot[4]" valueReference="269" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 4">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 270 -->
-    <ScalarVariable name="state.span[1].wdot[18]" valueReference="270" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 18">
+    <ScalarVariable name="state.span[1].wdot[5]" valueReference="270" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 5">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 271 -->
-    <ScalarVariable name="state.span[1].wdot[19]" valueReference="271" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 19">
+    <ScalarVariable name="state.span[1].wdot[6]" valueReference="271" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 6">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 272 -->
-    <ScalarVariable name="state.span[1].wdot[20]" valueReference="272" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 20">
+    <ScalarVariable name="state.span[1].wdot[7]" valueReference="272" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 7">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 273 -->
-    <ScalarVariable name="state.span[1].wdot[21]" valueReference="273" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 21">
+    <ScalarVariable name="state.span[1].wdot[8]" valueReference="273" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 8">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 274 -->
-    <ScalarVariable name="state.span[1].wdot[22]" valueReference="274" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 22">
+    <ScalarVariable name="state.span[1].wdot[9]" valueReference="274" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 9">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 275 -->
-    <ScalarVariable name="state.span[1].wdot[23]" valueReference="275" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 23">
+    <ScalarVariable name="state.span[1].wdot[10]" valueReference="275" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 10">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 276 -->
-    <ScalarVariable name="state.span[1].wdot[24]" valueReference="276" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 24">
+    <ScalarVariable name="state.span[1].wdot[11]" valueReference="276" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 11">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 277 -->
-    <ScalarVariable name="state.span[1].wdot[25]" valueReference="277" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 25">
+    <ScalarVariable name="state.span[1].wdot[12]" valueReference="277" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 12">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 278 -->
-    <ScalarVariable name="state.span[1].wdot[26]" valueReference="278" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 26">
+    <ScalarVariable name="state.span[1].wdot[13]" valueReference="278" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 13">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 279 -->
-    <ScalarVariable name="state.span[1].wdot[27]" valueReference="279" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 27">
+    <ScalarVariable name="state.span[1].wdot[14]" valueReference="279" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 14">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 280 -->
-    <ScalarVariable name="state.span[1].wdot[28]" valueReference="280" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 28">
+    <ScalarVariable name="state.span[1].wdot[15]" valueReference="280" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 15">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 281 -->
-    <ScalarVariable name="state.span[1].wdot[29]" valueReference="281" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 29">
+    <ScalarVariable name="state.span[1].wdot[16]" valueReference="281" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 16">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 282 -->
-    <ScalarVariable name="state.span[1].wdot[30]" valueReference="282" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 30">
+    <ScalarVariable name="state.span[1].wdot[17]" valueReference="282" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 17">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 283 -->
-    <ScalarVariable name="state.span[1].wdot[31]" valueReference="283" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 31">
+    <ScalarVariable name="state.span[1].wdot[18]" valueReference="283" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 18">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 284 -->
-    <ScalarVariable name="state.span[1].wdot[32]" valueReference="284" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 32">
+    <ScalarVariable name="state.span[1].wdot[19]" valueReference="284" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 19">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 285 -->
-    <ScalarVariable name="state.span[1].wdot[33]" valueReference="285" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 33">
+    <ScalarVariable name="state.span[1].wdot[20]" valueReference="285" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 20">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 286 -->
-    <ScalarVariable name="state.span[1].wdot[34]" valueReference="286" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 34">
+    <ScalarVariable name="state.span[1].wdot[21]" valueReference="286" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 21">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 287 -->
-    <ScalarVariable name="state.span[1].wdot[35]" valueReference="287" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 35">
+    <ScalarVariable name="state.span[1].wdot[22]" valueReference="287" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 22">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 288 -->
-    <ScalarVariable name="state.span[1].wdot[36]" valueReference="288" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 36">
+    <ScalarVariable name="state.span[1].wdot[23]" valueReference="288" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 23">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 289 -->
-    <ScalarVariable name="state.span[1].wdot[37]" valueReference="289" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 37">
+    <ScalarVariable name="state.span[1].wdot[24]" valueReference="289" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 24">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 290 -->
-    <ScalarVariable name="state.span[1].wdot[38]" valueReference="290" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 38">
+    <ScalarVariable name="state.span[1].wdot[25]" valueReference="290" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 25">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 291 -->
-    <ScalarVariable name="state.span[1].wdot[39]" valueReference="291" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 39">
+    <ScalarVariable name="state.span[1].wdot[26]" valueReference="291" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 26">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 292 -->
-    <ScalarVariable name="state.span[1].wdot[40]" valueReference="292" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 40">
+    <ScalarVariable name="state.span[1].wdot[27]" valueReference="292" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 27">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 293 -->
-    <ScalarVariable name="state.span[1].wdot[41]" valueReference="293" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 41">
+    <ScalarVariable name="state.span[1].wdot[28]" valueReference="293" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 28">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 294 -->
-    <ScalarVariable name="state.span[1].wdot[42]" valueReference="294" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 42">
+    <ScalarVariable name="state.span[1].wdot[29]" valueReference="294" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 29">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 295 -->
-    <ScalarVariable name="state.span[1].wdot[43]" valueReference="295" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 43">
+    <ScalarVariable name="state.span[1].wdot[30]" valueReference="295" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 30">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 296 -->
-    <ScalarVariable name="state.span[1].wdot[44]" valueReference="296" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 44">
+    <ScalarVariable name="state.span[1].wdot[31]" valueReference="296" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 31">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 297 -->
-    <ScalarVariable name="state.span[1].wdot[45]" valueReference="297" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 45">
+    <ScalarVariable name="state.span[1].wdot[32]" valueReference="297" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 32">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 298 -->
-    <ScalarVariable name="state.span[1].wdot[46]" valueReference="298" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 46">
+    <ScalarVariable name="state.span[1].wdot[33]" valueReference="298" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 33">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 299 -->
-    <ScalarVariable name="state.span[1].wdot[47]" valueReference="299" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 47">
+    <ScalarVariable name="state.span[1].wdot[34]" valueReference="299" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 34">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 300 -->
-    <ScalarVariable name="state.span[1].wdot[48]" valueReference="300" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 48">
+    <ScalarVariable name="state.span[1].wdot[35]" valueReference="300" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 35">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 301 -->
-    <ScalarVariable name="state.span[1].wdot[49]" valueReference="301" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 49">
+    <ScalarVariable name="state.span[1].wdot[36]" valueReference="301" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 36">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 302 -->
-    <ScalarVariable name="state.span[2].w[1]" valueReference="302" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 1">
-      <Real unit="m"/>
+    <ScalarVariable name="state.span[1].wdot[37]" valueReference="302" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 37">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 303 -->
-    <ScalarVariable name="state.span[2].w[2]" valueReference="303" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 2">
-      <Real unit="m"/>
+    <ScalarVariable name="state.span[1].wdot[38]" valueReference="303" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 38">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 304 -->
-    <ScalarVariable name="state.span[2].w[3]" valueReference="304" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 3">
-      <Real unit="m"/>
+    <ScalarVariable name="state.span[1].wdot[39]" valueReference="304" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 39">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 305 -->
-    <ScalarVariable name="state.span[2].w[4]" valueReference="305" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 4">
-      <Real unit="m"/>
+    <ScalarVariable name="state.span[1].wdot[40]" valueReference="305" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 40">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 306 -->
-    <ScalarVariable name="state.span[2].w[5]" valueReference="306" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 5">
-      <Real unit="m"/>
+    <ScalarVariable name="state.span[1].wdot[41]" valueReference="306" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 41">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 307 -->
-    <ScalarVariable name="state.span[2].w[6]" valueReference="307" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 6">
-      <Real unit="m"/>
+    <ScalarVariable name="state.span[1].wdot[42]" valueReference="307" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 42">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 308 -->
-    <ScalarVariable name="state.span[2].w[7]" valueReference="308" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 7">
-      <Real unit="m"/>
+    <ScalarVariable name="state.span[1].wdot[43]" valueReference="308" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 43">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 309 -->
-    <ScalarVariable name="state.span[2].w[8]" valueReference="309" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 8">
-      <Real unit="m"/>
+    <ScalarVariable name="state.span[1].wdot[44]" valueReference="309" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 44">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 310 -->
-    <ScalarVariable name="state.span[2].w[9]" valueReference="310" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 9">
-      <Real unit="m"/>
+    <ScalarVariable name="state.span[1].wdot[45]" valueReference="310" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 45">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 311 -->
-    <ScalarVariable name="state.span[2].w[10]" valueReference="311" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 10">
-      <Real unit="m"/>
+    <ScalarVariable name="state.span[1].wdot[46]" valueReference="311" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 46">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 312 -->
-    <ScalarVariable name="state.span[2].w[11]" valueReference="312" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 11">
-      <Real unit="m"/>
+    <ScalarVariable name="state.span[1].wdot[47]" valueReference="312" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 47">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 313 -->
-    <ScalarVariable name="state.span[2].w[12]" valueReference="313" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 12">
-      <Real unit="m"/>
+    <ScalarVariable name="state.span[1].wdot[48]" valueReference="313" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 48">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 314 -->
-    <ScalarVariable name="state.span[2].w[13]" valueReference="314" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 13">
-      <Real unit="m"/>
+    <ScalarVariable name="state.span[1].wdot[49]" valueReference="314" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 49">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 315 -->
-    <ScalarVariable name="state.span[2].w[14]" valueReference="315" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 14">
+    <ScalarVariable name="state.span[2].w[1]" valueReference="315" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 1">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 316 -->
-    <ScalarVariable name="state.span[2].w[15]" valueReference="316" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 15">
+    <ScalarVariable name="state.span[2].w[2]" valueReference="316" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 2">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 317 -->
-    <ScalarVariable name="state.span[2].w[16]" valueReference="317" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 16">
+    <ScalarVariable name="state.span[2].w[3]" valueReference="317" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 3">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 318 -->
-    <ScalarVariable name="state.span[2].w[17]" valueReference="318" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 17">
+    <ScalarVariable name="state.span[2].w[4]" valueReference="318" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 4">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 319 -->
-    <ScalarVariable name="state.span[2].w[18]" valueReference="319" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 18">
+    <ScalarVariable name="state.span[2].w[5]" valueReference="319" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 5">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 320 -->
-    <ScalarVariable name="state.span[2].w[19]" valueReference="320" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 19">
+    <ScalarVariable name="state.span[2].w[6]" valueReference="320" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 6">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 321 -->
-    <ScalarVariable name="state.span[2].w[20]" valueReference="321" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 20">
+    <ScalarVariable name="state.span[2].w[7]" valueReference="321" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 7">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 322 -->
-    <ScalarVariable name="state.span[2].w[21]" valueReference="322" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 21">
+    <ScalarVariable name="state.span[2].w[8]" valueReference="322" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 8">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 323 -->
-    <ScalarVariable name="state.span[2].w[22]" valueReference="323" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 22">
+    <ScalarVariable name="state.span[2].w[9]" valueReference="323" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 9">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 324 -->
-    <ScalarVariable name="state.span[2].w[23]" valueReference="324" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 23">
+    <ScalarVariable name="state.span[2].w[10]" valueReference="324" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 10">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 325 -->
-    <ScalarVariable name="state.span[2].w[24]" valueReference="325" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 24">
+    <ScalarVariable name="state.span[2].w[11]" valueReference="325" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 11">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 326 -->
-    <ScalarVariable name="state.span[2].w[25]" valueReference="326" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 25">
+    <ScalarVariable name="state.span[2].w[12]" valueReference="326" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 12">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 327 -->
-    <ScalarVariable name="state.span[2].w[26]" valueReference="327" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 26">
+    <ScalarVariable name="state.span[2].w[13]" valueReference="327" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 13">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 328 -->
-    <ScalarVariable name="state.span[2].w[27]" valueReference="328" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 27">
+    <ScalarVariable name="state.span[2].w[14]" valueReference="328" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 14">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 329 -->
-    <ScalarVariable name="state.span[2].w[28]" valueReference="329" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 28">
+    <ScalarVariable name="state.span[2].w[15]" valueReference="329" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 15">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 330 -->
-    <ScalarVariable name="state.span[2].w[29]" valueReference="330" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 29">
+    <ScalarVariable name="state.span[2].w[16]" valueReference="330" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 16">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 331 -->
-    <ScalarVariable name="state.span[2].w[30]" valueReference="331" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 30">
+    <ScalarVariable name="state.span[2].w[17]" valueReference="331" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 17">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 332 -->
-    <ScalarVariable name="state.span[2].w[31]" valueReference="332" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 31">
+    <ScalarVariable name="state.span[2].w[18]" valueReference="332" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 18">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 333 -->
-    <ScalarVariable name="state.span[2].w[32]" valueReference="333" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 32">
+    <ScalarVariable name="state.span[2].w[19]" valueReference="333" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 19">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 334 -->
-    <ScalarVariable name="state.span[2].w[33]" valueReference="334" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 33">
+    <ScalarVariable name="state.span[2].w[20]" valueReference="334" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 20">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 335 -->
-    <ScalarVariable name="state.span[2].w[34]" valueReference="335" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 34">
+    <ScalarVariable name="state.span[2].w[21]" valueReference="335" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 21">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 336 -->
-    <ScalarVariable name="state.span[2].w[35]" valueReference="336" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 35">
+    <ScalarVariable name="state.span[2].w[22]" valueReference="336" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 22">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 337 -->
-    <ScalarVariable name="state.span[2].w[36]" valueReference="337" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 36">
+    <ScalarVariable name="state.span[2].w[23]" valueReference="337" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 23">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 338 -->
-    <ScalarVariable name="state.span[2].w[37]" valueReference="338" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 37">
+    <ScalarVariable name="state.span[2].w[24]" valueReference="338" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 24">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 339 -->
-    <ScalarVariable name="state.span[2].w[38]" valueReference="339" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 38">
+    <ScalarVariable name="state.span[2].w[25]" valueReference="339" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 25">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 340 -->
-    <ScalarVariable name="state.span[2].w[39]" valueReference="340" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 39">
+    <ScalarVariable name="state.span[2].w[26]" valueReference="340" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 26">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 341 -->
-    <ScalarVariable name="state.span[2].w[40]" valueReference="341" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 40">
+    <ScalarVariable name="state.span[2].w[27]" valueReference="341" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 27">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 342 -->
-    <ScalarVariable name="state.span[2].w[41]" valueReference="342" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 41">
+    <ScalarVariable name="state.span[2].w[28]" valueReference="342" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 28">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 343 -->
-    <ScalarVariable name="state.span[2].w[42]" valueReference="343" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 42">
+    <ScalarVariable name="state.span[2].w[29]" valueReference="343" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 29">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 344 -->
-    <ScalarVariable name="state.span[2].w[43]" valueReference="344" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 43">
+    <ScalarVariable name="state.span[2].w[30]" valueReference="344" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 30">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 345 -->
-    <ScalarVariable name="state.span[2].w[44]" valueReference="345" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 44">
+    <ScalarVariable name="state.span[2].w[31]" valueReference="345" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 31">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 346 -->
-    <ScalarVariable name="state.span[2].w[45]" valueReference="346" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 45">
+    <ScalarVariable name="state.span[2].w[32]" valueReference="346" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 32">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 347 -->
-    <ScalarVariable name="state.span[2].w[46]" valueReference="347" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 46">
+    <ScalarVariable name="state.span[2].w[33]" valueReference="347" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 33">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 348 -->
-    <ScalarVariable name="state.span[2].w[47]" valueReference="348" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 47">
+    <ScalarVariable name="state.span[2].w[34]" valueReference="348" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 34">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 349 -->
-    <ScalarVariable name="state.span[2].w[48]" valueReference="349" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 48">
+    <ScalarVariable name="state.span[2].w[35]" valueReference="349" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 35">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 350 -->
-    <ScalarVariable name="state.span[2].w[49]" valueReference="350" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 49">
+    <ScalarVariable name="state.span[2].w[36]" valueReference="350" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 36">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 351 -->
-    <ScalarVariable name="state.span[2].wdot[1]" valueReference="351" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 1">
-      <Real unit="m/s"/>
+    <ScalarVariable name="state.span[2].w[37]" valueReference="351" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 37">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 352 -->
-    <ScalarVariable name="state.span[2].wdot[2]" valueReference="352" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 2">
-      <Real unit="m/s"/>
+    <ScalarVariable name="state.span[2].w[38]" valueReference="352" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 38">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 353 -->
-    <ScalarVariable name="state.span[2].wdot[3]" valueReference="353" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 3">
-      <Real unit="m/s"/>
+    <ScalarVariable name="state.span[2].w[39]" valueReference="353" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 39">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 354 -->
-    <ScalarVariable name="state.span[2].wdot[4]" valueReference="354" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 4">
-      <Real unit="m/s"/>
+    <ScalarVariable name="state.span[2].w[40]" valueReference="354" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 40">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 355 -->
-    <ScalarVariable name="state.span[2].wdot[5]" valueReference="355" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 5">
-      <Real unit="m/s"/>
+    <ScalarVariable name="state.span[2].w[41]" valueReference="355" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 41">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 356 -->
-    <ScalarVariable name="state.span[2].wdot[6]" valueReference="356" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 6">
-      <Real unit="m/s"/>
+    <ScalarVariable name="state.span[2].w[42]" valueReference="356" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 42">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 357 -->
-    <ScalarVariable name="state.span[2].wdot[7]" valueReference="357" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 7">
-      <Real unit="m/s"/>
+    <ScalarVariable name="state.span[2].w[43]" valueReference="357" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 43">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 358 -->
-    <ScalarVariable name="state.span[2].wdot[8]" valueReference="358" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 8">
-      <Real unit="m/s"/>
+    <ScalarVariable name="state.span[2].w[44]" valueReference="358" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 44">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 359 -->
-    <ScalarVariable name="state.span[2].wdot[9]" valueReference="359" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 9">
-      <Real unit="m/s"/>
+    <ScalarVariable name="state.span[2].w[45]" valueReference="359" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 45">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 360 -->
-    <ScalarVariable name="state.span[2].wdot[10]" valueReference="360" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 10">
-      <Real unit="m/s"/>
+    <ScalarVariable name="state.span[2].w[46]" valueReference="360" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 46">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 361 -->
-    <ScalarVariable name="state.span[2].wdot[11]" valueReference="361" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 11">
-      <Real unit="m/s"/>
+    <ScalarVariable name="state.span[2].w[47]" valueReference="361" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 47">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 362 -->
-    <ScalarVariable name="state.span[2].wdot[12]" valueReference="362" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 12">
-      <Real unit="m/s"/>
+    <ScalarVariable name="state.span[2].w[48]" valueReference="362" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 48">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 363 -->
-    <ScalarVariable name="state.span[2].wdot[13]" valueReference="363" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 13">
-      <Real unit="m/s"/>
+    <ScalarVariable name="state.span[2].w[49]" valueReference="363" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 49">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 364 -->
-    <ScalarVariable name="state.span[2].wdot[14]" valueReference="364" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 14">
+    <ScalarVariable name="state.span[2].wdot[1]" valueReference="364" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 1">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 365 -->
-    <ScalarVariable name="state.span[2].wdot[15]" valueReference="365" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 15">
+    <ScalarVariable name="state.span[2].wdot[2]" valueReference="365" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 2">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 366 -->
-    <ScalarVariable name="state.span[2].wdot[16]" valueReference="366" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 16">
+    <ScalarVariable name="state.span[2].wdot[3]" valueReference="366" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 3">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 367 -->
-    <ScalarVariable name="state.span[2].wdot[17]" valueReference="367" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 17">
+    <ScalarVariable name="state.span[2].wdot[4]" valueReference="367" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 4">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 368 -->
-    <ScalarVariable name="state.span[2].wdot[18]" valueReference="368" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 18">
+    <ScalarVariable name="state.span[2].wdot[5]" valueReference="368" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 5">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 369 -->
-    <ScalarVariable name="state.span[2].wdot[19]" valueReference="369" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 19">
+    <ScalarVariable name="state.span[2].wdot[6]" valueReference="369" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 6">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 370 -->
-    <ScalarVariable name="state.span[2].wdot[20]" valueReference="370" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 20">
+    <ScalarVariable name="state.span[2].wdot[7]" valueReference="370" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 7">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 371 -->
-    <ScalarVariable name="state.span[2].wdot[21]" valueReference="371" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 21">
+    <ScalarVariable name="state.span[2].wdot[8]" valueReference="371" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 8">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 372 -->
-    <ScalarVariable name="state.span[2].wdot[22]" valueReference="372" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 22">
+    <ScalarVariable name="state.span[2].wdot[9]" valueReference="372" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 9">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 373 -->
-    <ScalarVariable name="state.span[2].wdot[23]" valueReference="373" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 23">
+    <ScalarVariable name="state.span[2].wdot[10]" valueReference="373" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 10">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 374 -->
-    <ScalarVariable name="state.span[2].wdot[24]" valueReference="374" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 24">
+    <ScalarVariable name="state.span[2].wdot[11]" valueReference="374" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 11">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 375 -->
-    <ScalarVariable name="state.span[2].wdot[25]" valueReference="375" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 25">
+    <ScalarVariable name="state.span[2].wdot[12]" valueReference="375" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 12">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 376 -->
-    <ScalarVariable name="state.span[2].wdot[26]" valueReference="376" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 26">
+    <ScalarVariable name="state.span[2].wdot[13]" valueReference="376" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 13">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 377 -->
-    <ScalarVariable name="state.span[2].wdot[27]" valueReference="377" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 27">
+    <ScalarVariable name="state.span[2].wdot[14]" valueReference="377" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 14">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 378 -->
-    <ScalarVariable name="state.span[2].wdot[28]" valueReference="378" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 28">
+    <ScalarVariable name="state.span[2].wdot[15]" valueReference="378" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 15">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 379 -->
-    <ScalarVariable name="state.span[2].wdot[29]" valueReference="379" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 29">
+    <ScalarVariable name="state.span[2].wdot[16]" valueReference="379" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 16">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 380 -->
-    <ScalarVariable name="state.span[2].wdot[30]" valueReference="380" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 30">
+    <ScalarVariable name="state.span[2].wdot[17]" valueReference="380" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 17">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 381 -->
-    <ScalarVariable name="state.span[2].wdot[31]" valueReference="381" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 31">
+    <ScalarVariable name="state.span[2].wdot[18]" valueReference="381" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 18">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 382 -->
-    <ScalarVariable name="state.span[2].wdot[32]" valueReference="382" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 32">
+    <ScalarVariable name="state.span[2].wdot[19]" valueReference="382" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 19">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 383 -->
-    <ScalarVariable name="state.span[2].wdot[33]" valueReference="383" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 33">
+    <ScalarVariable name="state.span[2].wdot[20]" valueReference="383" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 20">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 384 -->
-    <ScalarVariable name="state.span[2].wdot[34]" valueReference="384" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 34">
+    <ScalarVariable name="state.span[2].wdot[21]" valueReference="384" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 21">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 385 -->
-    <ScalarVariable name="state.span[2].wdot[35]" valueReference="385" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 35">
+    <ScalarVariable name="state.span[2].wdot[22]" valueReference="385" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 22">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 386 -->
-    <ScalarVariable name="state.span[2].wdot[36]" valueReference="386" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 36">
+    <ScalarVariable name="state.span[2].wdot[23]" valueReference="386" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 23">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 387 -->
-    <ScalarVariable name="state.span[2].wdot[37]" valueReference="387" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 37">
+    <ScalarVariable name="state.span[2].wdot[24]" valueReference="387" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 24">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 388 -->
-    <ScalarVariable name="state.span[2].wdot[38]" valueReference="388" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 38">
+    <ScalarVariable name="state.span[2].wdot[25]" valueReference="388" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 25">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 389 -->
-    <ScalarVariable name="state.span[2].wdot[39]" valueReference="389" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 39">
+    <ScalarVariable name="state.span[2].wdot[26]" valueReference="389" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 26">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 390 -->
-    <ScalarVariable name="state.span[2].wdot[40]" valueReference="390" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 40">
+    <ScalarVariable name="state.span[2].wdot[27]" valueReference="390" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 27">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 391 -->
-    <ScalarVariable name="state.span[2].wdot[41]" valueReference="391" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 41">
+    <ScalarVariable name="state.span[2].wdot[28]" valueReference="391" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 28">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 392 -->
-    <ScalarVariable name="state.span[2].wdot[42]" valueReference="392" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 42">
+    <ScalarVariable name="state.span[2].wdot[29]" valueReference="392" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 29">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 393 -->
-    <ScalarVariable name="state.span[2].wdot[43]" valueReference="393" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 43">
+    <ScalarVariable name="state.span[2].wdot[30]" valueReference="393" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 30">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 394 -->
-    <ScalarVariable name="state.span[2].wdot[44]" valueReference="394" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 44">
+    <ScalarVariable name="state.span[2].wdot[31]" valueReference="394" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 31">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 395 -->
-    <ScalarVariable name="state.span[2].wdot[45]" valueReference="395" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 45">
+    <ScalarVariable name="state.span[2].wdot[32]" valueReference="395" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 32">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 396 -->
-    <ScalarVariable name="state.span[2].wdot[46]" valueReference="396" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 46">
+    <ScalarVariable name="state.span[2].wdot[33]" valueReference="396" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 33">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 397 -->
-    <ScalarVariable name="state.span[2].wdot[47]" valueReference="397" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 47">
+    <ScalarVariable name="state.span[2].wdot[34]" valueReference="397" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 34">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 398 -->
-    <ScalarVariable name="state.span[2].wdot[48]" valueReference="398" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 48">
+    <ScalarVariable name="state.span[2].wdot[35]" valueReference="398" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 35">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 399 -->
-    <ScalarVariable name="state.span[2].wdot[49]" valueReference="399" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 49">
+    <ScalarVariable name="state.span[2].wdot[36]" valueReference="399" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 36">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 400 -->
-    <ScalarVariable name="state.span[3].w[1]" valueReference="400" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 1">
-      <Real unit="m"/>
+    <ScalarVariable name="state.span[2].wdot[37]" valueReference="400" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 37">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 401 -->
-    <ScalarVariable name="state.span[3].w[2]" valueReference="401" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 2">
-      <Real unit="m"/>
+    <ScalarVariable name="state.span[2].wdot[38]" valueReference="401" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 38">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 402 -->
-    <ScalarVariable name="state.span[3].w[3]" valueReference="402" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 3">
-      <Real unit="m"/>
+    <ScalarVariable name="state.span[2].wdot[39]" valueReference="402" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 39">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 403 -->
-    <ScalarVariable name="state.span[3].w[4]" valueReference="403" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 4">
-      <Real unit="m"/>
+    <ScalarVariable name="state.span[2].wdot[40]" valueReference="403" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 40">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 404 -->
-    <ScalarVariable name="state.span[3].w[5]" valueReference="404" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 5">
-      <Real unit="m"/>
+    <ScalarVariable name="state.span[2].wdot[41]" valueReference="404" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 41">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 405 -->
-    <ScalarVariable name="state.span[3].w[6]" valueReference="405" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 6">
-      <Real unit="m"/>
+    <ScalarVariable name="state.span[2].wdot[42]" valueReference="405" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 42">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 406 -->
-    <ScalarVariable name="state.span[3].w[7]" valueReference="406" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 7">
-      <Real unit="m"/>
+    <ScalarVariable name="state.span[2].wdot[43]" valueReference="406" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 43">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 407 -->
-    <ScalarVariable name="state.span[3].w[8]" valueReference="407" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 8">
-      <Real unit="m"/>
+    <ScalarVariable name="state.span[2].wdot[44]" valueReference="407" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 44">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 408 -->
-    <ScalarVariable name="state.span[3].w[9]" valueReference="408" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 9">
-      <Real unit="m"/>
+    <ScalarVariable name="state.span[2].wdot[45]" valueReference="408" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 45">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 409 -->
-    <ScalarVariable name="state.span[3].w[10]" valueReference="409" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 10">
-      <Real unit="m"/>
+    <ScalarVariable name="state.span[2].wdot[46]" valueReference="409" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 46">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 410 -->
-    <ScalarVariable name="state.span[3].w[11]" valueReference="410" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 11">
-      <Real unit="m"/>
+    <ScalarVariable name="state.span[2].wdot[47]" valueReference="410" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 47">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 411 -->
-    <ScalarVariable name="state.span[3].w[12]" valueReference="411" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 12">
-      <Real unit="m"/>
+    <ScalarVariable name="state.span[2].wdot[48]" valueReference="411" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 48">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 412 -->
-    <ScalarVariable name="state.span[3].w[13]" valueReference="412" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 13">
-      <Real unit="m"/>
+    <ScalarVariable name="state.span[2].wdot[49]" valueReference="412" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 49">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 413 -->
-    <ScalarVariable name="state.span[3].w[14]" valueReference="413" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 14">
+    <ScalarVariable name="state.span[3].w[1]" valueReference="413" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 1">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 414 -->
-    <ScalarVariable name="state.span[3].w[15]" valueReference="414" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 15">
+    <ScalarVariable name="state.span[3].w[2]" valueReference="414" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 2">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 415 -->
-    <ScalarVariable name="state.span[3].w[16]" valueReference="415" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 16">
+    <ScalarVariable name="state.span[3].w[3]" valueReference="415" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 3">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 416 -->
-    <ScalarVariable name="state.span[3].w[17]" valueReference="416" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 17">
+    <ScalarVariable name="state.span[3].w[4]" valueReference="416" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 4">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 417 -->
-    <ScalarVariable name="state.span[3].w[18]" valueReference="417" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 18">
+    <ScalarVariable name="state.span[3].w[5]" valueReference="417" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 5">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 418 -->
-    <ScalarVariable name="state.span[3].w[19]" valueReference="418" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 19">
+    <ScalarVariable name="state.span[3].w[6]" valueReference="418" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 6">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 419 -->
-    <ScalarVariable name="state.span[3].w[20]" valueReference="419" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 20">
+    <ScalarVariable name="state.span[3].w[7]" valueReference="419" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 7">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 420 -->
-    <ScalarVariable name="state.span[3].w[21]" valueReference="420" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 21">
+    <ScalarVariable name="state.span[3].w[8]" valueReference="420" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 8">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 421 -->
-    <ScalarVariable name="state.span[3].w[22]" valueReference="421" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 22">
+    <ScalarVariable name="state.span[3].w[9]" valueReference="421" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 9">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 422 -->
-    <ScalarVariable name="state.span[3].w[23]" valueReference="422" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 23">
+    <ScalarVariable name="state.span[3].w[10]" valueReference="422" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 10">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 423 -->
-    <ScalarVariable name="state.span[3].w[24]" valueReference="423" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 24">
+    <ScalarVariable name="state.span[3].w[11]" valueReference="423" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 11">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 424 -->
-    <ScalarVariable name="state.span[3].w[25]" valueReference="424" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 25">
+    <ScalarVariable name="state.span[3].w[12]" valueReference="424" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 12">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 425 -->
-    <ScalarVariable name="state.span[3].w[26]" valueReference="425" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 26">
+    <ScalarVariable name="state.span[3].w[13]" valueReference="425" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 13">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 426 -->
-    <ScalarVariable name="state.span[3].w[27]" valueReference="426" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 27">
+    <ScalarVariable name="state.span[3].w[14]" valueReference="426" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 14">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 427 -->
-    <ScalarVariable name="state.span[3].w[28]" valueReference="427" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 28">
+    <ScalarVariable name="state.span[3].w[15]" valueReference="427" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 15">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 428 -->
-    <ScalarVariable name="state.span[3].w[29]" valueReference="428" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 29">
+    <ScalarVariable name="state.span[3].w[16]" valueReference="428" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 16">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 429 -->
-    <ScalarVariable name="state.span[3].w[30]" valueReference="429" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 30">
+    <ScalarVariable name="state.span[3].w[17]" valueReference="429" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 17">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 430 -->
-    <ScalarVariable name="state.span[3].w[31]" valueReference="430" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 31">
+    <ScalarVariable name="state.span[3].w[18]" valueReference="430" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 18">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 431 -->
-    <ScalarVariable name="state.span[3].w[32]" valueReference="431" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 32">
+    <ScalarVariable name="state.span[3].w[19]" valueReference="431" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 19">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 432 -->
-    <ScalarVariable name="state.span[3].w[33]" valueReference="432" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 33">
+    <ScalarVariable name="state.span[3].w[20]" valueReference="432" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 20">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 433 -->
-    <ScalarVariable name="state.span[3].w[34]" valueReference="433" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 34">
+    <ScalarVariable name="state.span[3].w[21]" valueReference="433" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 21">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 434 -->
-    <ScalarVariable name="state.span[3].w[35]" valueReference="434" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 35">
+    <ScalarVariable name="state.span[3].w[22]" valueReference="434" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 22">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 435 -->
-    <ScalarVariable name="state.span[3].w[36]" valueReference="435" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 36">
+    <ScalarVariable name="state.span[3].w[23]" valueReference="435" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 23">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 436 -->
-    <ScalarVariable name="state.span[3].w[37]" valueReference="436" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 37">
+    <ScalarVariable name="state.span[3].w[24]" valueReference="436" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 24">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 437 -->
-    <ScalarVariable name="state.span[3].w[38]" valueReference="437" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 38">
+    <ScalarVariable name="state.span[3].w[25]" valueReference="437" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 25">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 438 -->
-    <ScalarVariable name="state.span[3].w[39]" valueReference="438" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 39">
+    <ScalarVariable name="state.span[3].w[26]" valueReference="438" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 26">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 439 -->
-    <ScalarVariable name="state.span[3].w[40]" valueReference="439" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 40">
+    <ScalarVariable name="state.span[3].w[27]" valueReference="439" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 27">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 440 -->
-    <ScalarVariable name="state.span[3].w[41]" valueReference="440" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 41">
+    <ScalarVariable name="state.span[3].w[28]" valueReference="440" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 28">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 441 -->
-    <ScalarVariable name="state.span[3].w[42]" valueReference="441" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 42">
+    <ScalarVariable name="state.span[3].w[29]" valueReference="441" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 29">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 442 -->
-    <ScalarVariable name="state.span[3].w[43]" valueReference="442" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 43">
+    <ScalarVariable name="state.span[3].w[30]" valueReference="442" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 30">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 443 -->
-    <ScalarVariable name="state.span[3].w[44]" valueReference="443" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 44">
+    <ScalarVariable name="state.span[3].w[31]" valueReference="443" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 31">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 444 -->
-    <ScalarVariable name="state.span[3].w[45]" valueReference="444" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 45">
+    <ScalarVariable name="state.span[3].w[32]" valueReference="444" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 32">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 445 -->
-    <ScalarVariable name="state.span[3].w[46]" valueReference="445" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 46">
+    <ScalarVariable name="state.span[3].w[33]" valueReference="445" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 33">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 446 -->
-    <ScalarVariable name="state.span[3].w[47]" valueReference="446" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 47">
+    <ScalarVariable name="state.span[3].w[34]" valueReference="446" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 34">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 447 -->
-    <ScalarVariable name="state.span[3].w[48]" valueReference="447" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 48">
+    <ScalarVariable name="state.span[3].w[35]" valueReference="447" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 35">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 448 -->
-    <ScalarVariable name="state.span[3].w[49]" valueReference="448" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 49">
+    <ScalarVariable name="state.span[3].w[36]" valueReference="448" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 36">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 449 -->
-    <ScalarVariable name="state.span[3].wdot[1]" valueReference="449" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 1">
-      <Real unit="m/s"/>
+    <ScalarVariable name="state.span[3].w[37]" valueReference="449" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 37">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 450 -->
-    <ScalarVariable name="state.span[3].wdot[2]" valueReference="450" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 2">
-      <Real unit="m/s"/>
+    <ScalarVariable name="state.span[3].w[38]" valueReference="450" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 38">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 451 -->
-    <ScalarVariable name="state.span[3].wdot[3]" valueReference="451" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 3">
-      <Real unit="m/s"/>
+    <ScalarVariable name="state.span[3].w[39]" valueReference="451" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 39">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 452 -->
-    <ScalarVariable name="state.span[3].wdot[4]" valueReference="452" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 4">
-      <Real unit="m/s"/>
+    <ScalarVariable name="state.span[3].w[40]" valueReference="452" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 40">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 453 -->
-    <ScalarVariable name="state.span[3].wdot[5]" valueReference="453" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 5">
-      <Real unit="m/s"/>
+    <ScalarVariable name="state.span[3].w[41]" valueReference="453" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 41">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 454 -->
-    <ScalarVariable name="state.span[3].wdot[6]" valueReference="454" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 6">
-      <Real unit="m/s"/>
+    <ScalarVariable name="state.span[3].w[42]" valueReference="454" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 42">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 455 -->
-    <ScalarVariable name="state.span[3].wdot[7]" valueReference="455" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 7">
-      <Real unit="m/s"/>
+    <ScalarVariable name="state.span[3].w[43]" valueReference="455" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 43">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 456 -->
-    <ScalarVariable name="state.span[3].wdot[8]" valueReference="456" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 8">
-      <Real unit="m/s"/>
+    <ScalarVariable name="state.span[3].w[44]" valueReference="456" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 44">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 457 -->
-    <ScalarVariable name="state.span[3].wdot[9]" valueReference="457" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 9">
-      <Real unit="m/s"/>
+    <ScalarVariable name="state.span[3].w[45]" valueReference="457" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 45">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 458 -->
-    <ScalarVariable name="state.span[3].wdot[10]" valueReference="458" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 10">
-      <Real unit="m/s"/>
+    <ScalarVariable name="state.span[3].w[46]" valueReference="458" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 46">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 459 -->
-    <ScalarVariable name="state.span[3].wdot[11]" valueReference="459" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 11">
-      <Real unit="m/s"/>
+    <ScalarVariable name="state.span[3].w[47]" valueReference="459" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 47">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 460 -->
-    <ScalarVariable name="state.span[3].wdot[12]" valueReference="460" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 12">
-      <Real unit="m/s"/>
+    <ScalarVariable name="state.span[3].w[48]" valueReference="460" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 48">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 461 -->
-    <ScalarVariable name="state.span[3].wdot[13]" valueReference="461" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 13">
-      <Real unit="m/s"/>
+    <ScalarVariable name="state.span[3].w[49]" valueReference="461" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 49">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 462 -->
-    <ScalarVariable name="state.span[3].wdot[14]" valueReference="462" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 14">
+    <ScalarVariable name="state.span[3].wdot[1]" valueReference="462" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 1">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 463 -->
-    <ScalarVariable name="state.span[3].wdot[15]" valueReference="463" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 15">
+    <ScalarVariable name="state.span[3].wdot[2]" valueReference="463" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 2">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 464 -->
-    <ScalarVariable name="state.span[3].wdot[16]" valueReference="464" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 16">
+    <ScalarVariable name="state.span[3].wdot[3]" valueReference="464" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 3">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 465 -->
-    <ScalarVariable name="state.span[3].wdot[17]" valueReference="465" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 17">
+    <ScalarVariable name="state.span[3].wdot[4]" valueReference="465" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 4">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 466 -->
-    <ScalarVariable name="state.span[3].wdot[18]" valueReference="466" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 18">
+    <ScalarVariable name="state.span[3].wdot[5]" valueReference="466" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 5">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 467 -->
-    <ScalarVariable name="state.span[3].wdot[19]" valueReference="467" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 19">
+    <ScalarVariable name="state.span[3].wdot[6]" valueReference="467" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 6">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 468 -->
-    <ScalarVariable name="state.span[3].wdot[20]" valueReference="468" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 20">
+    <ScalarVariable name="state.span[3].wdot[7]" valueReference="468" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 7">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 469 -->
-    <ScalarVariable name="state.span[3].wdot[21]" valueReference="469" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 21">
+    <ScalarVariable name="state.span[3].wdot[8]" valueReference="469" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 8">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 470 -->
-    <ScalarVariable name="state.span[3].wdot[22]" valueReference="470" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 22">
+    <ScalarVariable name="state.span[3].wdot[9]" valueReference="470" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 9">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 471 -->
-    <ScalarVariable name="state.span[3].wdot[23]" valueReference="471" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 23">
+    <ScalarVariable name="state.span[3].wdot[10]" valueReference="471" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 10">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 472 -->
-    <ScalarVariable name="state.span[3].wdot[24]" valueReference="472" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 24">
+    <ScalarVariable name="state.span[3].wdot[11]" valueReference="472" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 11">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 473 -->
-    <ScalarVariable name="state.span[3].wdot[25]" valueReference="473" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 25">
+    <ScalarVariable name="state.span[3].wdot[12]" valueReference="473" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 12">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 474 -->
-    <ScalarVariable name="state.span[3].wdot[26]" valueReference="474" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 26">
+    <ScalarVariable name="state.span[3].wdot[13]" valueReference="474" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 13">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 475 -->
-    <ScalarVariable name="state.span[3].wdot[27]" valueReference="475" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 27">
+    <ScalarVariable name="state.span[3].wdot[14]" valueReference="475" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 14">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 476 -->
-    <ScalarVariable name="state.span[3].wdot[28]" valueReference="476" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 28">
+    <ScalarVariable name="state.span[3].wdot[15]" valueReference="476" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 15">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 477 -->
-    <ScalarVariable name="state.span[3].wdot[29]" valueReference="477" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 29">
+    <ScalarVariable name="state.span[3].wdot[16]" valueReference="477" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 16">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 478 -->
-    <ScalarVariable name="state.span[3].wdot[30]" valueReference="478" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 30">
+    <ScalarVariable name="state.span[3].wdot[17]" valueReference="478" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 17">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 479 -->
-    <ScalarVariable name="state.span[3].wdot[31]" valueReference="479" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 31">
+    <ScalarVariable name="state.span[3].wdot[18]" valueReference="479" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 18">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 480 -->
-    <ScalarVariable name="state.span[3].wdot[32]" valueReference="480" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 32">
+    <ScalarVariable name="state.span[3].wdot[19]" valueReference="480" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 19">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 481 -->
-    <ScalarVariable name="state.span[3].wdot[33]" valueReference="481" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 33">
+    <ScalarVariable name="state.span[3].wdot[20]" valueReference="481" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 20">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 482 -->
-    <ScalarVariable name="state.span[3].wdot[34]" valueReference="482" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 34">
+    <ScalarVariable name="state.span[3].wdot[21]" valueReference="482" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 21">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 483 -->
-    <ScalarVariable name="state.span[3].wdot[35]" valueReference="483" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 35">
+    <ScalarVariable name="state.span[3].wdot[22]" valueReference="483" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 22">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 484 -->
-    <ScalarVariable name="state.span[3].wdot[36]" valueReference="484" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 36">
+    <ScalarVariable name="state.span[3].wdot[23]" valueReference="484" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 23">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 485 -->
-    <ScalarVariable name="state.span[3].wdot[37]" valueReference="485" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 37">
+    <ScalarVariable name="state.span[3].wdot[24]" valueReference="485" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 24">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 486 -->
-    <ScalarVariable name="state.span[3].wdot[38]" valueReference="486" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 38">
+    <ScalarVariable name="state.span[3].wdot[25]" valueReference="486" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 25">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 487 -->
-    <ScalarVariable name="state.span[3].wdot[39]" valueReference="487" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 39">
+    <ScalarVariable name="state.span[3].wdot[26]" valueReference="487" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 26">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 488 -->
-    <ScalarVariable name="state.span[3].wdot[40]" valueReference="488" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 40">
+    <ScalarVariable name="state.span[3].wdot[27]" valueReference="488" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 27">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 489 -->
-    <ScalarVariable name="state.span[3].wdot[41]" valueReference="489" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 41">
+    <ScalarVariable name="state.span[3].wdot[28]" valueReference="489" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 28">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 490 -->
-    <ScalarVariable name="state.span[3].wdot[42]" valueReference="490" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 42">
+    <ScalarVariable name="state.span[3].wdot[29]" valueReference="490" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 29">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 491 -->
-    <ScalarVariable name="state.span[3].wdot[43]" valueReference="491" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 43">
+    <ScalarVariable name="state.span[3].wdot[30]" valueReference="491" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 30">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 492 -->
-    <ScalarVariable name="state.span[3].wdot[44]" valueReference="492" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 44">
+    <ScalarVariable name="state.span[3].wdot[31]" valueReference="492" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 31">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 493 -->
-    <ScalarVariable name="state.span[3].wdot[45]" valueReference="493" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 45">
+    <ScalarVariable name="state.span[3].wdot[32]" valueReference="493" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 32">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 494 -->
-    <ScalarVariable name="state.span[3].wdot[46]" valueReference="494" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 46">
+    <ScalarVariable name="state.span[3].wdot[33]" valueReference="494" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 33">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 495 -->
-    <ScalarVariable name="state.span[3].wdot[47]" valueReference="495" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 47">
+    <ScalarVariable name="state.span[3].wdot[34]" valueReference="495" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 34">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 496 -->
-    <ScalarVariable name="state.span[3].wdot[48]" valueReference="496" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 48">
+    <ScalarVariable name="state.span[3].wdot[35]" valueReference="496" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 35">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 497 -->
-    <ScalarVariable name="state.span[3].wdot[49]" valueReference="497" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 49">
+    <ScalarVariable name="state.span[3].wdot[36]" valueReference="497" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 36">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 498 -->
-    <ScalarVariable name="state.span[4].w[1]" valueReference="498" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 1">
-      <Real unit="m"/>
+    <ScalarVariable name="state.span[3].wdot[37]" valueReference="498" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 37">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 499 -->
-    <ScalarVariable name="state.span[4].w[2]" valueReference="499" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 2">
-      <Real unit="m"/>
+    <ScalarVariable name="state.span[3].wdot[38]" valueReference="499" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 38">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 500 -->
-    <ScalarVariable name="state.span[4].w[3]" valueReference="500" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 3">
-      <Real unit="m"/>
+    <ScalarVariable name="state.span[3].wdot[39]" valueReference="500" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 39">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 501 -->
-    <ScalarVariable name="state.span[4].w[4]" valueReference="501" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 4">
-      <Real unit="m"/>
+    <ScalarVariable name="state.span[3].wdot[40]" valueReference="501" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 40">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 502 -->
-    <ScalarVariable name="state.span[4].w[5]" valueReference="502" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 5">
-      <Real unit="m"/>
+    <ScalarVariable name="state.span[3].wdot[41]" valueReference="502" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 41">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 503 -->
-    <ScalarVariable name="state.span[4].w[6]" valueReference="503" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 6">
-      <Real unit="m"/>
+    <ScalarVariable name="state.span[3].wdot[42]" valueReference="503" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 42">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 504 -->
-    <ScalarVariable name="state.span[4].w[7]" valueReference="504" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 7">
-      <Real unit="m"/>
+    <ScalarVariable name="state.span[3].wdot[43]" valueReference="504" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 43">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 505 -->
-    <ScalarVariable name="state.span[4].w[8]" valueReference="505" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 8">
-      <Real unit="m"/>
+    <ScalarVariable name="state.span[3].wdot[44]" valueReference="505" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 44">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 506 -->
-    <ScalarVariable name="state.span[4].w[9]" valueReference="506" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 9">
-      <Real unit="m"/>
+    <ScalarVariable name="state.span[3].wdot[45]" valueReference="506" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 45">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 507 -->
-    <ScalarVariable name="state.span[4].w[10]" valueReference="507" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 10">
-      <Real unit="m"/>
+    <ScalarVariable name="state.span[3].wdot[46]" valueReference="507" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 46">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 508 -->
-    <ScalarVariable name="state.span[4].w[11]" valueReference="508" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 11">
-      <Real unit="m"/>
+    <ScalarVariable name="state.span[3].wdot[47]" valueReference="508" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 47">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 509 -->
-    <ScalarVariable name="state.span[4].w[12]" valueReference="509" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 12">
-      <Real unit="m"/>
+    <ScalarVariable name="state.span[3].wdot[48]" valueReference="509" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 48">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 510 -->
-    <ScalarVariable name="state.span[4].w[13]" valueReference="510" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 13">
-      <Real unit="m"/>
+    <ScalarVariable name="state.span[3].wdot[49]" valueReference="510" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 49">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 511 -->
-    <ScalarVariable name="state.span[4].w[14]" valueReference="511" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 14">
+    <ScalarVariable name="state.span[4].w[1]" valueReference="511" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 1">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 512 -->
-    <ScalarVariable name="state.span[4].w[15]" valueReference="512" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 15">
+    <ScalarVariable name="state.span[4].w[2]" valueReference="512" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 2">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 513 -->
-    <ScalarVariable name="state.span[4].w[16]" valueReference="513" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 16">
+    <ScalarVariable name="state.span[4].w[3]" valueReference="513" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 3">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 514 -->
-    <ScalarVariable name="state.span[4].w[17]" valueReference="514" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 17">
+    <ScalarVariable name="state.span[4].w[4]" valueReference="514" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 4">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 515 -->
-    <ScalarVariable name="state.span[4].w[18]" valueReference="515" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 18">
+    <ScalarVariable name="state.span[4].w[5]" valueReference="515" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 5">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 516 -->
-    <ScalarVariable name="state.span[4].w[19]" valueReference="516" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 19">
+    <ScalarVariable name="state.span[4].w[6]" valueReference="516" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 6">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 517 -->
-    <ScalarVariable name="state.span[4].w[20]" valueReference="517" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 20">
+    <ScalarVariable name="state.span[4].w[7]" valueReference="517" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 7">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 518 -->
-    <ScalarVariable name="state.span[4].w[21]" valueReference="518" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 21">
+    <ScalarVariable name="state.span[4].w[8]" valueReference="518" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 8">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 519 -->
-    <ScalarVariable name="state.span[4].w[22]" valueReference="519" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 22">
+    <ScalarVariable name="state.span[4].w[9]" valueReference="519" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 9">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 520 -->
-    <ScalarVariable name="state.span[4].w[23]" valueReference="520" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 23">
+    <ScalarVariable name="state.span[4].w[10]" valueReference="520" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 10">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 521 -->
-    <ScalarVariable name="state.span[4].w[24]" valueReference="521" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 24">
+    <ScalarVariable name="state.span[4].w[11]" valueReference="521" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 11">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 522 -->
-    <ScalarVariable name="state.span[4].w[25]" valueReference="522" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 25">
+    <ScalarVariable name="state.span[4].w[12]" valueReference="522" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 12">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 523 -->
-    <ScalarVariable name="state.span[4].w[26]" valueReference="523" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 26">
+    <ScalarVariable name="state.span[4].w[13]" valueReference="523" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 13">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 524 -->
-    <ScalarVariable name="state.span[4].w[27]" valueReference="524" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 27">
+    <ScalarVariable name="state.span[4].w[14]" valueReference="524" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 14">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 525 -->
-    <ScalarVariable name="state.span[4].w[28]" valueReference="525" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 28">
+    <ScalarVariable name="state.span[4].w[15]" valueReference="525" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 15">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 526 -->
-    <ScalarVariable name="state.span[4].w[29]" valueReference="526" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 29">
+    <ScalarVariable name="state.span[4].w[16]" valueReference="526" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 16">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 527 -->
-    <ScalarVariable name="state.span[4].w[30]" valueReference="527" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 30">
+    <ScalarVariable name="state.span[4].w[17]" valueReference="527" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 17">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 528 -->
-    <ScalarVariable name="state.span[4].w[31]" valueReference="528" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 31">
+    <ScalarVariable name="state.span[4].w[18]" valueReference="528" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 18">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 529 -->
-    <ScalarVariable name="state.span[4].w[32]" valueReference="529" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 32">
+    <ScalarVariable name="state.span[4].w[19]" valueReference="529" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 19">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 530 -->
-    <ScalarVariable name="state.span[4].w[33]" valueReference="530" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 33">
+    <ScalarVariable name="state.span[4].w[20]" valueReference="530" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 20">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 531 -->
-    <ScalarVariable name="state.span[4].w[34]" valueReference="531" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 34">
+    <ScalarVariable name="state.span[4].w[21]" valueReference="531" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 21">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 532 -->
-    <ScalarVariable name="state.span[4].w[35]" valueReference="532" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 35">
+    <ScalarVariable name="state.span[4].w[22]" valueReference="532" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 22">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 533 -->
-    <ScalarVariable name="state.span[4].w[36]" valueReference="533" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 36">
+    <ScalarVariable name="state.span[4].w[23]" valueReference="533" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 23">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 534 -->
-    <ScalarVariable name="state.span[4].w[37]" valueReference="534" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 37">
+    <ScalarVariable name="state.span[4].w[24]" valueReference="534" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 24">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 535 -->
-    <ScalarVariable name="state.span[4].w[38]" valueReference="535" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 38">
+    <ScalarVariable name="state.span[4].w[25]" valueReference="535" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 25">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 536 -->
-    <ScalarVariable name="state.span[4].w[39]" valueReference="536" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 39">
+    <ScalarVariable name="state.span[4].w[26]" valueReference="536" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 26">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 537 -->
-    <ScalarVariable name="state.span[4].w[40]" valueReference="537" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 40">
+    <ScalarVariable name="state.span[4].w[27]" valueReference="537" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 27">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 538 -->
-    <ScalarVariable name="state.span[4].w[41]" valueReference="538" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 41">
+    <ScalarVariable name="state.span[4].w[28]" valueReference="538" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 28">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 539 -->
-    <ScalarVariable name="state.span[4].w[42]" valueReference="539" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 42">
+    <ScalarVariable name="state.span[4].w[29]" valueReference="539" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 29">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 540 -->
-    <ScalarVariable name="state.span[4].w[43]" valueReference="540" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 43">
+    <ScalarVariable name="state.span[4].w[30]" valueReference="540" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 30">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 541 -->
-    <ScalarVariable name="state.span[4].w[44]" valueReference="541" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 44">
+    <ScalarVariable name="state.span[4].w[31]" valueReference="541" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 31">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 542 -->
-    <ScalarVariable name="state.span[4].w[45]" valueReference="542" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 45">
+    <ScalarVariable name="state.span[4].w[32]" valueReference="542" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 32">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 543 -->
-    <ScalarVariable name="state.span[4].w[46]" valueReference="543" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 46">
+    <ScalarVariable name="state.span[4].w[33]" valueReference="543" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 33">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 544 -->
-    <ScalarVariable name="state.span[4].w[47]" valueReference="544" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 47">
+    <ScalarVariable name="state.span[4].w[34]" valueReference="544" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 34">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 545 -->
-    <ScalarVariable name="state.span[4].w[48]" valueReference="545" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 48">
+    <ScalarVariable name="state.span[4].w[35]" valueReference="545" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 35">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 546 -->
-    <ScalarVariable name="state.span[4].w[49]" valueReference="546" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 49">
+    <ScalarVariable name="state.span[4].w[36]" valueReference="546" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 36">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 547 -->
-    <ScalarVariable name="state.span[4].wdot[1]" valueReference="547" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 1">
-      <Real unit="m/s"/>
+    <ScalarVariable name="state.span[4].w[37]" valueReference="547" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 37">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 548 -->
-    <ScalarVariable name="state.span[4].wdot[2]" valueReference="548" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 2">
-      <Real unit="m/s"/>
+    <ScalarVariable name="state.span[4].w[38]" valueReference="548" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 38">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 549 -->
-    <ScalarVariable name="state.span[4].wdot[3]" valueReference="549" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 3">
-      <Real unit="m/s"/>
+    <ScalarVariable name="state.span[4].w[39]" valueReference="549" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 39">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 550 -->
-    <ScalarVariable name="state.span[4].wdot[4]" valueReference="550" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 4">
-      <Real unit="m/s"/>
+    <ScalarVariable name="state.span[4].w[40]" valueReference="550" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 40">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 551 -->
-    <ScalarVariable name="state.span[4].wdot[5]" valueReference="551" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 5">
-      <Real unit="m/s"/>
+    <ScalarVariable name="state.span[4].w[41]" valueReference="551" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 41">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 552 -->
-    <ScalarVariable name="state.span[4].wdot[6]" valueReference="552" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 6">
-      <Real unit="m/s"/>
+    <ScalarVariable name="state.span[4].w[42]" valueReference="552" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 42">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 553 -->
-    <ScalarVariable name="state.span[4].wdot[7]" valueReference="553" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 7">
-      <Real unit="m/s"/>
+    <ScalarVariable name="state.span[4].w[43]" valueReference="553" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 43">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 554 -->
-    <ScalarVariable name="state.span[4].wdot[8]" valueReference="554" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 8">
-      <Real unit="m/s"/>
+    <ScalarVariable name="state.span[4].w[44]" valueReference="554" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 44">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 555 -->
-    <ScalarVariable name="state.span[4].wdot[9]" valueReference="555" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 9">
-      <Real unit="m/s"/>
+    <ScalarVariable name="state.span[4].w[45]" valueReference="555" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 45">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 556 -->
-    <ScalarVariable name="state.span[4].wdot[10]" valueReference="556" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 10">
-      <Real unit="m/s"/>
+    <ScalarVariable name="state.span[4].w[46]" valueReference="556" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 46">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 557 -->
-    <ScalarVariable name="state.span[4].wdot[11]" valueReference="557" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 11">
-      <Real unit="m/s"/>
+    <ScalarVariable name="state.span[4].w[47]" valueReference="557" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 47">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 558 -->
-    <ScalarVariable name="state.span[4].wdot[12]" valueReference="558" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 12">
-      <Real unit="m/s"/>
+    <ScalarVariable name="state.span[4].w[48]" valueReference="558" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 48">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 559 -->
-    <ScalarVariable name="state.span[4].wdot[13]" valueReference="559" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 13">
-      <Real unit="m/s"/>
+    <ScalarVariable name="state.span[4].w[49]" valueReference="559" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 49">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 560 -->
-    <ScalarVariable name="state.span[4].wdot[14]" valueReference="560" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 14">
+    <ScalarVariable name="state.span[4].wdot[1]" valueReference="560" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 1">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 561 -->
-    <ScalarVariable name="state.span[4].wdot[15]" valueReference="561" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 15">
+    <ScalarVariable name="state.span[4].wdot[2]" valueReference="561" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 2">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 562 -->
-    <ScalarVariable name="state.span[4].wdot[16]" valueReference="562" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 16">
+    <ScalarVariable name="state.span[4].wdot[3]" valueReference="562" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 3">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 563 -->
-    <ScalarVariable name="state.span[4].wdot[17]" valueReference="563" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 17">
+    <ScalarVariable name="state.span[4].wdot[4]" valueReference="563" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 4">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 564 -->
-    <ScalarVariable name="state.span[4].wdot[18]" valueReference="564" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 18">
+    <ScalarVariable name="state.span[4].wdot[5]" valueReference="564" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 5">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 565 -->
-    <ScalarVariable name="state.span[4].wdot[19]" valueReference="565" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 19">
+    <ScalarVariable name="state.span[4].wdot[6]" valueReference="565" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 6">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 566 -->
-    <ScalarVariable name="state.span[4].wdot[20]" valueReference="566" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 20">
+    <ScalarVariable name="state.span[4].wdot[7]" valueReference="566" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 7">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 567 -->
-    <ScalarVariable name="state.span[4].wdot[21]" valueReference="567" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 21">
+    <ScalarVariable name="state.span[4].wdot[8]" valueReference="567" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 8">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 568 -->
-    <ScalarVariable name="state.span[4].wdot[22]" valueReference="568" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 22">
+    <ScalarVariable name="state.span[4].wdot[9]" valueReference="568" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 9">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 569 -->
-    <ScalarVariable name="state.span[4].wdot[23]" valueReference="569" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 23">
+    <ScalarVariable name="state.span[4].wdot[10]" valueReference="569" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 10">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 570 -->
-    <ScalarVariable name="state.span[4].wdot[24]" valueReference="570" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 24">
+    <ScalarVariable name="state.span[4].wdot[11]" valueReference="570" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 11">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 571 -->
-    <ScalarVariable name="state.span[4].wdot[25]" valueReference="571" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 25">
+    <ScalarVariable name="state.span[4].wdot[12]" valueReference="571" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 12">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 572 -->
-    <ScalarVariable name="state.span[4].wdot[26]" valueReference="572" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 26">
+    <ScalarVariable name="state.span[4].wdot[13]" valueReference="572" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 13">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 573 -->
-    <ScalarVariable name="state.span[4].wdot[27]" valueReference="573" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 27">
+    <ScalarVariable name="state.span[4].wdot[14]" valueReference="573" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 14">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 574 -->
-    <ScalarVariable name="state.span[4].wdot[28]" valueReference="574" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 28">
+    <ScalarVariable name="state.span[4].wdot[15]" valueReference="574" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 15">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 575 -->
-    <ScalarVariable name="state.span[4].wdot[29]" valueReference="575" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 29">
+    <ScalarVariable name="state.span[4].wdot[16]" valueReference="575" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 16">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 576 -->
-    <ScalarVariable name="state.span[4].wdot[30]" valueReference="576" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 30">
+    <ScalarVariable name="state.span[4].wdot[17]" valueReference="576" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 17">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 577 -->
-    <ScalarVariable name="state.span[4].wdot[31]" valueReference="577" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 31">
+    <ScalarVariable name="state.span[4].wdot[18]" valueReference="577" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 18">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 578 -->
-    <ScalarVariable name="state.span[4].wdot[32]" valueReference="578" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 32">
+    <ScalarVariable name="state.span[4].wdot[19]" valueReference="578" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 19">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 579 -->
-    <ScalarVariable name="state.span[4].wdot[33]" valueReference="579" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 33">
+    <ScalarVariable name="state.span[4].wdot[20]" valueReference="579" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 20">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 580 -->
-    <ScalarVariable name="state.span[4].wdot[34]" valueReference="580" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 34">
+    <ScalarVariable name="state.span[4].wdot[21]" valueReference="580" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 21">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 581 -->
-    <ScalarVariable name="state.span[4].wdot[35]" valueReference="581" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 35">
+    <ScalarVariable name="state.span[4].wdot[22]" valueReference="581" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 22">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 582 -->
-    <ScalarVariable name="state.span[4].wdot[36]" valueReference="582" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 36">
+    <ScalarVariable name="state.span[4].wdot[23]" valueReference="582" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 23">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 583 -->
-    <ScalarVariable name="state.span[4].wdot[37]" valueReference="583" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 37">
+    <ScalarVariable name="state.span[4].wdot[24]" valueReference="583" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 24">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 584 -->
-    <ScalarVariable name="state.span[4].wdot[38]" valueReference="584" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 38">
+    <ScalarVariable name="state.span[4].wdot[25]" valueReference="584" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 25">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 585 -->
-    <ScalarVariable name="state.span[4].wdot[39]" valueReference="585" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 39">
+    <ScalarVariable name="state.span[4].wdot[26]" valueReference="585" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 26">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 586 -->
-    <ScalarVariable name="state.span[4].wdot[40]" valueReference="586" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 40">
+    <ScalarVariable name="state.span[4].wdot[27]" valueReference="586" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 27">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 587 -->
-    <ScalarVariable name="state.span[4].wdot[41]" valueReference="587" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 41">
+    <ScalarVariable name="state.span[4].wdot[28]" valueReference="587" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 28">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 588 -->
-    <ScalarVariable name="state.span[4].wdot[42]" valueReference="588" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 42">
+    <ScalarVariable name="state.span[4].wdot[29]" valueReference="588" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 29">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 589 -->
-    <ScalarVariable name="state.span[4].wdot[43]" valueReference="589" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 43">
+    <ScalarVariable name="state.span[4].wdot[30]" valueReference="589" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 30">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 590 -->
-    <ScalarVariable name="state.span[4].wdot[44]" valueReference="590" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 44">
+    <ScalarVariable name="state.span[4].wdot[31]" valueReference="590" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 31">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 591 -->
-    <ScalarVariable name="state.span[4].wdot[45]" valueReference="591" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 45">
+    <ScalarVariable name="state.span[4].wdot[32]" valueReference="591" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 32">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 592 -->
-    <ScalarVariable name="state.span[4].wdot[46]" valueReference="592" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 46">
+    <ScalarVariable name="state.span[4].wdot[33]" valueReference="592" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 33">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 593 -->
-    <ScalarVariable name="state.span[4].wdot[47]" valueReference="593" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 47">
+    <ScalarVariable name="state.span[4].wdot[34]" valueReference="593" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 34">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 594 -->
-    <ScalarVariable name="state.span[4].wdot[48]" valueReference="594" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 48">
+    <ScalarVariable name="state.span[4].wdot[35]" valueReference="594" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 35">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 595 -->
-    <ScalarVariable name="state.span[4].wdot[49]" valueReference="595" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 49">
+    <ScalarVariable name="state.span[4].wdot[36]" valueReference="595" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 36">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 596 -->
-    <ScalarVariable name="der(state.unwinder.theta)" valueReference="596" causality="local" variability="continuous" initial="calculated" description="time derivative of state.unwinder.theta">
-      <Real unit="rad/s" derivative="190"/>
+    <ScalarVariable name="state.span[4].wdot[37]" valueReference="596" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 37">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 597 -->
-    <ScalarVariable name="der(state.unwinder.Omega)" valueReference="597" causality="local" variability="continuous" initial="calculated" description="time derivative of state.unwinder.Omega">
-      <Real unit="rad/s2" derivative="191"/>
+    <ScalarVariable name="state.span[4].wdot[38]" valueReference="597" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 38">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 598 -->
-    <ScalarVariable name="der(state.idler1.theta)" valueReference="598" causality="local" variability="continuous" initial="calculated" description="time derivative of state.idler1.theta">
-      <Real unit="rad/s" derivative="192"/>
+    <ScalarVariable name="state.span[4].wdot[39]" valueReference="598" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 39">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 599 -->
-    <ScalarVariable name="der(state.idler1.Omega)" valueReference="599" causality="local" variability="continuous" initial="calculated" description="time derivative of state.idler1.Omega">
-      <Real unit="rad/s2" derivative="193"/>
+    <ScalarVariable name="state.span[4].wdot[40]" valueReference="599" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 40">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 600 -->
-    <ScalarVariable name="der(state.dancer.theta)" valueReference="600" causality="local" variability="continuous" initial="calculated" description="time derivative of state.dancer.theta">
-      <Real unit="rad/s" derivative="194"/>
+    <ScalarVariable name="state.span[4].wdot[41]" valueReference="600" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 41">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 601 -->
-    <ScalarVariable name="der(state.dancer.Omega)" valueReference="601" causality="local" variability="continuous" initial="calculated" description="time derivative of state.dancer.Omega">
-      <Real unit="rad/s2" derivative="195"/>
+    <ScalarVariable name="state.span[4].wdot[42]" valueReference="601" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 42">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 602 -->
-    <ScalarVariable name="der(state.idler2.theta)" valueReference="602" causality="local" variability="continuous" initial="calculated" description="time derivative of state.idler2.theta">
-      <Real unit="rad/s" derivative="196"/>
+    <ScalarVariable name="state.span[4].wdot[43]" valueReference="602" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 43">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 603 -->
-    <ScalarVariable name="der(state.idler2.Omega)" valueReference="603" causality="local" variability="continuous" initial="calculated" description="time derivative of state.idler2.Omega">
-      <Real unit="rad/s2" derivative="197"/>
+    <ScalarVariable name="state.span[4].wdot[44]" valueReference="603" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 44">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 604 -->
-    <ScalarVariable name="der(state.rewinder.theta)" valueReference="604" causality="local" variability="continuous" initial="calculated" description="time derivative of state.rewinder.theta">
-      <Real unit="rad/s" derivative="198"/>
+    <ScalarVariable name="state.span[4].wdot[45]" valueReference="604" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 45">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 605 -->
-    <ScalarVariable name="der(state.rewinder.Omega)" valueReference="605" causality="local" variability="continuous" initial="calculated" description="time derivative of state.rewinder.Omega">
-      <Real unit="rad/s2" derivative="199"/>
+    <ScalarVariable name="state.span[4].wdot[46]" valueReference="605" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 46">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 606 -->
-    <ScalarVariable name="der(state.span[1].T_elastic)" valueReference="606" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].T_elastic">
-      <Real unit="N/s" derivative="200"/>
+    <ScalarVariable name="state.span[4].wdot[47]" valueReference="606" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 47">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 607 -->
-    <ScalarVariable name="der(state.span[2].T_elastic)" valueReference="607" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].T_elastic">
-      <Real unit="N/s" derivative="201"/>
+    <ScalarVariable name="state.span[4].wdot[48]" valueReference="607" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 48">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 608 -->
-    <ScalarVariable name="der(state.span[3].T_elastic)" valueReference="608" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].T_elastic">
-      <Real unit="N/s" derivative="202"/>
+    <ScalarVariable name="state.span[4].wdot[49]" valueReference="608" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 49">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 609 -->
-    <ScalarVariable name="der(state.span[4].T_elastic)" valueReference="609" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].T_elastic">
-      <Real unit="N/s" derivative="203"/>
+    <ScalarVariable name="state.dancer.q" valueReference="609" causality="local" variability="continuous" initial="calculated" description="position along its guide of the linear dancer on roll dancer (LINES.md §2)">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 610 -->
-    <ScalarVariable name="der(state.span[1].w[1])" valueReference="610" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[1]">
-      <Real unit="m/s" derivative="204"/>
+    <ScalarVariable name="state.dancer.qdot" valueReference="610" causality="local" variability="continuous" initial="calculated" description="speed along its guide of the linear dancer on roll dancer">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 611 -->
-    <ScalarVariable name="der(state.span[1].w[2])" valueReference="611" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[2]">
-      <Real unit="m/s" derivative="205"/>
+    <ScalarVariable name="state.idler2.F_lc" valueReference="611" causality="local" variability="continuous" initial="calculated" description="lagged force of the load cell on idler2 (LINES.md §4)">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- 612 -->
-    <ScalarVariable name="der(state.span[1].w[3])" valueReference="612" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[3]">
-      <Real unit="m/s" derivative="206"/>
+    <ScalarVariable name="der(state.unwinder.theta)" valueReference="612" causality="local" variability="continuous" initial="calculated" description="time derivative of state.unwinder.theta">
+      <Real unit="rad/s" derivative="203"/>
     </ScalarVariable>
     <!-- 613 -->
-    <ScalarVariable name="der(state.span[1].w[4])" valueReference="613" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[4]">
-      <Real unit="m/s" derivative="207"/>
+    <ScalarVariable name="der(state.unwinder.Omega)" valueReference="613" causality="local" variability="continuous" initial="calculated" description="time derivative of state.unwinder.Omega">
+      <Real unit="rad/s2" derivative="204"/>
     </ScalarVariable>
     <!-- 614 -->
-    <ScalarVariable name="der(state.span[1].w[5])" valueReference="614" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[5]">
-      <Real unit="m/s" derivative="208"/>
+    <ScalarVariable name="der(state.idler1.theta)" valueReference="614" causality="local" variability="continuous" initial="calculated" description="time derivative of state.idler1.theta">
+      <Real unit="rad/s" derivative="205"/>
     </ScalarVariable>
     <!-- 615 -->
-    <ScalarVariable name="der(state.span[1].w[6])" valueReference="615" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[6]">
-      <Real unit="m/s" derivative="209"/>
+    <ScalarVariable name="der(state.idler1.Omega)" valueReference="615" causality="local" variability="continuous" initial="calculated" description="time derivative of state.idler1.Omega">
+      <Real unit="rad/s2" derivative="206"/>
     </ScalarVariable>
     <!-- 616 -->
-    <ScalarVariable name="der(state.span[1].w[7])" valueReference="616" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[7]">
-      <Real unit="m/s" derivative="210"/>
+    <ScalarVariable name="der(state.dancer.theta)" valueReference="616" causality="local" variability="continuous" initial="calculated" description="time derivative of state.dancer.theta">
+      <Real unit="rad/s" derivative="207"/>
     </ScalarVariable>
     <!-- 617 -->
-    <ScalarVariable name="der(state.span[1].w[8])" valueReference="617" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[8]">
-      <Real unit="m/s" derivative="211"/>
+    <ScalarVariable name="der(state.dancer.Omega)" valueReference="617" causality="local" variability="continuous" initial="calculated" description="time derivative of state.dancer.Omega">
+      <Real unit="rad/s2" derivative="208"/>
     </ScalarVariable>
     <!-- 618 -->
-    <ScalarVariable name="der(state.span[1].w[9])" valueReference="618" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[9]">
-      <Real unit="m/s" derivative="212"/>
+    <ScalarVariable name="der(state.idler2.theta)" valueReference="618" causality="local" variability="continuous" initial="calculated" description="time derivative of state.idler2.theta">
+      <Real unit="rad/s" derivative="209"/>
     </ScalarVariable>
     <!-- 619 -->
-    <ScalarVariable name="der(state.span[1].w[10])" valueReference="619" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[10]">
-      <Real unit="m/s" derivative="213"/>
+    <ScalarVariable name="der(state.idler2.Omega)" valueReference="619" causality="local" variability="continuous" initial="calculated" description="time derivative of state.idler2.Omega">
+      <Real unit="rad/s2" derivative="210"/>
     </ScalarVariable>
     <!-- 620 -->
-    <ScalarVariable name="der(state.span[1].w[11])" valueReference="620" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[11]">
-      <Real unit="m/s" derivative="214"/>
+    <ScalarVariable name="der(state.rewinder.theta)" valueReference="620" causality="local" variability="continuous" initial="calculated" description="time derivative of state.rewinder.theta">
+      <Real unit="rad/s" derivative="211"/>
     </ScalarVariable>
     <!-- 621 -->
-    <ScalarVariable name="der(state.span[1].w[12])" valueReference="621" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[12]">
-      <Real unit="m/s" derivative="215"/>
+    <ScalarVariable name="der(state.rewinder.Omega)" valueReference="621" causality="local" variability="continuous" initial="calculated" description="time derivative of state.rewinder.Omega">
+      <Real unit="rad/s2" derivative="212"/>
     </ScalarVariable>
     <!-- 622 -->
-    <ScalarVariable name="der(state.span[1].w[13])" valueReference="622" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[13]">
-      <Real unit="m/s" derivative="216"/>
+    <ScalarVariable name="der(state.span[1].T_elastic)" valueReference="622" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].T_elastic">
+      <Real unit="N/s" derivative="213"/>
     </ScalarVariable>
     <!-- 623 -->
-    <ScalarVariable name="der(state.span[1].w[14])" valueReference="623" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[14]">
-      <Real unit="m/s" derivative="217"/>
+    <ScalarVariable name="der(state.span[2].T_elastic)" valueReference="623" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].T_elastic">
+      <Real unit="N/s" derivative="214"/>
     </ScalarVariable>
     <!-- 624 -->
-    <ScalarVariable name="der(state.span[1].w[15])" valueReference="624" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[15]">
-      <Real unit="m/s" derivative="218"/>
+    <ScalarVariable name="der(state.span[3].T_elastic)" valueReference="624" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].T_elastic">
+      <Real unit="N/s" derivative="215"/>
     </ScalarVariable>
     <!-- 625 -->
-    <ScalarVariable name="der(state.span[1].w[16])" valueReference="625" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[16]">
-      <Real unit="m/s" derivative="219"/>
+    <ScalarVariable name="der(state.span[4].T_elastic)" valueReference="625" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].T_elastic">
+      <Real unit="N/s" derivative="216"/>
     </ScalarVariable>
     <!-- 626 -->
-    <ScalarVariable name="der(state.span[1].w[17])" valueReference="626" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[17]">
-      <Real unit="m/s" derivative="220"/>
+    <ScalarVariable name="der(state.span[1].w[1])" valueReference="626" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[1]">
+      <Real unit="m/s" derivative="217"/>
     </ScalarVariable>
     <!-- 627 -->
-    <ScalarVariable name="der(state.span[1].w[18])" valueReference="627" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[18]">
-      <Real unit="m/s" derivative="221"/>
+    <ScalarVariable name="der(state.span[1].w[2])" valueReference="627" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[2]">
+      <Real unit="m/s" derivative="218"/>
     </ScalarVariable>
     <!-- 628 -->
-    <ScalarVariable name="der(state.span[1].w[19])" valueReference="628" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[19]">
-      <Real unit="m/s" derivative="222"/>
+    <ScalarVariable name="der(state.span[1].w[3])" valueReference="628" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[3]">
+      <Real unit="m/s" derivative="219"/>
     </ScalarVariable>
     <!-- 629 -->
-    <ScalarVariable name="der(state.span[1].w[20])" valueReference="629" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[20]">
-      <Real unit="m/s" derivative="223"/>
+    <ScalarVariable name="der(state.span[1].w[4])" valueReference="629" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[4]">
+      <Real unit="m/s" derivative="220"/>
     </ScalarVariable>
     <!-- 630 -->
-    <ScalarVariable name="der(state.span[1].w[21])" valueReference="630" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[21]">
-      <Real unit="m/s" derivative="224"/>
+    <ScalarVariable name="der(state.span[1].w[5])" valueReference="630" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[5]">
+      <Real unit="m/s" derivative="221"/>
     </ScalarVariable>
     <!-- 631 -->
-    <ScalarVariable name="der(state.span[1].w[22])" valueReference="631" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[22]">
-      <Real unit="m/s" derivative="225"/>
+    <ScalarVariable name="der(state.span[1].w[6])" valueReference="631" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[6]">
+      <Real unit="m/s" derivative="222"/>
     </ScalarVariable>
     <!-- 632 -->
-    <ScalarVariable name="der(state.span[1].w[23])" valueReference="632" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[23]">
-      <Real unit="m/s" derivative="226"/>
+    <ScalarVariable name="der(state.span[1].w[7])" valueReference="632" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[7]">
+      <Real unit="m/s" derivative="223"/>
     </ScalarVariable>
     <!-- 633 -->
-    <ScalarVariable name="der(state.span[1].w[24])" valueReference="633" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[24]">
-      <Real unit="m/s" derivative="227"/>
+    <ScalarVariable name="der(state.span[1].w[8])" valueReference="633" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[8]">
+      <Real unit="m/s" derivative="224"/>
     </ScalarVariable>
     <!-- 634 -->
-    <ScalarVariable name="der(state.span[1].w[25])" valueReference="634" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[25]">
-      <Real unit="m/s" derivative="228"/>
+    <ScalarVariable name="der(state.span[1].w[9])" valueReference="634" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[9]">
+      <Real unit="m/s" derivative="225"/>
     </ScalarVariable>
     <!-- 635 -->
-    <ScalarVariable name="der(state.span[1].w[26])" valueReference="635" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[26]">
-      <Real unit="m/s" derivative="229"/>
+    <ScalarVariable name="der(state.span[1].w[10])" valueReference="635" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[10]">
+      <Real unit="m/s" derivative="226"/>
     </ScalarVariable>
     <!-- 636 -->
-    <ScalarVariable name="der(state.span[1].w[27])" valueReference="636" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[27]">
-      <Real unit="m/s" derivative="230"/>
+    <ScalarVariable name="der(state.span[1].w[11])" valueReference="636" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[11]">
+      <Real unit="m/s" derivative="227"/>
     </ScalarVariable>
     <!-- 637 -->
-    <ScalarVariable name="der(state.span[1].w[28])" valueReference="637" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[28]">
-      <Real unit="m/s" derivative="231"/>
+    <ScalarVariable name="der(state.span[1].w[12])" valueReference="637" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[12]">
+      <Real unit="m/s" derivative="228"/>
     </ScalarVariable>
     <!-- 638 -->
-    <ScalarVariable name="der(state.span[1].w[29])" valueReference="638" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[29]">
-      <Real unit="m/s" derivative="232"/>
+    <ScalarVariable name="der(state.span[1].w[13])" valueReference="638" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[13]">
+      <Real unit="m/s" derivative="229"/>
     </ScalarVariable>
     <!-- 639 -->
-    <ScalarVariable name="der(state.span[1].w[30])" valueReference="639" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[30]">
-      <Real unit="m/s" derivative="233"/>
+    <ScalarVariable name="der(state.span[1].w[14])" valueReference="639" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[14]">
+      <Real unit="m/s" derivative="230"/>
     </ScalarVariable>
     <!-- 640 -->
-    <ScalarVariable name="der(state.span[1].w[31])" valueReference="640" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[31]">
-      <Real unit="m/s" derivative="234"/>
+    <ScalarVariable name="der(state.span[1].w[15])" valueReference="640" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[15]">
+      <Real unit="m/s" derivative="231"/>
     </ScalarVariable>
     <!-- 641 -->
-    <ScalarVariable name="der(state.span[1].w[32])" valueReference="641" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[32]">
-      <Real unit="m/s" derivative="235"/>
+    <ScalarVariable name="der(state.span[1].w[16])" valueReference="641" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[16]">
+      <Real unit="m/s" derivative="232"/>
     </ScalarVariable>
     <!-- 642 -->
-    <ScalarVariable name="der(state.span[1].w[33])" valueReference="642" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[33]">
-      <Real unit="m/s" derivative="236"/>
+    <ScalarVariable name="der(state.span[1].w[17])" valueReference="642" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[17]">
+      <Real unit="m/s" derivative="233"/>
     </ScalarVariable>
     <!-- 643 -->
-    <ScalarVariable name="der(state.span[1].w[34])" valueReference="643" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[34]">
-      <Real unit="m/s" derivative="237"/>
+    <ScalarVariable name="der(state.span[1].w[18])" valueReference="643" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[18]">
+      <Real unit="m/s" derivative="234"/>
     </ScalarVariable>
     <!-- 644 -->
-    <ScalarVariable name="der(state.span[1].w[35])" valueReference="644" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[35]">
-      <Real unit="m/s" derivative="238"/>
+    <ScalarVariable name="der(state.span[1].w[19])" valueReference="644" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[19]">
+      <Real unit="m/s" derivative="235"/>
     </ScalarVariable>
     <!-- 645 -->
-    <ScalarVariable name="der(state.span[1].w[36])" valueReference="645" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[36]">
-      <Real unit="m/s" derivative="239"/>
+    <ScalarVariable name="der(state.span[1].w[20])" valueReference="645" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[20]">
+      <Real unit="m/s" derivative="236"/>
     </ScalarVariable>
     <!-- 646 -->
-    <ScalarVariable name="der(state.span[1].w[37])" valueReference="646" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[37]">
-      <Real unit="m/s" derivative="240"/>
+    <ScalarVariable name="der(state.span[1].w[21])" valueReference="646" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[21]">
+      <Real unit="m/s" derivative="237"/>
     </ScalarVariable>
     <!-- 647 -->
-    <ScalarVariable name="der(state.span[1].w[38])" valueReference="647" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[38]">
-      <Real unit="m/s" derivative="241"/>
+    <ScalarVariable name="der(state.span[1].w[22])" valueReference="647" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[22]">
+      <Real unit="m/s" derivative="238"/>
     </ScalarVariable>
     <!-- 648 -->
-    <ScalarVariable name="der(state.span[1].w[39])" valueReference="648" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[39]">
-      <Real unit="m/s" derivative="242"/>
+    <ScalarVariable name="der(state.span[1].w[23])" valueReference="648" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[23]">
+      <Real unit="m/s" derivative="239"/>
     </ScalarVariable>
     <!-- 649 -->
-    <ScalarVariable name="der(state.span[1].w[40])" valueReference="649" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[40]">
-      <Real unit="m/s" derivative="243"/>
+    <ScalarVariable name="der(state.span[1].w[24])" valueReference="649" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[24]">
+      <Real unit="m/s" derivative="240"/>
     </ScalarVariable>
     <!-- 650 -->
-    <ScalarVariable name="der(state.span[1].w[41])" valueReference="650" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[41]">
-      <Real unit="m/s" derivative="244"/>
+    <ScalarVariable name="der(state.span[1].w[25])" valueReference="650" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[25]">
+      <Real unit="m/s" derivative="241"/>
     </ScalarVariable>
     <!-- 651 -->
-    <ScalarVariable name="der(state.span[1].w[42])" valueReference="651" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[42]">
-      <Real unit="m/s" derivative="245"/>
+    <ScalarVariable name="der(state.span[1].w[26])" valueReference="651" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[26]">
+      <Real unit="m/s" derivative="242"/>
     </ScalarVariable>
     <!-- 652 -->
-    <ScalarVariable name="der(state.span[1].w[43])" valueReference="652" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[43]">
-      <Real unit="m/s" derivative="246"/>
+    <ScalarVariable name="der(state.span[1].w[27])" valueReference="652" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[27]">
+      <Real unit="m/s" derivative="243"/>
     </ScalarVariable>
     <!-- 653 -->
-    <ScalarVariable name="der(state.span[1].w[44])" valueReference="653" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[44]">
-      <Real unit="m/s" derivative="247"/>
+    <ScalarVariable name="der(state.span[1].w[28])" valueReference="653" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[28]">
+      <Real unit="m/s" derivative="244"/>
     </ScalarVariable>
     <!-- 654 -->
-    <ScalarVariable name="der(state.span[1].w[45])" valueReference="654" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[45]">
-      <Real unit="m/s" derivative="248"/>
+    <ScalarVariable name="der(state.span[1].w[29])" valueReference="654" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[29]">
+      <Real unit="m/s" derivative="245"/>
     </ScalarVariable>
     <!-- 655 -->
-    <ScalarVariable name="der(state.span[1].w[46])" valueReference="655" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[46]">
-      <Real unit="m/s" derivative="249"/>
+    <ScalarVariable name="der(state.span[1].w[30])" valueReference="655" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[30]">
+      <Real unit="m/s" derivative="246"/>
     </ScalarVariable>
     <!-- 656 -->
-    <ScalarVariable name="der(state.span[1].w[47])" valueReference="656" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[47]">
-      <Real unit="m/s" derivative="250"/>
+    <ScalarVariable name="der(state.span[1].w[31])" valueReference="656" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[31]">
+      <Real unit="m/s" derivative="247"/>
     </ScalarVariable>
     <!-- 657 -->
-    <ScalarVariable name="der(state.span[1].w[48])" valueReference="657" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[48]">
-      <Real unit="m/s" derivative="251"/>
+    <ScalarVariable name="der(state.span[1].w[32])" valueReference="657" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[32]">
+      <Real unit="m/s" derivative="248"/>
     </ScalarVariable>
     <!-- 658 -->
-    <ScalarVariable name="der(state.span[1].w[49])" valueReference="658" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[49]">
-      <Real unit="m/s" derivative="252"/>
+    <ScalarVariable name="der(state.span[1].w[33])" valueReference="658" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[33]">
+      <Real unit="m/s" derivative="249"/>
     </ScalarVariable>
     <!-- 659 -->
-    <ScalarVariable name="der(state.span[1].wdot[1])" valueReference="659" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[1]">
-      <Real unit="m/s2" derivative="253"/>
+    <ScalarVariable name="der(state.span[1].w[34])" valueReference="659" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[34]">
+      <Real unit="m/s" derivative="250"/>
     </ScalarVariable>
     <!-- 660 -->
-    <ScalarVariable name="der(state.span[1].wdot[2])" valueReference="660" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[2]">
-      <Real unit="m/s2" derivative="254"/>
+    <ScalarVariable name="der(state.span[1].w[35])" valueReference="660" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[35]">
+      <Real unit="m/s" derivative="251"/>
     </ScalarVariable>
     <!-- 661 -->
-    <ScalarVariable name="der(state.span[1].wdot[3])" valueReference="661" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[3]">
-      <Real unit="m/s2" derivative="255"/>
+    <ScalarVariable name="der(state.span[1].w[36])" valueReference="661" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[36]">
+      <Real unit="m/s" derivative="252"/>
     </ScalarVariable>
     <!-- 662 -->
-    <ScalarVariable name="der(state.span[1].wdot[4])" valueReference="662" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[4]">
-      <Real unit="m/s2" derivative="256"/>
+    <ScalarVariable name="der(state.span[1].w[37])" valueReference="662" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[37]">
+      <Real unit="m/s" derivative="253"/>
     </ScalarVariable>
     <!-- 663 -->
-    <ScalarVariable name="der(state.span[1].wdot[5])" valueReference="663" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[5]">
-      <Real unit="m/s2" derivative="257"/>
+    <ScalarVariable name="der(state.span[1].w[38])" valueReference="663" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[38]">
+      <Real unit="m/s" derivative="254"/>
     </ScalarVariable>
     <!-- 664 -->
-    <ScalarVariable name="der(state.span[1].wdot[6])" valueReference="664" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[6]">
-      <Real unit="m/s2" derivative="258"/>
+    <ScalarVariable name="der(state.span[1].w[39])" valueReference="664" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[39]">
+      <Real unit="m/s" derivative="255"/>
     </ScalarVariable>
     <!-- 665 -->
-    <ScalarVariable name="der(state.span[1].wdot[7])" valueReference="665" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[7]">
-      <Real unit="m/s2" derivative="259"/>
+    <ScalarVariable name="der(state.span[1].w[40])" valueReference="665" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[40]">
+      <Real unit="m/s" derivative="256"/>
     </ScalarVariable>
     <!-- 666 -->
-    <ScalarVariable name="der(state.span[1].wdot[8])" valueReference="666" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[8]">
-      <Real unit="m/s2" derivative="260"/>
+    <ScalarVariable name="der(state.span[1].w[41])" valueReference="666" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[41]">
+      <Real unit="m/s" derivative="257"/>
     </ScalarVariable>
     <!-- 667 -->
-    <ScalarVariable name="der(state.span[1].wdot[9])" valueReference="667" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[9]">
-      <Real unit="m/s2" derivative="261"/>
+    <ScalarVariable name="der(state.span[1].w[42])" valueReference="667" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[42]">
+      <Real unit="m/s" derivative="258"/>
     </ScalarVariable>
     <!-- 668 -->
-    <ScalarVariable name="der(state.span[1].wdot[10])" valueReference="668" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[10]">
-      <Real unit="m/s2" derivative="262"/>
+    <ScalarVariable name="der(state.span[1].w[43])" valueReference="668" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[43]">
+      <Real unit="m/s" derivative="259"/>
     </ScalarVariable>
     <!-- 669 -->
-    <ScalarVariable name="der(state.span[1].wdot[11])" valueReference="669" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[11]">
-      <Real unit="m/s2" derivative="263"/>
+    <ScalarVariable name="der(state.span[1].w[44])" valueReference="669" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[44]">
+      <Real unit="m/s" derivative="260"/>
     </ScalarVariable>
     <!-- 670 -->
-    <ScalarVariable name="der(state.span[1].wdot[12])" valueReference="670" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[12]">
-      <Real unit="m/s2" derivative="264"/>
+    <ScalarVariable name="der(state.span[1].w[45])" valueReference="670" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[45]">
+      <Real unit="m/s" derivative="261"/>
     </ScalarVariable>
     <!-- 671 -->
-    <ScalarVariable name="der(state.span[1].wdot[13])" valueReference="671" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[13]">
-      <Real unit="m/s2" derivative="265"/>
+    <ScalarVariable name="der(state.span[1].w[46])" valueReference="671" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[46]">
+      <Real unit="m/s" derivative="262"/>
     </ScalarVariable>
     <!-- 672 -->
-    <ScalarVariable name="der(state.span[1].wdot[14])" valueReference="672" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[14]">
-      <Real unit="m/s2" derivative="266"/>
+    <ScalarVariable name="der(state.span[1].w[47])" valueReference="672" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[47]">
+      <Real unit="m/s" derivative="263"/>
     </ScalarVariable>
     <!-- 673 -->
-    <ScalarVariable name="der(state.span[1].wdot[15])" valueReference="673" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[15]">
-      <Real unit="m/s2" derivative="267"/>
+    <ScalarVariable name="der(state.span[1].w[48])" valueReference="673" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[48]">
+      <Real unit="m/s" derivative="264"/>
     </ScalarVariable>
     <!-- 674 -->
-    <ScalarVariable name="der(state.span[1].wdot[16])" valueReference="674" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[16]">
-      <Real unit="m/s2" derivative="268"/>
+    <ScalarVariable name="der(state.span[1].w[49])" valueReference="674" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[49]">
+      <Real unit="m/s" derivative="265"/>
     </ScalarVariable>
     <!-- 675 -->
-    <ScalarVariable name="der(state.span[1].wdot[17])" valueReference="675" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[17]">
-      <Real unit="m/s2" derivative="269"/>
+    <ScalarVariable name="der(state.span[1].wdot[1])" valueReference="675" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[1]">
+      <Real unit="m/s2" derivative="266"/>
     </ScalarVariable>
     <!-- 676 -->
-    <ScalarVariable name="der(state.span[1].wdot[18])" valueReference="676" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[18]">
-      <Real unit="m/s2" derivative="270"/>
+    <ScalarVariable name="der(state.span[1].wdot[2])" valueReference="676" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[2]">
+      <Real unit="m/s2" derivative="267"/>
     </ScalarVariable>
     <!-- 677 -->
-    <ScalarVariable name="der(state.span[1].wdot[19])" valueReference="677" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[19]">
-      <Real unit="m/s2" derivative="271"/>
+    <ScalarVariable name="der(state.span[1].wdot[3])" valueReference="677" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[3]">
+      <Real unit="m/s2" derivative="268"/>
     </ScalarVariable>
     <!-- 678 -->
-    <ScalarVariable name="der(state.span[1].wdot[20])" valueReference="678" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[20]">
-      <Real unit="m/s2" derivative="272"/>
+    <ScalarVariable name="der(state.span[1].wdot[4])" valueReference="678" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[4]">
+      <Real unit="m/s2" derivative="269"/>
     </ScalarVariable>
     <!-- 679 -->
-    <ScalarVariable name="der(state.span[1].wdot[21])" valueReference="679" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[21]">
-      <Real unit="m/s2" derivative="273"/>
+    <ScalarVariable name="der(state.span[1].wdot[5])" valueReference="679" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[5]">
+      <Real unit="m/s2" derivative="270"/>
     </ScalarVariable>
     <!-- 680 -->
-    <ScalarVariable name="der(state.span[1].wdot[22])" valueReference="680" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[22]">
-      <Real unit="m/s2" derivative="274"/>
+    <ScalarVariable name="der(state.span[1].wdot[6])" valueReference="680" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[6]">
+      <Real unit="m/s2" derivative="271"/>
     </ScalarVariable>
     <!-- 681 -->
-    <ScalarVariable name="der(state.span[1].wdot[23])" valueReference="681" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[23]">
-      <Real unit="m/s2" derivative="275"/>
+    <ScalarVariable name="der(state.span[1].wdot[7])" valueReference="681" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[7]">
+      <Real unit="m/s2" derivative="272"/>
     </ScalarVariable>
     <!-- 682 -->
-    <ScalarVariable name="der(state.span[1].wdot[24])" valueReference="682" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[24]">
-      <Real unit="m/s2" derivative="276"/>
+    <ScalarVariable name="der(state.span[1].wdot[8])" valueReference="682" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[8]">
+      <Real unit="m/s2" derivative="273"/>
     </ScalarVariable>
     <!-- 683 -->
-    <ScalarVariable name="der(state.span[1].wdot[25])" valueReference="683" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[25]">
-      <Real unit="m/s2" derivative="277"/>
+    <ScalarVariable name="der(state.span[1].wdot[9])" valueReference="683" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[9]">
+      <Real unit="m/s2" derivative="274"/>
     </ScalarVariable>
     <!-- 684 -->
-    <ScalarVariable name="der(state.span[1].wdot[26])" valueReference="684" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[26]">
-      <Real unit="m/s2" derivative="278"/>
+    <ScalarVariable name="der(state.span[1].wdot[10])" valueReference="684" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[10]">
+      <Real unit="m/s2" derivative="275"/>
     </ScalarVariable>
     <!-- 685 -->
-    <ScalarVariable name="der(state.span[1].wdot[27])" valueReference="685" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[27]">
-      <Real unit="m/s2" derivative="279"/>
+    <ScalarVariable name="der(state.span[1].wdot[11])" valueReference="685" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[11]">
+      <Real unit="m/s2" derivative="276"/>
     </ScalarVariable>
     <!-- 686 -->
-    <ScalarVariable name="der(state.span[1].wdot[28])" valueReference="686" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[28]">
-      <Real unit="m/s2" derivative="280"/>
+    <ScalarVariable name="der(state.span[1].wdot[12])" valueReference="686" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[12]">
+      <Real unit="m/s2" derivative="277"/>
     </ScalarVariable>
     <!-- 687 -->
-    <ScalarVariable name="der(state.span[1].wdot[29])" valueReference="687" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[29]">
-      <Real unit="m/s2" derivative="281"/>
+    <ScalarVariable name="der(state.span[1].wdot[13])" valueReference="687" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[13]">
+      <Real unit="m/s2" derivative="278"/>
     </ScalarVariable>
     <!-- 688 -->
-    <ScalarVariable name="der(state.span[1].wdot[30])" valueReference="688" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[30]">
-      <Real unit="m/s2" derivative="282"/>
+    <ScalarVariable name="der(state.span[1].wdot[14])" valueReference="688" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[14]">
+      <Real unit="m/s2" derivative="279"/>
     </ScalarVariable>
     <!-- 689 -->
-    <ScalarVariable name="der(state.span[1].wdot[31])" valueReference="689" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[31]">
-      <Real unit="m/s2" derivative="283"/>
+    <ScalarVariable name="der(state.span[1].wdot[15])" valueReference="689" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[15]">
+      <Real unit="m/s2" derivative="280"/>
     </ScalarVariable>
     <!-- 690 -->
-    <ScalarVariable name="der(state.span[1].wdot[32])" valueReference="690" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[32]">
-      <Real unit="m/s2" derivative="284"/>
+    <ScalarVariable name="der(state.span[1].wdot[16])" valueReference="690" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[16]">
+      <Real unit="m/s2" derivative="281"/>
     </ScalarVariable>
     <!-- 691 -->
-    <ScalarVariable name="der(state.span[1].wdot[33])" valueReference="691" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[33]">
-      <Real unit="m/s2" derivative="285"/>
+    <ScalarVariable name="der(state.span[1].wdot[17])" valueReference="691" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[17]">
+      <Real unit="m/s2" derivative="282"/>
     </ScalarVariable>
     <!-- 692 -->
-    <ScalarVariable name="der(state.span[1].wdot[34])" valueReference="692" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[34]">
-      <Real unit="m/s2" derivative="286"/>
+    <ScalarVariable name="der(state.span[1].wdot[18])" valueReference="692" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[18]">
+      <Real unit="m/s2" derivative="283"/>
     </ScalarVariable>
     <!-- 693 -->
-    <ScalarVariable name="der(state.span[1].wdot[35])" valueReference="693" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[35]">
-      <Real unit="m/s2" derivative="287"/>
+    <ScalarVariable name="der(state.span[1].wdot[19])" valueReference="693" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[19]">
+      <Real unit="m/s2" derivative="284"/>
     </ScalarVariable>
     <!-- 694 -->
-    <ScalarVariable name="der(state.span[1].wdot[36])" valueReference="694" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[36]">
-      <Real unit="m/s2" derivative="288"/>
+    <ScalarVariable name="der(state.span[1].wdot[20])" valueReference="694" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[20]">
+      <Real unit="m/s2" derivative="285"/>
     </ScalarVariable>
     <!-- 695 -->
-    <ScalarVariable name="der(state.span[1].wdot[37])" valueReference="695" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[37]">
-      <Real unit="m/s2" derivative="289"/>
+    <ScalarVariable name="der(state.span[1].wdot[21])" valueReference="695" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[21]">
+      <Real unit="m/s2" derivative="286"/>
     </ScalarVariable>
     <!-- 696 -->
-    <ScalarVariable name="der(state.span[1].wdot[38])" valueReference="696" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[38]">
-      <Real unit="m/s2" derivative="290"/>
+    <ScalarVariable name="der(state.span[1].wdot[22])" valueReference="696" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[22]">
+      <Real unit="m/s2" derivative="287"/>
     </ScalarVariable>
     <!-- 697 -->
-    <ScalarVariable name="der(state.span[1].wdot[39])" valueReference="697" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[39]">
-      <Real unit="m/s2" derivative="291"/>
+    <ScalarVariable name="der(state.span[1].wdot[23])" valueReference="697" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[23]">
+      <Real unit="m/s2" derivative="288"/>
     </ScalarVariable>
     <!-- 698 -->
-    <ScalarVariable name="der(state.span[1].wdot[40])" valueReference="698" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[40]">
-      <Real unit="m/s2" derivative="292"/>
+    <ScalarVariable name="der(state.span[1].wdot[24])" valueReference="698" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[24]">
+      <Real unit="m/s2" derivative="289"/>
     </ScalarVariable>
     <!-- 699 -->
-    <ScalarVariable name="der(state.span[1].wdot[41])" valueReference="699" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[41]">
-      <Real unit="m/s2" derivative="293"/>
+    <ScalarVariable name="der(state.span[1].wdot[25])" valueReference="699" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[25]">
+      <Real unit="m/s2" derivative="290"/>
     </ScalarVariable>
     <!-- 700 -->
-    <ScalarVariable name="der(state.span[1].wdot[42])" valueReference="700" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[42]">
-      <Real unit="m/s2" derivative="294"/>
+    <ScalarVariable name="der(state.span[1].wdot[26])" valueReference="700" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[26]">
+      <Real unit="m/s2" derivative="291"/>
     </ScalarVariable>
     <!-- 701 -->
-    <ScalarVariable name="der(state.span[1].wdot[43])" valueReference="701" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[43]">
-      <Real unit="m/s2" derivative="295"/>
+    <ScalarVariable name="der(state.span[1].wdot[27])" valueReference="701" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[27]">
+      <Real unit="m/s2" derivative="292"/>
     </ScalarVariable>
     <!-- 702 -->
-    <ScalarVariable name="der(state.span[1].wdot[44])" valueReference="702" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[44]">
-      <Real unit="m/s2" derivative="296"/>
+    <ScalarVariable name="der(state.span[1].wdot[28])" valueReference="702" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[28]">
+      <Real unit="m/s2" derivative="293"/>
     </ScalarVariable>
     <!-- 703 -->
-    <ScalarVariable name="der(state.span[1].wdot[45])" valueReference="703" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[45]">
-      <Real unit="m/s2" derivative="297"/>
+    <ScalarVariable name="der(state.span[1].wdot[29])" valueReference="703" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[29]">
+      <Real unit="m/s2" derivative="294"/>
     </ScalarVariable>
     <!-- 704 -->
-    <ScalarVariable name="der(state.span[1].wdot[46])" valueReference="704" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[46]">
-      <Real unit="m/s2" derivative="298"/>
+    <ScalarVariable name="der(state.span[1].wdot[30])" valueReference="704" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[30]">
+      <Real unit="m/s2" derivative="295"/>
     </ScalarVariable>
     <!-- 705 -->
-    <ScalarVariable name="der(state.span[1].wdot[47])" valueReference="705" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[47]">
-      <Real unit="m/s2" derivative="299"/>
+    <ScalarVariable name="der(state.span[1].wdot[31])" valueReference="705" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[31]">
+      <Real unit="m/s2" derivative="296"/>
     </ScalarVariable>
     <!-- 706 -->
-    <ScalarVariable name="der(state.span[1].wdot[48])" valueReference="706" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[48]">
-      <Real unit="m/s2" derivative="300"/>
+    <ScalarVariable name="der(state.span[1].wdot[32])" valueReference="706" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[32]">
+      <Real unit="m/s2" derivative="297"/>
     </ScalarVariable>
     <!-- 707 -->
-    <ScalarVariable name="der(state.span[1].wdot[49])" valueReference="707" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[49]">
-      <Real unit="m/s2" derivative="301"/>
+    <ScalarVariable name="der(state.span[1].wdot[33])" valueReference="707" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[33]">
+      <Real unit="m/s2" derivative="298"/>
     </ScalarVariable>
     <!-- 708 -->
-    <ScalarVariable name="der(state.span[2].w[1])" valueReference="708" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[1]">
-      <Real unit="m/s" derivative="302"/>
+    <ScalarVariable name="der(state.span[1].wdot[34])" valueReference="708" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[34]">
+      <Real unit="m/s2" derivative="299"/>
     </ScalarVariable>
     <!-- 709 -->
-    <ScalarVariable name="der(state.span[2].w[2])" valueReference="709" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[2]">
-      <Real unit="m/s" derivative="303"/>
+    <ScalarVariable name="der(state.span[1].wdot[35])" valueReference="709" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[35]">
+      <Real unit="m/s2" derivative="300"/>
     </ScalarVariable>
     <!-- 710 -->
-    <ScalarVariable name="der(state.span[2].w[3])" valueReference="710" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[3]">
-      <Real unit="m/s" derivative="304"/>
+    <ScalarVariable name="der(state.span[1].wdot[36])" valueReference="710" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[36]">
+      <Real unit="m/s2" derivative="301"/>
     </ScalarVariable>
     <!-- 711 -->
-    <ScalarVariable name="der(state.span[2].w[4])" valueReference="711" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[4]">
-      <Real unit="m/s" derivative="305"/>
+    <ScalarVariable name="der(state.span[1].wdot[37])" valueReference="711" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[37]">
+      <Real unit="m/s2" derivative="302"/>
     </ScalarVariable>
     <!-- 712 -->
-    <ScalarVariable name="der(state.span[2].w[5])" valueReference="712" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[5]">
-      <Real unit="m/s" derivative="306"/>
+    <ScalarVariable name="der(state.span[1].wdot[38])" valueReference="712" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[38]">
+      <Real unit="m/s2" derivative="303"/>
     </ScalarVariable>
     <!-- 713 -->
-    <ScalarVariable name="der(state.span[2].w[6])" valueReference="713" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[6]">
-      <Real unit="m/s" derivative="307"/>
+    <ScalarVariable name="der(state.span[1].wdot[39])" valueReference="713" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[39]">
+      <Real unit="m/s2" derivative="304"/>
     </ScalarVariable>
     <!-- 714 -->
-    <ScalarVariable name="der(state.span[2].w[7])" valueReference="714" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[7]">
-      <Real unit="m/s" derivative="308"/>
+    <ScalarVariable name="der(state.span[1].wdot[40])" valueReference="714" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[40]">
+      <Real unit="m/s2" derivative="305"/>
     </ScalarVariable>
     <!-- 715 -->
-    <ScalarVariable name="der(state.span[2].w[8])" valueReference="715" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[8]">
-      <Real unit="m/s" derivative="309"/>
+    <ScalarVariable name="der(state.span[1].wdot[41])" valueReference="715" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[41]">
+      <Real unit="m/s2" derivative="306"/>
     </ScalarVariable>
     <!-- 716 -->
-    <ScalarVariable name="der(state.span[2].w[9])" valueReference="716" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[9]">
-      <Real unit="m/s" derivative="310"/>
+    <ScalarVariable name="der(state.span[1].wdot[42])" valueReference="716" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[42]">
+      <Real unit="m/s2" derivative="307"/>
     </ScalarVariable>
     <!-- 717 -->
-    <ScalarVariable name="der(state.span[2].w[10])" valueReference="717" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[10]">
-      <Real unit="m/s" derivative="311"/>
+    <ScalarVariable name="der(state.span[1].wdot[43])" valueReference="717" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[43]">
+      <Real unit="m/s2" derivative="308"/>
     </ScalarVariable>
     <!-- 718 -->
-    <ScalarVariable name="der(state.span[2].w[11])" valueReference="718" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[11]">
-      <Real unit="m/s" derivative="312"/>
+    <ScalarVariable name="der(state.span[1].wdot[44])" valueReference="718" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[44]">
+      <Real unit="m/s2" derivative="309"/>
     </ScalarVariable>
     <!-- 719 -->
-    <ScalarVariable name="der(state.span[2].w[12])" valueReference="719" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[12]">
-      <Real unit="m/s" derivative="313"/>
+    <ScalarVariable name="der(state.span[1].wdot[45])" valueReference="719" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[45]">
+      <Real unit="m/s2" derivative="310"/>
     </ScalarVariable>
     <!-- 720 -->
-    <ScalarVariable name="der(state.span[2].w[13])" valueReference="720" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[13]">
-      <Real unit="m/s" derivative="314"/>
+    <ScalarVariable name="der(state.span[1].wdot[46])" valueReference="720" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[46]">
+      <Real unit="m/s2" derivative="311"/>
     </ScalarVariable>
     <!-- 721 -->
-    <ScalarVariable name="der(state.span[2].w[14])" valueReference="721" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[14]">
-      <Real unit="m/s" derivative="315"/>
+    <ScalarVariable name="der(state.span[1].wdot[47])" valueReference="721" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[47]">
+      <Real unit="m/s2" derivative="312"/>
     </ScalarVariable>
     <!-- 722 -->
-    <ScalarVariable name="der(state.span[2].w[15])" valueReference="722" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[15]">
-      <Real unit="m/s" derivative="316"/>
+    <ScalarVariable name="der(state.span[1].wdot[48])" valueReference="722" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[48]">
+      <Real unit="m/s2" derivative="313"/>
     </ScalarVariable>
     <!-- 723 -->
-    <ScalarVariable name="der(state.span[2].w[16])" valueReference="723" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[16]">
-      <Real unit="m/s" derivative="317"/>
+    <ScalarVariable name="der(state.span[1].wdot[49])" valueReference="723" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[49]">
+      <Real unit="m/s2" derivative="314"/>
     </ScalarVariable>
     <!-- 724 -->
-    <ScalarVariable name="der(state.span[2].w[17])" valueReference="724" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[17]">
-      <Real unit="m/s" derivative="318"/>
+    <ScalarVariable name="der(state.span[2].w[1])" valueReference="724" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[1]">
+      <Real unit="m/s" derivative="315"/>
     </ScalarVariable>
     <!-- 725 -->
-    <ScalarVariable name="der(state.span[2].w[18])" valueReference="725" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[18]">
-      <Real unit="m/s" derivative="319"/>
+    <ScalarVariable name="der(state.span[2].w[2])" valueReference="725" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[2]">
+      <Real unit="m/s" derivative="316"/>
     </ScalarVariable>
     <!-- 726 -->
-    <ScalarVariable name="der(state.span[2].w[19])" valueReference="726" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[19]">
-      <Real unit="m/s" derivative="320"/>
+    <ScalarVariable name="der(state.span[2].w[3])" valueReference="726" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[3]">
+      <Real unit="m/s" derivative="317"/>
     </ScalarVariable>
     <!-- 727 -->
-    <ScalarVariable name="der(state.span[2].w[20])" valueReference="727" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[20]">
-      <Real unit="m/s" derivative="321"/>
+    <ScalarVariable name="der(state.span[2].w[4])" valueReference="727" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[4]">
+      <Real unit="m/s" derivative="318"/>
     </ScalarVariable>
     <!-- 728 -->
-    <ScalarVariable name="der(state.span[2].w[21])" valueReference="728" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[21]">
-      <Real unit="m/s" derivative="322"/>
+    <ScalarVariable name="der(state.span[2].w[5])" valueReference="728" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[5]">
+      <Real unit="m/s" derivative="319"/>
     </ScalarVariable>
     <!-- 729 -->
-    <ScalarVariable name="der(state.span[2].w[22])" valueReference="729" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[22]">
-      <Real unit="m/s" derivative="323"/>
+    <ScalarVariable name="der(state.span[2].w[6])" valueReference="729" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[6]">
+      <Real unit="m/s" derivative="320"/>
     </ScalarVariable>
     <!-- 730 -->
-    <ScalarVariable name="der(state.span[2].w[23])" valueReference="730" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[23]">
-      <Real unit="m/s" derivative="324"/>
+    <ScalarVariable name="der(state.span[2].w[7])" valueReference="730" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[7]">
+      <Real unit="m/s" derivative="321"/>
     </ScalarVariable>
     <!-- 731 -->
-    <ScalarVariable name="der(state.span[2].w[24])" valueReference="731" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[24]">
-      <Real unit="m/s" derivative="325"/>
+    <ScalarVariable name="der(state.span[2].w[8])" valueReference="731" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[8]">
+      <Real unit="m/s" derivative="322"/>
     </ScalarVariable>
     <!-- 732 -->
-    <ScalarVariable name="der(state.span[2].w[25])" valueReference="732" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[25]">
-      <Real unit="m/s" derivative="326"/>
+    <ScalarVariable name="der(state.span[2].w[9])" valueReference="732" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[9]">
+      <Real unit="m/s" derivative="323"/>
     </ScalarVariable>
     <!-- 733 -->
-    <ScalarVariable name="der(state.span[2].w[26])" valueReference="733" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[26]">
-      <Real unit="m/s" derivative="327"/>
+    <ScalarVariable name="der(state.span[2].w[10])" valueReference="733" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[10]">
+      <Real unit="m/s" derivative="324"/>
     </ScalarVariable>
     <!-- 734 -->
-    <ScalarVariable name="der(state.span[2].w[27])" valueReference="734" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[27]">
-      <Real unit="m/s" derivative="328"/>
+    <ScalarVariable name="der(state.span[2].w[11])" valueReference="734" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[11]">
+      <Real unit="m/s" derivative="325"/>
     </ScalarVariable>
     <!-- 735 -->
-    <ScalarVariable name="der(state.span[2].w[28])" valueReference="735" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[28]">
-      <Real unit="m/s" derivative="329"/>
+    <ScalarVariable name="der(state.span[2].w[12])" valueReference="735" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[12]">
+      <Real unit="m/s" derivative="326"/>
     </ScalarVariable>
     <!-- 736 -->
-    <ScalarVariable name="der(state.span[2].w[29])" valueReference="736" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[29]">
-      <Real unit="m/s" derivative="330"/>
+    <ScalarVariable name="der(state.span[2].w[13])" valueReference="736" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[13]">
+      <Real unit="m/s" derivative="327"/>
     </ScalarVariable>
     <!-- 737 -->
-    <ScalarVariable name="der(state.span[2].w[30])" valueReference="737" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[30]">
-      <Real unit="m/s" derivative="331"/>
+    <ScalarVariable name="der(state.span[2].w[14])" valueReference="737" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[14]">
+      <Real unit="m/s" derivative="328"/>
     </ScalarVariable>
     <!-- 738 -->
-    <ScalarVariable name="der(state.span[2].w[31])" valueReference="738" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[31]">
-      <Real unit="m/s" derivative="332"/>
+    <ScalarVariable name="der(state.span[2].w[15])" valueReference="738" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[15]">
+      <Real unit="m/s" derivative="329"/>
     </ScalarVariable>
     <!-- 739 -->
-    <ScalarVariable name="der(state.span[2].w[32])" valueReference="739" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[32]">
-      <Real unit="m/s" derivative="333"/>
+    <ScalarVariable name="der(state.span[2].w[16])" valueReference="739" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[16]">
+      <Real unit="m/s" derivative="330"/>
     </ScalarVariable>
     <!-- 740 -->
-    <ScalarVariable name="der(state.span[2].w[33])" valueReference="740" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[33]">
-      <Real unit="m/s" derivative="334"/>
+    <ScalarVariable name="der(state.span[2].w[17])" valueReference="740" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[17]">
+      <Real unit="m/s" derivative="331"/>
     </ScalarVariable>
     <!-- 741 -->
-    <ScalarVariable name="der(state.span[2].w[34])" valueReference="741" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[34]">
-      <Real unit="m/s" derivative="335"/>
+    <ScalarVariable name="der(state.span[2].w[18])" valueReference="741" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[18]">
+      <Real unit="m/s" derivative="332"/>
     </ScalarVariable>
     <!-- 742 -->
-    <ScalarVariable name="der(state.span[2].w[35])" valueReference="742" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[35]">
-      <Real unit="m/s" derivative="336"/>
+    <ScalarVariable name="der(state.span[2].w[19])" valueReference="742" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[19]">
+      <Real unit="m/s" derivative="333"/>
     </ScalarVariable>
     <!-- 743 -->
-    <ScalarVariable name="der(state.span[2].w[36])" valueReference="743" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[36]">
-      <Real unit="m/s" derivative="337"/>
+    <ScalarVariable name="der(state.span[2].w[20])" valueReference="743" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[20]">
+      <Real unit="m/s" derivative="334"/>
     </ScalarVariable>
     <!-- 744 -->
-    <ScalarVariable name="der(state.span[2].w[37])" valueReference="744" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[37]">
-      <Real unit="m/s" derivative="338"/>
+    <ScalarVariable name="der(state.span[2].w[21])" valueReference="744" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[21]">
+      <Real unit="m/s" derivative="335"/>
     </ScalarVariable>
     <!-- 745 -->
-    <ScalarVariable name="der(state.span[2].w[38])" valueReference="745" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[38]">
-      <Real unit="m/s" derivative="339"/>
+    <ScalarVariable name="der(state.span[2].w[22])" valueReference="745" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[22]">
+      <Real unit="m/s" derivative="336"/>
     </ScalarVariable>
     <!-- 746 -->
-    <ScalarVariable name="der(state.span[2].w[39])" valueReference="746" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[39]">
-      <Real unit="m/s" derivative="340"/>
+    <ScalarVariable name="der(state.span[2].w[23])" valueReference="746" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[23]">
+      <Real unit="m/s" derivative="337"/>
     </ScalarVariable>
     <!-- 747 -->
-    <ScalarVariable name="der(state.span[2].w[40])" valueReference="747" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[40]">
-      <Real unit="m/s" derivative="341"/>
+    <ScalarVariable name="der(state.span[2].w[24])" valueReference="747" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[24]">
+      <Real unit="m/s" derivative="338"/>
     </ScalarVariable>
     <!-- 748 -->
-    <ScalarVariable name="der(state.span[2].w[41])" valueReference="748" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[41]">
-      <Real unit="m/s" derivative="342"/>
+    <ScalarVariable name="der(state.span[2].w[25])" valueReference="748" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[25]">
+      <Real unit="m/s" derivative="339"/>
     </ScalarVariable>
     <!-- 749 -->
-    <ScalarVariable name="der(state.span[2].w[42])" valueReference="749" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[42]">
-      <Real unit="m/s" derivative="343"/>
+    <ScalarVariable name="der(state.span[2].w[26])" valueReference="749" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[26]">
+      <Real unit="m/s" derivative="340"/>
     </ScalarVariable>
     <!-- 750 -->
-    <ScalarVariable name="der(state.span[2].w[43])" valueReference="750" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[43]">
-      <Real unit="m/s" derivative="344"/>
+    <ScalarVariable name="der(state.span[2].w[27])" valueReference="750" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[27]">
+      <Real unit="m/s" derivative="341"/>
     </ScalarVariable>
     <!-- 751 -->
-    <ScalarVariable name="der(state.span[2].w[44])" valueReference="751" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[44]">
-      <Real unit="m/s" derivative="345"/>
+    <ScalarVariable name="der(state.span[2].w[28])" valueReference="751" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[28]">
+      <Real unit="m/s" derivative="342"/>
     </ScalarVariable>
     <!-- 752 -->
-    <ScalarVariable name="der(state.span[2].w[45])" valueReference="752" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[45]">
-      <Real unit="m/s" derivative="346"/>
+    <ScalarVariable name="der(state.span[2].w[29])" valueReference="752" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[29]">
+      <Real unit="m/s" derivative="343"/>
     </ScalarVariable>
     <!-- 753 -->
-    <ScalarVariable name="der(state.span[2].w[46])" valueReference="753" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[46]">
-      <Real unit="m/s" derivative="347"/>
+    <ScalarVariable name="der(state.span[2].w[30])" valueReference="753" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[30]">
+      <Real unit="m/s" derivative="344"/>
     </ScalarVariable>
     <!-- 754 -->
-    <ScalarVariable name="der(state.span[2].w[47])" valueReference="754" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[47]">
-      <Real unit="m/s" derivative="348"/>
+    <ScalarVariable name="der(state.span[2].w[31])" valueReference="754" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[31]">
+      <Real unit="m/s" derivative="345"/>
     </ScalarVariable>
     <!-- 755 -->
-    <ScalarVariable name="der(state.span[2].w[48])" valueReference="755" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[48]">
-      <Real unit="m/s" derivative="349"/>
+    <ScalarVariable name="der(state.span[2].w[32])" valueReference="755" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[32]">
+      <Real unit="m/s" derivative="346"/>
     </ScalarVariable>
     <!-- 756 -->
-    <ScalarVariable name="der(state.span[2].w[49])" valueReference="756" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[49]">
-      <Real unit="m/s" derivative="350"/>
+    <ScalarVariable name="der(state.span[2].w[33])" valueReference="756" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[33]">
+      <Real unit="m/s" derivative="347"/>
     </ScalarVariable>
     <!-- 757 -->
-    <ScalarVariable name="der(state.span[2].wdot[1])" valueReference="757" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[1]">
-      <Real unit="m/s2" derivative="351"/>
+    <ScalarVariable name="der(state.span[2].w[34])" valueReference="757" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[34]">
+      <Real unit="m/s" derivative="348"/>
     </ScalarVariable>
     <!-- 758 -->
-    <ScalarVariable name="der(state.span[2].wdot[2])" valueReference="758" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[2]">
-      <Real unit="m/s2" derivative="352"/>
+    <ScalarVariable name="der(state.span[2].w[35])" valueReference="758" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[35]">
+      <Real unit="m/s" derivative="349"/>
     </ScalarVariable>
     <!-- 759 -->
-    <ScalarVariable name="der(state.span[2].wdot[3])" valueReference="759" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[3]">
-      <Real unit="m/s2" derivative="353"/>
+    <ScalarVariable name="der(state.span[2].w[36])" valueReference="759" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[36]">
+      <Real unit="m/s" derivative="350"/>
     </ScalarVariable>
     <!-- 760 -->
-    <ScalarVariable name="der(state.span[2].wdot[4])" valueReference="760" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[4]">
-      <Real unit="m/s2" derivative="354"/>
+    <ScalarVariable name="der(state.span[2].w[37])" valueReference="760" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[37]">
+      <Real unit="m/s" derivative="351"/>
     </ScalarVariable>
     <!-- 761 -->
-    <ScalarVariable name="der(state.span[2].wdot[5])" valueReference="761" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[5]">
-      <Real unit="m/s2" derivative="355"/>
+    <ScalarVariable name="der(state.span[2].w[38])" valueReference="761" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[38]">
+      <Real unit="m/s" derivative="352"/>
     </ScalarVariable>
     <!-- 762 -->
-    <ScalarVariable name="der(state.span[2].wdot[6])" valueReference="762" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[6]">
-      <Real unit="m/s2" derivative="356"/>
+    <ScalarVariable name="der(state.span[2].w[39])" valueReference="762" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[39]">
+      <Real unit="m/s" derivative="353"/>
     </ScalarVariable>
     <!-- 763 -->
-    <ScalarVariable name="der(state.span[2].wdot[7])" valueReference="763" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[7]">
-      <Real unit="m/s2" derivative="357"/>
+    <ScalarVariable name="der(state.span[2].w[40])" valueReference="763" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[40]">
+      <Real unit="m/s" derivative="354"/>
     </ScalarVariable>
     <!-- 764 -->
-    <ScalarVariable name="der(state.span[2].wdot[8])" valueReference="764" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[8]">
-      <Real unit="m/s2" derivative="358"/>
+    <ScalarVariable name="der(state.span[2].w[41])" valueReference="764" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[41]">
+      <Real unit="m/s" derivative="355"/>
     </ScalarVariable>
     <!-- 765 -->
-    <ScalarVariable name="der(state.span[2].wdot[9])" valueReference="765" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[9]">
-      <Real unit="m/s2" derivative="359"/>
+    <ScalarVariable name="der(state.span[2].w[42])" valueReference="765" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[42]">
+      <Real unit="m/s" derivative="356"/>
     </ScalarVariable>
     <!-- 766 -->
-    <ScalarVariable name="der(state.span[2].wdot[10])" valueReference="766" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[10]">
-      <Real unit="m/s2" derivative="360"/>
+    <ScalarVariable name="der(state.span[2].w[43])" valueReference="766" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[43]">
+      <Real unit="m/s" derivative="357"/>
     </ScalarVariable>
     <!-- 767 -->
-    <ScalarVariable name="der(state.span[2].wdot[11])" valueReference="767" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[11]">
-      <Real unit="m/s2" derivative="361"/>
+    <ScalarVariable name="der(state.span[2].w[44])" valueReference="767" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[44]">
+      <Real unit="m/s" derivative="358"/>
     </ScalarVariable>
     <!-- 768 -->
-    <ScalarVariable name="der(state.span[2].wdot[12])" valueReference="768" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[12]">
-      <Real unit="m/s2" derivative="362"/>
+    <ScalarVariable name="der(state.span[2].w[45])" valueReference="768" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[45]">
+      <Real unit="m/s" derivative="359"/>
     </ScalarVariable>
     <!-- 769 -->
-    <ScalarVariable name="der(state.span[2].wdot[13])" valueReference="769" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[13]">
-      <Real unit="m/s2" derivative="363"/>
+    <ScalarVariable name="der(state.span[2].w[46])" valueReference="769" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[46]">
+      <Real unit="m/s" derivative="360"/>
     </ScalarVariable>
     <!-- 770 -->
-    <ScalarVariable name="der(state.span[2].wdot[14])" valueReference="770" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[14]">
-      <Real unit="m/s2" derivative="364"/>
+    <ScalarVariable name="der(state.span[2].w[47])" valueReference="770" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[47]">
+      <Real unit="m/s" derivative="361"/>
     </ScalarVariable>
     <!-- 771 -->
-    <ScalarVariable name="der(state.span[2].wdot[15])" valueReference="771" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[15]">
-      <Real unit="m/s2" derivative="365"/>
+    <ScalarVariable name="der(state.span[2].w[48])" valueReference="771" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[48]">
+      <Real unit="m/s" derivative="362"/>
     </ScalarVariable>
     <!-- 772 -->
-    <ScalarVariable name="der(state.span[2].wdot[16])" valueReference="772" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[16]">
-      <Real unit="m/s2" derivative="366"/>
+    <ScalarVariable name="der(state.span[2].w[49])" valueReference="772" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[49]">
+      <Real unit="m/s" derivative="363"/>
     </ScalarVariable>
     <!-- 773 -->
-    <ScalarVariable name="der(state.span[2].wdot[17])" valueReference="773" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[17]">
-      <Real unit="m/s2" derivative="367"/>
+    <ScalarVariable name="der(state.span[2].wdot[1])" valueReference="773" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[1]">
+      <Real unit="m/s2" derivative="364"/>
     </ScalarVariable>
     <!-- 774 -->
-    <ScalarVariable name="der(state.span[2].wdot[18])" valueReference="774" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[18]">
-      <Real unit="m/s2" derivative="368"/>
+    <ScalarVariable name="der(state.span[2].wdot[2])" valueReference="774" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[2]">
+      <Real unit="m/s2" derivative="365"/>
     </ScalarVariable>
     <!-- 775 -->
-    <ScalarVariable name="der(state.span[2].wdot[19])" valueReference="775" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[19]">
-      <Real unit="m/s2" derivative="369"/>
+    <ScalarVariable name="der(state.span[2].wdot[3])" valueReference="775" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[3]">
+      <Real unit="m/s2" derivative="366"/>
     </ScalarVariable>
     <!-- 776 -->
-    <ScalarVariable name="der(state.span[2].wdot[20])" valueReference="776" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[20]">
-      <Real unit="m/s2" derivative="370"/>
+    <ScalarVariable name="der(state.span[2].wdot[4])" valueReference="776" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[4]">
+      <Real unit="m/s2" derivative="367"/>
     </ScalarVariable>
     <!-- 777 -->
-    <ScalarVariable name="der(state.span[2].wdot[21])" valueReference="777" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[21]">
-      <Real unit="m/s2" derivative="371"/>
+    <ScalarVariable name="der(state.span[2].wdot[5])" valueReference="777" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[5]">
+      <Real unit="m/s2" derivative="368"/>
     </ScalarVariable>
     <!-- 778 -->
-    <ScalarVariable name="der(state.span[2].wdot[22])" valueReference="778" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[22]">
-      <Real unit="m/s2" derivative="372"/>
+    <ScalarVariable name="der(state.span[2].wdot[6])" valueReference="778" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[6]">
+      <Real unit="m/s2" derivative="369"/>
     </ScalarVariable>
     <!-- 779 -->
-    <ScalarVariable name="der(state.span[2].wdot[23])" valueReference="779" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[23]">
-      <Real unit="m/s2" derivative="373"/>
+    <ScalarVariable name="der(state.span[2].wdot[7])" valueReference="779" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[7]">
+      <Real unit="m/s2" derivative="370"/>
     </ScalarVariable>
     <!-- 780 -->
-    <ScalarVariable name="der(state.span[2].wdot[24])" valueReference="780" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[24]">
-      <Real unit="m/s2" derivative="374"/>
+    <ScalarVariable name="der(state.span[2].wdot[8])" valueReference="780" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[8]">
+      <Real unit="m/s2" derivative="371"/>
     </ScalarVariable>
     <!-- 781 -->
-    <ScalarVariable name="der(state.span[2].wdot[25])" valueReference="781" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[25]">
-      <Real unit="m/s2" derivative="375"/>
+    <ScalarVariable name="der(state.span[2].wdot[9])" valueReference="781" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[9]">
+      <Real unit="m/s2" derivative="372"/>
     </ScalarVariable>
     <!-- 782 -->
-    <ScalarVariable name="der(state.span[2].wdot[26])" valueReference="782" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[26]">
-      <Real unit="m/s2" derivative="376"/>
+    <ScalarVariable name="der(state.span[2].wdot[10])" valueReference="782" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[10]">
+      <Real unit="m/s2" derivative="373"/>
     </ScalarVariable>
     <!-- 783 -->
-    <ScalarVariable name="der(state.span[2].wdot[27])" valueReference="783" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[27]">
-      <Real unit="m/s2" derivative="377"/>
+    <ScalarVariable name="der(state.span[2].wdot[11])" valueReference="783" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[11]">
+      <Real unit="m/s2" derivative="374"/>
     </ScalarVariable>
     <!-- 784 -->
-    <ScalarVariable name="der(state.span[2].wdot[28])" valueReference="784" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[28]">
-      <Real unit="m/s2" derivative="378"/>
+    <ScalarVariable name="der(state.span[2].wdot[12])" valueReference="784" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[12]">
+      <Real unit="m/s2" derivative="375"/>
     </ScalarVariable>
     <!-- 785 -->
-    <ScalarVariable name="der(state.span[2].wdot[29])" valueReference="785" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[29]">
-      <Real unit="m/s2" derivative="379"/>
+    <ScalarVariable name="der(state.span[2].wdot[13])" valueReference="785" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[13]">
+      <Real unit="m/s2" derivative="376"/>
     </ScalarVariable>
     <!-- 786 -->
-    <ScalarVariable name="der(state.span[2].wdot[30])" valueReference="786" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[30]">
-      <Real unit="m/s2" derivative="380"/>
+    <ScalarVariable name="der(state.span[2].wdot[14])" valueReference="786" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[14]">
+      <Real unit="m/s2" derivative="377"/>
     </ScalarVariable>
     <!-- 787 -->
-    <ScalarVariable name="der(state.span[2].wdot[31])" valueReference="787" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[31]">
-      <Real unit="m/s2" derivative="381"/>
+    <ScalarVariable name="der(state.span[2].wdot[15])" valueReference="787" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[15]">
+      <Real unit="m/s2" derivative="378"/>
     </ScalarVariable>
     <!-- 788 -->
-    <ScalarVariable name="der(state.span[2].wdot[32])" valueReference="788" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[32]">
-      <Real unit="m/s2" derivative="382"/>
+    <ScalarVariable name="der(state.span[2].wdot[16])" valueReference="788" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[16]">
+      <Real unit="m/s2" derivative="379"/>
     </ScalarVariable>
     <!-- 789 -->
-    <ScalarVariable name="der(state.span[2].wdot[33])" valueReference="789" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[33]">
-      <Real unit="m/s2" derivative="383"/>
+    <ScalarVariable name="der(state.span[2].wdot[17])" valueReference="789" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[17]">
+      <Real unit="m/s2" derivative="380"/>
     </ScalarVariable>
     <!-- 790 -->
-    <ScalarVariable name="der(state.span[2].wdot[34])" valueReference="790" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[34]">
-      <Real unit="m/s2" derivative="384"/>
+    <ScalarVariable name="der(state.span[2].wdot[18])" valueReference="790" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[18]">
+      <Real unit="m/s2" derivative="381"/>
     </ScalarVariable>
     <!-- 791 -->
-    <ScalarVariable name="der(state.span[2].wdot[35])" valueReference="791" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[35]">
-      <Real unit="m/s2" derivative="385"/>
+    <ScalarVariable name="der(state.span[2].wdot[19])" valueReference="791" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[19]">
+      <Real unit="m/s2" derivative="382"/>
     </ScalarVariable>
     <!-- 792 -->
-    <ScalarVariable name="der(state.span[2].wdot[36])" valueReference="792" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[36]">
-      <Real unit="m/s2" derivative="386"/>
+    <ScalarVariable name="der(state.span[2].wdot[20])" valueReference="792" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[20]">
+      <Real unit="m/s2" derivative="383"/>
     </ScalarVariable>
     <!-- 793 -->
-    <ScalarVariable name="der(state.span[2].wdot[37])" valueReference="793" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[37]">
-      <Real unit="m/s2" derivative="387"/>
+    <ScalarVariable name="der(state.span[2].wdot[21])" valueReference="793" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[21]">
+      <Real unit="m/s2" derivative="384"/>
     </ScalarVariable>
     <!-- 794 -->
-    <ScalarVariable name="der(state.span[2].wdot[38])" valueReference="794" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[38]">
-      <Real unit="m/s2" derivative="388"/>
+    <ScalarVariable name="der(state.span[2].wdot[22])" valueReference="794" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[22]">
+      <Real unit="m/s2" derivative="385"/>
     </ScalarVariable>
     <!-- 795 -->
-    <ScalarVariable name="der(state.span[2].wdot[39])" valueReference="795" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[39]">
-      <Real unit="m/s2" derivative="389"/>
+    <ScalarVariable name="der(state.span[2].wdot[23])" valueReference="795" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[23]">
+      <Real unit="m/s2" derivative="386"/>
     </ScalarVariable>
     <!-- 796 -->
-    <ScalarVariable name="der(state.span[2].wdot[40])" valueReference="796" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[40]">
-      <Real unit="m/s2" derivative="390"/>
+    <ScalarVariable name="der(state.span[2].wdot[24])" valueReference="796" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[24]">
+      <Real unit="m/s2" derivative="387"/>
     </ScalarVariable>
     <!-- 797 -->
-    <ScalarVariable name="der(state.span[2].wdot[41])" valueReference="797" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[41]">
-      <Real unit="m/s2" derivative="391"/>
+    <ScalarVariable name="der(state.span[2].wdot[25])" valueReference="797" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[25]">
+      <Real unit="m/s2" derivative="388"/>
     </ScalarVariable>
     <!-- 798 -->
-    <ScalarVariable name="der(state.span[2].wdot[42])" valueReference="798" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[42]">
-      <Real unit="m/s2" derivative="392"/>
+    <ScalarVariable name="der(state.span[2].wdot[26])" valueReference="798" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[26]">
+      <Real unit="m/s2" derivative="389"/>
     </ScalarVariable>
     <!-- 799 -->
-    <ScalarVariable name="der(state.span[2].wdot[43])" valueReference="799" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[43]">
-      <Real unit="m/s2" derivative="393"/>
+    <ScalarVariable name="der(state.span[2].wdot[27])" valueReference="799" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[27]">
+      <Real unit="m/s2" derivative="390"/>
     </ScalarVariable>
     <!-- 800 -->
-    <ScalarVariable name="der(state.span[2].wdot[44])" valueReference="800" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[44]">
-      <Real unit="m/s2" derivative="394"/>
+    <ScalarVariable name="der(state.span[2].wdot[28])" valueReference="800" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[28]">
+      <Real unit="m/s2" derivative="391"/>
     </ScalarVariable>
     <!-- 801 -->
-    <ScalarVariable name="der(state.span[2].wdot[45])" valueReference="801" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[45]">
-      <Real unit="m/s2" derivative="395"/>
+    <ScalarVariable name="der(state.span[2].wdot[29])" valueReference="801" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[29]">
+      <Real unit="m/s2" derivative="392"/>
     </ScalarVariable>
     <!-- 802 -->
-    <ScalarVariable name="der(state.span[2].wdot[46])" valueReference="802" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[46]">
-      <Real unit="m/s2" derivative="396"/>
+    <ScalarVariable name="der(state.span[2].wdot[30])" valueReference="802" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[30]">
+      <Real unit="m/s2" derivative="393"/>
     </ScalarVariable>
     <!-- 803 -->
-    <ScalarVariable name="der(state.span[2].wdot[47])" valueReference="803" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[47]">
-      <Real unit="m/s2" derivative="397"/>
+    <ScalarVariable name="der(state.span[2].wdot[31])" valueReference="803" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[31]">
+      <Real unit="m/s2" derivative="394"/>
     </ScalarVariable>
     <!-- 804 -->
-    <ScalarVariable name="der(state.span[2].wdot[48])" valueReference="804" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[48]">
-      <Real unit="m/s2" derivative="398"/>
+    <ScalarVariable name="der(state.span[2].wdot[32])" valueReference="804" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[32]">
+      <Real unit="m/s2" derivative="395"/>
     </ScalarVariable>
     <!-- 805 -->
-    <ScalarVariable name="der(state.span[2].wdot[49])" valueReference="805" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[49]">
-      <Real unit="m/s2" derivative="399"/>
+    <ScalarVariable name="der(state.span[2].wdot[33])" valueReference="805" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[33]">
+      <Real unit="m/s2" derivative="396"/>
     </ScalarVariable>
     <!-- 806 -->
-    <ScalarVariable name="der(state.span[3].w[1])" valueReference="806" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[1]">
-      <Real unit="m/s" derivative="400"/>
+    <ScalarVariable name="der(state.span[2].wdot[34])" valueReference="806" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[34]">
+      <Real unit="m/s2" derivative="397"/>
     </ScalarVariable>
     <!-- 807 -->
-    <ScalarVariable name="der(state.span[3].w[2])" valueReference="807" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[2]">
-      <Real unit="m/s" derivative="401"/>
+    <ScalarVariable name="der(state.span[2].wdot[35])" valueReference="807" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[35]">
+      <Real unit="m/s2" derivative="398"/>
     </ScalarVariable>
     <!-- 808 -->
-    <ScalarVariable name="der(state.span[3].w[3])" valueReference="808" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[3]">
-      <Real unit="m/s" derivative="402"/>
+    <ScalarVariable name="der(state.span[2].wdot[36])" valueReference="808" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[36]">
+      <Real unit="m/s2" derivative="399"/>
     </ScalarVariable>
     <!-- 809 -->
-    <ScalarVariable name="der(state.span[3].w[4])" valueReference="809" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[4]">
-      <Real unit="m/s" derivative="403"/>
+    <ScalarVariable name="der(state.span[2].wdot[37])" valueReference="809" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[37]">
+      <Real unit="m/s2" derivative="400"/>
     </ScalarVariable>
     <!-- 810 -->
-    <ScalarVariable name="der(state.span[3].w[5])" valueReference="810" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[5]">
-      <Real unit="m/s" derivative="404"/>
+    <ScalarVariable name="der(state.span[2].wdot[38])" valueReference="810" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[38]">
+      <Real unit="m/s2" derivative="401"/>
     </ScalarVariable>
     <!-- 811 -->
-    <ScalarVariable name="der(state.span[3].w[6])" valueReference="811" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[6]">
-      <Real unit="m/s" derivative="405"/>
+    <ScalarVariable name="der(state.span[2].wdot[39])" valueReference="811" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[39]">
+      <Real unit="m/s2" derivative="402"/>
     </ScalarVariable>
     <!-- 812 -->
-    <ScalarVariable name="der(state.span[3].w[7])" valueReference="812" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[7]">
-      <Real unit="m/s" derivative="406"/>
+    <ScalarVariable name="der(state.span[2].wdot[40])" valueReference="812" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[40]">
+      <Real unit="m/s2" derivative="403"/>
     </ScalarVariable>
     <!-- 813 -->
-    <ScalarVariable name="der(state.span[3].w[8])" valueReference="813" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[8]">
-      <Real unit="m/s" derivative="407"/>
+    <ScalarVariable name="der(state.span[2].wdot[41])" valueReference="813" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[41]">
+      <Real unit="m/s2" derivative="404"/>
     </ScalarVariable>
     <!-- 814 -->
-    <ScalarVariable name="der(state.span[3].w[9])" valueReference="814" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[9]">
-      <Real unit="m/s" derivative="408"/>
+    <ScalarVariable name="der(state.span[2].wdot[42])" valueReference="814" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[42]">
+      <Real unit="m/s2" derivative="405"/>
     </ScalarVariable>
     <!-- 815 -->
-    <ScalarVariable name="der(state.span[3].w[10])" valueReference="815" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[10]">
-      <Real unit="m/s" derivative="409"/>
+    <ScalarVariable name="der(state.span[2].wdot[43])" valueReference="815" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[43]">
+      <Real unit="m/s2" derivative="406"/>
     </ScalarVariable>
     <!-- 816 -->
-    <ScalarVariable name="der(state.span[3].w[11])" valueReference="816" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[11]">
-      <Real unit="m/s" derivative="410"/>
+    <ScalarVariable name="der(state.span[2].wdot[44])" valueReference="816" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[44]">
+      <Real unit="m/s2" derivative="407"/>
     </ScalarVariable>
     <!-- 817 -->
-    <ScalarVariable name="der(state.span[3].w[12])" valueReference="817" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[12]">
-      <Real unit="m/s" derivative="411"/>
+    <ScalarVariable name="der(state.span[2].wdot[45])" valueReference="817" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[45]">
+      <Real unit="m/s2" derivative="408"/>
     </ScalarVariable>
     <!-- 818 -->
-    <ScalarVariable name="der(state.span[3].w[13])" valueReference="818" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[13]">
-      <Real unit="m/s" derivative="412"/>
+    <ScalarVariable name="der(state.span[2].wdot[46])" valueReference="818" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[46]">
+      <Real unit="m/s2" derivative="409"/>
     </ScalarVariable>
     <!-- 819 -->
-    <ScalarVariable name="der(state.span[3].w[14])" valueReference="819" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[14]">
-      <Real unit="m/s" derivative="413"/>
+    <ScalarVariable name="der(state.span[2].wdot[47])" valueReference="819" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[47]">
+      <Real unit="m/s2" derivative="410"/>
     </ScalarVariable>
     <!-- 820 -->
-    <ScalarVariable name="der(state.span[3].w[15])" valueReference="820" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[15]">
-      <Real unit="m/s" derivative="414"/>
+    <ScalarVariable name="der(state.span[2].wdot[48])" valueReference="820" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[48]">
+      <Real unit="m/s2" derivative="411"/>
     </ScalarVariable>
     <!-- 821 -->
-    <ScalarVariable name="der(state.span[3].w[16])" valueReference="821" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[16]">
-      <Real unit="m/s" derivative="415"/>
+    <ScalarVariable name="der(state.span[2].wdot[49])" valueReference="821" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[49]">
+      <Real unit="m/s2" derivative="412"/>
     </ScalarVariable>
     <!-- 822 -->
-    <ScalarVariable name="der(state.span[3].w[17])" valueReference="822" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[17]">
-      <Real unit="m/s" derivative="416"/>
+    <ScalarVariable name="der(state.span[3].w[1])" valueReference="822" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[1]">
+      <Real unit="m/s" derivative="413"/>
     </ScalarVariable>
     <!-- 823 -->
-    <ScalarVariable name="der(state.span[3].w[18])" valueReference="823" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[18]">
-      <Real unit="m/s" derivative="417"/>
+    <ScalarVariable name="der(state.span[3].w[2])" valueReference="823" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[2]">
+      <Real unit="m/s" derivative="414"/>
     </ScalarVariable>
     <!-- 824 -->
-    <ScalarVariable name="der(state.span[3].w[19])" valueReference="824" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[19]">
-      <Real unit="m/s" derivative="418"/>
+    <ScalarVariable name="der(state.span[3].w[3])" valueReference="824" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[3]">
+      <Real unit="m/s" derivative="415"/>
     </ScalarVariable>
     <!-- 825 -->
-    <ScalarVariable name="der(state.span[3].w[20])" valueReference="825" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[20]">
-      <Real unit="m/s" derivative="419"/>
+    <ScalarVariable name="der(state.span[3].w[4])" valueReference="825" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[4]">
+      <Real unit="m/s" derivative="416"/>
     </ScalarVariable>
     <!-- 826 -->
-    <ScalarVariable name="der(state.span[3].w[21])" valueReference="826" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[21]">
-      <Real unit="m/s" derivative="420"/>
+    <ScalarVariable name="der(state.span[3].w[5])" valueReference="826" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[5]">
+      <Real unit="m/s" derivative="417"/>
     </ScalarVariable>
     <!-- 827 -->
-    <ScalarVariable name="der(state.span[3].w[22])" valueReference="827" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[22]">
-      <Real unit="m/s" derivative="421"/>
+    <ScalarVariable name="der(state.span[3].w[6])" valueReference="827" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[6]">
+      <Real unit="m/s" derivative="418"/>
     </ScalarVariable>
     <!-- 828 -->
-    <ScalarVariable name="der(state.span[3].w[23])" valueReference="828" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[23]">
-      <Real unit="m/s" derivative="422"/>
+    <ScalarVariable name="der(state.span[3].w[7])" valueReference="828" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[7]">
+      <Real unit="m/s" derivative="419"/>
     </ScalarVariable>
     <!-- 829 -->
-    <ScalarVariable name="der(state.span[3].w[24])" valueReference="829" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[24]">
-      <Real unit="m/s" derivative="423"/>
+    <ScalarVariable name="der(state.span[3].w[8])" valueReference="829" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[8]">
+      <Real unit="m/s" derivative="420"/>
     </ScalarVariable>
     <!-- 830 -->
-    <ScalarVariable name="der(state.span[3].w[25])" valueReference="830" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[25]">
-      <Real unit="m/s" derivative="424"/>
+    <ScalarVariable name="der(state.span[3].w[9])" valueReference="830" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[9]">
+      <Real unit="m/s" derivative="421"/>
     </ScalarVariable>
     <!-- 831 -->
-    <ScalarVariable name="der(state.span[3].w[26])" valueReference="831" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[26]">
-      <Real unit="m/s" derivative="425"/>
+    <ScalarVariable name="der(state.span[3].w[10])" valueReference="831" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[10]">
+      <Real unit="m/s" derivative="422"/>
     </ScalarVariable>
     <!-- 832 -->
-    <ScalarVariable name="der(state.span[3].w[27])" valueReference="832" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[27]">
-      <Real unit="m/s" derivative="426"/>
+    <ScalarVariable name="der(state.span[3].w[11])" valueReference="832" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[11]">
+      <Real unit="m/s" derivative="423"/>
     </ScalarVariable>
     <!-- 833 -->
-    <ScalarVariable name="der(state.span[3].w[28])" valueReference="833" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[28]">
-      <Real unit="m/s" derivative="427"/>
+    <ScalarVariable name="der(state.span[3].w[12])" valueReference="833" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[12]">
+      <Real unit="m/s" derivative="424"/>
     </ScalarVariable>
     <!-- 834 -->
-    <ScalarVariable name="der(state.span[3].w[29])" valueReference="834" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[29]">
-      <Real unit="m/s" derivative="428"/>
+    <ScalarVariable name="der(state.span[3].w[13])" valueReference="834" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[13]">
+      <Real unit="m/s" derivative="425"/>
     </ScalarVariable>
     <!-- 835 -->
-    <ScalarVariable name="der(state.span[3].w[30])" valueReference="835" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[30]">
-      <Real unit="m/s" derivative="429"/>
+    <ScalarVariable name="der(state.span[3].w[14])" valueReference="835" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[14]">
+      <Real unit="m/s" derivative="426"/>
     </ScalarVariable>
     <!-- 836 -->
-    <ScalarVariable name="der(state.span[3].w[31])" valueReference="836" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[31]">
-      <Real unit="m/s" derivative="430"/>
+    <ScalarVariable name="der(state.span[3].w[15])" valueReference="836" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[15]">
+      <Real unit="m/s" derivative="427"/>
     </ScalarVariable>
     <!-- 837 -->
-    <ScalarVariable name="der(state.span[3].w[32])" valueReference="837" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[32]">
-      <Real unit="m/s" derivative="431"/>
+    <ScalarVariable name="der(state.span[3].w[16])" valueReference="837" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[16]">
+      <Real unit="m/s" derivative="428"/>
     </ScalarVariable>
     <!-- 838 -->
-    <ScalarVariable name="der(state.span[3].w[33])" valueReference="838" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[33]">
-      <Real unit="m/s" derivative="432"/>
+    <ScalarVariable name="der(state.span[3].w[17])" valueReference="838" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[17]">
+      <Real unit="m/s" derivative="429"/>
     </ScalarVariable>
     <!-- 839 -->
-    <ScalarVariable name="der(state.span[3].w[34])" valueReference="839" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[34]">
-      <Real unit="m/s" derivative="433"/>
+    <ScalarVariable name="der(state.span[3].w[18])" valueReference="839" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[18]">
+      <Real unit="m/s" derivative="430"/>
     </ScalarVariable>
     <!-- 840 -->
-    <ScalarVariable name="der(state.span[3].w[35])" valueReference="840" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[35]">
-      <Real unit="m/s" derivative="434"/>
+    <ScalarVariable name="der(state.span[3].w[19])" valueReference="840" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[19]">
+      <Real unit="m/s" derivative="431"/>
     </ScalarVariable>
     <!-- 841 -->
-    <ScalarVariable name="der(state.span[3].w[36])" valueReference="841" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[36]">
-      <Real unit="m/s" derivative="435"/>
+    <ScalarVariable name="der(state.span[3].w[20])" valueReference="841" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[20]">
+      <Real unit="m/s" derivative="432"/>
     </ScalarVariable>
     <!-- 842 -->
-    <ScalarVariable name="der(state.span[3].w[37])" valueReference="842" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[37]">
-      <Real unit="m/s" derivative="436"/>
+    <ScalarVariable name="der(state.span[3].w[21])" valueReference="842" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[21]">
+      <Real unit="m/s" derivative="433"/>
     </ScalarVariable>
     <!-- 843 -->
-    <ScalarVariable name="der(state.span[3].w[38])" valueReference="843" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[38]">
-      <Real unit="m/s" derivative="437"/>
+    <ScalarVariable name="der(state.span[3].w[22])" valueReference="843" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[22]">
+      <Real unit="m/s" derivative="434"/>
     </ScalarVariable>
     <!-- 844 -->
-    <ScalarVariable name="der(state.span[3].w[39])" valueReference="844" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[39]">
-      <Real unit="m/s" derivative="438"/>
+    <ScalarVariable name="der(state.span[3].w[23])" valueReference="844" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[23]">
+      <Real unit="m/s" derivative="435"/>
     </ScalarVariable>
     <!-- 845 -->
-    <ScalarVariable name="der(state.span[3].w[40])" valueReference="845" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[40]">
-      <Real unit="m/s" derivative="439"/>
+    <ScalarVariable name="der(state.span[3].w[24])" valueReference="845" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[24]">
+      <Real unit="m/s" derivative="436"/>
     </ScalarVariable>
     <!-- 846 -->
-    <ScalarVariable name="der(state.span[3].w[41])" valueReference="846" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[41]">
-      <Real unit="m/s" derivative="440"/>
+    <ScalarVariable name="der(state.span[3].w[25])" valueReference="846" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[25]">
+      <Real unit="m/s" derivative="437"/>
     </ScalarVariable>
     <!-- 847 -->
-    <ScalarVariable name="der(state.span[3].w[42])" valueReference="847" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[42]">
-      <Real unit="m/s" derivative="441"/>
+    <ScalarVariable name="der(state.span[3].w[26])" valueReference="847" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[26]">
+      <Real unit="m/s" derivative="438"/>
     </ScalarVariable>
     <!-- 848 -->
-    <ScalarVariable name="der(state.span[3].w[43])" valueReference="848" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[43]">
-      <Real unit="m/s" derivative="442"/>
+    <ScalarVariable name="der(state.span[3].w[27])" valueReference="848" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[27]">
+      <Real unit="m/s" derivative="439"/>
     </ScalarVariable>
     <!-- 849 -->
-    <ScalarVariable name="der(state.span[3].w[44])" valueReference="849" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[44]">
-      <Real unit="m/s" derivative="443"/>
+    <ScalarVariable name="der(state.span[3].w[28])" valueReference="849" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[28]">
+      <Real unit="m/s" derivative="440"/>
     </ScalarVariable>
     <!-- 850 -->
-    <ScalarVariable name="der(state.span[3].w[45])" valueReference="850" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[45]">
-      <Real unit="m/s" derivative="444"/>
+    <ScalarVariable name="der(state.span[3].w[29])" valueReference="850" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[29]">
+      <Real unit="m/s" derivative="441"/>
     </ScalarVariable>
     <!-- 851 -->
-    <ScalarVariable name="der(state.span[3].w[46])" valueReference="851" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[46]">
-      <Real unit="m/s" derivative="445"/>
+    <ScalarVariable name="der(state.span[3].w[30])" valueReference="851" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[30]">
+      <Real unit="m/s" derivative="442"/>
     </ScalarVariable>
     <!-- 852 -->
-    <ScalarVariable name="der(state.span[3].w[47])" valueReference="852" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[47]">
-      <Real unit="m/s" derivative="446"/>
+    <ScalarVariable name="der(state.span[3].w[31])" valueReference="852" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[31]">
+      <Real unit="m/s" derivative="443"/>
     </ScalarVariable>
     <!-- 853 -->
-    <ScalarVariable name="der(state.span[3].w[48])" valueReference="853" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[48]">
-      <Real unit="m/s" derivative="447"/>
+    <ScalarVariable name="der(state.span[3].w[32])" valueReference="853" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[32]">
+      <Real unit="m/s" derivative="444"/>
     </ScalarVariable>
     <!-- 854 -->
-    <ScalarVariable name="der(state.span[3].w[49])" valueReference="854" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[49]">
-      <Real unit="m/s" derivative="448"/>
+    <ScalarVariable name="der(state.span[3].w[33])" valueReference="854" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[33]">
+      <Real unit="m/s" derivative="445"/>
     </ScalarVariable>
     <!-- 855 -->
-    <ScalarVariable name="der(state.span[3].wdot[1])" valueReference="855" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[1]">
-      <Real unit="m/s2" derivative="449"/>
+    <ScalarVariable name="der(state.span[3].w[34])" valueReference="855" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[34]">
+      <Real unit="m/s" derivative="446"/>
     </ScalarVariable>
     <!-- 856 -->
-    <ScalarVariable name="der(state.span[3].wdot[2])" valueReference="856" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[2]">
-      <Real unit="m/s2" derivative="450"/>
+    <ScalarVariable name="der(state.span[3].w[35])" valueReference="856" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[35]">
+      <Real unit="m/s" derivative="447"/>
     </ScalarVariable>
     <!-- 857 -->
-    <ScalarVariable name="der(state.span[3].wdot[3])" valueReference="857" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[3]">
-      <Real unit="m/s2" derivative="451"/>
+    <ScalarVariable name="der(state.span[3].w[36])" valueReference="857" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[36]">
+      <Real unit="m/s" derivative="448"/>
     </ScalarVariable>
     <!-- 858 -->
-    <ScalarVariable name="der(state.span[3].wdot[4])" valueReference="858" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[4]">
-      <Real unit="m/s2" derivative="452"/>
+    <ScalarVariable name="der(state.span[3].w[37])" valueReference="858" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[37]">
+      <Real unit="m/s" derivative="449"/>
     </ScalarVariable>
     <!-- 859 -->
-    <ScalarVariable name="der(state.span[3].wdot[5])" valueReference="859" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[5]">
-      <Real unit="m/s2" derivative="453"/>
+    <ScalarVariable name="der(state.span[3].w[38])" valueReference="859" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[38]">
+      <Real unit="m/s" derivative="450"/>
     </ScalarVariable>
     <!-- 860 -->
-    <ScalarVariable name="der(state.span[3].wdot[6])" valueReference="860" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[6]">
-      <Real unit="m/s2" derivative="454"/>
+    <ScalarVariable name="der(state.span[3].w[39])" valueReference="860" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[39]">
+      <Real unit="m/s" derivative="451"/>
     </ScalarVariable>
     <!-- 861 -->
-    <ScalarVariable name="der(state.span[3].wdot[7])" valueReference="861" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[7]">
-      <Real unit="m/s2" derivative="455"/>
+    <ScalarVariable name="der(state.span[3].w[40])" valueReference="861" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[40]">
+      <Real unit="m/s" derivative="452"/>
     </ScalarVariable>
     <!-- 862 -->
-    <ScalarVariable name="der(state.span[3].wdot[8])" valueReference="862" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[8]">
-      <Real unit="m/s2" derivative="456"/>
+    <ScalarVariable name="der(state.span[3].w[41])" valueReference="862" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[41]">
+      <Real unit="m/s" derivative="453"/>
     </ScalarVariable>
     <!-- 863 -->
-    <ScalarVariable name="der(state.span[3].wdot[9])" valueReference="863" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[9]">
-      <Real unit="m/s2" derivative="457"/>
+    <ScalarVariable name="der(state.span[3].w[42])" valueReference="863" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[42]">
+      <Real unit="m/s" derivative="454"/>
     </ScalarVariable>
     <!-- 864 -->
-    <ScalarVariable name="der(state.span[3].wdot[10])" valueReference="864" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[10]">
-      <Real unit="m/s2" derivative="458"/>
+    <ScalarVariable name="der(state.span[3].w[43])" valueReference="864" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[43]">
+      <Real unit="m/s" derivative="455"/>
     </ScalarVariable>
     <!-- 865 -->
-    <ScalarVariable name="der(state.span[3].wdot[11])" valueReference="865" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[11]">
-      <Real unit="m/s2" derivative="459"/>
+    <ScalarVariable name="der(state.span[3].w[44])" valueReference="865" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[44]">
+      <Real unit="m/s" derivative="456"/>
     </ScalarVariable>
     <!-- 866 -->
-    <ScalarVariable name="der(state.span[3].wdot[12])" valueReference="866" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[12]">
-      <Real unit="m/s2" derivative="460"/>
+    <ScalarVariable name="der(state.span[3].w[45])" valueReference="866" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[45]">
+      <Real unit="m/s" derivative="457"/>
     </ScalarVariable>
     <!-- 867 -->
-    <ScalarVariable name="der(state.span[3].wdot[13])" valueReference="867" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[13]">
-      <Real unit="m/s2" derivative="461"/>
+    <ScalarVariable name="der(state.span[3].w[46])" valueReference="867" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[46]">
+      <Real unit="m/s" derivative="458"/>
     </ScalarVariable>
     <!-- 868 -->
-    <ScalarVariable name="der(state.span[3].wdot[14])" valueReference="868" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[14]">
-      <Real unit="m/s2" derivative="462"/>
+    <ScalarVariable name="der(state.span[3].w[47])" valueReference="868" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[47]">
+      <Real unit="m/s" derivative="459"/>
     </ScalarVariable>
     <!-- 869 -->
-    <ScalarVariable name="der(state.span[3].wdot[15])" valueReference="869" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[15]">
-      <Real unit="m/s2" derivative="463"/>
+    <ScalarVariable name="der(state.span[3].w[48])" valueReference="869" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[48]">
+      <Real unit="m/s" derivative="460"/>
     </ScalarVariable>
     <!-- 870 -->
-    <ScalarVariable name="der(state.span[3].wdot[16])" valueReference="870" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[16]">
-      <Real unit="m/s2" derivative="464"/>
+    <ScalarVariable name="der(state.span[3].w[49])" valueReference="870" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[49]">
+      <Real unit="m/s" derivative="461"/>
     </ScalarVariable>
     <!-- 871 -->
-    <ScalarVariable name="der(state.span[3].wdot[17])" valueReference="871" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[17]">
-      <Real unit="m/s2" derivative="465"/>
+    <ScalarVariable name="der(state.span[3].wdot[1])" valueReference="871" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[1]">
+      <Real unit="m/s2" derivative="462"/>
     </ScalarVariable>
     <!-- 872 -->
-    <ScalarVariable name="der(state.span[3].wdot[18])" valueReference="872" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[18]">
-      <Real unit="m/s2" derivative="466"/>
+    <ScalarVariable name="der(state.span[3].wdot[2])" valueReference="872" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[2]">
+      <Real unit="m/s2" derivative="463"/>
     </ScalarVariable>
     <!-- 873 -->
-    <ScalarVariable name="der(state.span[3].wdot[19])" valueReference="873" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[19]">
-      <Real unit="m/s2" derivative="467"/>
+    <ScalarVariable name="der(state.span[3].wdot[3])" valueReference="873" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[3]">
+      <Real unit="m/s2" derivative="464"/>
     </ScalarVariable>
     <!-- 874 -->
-    <ScalarVariable name="der(state.span[3].wdot[20])" valueReference="874" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[20]">
-      <Real unit="m/s2" derivative="468"/>
+    <ScalarVariable name="der(state.span[3].wdot[4])" valueReference="874" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[4]">
+      <Real unit="m/s2" derivative="465"/>
     </ScalarVariable>
     <!-- 875 -->
-    <ScalarVariable name="der(state.span[3].wdot[21])" valueReference="875" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[21]">
-      <Real unit="m/s2" derivative="469"/>
+    <ScalarVariable name="der(state.span[3].wdot[5])" valueReference="875" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[5]">
+      <Real unit="m/s2" derivative="466"/>
     </ScalarVariable>
     <!-- 876 -->
-    <ScalarVariable name="der(state.span[3].wdot[22])" valueReference="876" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[22]">
-      <Real unit="m/s2" derivative="470"/>
+    <ScalarVariable name="der(state.span[3].wdot[6])" valueReference="876" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[6]">
+      <Real unit="m/s2" derivative="467"/>
     </ScalarVariable>
     <!-- 877 -->
-    <ScalarVariable name="der(state.span[3].wdot[23])" valueReference="877" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[23]">
-      <Real unit="m/s2" derivative="471"/>
+    <ScalarVariable name="der(state.span[3].wdot[7])" valueReference="877" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[7]">
+      <Real unit="m/s2" derivative="468"/>
     </ScalarVariable>
     <!-- 878 -->
-    <ScalarVariable name="der(state.span[3].wdot[24])" valueReference="878" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[24]">
-      <Real unit="m/s2" derivative="472"/>
+    <ScalarVariable name="der(state.span[3].wdot[8])" valueReference="878" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[8]">
+      <Real unit="m/s2" derivative="469"/>
     </ScalarVariable>
     <!-- 879 -->
-    <ScalarVariable name="der(state.span[3].wdot[25])" valueReference="879" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[25]">
-      <Real unit="m/s2" derivative="473"/>
+    <ScalarVariable name="der(state.span[3].wdot[9])" valueReference="879" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[9]">
+      <Real unit="m/s2" derivative="470"/>
     </ScalarVariable>
     <!-- 880 -->
-    <ScalarVariable name="der(state.span[3].wdot[26])" valueReference="880" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[26]">
-      <Real unit="m/s2" derivative="474"/>
+    <ScalarVariable name="der(state.span[3].wdot[10])" valueReference="880" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[10]">
+      <Real unit="m/s2" derivative="471"/>
     </ScalarVariable>
     <!-- 881 -->
-    <ScalarVariable name="der(state.span[3].wdot[27])" valueReference="881" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[27]">
-      <Real unit="m/s2" derivative="475"/>
+    <ScalarVariable name="der(state.span[3].wdot[11])" valueReference="881" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[11]">
+      <Real unit="m/s2" derivative="472"/>
     </ScalarVariable>
     <!-- 882 -->
-    <ScalarVariable name="der(state.span[3].wdot[28])" valueReference="882" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[28]">
-      <Real unit="m/s2" derivative="476"/>
+    <ScalarVariable name="der(state.span[3].wdot[12])" valueReference="882" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[12]">
+      <Real unit="m/s2" derivative="473"/>
     </ScalarVariable>
     <!-- 883 -->
-    <ScalarVariable name="der(state.span[3].wdot[29])" valueReference="883" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[29]">
-      <Real unit="m/s2" derivative="477"/>
+    <ScalarVariable name="der(state.span[3].wdot[13])" valueReference="883" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[13]">
+      <Real unit="m/s2" derivative="474"/>
     </ScalarVariable>
     <!-- 884 -->
-    <ScalarVariable name="der(state.span[3].wdot[30])" valueReference="884" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[30]">
-      <Real unit="m/s2" derivative="478"/>
+    <ScalarVariable name="der(state.span[3].wdot[14])" valueReference="884" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[14]">
+      <Real unit="m/s2" derivative="475"/>
     </ScalarVariable>
     <!-- 885 -->
-    <ScalarVariable name="der(state.span[3].wdot[31])" valueReference="885" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[31]">
-      <Real unit="m/s2" derivative="479"/>
+    <ScalarVariable name="der(state.span[3].wdot[15])" valueReference="885" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[15]">
+      <Real unit="m/s2" derivative="476"/>
     </ScalarVariable>
     <!-- 886 -->
-    <ScalarVariable name="der(state.span[3].wdot[32])" valueReference="886" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[32]">
-      <Real unit="m/s2" derivative="480"/>
+    <ScalarVariable name="der(state.span[3].wdot[16])" valueReference="886" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[16]">
+      <Real unit="m/s2" derivative="477"/>
     </ScalarVariable>
     <!-- 887 -->
-    <ScalarVariable name="der(state.span[3].wdot[33])" valueReference="887" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[33]">
-      <Real unit="m/s2" derivative="481"/>
+    <ScalarVariable name="der(state.span[3].wdot[17])" valueReference="887" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[17]">
+      <Real unit="m/s2" derivative="478"/>
     </ScalarVariable>
     <!-- 888 -->
-    <ScalarVariable name="der(state.span[3].wdot[34])" valueReference="888" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[34]">
-      <Real unit="m/s2" derivative="482"/>
+    <ScalarVariable name="der(state.span[3].wdot[18])" valueReference="888" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[18]">
+      <Real unit="m/s2" derivative="479"/>
     </ScalarVariable>
     <!-- 889 -->
-    <ScalarVariable name="der(state.span[3].wdot[35])" valueReference="889" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[35]">
-      <Real unit="m/s2" derivative="483"/>
+    <ScalarVariable name="der(state.span[3].wdot[19])" valueReference="889" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[19]">
+      <Real unit="m/s2" derivative="480"/>
     </ScalarVariable>
     <!-- 890 -->
-    <ScalarVariable name="der(state.span[3].wdot[36])" valueReference="890" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[36]">
-      <Real unit="m/s2" derivative="484"/>
+    <ScalarVariable name="der(state.span[3].wdot[20])" valueReference="890" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[20]">
+      <Real unit="m/s2" derivative="481"/>
     </ScalarVariable>
     <!-- 891 -->
-    <ScalarVariable name="der(state.span[3].wdot[37])" valueReference="891" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[37]">
-      <Real unit="m/s2" derivative="485"/>
+    <ScalarVariable name="der(state.span[3].wdot[21])" valueReference="891" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[21]">
+      <Real unit="m/s2" derivative="482"/>
     </ScalarVariable>
     <!-- 892 -->
-    <ScalarVariable name="der(state.span[3].wdot[38])" valueReference="892" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[38]">
-      <Real unit="m/s2" derivative="486"/>
+    <ScalarVariable name="der(state.span[3].wdot[22])" valueReference="892" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[22]">
+      <Real unit="m/s2" derivative="483"/>
     </ScalarVariable>
     <!-- 893 -->
-    <ScalarVariable name="der(state.span[3].wdot[39])" valueReference="893" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[39]">
-      <Real unit="m/s2" derivative="487"/>
+    <ScalarVariable name="der(state.span[3].wdot[23])" valueReference="893" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[23]">
+      <Real unit="m/s2" derivative="484"/>
     </ScalarVariable>
     <!-- 894 -->
-    <ScalarVariable name="der(state.span[3].wdot[40])" valueReference="894" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[40]">
-      <Real unit="m/s2" derivative="488"/>
+    <ScalarVariable name="der(state.span[3].wdot[24])" valueReference="894" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[24]">
+      <Real unit="m/s2" derivative="485"/>
     </ScalarVariable>
     <!-- 895 -->
-    <ScalarVariable name="der(state.span[3].wdot[41])" valueReference="895" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[41]">
-      <Real unit="m/s2" derivative="489"/>
+    <ScalarVariable name="der(state.span[3].wdot[25])" valueReference="895" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[25]">
+      <Real unit="m/s2" derivative="486"/>
     </ScalarVariable>
     <!-- 896 -->
-    <ScalarVariable name="der(state.span[3].wdot[42])" valueReference="896" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[42]">
-      <Real unit="m/s2" derivative="490"/>
+    <ScalarVariable name="der(state.span[3].wdot[26])" valueReference="896" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[26]">
+      <Real unit="m/s2" derivative="487"/>
     </ScalarVariable>
     <!-- 897 -->
-    <ScalarVariable name="der(state.span[3].wdot[43])" valueReference="897" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[43]">
-      <Real unit="m/s2" derivative="491"/>
+    <ScalarVariable name="der(state.span[3].wdot[27])" valueReference="897" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[27]">
+      <Real unit="m/s2" derivative="488"/>
     </ScalarVariable>
     <!-- 898 -->
-    <ScalarVariable name="der(state.span[3].wdot[44])" valueReference="898" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[44]">
-      <Real unit="m/s2" derivative="492"/>
+    <ScalarVariable name="der(state.span[3].wdot[28])" valueReference="898" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[28]">
+      <Real unit="m/s2" derivative="489"/>
     </ScalarVariable>
     <!-- 899 -->
-    <ScalarVariable name="der(state.span[3].wdot[45])" valueReference="899" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[45]">
-      <Real unit="m/s2" derivative="493"/>
+    <ScalarVariable name="der(state.span[3].wdot[29])" valueReference="899" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[29]">
+      <Real unit="m/s2" derivative="490"/>
     </ScalarVariable>
     <!-- 900 -->
-    <ScalarVariable name="der(state.span[3].wdot[46])" valueReference="900" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[46]">
-      <Real unit="m/s2" derivative="494"/>
+    <ScalarVariable name="der(state.span[3].wdot[30])" valueReference="900" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[30]">
+      <Real unit="m/s2" derivative="491"/>
     </ScalarVariable>
     <!-- 901 -->
-    <ScalarVariable name="der(state.span[3].wdot[47])" valueReference="901" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[47]">
-      <Real unit="m/s2" derivative="495"/>
+    <ScalarVariable name="der(state.span[3].wdot[31])" valueReference="901" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[31]">
+      <Real unit="m/s2" derivative="492"/>
     </ScalarVariable>
     <!-- 902 -->
-    <ScalarVariable name="der(state.span[3].wdot[48])" valueReference="902" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[48]">
-      <Real unit="m/s2" derivative="496"/>
+    <ScalarVariable name="der(state.span[3].wdot[32])" valueReference="902" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[32]">
+      <Real unit="m/s2" derivative="493"/>
     </ScalarVariable>
     <!-- 903 -->
-    <ScalarVariable name="der(state.span[3].wdot[49])" valueReference="903" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[49]">
-      <Real unit="m/s2" derivative="497"/>
+    <ScalarVariable name="der(state.span[3].wdot[33])" valueReference="903" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[33]">
+      <Real unit="m/s2" derivative="494"/>
     </ScalarVariable>
     <!-- 904 -->
-    <ScalarVariable name="der(state.span[4].w[1])" valueReference="904" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[1]">
-      <Real unit="m/s" derivative="498"/>
+    <ScalarVariable name="der(state.span[3].wdot[34])" valueReference="904" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[34]">
+      <Real unit="m/s2" derivative="495"/>
     </ScalarVariable>
     <!-- 905 -->
-    <ScalarVariable name="der(state.span[4].w[2])" valueReference="905" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[2]">
-      <Real unit="m/s" derivative="499"/>
+    <ScalarVariable name="der(state.span[3].wdot[35])" valueReference="905" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[35]">
+      <Real unit="m/s2" derivative="496"/>
     </ScalarVariable>
     <!-- 906 -->
-    <ScalarVariable name="der(state.span[4].w[3])" valueReference="906" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[3]">
-      <Real unit="m/s" derivative="500"/>
+    <ScalarVariable name="der(state.span[3].wdot[36])" valueReference="906" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[36]">
+      <Real unit="m/s2" derivative="497"/>
     </ScalarVariable>
     <!-- 907 -->
-    <ScalarVariable name="der(state.span[4].w[4])" valueReference="907" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[4]">
-      <Real unit="m/s" derivative="501"/>
+    <ScalarVariable name="der(state.span[3].wdot[37])" valueReference="907" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[37]">
+      <Real unit="m/s2" derivative="498"/>
     </ScalarVariable>
     <!-- 908 -->
-    <ScalarVariable name="der(state.span[4].w[5])" valueReference="908" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[5]">
-      <Real unit="m/s" derivative="502"/>
+    <ScalarVariable name="der(state.span[3].wdot[38])" valueReference="908" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[38]">
+      <Real unit="m/s2" derivative="499"/>
     </ScalarVariable>
     <!-- 909 -->
-    <ScalarVariable name="der(state.span[4].w[6])" valueReference="909" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[6]">
-      <Real unit="m/s" derivative="503"/>
+    <ScalarVariable name="der(state.span[3].wdot[39])" valueReference="909" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[39]">
+      <Real unit="m/s2" derivative="500"/>
     </ScalarVariable>
     <!-- 910 -->
-    <ScalarVariable name="der(state.span[4].w[7])" valueReference="910" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[7]">
-      <Real unit="m/s" derivative="504"/>
+    <ScalarVariable name="der(state.span[3].wdot[40])" valueReference="910" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[40]">
+      <Real unit="m/s2" derivative="501"/>
     </ScalarVariable>
     <!-- 911 -->
-    <ScalarVariable name="der(state.span[4].w[8])" valueReference="911" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[8]">
-      <Real unit="m/s" derivative="505"/>
+    <ScalarVariable name="der(state.span[3].wdot[41])" valueReference="911" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[41]">
+      <Real unit="m/s2" derivative="502"/>
     </ScalarVariable>
     <!-- 912 -->
-    <ScalarVariable name="der(state.span[4].w[9])" valueReference="912" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[9]">
-      <Real unit="m/s" derivative="506"/>
+    <ScalarVariable name="der(state.span[3].wdot[42])" valueReference="912" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[42]">
+      <Real unit="m/s2" derivative="503"/>
     </ScalarVariable>
     <!-- 913 -->
-    <ScalarVariable name="der(state.span[4].w[10])" valueReference="913" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[10]">
-      <Real unit="m/s" derivative="507"/>
+    <ScalarVariable name="der(state.span[3].wdot[43])" valueReference="913" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[43]">
+      <Real unit="m/s2" derivative="504"/>
     </ScalarVariable>
     <!-- 914 -->
-    <ScalarVariable name="der(state.span[4].w[11])" valueReference="914" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[11]">
-      <Real unit="m/s" derivative="508"/>
+    <ScalarVariable name="der(state.span[3].wdot[44])" valueReference="914" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[44]">
+      <Real unit="m/s2" derivative="505"/>
     </ScalarVariable>
     <!-- 915 -->
-    <ScalarVariable name="der(state.span[4].w[12])" valueReference="915" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[12]">
-      <Real unit="m/s" derivative="509"/>
+    <ScalarVariable name="der(state.span[3].wdot[45])" valueReference="915" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[45]">
+      <Real unit="m/s2" derivative="506"/>
     </ScalarVariable>
     <!-- 916 -->
-    <ScalarVariable name="der(state.span[4].w[13])" valueReference="916" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[13]">
-      <Real unit="m/s" derivative="510"/>
+    <ScalarVariable name="der(state.span[3].wdot[46])" valueReference="916" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[46]">
+      <Real unit="m/s2" derivative="507"/>
     </ScalarVariable>
     <!-- 917 -->
-    <ScalarVariable name="der(state.span[4].w[14])" valueReference="917" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[14]">
-      <Real unit="m/s" derivative="511"/>
+    <ScalarVariable name="der(state.span[3].wdot[47])" valueReference="917" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[47]">
+      <Real unit="m/s2" derivative="508"/>
     </ScalarVariable>
     <!-- 918 -->
-    <ScalarVariable name="der(state.span[4].w[15])" valueReference="918" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[15]">
-      <Real unit="m/s" derivative="512"/>
+    <ScalarVariable name="der(state.span[3].wdot[48])" valueReference="918" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[48]">
+      <Real unit="m/s2" derivative="509"/>
     </ScalarVariable>
     <!-- 919 -->
-    <ScalarVariable name="der(state.span[4].w[16])" valueReference="919" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[16]">
-      <Real unit="m/s" derivative="513"/>
+    <ScalarVariable name="der(state.span[3].wdot[49])" valueReference="919" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[49]">
+      <Real unit="m/s2" derivative="510"/>
     </ScalarVariable>
     <!-- 920 -->
-    <ScalarVariable name="der(state.span[4].w[17])" valueReference="920" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[17]">
-      <Real unit="m/s" derivative="514"/>
+    <ScalarVariable name="der(state.span[4].w[1])" valueReference="920" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[1]">
+      <Real unit="m/s" derivative="511"/>
     </ScalarVariable>
     <!-- 921 -->
-    <ScalarVariable name="der(state.span[4].w[18])" valueReference="921" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[18]">
-      <Real unit="m/s" derivative="515"/>
+    <ScalarVariable name="der(state.span[4].w[2])" valueReference="921" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[2]">
+      <Real unit="m/s" derivative="512"/>
     </ScalarVariable>
     <!-- 922 -->
-    <ScalarVariable name="der(state.span[4].w[19])" valueReference="922" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[19]">
-      <Real unit="m/s" derivative="516"/>
+    <ScalarVariable name="der(state.span[4].w[3])" valueReference="922" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[3]">
+      <Real unit="m/s" derivative="513"/>
     </ScalarVariable>
     <!-- 923 -->
-    <ScalarVariable name="der(state.span[4].w[20])" valueReference="923" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[20]">
-      <Real unit="m/s" derivative="517"/>
+    <ScalarVariable name="der(state.span[4].w[4])" valueReference="923" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[4]">
+      <Real unit="m/s" derivative="514"/>
     </ScalarVariable>
     <!-- 924 -->
-    <ScalarVariable name="der(state.span[4].w[21])" valueReference="924" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[21]">
-      <Real unit="m/s" derivative="518"/>
+    <ScalarVariable name="der(state.span[4].w[5])" valueReference="924" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[5]">
+      <Real unit="m/s" derivative="515"/>
     </ScalarVariable>
     <!-- 925 -->
-    <ScalarVariable name="der(state.span[4].w[22])" valueReference="925" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[22]">
-      <Real unit="m/s" derivative="519"/>
+    <ScalarVariable name="der(state.span[4].w[6])" valueReference="925" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[6]">
+      <Real unit="m/s" derivative="516"/>
     </ScalarVariable>
     <!-- 926 -->
-    <ScalarVariable name="der(state.span[4].w[23])" valueReference="926" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[23]">
-      <Real unit="m/s" derivative="520"/>
+    <ScalarVariable name="der(state.span[4].w[7])" valueReference="926" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[7]">
+      <Real unit="m/s" derivative="517"/>
     </ScalarVariable>
     <!-- 927 -->
-    <ScalarVariable name="der(state.span[4].w[24])" valueReference="927" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[24]">
-      <Real unit="m/s" derivative="521"/>
+    <ScalarVariable name="der(state.span[4].w[8])" valueReference="927" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[8]">
+      <Real unit="m/s" derivative="518"/>
     </ScalarVariable>
     <!-- 928 -->
-    <ScalarVariable name="der(state.span[4].w[25])" valueReference="928" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[25]">
-      <Real unit="m/s" derivative="522"/>
+    <ScalarVariable name="der(state.span[4].w[9])" valueReference="928" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[9]">
+      <Real unit="m/s" derivative="519"/>
     </ScalarVariable>
     <!-- 929 -->
-    <ScalarVariable name="der(state.span[4].w[26])" valueReference="929" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[26]">
-      <Real unit="m/s" derivative="523"/>
+    <ScalarVariable name="der(state.span[4].w[10])" valueReference="929" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[10]">
+      <Real unit="m/s" derivative="520"/>
     </ScalarVariable>
     <!-- 930 -->
-    <ScalarVariable name="der(state.span[4].w[27])" valueReference="930" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[27]">
-      <Real unit="m/s" derivative="524"/>
+    <ScalarVariable name="der(state.span[4].w[11])" valueReference="930" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[11]">
+      <Real unit="m/s" derivative="521"/>
     </ScalarVariable>
     <!-- 931 -->
-    <ScalarVariable name="der(state.span[4].w[28])" valueReference="931" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[28]">
-      <Real unit="m/s" derivative="525"/>
+    <ScalarVariable name="der(state.span[4].w[12])" valueReference="931" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[12]">
+      <Real unit="m/s" derivative="522"/>
     </ScalarVariable>
     <!-- 932 -->
-    <ScalarVariable name="der(state.span[4].w[29])" valueReference="932" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[29]">
-      <Real unit="m/s" derivative="526"/>
+    <ScalarVariable name="der(state.span[4].w[13])" valueReference="932" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[13]">
+      <Real unit="m/s" derivative="523"/>
     </ScalarVariable>
     <!-- 933 -->
-    <ScalarVariable name="der(state.span[4].w[30])" valueReference="933" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[30]">
-      <Real unit="m/s" derivative="527"/>
+    <ScalarVariable name="der(state.span[4].w[14])" valueReference="933" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[14]">
+      <Real unit="m/s" derivative="524"/>
     </ScalarVariable>
     <!-- 934 -->
-    <ScalarVariable name="der(state.span[4].w[31])" valueReference="934" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[31]">
-      <Real unit="m/s" derivative="528"/>
+    <ScalarVariable name="der(state.span[4].w[15])" valueReference="934" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[15]">
+      <Real unit="m/s" derivative="525"/>
     </ScalarVariable>
     <!-- 935 -->
-    <ScalarVariable name="der(state.span[4].w[32])" valueReference="935" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[32]">
-      <Real unit="m/s" derivative="529"/>
+    <ScalarVariable name="der(state.span[4].w[16])" valueReference="935" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[16]">
+      <Real unit="m/s" derivative="526"/>
     </ScalarVariable>
     <!-- 936 -->
-    <ScalarVariable name="der(state.span[4].w[33])" valueReference="936" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[33]">
-      <Real unit="m/s" derivative="530"/>
+    <ScalarVariable name="der(state.span[4].w[17])" valueReference="936" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[17]">
+      <Real unit="m/s" derivative="527"/>
     </ScalarVariable>
     <!-- 937 -->
-    <ScalarVariable name="der(state.span[4].w[34])" valueReference="937" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[34]">
-      <Real unit="m/s" derivative="531"/>
+    <ScalarVariable name="der(state.span[4].w[18])" valueReference="937" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[18]">
+      <Real unit="m/s" derivative="528"/>
     </ScalarVariable>
     <!-- 938 -->
-    <ScalarVariable name="der(state.span[4].w[35])" valueReference="938" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[35]">
-      <Real unit="m/s" derivative="532"/>
+    <ScalarVariable name="der(state.span[4].w[19])" valueReference="938" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[19]">
+      <Real unit="m/s" derivative="529"/>
     </ScalarVariable>
     <!-- 939 -->
-    <ScalarVariable name="der(state.span[4].w[36])" valueReference="939" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[36]">
-      <Real unit="m/s" derivative="533"/>
+    <ScalarVariable name="der(state.span[4].w[20])" valueReference="939" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[20]">
+      <Real unit="m/s" derivative="530"/>
     </ScalarVariable>
     <!-- 940 -->
-    <ScalarVariable name="der(state.span[4].w[37])" valueReference="940" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[37]">
-      <Real unit="m/s" derivative="534"/>
+    <ScalarVariable name="der(state.span[4].w[21])" valueReference="940" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[21]">
+      <Real unit="m/s" derivative="531"/>
     </ScalarVariable>
     <!-- 941 -->
-    <ScalarVariable name="der(state.span[4].w[38])" valueReference="941" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[38]">
-      <Real unit="m/s" derivative="535"/>
+    <ScalarVariable name="der(state.span[4].w[22])" valueReference="941" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[22]">
+      <Real unit="m/s" derivative="532"/>
     </ScalarVariable>
     <!-- 942 -->
-    <ScalarVariable name="der(state.span[4].w[39])" valueReference="942" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[39]">
-      <Real unit="m/s" derivative="536"/>
+    <ScalarVariable name="der(state.span[4].w[23])" valueReference="942" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[23]">
+      <Real unit="m/s" derivative="533"/>
     </ScalarVariable>
     <!-- 943 -->
-    <ScalarVariable name="der(state.span[4].w[40])" valueReference="943" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[40]">
-      <Real unit="m/s" derivative="537"/>
+    <ScalarVariable name="der(state.span[4].w[24])" valueReference="943" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[24]">
+      <Real unit="m/s" derivative="534"/>
     </ScalarVariable>
     <!-- 944 -->
-    <ScalarVariable name="der(state.span[4].w[41])" valueReference="944" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[41]">
-      <Real unit="m/s" derivative="538"/>
+    <ScalarVariable name="der(state.span[4].w[25])" valueReference="944" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[25]">
+      <Real unit="m/s" derivative="535"/>
     </ScalarVariable>
     <!-- 945 -->
-    <ScalarVariable name="der(state.span[4].w[42])" valueReference="945" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[42]">
-      <Real unit="m/s" derivative="539"/>
+    <ScalarVariable name="der(state.span[4].w[26])" valueReference="945" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[26]">
+      <Real unit="m/s" derivative="536"/>
     </ScalarVariable>
     <!-- 946 -->
-    <ScalarVariable name="der(state.span[4].w[43])" valueReference="946" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[43]">
-      <Real unit="m/s" derivative="540"/>
+    <ScalarVariable name="der(state.span[4].w[27])" valueReference="946" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[27]">
+      <Real unit="m/s" derivative="537"/>
     </ScalarVariable>
     <!-- 947 -->
-    <ScalarVariable name="der(state.span[4].w[44])" valueReference="947" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[44]">
-      <Real unit="m/s" derivative="541"/>
+    <ScalarVariable name="der(state.span[4].w[28])" valueReference="947" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[28]">
+      <Real unit="m/s" derivative="538"/>
     </ScalarVariable>
     <!-- 948 -->
-    <ScalarVariable name="der(state.span[4].w[45])" valueReference="948" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[45]">
-      <Real unit="m/s" derivative="542"/>
+    <ScalarVariable name="der(state.span[4].w[29])" valueReference="948" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[29]">
+      <Real unit="m/s" derivative="539"/>
     </ScalarVariable>
     <!-- 949 -->
-    <ScalarVariable name="der(state.span[4].w[46])" valueReference="949" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[46]">
-      <Real unit="m/s" derivative="543"/>
+    <ScalarVariable name="der(state.span[4].w[30])" valueReference="949" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[30]">
+      <Real unit="m/s" derivative="540"/>
     </ScalarVariable>
     <!-- 950 -->
-    <ScalarVariable name="der(state.span[4].w[47])" valueReference="950" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[47]">
-      <Real unit="m/s" derivative="544"/>
+    <ScalarVariable name="der(state.span[4].w[31])" valueReference="950" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[31]">
+      <Real unit="m/s" derivative="541"/>
     </ScalarVariable>
     <!-- 951 -->
-    <ScalarVariable name="der(state.span[4].w[48])" valueReference="951" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[48]">
-      <Real unit="m/s" derivative="545"/>
+    <ScalarVariable name="der(state.span[4].w[32])" valueReference="951" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[32]">
+      <Real unit="m/s" derivative="542"/>
     </ScalarVariable>
     <!-- 952 -->
-    <ScalarVariable name="der(state.span[4].w[49])" valueReference="952" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[49]">
-      <Real unit="m/s" derivative="546"/>
+    <ScalarVariable name="der(state.span[4].w[33])" valueReference="952" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[33]">
+      <Real unit="m/s" derivative="543"/>
     </ScalarVariable>
     <!-- 953 -->
-    <ScalarVariable name="der(state.span[4].wdot[1])" valueReference="953" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[1]">
-      <Real unit="m/s2" derivative="547"/>
+    <ScalarVariable name="der(state.span[4].w[34])" valueReference="953" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[34]">
+      <Real unit="m/s" derivative="544"/>
     </ScalarVariable>
     <!-- 954 -->
-    <ScalarVariable name="der(state.span[4].wdot[2])" valueReference="954" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[2]">
-      <Real unit="m/s2" derivative="548"/>
+    <ScalarVariable name="der(state.span[4].w[35])" valueReference="954" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[35]">
+      <Real unit="m/s" derivative="545"/>
     </ScalarVariable>
     <!-- 955 -->
-    <ScalarVariable name="der(state.span[4].wdot[3])" valueReference="955" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[3]">
-      <Real unit="m/s2" derivative="549"/>
+    <ScalarVariable name="der(state.span[4].w[36])" valueReference="955" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[36]">
+      <Real unit="m/s" derivative="546"/>
     </ScalarVariable>
     <!-- 956 -->
-    <ScalarVariable name="der(state.span[4].wdot[4])" valueReference="956" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[4]">
-      <Real unit="m/s2" derivative="550"/>
+    <ScalarVariable name="der(state.span[4].w[37])" valueReference="956" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[37]">
+      <Real unit="m/s" derivative="547"/>
     </ScalarVariable>
     <!-- 957 -->
-    <ScalarVariable name="der(state.span[4].wdot[5])" valueReference="957" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[5]">
-      <Real unit="m/s2" derivative="551"/>
+    <ScalarVariable name="der(state.span[4].w[38])" valueReference="957" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[38]">
+      <Real unit="m/s" derivative="548"/>
     </ScalarVariable>
     <!-- 958 -->
-    <ScalarVariable name="der(state.span[4].wdot[6])" valueReference="958" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[6]">
-      <Real unit="m/s2" derivative="552"/>
+    <ScalarVariable name="der(state.span[4].w[39])" valueReference="958" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[39]">
+      <Real unit="m/s" derivative="549"/>
     </ScalarVariable>
     <!-- 959 -->
-    <ScalarVariable name="der(state.span[4].wdot[7])" valueReference="959" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[7]">
-      <Real unit="m/s2" derivative="553"/>
+    <ScalarVariable name="der(state.span[4].w[40])" valueReference="959" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[40]">
+      <Real unit="m/s" derivative="550"/>
     </ScalarVariable>
     <!-- 960 -->
-    <ScalarVariable name="der(state.span[4].wdot[8])" valueReference="960" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[8]">
-      <Real unit="m/s2" derivative="554"/>
+    <ScalarVariable name="der(state.span[4].w[41])" valueReference="960" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[41]">
+      <Real unit="m/s" derivative="551"/>
     </ScalarVariable>
     <!-- 961 -->
-    <ScalarVariable name="der(state.span[4].wdot[9])" valueReference="961" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[9]">
-      <Real unit="m/s2" derivative="555"/>
+    <ScalarVariable name="der(state.span[4].w[42])" valueReference="961" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[42]">
+      <Real unit="m/s" derivative="552"/>
     </ScalarVariable>
     <!-- 962 -->
-    <ScalarVariable name="der(state.span[4].wdot[10])" valueReference="962" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[10]">
-      <Real unit="m/s2" derivative="556"/>
+    <ScalarVariable name="der(state.span[4].w[43])" valueReference="962" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[43]">
+      <Real unit="m/s" derivative="553"/>
     </ScalarVariable>
     <!-- 963 -->
-    <ScalarVariable name="der(state.span[4].wdot[11])" valueReference="963" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[11]">
-      <Real unit="m/s2" derivative="557"/>
+    <ScalarVariable name="der(state.span[4].w[44])" valueReference="963" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[44]">
+      <Real unit="m/s" derivative="554"/>
     </ScalarVariable>
     <!-- 964 -->
-    <ScalarVariable name="der(state.span[4].wdot[12])" valueReference="964" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[12]">
-      <Real unit="m/s2" derivative="558"/>
+    <ScalarVariable name="der(state.span[4].w[45])" valueReference="964" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[45]">
+      <Real unit="m/s" derivative="555"/>
     </ScalarVariable>
     <!-- 965 -->
-    <ScalarVariable name="der(state.span[4].wdot[13])" valueReference="965" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[13]">
-      <Real unit="m/s2" derivative="559"/>
+    <ScalarVariable name="der(state.span[4].w[46])" valueReference="965" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[46]">
+      <Real unit="m/s" derivative="556"/>
     </ScalarVariable>
     <!-- 966 -->
-    <ScalarVariable name="der(state.span[4].wdot[14])" valueReference="966" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[14]">
-      <Real unit="m/s2" derivative="560"/>
+    <ScalarVariable name="der(state.span[4].w[47])" valueReference="966" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[47]">
+      <Real unit="m/s" derivative="557"/>
     </ScalarVariable>
     <!-- 967 -->
-    <ScalarVariable name="der(state.span[4].wdot[15])" valueReference="967" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[15]">
-      <Real unit="m/s2" derivative="561"/>
+    <ScalarVariable name="der(state.span[4].w[48])" valueReference="967" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[48]">
+      <Real unit="m/s" derivative="558"/>
     </ScalarVariable>
     <!-- 968 -->
-    <ScalarVariable name="der(state.span[4].wdot[16])" valueReference="968" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[16]">
-      <Real unit="m/s2" derivative="562"/>
+    <ScalarVariable name="der(state.span[4].w[49])" valueReference="968" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[49]">
+      <Real unit="m/s" derivative="559"/>
     </ScalarVariable>
     <!-- 969 -->
-    <ScalarVariable name="der(state.span[4].wdot[17])" valueReference="969" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[17]">
-      <Real unit="m/s2" derivative="563"/>
+    <ScalarVariable name="der(state.span[4].wdot[1])" valueReference="969" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[1]">
+      <Real unit="m/s2" derivative="560"/>
     </ScalarVariable>
     <!-- 970 -->
-    <ScalarVariable name="der(state.span[4].wdot[18])" valueReference="970" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[18]">
-      <Real unit="m/s2" derivative="564"/>
+    <ScalarVariable name="der(state.span[4].wdot[2])" valueReference="970" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[2]">
+      <Real unit="m/s2" derivative="561"/>
     </ScalarVariable>
     <!-- 971 -->
-    <ScalarVariable name="der(state.span[4].wdot[19])" valueReference="971" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[19]">
-      <Real unit="m/s2" derivative="565"/>
+    <ScalarVariable name="der(state.span[4].wdot[3])" valueReference="971" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[3]">
+      <Real unit="m/s2" derivative="562"/>
     </ScalarVariable>
     <!-- 972 -->
-    <ScalarVariable name="der(state.span[4].wdot[20])" valueReference="972" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[20]">
-      <Real unit="m/s2" derivative="566"/>
+    <ScalarVariable name="der(state.span[4].wdot[4])" valueReference="972" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[4]">
+      <Real unit="m/s2" derivative="563"/>
     </ScalarVariable>
     <!-- 973 -->
-    <ScalarVariable name="der(state.span[4].wdot[21])" valueReference="973" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[21]">
-      <Real unit="m/s2" derivative="567"/>
+    <ScalarVariable name="der(state.span[4].wdot[5])" valueReference="973" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[5]">
+      <Real unit="m/s2" derivative="564"/>
     </ScalarVariable>
     <!-- 974 -->
-    <ScalarVariable name="der(state.span[4].wdot[22])" valueReference="974" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[22]">
-      <Real unit="m/s2" derivative="568"/>
+    <ScalarVariable name="der(state.span[4].wdot[6])" valueReference="974" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[6]">
+      <Real unit="m/s2" derivative="565"/>
     </ScalarVariable>
     <!-- 975 -->
-    <ScalarVariable name="der(state.span[4].wdot[23])" valueReference="975" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[23]">
-      <Real unit="m/s2" derivative="569"/>
+    <ScalarVariable name="der(state.span[4].wdot[7])" valueReference="975" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[7]">
+      <Real unit="m/s2" derivative="566"/>
     </ScalarVariable>
     <!-- 976 -->
-    <ScalarVariable name="der(state.span[4].wdot[24])" valueReference="976" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[24]">
-      <Real unit="m/s2" derivative="570"/>
+    <ScalarVariable name="der(state.span[4].wdot[8])" valueReference="976" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[8]">
+      <Real unit="m/s2" derivative="567"/>
     </ScalarVariable>
     <!-- 977 -->
-    <ScalarVariable name="der(state.span[4].wdot[25])" valueReference="977" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[25]">
-      <Real unit="m/s2" derivative="571"/>
+    <ScalarVariable name="der(state.span[4].wdot[9])" valueReference="977" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[9]">
+      <Real unit="m/s2" derivative="568"/>
     </ScalarVariable>
     <!-- 978 -->
-    <ScalarVariable name="der(state.span[4].wdot[26])" valueReference="978" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[26]">
-      <Real unit="m/s2" derivative="572"/>
+    <ScalarVariable name="der(state.span[4].wdot[10])" valueReference="978" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[10]">
+      <Real unit="m/s2" derivative="569"/>
     </ScalarVariable>
     <!-- 979 -->
-    <ScalarVariable name="der(state.span[4].wdot[27])" valueReference="979" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[27]">
-      <Real unit="m/s2" derivative="573"/>
+    <ScalarVariable name="der(state.span[4].wdot[11])" valueReference="979" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[11]">
+      <Real unit="m/s2" derivative="570"/>
     </ScalarVariable>
     <!-- 980 -->
-    <ScalarVariable name="der(state.span[4].wdot[28])" valueReference="980" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[28]">
-      <Real unit="m/s2" derivative="574"/>
+    <ScalarVariable name="der(state.span[4].wdot[12])" valueReference="980" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[12]">
+      <Real unit="m/s2" derivative="571"/>
     </ScalarVariable>
     <!-- 981 -->
-    <ScalarVariable name="der(state.span[4].wdot[29])" valueReference="981" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[29]">
-      <Real unit="m/s2" derivative="575"/>
+    <ScalarVariable name="der(state.span[4].wdot[13])" valueReference="981" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[13]">
+      <Real unit="m/s2" derivative="572"/>
     </ScalarVariable>
     <!-- 982 -->
-    <ScalarVariable name="der(state.span[4].wdot[30])" valueReference="982" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[30]">
-      <Real unit="m/s2" derivative="576"/>
+    <ScalarVariable name="der(state.span[4].wdot[14])" valueReference="982" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[14]">
+      <Real unit="m/s2" derivative="573"/>
     </ScalarVariable>
     <!-- 983 -->
-    <ScalarVariable name="der(state.span[4].wdot[31])" valueReference="983" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[31]">
-      <Real unit="m/s2" derivative="577"/>
+    <ScalarVariable name="der(state.span[4].wdot[15])" valueReference="983" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[15]">
+      <Real unit="m/s2" derivative="574"/>
     </ScalarVariable>
     <!-- 984 -->
-    <ScalarVariable name="der(state.span[4].wdot[32])" valueReference="984" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[32]">
-      <Real unit="m/s2" derivative="578"/>
+    <ScalarVariable name="der(state.span[4].wdot[16])" valueReference="984" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[16]">
+      <Real unit="m/s2" derivative="575"/>
     </ScalarVariable>
     <!-- 985 -->
-    <ScalarVariable name="der(state.span[4].wdot[33])" valueReference="985" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[33]">
-      <Real unit="m/s2" derivative="579"/>
+    <ScalarVariable name="der(state.span[4].wdot[17])" valueReference="985" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[17]">
+      <Real unit="m/s2" derivative="576"/>
     </ScalarVariable>
     <!-- 986 -->
-    <ScalarVariable name="der(state.span[4].wdot[34])" valueReference="986" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[34]">
-      <Real unit="m/s2" derivative="580"/>
+    <ScalarVariable name="der(state.span[4].wdot[18])" valueReference="986" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[18]">
+      <Real unit="m/s2" derivative="577"/>
     </ScalarVariable>
     <!-- 987 -->
-    <ScalarVariable name="der(state.span[4].wdot[35])" valueReference="987" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[35]">
-      <Real unit="m/s2" derivative="581"/>
+    <ScalarVariable name="der(state.span[4].wdot[19])" valueReference="987" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[19]">
+      <Real unit="m/s2" derivative="578"/>
     </ScalarVariable>
     <!-- 988 -->
-    <ScalarVariable name="der(state.span[4].wdot[36])" valueReference="988" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[36]">
-      <Real unit="m/s2" derivative="582"/>
+    <ScalarVariable name="der(state.span[4].wdot[20])" valueReference="988" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[20]">
+      <Real unit="m/s2" derivative="579"/>
     </ScalarVariable>
     <!-- 989 -->
-    <ScalarVariable name="der(state.span[4].wdot[37])" valueReference="989" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[37]">
-      <Real unit="m/s2" derivative="583"/>
+    <ScalarVariable name="der(state.span[4].wdot[21])" valueReference="989" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[21]">
+      <Real unit="m/s2" derivative="580"/>
     </ScalarVariable>
     <!-- 990 -->
-    <ScalarVariable name="der(state.span[4].wdot[38])" valueReference="990" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[38]">
-      <Real unit="m/s2" derivative="584"/>
+    <ScalarVariable name="der(state.span[4].wdot[22])" valueReference="990" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[22]">
+      <Real unit="m/s2" derivative="581"/>
     </ScalarVariable>
     <!-- 991 -->
-    <ScalarVariable name="der(state.span[4].wdot[39])" valueReference="991" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[39]">
-      <Real unit="m/s2" derivative="585"/>
+    <ScalarVariable name="der(state.span[4].wdot[23])" valueReference="991" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[23]">
+      <Real unit="m/s2" derivative="582"/>
     </ScalarVariable>
     <!-- 992 -->
-    <ScalarVariable name="der(state.span[4].wdot[40])" valueReference="992" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[40]">
-      <Real unit="m/s2" derivative="586"/>
+    <ScalarVariable name="der(state.span[4].wdot[24])" valueReference="992" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[24]">
+      <Real unit="m/s2" derivative="583"/>
     </ScalarVariable>
     <!-- 993 -->
-    <ScalarVariable name="der(state.span[4].wdot[41])" valueReference="993" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[41]">
-      <Real unit="m/s2" derivative="587"/>
+    <ScalarVariable name="der(state.span[4].wdot[25])" valueReference="993" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[25]">
+      <Real unit="m/s2" derivative="584"/>
     </ScalarVariable>
     <!-- 994 -->
-    <ScalarVariable name="der(state.span[4].wdot[42])" valueReference="994" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[42]">
-      <Real unit="m/s2" derivative="588"/>
+    <ScalarVariable name="der(state.span[4].wdot[26])" valueReference="994" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[26]">
+      <Real unit="m/s2" derivative="585"/>
     </ScalarVariable>
     <!-- 995 -->
-    <ScalarVariable name="der(state.span[4].wdot[43])" valueReference="995" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[43]">
-      <Real unit="m/s2" derivative="589"/>
+    <ScalarVariable name="der(state.span[4].wdot[27])" valueReference="995" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[27]">
+      <Real unit="m/s2" derivative="586"/>
     </ScalarVariable>
     <!-- 996 -->
-    <ScalarVariable name="der(state.span[4].wdot[44])" valueReference="996" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[44]">
-      <Real unit="m/s2" derivative="590"/>
+    <ScalarVariable name="der(state.span[4].wdot[28])" valueReference="996" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[28]">
+      <Real unit="m/s2" derivative="587"/>
     </ScalarVariable>
     <!-- 997 -->
-    <ScalarVariable name="der(state.span[4].wdot[45])" valueReference="997" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[45]">
-      <Real unit="m/s2" derivative="591"/>
+    <ScalarVariable name="der(state.span[4].wdot[29])" valueReference="997" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[29]">
+      <Real unit="m/s2" derivative="588"/>
     </ScalarVariable>
     <!-- 998 -->
-    <ScalarVariable name="der(state.span[4].wdot[46])" valueReference="998" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[46]">
-      <Real unit="m/s2" derivative="592"/>
+    <ScalarVariable name="der(state.span[4].wdot[30])" valueReference="998" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[30]">
+      <Real unit="m/s2" derivative="589"/>
     </ScalarVariable>
     <!-- 999 -->
-    <ScalarVariable name="der(state.span[4].wdot[47])" valueReference="999" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[47]">
-      <Real unit="m/s2" derivative="593"/>
+    <ScalarVariable name="der(state.span[4].wdot[31])" valueReference="999" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[31]">
+      <Real unit="m/s2" derivative="590"/>
     </ScalarVariable>
     <!-- 1000 -->
-    <ScalarVariable name="der(state.span[4].wdot[48])" valueReference="1000" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[48]">
-      <Real unit="m/s2" derivative="594"/>
+    <ScalarVariable name="der(state.span[4].wdot[32])" valueReference="1000" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[32]">
+      <Real unit="m/s2" derivative="591"/>
     </ScalarVariable>
     <!-- 1001 -->
-    <ScalarVariable name="der(state.span[4].wdot[49])" valueReference="1001" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[49]">
+    <ScalarVariable name="der(state.span[4].wdot[33])" valueReference="1001" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[33]">
+      <Real unit="m/s2" derivative="592"/>
+    </ScalarVariable>
+    <!-- 1002 -->
+    <ScalarVariable name="der(state.span[4].wdot[34])" valueReference="1002" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[34]">
+      <Real unit="m/s2" derivative="593"/>
+    </ScalarVariable>
+    <!-- 1003 -->
+    <ScalarVariable name="der(state.span[4].wdot[35])" valueReference="1003" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[35]">
+      <Real unit="m/s2" derivative="594"/>
+    </ScalarVariable>
+    <!-- 1004 -->
+    <ScalarVariable name="der(state.span[4].wdot[36])" valueReference="1004" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[36]">
       <Real unit="m/s2" derivative="595"/>
+    </ScalarVariable>
+    <!-- 1005 -->
+    <ScalarVariable name="der(state.span[4].wdot[37])" valueReference="1005" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[37]">
+      <Real unit="m/s2" derivative="596"/>
+    </ScalarVariable>
+    <!-- 1006 -->
+    <ScalarVariable name="der(state.span[4].wdot[38])" valueReference="1006" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[38]">
+      <Real unit="m/s2" derivative="597"/>
+    </ScalarVariable>
+    <!-- 1007 -->
+    <ScalarVariable name="der(state.span[4].wdot[39])" valueReference="1007" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[39]">
+      <Real unit="m/s2" derivative="598"/>
+    </ScalarVariable>
+    <!-- 1008 -->
+    <ScalarVariable name="der(state.span[4].wdot[40])" valueReference="1008" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[40]">
+      <Real unit="m/s2" derivative="599"/>
+    </ScalarVariable>
+    <!-- 1009 -->
+    <ScalarVariable name="der(state.span[4].wdot[41])" valueReference="1009" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[41]">
+      <Real unit="m/s2" derivative="600"/>
+    </ScalarVariable>
+    <!-- 1010 -->
+    <ScalarVariable name="der(state.span[4].wdot[42])" valueReference="1010" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[42]">
+      <Real unit="m/s2" derivative="601"/>
+    </ScalarVariable>
+    <!-- 1011 -->
+    <ScalarVariable name="der(state.span[4].wdot[43])" valueReference="1011" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[43]">
+      <Real unit="m/s2" derivative="602"/>
+    </ScalarVariable>
+    <!-- 1012 -->
+    <ScalarVariable name="der(state.span[4].wdot[44])" valueReference="1012" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[44]">
+      <Real unit="m/s2" derivative="603"/>
+    </ScalarVariable>
+    <!-- 1013 -->
+    <ScalarVariable name="der(state.span[4].wdot[45])" valueReference="1013" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[45]">
+      <Real unit="m/s2" derivative="604"/>
+    </ScalarVariable>
+    <!-- 1014 -->
+    <ScalarVariable name="der(state.span[4].wdot[46])" valueReference="1014" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[46]">
+      <Real unit="m/s2" derivative="605"/>
+    </ScalarVariable>
+    <!-- 1015 -->
+    <ScalarVariable name="der(state.span[4].wdot[47])" valueReference="1015" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[47]">
+      <Real unit="m/s2" derivative="606"/>
+    </ScalarVariable>
+    <!-- 1016 -->
+    <ScalarVariable name="der(state.span[4].wdot[48])" valueReference="1016" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[48]">
+      <Real unit="m/s2" derivative="607"/>
+    </ScalarVariable>
+    <!-- 1017 -->
+    <ScalarVariable name="der(state.span[4].wdot[49])" valueReference="1017" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[49]">
+      <Real unit="m/s2" derivative="608"/>
+    </ScalarVariable>
+    <!-- 1018 -->
+    <ScalarVariable name="der(state.dancer.q)" valueReference="1018" causality="local" variability="continuous" initial="calculated" description="time derivative of state.dancer.q">
+      <Real unit="m/s" derivative="609"/>
+    </ScalarVariable>
+    <!-- 1019 -->
+    <ScalarVariable name="der(state.dancer.qdot)" valueReference="1019" causality="local" variability="continuous" initial="calculated" description="time derivative of state.dancer.qdot">
+      <Real unit="m/s2" derivative="610"/>
+    </ScalarVariable>
+    <!-- 1020 -->
+    <ScalarVariable name="der(state.idler2.F_lc)" valueReference="1020" causality="local" variability="continuous" initial="calculated" description="time derivative of state.idler2.F_lc">
+      <Real unit="N/s" derivative="611"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="119" dependencies="190 191 193 200"/>
-      <Unknown index="120" dependencies="113 190 191 193"/>
-      <Unknown index="121" dependencies="113 190 191 193 200"/>
-      <Unknown index="122" dependencies="109 215 216"/>
-      <Unknown index="123" dependencies="228"/>
-      <Unknown index="124" dependencies="240 241"/>
-      <Unknown index="125" dependencies="109 228"/>
-      <Unknown index="126" dependencies="109 190 228"/>
-      <Unknown index="127" dependencies="109 113 114 190 191 193 200 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 289 290 291 292 293 294 295 296 297 298 299 300 301"/>
-      <Unknown index="128" dependencies="113 190 191 193 200"/>
-      <Unknown index="129"/>
-      <Unknown index="130" dependencies="193 195 201"/>
-      <Unknown index="131" dependencies="113 193 195"/>
-      <Unknown index="132" dependencies="113 193 195 201"/>
-      <Unknown index="133" dependencies="110 313 314"/>
-      <Unknown index="134" dependencies="326"/>
-      <Unknown index="135" dependencies="338 339"/>
-      <Unknown index="136" dependencies="110 326"/>
-      <Unknown index="137" dependencies="110 326"/>
-      <Unknown index="138" dependencies="110 113 115 193 195 201 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 327 328 329 330 331 332 333 334 335 336 337 338 339 340 341 342 343 344 345 346 347 348 349 350 351 352 353 354 355 356 357 358 359 360 361 362 363 364 365 366 367 368 369 370 371 372 373 374 375 376 377 378 379 380 381 382 383 384 385 386 387 388 389 390 391 392 393 394 395 396 397 398 399"/>
-      <Unknown index="139" dependencies="113 193 195 201"/>
-      <Unknown index="140"/>
-      <Unknown index="141" dependencies="195 197 202"/>
-      <Unknown index="142" dependencies="113 195 197"/>
-      <Unknown index="143" dependencies="113 195 197 202"/>
-      <Unknown index="144" dependencies="111 411 412"/>
-      <Unknown index="145" dependencies="424"/>
-      <Unknown index="146" dependencies="436 437"/>
-      <Unknown index="147" dependencies="111 424"/>
-      <Unknown index="148" dependencies="111 424"/>
-      <Unknown index="149" dependencies="111 113 116 195 197 202 400 401 402 403 404 405 406 407 408 409 410 411 412 413 414 415 416 417 418 419 420 421 422 423 424 425 426 427 428 429 430 431 432 433 434 435 436 437 438 439 440 441 442 443 444 445 446 447 448 449 450 451 452 453 454 455 456 457 458 459 460 461 462 463 464 465 466 467 468 469 470 471 472 473 474 475 476 477 478 479 480 481 482 483 484 485 486 487 488 489 490 491 492 493 494 495 496 497"/>
-      <Unknown index="150" dependencies="113 195 197 202"/>
-      <Unknown index="151"/>
-      <Unknown index="152" dependencies="197 198 199 203"/>
-      <Unknown index="153" dependencies="113 197 198 199"/>
-      <Unknown index="154" dependencies="113 197 198 199 203"/>
-      <Unknown index="155" dependencies="112 509 510"/>
-      <Unknown index="156" dependencies="522"/>
-      <Unknown index="157" dependencies="534 535"/>
-      <Unknown index="158" dependencies="112 522"/>
-      <Unknown index="159" dependencies="112 198 522"/>
-      <Unknown index="160" dependencies="112 113 117 197 198 199 203 498 499 500 501 502 503 504 505 506 507 508 509 510 511 512 513 514 515 516 517 518 519 520 521 522 523 524 525 526 527 528 529 530 531 532 533 534 535 536 537 538 539 540 541 542 543 544 545 546 547 548 549 550 551 552 553 554 555 556 557 558 559 560 561 562 563 564 565 566 567 568 569 570 571 572 573 574 575 576 577 578 579 580 581 582 583 584 585 586 587 588 589 590 591 592 593 594 595"/>
-      <Unknown index="161" dependencies="113 197 198 199 203"/>
-      <Unknown index="162"/>
-      <Unknown index="163" dependencies="113 190 191"/>
-      <Unknown index="164" dependencies="190"/>
-      <Unknown index="165" dependencies="190"/>
-      <Unknown index="166" dependencies="190"/>
-      <Unknown index="167" dependencies="113 190 191"/>
-      <Unknown index="168" dependencies="107 113 118 190 191 193 200"/>
-      <Unknown index="169" dependencies="113 193"/>
-      <Unknown index="170" dependencies="192"/>
-      <Unknown index="171" dependencies=""/>
-      <Unknown index="172" dependencies=""/>
-      <Unknown index="173" dependencies="113 193"/>
-      <Unknown index="174" dependencies="113 195"/>
-      <Unknown index="175" dependencies="194"/>
+      <Unknown index="120" dependencies="203 204 206 213"/>
+      <Unknown index="121" dependencies="203 204 206"/>
+      <Unknown index="122" dependencies="203 204 206 213"/>
+      <Unknown index="123" dependencies="109 228 229"/>
+      <Unknown index="124" dependencies="241"/>
+      <Unknown index="125" dependencies="253 254"/>
+      <Unknown index="126" dependencies="109 241"/>
+      <Unknown index="127" dependencies="109 203 241"/>
+      <Unknown index="128" dependencies="109 114 203 204 206 213 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 289 290 291 292 293 294 295 296 297 298 299 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314"/>
+      <Unknown index="129" dependencies="203 204 206 213"/>
+      <Unknown index="130"/>
+      <Unknown index="131"/>
+      <Unknown index="132" dependencies="206 208 214 609 610"/>
+      <Unknown index="133" dependencies="206 208 609 610"/>
+      <Unknown index="134" dependencies="206 208 214 609 610"/>
+      <Unknown index="135" dependencies="110 326 327"/>
+      <Unknown index="136" dependencies="339"/>
+      <Unknown index="137" dependencies="351 352"/>
+      <Unknown index="138" dependencies="110 339"/>
+      <Unknown index="139" dependencies="110 339 609"/>
+      <Unknown index="140" dependencies="110 115 206 208 214 315 316 317 318 319 320 321 322 323 324 325 326 327 328 329 330 331 332 333 334 335 336 337 338 339 340 341 342 343 344 345 346 347 348 349 350 351 352 353 354 355 356 357 358 359 360 361 362 363 364 365 366 367 368 369 370 371 372 373 374 375 376 377 378 379 380 381 382 383 384 385 386 387 388 389 390 391 392 393 394 395 396 397 398 399 400 401 402 403 404 405 406 407 408 409 410 411 412 609 610"/>
+      <Unknown index="141" dependencies="206 208 214 609 610"/>
+      <Unknown index="142"/>
+      <Unknown index="143"/>
+      <Unknown index="144" dependencies="208 210 215 609 610"/>
+      <Unknown index="145" dependencies="208 210 609 610"/>
+      <Unknown index="146" dependencies="208 210 215 609 610"/>
+      <Unknown index="147" dependencies="111 424 425"/>
+      <Unknown index="148" dependencies="437"/>
+      <Unknown index="149" dependencies="449 450"/>
+      <Unknown index="150" dependencies="111 437"/>
+      <Unknown index="151" dependencies="111 437 609"/>
+      <Unknown index="152" dependencies="111 116 208 210 215 413 414 415 416 417 418 419 420 421 422 423 424 425 426 427 428 429 430 431 432 433 434 435 436 437 438 439 440 441 442 443 444 445 446 447 448 449 450 451 452 453 454 455 456 457 458 459 460 461 462 463 464 465 466 467 468 469 470 471 472 473 474 475 476 477 478 479 480 481 482 483 484 485 486 487 488 489 490 491 492 493 494 495 496 497 498 499 500 501 502 503 504 505 506 507 508 509 510 609 610"/>
+      <Unknown index="153" dependencies="208 210 215 609 610"/>
+      <Unknown index="154"/>
+      <Unknown index="155"/>
+      <Unknown index="156" dependencies="210 211 212 216"/>
+      <Unknown index="157" dependencies="210 211 212"/>
+      <Unknown index="158" dependencies="210 211 212 216"/>
+      <Unknown index="159" dependencies="112 522 523"/>
+      <Unknown index="160" dependencies="535"/>
+      <Unknown index="161" dependencies="547 548"/>
+      <Unknown index="162" dependencies="112 535"/>
+      <Unknown index="163" dependencies="112 211 535"/>
+      <Unknown index="164" dependencies="112 117 210 211 212 216 511 512 513 514 515 516 517 518 519 520 521 522 523 524 525 526 527 528 529 530 531 532 533 534 535 536 537 538 539 540 541 542 543 544 545 546 547 548 549 550 551 552 553 554 555 556 557 558 559 560 561 562 563 564 565 566 567 568 569 570 571 572 573 574 575 576 577 578 579 580 581 582 583 584 585 586 587 588 589 590 591 592 593 594 595 596 597 598 599 600 601 602 603 604 605 606 607 608"/>
+      <Unknown index="165" dependencies="210 211 212 216"/>
+      <Unknown index="166"/>
+      <Unknown index="167"/>
+      <Unknown index="168" dependencies="204"/>
+      <Unknown index="169" dependencies="203"/>
+      <Unknown index="170" dependencies="203"/>
+      <Unknown index="171" dependencies="203"/>
+      <Unknown index="172" dependencies="203 204"/>
+      <Unknown index="173" dependencies="107 113 118 203 204 206 213"/>
+      <Unknown index="174" dependencies="206"/>
+      <Unknown index="175" dependencies="205"/>
       <Unknown index="176" dependencies=""/>
       <Unknown index="177" dependencies=""/>
-      <Unknown index="178" dependencies="113 195"/>
-      <Unknown index="179" dependencies="113 197"/>
-      <Unknown index="180" dependencies="196"/>
+      <Unknown index="178" dependencies="206"/>
+      <Unknown index="179" dependencies="208"/>
+      <Unknown index="180" dependencies="207"/>
       <Unknown index="181" dependencies=""/>
       <Unknown index="182" dependencies=""/>
-      <Unknown index="183" dependencies="113 197"/>
-      <Unknown index="184" dependencies="113 198 199"/>
-      <Unknown index="185" dependencies="198"/>
-      <Unknown index="186" dependencies="198"/>
-      <Unknown index="187" dependencies="198"/>
-      <Unknown index="188" dependencies="113 198 199"/>
-      <Unknown index="189" dependencies="108 113 118 197 198 199 203"/>
+      <Unknown index="183" dependencies="208"/>
+      <Unknown index="184" dependencies="210"/>
+      <Unknown index="185" dependencies="209"/>
+      <Unknown index="186" dependencies=""/>
+      <Unknown index="187" dependencies=""/>
+      <Unknown index="188" dependencies="210"/>
+      <Unknown index="189" dependencies="212"/>
+      <Unknown index="190" dependencies="211"/>
+      <Unknown index="191" dependencies="211"/>
+      <Unknown index="192" dependencies="211"/>
+      <Unknown index="193" dependencies="211 212"/>
+      <Unknown index="194" dependencies="108 113 118 210 211 212 216"/>
+      <Unknown index="195" dependencies="609"/>
+      <Unknown index="196" dependencies="610"/>
+      <Unknown index="197" dependencies="206 208 210 214 215 609 610"/>
+      <Unknown index="198"/>
+      <Unknown index="199" dependencies="208 210 211 212 215 216 609 610"/>
+      <Unknown index="200" dependencies="208 210 211 212 215 216 609 610"/>
+      <Unknown index="201" dependencies="611"/>
+      <Unknown index="202" dependencies="611"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="596" dependencies="113 190 191"/>
-      <Unknown index="597" dependencies="107 113 118 190 191 193 200"/>
-      <Unknown index="598" dependencies="113 193"/>
-      <Unknown index="599" dependencies="118 190 191 193 195 200 201"/>
-      <Unknown index="600" dependencies="113 195"/>
-      <Unknown index="601" dependencies="118 193 195 197 201 202"/>
-      <Unknown index="602" dependencies="113 197"/>
-      <Unknown index="603" dependencies="118 195 197 198 199 202 203"/>
-      <Unknown index="604" dependencies="113 198 199"/>
-      <Unknown index="605" dependencies="108 113 118 197 198 199 203"/>
-      <Unknown index="606" dependencies="190 191 193 200"/>
-      <Unknown index="607" dependencies="190 191 193 195 200 201"/>
-      <Unknown index="608" dependencies="193 195 197 201 202"/>
-      <Unknown index="609" dependencies="195 197 198 199 202 203"/>
-      <Unknown index="610" dependencies="253"/>
-      <Unknown index="611" dependencies="254"/>
-      <Unknown index="612" dependencies="255"/>
-      <Unknown index="613" dependencies="256"/>
-      <Unknown index="614" dependencies="257"/>
-      <Unknown index="615" dependencies="258"/>
-      <Unknown index="616" dependencies="259"/>
-      <Unknown index="617" dependencies="260"/>
-      <Unknown index="618" dependencies="261"/>
-      <Unknown index="619" dependencies="262"/>
-      <Unknown index="620" dependencies="263"/>
-      <Unknown index="621" dependencies="264"/>
-      <Unknown index="622" dependencies="265"/>
-      <Unknown index="623" dependencies="266"/>
-      <Unknown index="624" dependencies="267"/>
-      <Unknown index="625" dependencies="268"/>
-      <Unknown index="626" dependencies="269"/>
-      <Unknown index="627" dependencies="270"/>
-      <Unknown index="628" dependencies="271"/>
-      <Unknown index="629" dependencies="272"/>
-      <Unknown index="630" dependencies="273"/>
-      <Unknown index="631" dependencies="274"/>
-      <Unknown index="632" dependencies="275"/>
-      <Unknown index="633" dependencies="276"/>
-      <Unknown index="634" dependencies="277"/>
-      <Unknown index="635" dependencies="278"/>
-      <Unknown index="636" dependencies="279"/>
-      <Unknown index="637" dependencies="280"/>
-      <Unknown index="638" dependencies="281"/>
-      <Unknown index="639" dependencies="282"/>
-      <Unknown index="640" dependencies="283"/>
-      <Unknown index="641" dependencies="284"/>
-      <Unknown index="642" dependencies="285"/>
-      <Unknown index="643" dependencies="286"/>
-      <Unknown index="644" dependencies="287"/>
-      <Unknown index="645" dependencies="288"/>
-      <Unknown index="646" dependencies="289"/>
-      <Unknown index="647" dependencies="290"/>
-      <Unknown index="648" dependencies="291"/>
-      <Unknown index="649" dependencies="292"/>
-      <Unknown index="650" dependencies="293"/>
-      <Unknown index="651" dependencies="294"/>
-      <Unknown index="652" dependencies="295"/>
-      <Unknown index="653" dependencies="296"/>
-      <Unknown index="654" dependencies="297"/>
-      <Unknown index="655" dependencies="298"/>
-      <Unknown index="656" dependencies="299"/>
-      <Unknown index="657" dependencies="300"/>
-      <Unknown index="658" dependencies="301"/>
-      <Unknown index="659" dependencies="107 109 113 114 118 190 191 193 195 200 201 204 205 254"/>
-      <Unknown index="660" dependencies="107 113 118 190 191 193 195 200 201 204 205 206 253 255"/>
-      <Unknown index="661" dependencies="107 113 118 190 191 193 195 200 201 205 206 207 254 256"/>
-      <Unknown index="662" dependencies="107 113 118 190 191 193 195 200 201 206 207 208 255 257"/>
-      <Unknown index="663" dependencies="107 113 118 190 191 193 195 200 201 207 208 209 256 258"/>
-      <Unknown index="664" dependencies="107 113 118 190 191 193 195 200 201 208 209 210 257 259"/>
-      <Unknown index="665" dependencies="107 113 118 190 191 193 195 200 201 209 210 211 258 260"/>
-      <Unknown index="666" dependencies="107 113 118 190 191 193 195 200 201 210 211 212 259 261"/>
-      <Unknown index="667" dependencies="107 113 118 190 191 193 195 200 201 211 212 213 260 262"/>
-      <Unknown index="668" dependencies="107 113 118 190 191 193 195 200 201 212 213 214 261 263"/>
-      <Unknown index="669" dependencies="107 113 118 190 191 193 195 200 201 213 214 215 262 264"/>
-      <Unknown index="670" dependencies="107 113 118 190 191 193 195 200 201 214 215 216 263 265"/>
-      <Unknown index="671" dependencies="107 113 118 190 191 193 195 200 201 215 216 217 264 266"/>
-      <Unknown index="672" dependencies="107 113 118 190 191 193 195 200 201 216 217 218 265 267"/>
-      <Unknown index="673" dependencies="107 113 118 190 191 193 195 200 201 217 218 219 266 268"/>
-      <Unknown index="674" dependencies="107 113 118 190 191 193 195 200 201 218 219 220 267 269"/>
-      <Unknown index="675" dependencies="107 113 118 190 191 193 195 200 201 219 220 221 268 270"/>
-      <Unknown index="676" dependencies="107 113 118 190 191 193 195 200 201 220 221 222 269 271"/>
-      <Unknown index="677" dependencies="107 113 118 190 191 193 195 200 201 221 222 223 270 272"/>
-      <Unknown index="678" dependencies="107 113 118 190 191 193 195 200 201 222 223 224 271 273"/>
-      <Unknown index="679" dependencies="107 113 118 190 191 193 195 200 201 223 224 225 272 274"/>
-      <Unknown index="680" dependencies="107 113 118 190 191 193 195 200 201 224 225 226 273 275"/>
-      <Unknown index="681" dependencies="107 113 118 190 191 193 195 200 201 225 226 227 274 276"/>
-      <Unknown index="682" dependencies="107 113 118 190 191 193 195 200 201 226 227 228 275 277"/>
-      <Unknown index="683" dependencies="107 113 118 190 191 193 195 200 201 227 228 229 276 278"/>
-      <Unknown index="684" dependencies="107 113 118 190 191 193 195 200 201 228 229 230 277 279"/>
-      <Unknown index="685" dependencies="107 113 118 190 191 193 195 200 201 229 230 231 278 280"/>
-      <Unknown index="686" dependencies="107 113 118 190 191 193 195 200 201 230 231 232 279 281"/>
-      <Unknown index="687" dependencies="107 113 118 190 191 193 195 200 201 231 232 233 280 282"/>
-      <Unknown index="688" dependencies="107 113 118 190 191 193 195 200 201 232 233 234 281 283"/>
-      <Unknown index="689" dependencies="107 113 118 190 191 193 195 200 201 233 234 235 282 284"/>
-      <Unknown index="690" dependencies="107 113 118 190 191 193 195 200 201 234 235 236 283 285"/>
-      <Unknown index="691" dependencies="107 113 118 190 191 193 195 200 201 235 236 237 284 286"/>
-      <Unknown index="692" dependencies="107 113 118 190 191 193 195 200 201 236 237 238 285 287"/>
-      <Unknown index="693" dependencies="107 113 118 190 191 193 195 200 201 237 238 239 286 288"/>
-      <Unknown index="694" dependencies="107 113 118 190 191 193 195 200 201 238 239 240 287 289"/>
-      <Unknown index="695" dependencies="107 113 118 190 191 193 195 200 201 239 240 241 288 290"/>
-      <Unknown index="696" dependencies="107 113 118 190 191 193 195 200 201 240 241 242 289 291"/>
-      <Unknown index="697" dependencies="107 113 118 190 191 193 195 200 201 241 242 243 290 292"/>
-      <Unknown index="698" dependencies="107 113 118 190 191 193 195 200 201 242 243 244 291 293"/>
-      <Unknown index="699" dependencies="107 113 118 190 191 193 195 200 201 243 244 245 292 294"/>
-      <Unknown index="700" dependencies="107 113 118 190 191 193 195 200 201 244 245 246 293 295"/>
-      <Unknown index="701" dependencies="107 113 118 190 191 193 195 200 201 245 246 247 294 296"/>
-      <Unknown index="702" dependencies="107 113 118 190 191 193 195 200 201 246 247 248 295 297"/>
-      <Unknown index="703" dependencies="107 113 118 190 191 193 195 200 201 247 248 249 296 298"/>
-      <Unknown index="704" dependencies="107 113 118 190 191 193 195 200 201 248 249 250 297 299"/>
-      <Unknown index="705" dependencies="107 113 118 190 191 193 195 200 201 249 250 251 298 300"/>
-      <Unknown index="706" dependencies="107 113 118 190 191 193 195 200 201 250 251 252 299 301"/>
-      <Unknown index="707" dependencies="107 113 118 190 191 193 195 200 201 251 252 300"/>
-      <Unknown index="708" dependencies="351"/>
-      <Unknown index="709" dependencies="352"/>
-      <Unknown index="710" dependencies="353"/>
-      <Unknown index="711" dependencies="354"/>
-      <Unknown index="712" dependencies="355"/>
-      <Unknown index="713" dependencies="356"/>
-      <Unknown index="714" dependencies="357"/>
-      <Unknown index="715" dependencies="358"/>
-      <Unknown index="716" dependencies="359"/>
-      <Unknown index="717" dependencies="360"/>
-      <Unknown index="718" dependencies="361"/>
-      <Unknown index="719" dependencies="362"/>
-      <Unknown index="720" dependencies="363"/>
-      <Unknown index="721" dependencies="364"/>
-      <Unknown index="722" dependencies="365"/>
-      <Unknown index="723" dependencies="366"/>
-      <Unknown index="724" dependencies="367"/>
-      <Unknown index="725" dependencies="368"/>
-      <Unknown index="726" dependencies="369"/>
-      <Unknown index="727" dependencies="370"/>
-      <Unknown index="728" dependencies="371"/>
-      <Unknown index="729" dependencies="372"/>
-      <Unknown index="730" dependencies="373"/>
-      <Unknown index="731" dependencies="374"/>
-      <Unknown index="732" dependencies="375"/>
-      <Unknown index="733" dependencies="376"/>
-      <Unknown index="734" dependencies="377"/>
-      <Unknown index="735" dependencies="378"/>
-      <Unknown index="736" dependencies="379"/>
-      <Unknown index="737" dependencies="380"/>
-      <Unknown index="738" dependencies="381"/>
-      <Unknown index="739" dependencies="382"/>
-      <Unknown index="740" dependencies="383"/>
-      <Unknown index="741" dependencies="384"/>
-      <Unknown index="742" dependencies="385"/>
-      <Unknown index="743" dependencies="386"/>
-      <Unknown index="744" dependencies="387"/>
-      <Unknown index="745" dependencies="388"/>
-      <Unknown index="746" dependencies="389"/>
-      <Unknown index="747" dependencies="390"/>
-      <Unknown index="748" dependencies="391"/>
-      <Unknown index="749" dependencies="392"/>
-      <Unknown index="750" dependencies="393"/>
-      <Unknown index="751" dependencies="394"/>
-      <Unknown index="752" dependencies="395"/>
-      <Unknown index="753" dependencies="396"/>
-      <Unknown index="754" dependencies="397"/>
-      <Unknown index="755" dependencies="398"/>
-      <Unknown index="756" dependencies="399"/>
-      <Unknown index="757" dependencies="110 113 115 118 190 191 193 195 197 200 201 202 302 303 352"/>
-      <Unknown index="758" dependencies="113 118 190 191 193 195 197 200 201 202 302 303 304 351 353"/>
-      <Unknown index="759" dependencies="113 118 190 191 193 195 197 200 201 202 303 304 305 352 354"/>
-      <Unknown index="760" dependencies="113 118 190 191 193 195 197 200 201 202 304 305 306 353 355"/>
-      <Unknown index="761" dependencies="113 118 190 191 193 195 197 200 201 202 305 306 307 354 356"/>
-      <Unknown index="762" dependencies="113 118 190 191 193 195 197 200 201 202 306 307 308 355 357"/>
-      <Unknown index="763" dependencies="113 118 190 191 193 195 197 200 201 202 307 308 309 356 358"/>
-      <Unknown index="764" dependencies="113 118 190 191 193 195 197 200 201 202 308 309 310 357 359"/>
-      <Unknown index="765" dependencies="113 118 190 191 193 195 197 200 201 202 309 310 311 358 360"/>
-      <Unknown index="766" dependencies="113 118 190 191 193 195 197 200 201 202 310 311 312 359 361"/>
-      <Unknown index="767" dependencies="113 118 190 191 193 195 197 200 201 202 311 312 313 360 362"/>
-      <Unknown index="768" dependencies="113 118 190 191 193 195 197 200 201 202 312 313 314 361 363"/>
-      <Unknown index="769" dependencies="113 118 190 191 193 195 197 200 201 202 313 314 315 362 364"/>
-      <Unknown index="770" dependencies="113 118 190 191 193 195 197 200 201 202 314 315 316 363 365"/>
-      <Unknown index="771" dependencies="113 118 190 191 193 195 197 200 201 202 315 316 317 364 366"/>
-      <Unknown index="772" dependencies="113 118 190 191 193 195 197 200 201 202 316 317 318 365 367"/>
-      <Unknown index="773" dependencies="113 118 190 191 193 195 197 200 201 202 317 318 319 366 368"/>
-      <Unknown index="774" dependencies="113 118 190 191 193 195 197 200 201 202 318 319 320 367 369"/>
-      <Unknown index="775" dependencies="113 118 190 191 193 195 197 200 201 202 319 320 321 368 370"/>
-      <Unknown index="776" dependencies="113 118 190 191 193 195 197 200 201 202 320 321 322 369 371"/>
-      <Unknown index="777" dependencies="113 118 190 191 193 195 197 200 201 202 321 322 323 370 372"/>
-      <Unknown index="778" dependencies="113 118 190 191 193 195 197 200 201 202 322 323 324 371 373"/>
-      <Unknown index="779" dependencies="113 118 190 191 193 195 197 200 201 202 323 324 325 372 374"/>
-      <Unknown index="780" dependencies="113 118 190 191 193 195 197 200 201 202 324 325 326 373 375"/>
-      <Unknown index="781" dependencies="113 118 190 191 193 195 197 200 201 202 325 326 327 374 376"/>
-      <Unknown index="782" dependencies="113 118 190 191 193 195 197 200 201 202 326 327 328 375 377"/>
-      <Unknown index="783" dependencies="113 118 190 191 193 195 197 200 201 202 327 328 329 376 378"/>
-      <Unknown index="784" dependencies="113 118 190 191 193 195 197 200 201 202 328 329 330 377 379"/>
-      <Unknown index="785" dependencies="113 118 190 191 193 195 197 200 201 202 329 330 331 378 380"/>
-      <Unknown index="786" dependencies="113 118 190 191 193 195 197 200 201 202 330 331 332 379 381"/>
-      <Unknown index="787" dependencies="113 118 190 191 193 195 197 200 201 202 331 332 333 380 382"/>
-      <Unknown index="788" dependencies="113 118 190 191 193 195 197 200 201 202 332 333 334 381 383"/>
-      <Unknown index="789" dependencies="113 118 190 191 193 195 197 200 201 202 333 334 335 382 384"/>
-      <Unknown index="790" dependencies="113 118 190 191 193 195 197 200 201 202 334 335 336 383 385"/>
-      <Unknown index="791" dependencies="113 118 190 191 193 195 197 200 201 202 335 336 337 384 386"/>
-      <Unknown index="792" dependencies="113 118 190 191 193 195 197 200 201 202 336 337 338 385 387"/>
-      <Unknown index="793" dependencies="113 118 190 191 193 195 197 200 201 202 337 338 339 386 388"/>
-      <Unknown index="794" dependencies="113 118 190 191 193 195 197 200 201 202 338 339 340 387 389"/>
-      <Unknown index="795" dependencies="113 118 190 191 193 195 197 200 201 202 339 340 341 388 390"/>
-      <Unknown index="796" dependencies="113 118 190 191 193 195 197 200 201 202 340 341 342 389 391"/>
-      <Unknown index="797" dependencies="113 118 190 191 193 195 197 200 201 202 341 342 343 390 392"/>
-      <Unknown index="798" dependencies="113 118 190 191 193 195 197 200 201 202 342 343 344 391 393"/>
-      <Unknown index="799" dependencies="113 118 190 191 193 195 197 200 201 202 343 344 345 392 394"/>
-      <Unknown index="800" dependencies="113 118 190 191 193 195 197 200 201 202 344 345 346 393 395"/>
-      <Unknown index="801" dependencies="113 118 190 191 193 195 197 200 201 202 345 346 347 394 396"/>
-      <Unknown index="802" dependencies="113 118 190 191 193 195 197 200 201 202 346 347 348 395 397"/>
-      <Unknown index="803" dependencies="113 118 190 191 193 195 197 200 201 202 347 348 349 396 398"/>
-      <Unknown index="804" dependencies="113 118 190 191 193 195 197 200 201 202 348 349 350 397 399"/>
-      <Unknown index="805" dependencies="113 118 190 191 193 195 197 200 201 202 349 350 398"/>
-      <Unknown index="806" dependencies="449"/>
-      <Unknown index="807" dependencies="450"/>
-      <Unknown index="808" dependencies="451"/>
-      <Unknown index="809" dependencies="452"/>
-      <Unknown index="810" dependencies="453"/>
-      <Unknown index="811" dependencies="454"/>
-      <Unknown index="812" dependencies="455"/>
-      <Unknown index="813" dependencies="456"/>
-      <Unknown index="814" dependencies="457"/>
-      <Unknown index="815" dependencies="458"/>
-      <Unknown index="816" dependencies="459"/>
-      <Unknown index="817" dependencies="460"/>
-      <Unknown index="818" dependencies="461"/>
-      <Unknown index="819" dependencies="462"/>
-      <Unknown index="820" dependencies="463"/>
-      <Unknown index="821" dependencies="464"/>
-      <Unknown index="822" dependencies="465"/>
-      <Unknown index="823" dependencies="466"/>
-      <Unknown index="824" dependencies="467"/>
-      <Unknown index="825" dependencies="468"/>
-      <Unknown index="826" dependencies="469"/>
-      <Unknown index="827" dependencies="470"/>
-      <Unknown index="828" dependencies="471"/>
-      <Unknown index="829" dependencies="472"/>
-      <Unknown index="830" dependencies="473"/>
-      <Unknown index="831" dependencies="474"/>
-      <Unknown index="832" dependencies="475"/>
-      <Unknown index="833" dependencies="476"/>
-      <Unknown index="834" dependencies="477"/>
-      <Unknown index="835" dependencies="478"/>
-      <Unknown index="836" dependencies="479"/>
-      <Unknown index="837" dependencies="480"/>
-      <Unknown index="838" dependencies="481"/>
-      <Unknown index="839" dependencies="482"/>
-      <Unknown index="840" dependencies="483"/>
-      <Unknown index="841" dependencies="484"/>
-      <Unknown index="842" dependencies="485"/>
-      <Unknown index="843" dependencies="486"/>
-      <Unknown index="844" dependencies="487"/>
-      <Unknown index="845" dependencies="488"/>
-      <Unknown index="846" dependencies="489"/>
-      <Unknown index="847" dependencies="490"/>
-      <Unknown index="848" dependencies="491"/>
-      <Unknown index="849" dependencies="492"/>
-      <Unknown index="850" dependencies="493"/>
-      <Unknown index="851" dependencies="494"/>
-      <Unknown index="852" dependencies="495"/>
-      <Unknown index="853" dependencies="496"/>
-      <Unknown index="854" dependencies="497"/>
-      <Unknown index="855" dependencies="111 113 116 118 193 195 197 198 199 201 202 203 400 401 450"/>
-      <Unknown index="856" dependencies="113 118 193 195 197 198 199 201 202 203 400 401 402 449 451"/>
-      <Unknown index="857" dependencies="113 118 193 195 197 198 199 201 202 203 401 402 403 450 452"/>
-      <Unknown index="858" dependencies="113 118 193 195 197 198 199 201 202 203 402 403 404 451 453"/>
-      <Unknown index="859" dependencies="113 118 193 195 197 198 199 201 202 203 403 404 405 452 454"/>
-      <Unknown index="860" dependencies="113 118 193 195 197 198 199 201 202 203 404 405 406 453 455"/>
-      <Unknown index="861" dependencies="113 118 193 195 197 198 199 201 202 203 405 406 407 454 456"/>
-      <Unknown index="862" dependencies="113 118 193 195 197 198 199 201 202 203 406 407 408 455 457"/>
-      <Unknown index="863" dependencies="113 118 193 195 197 198 199 201 202 203 407 408 409 456 458"/>
-      <Unknown index="864" dependencies="113 118 193 195 197 198 199 201 202 203 408 409 410 457 459"/>
-      <Unknown index="865" dependencies="113 118 193 195 197 198 199 201 202 203 409 410 411 458 460"/>
-      <Unknown index="866" dependencies="113 118 193 195 197 198 199 201 202 203 410 411 412 459 461"/>
-      <Unknown index="867" dependencies="113 118 193 195 197 198 199 201 202 203 411 412 413 460 462"/>
-      <Unknown index="868" dependencies="113 118 193 195 197 198 199 201 202 203 412 413 414 461 463"/>
-      <Unknown index="869" dependencies="113 118 193 195 197 198 199 201 202 203 413 414 415 462 464"/>
-      <Unknown index="870" dependencies="113 118 193 195 197 198 199 201 202 203 414 415 416 463 465"/>
-      <Unknown index="871" dependencies="113 118 193 195 197 198 199 201 202 203 415 416 417 464 466"/>
-      <Unknown index="872" dependencies="113 118 193 195 197 198 199 201 202 203 416 417 418 465 467"/>
-      <Unknown index="873" dependencies="113 118 193 195 197 198 199 201 202 203 417 418 419 466 468"/>
-      <Unknown index="874" dependencies="113 118 193 195 197 198 199 201 202 203 418 419 420 467 469"/>
-      <Unknown index="875" dependencies="113 118 193 195 197 198 199 201 202 203 419 420 421 468 470"/>
-      <Unknown index="876" dependencies="113 118 193 195 197 198 199 201 202 203 420 421 422 469 471"/>
-      <Unknown index="877" dependencies="113 118 193 195 197 198 199 201 202 203 421 422 423 470 472"/>
-      <Unknown index="878" dependencies="113 118 193 195 197 198 199 201 202 203 422 423 424 471 473"/>
-      <Unknown index="879" dependencies="113 118 193 195 197 198 199 201 202 203 423 424 425 472 474"/>
-      <Unknown index="880" dependencies="113 118 193 195 197 198 199 201 202 203 424 425 426 473 475"/>
-      <Unknown index="881" dependencies="113 118 193 195 197 198 199 201 202 203 425 426 427 474 476"/>
-      <Unknown index="882" dependencies="113 118 193 195 197 198 199 201 202 203 426 427 428 475 477"/>
-      <Unknown index="883" dependencies="113 118 193 195 197 198 199 201 202 203 427 428 429 476 478"/>
-      <Unknown index="884" dependencies="113 118 193 195 197 198 199 201 202 203 428 429 430 477 479"/>
-      <Unknown index="885" dependencies="113 118 193 195 197 198 199 201 202 203 429 430 431 478 480"/>
-      <Unknown index="886" dependencies="113 118 193 195 197 198 199 201 202 203 430 431 432 479 481"/>
-      <Unknown index="887" dependencies="113 118 193 195 197 198 199 201 202 203 431 432 433 480 482"/>
-      <Unknown index="888" dependencies="113 118 193 195 197 198 199 201 202 203 432 433 434 481 483"/>
-      <Unknown index="889" dependencies="113 118 193 195 197 198 199 201 202 203 433 434 435 482 484"/>
-      <Unknown index="890" dependencies="113 118 193 195 197 198 199 201 202 203 434 435 436 483 485"/>
-      <Unknown index="891" dependencies="113 118 193 195 197 198 199 201 202 203 435 436 437 484 486"/>
-      <Unknown index="892" dependencies="113 118 193 195 197 198 199 201 202 203 436 437 438 485 487"/>
-      <Unknown index="893" dependencies="113 118 193 195 197 198 199 201 202 203 437 438 439 486 488"/>
-      <Unknown index="894" dependencies="113 118 193 195 197 198 199 201 202 203 438 439 440 487 489"/>
-      <Unknown index="895" dependencies="113 118 193 195 197 198 199 201 202 203 439 440 441 488 490"/>
-      <Unknown index="896" dependencies="113 118 193 195 197 198 199 201 202 203 440 441 442 489 491"/>
-      <Unknown index="897" dependencies="113 118 193 195 197 198 199 201 202 203 441 442 443 490 492"/>
-      <Unknown index="898" dependencies="113 118 193 195 197 198 199 201 202 203 442 443 444 491 493"/>
-      <Unknown index="899" dependencies="113 118 193 195 197 198 199 201 202 203 443 444 445 492 494"/>
-      <Unknown index="900" dependencies="113 118 193 195 197 198 199 201 202 203 444 445 446 493 495"/>
-      <Unknown index="901" dependencies="113 118 193 195 197 198 199 201 202 203 445 446 447 494 496"/>
-      <Unknown index="902" dependencies="113 118 193 195 197 198 199 201 202 203 446 447 448 495 497"/>
-      <Unknown index="903" dependencies="113 118 193 195 197 198 199 201 202 203 447 448 496"/>
-      <Unknown index="904" dependencies="547"/>
-      <Unknown index="905" dependencies="548"/>
-      <Unknown index="906" dependencies="549"/>
-      <Unknown index="907" dependencies="550"/>
-      <Unknown index="908" dependencies="551"/>
-      <Unknown index="909" dependencies="552"/>
-      <Unknown index="910" dependencies="553"/>
-      <Unknown index="911" dependencies="554"/>
-      <Unknown index="912" dependencies="555"/>
-      <Unknown index="913" dependencies="556"/>
-      <Unknown index="914" dependencies="557"/>
-      <Unknown index="915" dependencies="558"/>
-      <Unknown index="916" dependencies="559"/>
-      <Unknown index="917" dependencies="560"/>
-      <Unknown index="918" dependencies="561"/>
-      <Unknown index="919" dependencies="562"/>
-      <Unknown index="920" dependencies="563"/>
-      <Unknown index="921" dependencies="564"/>
-      <Unknown index="922" dependencies="565"/>
-      <Unknown index="923" dependencies="566"/>
-      <Unknown index="924" dependencies="567"/>
-      <Unknown index="925" dependencies="568"/>
-      <Unknown index="926" dependencies="569"/>
-      <Unknown index="927" dependencies="570"/>
-      <Unknown index="928" dependencies="571"/>
-      <Unknown index="929" dependencies="572"/>
-      <Unknown index="930" dependencies="573"/>
-      <Unknown index="931" dependencies="574"/>
-      <Unknown index="932" dependencies="575"/>
-      <Unknown index="933" dependencies="576"/>
-      <Unknown index="934" dependencies="577"/>
-      <Unknown index="935" dependencies="578"/>
-      <Unknown index="936" dependencies="579"/>
-      <Unknown index="937" dependencies="580"/>
-      <Unknown index="938" dependencies="581"/>
-      <Unknown index="939" dependencies="582"/>
-      <Unknown index="940" dependencies="583"/>
-      <Unknown index="941" dependencies="584"/>
-      <Unknown index="942" dependencies="585"/>
-      <Unknown index="943" dependencies="586"/>
-      <Unknown index="944" dependencies="587"/>
-      <Unknown index="945" dependencies="588"/>
-      <Unknown index="946" dependencies="589"/>
-      <Unknown index="947" dependencies="590"/>
-      <Unknown index="948" dependencies="591"/>
-      <Unknown index="949" dependencies="592"/>
-      <Unknown index="950" dependencies="593"/>
-      <Unknown index="951" dependencies="594"/>
-      <Unknown index="952" dependencies="595"/>
-      <Unknown index="953" dependencies="108 112 113 117 118 195 197 198 199 202 203 498 499 548"/>
-      <Unknown index="954" dependencies="108 113 118 195 197 198 199 202 203 498 499 500 547 549"/>
-      <Unknown index="955" dependencies="108 113 118 195 197 198 199 202 203 499 500 501 548 550"/>
-      <Unknown index="956" dependencies="108 113 118 195 197 198 199 202 203 500 501 502 549 551"/>
-      <Unknown index="957" dependencies="108 113 118 195 197 198 199 202 203 501 502 503 550 552"/>
-      <Unknown index="958" dependencies="108 113 118 195 197 198 199 202 203 502 503 504 551 553"/>
-      <Unknown index="959" dependencies="108 113 118 195 197 198 199 202 203 503 504 505 552 554"/>
-      <Unknown index="960" dependencies="108 113 118 195 197 198 199 202 203 504 505 506 553 555"/>
-      <Unknown index="961" dependencies="108 113 118 195 197 198 199 202 203 505 506 507 554 556"/>
-      <Unknown index="962" dependencies="108 113 118 195 197 198 199 202 203 506 507 508 555 557"/>
-      <Unknown index="963" dependencies="108 113 118 195 197 198 199 202 203 507 508 509 556 558"/>
-      <Unknown index="964" dependencies="108 113 118 195 197 198 199 202 203 508 509 510 557 559"/>
-      <Unknown index="965" dependencies="108 113 118 195 197 198 199 202 203 509 510 511 558 560"/>
-      <Unknown index="966" dependencies="108 113 118 195 197 198 199 202 203 510 511 512 559 561"/>
-      <Unknown index="967" dependencies="108 113 118 195 197 198 199 202 203 511 512 513 560 562"/>
-      <Unknown index="968" dependencies="108 113 118 195 197 198 199 202 203 512 513 514 561 563"/>
-      <Unknown index="969" dependencies="108 113 118 195 197 198 199 202 203 513 514 515 562 564"/>
-      <Unknown index="970" dependencies="108 113 118 195 197 198 199 202 203 514 515 516 563 565"/>
-      <Unknown index="971" dependencies="108 113 118 195 197 198 199 202 203 515 516 517 564 566"/>
-      <Unknown index="972" dependencies="108 113 118 195 197 198 199 202 203 516 517 518 565 567"/>
-      <Unknown index="973" dependencies="108 113 118 195 197 198 199 202 203 517 518 519 566 568"/>
-      <Unknown index="974" dependencies="108 113 118 195 197 198 199 202 203 518 519 520 567 569"/>
-      <Unknown index="975" dependencies="108 113 118 195 197 198 199 202 203 519 520 521 568 570"/>
-      <Unknown index="976" dependencies="108 113 118 195 197 198 199 202 203 520 521 522 569 571"/>
-      <Unknown index="977" dependencies="108 113 118 195 197 198 199 202 203 521 522 523 570 572"/>
-      <Unknown index="978" dependencies="108 113 118 195 197 198 199 202 203 522 523 524 571 573"/>
-      <Unknown index="979" dependencies="108 113 118 195 197 198 199 202 203 523 524 525 572 574"/>
-      <Unknown index="980" dependencies="108 113 118 195 197 198 199 202 203 524 525 526 573 575"/>
-      <Unknown index="981" dependencies="108 113 118 195 197 198 199 202 203 525 526 527 574 576"/>
-      <Unknown index="982" dependencies="108 113 118 195 197 198 199 202 203 526 527 528 575 577"/>
-      <Unknown index="983" dependencies="108 113 118 195 197 198 199 202 203 527 528 529 576 578"/>
-      <Unknown index="984" dependencies="108 113 118 195 197 198 199 202 203 528 529 530 577 579"/>
-      <Unknown index="985" dependencies="108 113 118 195 197 198 199 202 203 529 530 531 578 580"/>
-      <Unknown index="986" dependencies="108 113 118 195 197 198 199 202 203 530 531 532 579 581"/>
-      <Unknown index="987" dependencies="108 113 118 195 197 198 199 202 203 531 532 533 580 582"/>
-      <Unknown index="988" dependencies="108 113 118 195 197 198 199 202 203 532 533 534 581 583"/>
-      <Unknown index="989" dependencies="108 113 118 195 197 198 199 202 203 533 534 535 582 584"/>
-      <Unknown index="990" dependencies="108 113 118 195 197 198 199 202 203 534 535 536 583 585"/>
-      <Unknown index="991" dependencies="108 113 118 195 197 198 199 202 203 535 536 537 584 586"/>
-      <Unknown index="992" dependencies="108 113 118 195 197 198 199 202 203 536 537 538 585 587"/>
-      <Unknown index="993" dependencies="108 113 118 195 197 198 199 202 203 537 538 539 586 588"/>
-      <Unknown index="994" dependencies="108 113 118 195 197 198 199 202 203 538 539 540 587 589"/>
-      <Unknown index="995" dependencies="108 113 118 195 197 198 199 202 203 539 540 541 588 590"/>
-      <Unknown index="996" dependencies="108 113 118 195 197 198 199 202 203 540 541 542 589 591"/>
-      <Unknown index="997" dependencies="108 113 118 195 197 198 199 202 203 541 542 543 590 592"/>
-      <Unknown index="998" dependencies="108 113 118 195 197 198 199 202 203 542 543 544 591 593"/>
-      <Unknown index="999" dependencies="108 113 118 195 197 198 199 202 203 543 544 545 592 594"/>
-      <Unknown index="1000" dependencies="108 113 118 195 197 198 199 202 203 544 545 546 593 595"/>
-      <Unknown index="1001" dependencies="108 113 118 195 197 198 199 202 203 545 546 594"/>
+      <Unknown index="612" dependencies="204"/>
+      <Unknown index="613" dependencies="107 113 118 203 204 206 213"/>
+      <Unknown index="614" dependencies="206"/>
+      <Unknown index="615" dependencies="203 204 206 208 213 214 609 610"/>
+      <Unknown index="616" dependencies="208"/>
+      <Unknown index="617" dependencies="206 208 210 214 215 609"/>
+      <Unknown index="618" dependencies="210"/>
+      <Unknown index="619" dependencies="208 210 211 212 215 216 609 610"/>
+      <Unknown index="620" dependencies="212"/>
+      <Unknown index="621" dependencies="108 113 118 210 211 212 216"/>
+      <Unknown index="622" dependencies="203 204 206 213"/>
+      <Unknown index="623" dependencies="203 204 206 208 213 214 609 610"/>
+      <Unknown index="624" dependencies="206 208 210 214 215 609 610"/>
+      <Unknown index="625" dependencies="208 210 211 212 215 216 609 610"/>
+      <Unknown index="626" dependencies="266"/>
+      <Unknown index="627" dependencies="267"/>
+      <Unknown index="628" dependencies="268"/>
+      <Unknown index="629" dependencies="269"/>
+      <Unknown index="630" dependencies="270"/>
+      <Unknown index="631" dependencies="271"/>
+      <Unknown index="632" dependencies="272"/>
+      <Unknown index="633" dependencies="273"/>
+      <Unknown index="634" dependencies="274"/>
+      <Unknown index="635" dependencies="275"/>
+      <Unknown index="636" dependencies="276"/>
+      <Unknown index="637" dependencies="277"/>
+      <Unknown index="638" dependencies="278"/>
+      <Unknown index="639" dependencies="279"/>
+      <Unknown index="640" dependencies="280"/>
+      <Unknown index="641" dependencies="281"/>
+      <Unknown index="642" dependencies="282"/>
+      <Unknown index="643" dependencies="283"/>
+      <Unknown index="644" dependencies="284"/>
+      <Unknown index="645" dependencies="285"/>
+      <Unknown index="646" dependencies="286"/>
+      <Unknown index="647" dependencies="287"/>
+      <Unknown index="648" dependencies="288"/>
+      <Unknown index="649" dependencies="289"/>
+      <Unknown index="650" dependencies="290"/>
+      <Unknown index="651" dependencies="291"/>
+      <Unknown index="652" dependencies="292"/>
+      <Unknown index="653" dependencies="293"/>
+      <Unknown index="654" dependencies="294"/>
+      <Unknown index="655" dependencies="295"/>
+      <Unknown index="656" dependencies="296"/>
+      <Unknown index="657" dependencies="297"/>
+      <Unknown index="658" dependencies="298"/>
+      <Unknown index="659" dependencies="299"/>
+      <Unknown index="660" dependencies="300"/>
+      <Unknown index="661" dependencies="301"/>
+      <Unknown index="662" dependencies="302"/>
+      <Unknown index="663" dependencies="303"/>
+      <Unknown index="664" dependencies="304"/>
+      <Unknown index="665" dependencies="305"/>
+      <Unknown index="666" dependencies="306"/>
+      <Unknown index="667" dependencies="307"/>
+      <Unknown index="668" dependencies="308"/>
+      <Unknown index="669" dependencies="309"/>
+      <Unknown index="670" dependencies="310"/>
+      <Unknown index="671" dependencies="311"/>
+      <Unknown index="672" dependencies="312"/>
+      <Unknown index="673" dependencies="313"/>
+      <Unknown index="674" dependencies="314"/>
+      <Unknown index="675" dependencies="107 109 113 114 118 203 204 206 208 213 214 217 218 267 609 610"/>
+      <Unknown index="676" dependencies="107 113 118 203 204 206 208 213 214 217 218 219 266 268 609 610"/>
+      <Unknown index="677" dependencies="107 113 118 203 204 206 208 213 214 218 219 220 267 269 609 610"/>
+      <Unknown index="678" dependencies="107 113 118 203 204 206 208 213 214 219 220 221 268 270 609 610"/>
+      <Unknown index="679" dependencies="107 113 118 203 204 206 208 213 214 220 221 222 269 271 609 610"/>
+      <Unknown index="680" dependencies="107 113 118 203 204 206 208 213 214 221 222 223 270 272 609 610"/>
+      <Unknown index="681" dependencies="107 113 118 203 204 206 208 213 214 222 223 224 271 273 609 610"/>
+      <Unknown index="682" dependencies="107 113 118 203 204 206 208 213 214 223 224 225 272 274 609 610"/>
+      <Unknown index="683" dependencies="107 113 118 203 204 206 208 213 214 224 225 226 273 275 609 610"/>
+      <Unknown index="684" dependencies="107 113 118 203 204 206 208 213 214 225 226 227 274 276 609 610"/>
+      <Unknown index="685" dependencies="107 113 118 203 204 206 208 213 214 226 227 228 275 277 609 610"/>
+      <Unknown index="686" dependencies="107 113 118 203 204 206 208 213 214 227 228 229 276 278 609 610"/>
+      <Unknown index="687" dependencies="107 113 118 203 204 206 208 213 214 228 229 230 277 279 609 610"/>
+      <Unknown index="688" dependencies="107 113 118 203 204 206 208 213 214 229 230 231 278 280 609 610"/>
+      <Unknown index="689" dependencies="107 113 118 203 204 206 208 213 214 230 231 232 279 281 609 610"/>
+      <Unknown index="690" dependencies="107 113 118 203 204 206 208 213 214 231 232 233 280 282 609 610"/>
+      <Unknown index="691" dependencies="107 113 118 203 204 206 208 213 214 232 233 234 281 283 609 610"/>
+      <Unknown index="692" dependencies="107 113 118 203 204 206 208 213 214 233 234 235 282 284 609 610"/>
+      <Unknown index="693" dependencies="107 113 118 203 204 206 208 213 214 234 235 236 283 285 609 610"/>
+      <Unknown index="694" dependencies="107 113 118 203 204 206 208 213 214 235 236 237 284 286 609 610"/>
+      <Unknown index="695" dependencies="107 113 118 203 204 206 208 213 214 236 237 238 285 287 609 610"/>
+      <Unknown index="696" dependencies="107 113 118 203 204 206 208 213 214 237 238 239 286 288 609 610"/>
+      <Unknown index="697" dependencies="107 113 118 203 204 206 208 213 214 238 239 240 287 289 609 610"/>
+      <Unknown index="698" dependencies="107 113 118 203 204 206 208 213 214 239 240 241 288 290 609 610"/>
+      <Unknown index="699" dependencies="107 113 118 203 204 206 208 213 214 240 241 242 289 291 609 610"/>
+      <Unknown index="700" dependencies="107 113 118 203 204 206 208 213 214 241 242 243 290 292 609 610"/>
+      <Unknown index="701" dependencies="107 113 118 203 204 206 208 213 214 242 243 244 291 293 609 610"/>
+      <Unknown index="702" dependencies="107 113 118 203 204 206 208 213 214 243 244 245 292 294 609 610"/>
+      <Unknown index="703" dependencies="107 113 118 203 204 206 208 213 214 244 245 246 293 295 609 610"/>
+      <Unknown index="704" dependencies="107 113 118 203 204 206 208 213 214 245 246 247 294 296 609 610"/>
+      <Unknown index="705" dependencies="107 113 118 203 204 206 208 213 214 246 247 248 295 297 609 610"/>
+      <Unknown index="706" dependencies="107 113 118 203 204 206 208 213 214 247 248 249 296 298 609 610"/>
+      <Unknown index="707" dependencies="107 113 118 203 204 206 208 213 214 248 249 250 297 299 609 610"/>
+      <Unknown index="708" dependencies="107 113 118 203 204 206 208 213 214 249 250 251 298 300 609 610"/>
+      <Unknown index="709" dependencies="107 113 118 203 204 206 208 213 214 250 251 252 299 301 609 610"/>
+      <Unknown index="710" dependencies="107 113 118 203 204 206 208 213 214 251 252 253 300 302 609 610"/>
+      <Unknown index="711" dependencies="107 113 118 203 204 206 208 213 214 252 253 254 301 303 609 610"/>
+      <Unknown index="712" dependencies="107 113 118 203 204 206 208 213 214 253 254 255 302 304 609 610"/>
+      <Unknown index="713" dependencies="107 113 118 203 204 206 208 213 214 254 255 256 303 305 609 610"/>
+      <Unknown index="714" dependencies="107 113 118 203 204 206 208 213 214 255 256 257 304 306 609 610"/>
+      <Unknown index="715" dependencies="107 113 118 203 204 206 208 213 214 256 257 258 305 307 609 610"/>
+      <Unknown index="716" dependencies="107 113 118 203 204 206 208 213 214 257 258 259 306 308 609 610"/>
+      <Unknown index="717" dependencies="107 113 118 203 204 206 208 213 214 258 259 260 307 309 609 610"/>
+      <Unknown index="718" dependencies="107 113 118 203 204 206 208 213 214 259 260 261 308 310 609 610"/>
+      <Unknown index="719" dependencies="107 113 118 203 204 206 208 213 214 260 261 262 309 311 609 610"/>
+      <Unknown index="720" dependencies="107 113 118 203 204 206 208 213 214 261 262 263 310 312 609 610"/>
+      <Unknown index="721" dependencies="107 113 118 203 204 206 208 213 214 262 263 264 311 313 609 610"/>
+      <Unknown index="722" dependencies="107 113 118 203 204 206 208 213 214 263 264 265 312 314 609 610"/>
+      <Unknown index="723" dependencies="107 113 118 203 204 206 208 213 214 264 265 313 609 610"/>
+      <Unknown index="724" dependencies="364"/>
+      <Unknown index="725" dependencies="365"/>
+      <Unknown index="726" dependencies="366"/>
+      <Unknown index="727" dependencies="367"/>
+      <Unknown index="728" dependencies="368"/>
+      <Unknown index="729" dependencies="369"/>
+      <Unknown index="730" dependencies="370"/>
+      <Unknown index="731" dependencies="371"/>
+      <Unknown index="732" dependencies="372"/>
+      <Unknown index="733" dependencies="373"/>
+      <Unknown index="734" dependencies="374"/>
+      <Unknown index="735" dependencies="375"/>
+      <Unknown index="736" dependencies="376"/>
+      <Unknown index="737" dependencies="377"/>
+      <Unknown index="738" dependencies="378"/>
+      <Unknown index="739" dependencies="379"/>
+      <Unknown index="740" dependencies="380"/>
+      <Unknown index="741" dependencies="381"/>
+      <Unknown index="742" dependencies="382"/>
+      <Unknown index="743" dependencies="383"/>
+      <Unknown index="744" dependencies="384"/>
+      <Unknown index="745" dependencies="385"/>
+      <Unknown index="746" dependencies="386"/>
+      <Unknown index="747" dependencies="387"/>
+      <Unknown index="748" dependencies="388"/>
+      <Unknown index="749" dependencies="389"/>
+      <Unknown index="750" dependencies="390"/>
+      <Unknown index="751" dependencies="391"/>
+      <Unknown index="752" dependencies="392"/>
+      <Unknown index="753" dependencies="393"/>
+      <Unknown index="754" dependencies="394"/>
+      <Unknown index="755" dependencies="395"/>
+      <Unknown index="756" dependencies="396"/>
+      <Unknown index="757" dependencies="397"/>
+      <Unknown index="758" dependencies="398"/>
+      <Unknown index="759" dependencies="399"/>
+      <Unknown index="760" dependencies="400"/>
+      <Unknown index="761" dependencies="401"/>
+      <Unknown index="762" dependencies="402"/>
+      <Unknown index="763" dependencies="403"/>
+      <Unknown index="764" dependencies="404"/>
+      <Unknown index="765" dependencies="405"/>
+      <Unknown index="766" dependencies="406"/>
+      <Unknown index="767" dependencies="407"/>
+      <Unknown index="768" dependencies="408"/>
+      <Unknown index="769" dependencies="409"/>
+      <Unknown index="770" dependencies="410"/>
+      <Unknown index="771" dependencies="411"/>
+      <Unknown index="772" dependencies="412"/>
+      <Unknown index="773" dependencies="110 115 119 203 204 206 208 210 213 214 215 315 316 365 609 610"/>
+      <Unknown index="774" dependencies="119 203 204 206 208 210 213 214 215 315 316 317 364 366 609 610"/>
+      <Unknown index="775" dependencies="119 203 204 206 208 210 213 214 215 316 317 318 365 367 609 610"/>
+      <Unknown index="776" dependencies="119 203 204 206 208 210 213 214 215 317 318 319 366 368 609 610"/>
+      <Unknown index="777" dependencies="119 203 204 206 208 210 213 214 215 318 319 320 367 369 609 610"/>
+      <Unknown index="778" dependencies="119 203 204 206 208 210 213 214 215 319 320 321 368 370 609 610"/>
+      <Unknown index="779" dependencies="119 203 204 206 208 210 213 214 215 320 321 322 369 371 609 610"/>
+      <Unknown index="780" dependencies="119 203 204 206 208 210 213 214 215 321 322 323 370 372 609 610"/>
+      <Unknown index="781" dependencies="119 203 204 206 208 210 213 214 215 322 323 324 371 373 609 610"/>
+      <Unknown index="782" dependencies="119 203 204 206 208 210 213 214 215 323 324 325 372 374 609 610"/>
+      <Unknown index="783" dependencies="119 203 204 206 208 210 213 214 215 324 325 326 373 375 609 610"/>
+      <Unknown index="784" dependencies="119 203 204 206 208 210 213 214 215 325 326 327 374 376 609 610"/>
+      <Unknown index="785" dependencies="119 203 204 206 208 210 213 214 215 326 327 328 375 377 609 610"/>
+      <Unknown index="786" dependencies="119 203 204 206 208 210 213 214 215 327 328 329 376 378 609 610"/>
+      <Unknown index="787" dependencies="119 203 204 206 208 210 213 214 215 328 329 330 377 379 609 610"/>
+      <Unknown index="788" dependencies="119 203 204 206 208 210 213 214 215 329 330 331 378 380 609 610"/>
+      <Unknown index="789" dependencies="119 203 204 206 208 210 213 214 215 330 331 332 379 381 609 610"/>
+      <Unknown index="790" dependencies="119 203 204 206 208 210 213 214 215 331 332 333 380 382 609 610"/>
+      <Unknown index="791" dependencies="119 203 204 206 208 210 213 214 215 332 333 334 381 383 609 610"/>
+      <Unknown index="792" dependencies="119 203 204 206 208 210 213 214 215 333 334 335 382 384 609 610"/>
+      <Unknown index="793" dependencies="119 203 204 206 208 210 213 214 215 334 335 336 383 385 609 610"/>
+      <Unknown index="794" dependencies="119 203 204 206 208 210 213 214 215 335 336 337 384 386 609 610"/>
+      <Unknown index="795" dependencies="119 203 204 206 208 210 213 214 215 336 337 338 385 387 609 610"/>
+      <Unknown index="796" dependencies="119 203 204 206 208 210 213 214 215 337 338 339 386 388 609 610"/>
+      <Unknown index="797" dependencies="119 203 204 206 208 210 213 214 215 338 339 340 387 389 609 610"/>
+      <Unknown index="798" dependencies="119 203 204 206 208 210 213 214 215 339 340 341 388 390 609 610"/>
+      <Unknown index="799" dependencies="119 203 204 206 208 210 213 214 215 340 341 342 389 391 609 610"/>
+      <Unknown index="800" dependencies="119 203 204 206 208 210 213 214 215 341 342 343 390 392 609 610"/>
+      <Unknown index="801" dependencies="119 203 204 206 208 210 213 214 215 342 343 344 391 393 609 610"/>
+      <Unknown index="802" dependencies="119 203 204 206 208 210 213 214 215 343 344 345 392 394 609 610"/>
+      <Unknown index="803" dependencies="119 203 204 206 208 210 213 214 215 344 345 346 393 395 609 610"/>
+      <Unknown index="804" dependencies="119 203 204 206 208 210 213 214 215 345 346 347 394 396 609 610"/>
+      <Unknown index="805" dependencies="119 203 204 206 208 210 213 214 215 346 347 348 395 397 609 610"/>
+      <Unknown index="806" dependencies="119 203 204 206 208 210 213 214 215 347 348 349 396 398 609 610"/>
+      <Unknown index="807" dependencies="119 203 204 206 208 210 213 214 215 348 349 350 397 399 609 610"/>
+      <Unknown index="808" dependencies="119 203 204 206 208 210 213 214 215 349 350 351 398 400 609 610"/>
+      <Unknown index="809" dependencies="119 203 204 206 208 210 213 214 215 350 351 352 399 401 609 610"/>
+      <Unknown index="810" dependencies="119 203 204 206 208 210 213 214 215 351 352 353 400 402 609 610"/>
+      <Unknown index="811" dependencies="119 203 204 206 208 210 213 214 215 352 353 354 401 403 609 610"/>
+      <Unknown index="812" dependencies="119 203 204 206 208 210 213 214 215 353 354 355 402 404 609 610"/>
+      <Unknown index="813" dependencies="119 203 204 206 208 210 213 214 215 354 355 356 403 405 609 610"/>
+      <Unknown index="814" dependencies="119 203 204 206 208 210 213 214 215 355 356 357 404 406 609 610"/>
+      <Unknown index="815" dependencies="119 203 204 206 208 210 213 214 215 356 357 358 405 407 609 610"/>
+      <Unknown index="816" dependencies="119 203 204 206 208 210 213 214 215 357 358 359 406 408 609 610"/>
+      <Unknown index="817" dependencies="119 203 204 206 208 210 213 214 215 358 359 360 407 409 609 610"/>
+      <Unknown index="818" dependencies="119 203 204 206 208 210 213 214 215 359 360 361 408 410 609 610"/>
+      <Unknown index="819" dependencies="119 203 204 206 208 210 213 214 215 360 361 362 409 411 609 610"/>
+      <Unknown index="820" dependencies="119 203 204 206 208 210 213 214 215 361 362 363 410 412 609 610"/>
+      <Unknown index="821" dependencies="119 203 204 206 208 210 213 214 215 362 363 411 609 610"/>
+      <Unknown index="822" dependencies="462"/>
+      <Unknown index="823" dependencies="463"/>
+      <Unknown index="824" dependencies="464"/>
+      <Unknown index="825" dependencies="465"/>
+      <Unknown index="826" dependencies="466"/>
+      <Unknown index="827" dependencies="467"/>
+      <Unknown index="828" dependencies="468"/>
+      <Unknown index="829" dependencies="469"/>
+      <Unknown index="830" dependencies="470"/>
+      <Unknown index="831" dependencies="471"/>
+      <Unknown index="832" dependencies="472"/>
+      <Unknown index="833" dependencies="473"/>
+      <Unknown index="834" dependencies="474"/>
+      <Unknown index="835" dependencies="475"/>
+      <Unknown index="836" dependencies="476"/>
+      <Unknown index="837" dependencies="477"/>
+      <Unknown index="838" dependencies="478"/>
+      <Unknown index="839" dependencies="479"/>
+      <Unknown index="840" dependencies="480"/>
+      <Unknown index="841" dependencies="481"/>
+      <Unknown index="842" dependencies="482"/>
+      <Unknown index="843" dependencies="483"/>
+      <Unknown index="844" dependencies="484"/>
+      <Unknown index="845" dependencies="485"/>
+      <Unknown index="846" dependencies="486"/>
+      <Unknown index="847" dependencies="487"/>
+      <Unknown index="848" dependencies="488"/>
+      <Unknown index="849" dependencies="489"/>
+      <Unknown index="850" dependencies="490"/>
+      <Unknown index="851" dependencies="491"/>
+      <Unknown index="852" dependencies="492"/>
+      <Unknown index="853" dependencies="493"/>
+      <Unknown index="854" dependencies="494"/>
+      <Unknown index="855" dependencies="495"/>
+      <Unknown index="856" dependencies="496"/>
+      <Unknown index="857" dependencies="497"/>
+      <Unknown index="858" dependencies="498"/>
+      <Unknown index="859" dependencies="499"/>
+      <Unknown index="860" dependencies="500"/>
+      <Unknown index="861" dependencies="501"/>
+      <Unknown index="862" dependencies="502"/>
+      <Unknown index="863" dependencies="503"/>
+      <Unknown index="864" dependencies="504"/>
+      <Unknown index="865" dependencies="505"/>
+      <Unknown index="866" dependencies="506"/>
+      <Unknown index="867" dependencies="507"/>
+      <Unknown index="868" dependencies="508"/>
+      <Unknown index="869" dependencies="509"/>
+      <Unknown index="870" dependencies="510"/>
+      <Unknown index="871" dependencies="111 116 119 206 208 210 211 212 214 215 216 413 414 463 609 610"/>
+      <Unknown index="872" dependencies="119 206 208 210 211 212 214 215 216 413 414 415 462 464 609 610"/>
+      <Unknown index="873" dependencies="119 206 208 210 211 212 214 215 216 414 415 416 463 465 609 610"/>
+      <Unknown index="874" dependencies="119 206 208 210 211 212 214 215 216 415 416 417 464 466 609 610"/>
+      <Unknown index="875" dependencies="119 206 208 210 211 212 214 215 216 416 417 418 465 467 609 610"/>
+      <Unknown index="876" dependencies="119 206 208 210 211 212 214 215 216 417 418 419 466 468 609 610"/>
+      <Unknown index="877" dependencies="119 206 208 210 211 212 214 215 216 418 419 420 467 469 609 610"/>
+      <Unknown index="878" dependencies="119 206 208 210 211 212 214 215 216 419 420 421 468 470 609 610"/>
+      <Unknown index="879" dependencies="119 206 208 210 211 212 214 215 216 420 421 422 469 471 609 610"/>
+      <Unknown index="880" dependencies="119 206 208 210 211 212 214 215 216 421 422 423 470 472 609 610"/>
+      <Unknown index="881" dependencies="119 206 208 210 211 212 214 215 216 422 423 424 471 473 609 610"/>
+      <Unknown index="882" dependencies="119 206 208 210 211 212 214 215 216 423 424 425 472 474 609 610"/>
+      <Unknown index="883" dependencies="119 206 208 210 211 212 214 215 216 424 425 426 473 475 609 610"/>
+      <Unknown index="884" dependencies="119 206 208 210 211 212 214 215 216 425 426 427 474 476 609 610"/>
+      <Unknown index="885" dependencies="119 206 208 210 211 212 214 215 216 426 427 428 475 477 609 610"/>
+      <Unknown index="886" dependencies="119 206 208 210 211 212 214 215 216 427 428 429 476 478 609 610"/>
+      <Unknown index="887" dependencies="119 206 208 210 211 212 214 215 216 428 429 430 477 479 609 610"/>
+      <Unknown index="888" dependencies="119 206 208 210 211 212 214 215 216 429 430 431 478 480 609 610"/>
+      <Unknown index="889" dependencies="119 206 208 210 211 212 214 215 216 430 431 432 479 481 609 610"/>
+      <Unknown index="890" dependencies="119 206 208 210 211 212 214 215 216 431 432 433 480 482 609 610"/>
+      <Unknown index="891" dependencies="119 206 208 210 211 212 214 215 216 432 433 434 481 483 609 610"/>
+      <Unknown index="892" dependencies="119 206 208 210 211 212 214 215 216 433 434 435 482 484 609 610"/>
+      <Unknown index="893" dependencies="119 206 208 210 211 212 214 215 216 434 435 436 483 485 609 610"/>
+      <Unknown index="894" dependencies="119 206 208 210 211 212 214 215 216 435 436 437 484 486 609 610"/>
+      <Unknown index="895" dependencies="119 206 208 210 211 212 214 215 216 436 437 438 485 487 609 610"/>
+      <Unknown index="896" dependencies="119 206 208 210 211 212 214 215 216 437 438 439 486 488 609 610"/>
+      <Unknown index="897" dependencies="119 206 208 210 211 212 214 215 216 438 439 440 487 489 609 610"/>
+      <Unknown index="898" dependencies="119 206 208 210 211 212 214 215 216 439 440 441 488 490 609 610"/>
+      <Unknown index="899" dependencies="119 206 208 210 211 212 214 215 216 440 441 442 489 491 609 610"/>
+      <Unknown index="900" dependencies="119 206 208 210 211 212 214 215 216 441 442 443 490 492 609 610"/>
+      <Unknown index="901" dependencies="119 206 208 210 211 212 214 215 216 442 443 444 491 493 609 610"/>
+      <Unknown index="902" dependencies="119 206 208 210 211 212 214 215 216 443 444 445 492 494 609 610"/>
+      <Unknown index="903" dependencies="119 206 208 210 211 212 214 215 216 444 445 446 493 495 609 610"/>
+      <Unknown index="904" dependencies="119 206 208 210 211 212 214 215 216 445 446 447 494 496 609 610"/>
+      <Unknown index="905" dependencies="119 206 208 210 211 212 214 215 216 446 447 448 495 497 609 610"/>
+      <Unknown index="906" dependencies="119 206 208 210 211 212 214 215 216 447 448 449 496 498 609 610"/>
+      <Unknown index="907" dependencies="119 206 208 210 211 212 214 215 216 448 449 450 497 499 609 610"/>
+      <Unknown index="908" dependencies="119 206 208 210 211 212 214 215 216 449 450 451 498 500 609 610"/>
+      <Unknown index="909" dependencies="119 206 208 210 211 212 214 215 216 450 451 452 499 501 609 610"/>
+      <Unknown index="910" dependencies="119 206 208 210 211 212 214 215 216 451 452 453 500 502 609 610"/>
+      <Unknown index="911" dependencies="119 206 208 210 211 212 214 215 216 452 453 454 501 503 609 610"/>
+      <Unknown index="912" dependencies="119 206 208 210 211 212 214 215 216 453 454 455 502 504 609 610"/>
+      <Unknown index="913" dependencies="119 206 208 210 211 212 214 215 216 454 455 456 503 505 609 610"/>
+      <Unknown index="914" dependencies="119 206 208 210 211 212 214 215 216 455 456 457 504 506 609 610"/>
+      <Unknown index="915" dependencies="119 206 208 210 211 212 214 215 216 456 457 458 505 507 609 610"/>
+      <Unknown index="916" dependencies="119 206 208 210 211 212 214 215 216 457 458 459 506 508 609 610"/>
+      <Unknown index="917" dependencies="119 206 208 210 211 212 214 215 216 458 459 460 507 509 609 610"/>
+      <Unknown index="918" dependencies="119 206 208 210 211 212 214 215 216 459 460 461 508 510 609 610"/>
+      <Unknown index="919" dependencies="119 206 208 210 211 212 214 215 216 460 461 509 609 610"/>
+      <Unknown index="920" dependencies="560"/>
+      <Unknown index="921" dependencies="561"/>
+      <Unknown index="922" dependencies="562"/>
+      <Unknown index="923" dependencies="563"/>
+      <Unknown index="924" dependencies="564"/>
+      <Unknown index="925" dependencies="565"/>
+      <Unknown index="926" dependencies="566"/>
+      <Unknown index="927" dependencies="567"/>
+      <Unknown index="928" dependencies="568"/>
+      <Unknown index="929" dependencies="569"/>
+      <Unknown index="930" dependencies="570"/>
+      <Unknown index="931" dependencies="571"/>
+      <Unknown index="932" dependencies="572"/>
+      <Unknown index="933" dependencies="573"/>
+      <Unknown index="934" dependencies="574"/>
+      <Unknown index="935" dependencies="575"/>
+      <Unknown index="936" dependencies="576"/>
+      <Unknown index="937" dependencies="577"/>
+      <Unknown index="938" dependencies="578"/>
+      <Unknown index="939" dependencies="579"/>
+      <Unknown index="940" dependencies="580"/>
+      <Unknown index="941" dependencies="581"/>
+      <Unknown index="942" dependencies="582"/>
+      <Unknown index="943" dependencies="583"/>
+      <Unknown index="944" dependencies="584"/>
+      <Unknown index="945" dependencies="585"/>
+      <Unknown index="946" dependencies="586"/>
+      <Unknown index="947" dependencies="587"/>
+      <Unknown index="948" dependencies="588"/>
+      <Unknown index="949" dependencies="589"/>
+      <Unknown index="950" dependencies="590"/>
+      <Unknown index="951" dependencies="591"/>
+      <Unknown index="952" dependencies="592"/>
+      <Unknown index="953" dependencies="593"/>
+      <Unknown index="954" dependencies="594"/>
+      <Unknown index="955" dependencies="595"/>
+      <Unknown index="956" dependencies="596"/>
+      <Unknown index="957" dependencies="597"/>
+      <Unknown index="958" dependencies="598"/>
+      <Unknown index="959" dependencies="599"/>
+      <Unknown index="960" dependencies="600"/>
+      <Unknown index="961" dependencies="601"/>
+      <Unknown index="962" dependencies="602"/>
+      <Unknown index="963" dependencies="603"/>
+      <Unknown index="964" dependencies="604"/>
+      <Unknown index="965" dependencies="605"/>
+      <Unknown index="966" dependencies="606"/>
+      <Unknown index="967" dependencies="607"/>
+      <Unknown index="968" dependencies="608"/>
+      <Unknown index="969" dependencies="108 112 113 117 118 208 210 211 212 215 216 511 512 561 609 610"/>
+      <Unknown index="970" dependencies="108 113 118 208 210 211 212 215 216 511 512 513 560 562 609 610"/>
+      <Unknown index="971" dependencies="108 113 118 208 210 211 212 215 216 512 513 514 561 563 609 610"/>
+      <Unknown index="972" dependencies="108 113 118 208 210 211 212 215 216 513 514 515 562 564 609 610"/>
+      <Unknown index="973" dependencies="108 113 118 208 210 211 212 215 216 514 515 516 563 565 609 610"/>
+      <Unknown index="974" dependencies="108 113 118 208 210 211 212 215 216 515 516 517 564 566 609 610"/>
+      <Unknown index="975" dependencies="108 113 118 208 210 211 212 215 216 516 517 518 565 567 609 610"/>
+      <Unknown index="976" dependencies="108 113 118 208 210 211 212 215 216 517 518 519 566 568 609 610"/>
+      <Unknown index="977" dependencies="108 113 118 208 210 211 212 215 216 518 519 520 567 569 609 610"/>
+      <Unknown index="978" dependencies="108 113 118 208 210 211 212 215 216 519 520 521 568 570 609 610"/>
+      <Unknown index="979" dependencies="108 113 118 208 210 211 212 215 216 520 521 522 569 571 609 610"/>
+      <Unknown index="980" dependencies="108 113 118 208 210 211 212 215 216 521 522 523 570 572 609 610"/>
+      <Unknown index="981" dependencies="108 113 118 208 210 211 212 215 216 522 523 524 571 573 609 610"/>
+      <Unknown index="982" dependencies="108 113 118 208 210 211 212 215 216 523 524 525 572 574 609 610"/>
+      <Unknown index="983" dependencies="108 113 118 208 210 211 212 215 216 524 525 526 573 575 609 610"/>
+      <Unknown index="984" dependencies="108 113 118 208 210 211 212 215 216 525 526 527 574 576 609 610"/>
+      <Unknown index="985" dependencies="108 113 118 208 210 211 212 215 216 526 527 528 575 577 609 610"/>
+      <Unknown index="986" dependencies="108 113 118 208 210 211 212 215 216 527 528 529 576 578 609 610"/>
+      <Unknown index="987" dependencies="108 113 118 208 210 211 212 215 216 528 529 530 577 579 609 610"/>
+      <Unknown index="988" dependencies="108 113 118 208 210 211 212 215 216 529 530 531 578 580 609 610"/>
+      <Unknown index="989" dependencies="108 113 118 208 210 211 212 215 216 530 531 532 579 581 609 610"/>
+      <Unknown index="990" dependencies="108 113 118 208 210 211 212 215 216 531 532 533 580 582 609 610"/>
+      <Unknown index="991" dependencies="108 113 118 208 210 211 212 215 216 532 533 534 581 583 609 610"/>
+      <Unknown index="992" dependencies="108 113 118 208 210 211 212 215 216 533 534 535 582 584 609 610"/>
+      <Unknown index="993" dependencies="108 113 118 208 210 211 212 215 216 534 535 536 583 585 609 610"/>
+      <Unknown index="994" dependencies="108 113 118 208 210 211 212 215 216 535 536 537 584 586 609 610"/>
+      <Unknown index="995" dependencies="108 113 118 208 210 211 212 215 216 536 537 538 585 587 609 610"/>
+      <Unknown index="996" dependencies="108 113 118 208 210 211 212 215 216 537 538 539 586 588 609 610"/>
+      <Unknown index="997" dependencies="108 113 118 208 210 211 212 215 216 538 539 540 587 589 609 610"/>
+      <Unknown index="998" dependencies="108 113 118 208 210 211 212 215 216 539 540 541 588 590 609 610"/>
+      <Unknown index="999" dependencies="108 113 118 208 210 211 212 215 216 540 541 542 589 591 609 610"/>
+      <Unknown index="1000" dependencies="108 113 118 208 210 211 212 215 216 541 542 543 590 592 609 610"/>
+      <Unknown index="1001" dependencies="108 113 118 208 210 211 212 215 216 542 543 544 591 593 609 610"/>
+      <Unknown index="1002" dependencies="108 113 118 208 210 211 212 215 216 543 544 545 592 594 609 610"/>
+      <Unknown index="1003" dependencies="108 113 118 208 210 211 212 215 216 544 545 546 593 595 609 610"/>
+      <Unknown index="1004" dependencies="108 113 118 208 210 211 212 215 216 545 546 547 594 596 609 610"/>
+      <Unknown index="1005" dependencies="108 113 118 208 210 211 212 215 216 546 547 548 595 597 609 610"/>
+      <Unknown index="1006" dependencies="108 113 118 208 210 211 212 215 216 547 548 549 596 598 609 610"/>
+      <Unknown index="1007" dependencies="108 113 118 208 210 211 212 215 216 548 549 550 597 599 609 610"/>
+      <Unknown index="1008" dependencies="108 113 118 208 210 211 212 215 216 549 550 551 598 600 609 610"/>
+      <Unknown index="1009" dependencies="108 113 118 208 210 211 212 215 216 550 551 552 599 601 609 610"/>
+      <Unknown index="1010" dependencies="108 113 118 208 210 211 212 215 216 551 552 553 600 602 609 610"/>
+      <Unknown index="1011" dependencies="108 113 118 208 210 211 212 215 216 552 553 554 601 603 609 610"/>
+      <Unknown index="1012" dependencies="108 113 118 208 210 211 212 215 216 553 554 555 602 604 609 610"/>
+      <Unknown index="1013" dependencies="108 113 118 208 210 211 212 215 216 554 555 556 603 605 609 610"/>
+      <Unknown index="1014" dependencies="108 113 118 208 210 211 212 215 216 555 556 557 604 606 609 610"/>
+      <Unknown index="1015" dependencies="108 113 118 208 210 211 212 215 216 556 557 558 605 607 609 610"/>
+      <Unknown index="1016" dependencies="108 113 118 208 210 211 212 215 216 557 558 559 606 608 609 610"/>
+      <Unknown index="1017" dependencies="108 113 118 208 210 211 212 215 216 558 559 607 609 610"/>
+      <Unknown index="1018" dependencies="610"/>
+      <Unknown index="1019" dependencies="119 206 208 210 214 215 609 610"/>
+      <Unknown index="1020" dependencies="208 210 211 212 215 216 609 610 611"/>
     </Derivatives>
     <InitialUnknowns>
-      <Unknown index="119"/>
       <Unknown index="120"/>
       <Unknown index="121"/>
       <Unknown index="122"/>
@@ -5457,6 +5547,25 @@
       <Unknown index="999"/>
       <Unknown index="1000"/>
       <Unknown index="1001"/>
+      <Unknown index="1002"/>
+      <Unknown index="1003"/>
+      <Unknown index="1004"/>
+      <Unknown index="1005"/>
+      <Unknown index="1006"/>
+      <Unknown index="1007"/>
+      <Unknown index="1008"/>
+      <Unknown index="1009"/>
+      <Unknown index="1010"/>
+      <Unknown index="1011"/>
+      <Unknown index="1012"/>
+      <Unknown index="1013"/>
+      <Unknown index="1014"/>
+      <Unknown index="1015"/>
+      <Unknown index="1016"/>
+      <Unknown index="1017"/>
+      <Unknown index="1018"/>
+      <Unknown index="1019"/>
+      <Unknown index="1020"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>
