@@ -12,12 +12,7 @@ use r2r_core::model::start_inputs;
 use r2r_interface::{Value, VariableTable};
 
 fn machine(name: &str) -> Machine {
-    let path = format!(
-        "{}/modelDescription/{name}.toml",
-        env!("CARGO_MANIFEST_DIR")
-    );
-    let text = std::fs::read_to_string(&path).expect("machine description");
-    Machine::from_toml(&text).expect("valid machine")
+    Machine::preset(name).expect("preset")
 }
 
 /// The start of input `name` as the table declares it.

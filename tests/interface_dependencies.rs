@@ -5,7 +5,7 @@
 //! declaration is sound), and every declared dependency must be seen to
 //! move in at least one configuration (it is not padding).
 
-use r2r_core::machine::{ControlMode, Machine};
+use r2r_core::machine::{ControlMode, Machine, PRESETS};
 use r2r_core::model::{InputRamp, InputValues, Model, Outputs};
 use r2r_interface::{input_slot, start_inputs, Value, VariableTable};
 use std::collections::BTreeSet;
@@ -49,28 +49,12 @@ fn outputs(model: &mut Model, t: f64, y: &[f64], value: &InputValues) -> Outputs
     out
 }
 
-/// The thesis presets and the real lines (LINES.md §2, §4, §5: a linear
-/// and a pendulum dancer, a load cell with a lag).
-fn machines() -> Vec<Machine> {
-    let real_lines = ["dancer_line", "pendulum_dancer"].map(|name| {
-        let path = format!(
-            "{}/modelDescription/{name}.toml",
-            env!("CARGO_MANIFEST_DIR")
-        );
-        let text = std::fs::read_to_string(&path).expect("machine description");
-        Machine::from_toml(&text).expect("valid machine")
-    });
-    ["one_span", "two_span", "uflex"]
-        .map(|name| Machine::preset(name).expect("preset"))
-        .into_iter()
-        .chain(real_lines)
-        .collect()
-}
-
 #[test]
 fn declared_dependencies_match_perturbed_inputs() {
-    for base in machines() {
-        let name = base.name.clone();
+    // Every preset: the thesis lines and the real ones (LINES.md §2, §4,
+    // §5: a linear and a pendulum dancer, a load cell with a lag).
+    for (name, _) in PRESETS {
+        let base = Machine::preset(name).expect("preset");
         // Every declared (output, input) pair, by value reference.
         let declared: BTreeSet<(u32, u32)> = VariableTable::new(&base)
             .outputs()

@@ -14,19 +14,10 @@ use r2r_interface::{model_structure, start_inputs, VariableTable};
 
 #[test]
 fn every_dependency_on_a_state_that_moves_is_declared() {
-    // The real lines (LINES.md §2, §4): dancer and load-cell states.
-    let real_lines = ["dancer_line", "pendulum_dancer"].map(|name| {
-        let path = format!(
-            "{}/modelDescription/{name}.toml",
-            env!("CARGO_MANIFEST_DIR")
-        );
-        let text = std::fs::read_to_string(&path).expect("machine description");
-        Machine::from_toml(&text).expect("valid machine")
-    });
-    let machines = ["one_span", "two_span"]
-        .map(|name| Machine::preset(name).expect("preset"))
-        .into_iter()
-        .chain(real_lines);
+    // The thesis lines but uflex (the slowest), and the real lines
+    // (LINES.md §2, §4): dancer and load-cell states.
+    let machines = ["one_span", "two_span", "dancer_line", "pendulum_dancer"]
+        .map(|name| Machine::preset(name).expect("preset"));
     for m in machines {
         let name = m.name.as_str();
         let table = VariableTable::new(&m);

@@ -514,12 +514,7 @@ fn slack_branches_have_the_derivative_of_the_branch_taken() {
 #[test]
 fn real_line_jacobians_equal_column_by_column() {
     for name in ["dancer_line", "pendulum_dancer"] {
-        let path = format!(
-            "{}/modelDescription/{name}.toml",
-            env!("CARGO_MANIFEST_DIR")
-        );
-        let text = std::fs::read_to_string(&path).expect("machine description");
-        let mut m = Machine::from_toml(&text).expect("valid machine");
+        let mut m = Machine::preset(name).expect("preset");
         m.parameters.n = 11;
         let mut model = Model::new(m).expect("model");
         let mut y = vec![0.0; model.state_len()];

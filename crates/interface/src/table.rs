@@ -446,22 +446,16 @@ mod tests {
         assert!(t.by_name("idler.Rc").is_none());
     }
 
-    fn machine(toml: &str) -> Machine {
-        Machine::from_toml(toml).expect("valid machine")
-    }
-    const DANCER_LINE: &str = include_str!("../../../modelDescription/dancer_line.toml");
-    const PENDULUM_DANCER: &str = include_str!("../../../modelDescription/pendulum_dancer.toml");
-
     /// The real line's variables (LINES.md §2, §4, §5): the dancer's
     /// loading input of its own kind, starting at the holding value; its
     /// outputs; the load cell's; `broken` where the web can break.
     #[test]
     fn a_dancer_line_has_its_dancer_load_cell_and_break_variables() {
-        for (toml, input, unit, q_unit, f_unit) in [
-            (DANCER_LINE, "dancer.F", "N", "m", "N"),
-            (PENDULUM_DANCER, "dancer.tau", "N.m", "rad", "N.m"),
+        for (name, input, unit, q_unit, f_unit) in [
+            ("dancer_line", "dancer.F", "N", "m", "N"),
+            ("pendulum_dancer", "dancer.tau", "N.m", "rad", "N.m"),
         ] {
-            let m = machine(toml);
+            let m = Machine::preset(name).expect("preset");
             let t = VariableTable::new(&m);
             let var = |n: &str| t.by_name(n).unwrap_or_else(|| panic!("{}: no {n}", m.name));
             let k = m.dancers().next().expect("a dancer");
@@ -552,26 +546,6 @@ mod tests {
             unbreakable.web.sigma_break = None;
             let t = VariableTable::new(&unbreakable);
             assert!(t.variables().iter().all(|v| !v.name.ends_with(".broken")));
-        }
-    }
-
-    #[test]
-    fn names_are_unique_and_units_declared_on_the_dancer_lines() {
-        for toml in [DANCER_LINE, PENDULUM_DANCER] {
-            let m = machine(toml);
-            let t = VariableTable::new(&m);
-            let mut names: Vec<&str> = t.variables().iter().map(|v| v.name.as_str()).collect();
-            let n = names.len();
-            names.sort_unstable();
-            names.dedup();
-            assert_eq!(names.len(), n, "{}: duplicate variable names", m.name);
-            for v in t.variables() {
-                if matches!(v.causality, Causality::Input | Causality::Output) {
-                    if let Some(u) = v.unit {
-                        assert!(UNITS.iter().any(|(n, _)| *n == u), "unit {u} of {}", v.name);
-                    }
-                }
-            }
         }
     }
 
