@@ -145,3 +145,47 @@ fn the_guid_changes_with_any_variable_declaration() {
     );
     assert_eq!(changed(&|v| v[last].description.push('.')), guid);
 }
+
+/// The page of a real line lists its dancers (with the loading input and
+/// its start, from the table) and its load cells; a thesis line's has
+/// neither section.
+#[test]
+fn the_page_lists_the_dancers_and_load_cells() {
+    use r2r_interface::{Binding, InputKind, Value};
+    for (name, _) in PRESETS {
+        let m = Machine::preset(name).expect("preset");
+        let html = documentation_html(&m);
+        let table = VariableTable::new(&m);
+        let has = |s: &str| html.contains(s);
+        assert_eq!(
+            has("<h3>Dancers</h3>"),
+            m.dancers().next().is_some(),
+            "{name}"
+        );
+        assert_eq!(
+            has("<h3>Load cells</h3>"),
+            m.load_cells().next().is_some(),
+            "{name}"
+        );
+        for k in m.dancers() {
+            let input = [InputKind::DancerForce, InputKind::DancerTorque]
+                .into_iter()
+                .find_map(|kind| table.by_binding(Binding::Input(kind, k)))
+                .expect("the dancer's loading input");
+            let Some(Value::Real(start)) = input.start else {
+                panic!("{}: no start", input.name)
+            };
+            let cell = format!(
+                "<code>{}</code> ({} {})",
+                input.name,
+                r2r_core::numbers::short(start),
+                input.unit.unwrap_or("")
+            );
+            assert!(has(&cell), "{name}: {cell}");
+        }
+        for k in m.load_cells() {
+            let row = format!("<tr><td>{}</td>", m.rolls[k].name);
+            assert!(has(&row), "{name}: {row}");
+        }
+    }
+}
