@@ -290,3 +290,47 @@ fn a_dancer_load_set_in_model_exchange_moves_its_acceleration() {
         );
     }
 }
+
+/// A ramp of the loading through fmi2SetRealInputDerivatives (Co-Simulation,
+/// as for the torques) moves the dancer as the held value does not, and
+/// the dancer's exact output rate (fmi2GetRealOutputDerivatives) is its
+/// own qdot: dq/dt = qdot.
+#[test]
+fn a_dancer_load_ramp_moves_the_dancer_and_q_has_the_rate_qdot() {
+    let m = machine("dancer_line");
+    let r = Resources::new(&m);
+    let (held, ramped) = (r.instantiate(), r.instantiate());
+    held.initialize();
+    ramped.initialize();
+    // -50 N/s over the first 0.1 s: the load falls by 5 N.
+    assert_eq!(ramped.set_derivative("dancer.F", 1, -50.0), OK);
+    for f in [&held, &ramped] {
+        let s = f.do_step(0.0, 0.1);
+        assert!(s == OK || s == WARNING, "{:?}", f.take_log());
+    }
+    let (q_held, q_ramped) = (held.get_real("dancer.q"), ramped.get_real("dancer.q"));
+    // Measured: q_held = 5.7e-15 m, q_ramped = -4.5e-4 m.
+    println!("q held {q_held:e}, ramped {q_ramped:e}");
+    assert!(q_held.abs() < 1e-9, "{q_held}");
+    assert!(q_ramped < -1e-4, "{q_ramped}");
+    let vrs = [ramped.vr("dancer.q")];
+    let mut rate = [f64::NAN];
+    // SAFETY: FMI contract; the arrays outlive the call.
+    let s = unsafe {
+        (api().fmi2GetRealOutputDerivatives.unwrap())(
+            ramped.c,
+            vrs.as_ptr(),
+            1,
+            [1].as_ptr(),
+            rate.as_mut_ptr(),
+        )
+    };
+    assert_eq!(s, OK, "{:?}", ramped.take_log());
+    let qdot = ramped.get_real("dancer.qdot");
+    assert!(qdot < 0.0);
+    assert!(
+        (rate[0] - qdot).abs() <= 1e-12 * qdot.abs(),
+        "{} vs {qdot}",
+        rate[0]
+    );
+}
