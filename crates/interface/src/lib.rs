@@ -12,8 +12,10 @@
 //! is checked by it alone (`Row::check`: the rule and the message naming the
 //! variable and the value). The rows: the plant's parameters
 //! (`r2r_core::machine::PARAMETERS`), inputs ([`INPUTS`], access the typed
-//! key [`InputKind`]) and outputs ([`SPAN_OUTPUTS`], [`ROLL_OUTPUTS`], keys
-//! [`SpanOutput`], [`RollOutput`]), the event indicators
+//! key [`InputKind`]) and outputs ([`SPAN_OUTPUTS`] and [`SPAN_BROKEN`],
+//! [`ROLL_OUTPUTS`], [`LINEAR_DANCER_OUTPUTS`], [`PENDULUM_DANCER_OUTPUTS`],
+//! [`LOAD_CELL_OUTPUTS`], keys [`SpanOutput`], [`RollOutput`],
+//! [`DancerOutput`], [`LoadCellOutput`]), the event indicators
 //! (`r2r_core::exchange::events::INDICATORS`) and the hosted controllers'
 //! (`r2r_core::controllers::rows`, expanded per roll and span by
 //! [`component`]). The keys own the names; the Jacobian
