@@ -307,8 +307,9 @@ fn main() {
         .map(|list| list.split(',').filter_map(|r| r.parse().ok()).collect());
     args.retain(|a| !a.starts_with("rtol="));
     args.retain(|a| !["dp54", "vern65", "accuracy", "steps"].contains(&a.as_str()));
-    let presets: Vec<&str> = ["one_span", "two_span", "uflex"]
-        .into_iter()
+    let presets: Vec<&str> = r2r_core::machine::PRESETS
+        .iter()
+        .map(|(name, _)| *name)
         .filter(|p| {
             args.is_empty()
                 || args.iter().any(|a| a == p)

@@ -105,6 +105,7 @@ impl DancerGuide {
     }
 
     /// `c(q)`, the roll's centre.
+    #[inline]
     pub fn centre<S: Scalar>(&self, q: S) -> Vec2<S> {
         match *self {
             DancerGuide::Linear { rest_centre, axis } => {
@@ -118,6 +119,7 @@ impl DancerGuide {
     }
 
     /// `dc/dq`: `u`, or the arm turned by +90 degrees.
+    #[inline]
     pub fn centre_rate<S: Scalar>(&self, q: S) -> Vec2<S> {
         match *self {
             DancerGuide::Linear { axis, .. } => Vec2::cst(axis.x, axis.y),
@@ -126,6 +128,7 @@ impl DancerGuide {
     }
 
     /// `d2c/dq2`: 0, or the centripetal `-(c - pivot)`.
+    #[inline]
     pub fn centre_curvature<S: Scalar>(&self, q: S) -> Vec2<S> {
         match *self {
             DancerGuide::Linear { .. } => Vec2::cst(0.0, 0.0),

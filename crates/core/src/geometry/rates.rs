@@ -49,6 +49,7 @@ pub struct SpanRates<S> {
 }
 
 /// `l'` and `phi'` of `span` from its rolls' motion.
+#[inline]
 pub fn span_rates<S: Scalar>(
     span: &Span<S>,
     upstream: &RollCircle<S>,

@@ -29,6 +29,7 @@ pub struct Span<S> {
 /// s*r*n`, so `p_b - p_a = D - Delta*n` must be `l*d`; with `n = R90*d` that
 /// is `D = (l + Delta*R90)*d`, and `(l + Delta*R90)` inverts to `(l -
 /// Delta*R90)/(l^2 + Delta^2)` with `l^2 + Delta^2 = |D|^2`.
+#[inline]
 pub fn tangent_span<S: Scalar>(
     upstream: &RollCircle<S>,
     downstream: &RollCircle<S>,
@@ -68,6 +69,7 @@ pub fn tangent_span<S: Scalar>(
     })
 }
 
+#[inline]
 fn check_roll<S: Scalar>(roll: &RollCircle<S>, index: usize) -> Result<(), GeometryError> {
     let bad = |quantity, value| GeometryError::BadRoll {
         roll: index,

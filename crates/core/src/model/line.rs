@@ -167,6 +167,7 @@ impl LineData {
     }
 
     /// Roll `k`'s circle of radius `radius`, a dancer at `q`.
+    #[inline]
     pub fn circle<T: Scalar>(&self, k: usize, radius: T, q: T) -> RollCircle<T> {
         let centre = match self.dancer_of[k] {
             Some(d) => self.dancers[d].guide.centre(q),
@@ -317,6 +318,7 @@ pub fn paths<T: Scalar>(
 /// accelerations: differentiating `phi' = (n.D' - Delta')/l` with
 /// `n' = -phi'*d` gives `phi'' = (n.D'' - phi'*d.D' - Delta'' - phi'*l')/l`.
 #[allow(clippy::too_many_arguments)]
+#[inline]
 pub fn angle_acceleration<T: Scalar>(
     path: &PathState<T>,
     centres_rate: Vec2<T>,
@@ -333,6 +335,7 @@ pub fn angle_acceleration<T: Scalar>(
 }
 
 /// The centre velocity and acceleration of roll `k` (0 for fixed rolls).
+#[inline]
 pub fn centre_motion<T: Scalar>(
     line: &LineData,
     dancers: &[DancerState<T>],

@@ -56,11 +56,12 @@ impl<T: Scalar> Stencil<T> {
     /// `v`, `dv` are then the web's speed relative to the stretching grid
     /// and its rate, docs/model.md "Real lines").
     pub fn on_length(v: T, dv: T, c2: T, damping: f64, dx: T) -> Stencil<T> {
-        let inv2dx = T::cst(0.5) / dx;
+        let inv_dx = T::cst(1.0) / dx;
+        let inv2dx = inv_dx * 0.5;
         Stencil {
             slope: -(dv + v * damping) * inv2dx,
             mixed: v * -2.0 * inv2dx,
-            curvature: -(v * v - c2) / (dx * dx),
+            curvature: -(v * v - c2) * (inv_dx * inv_dx),
             damping,
         }
     }
