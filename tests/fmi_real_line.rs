@@ -334,3 +334,33 @@ fn a_dancer_load_ramp_moves_the_dancer_and_q_has_the_rate_qdot() {
         rate[0]
     );
 }
+
+/// LINES.md, issue 17 item 6: a description of a real line that breaks a
+/// rule is refused by fmi2Instantiate with the roll, the key, the value and
+/// the reason, as fmu-build refuses it (fmu-build/tests/pack.rs).
+#[test]
+fn instantiate_names_the_real_lines_bad_keys() {
+    let good = Resources::preset("dancer_line");
+    let text = good.machine.to_toml();
+    let cases = [
+        // q_init outside the stops.
+        ("q_init = 0.0", "q_init = 0.2", ["dancer.q_init", "0.2"]),
+        // The dancer's stop missing.
+        ("q_max = 0.05\n", "", ["dancer.q_max", "required"]),
+    ];
+    for (from, to, words) in cases {
+        assert_eq!(text.matches(from).count(), 1, "{from}");
+        let bad = text.replacen(from, to, 1);
+        let dir = tempfile::tempdir().expect("tempdir");
+        std::fs::write(dir.path().join("dancer_line.toml"), &bad).expect("write");
+        let uri = format!("file://{}", dir.path().display()).replace(' ', "%20");
+        let (c, log, _l, _e) =
+            try_instantiate(Some(&uri), Some(&good.guid()), fmi2Type_fmi2CoSimulation);
+        assert!(c.is_null(), "{from} -> {to}: instantiated");
+        assert!(
+            log.iter()
+                .any(|l| words.iter().all(|w| l.message.contains(w))),
+            "{words:?} not in {log:?}"
+        );
+    }
+}

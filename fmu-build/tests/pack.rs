@@ -112,6 +112,27 @@ fn every_invalid_field_is_reported() {
     );
 }
 
+/// Issue 17 item 6: a real line's bad keys named with their values, as
+/// fmi2Instantiate names them (tests/fmi_real_line.rs).
+#[test]
+fn real_line_refusals_are_named() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let text = std::fs::read_to_string(preset_path("dancer_line"))
+        .expect("preset")
+        .replacen("q_init = 0.0", "q_init = 0.2", 1)
+        .replacen("x = 0.976\ny = 0.6\nwrap = \"cw\"", "x = 0.976\ny = 0.6", 1);
+    let path = dir.path().join("line.toml");
+    std::fs::write(&path, text).expect("write");
+    let err = load_machine(&path).expect_err("invalid");
+    let msg = err.to_string();
+    for words in [["dancer.q_init", "0.2"], ["idler2.wrap", "wrap"]] {
+        assert!(
+            words.iter().all(|w| msg.contains(w)),
+            "{words:?} missing from: {msg}"
+        );
+    }
+}
+
 #[test]
 fn toml_syntax_error_is_a_parse_error() {
     let dir = tempfile::tempdir().expect("tempdir");
