@@ -118,7 +118,10 @@ impl Model {
     /// the integrator must restart after any event.
     pub fn apply_line_switches(&mut self, t: f64, y: &mut [f64]) -> Vec<LineEvent> {
         let mut events = Vec::new();
-        let Some(line) = self.line.take() else {
+        // A copy, not `take`: the tensions and net forces read below go
+        // through `self.line` (`line_span`), and without it would be those
+        // of a line without geometry. Only at a switch, so the copy is cheap.
+        let Some(line) = self.line.clone() else {
             return events;
         };
         if let Some(limit) = line.breaking_tension {
@@ -162,7 +165,6 @@ impl Model {
                 }
             }
         }
-        self.line = Some(line);
         events
     }
 }
