@@ -14,7 +14,8 @@ use crate::geometry::Vec2;
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum LineSwitch {
     /// Dancer `dancer` (index in web order): while free,
-    /// `min(q - q_min, q_max - q)`; held at a stop, the net generalised
+    /// `min(q - q_min, q_max - q)` (within `AT_STOP` of a stroke of a stop,
+    /// the rate or else the net force away from it); held, the net generalised
     /// force pushing it into the stop (`-Q` at `q_min`, `Q` at `q_max`).
     Stop { dancer: usize },
     /// Span `span` while intact: `sigma_break*A - T` (LINES.md §5); once
@@ -65,7 +66,31 @@ impl Model {
                 let d = &line.dancers[dancer];
                 let q = y[self.layout.dancers[dancer]];
                 match self.modes.stops[dancer] {
-                    0 => (q - d.q_min).min(d.q_max - q),
+                    0 => {
+                        let distance = (q - d.q_min).min(d.q_max - q);
+                        let near = AT_STOP * (d.q_max - d.q_min);
+                        if distance > near {
+                            return distance;
+                        }
+                        // Within `near` of a stop (where `apply_line_switches`
+                        // takes the dancer as at it) the motion gives the
+                        // side: pressing in < 0, leaving > 0. A distance
+                        // alone would sit at 0 after a stop and release at
+                        // once, and a dancer arriving slowly would cross 0
+                        // by less than the last bit of `q` in the 1e-12 s
+                        // step across the switch (found looping in CS).
+                        let into = if d.q_max - q <= q - d.q_min {
+                            1.0
+                        } else {
+                            -1.0
+                        };
+                        let rate = y[self.layout.dancers[dancer] + 1] * into;
+                        if rate != 0.0 {
+                            -rate
+                        } else {
+                            -into * self.dancer_net_force(line, t, dancer, y)
+                        }
+                    }
                     -1 => -self.dancer_net_force(line, t, dancer, y),
                     _ => self.dancer_net_force(line, t, dancer, y),
                 }
@@ -145,6 +170,15 @@ impl Model {
                 } else {
                     continue;
                 };
+                // At rest there (released at once before, say), it stops
+                // again only if the net force presses it in: as the
+                // indicator says, so that nothing happens where it does not
+                // change sign.
+                if q_rate == 0.0
+                    && self.dancer_net_force(&line, t, dancer, y) * f64::from(stop) <= 0.0
+                {
+                    continue;
+                }
                 y[at] = if stop < 0 { d.q_min } else { d.q_max };
                 y[at + 1] = 0.0;
                 // Held only while the net force pushes into the stop.
