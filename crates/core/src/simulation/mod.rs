@@ -3,21 +3,29 @@
 //! and the tests drive the physics through this type only.
 
 mod snapshot;
+mod switches;
 
-pub(crate) use snapshot::{read_end, read_inputs, write_end, write_inputs};
+pub(crate) use snapshot::{
+    read_end, read_inputs, read_modes, write_end, write_inputs, write_modes,
+};
 pub use snapshot::{Snapshot, SnapshotError};
+pub(crate) use switches::line_notices;
 
 use crate::machine::{tolerance_refusal, InvalidMachine, Machine, ParamRef, Value};
-use crate::model::{InputRamp, InputShapeError, InputValues, Model, Outputs, SpanCondition};
+use crate::model::{
+    InputRamp, InputShapeError, InputValues, LineSwitch, Model, Outputs, SpanCondition,
+};
 use crate::numbers::Short;
 use crate::solver::{Integrator, Method, Norm, SolverError, SolverStats, Stepper, Tolerances};
 use std::fmt;
 
-/// The start of an episode the importer should hear about (FMU.md: logged
-/// once per episode, `fmi2Warning` from that step).
+/// Something the importer should hear about: the start of an episode
+/// (FMU.md: logged once per episode, `fmi2Warning` from that step), or a
+/// dancer's stop or release (news, logged in the events category).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Notice {
-    /// 0-based span index.
+    /// 0-based span index; for a dancer's notice the span arriving at the
+    /// dancer (the kind names its roll).
     pub span: usize,
     pub kind: NoticeKind,
 }
@@ -28,6 +36,26 @@ pub enum NoticeKind {
     Slack,
     /// The span's transport speed reached its wave speed (`v* >= 1`).
     Supercritical,
+    /// The span broke (its tension reached `sigma_break*A`, LINES.md §5):
+    /// it carries no tension for the rest of the run. Never undone, so
+    /// given once; its slack episode is not given besides.
+    Break,
+    /// The dancer on roll `roll` (0-based) reached its stop (-1 `q_min`,
+    /// +1 `q_max`, LINES.md §2).
+    AtStop { roll: usize, stop: i8 },
+    /// The dancer on roll `roll` left its stop.
+    OffStop { roll: usize },
+}
+
+impl NoticeKind {
+    /// Whether the notice is a warning (`fmi2Warning`): the episodes and a
+    /// break are; a dancer's stop and release are the line working.
+    pub fn is_warning(&self) -> bool {
+        match self {
+            NoticeKind::Slack | NoticeKind::Supercritical | NoticeKind::Break => true,
+            NoticeKind::AtStop { .. } | NoticeKind::OffStop { .. } => false,
+        }
+    }
 }
 
 /// Why the run ended (MODEL.md §8).
@@ -44,6 +72,8 @@ pub enum EndReason {
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub enum StepOutcome {
     Ok,
+    /// The step went through and has news ([`NoticeKind::is_warning`]
+    /// tells the warnings from a dancer's stops).
     Warning(Vec<Notice>),
     /// The run ended inside the step; `Simulation::time` is the time reached.
     Discard(EndReason),
@@ -154,6 +184,11 @@ pub struct Simulation {
     /// Every span's condition at (t, y), formed once after each step for
     /// both the slack switch and the episodes.
     conditions: Vec<SpanCondition>,
+    /// The real line's switches (empty without a line) and the side of
+    /// each at the current (t, y) (`switches::line_side`), recorded after
+    /// each step next to `slack`.
+    line_switches: Vec<LineSwitch>,
+    line_sides: Vec<bool>,
     end: Option<EndReason>,
 }
 
@@ -218,10 +253,13 @@ impl Simulation {
             slack: vec![false; spans],
             supercritical: vec![false; spans],
             conditions: vec![SpanCondition::default(); spans],
+            line_switches: Vec::new(),
+            line_sides: Vec::new(),
             end: None,
         };
         sim.model.hold_start_inputs(t);
         sim.solver.invalidate_derivative();
+        (sim.line_switches, sim.line_sides) = switches::line_switches_at(&sim.model, t, &sim.y);
         // A machine that starts slack or supercritical is an episode already
         // known at the start, not news from the first step.
         sim.look_at_spans();
@@ -348,13 +386,17 @@ impl Simulation {
             // there and restart, as Model Exchange stops at its `Taut`
             // event (MODEL.md §3; the string freezes from that instant).
             self.look_at_spans();
+            // The same for a dancer reaching or leaving a stop and a span
+            // breaking (LINES.md §2, §5), which then happen there.
             let switched = self
                 .conditions
                 .iter()
                 .zip(&self.slack)
-                .any(|(c, &was)| (c.taut_margin <= 0.0) != was);
+                .any(|(c, &was)| (c.taut_margin <= 0.0) != was)
+                || self.line_switched(self.t, &self.y);
             if switched {
-                self.land_on_slack_switch(info.t_old, info.t_new, t_target)?;
+                self.land_on_switch(info.t_old, info.t_new, t_target)?;
+                notices.extend(self.apply_line_switches());
                 self.look_at_spans();
             }
             notices.extend(self.update_episodes());
@@ -401,93 +443,6 @@ impl Simulation {
             })
     }
 
-    /// Some span's slack state at (t, y) differs from the one at the start
-    /// of the step (`self.slack`, set by [`Simulation::update_episodes`]).
-    /// A few flops a span: the check after every step costs no evaluation.
-    fn slack_switched(&self, t: f64, y: &[f64]) -> bool {
-        self.slack
-            .iter()
-            .enumerate()
-            .any(|(i, &was)| (self.model.taut_margin(t, i, y) <= 0.0) != was)
-    }
-
-    /// Ends the last step (from `t_old` to `t_new`, a span's slack state
-    /// switched in it) at the switch, and restarts the integrator there.
-    ///
-    /// A step that straddles the switch saw the other side in its stages:
-    /// the string's derivatives drop to 0 when the span goes slack
-    /// (MODEL.md §4), so a stage beyond the switch takes its share of the
-    /// increment away (an RK4 step whose last stage was slack held the
-    /// displacements 1/6 of the step's increment short: measured, 2.7e-5
-    /// of their magnitude at rtol 1e-12). So: locate the switch on the
-    /// continuous extension, take the step again to just before it, and if
-    /// that shorter step still crossed (its stages are nearer the switch,
-    /// so its extension is better), locate again inside it; then one step
-    /// of at most the bisection's 1e-12 s across the switch.
-    fn land_on_slack_switch(
-        &mut self,
-        t_old: f64,
-        mut t_new: f64,
-        t_target: f64,
-    ) -> Result<(), SimError> {
-        // Each pass halves at least the bracket; 60 passes reach round-off.
-        for _ in 0..60 {
-            let (lo, hi) = self.locate_slack_switch(t_old, t_new)?;
-            if lo <= t_old {
-                // The switch is within the bisection's width of the step's
-                // start: take the step to just past it.
-                self.solver
-                    .retake(&mut self.model, hi, &mut self.t, &mut self.y)?;
-                break;
-            }
-            self.solver
-                .retake(&mut self.model, lo, &mut self.t, &mut self.y)?;
-            if self.slack_switched(self.t, &self.y) {
-                t_new = lo;
-                continue;
-            }
-            // Just before the switch, on this side: the short step across.
-            self.solver.set_stop_time(hi);
-            let mut stepped = true;
-            while stepped && self.t < hi {
-                stepped = self
-                    .solver
-                    .step(&mut self.model, &mut self.t, &mut self.y)
-                    .is_ok();
-            }
-            self.solver.set_stop_time(t_target);
-            // A failed step changed nothing: the run's own next step meets
-            // the failure and ends the run as usual.
-            if !stepped || !self.slack_switched(self.t, &self.y) {
-                // The switch lies beyond the extension's estimate: the
-                // next step finds it again.
-                return Ok(());
-            }
-            break;
-        }
-        self.outputs_current = false;
-        self.solver.restart();
-        Ok(())
-    }
-
-    /// The first switch of a span's slack state inside the last step, by
-    /// bisection on the continuous extension to 1e-12 s (relative beyond
-    /// 1 s), as [`Simulation::locate_end_of_web`]: the bracket `(lo, hi)`,
-    /// the switch not yet seen at `lo`, seen at `hi`.
-    fn locate_slack_switch(&mut self, t_old: f64, t_new: f64) -> Result<(f64, f64), SimError> {
-        let (mut lo, mut hi) = (t_old, t_new);
-        while hi - lo > 1e-12 * hi.abs().max(1.0) {
-            let mid = 0.5 * (lo + hi);
-            self.solver.interpolate(mid, &mut self.y_probe)?;
-            if self.slack_switched(mid, &self.y_probe) {
-                hi = mid;
-            } else {
-                lo = mid;
-            }
-        }
-        Ok((lo, hi))
-    }
-
     /// Every span's condition at the current (t, y) into `self.conditions`.
     fn look_at_spans(&mut self) {
         for (i, c) in self.conditions.iter_mut().enumerate() {
@@ -504,7 +459,9 @@ impl Simulation {
         for i in 0..self.slack.len() {
             let slack = self.conditions[i].taut_margin <= 0.0;
             let supercritical = !slack && self.conditions[i].v_star >= 1.0;
-            if slack && !self.slack[i] {
+            // A broken span is slack for good: its break is the notice.
+            let broken = || self.model.modes().broken.get(i).copied().unwrap_or(false);
+            if slack && !self.slack[i] && !broken() {
                 notices.push(Notice {
                     span: i,
                     kind: NoticeKind::Slack,
@@ -533,6 +490,8 @@ impl Simulation {
             slack: self.slack.clone(),
             supercritical: self.supercritical.clone(),
             end: self.end,
+            modes: self.model.modes().clone(),
+            line_sides: self.line_sides.clone(),
         }
     }
 
@@ -560,11 +519,16 @@ impl Simulation {
         let sizes_ok = |u: &InputValues| u.tau.len() == nr && u.disturbance.len() == ns;
         if s.slack.len() != ns
             || s.supercritical.len() != ns
+            || s.line_sides.len() != self.line_sides.len()
             || !sizes_ok(&s.inputs.value)
             || !sizes_ok(&s.inputs.rate)
         {
             return Err(SnapshotError::OtherLayout);
         }
+        let mut model = model;
+        model
+            .set_modes(s.modes.clone())
+            .map_err(|_| SnapshotError::OtherLayout)?;
         // Each method has its own stage buffers: a snapshot of another
         // method (the `integrator` parameter is in its machine) gets its own.
         let mut solver = if s.method == self.solver.method() {
@@ -589,6 +553,7 @@ impl Simulation {
         self.y.copy_from_slice(&s.y);
         self.slack.clone_from(&s.slack);
         self.supercritical.clone_from(&s.supercritical);
+        self.line_sides.clone_from(&s.line_sides);
         self.end = s.end;
         self.outputs_current = false;
         Ok(())

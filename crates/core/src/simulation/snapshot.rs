@@ -5,14 +5,15 @@
 use super::EndReason;
 use crate::codec::{CodecError, Reader, Writer};
 use crate::machine::{InvalidMachine, Machine, MachineError};
+use crate::model::line::Modes;
 use crate::model::{InputRamp, InputValues};
 use crate::solver::{Checkpoint, Method, Norm, SolverError, SolverStats, Tolerances};
 use std::fmt;
 
 /// Everything needed to continue a run exactly as it would have continued:
 /// the machine (tunable parameters as they are now), the method, the state,
-/// the integrator's checkpoint (tolerances included), the inputs and the
-/// episodes.
+/// the integrator's checkpoint (tolerances included), the inputs, the
+/// episodes and the line's modes.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Snapshot {
     pub(super) machine: Machine,
@@ -24,6 +25,10 @@ pub struct Snapshot {
     pub(super) slack: Vec<bool>,
     pub(super) supercritical: Vec<bool>,
     pub(super) end: Option<EndReason>,
+    /// The line's discrete state (LINES.md §2, §5) and the side of each of
+    /// its switches (`switches::line_side`), as `slack` for the spans.
+    pub(super) modes: Modes,
+    pub(super) line_sides: Vec<bool>,
 }
 
 /// Why a snapshot could not be read or restored.
@@ -92,6 +97,29 @@ pub(crate) fn read_inputs(r: &mut Reader) -> Result<InputValues, CodecError> {
     })
 }
 
+/// The line's modes: each dancer's stop as a byte (its `i8`), then the
+/// breaks.
+pub(crate) fn write_modes(w: &mut Writer, m: &Modes) {
+    let stops: Vec<u8> = m.stops.iter().map(|&s| s as u8).collect();
+    w.bytes(&stops);
+    w.bools(&m.broken);
+}
+
+pub(crate) fn read_modes(r: &mut Reader) -> Result<Modes, CodecError> {
+    let stops = r
+        .bytes()?
+        .iter()
+        .map(|&b| match b as i8 {
+            s @ -1..=1 => Ok(s),
+            _ => Err(CodecError::Corrupted("dancer stop".into())),
+        })
+        .collect::<Result<Vec<i8>, _>>()?;
+    Ok(Modes {
+        stops,
+        broken: r.bools()?,
+    })
+}
+
 /// Why a run ended, as two u64: a code and the roll (winder at its core).
 pub(crate) fn write_end(w: &mut Writer, end: Option<EndReason>) {
     let (code, roll) = match end {
@@ -157,6 +185,8 @@ impl Snapshot {
         w.bools(&self.slack);
         w.bools(&self.supercritical);
         write_end(w, self.end);
+        write_modes(w, &self.modes);
+        w.bools(&self.line_sides);
     }
 
     pub fn read(r: &mut Reader) -> Result<Snapshot, SnapshotError> {
@@ -208,6 +238,8 @@ impl Snapshot {
         let slack = r.bools()?;
         let supercritical = r.bools()?;
         let end = read_end(r)?;
+        let modes = read_modes(r)?;
+        let line_sides = r.bools()?;
         Ok(Snapshot {
             machine,
             method,
@@ -218,6 +250,8 @@ impl Snapshot {
             slack,
             supercritical,
             end,
+            modes,
+            line_sides,
         })
     }
 

@@ -120,7 +120,12 @@ impl Instance {
                 for n in &notices {
                     self.log_notice(F, n, &when);
                 }
-                WARNING
+                // A dancer at or off its stop is the line working: news.
+                if notices.iter().any(|n| n.kind.is_warning()) {
+                    WARNING
+                } else {
+                    OK
+                }
             }
             Ok(StepOutcome::Discard(reason)) => {
                 self.last_successful_time = t_end;
@@ -157,14 +162,37 @@ impl Instance {
         status
     }
 
-    /// Logs that a span went slack or supercritical (`when`: at what
-    /// time): in logStatusWarning when that is on, else in logEvents.
+    /// Logs a notice (`when`: at what time): a warning (a span slack,
+    /// supercritical or broken) in logStatusWarning when that is on, else
+    /// in logEvents; a dancer's stop or release in logEvents, status OK.
     pub(super) fn log_notice(&self, fname: &str, n: &Notice, when: &str) {
-        let what = match n.kind {
-            NoticeKind::Slack => "went slack (it carries no tension)",
-            NoticeKind::Supercritical => "became supercritical (v* >= 1)",
+        let roll = |k: usize| {
+            self.base
+                .rolls
+                .get(k)
+                .map_or("a dancer", |r| r.name.as_str())
+                .to_string()
         };
-        let msg = format!("{fname}: {} {what} {when}", Machine::span_name(n.span));
+        let span = || Machine::span_name(n.span);
+        let msg = match n.kind {
+            NoticeKind::Slack => format!("{} went slack (it carries no tension)", span()),
+            NoticeKind::Supercritical => format!("{} became supercritical (v* >= 1)", span()),
+            NoticeKind::Break => format!(
+                "{} broke: its tension reached sigma_break*A; it carries no tension for the rest of the run (only fmi2Reset undoes it)",
+                span()
+            ),
+            NoticeKind::AtStop { roll: k, stop } => format!(
+                "dancer '{}' reached its stop at {}",
+                roll(k),
+                if stop < 0 { "q_min" } else { "q_max" }
+            ),
+            NoticeKind::OffStop { roll: k } => format!("dancer '{}' left its stop", roll(k)),
+        };
+        let msg = format!("{fname}: {msg} {when}");
+        if !n.kind.is_warning() {
+            self.logger.log(OK, Category::Events, &msg);
+            return;
+        }
         let cat = if self.logger.is_enabled(Category::StatusWarning) {
             Category::StatusWarning
         } else {
