@@ -12,6 +12,18 @@
 //!   Indicator `max(c, 1e-9 m/s) - |v|`, `<= 0` exactly when `v* >= 1`.
 //! - a winder reaching its core radius (§8): the run ends. Indicator
 //!   `R - (Rc - CORE_RADIUS_MARGIN)` per winder, the model's `end_of_web`.
+//! - a dancer reaching or leaving an end stop (LINES.md §2): the dancer is
+//!   clamped there (`q` at the stop, `q' = 0`, a plastic stop) and held
+//!   while the net force pushes into the stop. Indicator `<dancer>.stop`:
+//!   free, the distance to the nearer stop; held, the net force into the
+//!   stop (`Model::line_indicator`).
+//! - a span breaking (LINES.md §5), only where `web.sigma_break` is given:
+//!   indicator `span[i].intact`, `sigma_break*A - T` while intact, a
+//!   negative constant once broken (never undone).
+//!
+//! At the last two the continuous states change (the dancer's `q`, `q'`;
+//! the broken span's `T~ := 0`): `Exchange::update_discrete_states` says
+//! so, and the importer takes them again.
 //!
 //! Not events: the friction sign is regularised (§2, smooth); the upwind
 //! switch of the transport terms (§3, at `V_k = 0`) and the `max(.., 0)` of
@@ -23,7 +35,7 @@ use crate::machine::row::parameter;
 use crate::machine::{Causality, Row, Variability, CORE_RADIUS_MARGIN};
 use crate::model::energy::MIN_WAVE_SPEED;
 use crate::model::Owner;
-use crate::model::{roll, Model};
+use crate::model::{roll, LineSwitch, Model};
 
 /// The kinds of indicator, in the order of [`indicators`]: the access of
 /// their rows ([`INDICATORS`]).
@@ -35,6 +47,10 @@ pub enum IndicatorKind {
     Subcritical,
     /// One per winder with a core: `<roll>.web_left`.
     WebLeft,
+    /// One per dancer: `<roll>.stop`.
+    Stop,
+    /// One per span where the web can break: `span[i].intact`.
+    Break,
 }
 
 const fn indicator(
@@ -54,7 +70,7 @@ const fn indicator(
 /// The event indicators' rows (the same row type as every variable's,
 /// `crate::machine::row`): FMI 2.0 declares only their number; a face
 /// that declares them as variables names them `span[i].taut`, ...
-pub static INDICATORS: [Row<IndicatorKind>; 3] = [
+pub static INDICATORS: [Row<IndicatorKind>; 5] = [
     indicator(
         "taut",
         "N",
@@ -73,6 +89,20 @@ pub static INDICATORS: [Row<IndicatorKind>; 3] = [
         "R - (Rc - margin): the winder has reached its core radius where it is <= 0",
         IndicatorKind::WebLeft,
     ),
+    // Its unit is the free dancer's (m or rad); held at a stop the value
+    // is the net force (N or N m) whose sign alone matters.
+    indicator(
+        "stop",
+        "",
+        "free: the distance to the nearer end stop (q - q_min, q_max - q); at a stop: the net force into it; the dancer reaches or leaves its stop where it is <= 0",
+        IndicatorKind::Stop,
+    ),
+    indicator(
+        "intact",
+        "N",
+        "sigma_break*A - T while intact, negative once broken: the span breaks where it is <= 0",
+        IndicatorKind::Break,
+    ),
 ];
 
 /// What one indicator watches.
@@ -84,6 +114,11 @@ pub enum Indicator {
     Subcritical { span: usize },
     /// Winder (0-based roll index) has web left while positive.
     WebLeft { roll: usize },
+    /// The dancer on roll `roll` (0-based; `dancer` in web order) is free
+    /// inside its stroke, or held at its stop, while positive.
+    Stop { dancer: usize, roll: usize },
+    /// Span (0-based) is intact while positive.
+    Break { span: usize },
 }
 
 impl Indicator {
@@ -93,6 +128,8 @@ impl Indicator {
             Indicator::Taut { .. } => IndicatorKind::Taut,
             Indicator::Subcritical { .. } => IndicatorKind::Subcritical,
             Indicator::WebLeft { .. } => IndicatorKind::WebLeft,
+            Indicator::Stop { .. } => IndicatorKind::Stop,
+            Indicator::Break { .. } => IndicatorKind::Break,
         };
         // Every kind has its row (`indicators_follow_their_rows`).
         INDICATORS
@@ -105,10 +142,12 @@ impl Indicator {
     pub fn name(&self, model: &Model) -> String {
         let name = self.row().name;
         match *self {
-            Indicator::Taut { span } | Indicator::Subcritical { span } => {
-                Owner::Span.variable_name(model.machine(), span, name)
+            Indicator::Taut { span }
+            | Indicator::Subcritical { span }
+            | Indicator::Break { span } => Owner::Span.variable_name(model.machine(), span, name),
+            Indicator::WebLeft { roll } | Indicator::Stop { roll, .. } => {
+                Owner::Roll.variable_name(model.machine(), roll, name)
             }
-            Indicator::WebLeft { roll } => Owner::Roll.variable_name(model.machine(), roll, name),
         }
     }
 
@@ -119,10 +158,13 @@ impl Indicator {
 }
 
 /// The indicators of one machine, in the order of their rows: every span's
-/// `Taut`, then every span's `Subcritical`, then every winder's `WebLeft`.
+/// `Taut`, then every span's `Subcritical`, then every winder's `WebLeft`,
+/// then every dancer's `Stop`, then every span's `Break` where the web can
+/// break (the model's own list of line switches, `Model::line_switches`).
 pub fn indicators(model: &Model) -> Vec<Indicator> {
     let machine = model.machine();
     let spans = machine.spans.len();
+    let switches = model.line_switches();
     let mut list = Vec::new();
     for row in &INDICATORS {
         match row.access {
@@ -138,6 +180,17 @@ pub fn indicators(model: &Model) -> Vec<Indicator> {
                     .filter(|(_, r)| r.kind.is_winder() && r.Rc.is_some())
                     .map(|(roll, _)| Indicator::WebLeft { roll }),
             ),
+            IndicatorKind::Stop => list.extend(switches.iter().filter_map(|w| match *w {
+                LineSwitch::Stop { dancer } => Some(Indicator::Stop {
+                    dancer,
+                    roll: model.line().map_or(0, |l| l.dancers[dancer].roll),
+                }),
+                LineSwitch::Break { .. } => None,
+            })),
+            IndicatorKind::Break => list.extend(switches.iter().filter_map(|w| match *w {
+                LineSwitch::Break { span } => Some(Indicator::Break { span }),
+                LineSwitch::Stop { .. } => None,
+            })),
         }
     }
     list
@@ -156,6 +209,19 @@ pub fn value(model: &Model, which: Indicator, t: f64, y: &[f64]) -> f64 {
             let r = &machine.rolls[k];
             let rc = r.Rc.unwrap_or(0.0);
             roll::radius(r, machine.web.h, y[model.layout().theta(k)]) - (rc - CORE_RADIUS_MARGIN)
+        }
+        Indicator::Stop { dancer, .. } => model.line_indicator(t, LineSwitch::Stop { dancer }, y),
+        Indicator::Break { span } => model.line_indicator(t, LineSwitch::Break { span }, y),
+    }
+}
+
+impl Indicator {
+    /// The line switch it watches, if it is one.
+    pub fn line_switch(&self) -> Option<LineSwitch> {
+        match *self {
+            Indicator::Stop { dancer, .. } => Some(LineSwitch::Stop { dancer }),
+            Indicator::Break { span } => Some(LineSwitch::Break { span }),
+            _ => None,
         }
     }
 }
@@ -190,12 +256,49 @@ mod tests {
             [
                 IndicatorKind::Taut,
                 IndicatorKind::Subcritical,
-                IndicatorKind::WebLeft
+                IndicatorKind::WebLeft,
+                IndicatorKind::Stop,
+                IndicatorKind::Break
             ]
         );
         let n = names.len();
         names.sort_unstable();
         names.dedup();
         assert_eq!(names.len(), n);
+    }
+
+    /// A line with a dancer and a web that can break has a `stop` row per
+    /// dancer and an `intact` row per span, named after them, their values
+    /// the model's line indicators.
+    #[test]
+    fn a_line_has_its_stop_and_break_indicators() {
+        let model = Model::new(
+            Machine::from_toml(include_str!(
+                "../../../../modelDescription/dancer_line.toml"
+            ))
+            .expect("machine"),
+        )
+        .expect("model");
+        let list = indicators(&model);
+        let names: Vec<String> = list.iter().map(|i| i.name(&model)).collect();
+        let spans = model.machine().spans.len();
+        assert!(names.contains(&"dancer.stop".to_string()), "{names:?}");
+        for i in 1..=spans {
+            assert!(names.contains(&format!("span[{i}].intact")), "{names:?}");
+        }
+        let mut y = vec![0.0; model.state_len()];
+        model.initial_state(&mut y);
+        for which in &list {
+            if let Some(w) = which.line_switch() {
+                assert_eq!(
+                    value(&model, *which, 0.0, &y).to_bits(),
+                    model.line_indicator(0.0, w, &y).to_bits()
+                );
+                assert!(value(&model, *which, 0.0, &y) > 0.0);
+            }
+        }
+        // Without a line: no such rows.
+        let plain = Model::new(Machine::preset("uflex").expect("preset")).expect("model");
+        assert!(indicators(&plain).iter().all(|i| i.line_switch().is_none()));
     }
 }

@@ -14,6 +14,12 @@
 //! them (CVode) restarts at each discontinuity instead of stepping over it;
 //! the discrete memory (slack and supercritical episodes, the end of the
 //! run) changes only at events, as the CS run's does at its steps.
+//!
+//! The real line's switches (LINES.md §2, §5) are modes of the model
+//! (`Model::modes`: a dancer held at a stop, a span broken) that its
+//! right-hand side honours; they change at events only, in
+//! [`Exchange::update_discrete_states`], and there the continuous states
+//! change too (a dancer clamped at its stop, a broken span's `T~ := 0`).
 
 pub mod events;
 pub mod snapshot;
@@ -24,7 +30,7 @@ pub use snapshot::ExchangeSnapshot;
 use crate::machine::{FieldError, InvalidMachine, Machine, ParamRef, Value};
 use crate::model::{InputRamp, InputValues, Model, Outputs};
 use crate::numbers::Short;
-use crate::simulation::{EndReason, Notice, NoticeKind, SetupError, SnapshotError};
+use crate::simulation::{line_notices, EndReason, Notice, NoticeKind, SetupError, SnapshotError};
 use crate::solver::System;
 
 /// Misuse of the interface: which quantity, and why.
@@ -61,6 +67,9 @@ pub struct EventUpdate {
     pub end: Option<EndReason>,
     /// Passes of the event iteration until the discrete memory settled.
     pub iterations: usize,
+    /// The continuous states changed at this event (a dancer reached its
+    /// stop, a span broke): `valuesOfContinuousStatesChanged`.
+    pub states_changed: bool,
 }
 
 /// Result of the completed-integrator-step hook.
@@ -96,8 +105,10 @@ pub struct Exchange {
 }
 
 /// Upper bound of the event iteration; the memory is a function of the
-/// continuous state, so it settles in one pass and the second confirms.
-const MAX_EVENT_ITERATIONS: usize = 4;
+/// continuous state, so it settles in one pass and the second confirms;
+/// a line switch may bring another with it (a break that frees a dancer:
+/// `Model::apply_line_switches` takes the breaks first), one more pass.
+const MAX_EVENT_ITERATIONS: usize = 6;
 
 impl Exchange {
     /// MODEL.md §7 initial state at `start_time`, inputs at their start
@@ -289,7 +300,9 @@ impl Exchange {
         for i in 0..self.memory.slack.len() {
             let slack = self.model.is_slack(self.t, i, &self.y);
             let supercritical = !slack && self.model.v_star(self.t, i, &self.y) >= 1.0;
-            if slack && !self.memory.slack[i] {
+            // A broken span is slack for good: its break is the notice.
+            let broken = || self.model.modes().broken.get(i).copied().unwrap_or(false);
+            if slack && !self.memory.slack[i] && !broken() {
                 notices.push(Notice {
                     span: i,
                     kind: NoticeKind::Slack,
@@ -318,11 +331,21 @@ impl Exchange {
         }
         let mut notices = Vec::new();
         let mut iterations = 0;
+        let mut states_changed = false;
         loop {
             iterations += 1;
+            // The line's switches first: they change the state the
+            // episodes are read from.
+            let events = self.model.apply_line_switches(self.t, &mut self.y);
+            // A stop clamps `q`, `q'` and a break zeroes `T~`; a release
+            // changes the mode only.
+            states_changed |= events
+                .iter()
+                .any(|e| !matches!(e, crate::model::LineEvent::Released { .. }));
+            notices.extend(line_notices(&self.model, &events));
             let (mut begun, changed) = self.update_episodes();
             notices.append(&mut begun);
-            if !changed || iterations >= MAX_EVENT_ITERATIONS {
+            if (!changed && events.is_empty()) || iterations >= MAX_EVENT_ITERATIONS {
                 break;
             }
         }
@@ -334,6 +357,7 @@ impl Exchange {
             notices,
             end: self.memory.end,
             iterations,
+            states_changed,
         })
     }
 
@@ -353,6 +377,17 @@ impl Exchange {
             let slack = self.model.is_slack(self.t, i, &self.y);
             let supercritical = !slack && self.model.v_star(self.t, i, &self.y) >= 1.0;
             stale |= slack != self.memory.slack[i] || supercritical != self.memory.supercritical[i];
+        }
+        // A line indicator below 0 is a switch not yet applied (a broken
+        // span's stays below 0 for good: nothing more to apply there).
+        for which in &self.indicators {
+            if let Some(w) = which.line_switch() {
+                let broken = match w {
+                    crate::model::LineSwitch::Break { span } => self.model.modes().broken[span],
+                    crate::model::LineSwitch::Stop { .. } => false,
+                };
+                stale |= !broken && self.model.line_indicator(self.t, w, &self.y) < 0.0;
+            }
         }
         StepHook {
             enter_event_mode: stale,
@@ -408,6 +443,7 @@ impl Exchange {
             slack: self.memory.slack.clone(),
             supercritical: self.memory.supercritical.clone(),
             end: self.memory.end,
+            modes: self.model.modes().clone(),
         }
     }
 
@@ -424,6 +460,10 @@ impl Exchange {
         {
             return Err(SnapshotError::OtherLayout);
         }
+        let mut model = model;
+        model
+            .set_modes(s.modes.clone())
+            .map_err(|_| SnapshotError::OtherLayout)?;
         self.model = model;
         self.t = s.t;
         self.y.copy_from_slice(&s.y);

@@ -5,8 +5,11 @@
 
 use crate::codec::{CodecError, Reader, Writer};
 use crate::machine::Machine;
+use crate::model::line::Modes;
 use crate::model::InputValues;
-use crate::simulation::{read_end, read_inputs, write_end, write_inputs, EndReason};
+use crate::simulation::{
+    read_end, read_inputs, read_modes, write_end, write_inputs, write_modes, EndReason,
+};
 
 /// Everything an [`super::Exchange`] needs to continue exactly.
 #[derive(Debug, Clone, PartialEq)]
@@ -19,12 +22,14 @@ pub struct ExchangeSnapshot {
     pub(super) slack: Vec<bool>,
     pub(super) supercritical: Vec<bool>,
     pub(super) end: Option<EndReason>,
+    /// The line's discrete state (LINES.md §2, §5).
+    pub(super) modes: Modes,
 }
 
 /// Distinguishes an ME snapshot from a CS one (whose stream starts with
 /// its version, a small integer); the last byte is the ME version (2: the
-/// rate inputs).
-const MAGIC: u64 = u64::from_le_bytes(*b"r2r-ME\0\x02");
+/// rate inputs; 3: the dancers' loads and the line's modes).
+const MAGIC: u64 = u64::from_le_bytes(*b"r2r-ME\0\x03");
 
 impl ExchangeSnapshot {
     pub fn time(&self) -> f64 {
@@ -47,6 +52,7 @@ impl ExchangeSnapshot {
         w.bools(&self.slack);
         w.bools(&self.supercritical);
         write_end(&mut w, self.end);
+        write_modes(&mut w, &self.modes);
         w.into_bytes()
     }
 
@@ -64,6 +70,7 @@ impl ExchangeSnapshot {
         let slack = r.bools().map_err(corrupted)?;
         let supercritical = r.bools().map_err(corrupted)?;
         let end = read_end(&mut r).map_err(corrupted)?;
+        let modes = read_modes(&mut r).map_err(corrupted)?;
         if let Some(EndReason::WinderAtCore { roll }) = end {
             if roll >= machine.rolls.len() {
                 return Err(format!("snapshot corrupted (end of web at roll {roll})"));
@@ -78,6 +85,7 @@ impl ExchangeSnapshot {
             slack,
             supercritical,
             end,
+            modes,
         })
     }
 }

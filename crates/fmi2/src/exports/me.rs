@@ -58,13 +58,13 @@ pub unsafe extern "C" fn fmi2NewDiscreteStates(
                 return null_arg(inst, Call::NewDiscreteStates, "fmi2eventInfo");
             };
             let (status, flags) = inst.new_discrete_states();
-            // Inputs are held between settings: no time events; the states
-            // are continuous across events (no re-initialisation).
+            // Inputs are held between settings: no time events. The states
+            // change at a dancer's stop and at a break (LINES.md §2, §5).
             *info = fmi2EventInfo {
                 newDiscreteStatesNeeded: 0,
                 terminateSimulation: flags.terminate_simulation.into(),
                 nominalsOfContinuousStatesChanged: 0,
-                valuesOfContinuousStatesChanged: 0,
+                valuesOfContinuousStatesChanged: flags.states_changed.into(),
                 nextEventTimeDefined: 0,
                 nextEventTime: 0.0,
             };

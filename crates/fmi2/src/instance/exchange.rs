@@ -9,6 +9,7 @@ use crate::logger::Category;
 use fmi_sys::fmi2::fmi2Status;
 use r2r_core::exchange::{events, Exchange, ExchangeError};
 use r2r_core::model::{InputRamp, Model};
+use r2r_core::numbers::Short;
 use r2r_core::simulation::SetupError;
 use r2r_core::solver::System;
 use r2r_interface::Binding;
@@ -17,6 +18,9 @@ use r2r_interface::Binding;
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub struct EventFlags {
     pub terminate_simulation: bool,
+    /// The event changed continuous states (a dancer at its stop, a broken
+    /// span): valuesOfContinuousStatesChanged.
+    pub states_changed: bool,
 }
 
 /// What fmi2CompletedIntegratorStep reports.
@@ -281,6 +285,7 @@ impl Instance {
                     OK,
                     EventFlags {
                         terminate_simulation: true,
+                        states_changed: false,
                     },
                 );
             }
@@ -289,8 +294,10 @@ impl Instance {
         let end_msg = update.end.map(|r| ex.end_message(r));
         let mut status = OK;
         for n in &update.notices {
-            self.log_notice(F, n, &format!("at t = {t} s"));
-            status = WARNING;
+            self.log_notice(F, n, &format!("at t = {} s", Short(t)));
+            if n.kind.is_warning() {
+                status = WARNING;
+            }
         }
         if let Some(msg) = &end_msg {
             self.terminated = true;
@@ -301,6 +308,7 @@ impl Instance {
             status,
             EventFlags {
                 terminate_simulation: end_msg.is_some(),
+                states_changed: update.states_changed,
             },
         )
     }
