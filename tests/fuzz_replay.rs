@@ -76,9 +76,11 @@ fn machine_toml_corpus() {
 /// Edits of the end of the payload of preset `p`'s stepped state (base 2):
 /// the core's snapshot ends the payload (inline, src/simulation/snapshot.rs),
 /// and ends with the spans' slack and supercritical flags (u64 count + one
-/// byte each), the end code and roll (u64 each). `edits` gets the offset of
-/// the supercritical count and the number of spans; the header's payload
-/// length and checksum are made to match by the harness.
+/// byte each), the end code and roll (u64 each), then the line's modes
+/// (u64 count + a byte per dancer, none here; u64 count + a byte per span)
+/// and the line switches' sides (u64 count, none here). `edits` gets the
+/// offset of the supercritical count and the number of spans; the header's
+/// payload length and checksum are made to match by the harness.
 fn snapshot_tail_input(
     p: u8,
     edits: impl Fn(u32, u32) -> Vec<fuzz_harness::state_bytes::Edit>,
@@ -86,7 +88,8 @@ fn snapshot_tail_input(
     use fuzz_harness::state_bytes::{payload_len, Input, Mode};
     let spans = [1u32, 2, 4][usize::from(p)];
     let len = payload_len(usize::from(p), 2).expect("payload found");
-    let count_at = len as u32 - 16 - spans - 8;
+    let modes = 8 + (8 + spans) + 8;
+    let count_at = len as u32 - modes - 16 - spans - 8;
     Input {
         preset: p,
         base: 2,
@@ -120,7 +123,8 @@ fn crafted_state_with_short_span_flags_is_refused() {
 }
 
 /// The same with one disturbance rate fewer than spans in the snapshot's
-/// inputs (before the flags: count, 8 bytes each, then v_ref's rate): it
+/// inputs (before the flags: count, 8 bytes each, then v_ref's rate, then
+/// the loads, count and 8 bytes per roll): it
 /// was accepted (no step reads it: fmi2DoStep replaces the core's inputs
 /// first), now refused like every other inconsistent length.
 #[test]
@@ -129,9 +133,11 @@ fn crafted_state_with_short_input_vectors_is_refused() {
     setup();
     for p in 0..3u8 {
         let input = snapshot_tail_input(p, |flags_at, spans| {
-            // Back over the slack flags (count + spans), v_ref's rate and
-            // the disturbance rates to their count.
-            let at = flags_at - spans - 8 - 8 - 8 * spans - 8;
+            // Back over the slack flags (count + spans), the loads (count
+            // + one per roll: spans + 1), v_ref's rate and the disturbance
+            // rates to their count.
+            let rolls = spans + 1;
+            let at = flags_at - spans - 8 - (8 + 8 * rolls) - 8 - 8 * spans - 8;
             vec![
                 Edit::Word {
                     at,
