@@ -448,3 +448,47 @@ fn me_dancer_stays_at_its_stop_and_is_released() {
     assert_eq!(d.at_stop, 0);
     assert!(d.q < q_max && d.qdot < 0.0, "{d:?}");
 }
+
+/// The break under Model Exchange: one event with a Break notice that
+/// changed the states (`T~ := 0`), the span broken from then on; the ME
+/// snapshot carries the break into a fresh run of the machine.
+#[test]
+fn me_break_is_an_event_and_is_kept_in_the_snapshot() {
+    let m = breaking_line();
+    let last = m.spans.len() - 1;
+    let mut me = Importer::new(&m);
+    me.set_inputs(pulling(&m));
+    me.advance(0.05, 1e-4);
+    let breaks: Vec<&(f64, EventUpdate)> = me
+        .events
+        .iter()
+        .filter(|(_, u)| u.notices.iter().any(|n| n.kind == NoticeKind::Break))
+        .collect();
+    assert_eq!(breaks.len(), 1, "{:?}", me.events);
+    let (t_break, u) = breaks[0];
+    assert!(u.states_changed);
+    assert_eq!(
+        u.notices
+            .iter()
+            .filter(|n| n.kind == NoticeKind::Break)
+            .count(),
+        1
+    );
+    assert!(u
+        .notices
+        .iter()
+        .all(|n| n.kind != NoticeKind::Slack || n.span != last));
+    // Measured: 0.9069 ms; CS 0.9070 ms (the bracket of
+    // cs_span_breaks_where_its_tension_reaches_the_limit).
+    assert!(*t_break < 2e-3, "broke at {t_break}");
+    let o = me.outputs();
+    assert!(o.spans[last].broken);
+    assert_eq!(o.spans[last].T, 0.0);
+    let bytes = me.ex.snapshot().to_bytes();
+    let snap = r2r_core::exchange::ExchangeSnapshot::from_bytes(&bytes).expect("decode");
+    let mut fresh = Exchange::new(m.clone(), 0.0).expect("exchange");
+    assert!(!fresh.model().modes().broken[last]);
+    fresh.restore(&snap).expect("restore");
+    assert_eq!(fresh.model().modes(), me.ex.model().modes());
+    assert!(fresh.outputs().spans[last].broken);
+}
