@@ -392,6 +392,74 @@ mod tests {
         }
     }
 
+    /// A break under ME (LINES.md §5): fmi2NewDiscreteStates breaks the
+    /// span whose tension is past `sigma_break*A`, says the states changed
+    /// (its `T~` is 0), once; fmi2Reset brings the span back.
+    #[test]
+    fn a_break_changes_the_continuous_states_once_and_reset_undoes_it() {
+        use crate::instance::WARNING;
+        let text = include_str!("../../../../modelDescription/dancer_line.toml").replacen(
+            "sigma_break = 400e6",
+            "sigma_break = 1.6e6",
+            1,
+        );
+        let m = Machine::from_toml(&text).expect("machine");
+        let last = m.spans.len() - 1;
+        // SAFETY: no callback: nothing is ever called.
+        let logger = unsafe { Logger::new(None, ptr::null_mut(), "me", true) };
+        let inst = Instance::of_kind(logger, m, Kind::ModelExchange);
+        let c = Box::into_raw(Box::new(inst)) as fmi2Component;
+        let inst = |c: fmi2Component| c as *mut Instance;
+        // The broken flag and the state index of the last span's `T~`.
+        // SAFETY: c is a live instance pointer throughout.
+        let probe = |c: fmi2Component| unsafe {
+            let ex = (*inst(c)).running_exchange().expect("running");
+            (
+                ex.model().modes().broken[last],
+                ex.model().layout().tension(last),
+                ex.state_len(),
+            )
+        };
+        let mut info = fmi2EventInfo {
+            newDiscreteStatesNeeded: 0,
+            terminateSimulation: 0,
+            nominalsOfContinuousStatesChanged: 0,
+            valuesOfContinuousStatesChanged: 0,
+            nextEventTimeDefined: 0,
+            nextEventTime: 0.0,
+        };
+        // SAFETY: live instance pointer and buffers of the sizes given.
+        unsafe {
+            for _ in 0..2 {
+                assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), OK);
+                assert_eq!(fmi2EnterInitializationMode(c), OK);
+                assert_eq!(fmi2ExitInitializationMode(c), OK);
+                assert_eq!(fmi2NewDiscreteStates(c, &mut info), OK);
+                assert_eq!(info.valuesOfContinuousStatesChanged, 0);
+                let (broken, at, n) = probe(c);
+                assert!(!broken);
+                assert_eq!(fmi2EnterContinuousTimeMode(c), OK);
+                let mut x = vec![0.0; n];
+                assert_eq!(fmi2GetContinuousStates(c, x.as_mut_ptr(), n), OK);
+                // 50 N against the limit 1.6e6 Pa * 2.75e-5 m2 = 44 N.
+                x[at] = 50.0;
+                assert_eq!(fmi2SetContinuousStates(c, x.as_ptr(), n), OK);
+                assert_eq!(fmi2EnterEventMode(c), OK);
+                // A warning: the break.
+                assert_eq!(fmi2NewDiscreteStates(c, &mut info), WARNING);
+                assert_eq!(info.valuesOfContinuousStatesChanged, 1);
+                assert!(probe(c).0);
+                assert_eq!(fmi2GetContinuousStates(c, x.as_mut_ptr(), n), OK);
+                assert_eq!(x[at], 0.0);
+                // Once: the next pass has nothing to do.
+                assert_eq!(fmi2NewDiscreteStates(c, &mut info), OK);
+                assert_eq!(info.valuesOfContinuousStatesChanged, 0);
+                assert_eq!(fmi2Reset(c), OK);
+            }
+            fmi2FreeInstance(c);
+        }
+    }
+
     #[test]
     fn null_instance_is_an_error_not_a_crash() {
         // SAFETY: NULL is handled before any dereference.

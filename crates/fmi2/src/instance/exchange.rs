@@ -32,6 +32,15 @@ pub struct StepFlags {
 
 impl Instance {
     /// The number of continuous states declared in modelDescription.xml.
+    /// The running Model Exchange core, for the crate's tests.
+    #[cfg(test)]
+    pub(crate) fn running_exchange(&self) -> Option<&Exchange> {
+        match &self.phase {
+            Phase::Exchange(ex) => Some(ex),
+            _ => None,
+        }
+    }
+
     pub fn declared_states(&self) -> usize {
         self.table.states().count()
     }
