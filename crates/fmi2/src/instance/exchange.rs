@@ -9,6 +9,7 @@ use crate::logger::Category;
 use fmi_sys::fmi2::fmi2Status;
 use r2r_core::exchange::{events, Exchange, ExchangeError};
 use r2r_core::model::{InputRamp, Model};
+use r2r_core::numbers::Short;
 use r2r_core::simulation::SetupError;
 use r2r_core::solver::System;
 use r2r_interface::Binding;
@@ -17,6 +18,9 @@ use r2r_interface::Binding;
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub struct EventFlags {
     pub terminate_simulation: bool,
+    /// The event changed continuous states (a dancer at its stop, a broken
+    /// span): valuesOfContinuousStatesChanged.
+    pub states_changed: bool,
 }
 
 /// What fmi2CompletedIntegratorStep reports.
@@ -28,6 +32,15 @@ pub struct StepFlags {
 
 impl Instance {
     /// The number of continuous states declared in modelDescription.xml.
+    /// The running Model Exchange core, for the crate's tests.
+    #[cfg(test)]
+    pub(crate) fn running_exchange(&self) -> Option<&Exchange> {
+        match &self.phase {
+            Phase::Exchange(ex) => Some(ex),
+            _ => None,
+        }
+    }
+
     pub fn declared_states(&self) -> usize {
         self.table.states().count()
     }
@@ -281,6 +294,7 @@ impl Instance {
                     OK,
                     EventFlags {
                         terminate_simulation: true,
+                        states_changed: false,
                     },
                 );
             }
@@ -289,8 +303,10 @@ impl Instance {
         let end_msg = update.end.map(|r| ex.end_message(r));
         let mut status = OK;
         for n in &update.notices {
-            self.log_notice(F, n, &format!("at t = {t} s"));
-            status = WARNING;
+            self.log_notice(F, n, &format!("at t = {} s", Short(t)));
+            if n.kind.is_warning() {
+                status = WARNING;
+            }
         }
         if let Some(msg) = &end_msg {
             self.terminated = true;
@@ -301,6 +317,7 @@ impl Instance {
             status,
             EventFlags {
                 terminate_simulation: end_msg.is_some(),
+                states_changed: update.states_changed,
             },
         )
     }
