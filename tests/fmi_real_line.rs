@@ -112,7 +112,6 @@ fn at_stop_reads_as_an_integer() {
 /// (`r2r_core::model::switches`): on main at 6c6ebbb the dancer runs
 /// through q_min (q = -0.55 m at t = 1.2 s, then the web path fails).
 #[test]
-#[ignore = "needs the line's switches located in Co-Simulation (branch events)"]
 fn the_dancer_reaches_its_stop_in_co_simulation() {
     let m = machine("dancer_line");
     let r = Resources::new(&m);
@@ -170,7 +169,6 @@ fn broken_reads_as_a_boolean() {
 /// 6c6ebbb the tensions reach 40 N against a breaking 33 N and no span
 /// breaks.
 #[test]
-#[ignore = "needs the line's switches located in Co-Simulation (branch events)"]
 fn a_span_breaks_in_co_simulation() {
     let m = machine("dancer_line");
     let r = Resources::new(&m);
