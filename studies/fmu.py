@@ -7,6 +7,10 @@ A run that the FMU ends early (the unwind roll runs empty: fmi2Discard, see
 docs/contracts/FMU.md "Behaviour") returns the samples up to that time with
 `terminated = True`; a run the FMU refuses (an invalid parameter) raises
 `FmuError` with the FMU's own log messages and the parameters of the run.
+
+`start_values` reads what the FMU computes at initialization (a dancer's
+holding load, FMU.md); `linearise` takes A, B, C, D of the Model Exchange
+FMU at its start state from fmi2GetDirectionalDerivative.
 """
 
 from __future__ import annotations
@@ -222,3 +226,117 @@ def sine(amplitude: float, omega: float) -> InputFn:
     """amplitude*sin(omega*t) with its rate (omega in rad/s)."""
     return lambda t: (amplitude * np.sin(omega * t), amplitude * omega * np.cos(omega * t))
 
+
+
+def _instance(cls, machine: str, params: dict, log: list[str]):
+    """An instance of `cls` (FMU2Slave or FMU2Model) with `params` set, in
+    initialization mode; returns (fmu, variables, keep-alive callbacks)."""
+    from fmpy import calloc, free
+
+    directory, md = unpacked(machine)
+    vars_ = {v.name: v for v in md.modelVariables}
+    for name in params:
+        if name not in vars_:
+            raise FmuError(machine, params, "lookup", [f"no variable named {name!r} in r2r_{machine}"])
+
+    def logger(env, instance, status, category, message):
+        log.append(f"[{category.decode() if category else ''}] {message.decode('utf-8', 'replace') if message else ''}")
+
+    callbacks = fmi2CallbackFunctions()
+    keep = (fmi2CallbackLoggerTYPE(logger), fmi2CallbackAllocateMemoryTYPE(calloc), fmi2CallbackFreeMemoryTYPE(free))
+    callbacks.logger, callbacks.allocateMemory, callbacks.freeMemory = keep
+    try:
+        from fmpy.logging import addLoggerProxy
+
+        addLoggerProxy(byref(callbacks))
+    except Exception:  # pragma: no cover - fmpy without its logger proxy
+        pass
+    ident = (md.modelExchange if cls is not FMU2Slave else md.coSimulation).modelIdentifier
+    f = cls(guid=md.guid, unzipDirectory=str(directory), modelIdentifier=ident, instanceName=f"study_{machine}")
+    f.instantiate(callbacks=callbacks, loggingOn=True)
+    f.setupExperiment(startTime=0.0)
+    _set(f, vars_, params)
+    f.enterInitializationMode()
+    return f, vars_, keep
+
+
+def start_values(machine: str, params: dict, names: list[str]) -> dict[str, float]:
+    """Real values after initialization with `params` and no input set: the
+    inputs' starts the FMU computes, e.g. a dancer's holding load (FMU.md)."""
+    log: list[str] = []
+    try:
+        f, vars_, keep = _instance(FMU2Slave, machine, params, log)
+        f.exitInitializationMode()
+        vals = f.getReal([vars_[n].valueReference for n in names])
+        f.terminate()
+        f.freeInstance()
+        del keep
+    except FmuError:
+        raise
+    except Exception as e:
+        raise FmuError(machine, params, "start_values", log or [str(e)]) from None
+    return dict(zip(names, vals))
+
+
+@dataclass
+class Linear:
+    """dx/dt = A dx + B du, dy = C dx + D du about the start state."""
+
+    A: np.ndarray
+    B: np.ndarray
+    C: np.ndarray
+    D: np.ndarray
+    inputs: list[str]
+    outputs: list[str]
+
+    def response(self, f_hz: np.ndarray) -> np.ndarray:
+        """G[k, output, input] at s = 2j*pi*f_hz[k]: through the eigenvectors of
+        A (one decomposition for every frequency), checked against a direct solve
+        at three frequencies; the direct solve throughout if they disagree (A
+        near defective)."""
+        f_hz = np.asarray(f_hz, float)
+        n = self.A.shape[0]
+
+        def direct(f):
+            return self.C @ np.linalg.solve(2j * np.pi * f * np.eye(n) - self.A, self.B) + self.D
+
+        lam, V = np.linalg.eig(self.A)
+        CV, WB = self.C @ V, np.linalg.solve(V, self.B.astype(complex))
+        s = 2j * np.pi * f_hz
+        out = np.einsum("oi,ki,ij->koj", CV, 1.0 / (s[:, None] - lam[None, :]), WB) + self.D[None]
+        for k in np.linspace(0, len(f_hz) - 1, 3).astype(int):
+            ref = direct(f_hz[k])
+            if np.max(np.abs(out[k] - ref)) > 1e-8 * max(np.max(np.abs(ref)), 1e-300):
+                return np.array([direct(f) for f in f_hz])
+        return out
+
+
+def linearise(machine: str, params: dict, inputs: list[str], outputs: list[str]) -> Linear:
+    """The Jacobians of the Model Exchange FMU at its start state (with
+    `params`), one fmi2GetDirectionalDerivative per state and input column:
+    the FMU's exact derivatives (docs/linearisation.md), no differencing here."""
+    from fmpy.fmi2 import FMU2Model
+
+    log: list[str] = []
+    try:
+        f, vars_, keep = _instance(FMU2Model, machine, params, log)
+        f.exitInitializationMode()
+        while f.newDiscreteStates()[0]:
+            pass
+        f.enterContinuousTimeMode()
+        _, md = unpacked(machine)
+        ders = [u.variable.valueReference for u in md.derivatives]
+        states = [u.variable.derivative.valueReference for u in md.derivatives]
+        outs = [vars_[n].valueReference for n in outputs]
+        ins = [vars_[n].valueReference for n in inputs]
+        cols = [f.getDirectionalDerivative(ders + outs, [k], [1.0]) for k in states + ins]
+        J = np.array(cols).T
+        f.terminate()
+        f.freeInstance()
+        del keep
+    except FmuError:
+        raise
+    except Exception as e:
+        raise FmuError(machine, params, "linearise", log or [str(e)]) from None
+    nx = len(states)
+    return Linear(J[:nx, :nx], J[:nx, nx:], J[nx:, :nx], J[nx:, nx:], list(inputs), list(outputs))

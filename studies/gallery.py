@@ -39,10 +39,16 @@ USAGE = """## Running
     scripts/studies.sh --serial             # sweeps in-process, no Dask
 
 The grid studies (`frequency_speed`, `modes`, `resonance_map`, `inertia`,
-`frequency_map`) run one FMU instance per task on Dask (`studies/sweep.py`):
+`frequency_map`, `dancer_frequency`) run one FMU instance per task on Dask (`studies/sweep.py`):
 an embedded LocalCluster of worker processes on 127.0.0.1 by default; the
 workers of an existing cluster need this repository on their `PYTHONPATH` and
 the FMUs at the same path (or `R2R_FMU_DIR`).
+
+The real lines' studies (`dancer_frequency`, `dancer_speed_step`,
+`dancer_bode`, `dancer_vibration`: MODEL.md §11-16, beyond the thesis) also
+run variants of the dancer presets (the dancer locked as an idler, the idlers
+beside it driven), which `studies/line_machines.py` writes as TOML and packs
+beside the presets with `fmu-build --no-build`.
 
 ## Not in the gallery yet
 

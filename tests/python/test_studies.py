@@ -201,6 +201,36 @@ def check_control_variable_speed(n, quick):
         assert n["v_spread_after_ramp@2"] < 0.01 < n["v_spread_after_ramp@1"]
 
 
+def check_dancer_frequency(n, quick):
+    # Measured 5e-6, and quick: T/(2*EA), the EA - T~ of the span equation against the formula's EA.
+    assert n["max_rel_zero_crossings"] < 5e-5
+    assert n["max_rel_fft"] < (1e-3 if quick else 1e-4)  # measured 5.5e-6, 9.1e-6 (quick)
+    assert n["dL_dq_max_dev"] < 1e-6  # measured 0 (vertical spans)
+
+
+def check_dancer_speed_step(n, quick):
+    # The idlers' inertia makes the peaks, with or without the dancer: measured 0.997 and 0.994.
+    assert 0.9 < n["attenuation_T2_peak_dev"] < 1.1
+    assert 0.9 < n["attenuation_T3_peak_dev"] < 1.1
+    assert n["attenuation_T23_mean_peak_dev"] > 5  # measured 31
+    if not quick:
+        assert n["attenuation_T2_after_dev"] > 10  # measured 64
+
+
+def check_dancer_bode(n, quick):
+    assert n["attenuation_tau_T2@10"] > 3  # measured 7.0
+    assert n["attenuation_tau_T2@100"] > 10  # measured 36
+    assert 0.3 < n["F_T2@10"] < 0.5  # measured 0.429
+    assert 80 < n["peak_locked_Hz"] < 140  # measured 109
+    assert n["max_re_pole_dancer"] < 5e-3  # measured 4.7e-4 (a string mode)
+
+
+def check_dancer_vibration(n, quick):
+    assert n["ratio_pend_over_linear"] > 1e10  # measured 3.9e15: the linear dancer's w is rounding
+    assert n["ratio_pend_offset_over_q0"] > 3  # measured 8.3, 42 (quick, 0.2 s)
+    assert abs(n["chord_vs_w50_rel@0"]) < 0.1  # measured -1.7 %, -3.1 % (quick)
+
+
 CHECKS = {name[len("check_"):]: f for name, f in globals().items() if name.startswith("check_")}
 
 
