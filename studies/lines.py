@@ -115,6 +115,10 @@ def frequency_claims(t):
             "q_amp_max_m": float(t["q_amp_m"].max())}
 
 
+def _off(x: float) -> str:
+    return "exactly" if x == 0 else f"to {x:.0e}"
+
+
 def frequency_findings(n):
     return [
         f"The dancer's free oscillation (every other roll held, no damping) against "
@@ -125,8 +129,8 @@ def frequency_findings(n):
         f"The FMU is below the formula by {-n['mean_rel_zero_crossings']:.2e} on average, alike at every M and L: "
         f"T/(2*EA) = {fmu.start_value(LINE, 'T_init') / (2 * web_EA()):.2e}, the span equation of MODEL.md §12 "
         f"stretching with EA - T~ where the formula has EA (T/L and T/EA neglected).",
-        f"dL_i/dq from the geometry is 1 for both spans to {n['dL_dq_max_dev']:.0e} (the vertical 180 degree wrap); "
-        f"both spans carry the same oscillation (amplitudes equal to {n['T_amp_sym_rel']:.0e}), the dancer's "
+        f"dL_i/dq from the geometry is 1 for both spans ({_off(n['dL_dq_max_dev'])}: the vertical 180 degree wrap); "
+        f"both spans carry the same oscillation (amplitudes equal, {_off(n['T_amp_sym_rel'])}), the dancer's "
         f"amplitude is at most {1e6 * n['q_amp_max_m']:.2f} µm for the {STEP_N:g} N loading step: the steel web "
         f"makes the dancer a stiff spring (EA/L ~ 5e6 N/m per span).",
     ]
