@@ -215,20 +215,30 @@ def speed_step_claims(t):
     return out
 
 
+def _jar2(name: str) -> float:
+    r = lm.roll(lm.preset(LINE), name)
+    return r["J_roll"] * (V1 / T_RAMP) / r["R0"] ** 2
+
+
+def _within(x: float) -> str:
+    return "within the CSV's 1.5e-5 N" if x < 1.5e-5 else f"{x:.1e} N"
+
+
 def speed_step_findings(n):
     return [
         f"A ramp of v_ref from 0 to {V1:g} m/s in {T_RAMP:g} s under speed regulation: the peak tension disturbance "
         f"in the dancer's spans is {n['dancer_T2_peak_dev_N']:.2f} N (span[2]) and {n['dancer_T3_peak_dev_N']:.2f} N "
         f"(span[3]) with the dancer, {n['locked_T2_peak_dev_N']:.2f} and {n['locked_T3_peak_dev_N']:.2f} N with it "
         f"locked: attenuation factor {n['attenuation_T2_peak_dev']:.3f} and {n['attenuation_T3_peak_dev']:.3f}, "
-        f"i.e. none. These peaks are the tension differences that accelerate the idlers and the dancer roll "
-        f"(J*a/R^2 across each roll), which a dancer cannot take away; the mean of its two spans, which it does set, "
-        f"departs by {n['dancer_T23_mean_peak_dev_N']:.2f} N with it and {n['locked_T23_mean_peak_dev_N']:.2f} N "
-        f"without (factor {n['attenuation_T23_mean_peak_dev']:.2f}).",
+        f"i.e. none. These peaks are the tension differences that accelerate the rolls, J*a/R^2 across each "
+        f"({_jar2('idler1'):.1f} N across an idler, {_jar2('dancer'):.1f} N across the dancer roll at "
+        f"{V1 / T_RAMP:g} m/s²), with the axial ringing at the ramp's corners, which a dancer cannot take away; "
+        f"the mean of its two spans, which it does set, departs by {n['dancer_T23_mean_peak_dev_N']:.2f} N with it "
+        f"and {n['locked_T23_mean_peak_dev_N']:.2f} N without (factor {n['attenuation_T23_mean_peak_dev']:.0f}).",
         f"After the ramp (from {T_START + T_RAMP + 0.2:g} s) the dancer holds its spans at the tension its load "
         f"sets: span[2] stays within {n['dancer_T2_after_dev_N']:.3f} N of the start with it, "
         f"{n['locked_T2_after_dev_N']:.2f} N locked (factor {n['attenuation_T2_after_dev']:.0f}; the mean of "
-        f"span[2] and span[3] ends {n['dancer_T23_mean_end_dev_N']:.1e} N off, against "
+        f"span[2] and span[3] ends {_within(n['dancer_T23_mean_end_dev_N'])} of the start, against "
         f"{n['locked_T23_mean_end_dev_N']:.2f} N). It moves by only {1e6 * n['dancer_q_range_m']:.2f} µm doing so: "
         f"with both winders held to the same speed the web length between them is fixed, and the steel web's "
         f"stretch is all there is to absorb.",
