@@ -15,30 +15,46 @@ def holding_load():
     return float(r2r.variables(NAME)["dancer.F"].start)
 
 
-def test_dancer_stops_at_q_max_in_cs_and_me():
-    """30 N above the holding load (torque-held winders at T_init): the
-    dancer runs down onto q_max = 0.05 m in about 0.1 s and stays there,
-    in CS and in ME alike."""
-    sv = {"dancer.F": holding_load() + 30.0}
-    out = ["dancer.q", "dancer.qdot", "span[2].T"]
+def test_dancer_stop_events_agree_in_cs_and_me():
+    """30 N above the holding load (torque-held winders at T_init; the
+    rewinder given 1 cm of web, Rc = 0.03 m, as the preset's starts at its
+    core and could give none): the dancer runs down onto q_max = 0.05 m at
+    0.243 s, is pulled off as the line's axial oscillation lifts the
+    tension, and lands again, several times. While it is at the stop, q is
+    q_max exactly and qdot 0; the first landings and releases come at the
+    same times in CS and through fmpy's CVode on ME (state events whose
+    handling changes continuous states)."""
+    sv = {"dancer.F": holding_load() + 30.0, "rewinder.Rc": 0.03}
     runs = {
         kind: simulate_fmu(
             str(r2r.fmu_path(NAME)), fmi_type=kind, solver="CVode", relative_tolerance=1e-8,
-            stop_time=0.4, output_interval=1e-3, start_values=sv, output=out + ["dancer.at_stop"],
+            stop_time=0.4, output_interval=1e-3, start_values=sv,
+            output=["dancer.q", "dancer.qdot", "dancer.at_stop"],
         )
         for kind in ("CoSimulation", "ModelExchange")
     }
+    switches = {}
     for kind, r in runs.items():
-        end = r[-1]
-        assert end["dancer.at_stop"] == 1, kind
-        assert end["dancer.q"] == 0.05, (kind, end["dancer.q"])
-        assert end["dancer.qdot"] == 0.0, kind
-        onset = r["time"][np.argmax(r["dancer.at_stop"] == 1)]
-        # Measured: see below; the stop is reached once, near 0.1 s.
-        assert 0.02 < onset < 0.3, (kind, onset)
-    onsets = [r["time"][np.argmax(r["dancer.at_stop"] == 1)] for r in runs.values()]
-    print("onsets", onsets)
-    assert abs(onsets[0] - onsets[1]) <= 1e-3 + 1e-12  # the output grid
+        held = r["dancer.at_stop"] == 1
+        assert np.any(held), kind
+        # CS holds the stop to the bit; CVode's own corrector leaves
+        # rounding on a state whose derivative is 0 (measured 2e-22 m/s
+        # after a slack event in the line while held).
+        exact = kind == "CoSimulation"
+        q_off = np.abs(r["dancer.q"][held] - 0.05)
+        qdot_off = np.abs(r["dancer.qdot"][held])
+        assert np.all(q_off == 0.0) if exact else np.all(q_off < 1e-15), (kind, q_off.max())
+        assert np.all(qdot_off == 0.0) if exact else np.all(qdot_off < 1e-15), (kind, qdot_off.max())
+        assert np.all(r["dancer.q"] <= 0.05 + 1e-15), kind
+        changes = np.flatnonzero(np.diff(r["dancer.at_stop"]) != 0)
+        switches[kind] = r["time"][changes + 1]
+    cs, me = switches["CoSimulation"], switches["ModelExchange"]
+    print("CS", cs[:6], "ME", me[:6])
+    # Measured: the first six switches (0.243 to 0.359 s) 0.1 to 0.5 ms apart
+    # (the output grid is 1 ms; ME's rows fall on the events themselves).
+    assert len(cs) >= 6 and len(me) >= 6, (cs, me)
+    assert np.all(np.abs(cs[:6] - me[:6]) < 2e-3), (cs[:6], me[:6])
+    assert 0.2 < cs[0] < 0.3, cs[0]
 
 
 def test_span_breaks_once_and_the_line_runs_on(slaves):
