@@ -12,7 +12,7 @@
 //!
 //! A machine with geometry (LINES.md §1) is drawn as it stands instead, its
 //! web along the real path, with its dancers' strokes and load cells
-//! ([`real_line`]).
+//! (`schematic/real_line.rs`).
 
 mod real_line;
 
