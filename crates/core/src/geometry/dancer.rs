@@ -200,9 +200,22 @@ impl DancerDynamics {
         input: S,
         centre_rate: Vec2<S>,
     ) -> S {
-        (web + input - (q - self.free_position) * self.stiffness - q_rate * self.damping
-            + gravity_generalised_force(self.gravity_mass, centre_rate))
-            / self.inertia
+        self.net_force(q, q_rate, web, input, centre_rate) / self.inertia
+    }
+
+    /// The right-hand side of the equation, `M_q*q''` off the stops:
+    /// `web + Q_in - k_d*(q - q_0) - c_d*q' + m_g*(g . dc/dq)`. At a stop
+    /// the stop's reaction is its negative.
+    pub fn net_force<S: Scalar>(
+        &self,
+        q: S,
+        q_rate: S,
+        web: S,
+        input: S,
+        centre_rate: Vec2<S>,
+    ) -> S {
+        web + input - (q - self.free_position) * self.stiffness - q_rate * self.damping
+            + gravity_generalised_force(self.gravity_mass, centre_rate)
     }
 }
 

@@ -50,6 +50,26 @@ type Keys<'a> = &'a [(&'a str, Option<f64>)];
 /// The smallest `|(d_out - d_in).a|` a load cell's indicator divides by.
 pub const LOAD_CELL_MIN_GAIN: f64 = 1e-9;
 
+/// A load cell's measuring axis `a` from `load_cell_angle` (degrees).
+pub fn load_cell_axis(angle_degrees: f64) -> Vec2<f64> {
+    let (s, c) = crate::math::sin_cos(angle_degrees.to_radians());
+    Vec2 { x: c, y: s }
+}
+
+/// `|(d_out - d_in).a|` of roll `k` from the spans' `directions` (a
+/// winder's missing side is 0): what an indicator calibrated for equal
+/// tensions divides the measured force by (LINES.md §4).
+pub fn load_cell_gain(directions: &[Vec2<f64>], k: usize, axis: Vec2<f64>) -> f64 {
+    let zero = Vec2::cst(0.0, 0.0);
+    let d_in = k
+        .checked_sub(1)
+        .and_then(|i| directions.get(i))
+        .copied()
+        .unwrap_or(zero);
+    let d_out = directions.get(k).copied().unwrap_or(zero);
+    (d_out - d_in).dot(axis).abs()
+}
+
 pub const LENGTH_AGREEMENT: f64 = 1e-9;
 
 /// What a span length absent from the TOML reads as until the geometry
@@ -506,25 +526,17 @@ impl Machine {
         // LINES.md §4: the indicator divides by |(d_out - d_in).a| on the
         // path at the start (its calibration); an axis across the
         // resultant's direction measures nothing of the tension.
+        let directions: Vec<_> = start
+            .windows(2)
+            .enumerate()
+            .filter_map(|(i, p)| tangent_span(&p[0], &p[1], i).ok())
+            .map(|s| s.direction)
+            .collect();
         for (k, r) in self.rolls.iter().enumerate() {
             let Some(angle) = r.load_cell_angle else {
                 continue;
             };
-            let dirs: Vec<_> = start
-                .windows(2)
-                .enumerate()
-                .filter_map(|(i, p)| tangent_span(&p[0], &p[1], i).ok())
-                .map(|s| s.direction)
-                .collect();
-            let zero = crate::geometry::Vec2::cst(0.0, 0.0);
-            let d_in = k
-                .checked_sub(1)
-                .and_then(|i| dirs.get(i))
-                .copied()
-                .unwrap_or(zero);
-            let d_out = dirs.get(k).copied().unwrap_or(zero);
-            let (sa, ca) = crate::math::sin_cos(angle.to_radians());
-            let gain = ((d_out.x - d_in.x) * ca + (d_out.y - d_in.y) * sa).abs();
+            let gain = load_cell_gain(&directions, k, load_cell_axis(angle));
             if gain < LOAD_CELL_MIN_GAIN {
                 err(
                     format!("{}.load_cell_angle", r.name),

@@ -15,7 +15,9 @@ mod validate;
 mod value;
 
 pub use error::{FieldError, InvalidMachine, MachineError};
-pub use line::{DancerType, Wrap, LENGTH_AGREEMENT};
+pub use line::{
+    load_cell_axis, load_cell_gain, DancerType, Wrap, LENGTH_AGREEMENT, LOAD_CELL_MIN_GAIN,
+};
 pub use parameters::{
     parameter_row, tolerance_refusal, Access, ParamRef, Parameter, ParameterRow, RollAccess, Rolls,
     CONTROL_MODE, COULOMB_FRICTION, FRICTION_EPS, INERTIA_RATE_TERM, INTEGRATOR, LAMBDA, N,

@@ -11,11 +11,10 @@
 //! derivation is in docs/model.md, "Real lines: geometry and moving ends".
 
 use super::scalar::Scalar;
-use crate::geometry::dancer::{web_force, DancerDynamics};
+use crate::geometry::dancer::{generalised_force, web_force, DancerDynamics};
 use crate::geometry::rates::{span_rates, RollMotion};
 use crate::geometry::{tangent_span, DancerGuide, RollCircle, Sense, Span, Vec2};
-use crate::machine::Machine;
-use crate::math;
+use crate::machine::{load_cell_axis, load_cell_gain, Machine};
 
 /// One dancer's fixed data.
 #[derive(Debug, Clone, PartialEq)]
@@ -121,22 +120,18 @@ impl LineData {
             .enumerate()
             .map(|(i, p)| tangent_span(&p[0], &p[1], i).ok())
             .collect::<Option<Vec<_>>>()?;
+        let directions: Vec<_> = reference.iter().map(|s| s.direction).collect();
         let cells = machine
             .rolls
             .iter()
             .enumerate()
             .filter_map(|(k, r)| {
-                let angle = r.load_cell_angle?;
-                let (s, c) = math::sin_cos(angle.to_radians());
-                let axis = Vec2 { x: c, y: s };
-                let zero = Vec2::cst(0.0, 0.0);
-                let d_in = k.checked_sub(1).map_or(zero, |i| reference[i].direction);
-                let d_out = reference.get(k).map_or(zero, |s| s.direction);
+                let axis = load_cell_axis(r.load_cell_angle?);
                 Some(LoadCellData {
                     roll: k,
                     axis,
                     lag: r.tau_lc.unwrap_or(0.0),
-                    gain: (d_out - d_in).dot(axis).abs(),
+                    gain: load_cell_gain(&directions, k, axis),
                 })
             })
             .collect();
@@ -378,10 +373,13 @@ pub fn dancer_acceleration<T: Scalar>(
     stop: i8,
 ) {
     let d = &data.dynamics;
-    let net = st.generalised_web_force + input
-        - (st.q - d.free_position) * d.stiffness
-        - st.q_rate * d.damping
-        + crate::geometry::dancer::gravity_generalised_force(d.gravity_mass, st.centre_rate);
+    let net = d.net_force(
+        st.q,
+        st.q_rate,
+        st.generalised_web_force,
+        input,
+        st.centre_rate,
+    );
     st.net_force = net;
     st.q_accel = if stop == 0 {
         net / d.inertia
@@ -396,7 +394,9 @@ pub fn holding_input(line: &LineData, data: &DancerData, t: f64) -> f64 {
     // The path at the start is the reference; its directions give the force.
     let f = line.start_force(data.roll, t);
     let cr = data.guide.centre_rate(data.q_init);
-    let dd = &data.dynamics;
-    -(f.dot(cr) - (data.q_init - dd.free_position) * dd.stiffness
-        + crate::geometry::dancer::gravity_generalised_force(dd.gravity_mass, cr))
+    // At rest (q' = 0) with no input, the net force is what the input
+    // must cancel.
+    -data
+        .dynamics
+        .net_force(data.q_init, 0.0, generalised_force(f, cr), 0.0, cr)
 }

@@ -10,6 +10,7 @@ use super::evaluation::{accelerate_rolls, disturbance, end_nodes, input};
 use super::line::{self, LineData, Modes};
 use super::scalar::Scalar;
 use super::{ramp, roll, string, tension, Buffers, InputRamp, InputValues, StateLayout};
+use crate::geometry::dancer::generalised_force;
 use crate::geometry::Vec2;
 use crate::machine::Machine;
 
@@ -102,7 +103,7 @@ pub(super) fn evaluate_line<T: Scalar>(
         };
         let st = &mut sc.dancers[d];
         st.web_force = f;
-        st.generalised_web_force = f.dot(st.centre_rate);
+        st.generalised_web_force = generalised_force(f, st.centre_rate);
         let q_in = input(
             ramp(&inputs.value.load, &inputs.rate.load, k, dt).0,
             &du.load,

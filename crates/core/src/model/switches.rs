@@ -7,7 +7,7 @@
 
 use super::line::LineData;
 use super::{ramp, Model};
-use crate::geometry::dancer::{gravity_generalised_force, web_force};
+use crate::geometry::dancer::{generalised_force, web_force};
 use crate::geometry::Vec2;
 
 /// One switch of the line.
@@ -127,13 +127,10 @@ impl Model {
         let (t_in, d_in) = side(k - 1);
         let (t_out, d_out) = side(k);
         let rate = data.guide.centre_rate(q);
-        let dd = &data.dynamics;
         let i = &self.inputs;
         let (q_in, _) = ramp(&i.value.load, &i.rate.load, k, t - i.t0);
-        web_force(t_in, d_in, t_out, d_out).dot(rate) + q_in
-            - (q - dd.free_position) * dd.stiffness
-            - q_rate * dd.damping
-            + gravity_generalised_force(dd.gravity_mass, rate)
+        let web = generalised_force(web_force(t_in, d_in, t_out, d_out), rate);
+        data.dynamics.net_force(q, q_rate, web, q_in, rate)
     }
 
     /// At a switch: clamps a dancer that has reached a stop there (`q` at
