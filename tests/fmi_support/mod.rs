@@ -294,18 +294,7 @@ pub fn try_instantiate(
 
 impl Fmu {
     pub fn instantiate(uri: &str, guid_text: &str, machine: &Machine) -> Result<Fmu, Vec<LogLine>> {
-        let (c, lines, log, env) =
-            try_instantiate(Some(uri), Some(guid_text), fmi2Type_fmi2CoSimulation);
-        if c.is_null() {
-            return Err(lines);
-        }
-        Ok(Fmu {
-            c,
-            log,
-            env,
-            table: VariableTable::new(machine),
-            machine: machine.clone(),
-        })
+        Fmu::instantiate_as(uri, guid_text, machine, fmi2Type_fmi2CoSimulation)
     }
 
     /// A Model Exchange instance, as [`Fmu::instantiate`].
@@ -314,8 +303,16 @@ impl Fmu {
         guid_text: &str,
         machine: &Machine,
     ) -> Result<Fmu, Vec<LogLine>> {
-        let (c, lines, log, env) =
-            try_instantiate(Some(uri), Some(guid_text), fmi2Type_fmi2ModelExchange);
+        Fmu::instantiate_as(uri, guid_text, machine, fmi2Type_fmi2ModelExchange)
+    }
+
+    fn instantiate_as(
+        uri: &str,
+        guid_text: &str,
+        machine: &Machine,
+        kind: fmi2Type,
+    ) -> Result<Fmu, Vec<LogLine>> {
+        let (c, lines, log, env) = try_instantiate(Some(uri), Some(guid_text), kind);
         if c.is_null() {
             return Err(lines);
         }
