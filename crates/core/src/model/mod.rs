@@ -17,6 +17,8 @@ pub mod keys;
 pub mod layout;
 pub mod line;
 mod line_rhs;
+mod line_span;
+mod outputs;
 pub mod roll;
 pub mod scalar;
 pub mod start;
@@ -27,6 +29,7 @@ pub mod tension;
 pub use derivatives::{Direction, Jacobian};
 pub use keys::{DancerOutput, InputKind, LoadCellOutput, OutputKey, Owner, RollOutput, SpanOutput};
 pub use layout::{StateKind, StateLayout};
+pub use outputs::{DancerOutputs, LoadCellOutputs, Outputs, RollOutputs, SpanOutputs};
 pub use scalar::Scalar;
 pub use start::{holding_torque, start_inputs};
 pub use switches::{LineEvent, LineSwitch};
@@ -98,168 +101,6 @@ pub struct InputRamp {
     pub t0: f64,
     pub value: InputValues,
     pub rate: InputValues,
-}
-
-/// Outputs of one span (FMU.md "Outputs").
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-#[allow(non_snake_case)]
-pub struct SpanOutputs {
-    pub T: f64,
-    pub v: f64,
-    pub v_star: f64,
-    pub w_25: f64,
-    pub w_50: f64,
-    pub w_75: f64,
-    pub w_probe: f64,
-    pub w_50_rel: f64,
-    pub E: f64,
-    pub f1: f64,
-    pub slack: bool,
-    /// The span has broken (LINES.md §5).
-    pub broken: bool,
-}
-
-/// Outputs of one dancer (LINES.md §2).
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-#[allow(non_snake_case)]
-pub struct DancerOutputs {
-    pub q: f64,
-    pub qdot: f64,
-    /// The web's force along `dc/dq` (N, or N m for a pendulum).
-    pub F_web: f64,
-    /// -1 at `q_min`, 0 free, +1 at `q_max`.
-    pub at_stop: i32,
-}
-
-impl DancerOutputs {
-    /// From the real outputs in the order of [`DancerOutput::REAL`].
-    fn from_values(v: [f64; 3], at_stop: i32) -> DancerOutputs {
-        DancerOutputs {
-            q: v[0],
-            qdot: v[1],
-            F_web: v[2],
-            at_stop,
-        }
-    }
-
-    /// The real outputs in the order of [`DancerOutput::REAL`].
-    pub fn values(&self) -> [f64; 3] {
-        [self.q, self.qdot, self.F_web]
-    }
-}
-
-/// Outputs of one load cell (LINES.md §4).
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-#[allow(non_snake_case)]
-pub struct LoadCellOutputs {
-    /// The web's force on the roll (N).
-    pub F_x: f64,
-    pub F_y: f64,
-    /// Its component along the measuring axis, after the lag.
-    pub F_lc: f64,
-    /// The tension an indicator calibrated for equal tensions shows.
-    pub T_ind: f64,
-}
-
-impl LoadCellOutputs {
-    fn from_values(v: [f64; 4]) -> LoadCellOutputs {
-        LoadCellOutputs {
-            F_x: v[0],
-            F_y: v[1],
-            F_lc: v[2],
-            T_ind: v[3],
-        }
-    }
-
-    /// The outputs in the order of [`LoadCellOutput::ALL`].
-    pub fn values(&self) -> [f64; 4] {
-        [self.F_x, self.F_y, self.F_lc, self.T_ind]
-    }
-}
-
-/// Outputs of one roll (FMU.md "Outputs"); `tau_motor` is 0 for idlers.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-#[allow(non_snake_case)]
-pub struct RollOutputs {
-    pub omega: f64,
-    pub theta: f64,
-    pub R: f64,
-    pub J: f64,
-    pub V: f64,
-    pub tau_motor: f64,
-}
-
-#[derive(Debug, Clone, PartialEq, Default)]
-pub struct Outputs {
-    pub spans: Vec<SpanOutputs>,
-    pub rolls: Vec<RollOutputs>,
-    /// One per dancer, in web order (empty without dancers).
-    pub dancers: Vec<DancerOutputs>,
-    /// One per load cell, in web order.
-    pub load_cells: Vec<LoadCellOutputs>,
-}
-
-impl SpanOutputs {
-    /// From the real outputs in the order of [`SpanOutput::REAL`].
-    fn from_values(v: [f64; 10], slack: bool, broken: bool) -> SpanOutputs {
-        SpanOutputs {
-            T: v[0],
-            v: v[1],
-            v_star: v[2],
-            w_25: v[3],
-            w_50: v[4],
-            w_75: v[5],
-            w_probe: v[6],
-            w_50_rel: v[7],
-            E: v[8],
-            f1: v[9],
-            slack,
-            broken,
-        }
-    }
-
-    /// The real outputs in the order of [`SpanOutput::REAL`] (tested in
-    /// `keys.rs`).
-    pub fn values(&self) -> [f64; 10] {
-        [
-            self.T,
-            self.v,
-            self.v_star,
-            self.w_25,
-            self.w_50,
-            self.w_75,
-            self.w_probe,
-            self.w_50_rel,
-            self.E,
-            self.f1,
-        ]
-    }
-}
-
-impl RollOutputs {
-    /// From the outputs in the order of [`RollOutput::ALL`].
-    fn from_values(v: [f64; 6]) -> RollOutputs {
-        RollOutputs {
-            omega: v[0],
-            theta: v[1],
-            R: v[2],
-            J: v[3],
-            V: v[4],
-            tau_motor: v[5],
-        }
-    }
-
-    /// The outputs in the order of [`RollOutput::ALL`].
-    pub fn values(&self) -> [f64; 6] {
-        [
-            self.omega,
-            self.theta,
-            self.R,
-            self.J,
-            self.V,
-            self.tau_motor,
-        ]
-    }
 }
 
 /// Scales of the per-kind absolute tolerances (`atol = rtol*scale`), taken
@@ -456,49 +297,6 @@ fn ramp(values: &[f64], rates: &[f64], k: usize, dt: f64) -> (f64, f64) {
 pub struct SpanCondition {
     pub taut_margin: f64,
     pub v_star: f64,
-}
-
-/// One span's ends on a line with geometry ([`Model::line_span`]).
-#[derive(Debug, Clone, Copy)]
-struct LineSpan {
-    v_up: f64,
-    v_down: f64,
-    length: f64,
-    length_rate: f64,
-    /// The span's direction of travel.
-    direction: geometry::Vec2<f64>,
-    broken: bool,
-}
-
-impl LineSpan {
-    /// LINES.md §1: Kelvin-Voigt on the strain rate with moving ends; a
-    /// broken span carries nothing (§5).
-    fn tension(&self, elastic: f64, damping: f64) -> f64 {
-        if self.broken {
-            return 0.0;
-        }
-        tension::transmitted_stretching(elastic, damping, self.stretching(), self.length)
-    }
-
-    /// As [`line::PathState::stretching_speed`] forms it.
-    fn stretching(&self) -> f64 {
-        self.v_down - self.v_up + self.length_rate
-    }
-
-    /// [`Model::taut_margin`]'s expression with moving ends (0 once broken:
-    /// a broken span is slack for good).
-    fn taut_margin(&self, elastic: f64, damping: f64) -> f64 {
-        if self.broken {
-            return 0.0;
-        }
-        let damped = elastic + self.stretching() * damping / self.length;
-        elastic.min(damped)
-    }
-
-    fn v_star(&self, elastic: f64, web: &crate::machine::Web) -> f64 {
-        let c = (self.tension(elastic, web.D) / web.mass_per_length()).sqrt();
-        energy::v_star(0.5 * (self.v_up + self.v_down), c)
-    }
 }
 
 /// Inputs shaped for another machine than the model's.
@@ -831,50 +629,6 @@ impl Model {
         } else {
             self.v_ref(t).0
         }
-    }
-
-    /// Span `i`'s ends on a line with geometry (LINES.md §1): the web's
-    /// speeds relative to its moving tangent points, its length and the
-    /// length's rate, at (t, y). `None` without geometry.
-    fn line_span(&self, t: f64, i: usize, y: &[f64]) -> Option<LineSpan> {
-        let line = self.line.as_ref()?;
-        let h = self.machine.web.h;
-        let roll_at = |k: usize| {
-            let roll = &self.machine.rolls[k];
-            let r = roll::radius(roll, h, y[self.layout.theta(k)]);
-            let v = self.surface_speed(t, k, y);
-            let omega = if self.machine.parameters.r2r_coupled {
-                y[self.layout.omega(k)]
-            } else {
-                v / r
-            };
-            let (q, q_rate, rate) = match line.dancer_of[k] {
-                Some(d) => {
-                    let at = self.layout.dancers[d];
-                    let (q, q_rate) = (y[at], y[at + 1]);
-                    (q, q_rate, line.dancers[d].guide.centre_rate(q))
-                }
-                None => (0.0, 0.0, geometry::Vec2::cst(0.0, 0.0)),
-            };
-            let circle = line.circle(k, r, q);
-            let motion = geometry::rates::RollMotion {
-                velocity: rate.scale(q_rate),
-                radius_rate: roll::radius_rate(roll, h, omega),
-            };
-            (circle, motion, v)
-        };
-        let (a, ma, va) = roll_at(i);
-        let (b, mb, vb) = roll_at(i + 1);
-        let span = geometry::tangent_span(&a, &b, i).unwrap_or(line.reference[i]);
-        let rates = geometry::rates::span_rates(&span, &a, &b, &ma, &mb);
-        Some(LineSpan {
-            v_up: geometry::rates::relative_end_speed(va, &a, rates.angle_rate),
-            v_down: geometry::rates::relative_end_speed(vb, &b, rates.angle_rate),
-            length: span.length,
-            length_rate: rates.length_rate,
-            direction: span.direction,
-            broken: self.modes.broken[i],
-        })
     }
 
     /// Transmitted tension of span `i` (MODEL.md §3) at (t, y).
