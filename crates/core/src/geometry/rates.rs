@@ -60,7 +60,7 @@ pub fn span_rates<S: Scalar>(
     let centres_rate = downstream_motion.velocity - upstream_motion.velocity;
     let delta_rate = downstream_motion.radius_rate * downstream.sense.sign()
         - upstream_motion.radius_rate * upstream.sense.sign();
-    let angle_rate = (span.normal.dot(centres_rate) - delta_rate) / span.length;
+    let angle_rate = (span.normal.dot(centres_rate) - delta_rate) * span.inverse_length;
     SpanRates {
         length_rate: span.direction.dot(centres_rate) + span.delta * angle_rate,
         angle_rate,

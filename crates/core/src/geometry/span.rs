@@ -20,6 +20,9 @@ pub struct Span<S> {
     pub end: Vec2<S>,
     /// `Delta = s_b*r_b - s_a*r_a` (m), kept for the rates.
     pub delta: S,
+    /// `1/l` (1/m): the span's rates, its tension equation and its strain
+    /// rate each divide by `l`; one division, formed here, serves them all.
+    pub inverse_length: S,
 }
 
 /// The span from `upstream` (roll `index`) to `downstream` (roll `index +
@@ -54,9 +57,10 @@ pub fn tangent_span<S: Scalar>(
         });
     }
     let length = length_sq.sqrt();
+    let inverse_distance_sq = S::cst(1.0) / distance_sq;
     let direction = Vec2::new(
-        (centres.x * length + centres.y * delta) / distance_sq,
-        (centres.y * length - centres.x * delta) / distance_sq,
+        (centres.x * length + centres.y * delta) * inverse_distance_sq,
+        (centres.y * length - centres.x * delta) * inverse_distance_sq,
     );
     let normal = direction.rot90();
     Ok(Span {
@@ -66,6 +70,7 @@ pub fn tangent_span<S: Scalar>(
         start: upstream.centre - normal.scale(upstream.radius * sa),
         end: downstream.centre - normal.scale(downstream.radius * sb),
         delta,
+        inverse_length: S::cst(1.0) / length,
     })
 }
 

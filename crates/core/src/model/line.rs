@@ -203,6 +203,7 @@ impl<T: Scalar> PathState<T> {
                 start: v,
                 end: v,
                 delta: z,
+                inverse_length: T::cst(1.0),
             },
             length_rate: z,
             angle_rate: z,
@@ -285,9 +286,12 @@ pub fn paths<T: Scalar>(
             ),
         }
     };
+    // Each roll's circle and motion once, shared by its two spans.
+    let mut upstream = motion(0);
     for (i, st) in out.iter_mut().enumerate() {
-        let (a, ma) = motion(i);
-        let (b, mb) = motion(i + 1);
+        let downstream = motion(i + 1);
+        let ((a, ma), (b, mb)) = (upstream, downstream);
+        upstream = downstream;
         let span = match tangent_span(&a, &b, i) {
             Ok(s) => s,
             Err(_) => {
@@ -299,6 +303,7 @@ pub fn paths<T: Scalar>(
                     start: Vec2::cst(r.start.x, r.start.y),
                     end: Vec2::cst(r.end.x, r.end.y),
                     delta: T::cst(r.delta),
+                    inverse_length: T::cst(r.inverse_length),
                 }
             }
         };
@@ -326,7 +331,7 @@ pub fn angle_acceleration<T: Scalar>(
         - w * s.direction.dot(centres_rate)
         - delta_accel
         - w * path.length_rate)
-        / s.length
+        * s.inverse_length
 }
 
 /// The centre velocity and acceleration of roll `k` (0 for fixed rolls).

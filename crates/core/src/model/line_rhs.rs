@@ -69,7 +69,7 @@ pub(super) fn evaluate_line<T: Scalar>(
                 y[lay.tension(i)],
                 web.D,
                 path.stretching_speed(),
-                path.span.length,
+                path.span.inverse_length,
             )
         };
     }
@@ -161,7 +161,7 @@ pub(super) fn evaluate_line<T: Scalar>(
             // L*dT~/dt = EA*(V'd - V'u) + flux_in - flux_out + (EA - T~)*dL/dt.
             ((path.v_down - path.v_up) * ea + flux_in - flux_out
                 + (-elastic + ea) * path.length_rate)
-                / path.span.length
+                * path.span.inverse_length
         };
         sc.spans[i].dtension = rate;
     }
@@ -212,8 +212,9 @@ pub(super) fn evaluate_line<T: Scalar>(
         );
         // The grid stretches with the span: the transport speed relative to
         // it changes by `-u*L'/L` (docs/model.md, "Real lines").
-        let dv = st.dspeed - st.speed * path.length_rate / path.span.length;
-        st.stencil = string::Stencil::on_length(st.speed, dv, st.tension / m, d_over_m, dx);
+        let dv = st.dspeed - st.speed * path.length_rate * path.span.inverse_length;
+        let inv_dx = path.span.inverse_length * n as f64;
+        st.stencil = string::Stencil::on_length(st.speed, dv, st.tension / m, d_over_m, inv_dx);
     }
 }
 

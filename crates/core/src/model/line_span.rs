@@ -3,6 +3,7 @@
 //! indicators read ([`Model::taut_margin`] and its kin), with the same
 //! expressions as the evaluation (`line_rhs.rs`).
 
+use super::line::LineData;
 use super::{energy, roll, tension, Model};
 use crate::geometry;
 
@@ -11,7 +12,7 @@ use crate::geometry;
 pub(super) struct LineSpan {
     pub(super) v_up: f64,
     pub(super) v_down: f64,
-    length: f64,
+    inverse_length: f64,
     length_rate: f64,
     /// The span's direction of travel.
     pub(super) direction: geometry::Vec2<f64>,
@@ -25,7 +26,7 @@ impl LineSpan {
         if self.broken {
             return 0.0;
         }
-        tension::transmitted_stretching(elastic, damping, self.stretching(), self.length)
+        tension::transmitted_stretching(elastic, damping, self.stretching(), self.inverse_length)
     }
 
     /// As [`line::PathState::stretching_speed`] forms it.
@@ -39,7 +40,7 @@ impl LineSpan {
         if self.broken {
             return 0.0;
         }
-        let damped = elastic + self.stretching() * damping / self.length;
+        let damped = elastic + self.stretching() * damping * self.inverse_length;
         elastic.min(damped)
     }
 
@@ -49,48 +50,94 @@ impl LineSpan {
     }
 }
 
+/// Every span's ends at one (t, y) ([`Model::look_at_line`]): what the
+/// checks after a step read, formed in one pass over the rolls. Empty
+/// without geometry.
+#[derive(Debug, Clone, Default)]
+pub struct LineSpans {
+    spans: Vec<LineSpan>,
+}
+
+impl LineSpans {
+    /// Span `i`'s ends, `None` without geometry.
+    pub(super) fn get(&self, i: usize) -> Option<LineSpan> {
+        self.spans.get(i).copied()
+    }
+}
+
+/// A roll's circle, motion and surface speed at (t, y).
+type LineRoll = (
+    geometry::RollCircle<f64>,
+    geometry::rates::RollMotion<f64>,
+    f64,
+);
+
 impl Model {
     /// Span `i`'s ends on a line with geometry (LINES.md §1): the web's
     /// speeds relative to its moving tangent points, its length and the
     /// length's rate, at (t, y). `None` without geometry.
     pub(super) fn line_span(&self, t: f64, i: usize, y: &[f64]) -> Option<LineSpan> {
         let line = self.line.as_ref()?;
-        let h = self.machine.web.h;
-        let roll_at = |k: usize| {
-            let roll = &self.machine.rolls[k];
-            let r = roll::radius(roll, h, y[self.layout.theta(k)]);
-            let v = self.surface_speed(t, k, y);
-            let omega = if self.machine.parameters.r2r_coupled {
-                y[self.layout.omega(k)]
-            } else {
-                v / r
-            };
-            let (q, q_rate, rate) = match line.dancer_of[k] {
-                Some(d) => {
-                    let at = self.layout.dancers[d];
-                    let (q, q_rate) = (y[at], y[at + 1]);
-                    (q, q_rate, line.dancers[d].guide.centre_rate(q))
-                }
-                None => (0.0, 0.0, geometry::Vec2::cst(0.0, 0.0)),
-            };
-            let circle = line.circle(k, r, q);
-            let motion = geometry::rates::RollMotion {
-                velocity: rate.scale(q_rate),
-                radius_rate: roll::radius_rate(roll, h, omega),
-            };
-            (circle, motion, v)
+        let a = self.line_roll(line, t, i, y);
+        let b = self.line_roll(line, t, i + 1, y);
+        Some(self.span_between(line, i, &a, &b))
+    }
+
+    /// Every span's [`Model::line_span`] at (t, y) into `out`, each roll's
+    /// circle and motion formed once rather than once per adjacent span
+    /// (the same values, bit for bit): the checks after every step read
+    /// each span's ends twice (its condition, its break).
+    pub fn look_at_line(&self, t: f64, y: &[f64], out: &mut LineSpans) {
+        out.spans.clear();
+        let Some(line) = self.line.as_ref() else {
+            return;
         };
-        let (a, ma, va) = roll_at(i);
-        let (b, mb, vb) = roll_at(i + 1);
-        let span = geometry::tangent_span(&a, &b, i).unwrap_or(line.reference[i]);
-        let rates = geometry::rates::span_rates(&span, &a, &b, &ma, &mb);
-        Some(LineSpan {
-            v_up: geometry::rates::relative_end_speed(va, &a, rates.angle_rate),
-            v_down: geometry::rates::relative_end_speed(vb, &b, rates.angle_rate),
-            length: span.length,
+        let mut upstream = self.line_roll(line, t, 0, y);
+        for i in 0..self.machine.spans.len() {
+            let downstream = self.line_roll(line, t, i + 1, y);
+            out.spans
+                .push(self.span_between(line, i, &upstream, &downstream));
+            upstream = downstream;
+        }
+    }
+
+    fn line_roll(&self, line: &LineData, t: f64, k: usize, y: &[f64]) -> LineRoll {
+        let h = self.machine.web.h;
+        let roll = &self.machine.rolls[k];
+        let r = roll::radius(roll, h, y[self.layout.theta(k)]);
+        let v = self.surface_speed(t, k, y);
+        let omega = if self.machine.parameters.r2r_coupled {
+            y[self.layout.omega(k)]
+        } else {
+            v / r
+        };
+        let (q, q_rate, rate) = match line.dancer_of[k] {
+            Some(d) => {
+                let at = self.layout.dancers[d];
+                let (q, q_rate) = (y[at], y[at + 1]);
+                (q, q_rate, line.dancers[d].guide.centre_rate(q))
+            }
+            None => (0.0, 0.0, geometry::Vec2::cst(0.0, 0.0)),
+        };
+        let circle = line.circle(k, r, q);
+        let motion = geometry::rates::RollMotion {
+            velocity: rate.scale(q_rate),
+            radius_rate: roll::radius_rate(roll, h, omega),
+        };
+        (circle, motion, v)
+    }
+
+    fn span_between(&self, line: &LineData, i: usize, a: &LineRoll, b: &LineRoll) -> LineSpan {
+        let ((a, ma, va), (b, mb, vb)) = (a, b);
+        let span = geometry::tangent_span(a, b, i).unwrap_or(line.reference[i]);
+        let rates = geometry::rates::span_rates(&span, a, b, ma, mb);
+        LineSpan {
+            v_up: geometry::rates::relative_end_speed(*va, a, rates.angle_rate),
+            v_down: geometry::rates::relative_end_speed(*vb, b, rates.angle_rate),
+            inverse_length: span.inverse_length,
             length_rate: rates.length_rate,
             direction: span.direction,
             broken: self.modes.broken[i],
-        })
+        }
     }
 }

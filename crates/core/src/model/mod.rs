@@ -29,6 +29,7 @@ pub mod tension;
 pub use derivatives::{Direction, Jacobian};
 pub use keys::{DancerOutput, InputKind, LoadCellOutput, OutputKey, Owner, RollOutput, SpanOutput};
 pub use layout::{StateKind, StateLayout};
+pub use line_span::LineSpans;
 pub use outputs::{DancerOutputs, LoadCellOutputs, Outputs, RollOutputs, SpanOutputs};
 pub use scalar::Scalar;
 pub use start::{holding_torque, start_inputs};
@@ -633,7 +634,18 @@ impl Model {
 
     /// Transmitted tension of span `i` (MODEL.md §3) at (t, y).
     pub fn span_tension(&self, t: f64, i: usize, y: &[f64]) -> f64 {
-        if let Some(e) = self.line_span(t, i, y) {
+        self.tension_with(t, i, y, self.line_span(t, i, y))
+    }
+
+    /// [`Model::span_tension`] with span `i`'s ends on a line given.
+    fn tension_with(
+        &self,
+        t: f64,
+        i: usize,
+        y: &[f64],
+        line_span: Option<line_span::LineSpan>,
+    ) -> f64 {
+        if let Some(e) = line_span {
             return e.tension(y[self.layout.tension(i)], self.machine.web.D);
         }
         let (v_up, v_down) = (self.surface_speed(t, i, y), self.surface_speed(t, i + 1, y));
@@ -708,7 +720,29 @@ impl Model {
     /// [`Model::v_star`], bit for bit. What Co-Simulation checks after
     /// every step.
     pub fn span_condition(&self, t: f64, i: usize, y: &[f64]) -> SpanCondition {
-        if let Some(e) = self.line_span(t, i, y) {
+        self.condition_with(t, i, y, self.line_span(t, i, y))
+    }
+
+    /// [`Model::span_condition`] with the line's spans from
+    /// [`Model::look_at_line`] at the same (t, y).
+    pub fn span_condition_on(
+        &self,
+        t: f64,
+        i: usize,
+        y: &[f64],
+        ends: &line_span::LineSpans,
+    ) -> SpanCondition {
+        self.condition_with(t, i, y, ends.get(i))
+    }
+
+    fn condition_with(
+        &self,
+        t: f64,
+        i: usize,
+        y: &[f64],
+        line_span: Option<line_span::LineSpan>,
+    ) -> SpanCondition {
+        if let Some(e) = line_span {
             let elastic = y[self.layout.tension(i)];
             return SpanCondition {
                 taut_margin: e.taut_margin(elastic, self.machine.web.D),

@@ -54,9 +54,8 @@ impl<T: Scalar> Stencil<T> {
     /// The factors of [`StringCoefficients::stencil`] on a grid whose
     /// interval `dx = L(t)/n` moves with the span's length (LINES.md §1;
     /// `v`, `dv` are then the web's speed relative to the stretching grid
-    /// and its rate, docs/model.md "Real lines").
-    pub fn on_length(v: T, dv: T, c2: T, damping: f64, dx: T) -> Stencil<T> {
-        let inv_dx = T::cst(1.0) / dx;
+    /// and its rate, docs/model.md "Real lines"), given as `1/dx = n/L`.
+    pub fn on_length(v: T, dv: T, c2: T, damping: f64, inv_dx: T) -> Stencil<T> {
         let inv2dx = inv_dx * 0.5;
         Stencil {
             slope: -(dv + v * damping) * inv2dx,

@@ -6,6 +6,7 @@
 //! [`Model::apply_line_switches`] is what happens there.
 
 use super::line::LineData;
+use super::line_span::{LineSpan, LineSpans};
 use super::{ramp, Model};
 use crate::geometry::dancer::{generalised_force, web_force};
 use crate::geometry::Vec2;
@@ -58,6 +59,22 @@ impl Model {
 
     /// The value of `which` at (t, y): its sign changes where it switches.
     pub fn line_indicator(&self, t: f64, which: LineSwitch, y: &[f64]) -> f64 {
+        self.indicator_with(t, which, y, |i| self.line_span(t, i, y))
+    }
+
+    /// [`Model::line_indicator`] with the spans from [`Model::look_at_line`]
+    /// at the same (t, y): the same value, bit for bit.
+    pub fn line_indicator_on(&self, t: f64, which: LineSwitch, y: &[f64], ends: &LineSpans) -> f64 {
+        self.indicator_with(t, which, y, |i| ends.get(i))
+    }
+
+    fn indicator_with(
+        &self,
+        t: f64,
+        which: LineSwitch,
+        y: &[f64],
+        span: impl Fn(usize) -> Option<LineSpan>,
+    ) -> f64 {
         let Some(line) = &self.line else {
             return 1.0;
         };
@@ -88,19 +105,19 @@ impl Model {
                         if rate != 0.0 {
                             -rate
                         } else {
-                            -into * self.dancer_net_force(line, t, dancer, y)
+                            -into * self.net_force_with(line, t, dancer, y, &span)
                         }
                     }
-                    -1 => -self.dancer_net_force(line, t, dancer, y),
-                    _ => self.dancer_net_force(line, t, dancer, y),
+                    -1 => -self.net_force_with(line, t, dancer, y, &span),
+                    _ => self.net_force_with(line, t, dancer, y, &span),
                 }
             }
-            LineSwitch::Break { span } => {
+            LineSwitch::Break { span: i } => {
                 let limit = line.breaking_tension.unwrap_or(f64::INFINITY);
-                if self.modes.broken[span] {
+                if self.modes.broken[i] {
                     -limit
                 } else {
-                    limit - self.span_tension(t, span, y)
+                    limit - self.tension_with(t, i, y, span(i))
                 }
             }
         }
@@ -109,13 +126,24 @@ impl Model {
     /// The net generalised force on dancer `d` off its stops at (t, y):
     /// the right-hand side of its equation (LINES.md §2), `M_q*q''` if free.
     fn dancer_net_force(&self, line: &LineData, t: f64, d: usize, y: &[f64]) -> f64 {
+        self.net_force_with(line, t, d, y, &|i| self.line_span(t, i, y))
+    }
+
+    fn net_force_with(
+        &self,
+        line: &LineData,
+        t: f64,
+        d: usize,
+        y: &[f64],
+        span: &impl Fn(usize) -> Option<LineSpan>,
+    ) -> f64 {
         let data = &line.dancers[d];
         let k = data.roll;
         let at = self.layout.dancers[d];
         let (q, q_rate) = (y[at], y[at + 1]);
         // A dancer is never a winder: spans k-1 and k exist (validation).
         let side = |i: usize| {
-            self.line_span(t, i, y)
+            span(i)
                 .map(|s| {
                     (
                         s.tension(y[self.layout.tension(i)], self.machine.web.D),

@@ -16,15 +16,15 @@ pub fn transmitted<T: Scalar>(t_elastic: T, damping: f64, v_up: T, v_down: T, le
 
 /// [`transmitted`] with moving ends (LINES.md §1): the Kelvin-Voigt term
 /// on the strain rate `stretching/L`, `stretching = V'_down - V'_up +
-/// dL/dt`, on the current length.
+/// dL/dt`, on the current length (given as `1/L`).
 pub fn transmitted_stretching<T: Scalar>(
     t_elastic: T,
     damping: f64,
     stretching: T,
-    length: T,
+    inverse_length: T,
 ) -> T {
     if t_elastic.re() > 0.0 {
-        (t_elastic + stretching * damping / length).max(0.0)
+        (t_elastic + stretching * damping * inverse_length).max(0.0)
     } else {
         T::cst(0.0)
     }

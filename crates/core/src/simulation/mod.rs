@@ -13,7 +13,7 @@ pub(crate) use switches::line_notices;
 
 use crate::machine::{tolerance_refusal, InvalidMachine, Machine, ParamRef, Value};
 use crate::model::{
-    InputRamp, InputShapeError, InputValues, LineSwitch, Model, Outputs, SpanCondition,
+    InputRamp, InputShapeError, InputValues, LineSpans, LineSwitch, Model, Outputs, SpanCondition,
 };
 use crate::numbers::Short;
 use crate::solver::{Integrator, Method, Norm, SolverError, SolverStats, Stepper, Tolerances};
@@ -189,6 +189,9 @@ pub struct Simulation {
     /// each step next to `slack`.
     line_switches: Vec<LineSwitch>,
     line_sides: Vec<bool>,
+    /// The line's spans at (t, y) (empty without geometry), formed once
+    /// after each step for both the span conditions and the line switches.
+    line_spans: LineSpans,
     end: Option<EndReason>,
 }
 
@@ -255,6 +258,7 @@ impl Simulation {
             conditions: vec![SpanCondition::default(); spans],
             line_switches: Vec::new(),
             line_sides: Vec::new(),
+            line_spans: LineSpans::default(),
             end: None,
         };
         sim.model.hold_start_inputs(t);
@@ -393,7 +397,7 @@ impl Simulation {
                 .iter()
                 .zip(&self.slack)
                 .any(|(c, &was)| (c.taut_margin <= 0.0) != was)
-                || self.line_switched(self.t, &self.y);
+                || self.line_switched_on_look();
             if switched {
                 self.land_on_switch(info.t_old, info.t_new, t_target)?;
                 notices.extend(self.apply_line_switches());
@@ -444,9 +448,15 @@ impl Simulation {
     }
 
     /// Every span's condition at the current (t, y) into `self.conditions`.
+    /// (With the line's spans into `self.line_spans`, which
+    /// [`Simulation::line_switched_on_look`] reads.)
     fn look_at_spans(&mut self) {
+        self.model
+            .look_at_line(self.t, &self.y, &mut self.line_spans);
         for (i, c) in self.conditions.iter_mut().enumerate() {
-            *c = self.model.span_condition(self.t, i, &self.y);
+            *c = self
+                .model
+                .span_condition_on(self.t, i, &self.y, &self.line_spans);
         }
     }
 

@@ -64,6 +64,20 @@ impl Simulation {
             .any(|(&which, &was)| line_side(self.model.line_indicator(t, which, y)) != was)
     }
 
+    /// [`Simulation::line_switched`] at the current (t, y), with the line's
+    /// spans [`Simulation::look_at_spans`] formed there.
+    pub(super) fn line_switched_on_look(&self) -> bool {
+        self.line_switches
+            .iter()
+            .zip(&self.line_sides)
+            .any(|(&which, &was)| {
+                let value = self
+                    .model
+                    .line_indicator_on(self.t, which, &self.y, &self.line_spans);
+                line_side(value) != was
+            })
+    }
+
     /// Some span's slack state at (t, y) differs from the one at the start
     /// of the step (`self.slack`, set by [`Simulation::update_episodes`]),
     /// or some line switch's side does. A few flops a span (and a dancer):

@@ -5,7 +5,7 @@
 
 use r2r_core::exchange::{EventUpdate, Exchange};
 use r2r_core::machine::Machine;
-use r2r_core::model::{start_inputs, InputValues, Outputs};
+use r2r_core::model::{start_inputs, InputValues, LineSpans, Outputs};
 use r2r_core::simulation::{Notice, NoticeKind, Simulation, Snapshot, StepOutcome};
 
 const DANCER_LINE: &str = include_str!("../../../../modelDescription/dancer_line.toml");
@@ -210,6 +210,64 @@ fn cs_span_breaks_where_its_tension_reaches_the_limit() {
     // 1.7e4 N/s, times the bracket's 1e-9 s, over 45 N).
     let gap = (limit - t_lo) / limit;
     assert!((0.0..1e-6).contains(&gap), "T = {t_lo} N against {limit} N");
+}
+
+/// The checks after every step read the line's spans from one pass over
+/// the rolls (`Model::look_at_line`); they must give the span conditions
+/// and switch indicators of the per-span functions (`Model::line_span`)
+/// bit for bit, or Co-Simulation's switches would land where Model
+/// Exchange's indicators do not: checked along a run whose dancer moves
+/// onto its stop, stays there and is released, and whose last span breaks.
+#[test]
+fn step_checks_from_one_pass_equal_the_per_span_values() {
+    let m = breaking_line();
+    let mut sim = Simulation::new(m.clone(), 0.0, 1e-6).expect("sim");
+    let mut spans = LineSpans::default();
+    let (mut compared, mut seen) = (0, Vec::new());
+    for (load, t_end) in [(loaded(&m, 60.0), 0.3), (pulling(&m), 0.5)] {
+        sim.set_inputs(load, zero_rates(&m)).expect("inputs");
+        while sim.time() < t_end - 0.5 * STEP {
+            seen.extend(
+                notices(sim.do_step(STEP).expect("step"))
+                    .iter()
+                    .map(|n| n.kind),
+            );
+            let (t, y, model) = (sim.time(), sim.state(), sim.model());
+            model.look_at_line(t, y, &mut spans);
+            for i in 0..m.spans.len() {
+                let (one, each) = (
+                    model.span_condition_on(t, i, y, &spans),
+                    model.span_condition(t, i, y),
+                );
+                assert_eq!(
+                    one.taut_margin.to_bits(),
+                    each.taut_margin.to_bits(),
+                    "t = {t}, span {i}"
+                );
+                assert_eq!(
+                    one.v_star.to_bits(),
+                    each.v_star.to_bits(),
+                    "t = {t}, span {i}"
+                );
+            }
+            for w in model.line_switches() {
+                let (one, each) = (
+                    model.line_indicator_on(t, w, y, &spans),
+                    model.line_indicator(t, w, y),
+                );
+                assert_eq!(one.to_bits(), each.to_bits(), "t = {t}, {w:?}");
+                compared += 1;
+            }
+        }
+    }
+    // One stop and four breaks at each of the 50 steps; the run passed
+    // through a stop and a break.
+    assert_eq!(compared, 5 * 50);
+    assert!(
+        seen.iter().any(|k| matches!(k, NoticeKind::AtStop { .. })),
+        "{seen:?}"
+    );
+    assert!(seen.contains(&NoticeKind::Break), "{seen:?}");
 }
 
 /// A snapshot taken with the dancer held at its stop and a span broken
