@@ -17,7 +17,9 @@ pub mod span_equation;
 
 pub use dancer::DancerGuide;
 pub use rates::{RollMotion, SpanRates};
-pub use span::{check_rolls_apart, line_geometry, tangent_span, wrap_angle, LineGeometry, Span};
+pub use span::{
+    check_rolls_apart, line_geometry, tangent, tangent_span, wrap_angle, LineGeometry, Span,
+};
 
 use crate::math;
 use crate::model::scalar::Scalar;

@@ -40,6 +40,24 @@ pub fn tangent_span<S: Scalar>(
 ) -> Result<Span<S>, GeometryError> {
     check_roll(upstream, index)?;
     check_roll(downstream, index + 1)?;
+    tangent(upstream, downstream).ok_or_else(|| {
+        let (sa, sb) = (upstream.sense.sign(), downstream.sense.sign());
+        GeometryError::NoTangent {
+            upstream: index,
+            downstream: index + 1,
+            distance: (downstream.centre - upstream.centre).norm_sq().re().sqrt(),
+            delta: (downstream.radius * sb - upstream.radius * sa).re(),
+            crossed: sa != sb,
+        }
+    })
+}
+
+/// [`tangent_span`] without the rolls' checks, `None` where there is no
+/// tangent (a NaN included): the model's evaluation, on rolls whose
+/// centres and radii validation and the run's end at the core keep
+/// finite and positive, in every evaluation.
+#[inline]
+pub fn tangent<S: Scalar>(upstream: &RollCircle<S>, downstream: &RollCircle<S>) -> Option<Span<S>> {
     let (sa, sb) = (upstream.sense.sign(), downstream.sense.sign());
     let centres = downstream.centre - upstream.centre;
     let distance_sq = centres.norm_sq();
@@ -48,13 +66,7 @@ pub fn tangent_span<S: Scalar>(
     // `x > 0` is false for NaN too, so a NaN is refused here as well.
     let has_tangent = length_sq.re() > 0.0;
     if !has_tangent {
-        return Err(GeometryError::NoTangent {
-            upstream: index,
-            downstream: index + 1,
-            distance: distance_sq.re().sqrt(),
-            delta: delta.re(),
-            crossed: sa != sb,
-        });
+        return None;
     }
     let length = length_sq.sqrt();
     let inverse_distance_sq = S::cst(1.0) / distance_sq;
@@ -63,7 +75,7 @@ pub fn tangent_span<S: Scalar>(
         (centres.y * length - centres.x * delta) * inverse_distance_sq,
     );
     let normal = direction.rot90();
-    Ok(Span {
+    Some(Span {
         length,
         direction,
         normal,

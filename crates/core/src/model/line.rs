@@ -13,7 +13,7 @@
 use super::scalar::Scalar;
 use crate::geometry::dancer::{generalised_force, web_force, DancerDynamics};
 use crate::geometry::rates::{span_rates, RollMotion};
-use crate::geometry::{tangent_span, DancerGuide, RollCircle, Sense, Span, Vec2};
+use crate::geometry::{tangent, tangent_span, DancerGuide, RollCircle, Sense, Span, Vec2};
 use crate::machine::{load_cell_axis, load_cell_gain, Machine};
 
 /// One dancer's fixed data.
@@ -292,9 +292,9 @@ pub fn paths<T: Scalar>(
         let downstream = motion(i + 1);
         let ((a, ma), (b, mb)) = (upstream, downstream);
         upstream = downstream;
-        let span = match tangent_span(&a, &b, i) {
-            Ok(s) => s,
-            Err(_) => {
+        let span = match tangent(&a, &b) {
+            Some(s) => s,
+            None => {
                 let r = &line.reference[i];
                 Span {
                     length: T::cst(r.length),

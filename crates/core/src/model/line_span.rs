@@ -129,7 +129,7 @@ impl Model {
 
     fn span_between(&self, line: &LineData, i: usize, a: &LineRoll, b: &LineRoll) -> LineSpan {
         let ((a, ma, va), (b, mb, vb)) = (a, b);
-        let span = geometry::tangent_span(a, b, i).unwrap_or(line.reference[i]);
+        let span = geometry::tangent(a, b).unwrap_or(line.reference[i]);
         let rates = geometry::rates::span_rates(&span, a, b, ma, mb);
         LineSpan {
             v_up: geometry::rates::relative_end_speed(*va, a, rates.angle_rate),
