@@ -8,7 +8,7 @@ use r2r_core::{Machine, MachineError};
 use r2r_interface::component::{ComponentKind, ComponentSpec, SPEC_FILE};
 use r2r_interface::description::{
     component_description_xml, component_documentation_html, documentation_html,
-    model_description_xml,
+    model_description_xml, model_description_xml3,
 };
 use std::fmt;
 use std::fs;
@@ -214,6 +214,32 @@ pub fn write_fmu(
     pack(&generate(&source.machine)?, source, None, binaries, out_dir)
 }
 
+/// Writes the FMI 3.0 FMU of `source` (`<out_dir>/r2r_<name>.fmu`, out_dir
+/// being `target/fmu3` by default): the FMI 3.0 description
+/// (`model_description_xml3`), each platform's `r2r-fmi3` cdylib under its
+/// FMI 3.0 folder name, the same resources and documentation.
+pub fn write_fmu3(
+    source: &MachineSource,
+    binaries: &[(Platform, PathBuf)],
+    out_dir: &Path,
+) -> Result<PathBuf, BuildError> {
+    let machine = &source.machine;
+    let parts = check_parts(
+        machine,
+        machine.model_identifier(),
+        model_description_xml3(machine),
+        documentation_html(machine),
+    )?;
+    pack_as(
+        &parts,
+        source,
+        None,
+        binaries,
+        out_dir,
+        Platform::fmu_entry3,
+    )
+}
+
 /// Writes the FMU of component `kind` (`r2r_<name>_<kind>.fmu`,
 /// `r2r_drive.fmu`): the same cdylib and machine description, and
 /// `resources/component.toml` naming the component.
@@ -240,6 +266,26 @@ fn pack(
     binaries: &[(Platform, PathBuf)],
     out_dir: &Path,
 ) -> Result<PathBuf, BuildError> {
+    pack_as(
+        parts,
+        source,
+        component,
+        binaries,
+        out_dir,
+        Platform::fmu_entry,
+    )
+}
+
+/// [`pack`] with the binaries' entries named by `entry` (FMI 2.0's or 3.0's
+/// folder names).
+fn pack_as(
+    parts: &FmuParts,
+    source: &MachineSource,
+    component: Option<String>,
+    binaries: &[(Platform, PathBuf)],
+    out_dir: &Path,
+    entry: fn(Platform, &str) -> String,
+) -> Result<PathBuf, BuildError> {
     if binaries.is_empty() {
         return Err(BuildError::Description {
             machine: source.machine.name.clone(),
@@ -258,7 +304,7 @@ fn pack(
                 reason: "the file is empty".into(),
             });
         }
-        libs.push((platform.fmu_entry(&parts.model_identifier), bytes));
+        libs.push((entry(*platform, &parts.model_identifier), bytes));
     }
     let platforms: Vec<Platform> = binaries.iter().map(|(p, _)| *p).collect();
     let documentation = with_platforms(&parts.documentation, &platforms);

@@ -8,7 +8,7 @@
 
 use fmu_build::cross::{self, CrossToolchain};
 use fmu_build::{
-    load_machine, write_component_fmu, write_fmu, BuildError, MachineSource, Platform,
+    load_machine, write_component_fmu, write_fmu, write_fmu3, BuildError, MachineSource, Platform,
 };
 use r2r_interface::component::ComponentKind;
 use std::collections::BTreeMap;
@@ -16,13 +16,17 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
 
 const USAGE: &str = "\
-usage: fmu-build [--platforms LIST] [--no-build] [--lib [PLATFORM=]PATH] [--out DIR] [MACHINE.toml ...]
+usage: fmu-build [--fmi 2|3] [--platforms LIST] [--no-build] [--lib [PLATFORM=]PATH] [--out DIR] [MACHINE.toml ...]
 
 Builds the r2r-web release library for each platform and writes
 target/fmu/r2r_<name>.fmu for each machine description
 (default: the presets, modelDescription/{one_span,two_span,uflex,
 dancer_line,pendulum_dancer}.toml).
 
+  --fmi 2|3         the FMI version to pack: 2 writes target/fmu/ (the
+                    machines and their controllers and drive), 3 writes
+                    target/fmu3/ (the machines; linux64 binaries for now).
+                    Default: both
   --platforms LIST  comma-separated, of linux64 and win64; a platform that
                     cannot be built is an error. Default: linux64 and win64,
                     where win64 is left out, with a message, when its cross
@@ -39,6 +43,8 @@ default <target>/cross), R2R_CROSS_CARGO, R2R_CROSS_RUSTC (default
 
 struct Args {
     build: bool,
+    /// The FMI versions to pack (2, 3 or both).
+    fmi: Vec<u8>,
     /// `None`: every platform that can be built here.
     platforms: Option<Vec<Platform>>,
     libs: BTreeMap<Platform, PathBuf>,
@@ -58,6 +64,7 @@ fn parse_lib(value: &str) -> Result<(Platform, PathBuf), String> {
 fn parse_args(mut it: impl Iterator<Item = String>) -> Result<Args, String> {
     let mut args = Args {
         build: true,
+        fmi: vec![2, 3],
         platforms: None,
         libs: BTreeMap::new(),
         out: None,
@@ -66,6 +73,18 @@ fn parse_args(mut it: impl Iterator<Item = String>) -> Result<Args, String> {
     while let Some(a) = it.next() {
         match a.as_str() {
             "--no-build" => args.build = false,
+            "--fmi" => {
+                args.fmi = match it.next().as_deref() {
+                    Some("2") => vec![2],
+                    Some("3") => vec![3],
+                    other => {
+                        return Err(format!(
+                            "--fmi needs 2 or 3, not {}",
+                            other.unwrap_or("nothing")
+                        ))
+                    }
+                }
+            }
             "--lib" => {
                 let (p, path) = parse_lib(&it.next().ok_or("--lib needs a path")?)?;
                 args.libs.insert(p, path);
@@ -98,11 +117,11 @@ fn target_dir(root: &Path) -> PathBuf {
     }
 }
 
-fn build_library(root: &Path) -> Result<(), String> {
+fn build_library(root: &Path, crate_name: &str) -> Result<(), String> {
     let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
-    eprintln!("fmu-build: cargo build --release --lib -p r2r-fmi2");
+    eprintln!("fmu-build: cargo build --release --lib -p {crate_name}");
     let status = Command::new(&cargo)
-        .args(["build", "--release", "--lib", "-p", "r2r-fmi2"])
+        .args(["build", "--release", "--lib", "-p", crate_name])
         .current_dir(root)
         .status()
         .map_err(|e| format!("cannot run cargo ({}): {e}", cargo.to_string_lossy()))?;
@@ -110,7 +129,7 @@ fn build_library(root: &Path) -> Result<(), String> {
         Ok(())
     } else {
         Err(format!(
-            "cargo build --release --lib -p r2r-fmi2 failed ({status})"
+            "cargo build --release --lib -p {crate_name} failed ({status})"
         ))
     }
 }
@@ -133,8 +152,8 @@ fn platform_binaries(
         if let Some(lib) = args.libs.get(&p) {
             out.push((p, lib.clone()));
         } else if Some(p) == host {
-            if args.build {
-                build_library(root)?;
+            if args.build && args.fmi.contains(&2) {
+                build_library(root, "r2r-fmi2")?;
             }
             out.push((p, target.join("release").join(p.cargo_library_name())));
         } else if p == Platform::Win64 && host == Some(Platform::Linux64) {
@@ -198,6 +217,51 @@ fn build_cross(
     Ok(())
 }
 
+/// The FMI 3.0 FMUs of the machines in `<target>/fmu3` (or `--out`/fmu3):
+/// the native `r2r-fmi3` library (`--lib linux64=PATH` names it instead).
+fn pack_fmi3(
+    args: &Args,
+    root: &Path,
+    target: &Path,
+    sources: &[MachineSource],
+) -> Result<Vec<PathBuf>, Vec<String>> {
+    let host = Platform::Linux64;
+    if Platform::host() != Some(host) {
+        return Err(vec![
+            "--fmi 3: FMI 3.0 FMUs are built on x86-64 Linux only for now".into(),
+        ]);
+    }
+    let lib = match (args.fmi.as_slice(), args.libs.get(&host)) {
+        // `--lib` names the FMI 2.0 library when both are packed.
+        ([3], Some(lib)) => lib.clone(),
+        _ => {
+            if args.build {
+                build_library(root, "r2r-fmi3").map_err(|e| vec![e])?;
+            }
+            target.join("release").join(host.cargo_library_name3())
+        }
+    };
+    let out = match &args.out {
+        Some(dir) if args.fmi.len() > 1 => dir.join("fmu3"),
+        Some(dir) => dir.clone(),
+        None => target.join("fmu3"),
+    };
+    let binaries = [(host, lib)];
+    let mut written = Vec::new();
+    let mut errors = Vec::new();
+    for s in sources {
+        match write_fmu3(s, &binaries, &out) {
+            Ok(p) => written.push(p),
+            Err(e) => errors.push(e.to_string()),
+        }
+    }
+    if errors.is_empty() {
+        Ok(written)
+    } else {
+        Err(errors)
+    }
+}
+
 fn run(args: Args) -> Result<Vec<PathBuf>, Vec<String>> {
     let root = workspace_root();
     let machines: Vec<PathBuf> = if args.machines.is_empty() {
@@ -236,12 +300,18 @@ fn run(args: Args) -> Result<Vec<PathBuf>, Vec<String>> {
     }
 
     let target = target_dir(&root);
+    let mut written = Vec::new();
+    if args.fmi.contains(&3) {
+        written.extend(pack_fmi3(&args, &root, &target, &sources)?);
+    }
+    if !args.fmi.contains(&2) {
+        return Ok(written);
+    }
     let binaries = platform_binaries(&args, &root, &target).map_err(|e| vec![e])?;
     let out = args.out.clone().unwrap_or_else(|| target.join("fmu"));
     let names: Vec<&str> = binaries.iter().map(|(p, _)| p.fmi_name()).collect();
     eprintln!("fmu-build: binaries for {}", names.join(", "));
 
-    let mut written = Vec::new();
     for s in &sources {
         match write_fmu(s, &binaries, &out) {
             Ok(p) => written.push(p),

@@ -23,6 +23,32 @@ impl Platform {
         }
     }
 
+    /// The folder name under `binaries/` in an FMI 3.0 FMU (FMI 3.0
+    /// section 2.5.1.4: `<arch>-<sys>`).
+    pub fn fmi3_name(self) -> &'static str {
+        match self {
+            Platform::Linux64 => "x86_64-linux",
+            Platform::Win64 => "x86_64-windows",
+        }
+    }
+
+    /// The file cargo writes for the FMI 3.0 cdylib (`r2r-fmi3`).
+    pub fn cargo_library_name3(self) -> &'static str {
+        match self {
+            Platform::Linux64 => "libr2r_fmi3.so",
+            Platform::Win64 => "r2r_fmi3.dll",
+        }
+    }
+
+    /// The entry of the binary inside the FMI 3.0 FMU.
+    pub fn fmu_entry3(self, model_identifier: &str) -> String {
+        format!(
+            "binaries/{}/{model_identifier}.{}",
+            self.fmi3_name(),
+            self.library_extension()
+        )
+    }
+
     /// The Rust target triple that builds this platform's binary.
     pub fn target_triple(self) -> &'static str {
         match self {

@@ -302,6 +302,27 @@ impl Instance {
         OK
     }
 
+    /// Every span's whole profile now (`r2r_core::model::SpanProfile`):
+    /// the FMI 3.0 face's array variables.
+    pub fn span_profiles(&self) -> Result<Vec<r2r_core::model::SpanProfile>, String> {
+        let (model, t, y) = self.model_here()?;
+        Ok(model.span_profiles(t, &y))
+    }
+
+    /// The time now: the start time before the run, then the core's.
+    pub fn current_time(&self) -> f64 {
+        match &self.phase {
+            Phase::Setup { .. } => self.start_time,
+            Phase::Running(sim) => sim.time(),
+            Phase::Exchange(ex) => ex.time(),
+        }
+    }
+
+    /// The machine's parameters as set so far (before the run) or running.
+    pub fn current_machine(&self) -> &Machine {
+        self.machine()
+    }
+
     /// The variable table (tests and the exports' diagnostics).
     pub fn table(&self) -> &VariableTable {
         &self.table

@@ -20,7 +20,14 @@ impl Category {
     }
 }
 
+/// Another face's logger (the FMI 3.0 face's, `r2r-fmi3`): it receives
+/// the status, the category's name and the message of every message that
+/// passes the filter, instead of the FMI 2.0 callback.
+pub type Sink = Box<dyn Fn(fmi2Status, &str, &str)>;
+
 pub struct Logger {
+    /// Set: messages go here rather than to `callback`.
+    sink: Option<Sink>,
     callback: fmi2CallbackLogger,
     env: fmi2ComponentEnvironment,
     instance_name: CString,
@@ -47,9 +54,22 @@ impl Logger {
         logging_on: bool,
     ) -> Logger {
         Logger {
+            sink: None,
             callback,
             env,
             instance_name: c_text(instance_name),
+            enabled: [logging_on; 6],
+        }
+    }
+
+    /// A logger that hands every message to `sink` (same categories and
+    /// filter as the FMI 2.0 callback's).
+    pub fn with_sink(sink: Sink, logging_on: bool) -> Logger {
+        Logger {
+            sink: Some(sink),
+            callback: None,
+            env: std::ptr::null_mut(),
+            instance_name: c_text(""),
             enabled: [logging_on; 6],
         }
     }
@@ -97,6 +117,10 @@ impl Logger {
     /// results, so the run's log must say so (it is logged once per input
     /// and episode, so it cannot flood the log as debug messages would).
     pub fn log_always(&self, status: fmi2Status, category: Category, message: &str) {
+        if let Some(sink) = &self.sink {
+            sink(status, category.name(), message);
+            return;
+        }
         // SAFETY: callback and env came together from fmi2Instantiate.
         unsafe {
             emit(

@@ -32,6 +32,7 @@
 pub mod component;
 mod dependencies;
 pub mod description;
+pub mod fmi3;
 mod inputs;
 mod log;
 mod outputs;
@@ -69,4 +70,20 @@ pub const OUTPUT_DERIVATIVE_ORDER: i32 = 1;
 /// machine's table), as modelDescription.xml declares it.
 pub fn fmu_guid(machine: &r2r_core::machine::Machine) -> String {
     VariableTable::new(machine).guid(&machine.guid())
+}
+
+/// The instantiationToken of the FMI 3.0 FMU of `machine`: the GUID's
+/// derivation with the FMI 3.0 additions (`fmi3::Fmi3Layout`) hashed in, so
+/// that an FMI 2.0 description and an FMI 3.0 binary cannot be paired.
+pub fn fmu_token3(machine: &r2r_core::machine::Machine) -> String {
+    let table = VariableTable::new(machine);
+    let layout = fmi3::Fmi3Layout::new(machine, &table);
+    let mut base = format!("{}\0fmi3\0{}", machine.guid(), layout.nodes_vr);
+    for a in &layout.arrays {
+        base.push_str(&format!("\0{}={}", a.name, a.vr));
+    }
+    for i in &layout.indicators {
+        base.push_str(&format!("\0{}={}", i.name, i.vr));
+    }
+    table.guid(&base)
 }

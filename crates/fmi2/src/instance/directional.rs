@@ -13,7 +13,7 @@ const F: &str = "fmi2GetDirectionalDerivative";
 
 impl Instance {
     /// The model at the current point: (model, time, states).
-    fn model_here(&self) -> Result<(Model, f64, Vec<f64>), String> {
+    pub(crate) fn model_here(&self) -> Result<(Model, f64, Vec<f64>), String> {
         match &self.phase {
             Phase::Exchange(ex) => Ok((ex.model().clone(), ex.time(), ex.states().to_vec())),
             Phase::Running(sim) => Ok((sim.model().clone(), sim.time(), sim.state().to_vec())),

@@ -7,10 +7,12 @@
 mod component_xml;
 mod html;
 mod xml;
+mod xml3;
 
 pub use component_xml::{component_description_xml, component_documentation_html};
 pub use html::documentation_html;
 pub use xml::model_description_xml;
+pub use xml3::{is_structural, model_description_xml3, type_name3};
 
 use crate::{Value, VarType};
 

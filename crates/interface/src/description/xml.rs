@@ -150,6 +150,23 @@ pub fn model_description_xml(machine: &Machine) -> String {
 /// component: UnitDefinitions (the units the table uses), LogCategories,
 /// DefaultExperiment and ModelVariables.
 pub(super) fn units_to_variables(x: &mut String, table: &VariableTable) {
+    units_categories_experiment(x, table, |s| s.to_string());
+    x.push_str("  <ModelVariables>\n");
+    for (i, v) in table.variables().iter().enumerate() {
+        let _ = writeln!(x, "    <!-- {} -->", i + 1);
+        variable_xml(x, v);
+    }
+    x.push_str("  </ModelVariables>\n");
+}
+
+/// UnitDefinitions (the units the table uses), LogCategories (their
+/// descriptions through `text`: FMI 3.0 names its own statuses) and
+/// DefaultExperiment: the sections both versions write alike.
+pub(super) fn units_categories_experiment(
+    x: &mut String,
+    table: &VariableTable,
+    text: impl Fn(&str) -> String,
+) {
     x.push_str("  <UnitDefinitions>\n");
     let used: Vec<&str> = table.variables().iter().filter_map(|v| v.unit).collect();
     for (name, [kg, m, s, rad]) in UNITS {
@@ -178,7 +195,7 @@ pub(super) fn units_to_variables(x: &mut String, table: &VariableTable) {
         let _ = writeln!(
             x,
             "    <Category name=\"{name}\" description=\"{}\"/>",
-            xml_escape(what)
+            xml_escape(&text(what))
         );
     }
     x.push_str("  </LogCategories>\n");
@@ -190,11 +207,4 @@ pub(super) fn units_to_variables(x: &mut String, table: &VariableTable) {
         fmt_real(DEFAULT_TOLERANCE),
         fmt_real(DEFAULT_STEP)
     );
-
-    x.push_str("  <ModelVariables>\n");
-    for (i, v) in table.variables().iter().enumerate() {
-        let _ = writeln!(x, "    <!-- {} -->", i + 1);
-        variable_xml(x, v);
-    }
-    x.push_str("  </ModelVariables>\n");
 }
