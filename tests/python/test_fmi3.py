@@ -1,0 +1,64 @@
+"""The FMI 3.0 FMUs (target/fmu3, `fmu-build --fmi 3`) through fmpy: its
+validation is clean, it simulates Model Exchange (CVode) and
+Co-Simulation, the array variables have the structural parameter's size,
+and both interfaces agree with the FMI 2.0 FMU within the tolerance."""
+
+import numpy as np
+import pytest
+import fmpy
+from fmpy.validation import validate_fmu
+
+import r2r
+
+FMU3_DIR = r2r.ROOT / "target" / "fmu3"
+
+
+def fmu3_path(name):
+    path = FMU3_DIR / f"r2r_{name}.fmu"
+    if not path.is_file():
+        raise r2r.Missing(f"{path} does not exist: run `cargo run --release -p fmu-build -- --fmi 3`")
+    return path
+
+
+@pytest.mark.parametrize("name", r2r.ALL_PRESETS)
+def test_fmpy_validation_of_the_fmi3_fmu_reports_no_problems(name):
+    path = fmu3_path(name)
+    problems = validate_fmu(str(path))
+    assert problems == [], "\n".join(problems)
+    md = fmpy.read_model_description(str(path))
+    assert md.fmiVersion == "3.0"
+    n = next(v for v in md.modelVariables if v.name == "n")
+    assert n.causality == "structuralParameter"
+    w = next(v for v in md.modelVariables if v.name == "span[1].w")
+    assert [d.variable.name for d in w.dimensions] == ["nodes"]
+
+
+# A disturbance step on span 1: the web moves, so the profiles do too.
+def disturbance_input(name):
+    return np.array([(0.0, 0.0), (0.05, 1e-4), (1.0, 1e-4)],
+                    dtype=[("time", np.float64), ("span[1].disturbance", np.float64)])
+
+
+@pytest.mark.parametrize("fmi_type", ["ModelExchange", "CoSimulation"])
+def test_fmpy_simulates_fmi3_and_agrees_with_fmi2(fmi_type):
+    name = "two_span"
+    kw = dict(stop_time=0.3, output_interval=0.01, relative_tolerance=1e-8,
+              input=disturbance_input(name), output=["span[1].T", "span[1].w_50", "span[1].w"],
+              fmi_type=fmi_type)
+    if fmi_type == "ModelExchange":
+        kw["solver"] = "CVode"
+    r3 = fmpy.simulate_fmu(str(fmu3_path(name)), **kw)
+    kw["output"] = ["span[1].T", "span[1].w_50"]
+    r2 = fmpy.simulate_fmu(str(r2r.fmu_path(name)), **kw)
+    assert len(r3) == len(r2)
+    for col in ["span[1].T", "span[1].w_50"]:
+        scale = max(np.max(np.abs(r2[col])), 1e-12)
+        # Measured: 0 in CS (the same bits), ~1e-7 relative in ME (CVode
+        # takes its own steps through fmpy for each).
+        assert np.max(np.abs(r3[col] - r2[col])) <= 1e-5 * scale, col
+    w = np.array([list(row) for row in r3["span[1].w"]])
+    n = 50  # the preset's grid (modelDescription/two_span.toml)
+    assert w.shape == (len(r3), n + 1)
+    # The array's mid node is the scalar output w_50 (x = 0.5 L is a node).
+    assert np.allclose(w[:, n // 2], r3["span[1].w_50"], rtol=0, atol=1e-15)
+    assert np.max(np.abs(w)) > 0
