@@ -39,6 +39,16 @@ unsafe extern "C" fn log_message(
     }
 }
 
+/// What fmi3DoStep returned.
+#[derive(Debug, Clone, Copy)]
+pub struct Step {
+    pub status: fmi3Status,
+    pub event: bool,
+    pub terminate: bool,
+    pub early: bool,
+    pub last: f64,
+}
+
 /// One instance, freed on drop, with its resources folder.
 pub struct Fmu3 {
     pub c: fmi3Instance,
@@ -50,6 +60,15 @@ pub struct Fmu3 {
 
 impl Fmu3 {
     fn new(machine: &Machine, me: bool) -> Fmu3 {
+        Fmu3::with(machine, me, false, false)
+    }
+
+    /// A Co-Simulation instance in event mode and/or allowed to return early.
+    pub fn cs_events(machine: &Machine, event_mode: bool, early: bool) -> Fmu3 {
+        Fmu3::with(machine, false, event_mode, early)
+    }
+
+    fn with(machine: &Machine, me: bool, event_mode: bool, early: bool) -> Fmu3 {
         let dir = tempfile::tempdir().expect("tempdir");
         std::fs::write(
             dir.path().join(format!("{}.toml", machine.name)),
@@ -80,8 +99,8 @@ impl Fmu3 {
                     path.as_ptr(),
                     false,
                     true,
-                    false,
-                    false,
+                    event_mode,
+                    early,
                     ptr::null(),
                     0,
                     env,
@@ -209,6 +228,12 @@ impl Fmu3 {
 
     /// fmi3DoStep: its status and lastSuccessfulTime.
     pub fn do_step(&self, t: f64, h: f64) -> (fmi3Status, f64) {
+        let s = self.step(t, h);
+        (s.status, s.last)
+    }
+
+    /// fmi3DoStep with every flag it returns.
+    pub fn step(&self, t: f64, h: f64) -> Step {
         let (mut event, mut terminate, mut early, mut last) = (false, false, false, 0.0);
         // SAFETY: valid out pointers.
         let s = unsafe {
@@ -223,7 +248,13 @@ impl Fmu3 {
                 &mut last,
             )
         };
-        (s, last)
+        Step {
+            status: s,
+            event,
+            terminate,
+            early,
+            last,
+        }
     }
 
     /// The value references of the outputs of type `ty`.

@@ -15,10 +15,36 @@ use r2r_interface::{Value, VarType, VariableTable};
 /// Statuses: FMI 3.0's numbers are FMI 2.0's (OK 0 .. Fatal 4).
 pub type Status = fmi_sys::fmi3::fmi3Status;
 
+/// What fmi3InstantiateCoSimulation asked of the stepping.
+#[derive(Clone, Copy)]
+pub struct CoSimMode {
+    /// The importer enters Event Mode when fmi3DoStep says an event needs
+    /// handling (a switch inside the step).
+    pub event_mode_used: bool,
+    /// fmi3DoStep may return early, at a switch.
+    pub early_return_allowed: bool,
+    /// The importer's intermediate update callback and its environment:
+    /// asked, at a switch, whether to return there.
+    pub intermediate_update: fmi_sys::fmi3::fmi3IntermediateUpdateCallback,
+    pub env: fmi_sys::fmi3::fmi3InstanceEnvironment,
+}
+
+impl Default for CoSimMode {
+    fn default() -> CoSimMode {
+        CoSimMode {
+            event_mode_used: false,
+            early_return_allowed: false,
+            intermediate_update: None,
+            env: std::ptr::null_mut(),
+        }
+    }
+}
+
 pub struct Instance {
     pub core: Core,
     pub state: State,
     pub kind: Kind,
+    pub cosim: CoSimMode,
     layout: Fmi3Layout,
     /// Value reference of `n` in the table.
     n_vr: Option<u32>,
@@ -49,6 +75,7 @@ impl Instance {
             core,
             state: State::Instantiated,
             kind,
+            cosim: CoSimMode::default(),
             layout,
             n_vr,
             token: r2r_interface::fmu_token3(&machine),

@@ -357,16 +357,41 @@ impl Simulation {
         if !(h.is_finite() && h > 0.0) {
             return Err(SimError::InvalidStep(h));
         }
-        let t_target = self.t + h;
+        self.advance(self.t + h, false).map(|(outcome, _)| outcome)
+    }
+
+    /// Integrates towards `t_target` as [`Simulation::do_step`] does, but
+    /// returns at the first switch landed on inside the step (a span going
+    /// slack or taut, a dancer reaching or leaving a stop, a break):
+    /// `time()` is then the switch's, before `t_target`. The flag says
+    /// whether the step crossed a switch (an event). Called again with the same target
+    /// it goes on from there with the same integrator. FMI 3.0's early
+    /// return (Co-Simulation with event mode).
+    pub fn advance_to_event(&mut self, t_target: f64) -> Result<(StepOutcome, bool), SimError> {
+        if !(t_target.is_finite() && t_target > self.t) {
+            return Err(SimError::InvalidStep(t_target - self.t));
+        }
+        self.advance(t_target, true)
+    }
+
+    fn advance(
+        &mut self,
+        t_target: f64,
+        stop_at_switch: bool,
+    ) -> Result<(StepOutcome, bool), SimError> {
+        if self.end.is_some() {
+            return Err(SimError::Terminated);
+        }
         self.solver.set_stop_time(t_target);
         let mut notices = Vec::new();
+        let mut crossed = false;
         while self.t < t_target {
             self.outputs_current = false;
             let info = match self.solver.step(&mut self.model, &mut self.t, &mut self.y) {
                 Ok(info) => info,
                 Err(SolverError::StepSizeUnderflow { .. }) => {
                     self.end = Some(EndReason::StepSizeUnderflow);
-                    return Ok(StepOutcome::Discard(EndReason::StepSizeUnderflow));
+                    return Ok((StepOutcome::Discard(EndReason::StepSizeUnderflow), false));
                 }
                 Err(e) => return Err(e.into()),
             };
@@ -375,12 +400,15 @@ impl Simulation {
                 self.solver.interpolate(info.t_old, &mut self.y)?;
                 self.t = info.t_old;
                 self.end = Some(EndReason::NonFinite);
-                return Ok(StepOutcome::Discard(EndReason::NonFinite));
+                return Ok((StepOutcome::Discard(EndReason::NonFinite), false));
             }
             if self.model.end_of_web(&self.y) <= 0.0 {
                 let roll = self.locate_end_of_web(info.t_old, info.t_new)?;
                 self.end = Some(EndReason::WinderAtCore { roll });
-                return Ok(StepOutcome::Discard(EndReason::WinderAtCore { roll }));
+                return Ok((
+                    StepOutcome::Discard(EndReason::WinderAtCore { roll }),
+                    false,
+                ));
             }
             // A span went slack or recovered inside the step: end the step
             // there and restart, as Model Exchange stops at its `Taut`
@@ -394,17 +422,32 @@ impl Simulation {
                 .zip(&self.slack)
                 .any(|(c, &was)| (c.taut_margin <= 0.0) != was)
                 || self.line_switched(self.t, &self.y);
+            // Whether the landing crossed a switch (it may stop short of
+            // one the continuous extension misplaced: the next step meets
+            // it again).
+            let mut landed = false;
             if switched {
                 self.land_on_switch(info.t_old, info.t_new, t_target)?;
-                notices.extend(self.apply_line_switches());
+                let line = self.apply_line_switches();
+                landed = !line.is_empty();
+                notices.extend(line);
                 self.look_at_spans();
+                landed |= self
+                    .conditions
+                    .iter()
+                    .zip(&self.slack)
+                    .any(|(c, &was)| (c.taut_margin <= 0.0) != was);
             }
             notices.extend(self.update_episodes());
+            crossed |= landed;
+            if landed && stop_at_switch && self.t < t_target {
+                return Ok((StepOutcome::Warning(notices), true));
+            }
         }
         if notices.is_empty() {
-            Ok(StepOutcome::Ok)
+            Ok((StepOutcome::Ok, crossed))
         } else {
-            Ok(StepOutcome::Warning(notices))
+            Ok((StepOutcome::Warning(notices), crossed))
         }
     }
 

@@ -66,10 +66,30 @@ impl Instance {
     }
 
     pub fn do_step(&mut self, t_c: f64, h: f64) -> fmi2Status {
-        const F: &str = "fmi2DoStep";
+        self.step(t_c, h, false).0
+    }
+
+    /// fmi2DoStep's work; with `early` it returns at the first switch
+    /// inside the step (`Simulation::advance_to_event`: FMI 3.0's early
+    /// return, which the FMI 2.0 face never asks). The flag: whether the
+    /// step crossed a switch (an event), only known with `early`.
+    pub fn step(&mut self, t_c: f64, h: f64, early: bool) -> (fmi2Status, bool) {
         if self.component.is_some() {
-            return crate::hosted::do_step(self, t_c, h);
+            return (crate::hosted::do_step(self, t_c, h), false);
         }
+        let mut returned_early = false;
+        let status = self.step_inner(t_c, h, early, &mut returned_early);
+        (status, returned_early)
+    }
+
+    fn step_inner(
+        &mut self,
+        t_c: f64,
+        h: f64,
+        early: bool,
+        returned_early: &mut bool,
+    ) -> fmi2Status {
+        const F: &str = "fmi2DoStep";
         let stop_time = self.stop_time;
         let Phase::Running(sim) = &mut self.phase else {
             return self.error(&format!("{F}: internal: no simulation"));
@@ -107,7 +127,14 @@ impl Instance {
             let msg = format!("{F}: {e}");
             return self.error(&msg);
         }
-        let outcome = sim.do_step(h);
+        let outcome = if early {
+            sim.advance_to_event(t + h).map(|(o, e)| {
+                *returned_early = e;
+                o
+            })
+        } else {
+            sim.do_step(h)
+        };
         let t_end = sim.time();
         let status = match outcome {
             Ok(StepOutcome::Ok) => {

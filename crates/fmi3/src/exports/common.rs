@@ -2,7 +2,7 @@
 //! Mode, termination, reset and freeing.
 
 use super::{dispatch, null_arg, slice, text, ERROR, OK};
-use crate::instance::Instance;
+use crate::instance::{CoSimMode, Instance};
 use crate::logger::sink;
 use crate::state_machine::{Call, Kind, State};
 use fmi_sys::fmi3::*;
@@ -68,6 +68,7 @@ unsafe fn instantiate(
     loggingOn: fmi3Boolean,
     env: fmi3InstanceEnvironment,
     log: fmi3LogMessageCallback,
+    cosim: CoSimMode,
 ) -> fmi3Instance {
     let result = catch_unwind(|| {
         // SAFETY: FMI contract: NULL or valid strings.
@@ -106,7 +107,8 @@ unsafe fn instantiate(
             Kind::ModelExchange => CoreKind::ModelExchange,
             Kind::CoSimulation => CoreKind::CoSimulation,
         };
-        let inst = Instance::new(Core::of_kind(logger(), machine, core_kind), kind);
+        let mut inst = Instance::new(Core::of_kind(logger(), machine, core_kind), kind);
+        inst.cosim = cosim;
         if token.as_deref() != Some(inst.token()) {
             let expected = inst.token().to_string();
             drop(inst);
@@ -144,6 +146,7 @@ pub unsafe extern "C" fn fmi3InstantiateModelExchange(
             loggingOn,
             instanceEnvironment,
             logMessage,
+            CoSimMode::default(),
         )
     }
 }
@@ -165,17 +168,19 @@ pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
     logMessage: fmi3LogMessageCallback,
     intermediateUpdate: fmi3IntermediateUpdateCallback,
 ) -> fmi3Instance {
-    // Event mode, early return and intermediate updates are not declared
-    // in modelDescription.xml (hasEventMode, canReturnEarly... false): the
-    // FMU steps as the FMI 2.0 one does whatever the importer asks.
+    // No variable is an intermediate one (intermediateUpdate="false" on
+    // every variable): the list is empty or ignored.
     let _ = (
         visible,
-        eventModeUsed,
-        earlyReturnAllowed,
         requiredIntermediateVariables,
         nRequiredIntermediateVariables,
-        intermediateUpdate,
     );
+    let cosim = CoSimMode {
+        event_mode_used: eventModeUsed,
+        early_return_allowed: earlyReturnAllowed,
+        intermediate_update: intermediateUpdate,
+        env: instanceEnvironment,
+    };
     // SAFETY: the importer's contract, passed on.
     unsafe {
         instantiate(
@@ -187,6 +192,7 @@ pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
             loggingOn,
             instanceEnvironment,
             logMessage,
+            cosim,
         )
     }
 }

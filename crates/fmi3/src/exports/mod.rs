@@ -32,6 +32,7 @@ pub use state::*;
 pub use unsupported::*;
 
 pub(crate) const OK: Status = fmi3Status_fmi3OK;
+pub(crate) const WARNING: Status = fmi3Status_fmi3Warning;
 pub(crate) const ERROR: Status = fmi3Status_fmi3Error;
 pub(crate) const FATAL: Status = fmi3Status_fmi3Fatal;
 

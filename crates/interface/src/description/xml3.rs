@@ -92,12 +92,12 @@ pub fn model_description_xml3(machine: &Machine) -> String {
     );
     let _ = writeln!(
         x,
-        "  <ModelExchange modelIdentifier=\"{}\" needsCompletedIntegratorStep=\"true\" canGetAndSetFMUState=\"true\" canSerializeFMUState=\"true\" providesDirectionalDerivatives=\"true\"/>",
+        "  <ModelExchange modelIdentifier=\"{}\" needsCompletedIntegratorStep=\"true\" canGetAndSetFMUState=\"true\" canSerializeFMUState=\"true\" providesDirectionalDerivatives=\"true\" providesAdjointDerivatives=\"true\"/>",
         xml_escape(&id)
     );
     let _ = writeln!(
         x,
-        "  <CoSimulation modelIdentifier=\"{}\" canHandleVariableCommunicationStepSize=\"true\" maxOutputDerivativeOrder=\"{}\" canGetAndSetFMUState=\"true\" canSerializeFMUState=\"true\" providesDirectionalDerivatives=\"true\"/>",
+        "  <CoSimulation modelIdentifier=\"{}\" canHandleVariableCommunicationStepSize=\"true\" hasEventMode=\"true\" providesIntermediateUpdate=\"true\" canReturnEarlyAfterIntermediateUpdate=\"true\" maxOutputDerivativeOrder=\"{}\" canGetAndSetFMUState=\"true\" canSerializeFMUState=\"true\" providesDirectionalDerivatives=\"true\" providesAdjointDerivatives=\"true\"/>",
         xml_escape(&id),
         crate::OUTPUT_DERIVATIVE_ORDER
     );
