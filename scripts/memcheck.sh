@@ -2,7 +2,10 @@
 # Valgrind memcheck of the packaged FMUs in target/fmu (cargo run --release
 # -p fmu-build writes them): for each preset, the C driver tests/c/smoke.c
 # (instantiate, initialize, 5 steps, get, terminate, free) and one fmpy run
-# (tests/python/fmpy_run.py, 1 s in 10 ms steps, with the .venv's fmpy).
+# (tests/python/fmpy_run.py, 1 s in 10 ms steps, with the .venv's fmpy);
+# and the FMI 3.0 FMU of the same preset (target/fmu3) through the C driver
+# tests/c/smoke3.c (Configuration Mode, CS steps, the arrays, an FMU state
+# serialized and set back, reset, Model Exchange).
 # Passes when every run has 0 memcheck errors and 0 bytes definitely or
 # indirectly lost in allocations made through the FMU's library. Losses
 # whose stack does not pass through the FMU (CPython's and ld.so's own,
@@ -25,6 +28,7 @@ WORK="$ROOT/target/memcheck"
 rm -rf "$WORK"; mkdir -p "$WORK"
 PY="$ROOT/.venv/bin/python"
 HEADERS="$(dirname "$(find "${CARGO_HOME:-$HOME/.cargo}/registry/src" -path '*fmi-sys*' -name fmi2Functions.h | head -1)")"
+HEADERS3="$(dirname "$(find "${CARGO_HOME:-$HOME/.cargo}/registry/src" -path '*fmi-sys*' -name fmi3Functions.h | head -1)")"
 VG=(valgrind --tool=memcheck --leak-check=full --show-leak-kinds=definite,indirect
     --errors-for-leak-kinds=definite,indirect --num-callers=40 --xml=yes
     --suppressions="$ROOT/scripts/valgrind-python.supp")
@@ -82,6 +86,18 @@ for p in "${PRESETS[@]}"; do
     rc=$?
     [ "$rc" = 0 ] || { echo "  $p fmpy: exit $rc"; tail -5 "$dir/fmpy.err"; failed=1; }
     report "$dir/fmpy.xml" "$p fmpy ($((SECONDS - start)) s)" || failed=1
+    fmu3="$ROOT/target/fmu3/r2r_$p.fmu"
+    [ -f "$fmu3" ] || { echo "memcheck: $fmu3 missing (cargo run --release -p fmu-build)"; exit 1; }
+    mkdir -p "$dir/fmu3"
+    (cd "$dir/fmu3" && python3 -m zipfile -e "$fmu3" .)
+    gcc -std=c99 -Wall -Werror -g -o "$dir/smoke3" tests/c/smoke3.c -I "$HEADERS3" -ldl \
+        || { echo "memcheck: gcc failed on smoke3.c"; exit 1; }
+    start=$SECONDS
+    "${VG[@]}" --xml-file="$dir/smoke3.xml" "$dir/smoke3" "$dir/fmu3" \
+        "$dir/fmu3/binaries/x86_64-linux/r2r_$p.so" >"$dir/smoke3.out" 2>"$dir/smoke3.err"
+    rc=$?
+    [ "$rc" = 0 ] || { echo "  $p FMI 3.0 C driver: exit $rc"; cat "$dir/smoke3.err"; failed=1; }
+    report "$dir/smoke3.xml" "$p FMI 3.0 C driver ($((SECONDS - start)) s)" || failed=1
 done
 [ "$failed" = 0 ] && echo "memcheck: ok" || echo "memcheck: FAILED"
 exit "$failed"

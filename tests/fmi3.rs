@@ -80,6 +80,48 @@ fn cs_outputs_equal_the_fmi2_ones_bit_for_bit_on_every_preset() {
     }
 }
 
+/// The controllers and the drive as FMI 3.0 FMUs: the FMI 2.0 ones' bits
+/// for the same inputs (each Real input a slow sine of its own).
+#[test]
+fn components_equal_their_fmi2_fmus_bit_for_bit() {
+    use r2r_interface::component::{self, ComponentKind, ComponentSpec, SPEC_FILE};
+    let machine = Machine::preset("uflex").expect("preset");
+    for kind in ComponentKind::ALL {
+        let res = fmi_support::Resources::new(&machine);
+        std::fs::write(res.path().join(SPEC_FILE), ComponentSpec::text(kind)).expect("spec");
+        let guid = component::fmu_guid(kind, &machine).expect("guid");
+        let mut two = fmi_support::Fmu::instantiate(&res.uri(), &guid, &machine).expect("fmi2");
+        two.table = component::build(kind, &machine).expect("c").table().clone();
+        two.initialize();
+        let three = Fmu3::component(&machine, kind);
+        three.initialize(Some(1e-6));
+        let inputs: Vec<u32> = three
+            .table
+            .inputs()
+            .filter(|v| v.ty == VarType::Real)
+            .map(|v| v.vr)
+            .collect();
+        let reals = three.outputs(VarType::Real);
+        for k in 0..20 {
+            let t = k as f64 * H;
+            let u: Vec<f64> = (0..inputs.len())
+                .map(|j| 0.1 * (0.3 * k as f64 + j as f64).sin())
+                .collect();
+            // A measurement out of its range is a warning, in both alike.
+            let set2 = two.set_reals(&inputs, &u);
+            assert_eq!(three.set_f64(&inputs, &u), set2, "{:?}", three.log());
+            let s2 = two.do_step(t, H);
+            let (s3, _) = three.do_step(t, H);
+            assert_eq!(s3, s2, "{kind:?}: {:?}", three.log());
+            let (_, r2) = two.get_reals(&reals);
+            let (s, r3) = three.get_f64(&reals, reals.len());
+            assert_eq!(s, OK3);
+            let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+            assert_eq!(bits(&r3), bits(&r2), "{kind:?} at t = {}", t + H);
+        }
+    }
+}
+
 /// Every span's arrays after the run, and every Real output, as bits.
 fn run_bits(f: &Fmu3) -> Vec<u64> {
     let layout = Fmi3Layout::new(&f.machine, &f.table);
@@ -157,15 +199,23 @@ fn calls_out_of_sequence_and_misplaced_writes_are_refused() {
         f.log()
     );
 
-    // The structural parameter outside Configuration Mode, another one in it.
+    // The structural parameter after Instantiated, another one in
+    // Configuration Mode.
     let f = Fmu3::cs(&machine);
+    // SAFETY: a live instance.
+    let s = unsafe { r2r_fmi3::fmi3EnterInitializationMode(f.c, false, 0.0, 0.0, false, 0.0) };
+    assert_eq!(s, OK3);
     assert_eq!(f.set_i32(&[f.vr("n")], &[10]), ERROR3);
     assert!(f.logged(&["n is a structural parameter"]), "{:?}", f.log());
     let f = Fmu3::cs(&machine);
     // SAFETY: a live instance.
     assert_eq!(unsafe { r2r_fmi3::fmi3EnterConfigurationMode(f.c) }, OK3);
     assert_eq!(f.set_i32(&[f.vr("control_mode")], &[1]), ERROR3);
-    assert!(f.logged(&["only structural parameters"]), "{:?}", f.log());
+    assert!(
+        f.logged(&["is not a structural parameter"]),
+        "{:?}",
+        f.log()
+    );
 
     // Arrays are calculated; a wrong nValues is refused before anything.
     let f = Fmu3::cs(&machine);

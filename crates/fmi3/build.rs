@@ -1,5 +1,6 @@
-//! Link arguments of the cdylib (the FMU binary): it must export the FMI
-//! functions alone (tests/fmu_platforms.rs checks the export tables).
+//! Link arguments of the FMI 3.0 cdylib (the FMU binary), as r2r-fmi2's:
+//! it must export the FMI 3.0 functions alone, not the FMI 2.0 ones of the
+//! r2r-fmi2 rlib it links.
 //! rustc also exports every `#[no_mangle]` function of the dependencies, and
 //! fmi-sys has one for importers (`callback_log`). On Linux
 //! `--exclude-libs=ALL` keeps symbols from archives (the dependencies' rlibs)

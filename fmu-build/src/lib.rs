@@ -7,8 +7,8 @@
 use r2r_core::{Machine, MachineError};
 use r2r_interface::component::{ComponentKind, ComponentSpec, SPEC_FILE};
 use r2r_interface::description::{
-    component_description_xml, component_documentation_html, documentation_html,
-    model_description_xml, model_description_xml3,
+    component_description_xml, component_description_xml3, component_documentation_html,
+    documentation_html, model_description_xml, model_description_xml3,
 };
 use std::fmt;
 use std::fs;
@@ -234,6 +234,36 @@ pub fn write_fmu3(
         &parts,
         source,
         None,
+        binaries,
+        out_dir,
+        Platform::fmu_entry3,
+    )
+}
+
+/// Writes the FMI 3.0 FMU of component `kind` (beside the machines' in
+/// `target/fmu3`): [`write_component_fmu`]'s contents with the FMI 3.0
+/// description and binaries.
+pub fn write_component_fmu3(
+    source: &MachineSource,
+    kind: ComponentKind,
+    binaries: &[(Platform, PathBuf)],
+    out_dir: &Path,
+) -> Result<PathBuf, BuildError> {
+    let machine = &source.machine;
+    let bad = |reason: String| BuildError::Description {
+        machine: machine.name.clone(),
+        reason,
+    };
+    let parts = check_parts(
+        machine,
+        kind.model_identifier(machine),
+        component_description_xml3(kind, machine).map_err(bad)?,
+        component_documentation_html(kind, machine).map_err(bad)?,
+    )?;
+    pack_as(
+        &parts,
+        source,
+        Some(ComponentSpec::text(kind)),
         binaries,
         out_dir,
         Platform::fmu_entry3,

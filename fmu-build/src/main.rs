@@ -8,7 +8,8 @@
 
 use fmu_build::cross::{self, CrossToolchain};
 use fmu_build::{
-    load_machine, write_component_fmu, write_fmu, write_fmu3, BuildError, MachineSource, Platform,
+    load_machine, write_component_fmu, write_component_fmu3, write_fmu, write_fmu3, BuildError,
+    MachineSource, Platform,
 };
 use r2r_interface::component::ComponentKind;
 use std::collections::BTreeMap;
@@ -25,7 +26,8 @@ dancer_line,pendulum_dancer}.toml).
 
   --fmi 2|3         the FMI version to pack: 2 writes target/fmu/ (the
                     machines and their controllers and drive), 3 writes
-                    target/fmu3/ (the machines; linux64 binaries for now).
+                    target/fmu3/ (the machines, their controllers and the drive;
+                    linux64 binaries for now).
                     Default: both
   --platforms LIST  comma-separated, of linux64 and win64; a platform that
                     cannot be built is an error. Default: linux64 and win64,
@@ -253,6 +255,17 @@ fn pack_fmi3(
         match write_fmu3(s, &binaries, &out) {
             Ok(p) => written.push(p),
             Err(e) => errors.push(e.to_string()),
+        }
+    }
+    // The components as for FMI 2.0: every machine's controllers, one drive.
+    for (i, s) in sources.iter().enumerate() {
+        for kind in ComponentKind::ALL {
+            if kind.per_machine() || i == 0 {
+                match write_component_fmu3(s, kind, &binaries, &out) {
+                    Ok(p) => written.push(p),
+                    Err(e) => errors.push(e.to_string()),
+                }
+            }
         }
     }
     if errors.is_empty() {

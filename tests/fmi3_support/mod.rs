@@ -6,6 +6,8 @@
 
 use fmi_sys::fmi3::*;
 use r2r_core::machine::Machine;
+use r2r_interface::component::{self, ComponentKind, ComponentSpec, SPEC_FILE};
+use r2r_interface::description::component_token3;
 use r2r_interface::{Causality, VarType, VariableTable};
 use std::ffi::{CStr, CString};
 use std::ptr;
@@ -60,24 +62,49 @@ pub struct Fmu3 {
 
 impl Fmu3 {
     fn new(machine: &Machine, me: bool) -> Fmu3 {
-        Fmu3::with(machine, me, false, false)
+        Fmu3::with(machine, me, false, false, None)
+    }
+
+    /// A Co-Simulation instance of the FMU of component `kind`.
+    pub fn component(machine: &Machine, kind: ComponentKind) -> Fmu3 {
+        Fmu3::with(machine, false, false, false, Some(kind))
     }
 
     /// A Co-Simulation instance in event mode and/or allowed to return early.
     pub fn cs_events(machine: &Machine, event_mode: bool, early: bool) -> Fmu3 {
-        Fmu3::with(machine, false, event_mode, early)
+        Fmu3::with(machine, false, event_mode, early, None)
     }
 
-    fn with(machine: &Machine, me: bool, event_mode: bool, early: bool) -> Fmu3 {
+    fn with(
+        machine: &Machine,
+        me: bool,
+        event_mode: bool,
+        early: bool,
+        component: Option<ComponentKind>,
+    ) -> Fmu3 {
         let dir = tempfile::tempdir().expect("tempdir");
         std::fs::write(
             dir.path().join(format!("{}.toml", machine.name)),
             machine.to_toml(),
         )
         .expect("write toml");
+        let (token, table) = match component {
+            None => (
+                r2r_interface::fmu_token3(machine),
+                VariableTable::new(machine),
+            ),
+            Some(k) => {
+                std::fs::write(dir.path().join(SPEC_FILE), ComponentSpec::text(k)).expect("spec");
+                let table = component::build(k, machine)
+                    .expect("component")
+                    .table()
+                    .clone();
+                (component_token3(k, machine).expect("token"), table)
+            }
+        };
         let log: Box<Log> = Box::new(Mutex::new(Vec::new()));
         let name = CString::new("fmi3-test").expect("name");
-        let token = CString::new(r2r_interface::fmu_token3(machine)).expect("token");
+        let token = CString::new(token).expect("token");
         let path = CString::new(format!("{}/", dir.path().display())).expect("path");
         let env = &*log as *const Log as fmi3InstanceEnvironment;
         // SAFETY: valid strings and our logger; env outlives the instance.
@@ -116,7 +143,7 @@ impl Fmu3 {
         );
         Fmu3 {
             c,
-            table: VariableTable::new(machine),
+            table,
             machine: machine.clone(),
             log,
             _dir: dir,

@@ -1,7 +1,7 @@
 """The FMI 3.0 FMUs (target/fmu3, `fmu-build --fmi 3`) through fmpy: its
 validation is clean, it simulates Model Exchange (CVode) and
 Co-Simulation, the array variables have the structural parameter's size,
-and both interfaces agree with the FMI 2.0 FMU within the tolerance."""
+and both interfaces give the FMI 2.0 FMU's numbers."""
 
 import numpy as np
 import pytest
@@ -33,29 +33,31 @@ def test_fmpy_validation_of_the_fmi3_fmu_reports_no_problems(name):
     assert [d.variable.name for d in w.dimensions] == ["nodes"]
 
 
-# A disturbance step on span 1: the web moves, so the profiles do too.
-def disturbance_input(name):
-    return np.array([(0.0, 0.0), (0.05, 1e-4), (1.0, 1e-4)],
+# CS: a disturbance ramp on span 1 moves the web (and the profiles); ME:
+# the span started vibrating (b0), as README's ME quick start (in ME a
+# disturbance input needs its rate as span[i].disturbance_rate besides).
+def scenario(fmi_type):
+    if fmi_type == "ModelExchange":
+        return dict(solver="CVode", start_values={"span[1].b0": 0.1})
+    ramp = np.array([(0.0, 0.0), (0.05, 1e-4), (1.0, 1e-4)],
                     dtype=[("time", np.float64), ("span[1].disturbance", np.float64)])
+    return dict(input=ramp)
 
 
 @pytest.mark.parametrize("fmi_type", ["ModelExchange", "CoSimulation"])
 def test_fmpy_simulates_fmi3_and_agrees_with_fmi2(fmi_type):
     name = "two_span"
     kw = dict(stop_time=0.3, output_interval=0.01, relative_tolerance=1e-8,
-              input=disturbance_input(name), output=["span[1].T", "span[1].w_50", "span[1].w"],
-              fmi_type=fmi_type)
-    if fmi_type == "ModelExchange":
-        kw["solver"] = "CVode"
+              output=["span[1].T", "span[1].w_50", "span[1].w"], fmi_type=fmi_type,
+              **scenario(fmi_type))
     r3 = fmpy.simulate_fmu(str(fmu3_path(name)), **kw)
     kw["output"] = ["span[1].T", "span[1].w_50"]
     r2 = fmpy.simulate_fmu(str(r2r.fmu_path(name)), **kw)
     assert len(r3) == len(r2)
+    # Measured: the same numbers in both interfaces (the same core, and
+    # fmpy's CVode makes the same calls on either version).
     for col in ["span[1].T", "span[1].w_50"]:
-        scale = max(np.max(np.abs(r2[col])), 1e-12)
-        # Measured: 0 in CS (the same bits), ~1e-7 relative in ME (CVode
-        # takes its own steps through fmpy for each).
-        assert np.max(np.abs(r3[col] - r2[col])) <= 1e-5 * scale, col
+        assert np.array_equal(r3[col], r2[col]), col
     w = np.array([list(row) for row in r3["span[1].w"]])
     n = 50  # the preset's grid (modelDescription/two_span.toml)
     assert w.shape == (len(r3), n + 1)

@@ -82,6 +82,25 @@ impl Instance {
         }
     }
 
+    /// An instance hosting component `kind` (Co-Simulation only): its
+    /// rows alone, no arrays.
+    pub fn hosting(
+        core: Core,
+        kind: r2r_interface::component::ComponentKind,
+    ) -> Result<Instance, String> {
+        let machine = core.current_machine().clone();
+        let token = r2r_interface::description::component_token3(kind, &machine)?;
+        Ok(Instance {
+            core,
+            state: State::Instantiated,
+            kind: Kind::CoSimulation,
+            cosim: CoSimMode::default(),
+            layout: Fmi3Layout::none(),
+            n_vr: None,
+            token,
+        })
+    }
+
     pub fn token(&self) -> &str {
         &self.token
     }
@@ -279,19 +298,27 @@ impl Instance {
                     "{fname}: value reference {vr} is calculated by the FMU and cannot be set"
                 ));
             }
+            // Structural parameters in Configuration Mode, and (as fmpy
+            // sets every start value there) in Instantiated; nothing else in
+            // Configuration Mode.
             let structural = Some(vr) == self.n_vr;
             let configuring = self.state == State::ConfigurationMode;
-            if structural != configuring {
+            let refusal = if structural && !configuring && self.state != State::Instantiated {
+                Some("is a structural parameter: it is set in Configuration Mode (fmi3EnterConfigurationMode) or before fmi3EnterInitializationMode")
+            } else if !structural && configuring {
+                Some(
+                    "is not a structural parameter: only n and nodes are set in Configuration Mode",
+                )
+            } else {
+                None
+            };
+            if let Some(why) = refusal {
                 let name = self
                     .table()
                     .get(vr)
                     .map_or("?", |v| v.name.as_str())
                     .to_string();
-                return self.error(&if structural {
-                    format!("{fname}: {name} is a structural parameter: it is set in Configuration Mode (fmi3EnterConfigurationMode)")
-                } else {
-                    format!("{fname}: {name}: only structural parameters (n, nodes) are set in Configuration Mode")
-                });
+                return self.error(&format!("{fname}: {name} {why}"));
             }
         }
         self.core.set(fname, vrs, values, ty) as Status

@@ -237,8 +237,8 @@ pub static TABLE: [Row; 35] = [
     row(
         Call::SetStructural,
         "fmi3SetUInt64",
-        mask(&[ConfigurationMode]),
-        mask(&[ConfigurationMode]),
+        mask(&[Instantiated, ConfigurationMode]),
+        mask(&[Instantiated, ConfigurationMode]),
         None,
     ),
     row(

@@ -126,6 +126,16 @@ impl Fmi3Layout {
         }
     }
 
+    /// The layout of an FMU without arrays or indicators (a hosted
+    /// controller's or drive's): `nodes` is a value reference no variable has.
+    pub fn none() -> Fmi3Layout {
+        Fmi3Layout {
+            nodes_vr: u32::MAX,
+            arrays: Vec::new(),
+            indicators: Vec::new(),
+        }
+    }
+
     pub fn array(&self, vr: u32) -> Option<&ArrayVar> {
         self.arrays.iter().find(|a| a.vr == vr)
     }

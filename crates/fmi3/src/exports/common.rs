@@ -94,20 +94,31 @@ unsafe fn instantiate(
         };
         let dir = Path::new(&resources);
         let loaded = load_machine(dir).and_then(|m| Ok((m, load_component(dir)?)));
-        let machine = match loaded {
-            Ok((_, Some(_))) => {
-                return fail(
-                    "this resource folder is a controller/drive FMU's; FMI 3.0 controller and drive FMUs are not built yet".into(),
-                )
-            }
-            Ok((m, None)) => m,
+        let (machine, component) = match loaded {
+            Ok(m) => m,
             Err(e) => return fail(e.to_string()),
         };
         let core_kind = match kind {
             Kind::ModelExchange => CoreKind::ModelExchange,
             Kind::CoSimulation => CoreKind::CoSimulation,
         };
-        let mut inst = Instance::new(Core::of_kind(logger(), machine, core_kind), kind);
+        // A hosted controller or drive (r2r_interface::component) or the plant.
+        let mut inst = match component {
+            None => Instance::new(Core::of_kind(logger(), machine, core_kind), kind),
+            Some(_) if kind == Kind::ModelExchange => {
+                return fail("this controller/drive FMU is Co-Simulation only".into())
+            }
+            Some(k) => {
+                let hosted = match r2r_interface::component::build(k, &machine) {
+                    Ok(c) => c,
+                    Err(e) => return fail(e.to_string()),
+                };
+                match Instance::hosting(Core::hosting(logger(), machine, hosted), k) {
+                    Ok(i) => i,
+                    Err(e) => return fail(e),
+                }
+            }
+        };
         inst.cosim = cosim;
         if token.as_deref() != Some(inst.token()) {
             let expected = inst.token().to_string();

@@ -56,6 +56,57 @@ pub fn component_description_xml(kind: ComponentKind, machine: &Machine) -> Resu
     Ok(x)
 }
 
+/// The instantiationToken of the FMI 3.0 FMU of component `kind` for
+/// `machine`: its GUID's derivation, marked as FMI 3.0's.
+pub fn component_token3(kind: ComponentKind, machine: &Machine) -> Result<String, String> {
+    let table = table_of(kind, machine)?;
+    Ok(table.guid(&format!("{}\0fmi3", component::guid(kind, machine))))
+}
+
+/// The FMI 3.0 modelDescription.xml of component `kind` for `machine`:
+/// Co-Simulation only, the same rows as FMI 2.0's, typed.
+pub fn component_description_xml3(
+    kind: ComponentKind,
+    machine: &Machine,
+) -> Result<String, String> {
+    let table = table_of(kind, machine)?;
+    let id = kind.model_identifier(machine);
+    let mut x = String::new();
+    x.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
+    let _ = writeln!(
+        x,
+        "<fmiModelDescription fmiVersion=\"3.0\" modelName=\"{}\" instantiationToken=\"{}\" description=\"{}\" generationTool=\"r2r-web {}\" variableNamingConvention=\"structured\">",
+        xml_escape(&id),
+        component_token3(kind, machine)?,
+        xml_escape(&kind.description(machine)),
+        env!("CARGO_PKG_VERSION")
+    );
+    let _ = writeln!(
+        x,
+        "  <CoSimulation modelIdentifier=\"{}\" canHandleVariableCommunicationStepSize=\"true\" canGetAndSetFMUState=\"true\" canSerializeFMUState=\"true\"/>",
+        xml_escape(&id)
+    );
+    super::xml::units_categories_experiment(&mut x, &table, |s| s.replace("fmi2", "fmi3"));
+    x.push_str("  <ModelVariables>\n");
+    super::xml3::time_and_table(&mut x, &table);
+    x.push_str("  </ModelVariables>\n  <ModelStructure>\n");
+    let outputs: Vec<_> = table.outputs().collect();
+    for v in &outputs {
+        let deps: Vec<String> = v.depends_on.iter().map(|d| d.to_string()).collect();
+        let _ = writeln!(
+            x,
+            "    <Output valueReference=\"{}\" dependencies=\"{}\"/>",
+            v.vr,
+            deps.join(" ")
+        );
+    }
+    for v in &outputs {
+        let _ = writeln!(x, "    <InitialUnknown valueReference=\"{}\"/>", v.vr);
+    }
+    x.push_str("  </ModelStructure>\n</fmiModelDescription>\n");
+    Ok(x)
+}
+
 /// documentation/index.html of component `kind` for `machine`: every
 /// variable with its causality, unit, range, start and description.
 pub fn component_documentation_html(

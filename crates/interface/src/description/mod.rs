@@ -9,7 +9,10 @@ mod html;
 mod xml;
 mod xml3;
 
-pub use component_xml::{component_description_xml, component_documentation_html};
+pub use component_xml::{
+    component_description_xml, component_description_xml3, component_documentation_html,
+    component_token3,
+};
 pub use html::documentation_html;
 pub use xml::model_description_xml;
 pub use xml3::{is_structural, model_description_xml3, type_name3};

@@ -35,7 +35,7 @@ fn causality3(v: &Variable) -> &'static str {
     }
 }
 
-fn variable_xml3(out: &mut String, v: &Variable) {
+pub(super) fn variable_xml3(out: &mut String, v: &Variable) {
     let _ = write!(
         out,
         "    <{} name=\"{}\" valueReference=\"{}\" causality=\"{}\" variability=\"{}\"",
@@ -75,6 +75,17 @@ fn variable_xml3(out: &mut String, v: &Variable) {
     out.push_str("/>\n");
 }
 
+/// The independent variable `time`, then every variable of `table`.
+pub(super) fn time_and_table(x: &mut String, table: &VariableTable) {
+    let _ = writeln!(
+        x,
+        "    <Float64 name=\"time\" valueReference=\"{TIME_VR}\" causality=\"independent\" variability=\"continuous\" description=\"simulation time (s)\"/>"
+    );
+    for v in table.variables() {
+        variable_xml3(x, v);
+    }
+}
+
 /// The complete FMI 3.0 modelDescription.xml of the FMU built from `machine`.
 pub fn model_description_xml3(machine: &Machine) -> String {
     let table = VariableTable::new(machine);
@@ -104,13 +115,7 @@ pub fn model_description_xml3(machine: &Machine) -> String {
     super::xml::units_categories_experiment(&mut x, &table, |s| s.replace("fmi2", "fmi3"));
 
     x.push_str("  <ModelVariables>\n");
-    let _ = writeln!(
-        x,
-        "    <Float64 name=\"time\" valueReference=\"{TIME_VR}\" causality=\"independent\" variability=\"continuous\" description=\"simulation time (s)\"/>"
-    );
-    for v in table.variables() {
-        variable_xml3(&mut x, v);
-    }
+    time_and_table(&mut x, &table);
     let n = machine.parameters.n;
     let _ = writeln!(
         x,
