@@ -63,6 +63,11 @@ fn call_sequence_corpus() {
 }
 
 #[test]
+fn call_sequence3_corpus() {
+    replay("call_sequence3", fuzz_harness::calls3::run);
+}
+
+#[test]
 fn deserialize_state_corpus() {
     replay("deserialize_state", fuzz_harness::state_bytes::run);
 }

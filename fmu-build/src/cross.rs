@@ -140,6 +140,41 @@ pub fn build(
     cross_dir: &Path,
     dest: &Path,
 ) -> Result<(), String> {
+    build_crate(tc, platform, Face::Fmi2, root, cross_dir, dest)
+}
+
+/// Which FMI face's cdylib a cross build makes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Face {
+    Fmi2,
+    Fmi3,
+}
+
+impl Face {
+    fn crate_name(self) -> &'static str {
+        match self {
+            Face::Fmi2 => "r2r-fmi2",
+            Face::Fmi3 => "r2r-fmi3",
+        }
+    }
+
+    fn library_name(self, platform: Platform) -> &'static str {
+        match self {
+            Face::Fmi2 => platform.cargo_library_name(),
+            Face::Fmi3 => platform.cargo_library_name3(),
+        }
+    }
+}
+
+/// [`build`] of either face's cdylib.
+pub fn build_crate(
+    tc: &CrossToolchain,
+    platform: Platform,
+    face: Face,
+    root: &Path,
+    cross_dir: &Path,
+    dest: &Path,
+) -> Result<(), String> {
     let triple = platform.target_triple();
     fs::create_dir_all(cross_dir).map_err(|e| format!("{}: {e}", cross_dir.display()))?;
     let lock_path = cross_dir.join(".fmu-build.lock");
@@ -150,13 +185,20 @@ pub fn build(
     let built = cross_dir
         .join(triple)
         .join("release")
-        .join(platform.cargo_library_name());
+        .join(face.library_name(platform));
     let (linker, new_script) = install_linker_script(cross_dir)?;
-    forget_other_clones_library(cross_dir, triple, platform, root, new_script)?;
+    forget_other_clones_library(
+        cross_dir,
+        triple,
+        face.library_name(platform),
+        root,
+        new_script,
+    )?;
 
     eprintln!(
-        "fmu-build: {} build --release --lib -p r2r-fmi2 --target {triple} -Zbuild-std (into {})",
+        "fmu-build: {} build --release --lib -p {} --target {triple} -Zbuild-std (into {})",
         tc.cargo.display(),
+        face.crate_name(),
         cross_dir.display()
     );
     let upper = triple.to_uppercase().replace('-', "_");
@@ -166,7 +208,7 @@ pub fn build(
         "--release",
         "--lib",
         "-p",
-        "r2r-fmi2",
+        face.crate_name(),
         "--target",
         triple,
     ])
@@ -213,19 +255,16 @@ pub fn build(
 fn forget_other_clones_library(
     cross_dir: &Path,
     triple: &str,
-    platform: Platform,
+    library: &str,
     root: &Path,
     relink: bool,
 ) -> Result<(), String> {
-    let stamp = cross_dir.join(format!(".{triple}.built-from"));
+    let stamp = cross_dir.join(format!(".{triple}.{library}.built-from"));
     let ours = root.to_string_lossy().into_owned();
     let last = fs::read_to_string(&stamp).unwrap_or_default();
     if last != ours || relink {
         let release = cross_dir.join(triple).join("release");
-        for f in [
-            release.join(platform.cargo_library_name()),
-            release.join("deps").join(platform.cargo_library_name()),
-        ] {
+        for f in [release.join(library), release.join("deps").join(library)] {
             match fs::remove_file(&f) {
                 Ok(()) => {}
                 Err(e) if e.kind() == std::io::ErrorKind::NotFound => {}

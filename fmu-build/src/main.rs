@@ -27,7 +27,7 @@ dancer_line,pendulum_dancer}.toml).
   --fmi 2|3         the FMI version to pack: 2 writes target/fmu/ (the
                     machines and their controllers and drive), 3 writes
                     target/fmu3/ (the machines, their controllers and the drive;
-                    linux64 binaries for now).
+                    linux64 and win64 binaries).
                     Default: both
   --platforms LIST  comma-separated, of linux64 and win64; a platform that
                     cannot be built is an error. Default: linux64 and win64,
@@ -219,8 +219,10 @@ fn build_cross(
     Ok(())
 }
 
-/// The FMI 3.0 FMUs of the machines in `<target>/fmu3` (or `--out`/fmu3):
-/// the native `r2r-fmi3` library (`--lib linux64=PATH` names it instead).
+/// The FMI 3.0 FMUs of the machines and components in `<target>/fmu3` (or
+/// `--out`/fmu3): the native `r2r-fmi3` library (`--lib linux64=PATH` names
+/// it when only FMI 3.0 is packed), and win64's cross-built one where the
+/// FMI 2.0 FMUs get win64 too (`--platforms`, or the toolchain found).
 fn pack_fmi3(
     args: &Args,
     root: &Path,
@@ -233,22 +235,65 @@ fn pack_fmi3(
             "--fmi 3: FMI 3.0 FMUs are built on x86-64 Linux only for now".into(),
         ]);
     }
-    let lib = match (args.fmi.as_slice(), args.libs.get(&host)) {
-        // `--lib` names the FMI 2.0 library when both are packed.
-        ([3], Some(lib)) => lib.clone(),
-        _ => {
-            if args.build {
-                build_library(root, "r2r-fmi3").map_err(|e| vec![e])?;
+    let wanted = args
+        .platforms
+        .clone()
+        .unwrap_or_else(|| Platform::ALL.to_vec());
+    let mut binaries = Vec::new();
+    if wanted.contains(&host) {
+        let lib = match (args.fmi.as_slice(), args.libs.get(&host)) {
+            // `--lib` names the FMI 2.0 library when both are packed.
+            ([3], Some(lib)) => lib.clone(),
+            _ => {
+                if args.build {
+                    build_library(root, "r2r-fmi3").map_err(|e| vec![e])?;
+                }
+                target.join("release").join(host.cargo_library_name3())
             }
-            target.join("release").join(host.cargo_library_name3())
+        };
+        binaries.push((host, lib));
+    }
+    if wanted.contains(&Platform::Win64) {
+        let p = Platform::Win64;
+        let dest = target.join(p.fmi_name()).join(p.cargo_library_name3());
+        if !args.build {
+            if dest.exists() {
+                binaries.push((p, dest));
+            }
+        } else {
+            match cross::find_windows_toolchain() {
+                Ok(tc) => {
+                    let start = std::time::Instant::now();
+                    cross::build_crate(
+                        &tc,
+                        p,
+                        cross::Face::Fmi3,
+                        root,
+                        &cross::cross_target_dir(target),
+                        &dest,
+                    )
+                    .map_err(|e| vec![e])?;
+                    eprintln!(
+                        "fmu-build: {p} (FMI 3.0) built in {:.0} s",
+                        start.elapsed().as_secs_f64()
+                    );
+                    binaries.push((p, dest));
+                }
+                Err(why) if args.platforms.is_some() => {
+                    return Err(vec![format!("{p}: its cross toolchain is missing: {why}")])
+                }
+                Err(_) => {}
+            }
         }
-    };
+    }
+    if binaries.is_empty() {
+        return Err(vec!["--fmi 3: no platform left to pack".into()]);
+    }
     let out = match &args.out {
         Some(dir) if args.fmi.len() > 1 => dir.join("fmu3"),
         Some(dir) => dir.clone(),
         None => target.join("fmu3"),
     };
-    let binaries = [(host, lib)];
     let mut written = Vec::new();
     let mut errors = Vec::new();
     for s in sources {

@@ -8,6 +8,7 @@
 #![allow(dead_code)]
 
 pub mod calls;
+pub mod calls3;
 pub mod machine_text;
 pub mod state_bytes;
 
