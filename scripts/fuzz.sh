@@ -11,7 +11,7 @@ cd "$ROOT"
 SECONDS_EACH="${1:-60}"
 shift || true
 TARGETS=("$@")
-if [ "${#TARGETS[@]}" = 0 ]; then TARGETS=(call_sequence deserialize_state machine_toml); fi
+if [ "${#TARGETS[@]}" = 0 ]; then TARGETS=(call_sequence call_sequence3 deserialize_state machine_toml); fi
 export CARGO_BUILD_JOBS="${CARGO_BUILD_JOBS:-2}"
 # Inputs bigger than this mostly repeat themselves; the harness caps scripts anyway.
 MAX_LEN=4096

@@ -80,9 +80,9 @@ fn clang_resource_include() -> Option<PathBuf> {
     found.pop()
 }
 
-/// Finds the win64 cross toolchain, or says what is missing. `R2R_CROSS_CARGO`
-/// and `R2R_CROSS_RUSTC` override `/usr/bin/cargo` and `/usr/bin/rustc`.
-pub fn find_windows_toolchain() -> Result<CrossToolchain, String> {
+/// Debian's cargo and rustc with their standard library's source (every
+/// cross build's), or what is missing.
+fn find_rust_toolchain() -> Result<CrossToolchain, String> {
     let cargo = env_path("R2R_CROSS_CARGO", "/usr/bin/cargo");
     let rustc = env_path("R2R_CROSS_RUSTC", "/usr/bin/rustc");
     if runs(&cargo, "--version").is_none() {
@@ -98,6 +98,17 @@ pub fn find_windows_toolchain() -> Result<CrossToolchain, String> {
             std_src.display()
         ));
     }
+    Ok(CrossToolchain {
+        cargo,
+        rustc,
+        bindgen_args: None,
+    })
+}
+
+/// Finds the win64 cross toolchain, or says what is missing. `R2R_CROSS_CARGO`
+/// and `R2R_CROSS_RUSTC` override `/usr/bin/cargo` and `/usr/bin/rustc`.
+pub fn find_windows_toolchain() -> Result<CrossToolchain, String> {
+    let CrossToolchain { cargo, rustc, .. } = find_rust_toolchain()?;
     if runs(Path::new(LINKER), "--version").is_none() {
         return Err(format!(
             "the linker {LINKER} is missing (gcc-mingw-w64-x86-64)"
@@ -118,6 +129,32 @@ pub fn find_windows_toolchain() -> Result<CrossToolchain, String> {
         rustc,
         bindgen_args,
     })
+}
+
+/// The linker of the aarch64-linux cross build (crossbuild-essential-arm64).
+const AARCH64_LINKER: &str = "aarch64-linux-gnu-gcc";
+
+/// Finds the aarch64-linux cross toolchain (the FMI 3.0 FMUs' third
+/// binary): the same Debian rustc-web and std source as win64's, with
+/// Debian's aarch64 gcc and its sysroot for bindgen; or says what is missing.
+pub fn find_aarch64_toolchain() -> Result<CrossToolchain, String> {
+    let mut tc = find_rust_toolchain()?;
+    if runs(Path::new(AARCH64_LINKER), "--version").is_none() {
+        return Err(format!(
+            "the linker {AARCH64_LINKER} is missing (apt: crossbuild-essential-arm64)"
+        ));
+    }
+    let var = "BINDGEN_EXTRA_CLANG_ARGS_aarch64_unknown_linux_gnu";
+    tc.bindgen_args = Some(match std::env::var(var) {
+        Ok(v) => v,
+        Err(_) => format!(
+            "--sysroot=/usr/aarch64-linux-gnu -I{}",
+            clang_resource_include()
+                .ok_or("clang's resource headers are missing (libclang-dev)")?
+                .display()
+        ),
+    });
+    Ok(tc)
 }
 
 /// Where the cross build keeps its output: `R2R_CROSS_TARGET_DIR`, else

@@ -214,6 +214,13 @@ pub fn write_fmu(
     pack(&generate(&source.machine)?, source, None, binaries, out_dir)
 }
 
+/// How one FMI version names a platform's binary: its entry in the FMU
+/// (`binaries/<folder>/<id>.<ext>`) and its folder.
+type Names = (fn(Platform, &str) -> String, fn(Platform) -> &'static str);
+
+/// The binaries' entries and folders of an FMI 3.0 FMU.
+const FMI3_NAMES: Names = (Platform::fmu_entry3, Platform::fmi3_name);
+
 /// Writes the FMI 3.0 FMU of `source` (`<out_dir>/r2r_<name>.fmu`, out_dir
 /// being `target/fmu3` by default): the FMI 3.0 description
 /// (`model_description_xml3`), each platform's `r2r-fmi3` cdylib under its
@@ -230,14 +237,7 @@ pub fn write_fmu3(
         model_description_xml3(machine),
         documentation_html(machine),
     )?;
-    pack_as(
-        &parts,
-        source,
-        None,
-        binaries,
-        out_dir,
-        Platform::fmu_entry3,
-    )
+    pack_as(&parts, source, None, binaries, out_dir, FMI3_NAMES)
 }
 
 /// Writes the FMI 3.0 FMU of component `kind` (beside the machines' in
@@ -266,7 +266,7 @@ pub fn write_component_fmu3(
         Some(ComponentSpec::text(kind)),
         binaries,
         out_dir,
-        Platform::fmu_entry3,
+        FMI3_NAMES,
     )
 }
 
@@ -302,19 +302,19 @@ fn pack(
         component,
         binaries,
         out_dir,
-        Platform::fmu_entry,
+        (Platform::fmu_entry, Platform::fmi_name),
     )
 }
 
-/// [`pack`] with the binaries' entries named by `entry` (FMI 2.0's or 3.0's
-/// folder names).
+/// [`pack`] with the binaries' entries and the documentation's folders
+/// named by `entry` and `folder` (FMI 2.0's or 3.0's names).
 fn pack_as(
     parts: &FmuParts,
     source: &MachineSource,
     component: Option<String>,
     binaries: &[(Platform, PathBuf)],
     out_dir: &Path,
-    entry: fn(Platform, &str) -> String,
+    (entry, folder): Names,
 ) -> Result<PathBuf, BuildError> {
     if binaries.is_empty() {
         return Err(BuildError::Description {
@@ -337,7 +337,7 @@ fn pack_as(
         libs.push((entry(*platform, &parts.model_identifier), bytes));
     }
     let platforms: Vec<Platform> = binaries.iter().map(|(p, _)| *p).collect();
-    let documentation = with_platforms(&parts.documentation, &platforms);
+    let documentation = with_platforms_in(&parts.documentation, &platforms, folder);
     fs::create_dir_all(out_dir).map_err(|e| BuildError::Write {
         path: out_dir.to_path_buf(),
         reason: e.to_string(),
@@ -390,13 +390,23 @@ fn pack_as(
 /// The documentation with a "Platforms" section naming the binaries this FMU
 /// carries (only fmu-build knows which were built), before `</body>`.
 pub fn with_platforms(documentation: &str, platforms: &[Platform]) -> String {
+    with_platforms_in(documentation, platforms, Platform::fmi_name)
+}
+
+/// [`with_platforms`] with the folders named by `folder` (FMI 2.0's or 3.0's).
+fn with_platforms_in(
+    documentation: &str,
+    platforms: &[Platform],
+    folder: fn(Platform) -> &'static str,
+) -> String {
     let mut section = String::from("<h2>Platforms</h2>\n<ul>\n");
     for p in platforms {
         let what = match p {
             Platform::Linux64 => "x86-64 Linux (glibc)",
             Platform::Win64 => "x86-64 Windows 10 and later",
+            Platform::Aarch64Linux => "aarch64 Linux (glibc)",
         };
-        section += &format!("<li><code>binaries/{}/</code>: {what}</li>\n", p.fmi_name());
+        section += &format!("<li><code>binaries/{}/</code>: {what}</li>\n", folder(*p));
     }
     section += "</ul>\n<p>Each binary implements every interface this modelDescription.xml \
         declares (Model Exchange and Co-Simulation for a plant FMU). The binaries compute the same \

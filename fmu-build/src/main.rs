@@ -29,7 +29,8 @@ dancer_line,pendulum_dancer}.toml).
                     target/fmu3/ (the machines, their controllers and the drive;
                     linux64 and win64 binaries).
                     Default: both
-  --platforms LIST  comma-separated, of linux64 and win64; a platform that
+  --platforms LIST  comma-separated, of linux64, win64 and aarch64-linux (FMI
+                    3.0 only, asked for by name); a platform that
                     cannot be built is an error. Default: linux64 and win64,
                     where win64 is left out, with a message, when its cross
                     toolchain is missing (scripts/setup.sh installs it)
@@ -144,10 +145,14 @@ fn platform_binaries(
     target: &Path,
 ) -> Result<Vec<(Platform, PathBuf)>, String> {
     let explicit = args.platforms.is_some();
-    let wanted = args
+    // aarch64-linux is an FMI 3.0 platform only.
+    let wanted: Vec<Platform> = args
         .platforms
         .clone()
-        .unwrap_or_else(|| Platform::ALL.to_vec());
+        .unwrap_or_else(|| Platform::ALL.to_vec())
+        .into_iter()
+        .filter(|p| Platform::ALL.contains(p))
+        .collect();
     let host = Platform::host();
     let mut out = Vec::new();
     for p in wanted {
@@ -285,6 +290,34 @@ fn pack_fmi3(
                 Err(_) => {}
             }
         }
+    }
+    // aarch64 only when asked for: its cross build takes minutes of its own
+    // (std and every dependency for one more target).
+    if args
+        .platforms
+        .as_ref()
+        .is_some_and(|l| l.contains(&Platform::Aarch64Linux))
+    {
+        let p = Platform::Aarch64Linux;
+        let dest = target.join(p.fmi_name()).join(p.cargo_library_name3());
+        if args.build {
+            let tc = cross::find_aarch64_toolchain().map_err(|e| vec![format!("{p}: {e}")])?;
+            let start = std::time::Instant::now();
+            cross::build_crate(
+                &tc,
+                p,
+                cross::Face::Fmi3,
+                root,
+                &cross::cross_target_dir(target),
+                &dest,
+            )
+            .map_err(|e| vec![e])?;
+            eprintln!(
+                "fmu-build: {p} (FMI 3.0) built in {:.0} s",
+                start.elapsed().as_secs_f64()
+            );
+        }
+        binaries.push((p, dest));
     }
     if binaries.is_empty() {
         return Err(vec!["--fmi 3: no platform left to pack".into()]);

@@ -10,16 +10,24 @@ pub enum Platform {
     Linux64,
     /// x86-64 Windows: `binaries/win64/*.dll`.
     Win64,
+    /// aarch64 Linux (glibc): FMI 3.0's `binaries/aarch64-linux/*.so`
+    /// only (FMI 2.0 names no aarch64 platform), cross-built.
+    Aarch64Linux,
 }
 
 impl Platform {
+    /// The platforms of the FMI 2.0 FMUs.
     pub const ALL: [Platform; 2] = [Platform::Linux64, Platform::Win64];
+    /// The platforms of the FMI 3.0 FMUs.
+    pub const ALL3: [Platform; 3] = [Platform::Linux64, Platform::Win64, Platform::Aarch64Linux];
 
     /// The folder name under `binaries/`.
     pub fn fmi_name(self) -> &'static str {
         match self {
             Platform::Linux64 => "linux64",
             Platform::Win64 => "win64",
+            // No FMI 2.0 name: FMI 3.0's (also the cross build's folder).
+            Platform::Aarch64Linux => "aarch64-linux",
         }
     }
 
@@ -29,13 +37,14 @@ impl Platform {
         match self {
             Platform::Linux64 => "x86_64-linux",
             Platform::Win64 => "x86_64-windows",
+            Platform::Aarch64Linux => "aarch64-linux",
         }
     }
 
     /// The file cargo writes for the FMI 3.0 cdylib (`r2r-fmi3`).
     pub fn cargo_library_name3(self) -> &'static str {
         match self {
-            Platform::Linux64 => "libr2r_fmi3.so",
+            Platform::Linux64 | Platform::Aarch64Linux => "libr2r_fmi3.so",
             Platform::Win64 => "r2r_fmi3.dll",
         }
     }
@@ -54,13 +63,14 @@ impl Platform {
         match self {
             Platform::Linux64 => "x86_64-unknown-linux-gnu",
             Platform::Win64 => "x86_64-pc-windows-gnu",
+            Platform::Aarch64Linux => "aarch64-unknown-linux-gnu",
         }
     }
 
     /// `.so` or `.dll`, as FMI 2.0 names the binary.
     pub fn library_extension(self) -> &'static str {
         match self {
-            Platform::Linux64 => "so",
+            Platform::Linux64 | Platform::Aarch64Linux => "so",
             Platform::Win64 => "dll",
         }
     }
@@ -68,7 +78,7 @@ impl Platform {
     /// The file cargo writes for the r2r-web cdylib on this platform.
     pub fn cargo_library_name(self) -> &'static str {
         match self {
-            Platform::Linux64 => "libr2r_fmi2.so",
+            Platform::Linux64 | Platform::Aarch64Linux => "libr2r_fmi2.so",
             Platform::Win64 => "r2r_fmi2.dll",
         }
     }
@@ -96,16 +106,18 @@ impl Platform {
     pub fn parse_list(list: &str) -> Result<Vec<Platform>, String> {
         let mut out = Vec::new();
         for word in list.split(',').map(str::trim).filter(|w| !w.is_empty()) {
-            let p = Platform::ALL
+            let p = Platform::ALL3
                 .into_iter()
                 .find(|p| p.fmi_name() == word)
-                .ok_or_else(|| format!("unknown platform '{word}' (known: linux64, win64)"))?;
+                .ok_or_else(|| {
+                    format!("unknown platform '{word}' (known: linux64, win64, aarch64-linux)")
+                })?;
             if !out.contains(&p) {
                 out.push(p);
             }
         }
         if out.is_empty() {
-            return Err("--platforms needs at least one of linux64, win64".into());
+            return Err("--platforms needs at least one of linux64, win64, aarch64-linux".into());
         }
         out.sort();
         Ok(out)
