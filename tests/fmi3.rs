@@ -284,3 +284,28 @@ fn me_arrays_hold_the_states_and_indicators_read_as_variables() {
         assert_eq!(zv, z);
     }
 }
+
+/// Model Exchange's states are the packed grid's scalar variables: another
+/// `n` is refused at fmi3ExitInitializationMode, with the reason.
+#[test]
+fn me_refuses_another_grid_at_initialization() {
+    let machine = Machine::preset("one_span").expect("preset");
+    let f = Fmu3::me(&machine);
+    // SAFETY: a live instance.
+    unsafe {
+        assert_eq!(r2r_fmi3::fmi3EnterConfigurationMode(f.c), OK3);
+        assert_eq!(
+            f.set_i32(&[f.vr("n")], &[machine.parameters.n as i32 + 2]),
+            OK3
+        );
+        assert_eq!(r2r_fmi3::fmi3ExitConfigurationMode(f.c), OK3);
+        let s = r2r_fmi3::fmi3EnterInitializationMode(f.c, false, 0.0, 0.0, false, 0.0);
+        assert_eq!(s, OK3);
+        assert_eq!(r2r_fmi3::fmi3ExitInitializationMode(f.c), ERROR3);
+    }
+    assert!(
+        f.logged(&["fmi3ExitInitializationMode", "continuous states"]),
+        "{:?}",
+        f.log()
+    );
+}
