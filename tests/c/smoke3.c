@@ -6,9 +6,14 @@
  * (initialize, event update, continuous-time mode, derivatives, a
  * completed step, free). It prints every value it read as hex bits, so
  * that two platforms' runs compare with diff, and exits 1 on any status
- * other than OK/Warning.
+ * other than OK/Warning. Builds for Linux (dlopen) and Windows
+ * (LoadLibrary: mingw-w64, run under Wine).
  *   smoke3 DIR LIB */
+#ifdef _WIN32
+#include <windows.h>
+#else
 #include <dlfcn.h>
+#endif
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -65,7 +70,12 @@ static void bits(const char *what, const double *x, size_t n) {
     printf("\n");
 }
 
-#define LOAD(f) f##TYPE *f = (f##TYPE *)dlsym(lib, #f); \
+#ifdef _WIN32
+#define SYMBOL(lib, name) ((void *)GetProcAddress((HMODULE)(lib), name))
+#else
+#define SYMBOL(lib, name) dlsym(lib, name)
+#endif
+#define LOAD(f) f##TYPE *f = (f##TYPE *)SYMBOL(lib, #f); \
     if (!f) { fprintf(stderr, "missing %s\n", #f); return 1; }
 
 int main(int argc, char **argv) {
@@ -81,8 +91,13 @@ int main(int argc, char **argv) {
     if (fread(xml, 1, (size_t)len, f) != (size_t)len) { fclose(f); return 1; }
     xml[len] = 0;
     fclose(f);
+#ifdef _WIN32
+    void *lib = (void *)LoadLibraryA(argv[2]);
+    if (!lib) { fprintf(stderr, "LoadLibrary %s failed (%lu)\n", argv[2], GetLastError()); return 1; }
+#else
     void *lib = dlopen(argv[2], RTLD_NOW | RTLD_LOCAL);
     if (!lib) { fprintf(stderr, "%s\n", dlerror()); return 1; }
+#endif
     LOAD(fmi3InstantiateCoSimulation) LOAD(fmi3InstantiateModelExchange)
     LOAD(fmi3EnterConfigurationMode) LOAD(fmi3ExitConfigurationMode)
     LOAD(fmi3EnterInitializationMode) LOAD(fmi3ExitInitializationMode)
@@ -97,7 +112,11 @@ int main(int argc, char **argv) {
 
     char token[128], resources[4096];
     attr(NULL, "instantiationToken", token, sizeof token);
+#ifdef _WIN32
+    snprintf(resources, sizeof resources, "%s\\resources\\", argv[1]);
+#else
     snprintf(resources, sizeof resources, "%s/resources/", argv[1]);
+#endif
 
     /* Co-Simulation, with the grid set in Configuration Mode. */
     fmi3Instance c = fmi3InstantiateCoSimulation("smoke3", token, resources, fmi3False, fmi3False,
@@ -183,7 +202,11 @@ int main(int argc, char **argv) {
     free(x);
     free(dx);
     free(xml);
+#ifdef _WIN32
+    FreeLibrary((HMODULE)lib);
+#else
     dlclose(lib);
+#endif
     if (!failed) fprintf(stderr, "smoke3: ok\n");
     return failed;
 }
