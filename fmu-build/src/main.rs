@@ -27,7 +27,7 @@ dancer_line,pendulum_dancer}.toml).
   --fmi 2|3         the FMI version to pack: 2 writes target/fmu/ (the
                     machines and their controllers and drive), 3 writes
                     target/fmu3/ (the machines, their controllers and the drive;
-                    linux64 and win64 binaries).
+                    FMI 3.0's x86_64-linux, x86_64-windows, aarch64-linux).
                     Default: both
   --platforms LIST  comma-separated, of linux64, win64 and aarch64-linux (FMI
                     3.0 only, asked for by name); a platform that

@@ -3,6 +3,9 @@ validation is clean, it simulates Model Exchange (CVode) and
 Co-Simulation, the array variables have the structural parameter's size,
 and both interfaces give the FMI 2.0 FMU's numbers."""
 
+import os
+import zipfile
+
 import numpy as np
 import pytest
 import fmpy
@@ -69,3 +72,21 @@ def test_fmpy_simulates_fmi3_and_agrees_with_fmi2(fmi_type):
     # The array's mid node is the scalar output w_50 (x = 0.5 L is a node).
     assert np.allclose(w[:, n // 2], r3["span[1].w_50"], rtol=0, atol=1e-15)
     assert np.max(np.abs(w)) > 0
+
+
+@pytest.mark.parametrize("name", r2r.ALL_PRESETS)
+def test_fmi3_archive_layout(name):
+    with zipfile.ZipFile(fmu3_path(name)) as zf:
+        files = sorted(zf.namelist())
+    expected = [
+        "modelDescription.xml",
+        f"binaries/x86_64-linux/r2r_{name}.so",
+        f"binaries/x86_64-windows/r2r_{name}.dll",
+        f"resources/{name}.toml",
+        "documentation/index.html",
+    ]
+    # As test_validation.py: without the cross toolchain no win64 binary.
+    if os.environ.get("R2R_SKIP_WIN64", "0") not in ("", "0"):
+        files = [f for f in files if not f.startswith("binaries/x86_64-windows/")]
+        expected.remove(f"binaries/x86_64-windows/r2r_{name}.dll")
+    assert files == sorted(expected)
