@@ -223,7 +223,12 @@ pub fn build_crate(
         .join(triple)
         .join("release")
         .join(face.library_name(platform));
-    let (linker, new_script) = install_linker_script(cross_dir)?;
+    // win64 links through the export filter; aarch64 Linux with its gcc
+    // (the crate's build script keeps the dependencies' symbols out).
+    let (linker, new_script) = match platform {
+        Platform::Win64 => install_linker_script(cross_dir)?,
+        _ => (PathBuf::from(AARCH64_LINKER), false),
+    };
     forget_other_clones_library(
         cross_dir,
         triple,
