@@ -80,9 +80,9 @@ fn clang_resource_include() -> Option<PathBuf> {
     found.pop()
 }
 
-/// Finds the win64 cross toolchain, or says what is missing. `R2R_CROSS_CARGO`
-/// and `R2R_CROSS_RUSTC` override `/usr/bin/cargo` and `/usr/bin/rustc`.
-pub fn find_windows_toolchain() -> Result<CrossToolchain, String> {
+/// Debian's cargo and rustc with their standard library's source (every
+/// cross build's), or what is missing.
+fn find_rust_toolchain() -> Result<CrossToolchain, String> {
     let cargo = env_path("R2R_CROSS_CARGO", "/usr/bin/cargo");
     let rustc = env_path("R2R_CROSS_RUSTC", "/usr/bin/rustc");
     if runs(&cargo, "--version").is_none() {
@@ -98,6 +98,17 @@ pub fn find_windows_toolchain() -> Result<CrossToolchain, String> {
             std_src.display()
         ));
     }
+    Ok(CrossToolchain {
+        cargo,
+        rustc,
+        bindgen_args: None,
+    })
+}
+
+/// Finds the win64 cross toolchain, or says what is missing. `R2R_CROSS_CARGO`
+/// and `R2R_CROSS_RUSTC` override `/usr/bin/cargo` and `/usr/bin/rustc`.
+pub fn find_windows_toolchain() -> Result<CrossToolchain, String> {
+    let CrossToolchain { cargo, rustc, .. } = find_rust_toolchain()?;
     if runs(Path::new(LINKER), "--version").is_none() {
         return Err(format!(
             "the linker {LINKER} is missing (gcc-mingw-w64-x86-64)"
@@ -120,6 +131,32 @@ pub fn find_windows_toolchain() -> Result<CrossToolchain, String> {
     })
 }
 
+/// The linker of the aarch64-linux cross build (crossbuild-essential-arm64).
+const AARCH64_LINKER: &str = "aarch64-linux-gnu-gcc";
+
+/// Finds the aarch64-linux cross toolchain (the FMI 3.0 FMUs' third
+/// binary): the same Debian rustc-web and std source as win64's, with
+/// Debian's aarch64 gcc and its sysroot for bindgen; or says what is missing.
+pub fn find_aarch64_toolchain() -> Result<CrossToolchain, String> {
+    let mut tc = find_rust_toolchain()?;
+    if runs(Path::new(AARCH64_LINKER), "--version").is_none() {
+        return Err(format!(
+            "the linker {AARCH64_LINKER} is missing (apt: crossbuild-essential-arm64)"
+        ));
+    }
+    let var = "BINDGEN_EXTRA_CLANG_ARGS_aarch64_unknown_linux_gnu";
+    tc.bindgen_args = Some(match std::env::var(var) {
+        Ok(v) => v,
+        Err(_) => format!(
+            "--sysroot=/usr/aarch64-linux-gnu -I{}",
+            clang_resource_include()
+                .ok_or("clang's resource headers are missing (libclang-dev)")?
+                .display()
+        ),
+    });
+    Ok(tc)
+}
+
 /// Where the cross build keeps its output: `R2R_CROSS_TARGET_DIR`, else
 /// `<target>/cross`. The std build takes minutes, so scripts/setup.sh points
 /// it at a cache outside the clone (see docs/platforms.md).
@@ -140,6 +177,41 @@ pub fn build(
     cross_dir: &Path,
     dest: &Path,
 ) -> Result<(), String> {
+    build_crate(tc, platform, Face::Fmi2, root, cross_dir, dest)
+}
+
+/// Which FMI face's cdylib a cross build makes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Face {
+    Fmi2,
+    Fmi3,
+}
+
+impl Face {
+    fn crate_name(self) -> &'static str {
+        match self {
+            Face::Fmi2 => "r2r-fmi2",
+            Face::Fmi3 => "r2r-fmi3",
+        }
+    }
+
+    fn library_name(self, platform: Platform) -> &'static str {
+        match self {
+            Face::Fmi2 => platform.cargo_library_name(),
+            Face::Fmi3 => platform.cargo_library_name3(),
+        }
+    }
+}
+
+/// [`build`] of either face's cdylib.
+pub fn build_crate(
+    tc: &CrossToolchain,
+    platform: Platform,
+    face: Face,
+    root: &Path,
+    cross_dir: &Path,
+    dest: &Path,
+) -> Result<(), String> {
     let triple = platform.target_triple();
     fs::create_dir_all(cross_dir).map_err(|e| format!("{}: {e}", cross_dir.display()))?;
     let lock_path = cross_dir.join(".fmu-build.lock");
@@ -150,13 +222,25 @@ pub fn build(
     let built = cross_dir
         .join(triple)
         .join("release")
-        .join(platform.cargo_library_name());
-    let (linker, new_script) = install_linker_script(cross_dir)?;
-    forget_other_clones_library(cross_dir, triple, platform, root, new_script)?;
+        .join(face.library_name(platform));
+    // win64 links through the export filter; aarch64 Linux with its gcc
+    // (the crate's build script keeps the dependencies' symbols out).
+    let (linker, new_script) = match platform {
+        Platform::Win64 => install_linker_script(cross_dir)?,
+        _ => (PathBuf::from(AARCH64_LINKER), false),
+    };
+    forget_other_clones_library(
+        cross_dir,
+        triple,
+        face.library_name(platform),
+        root,
+        new_script,
+    )?;
 
     eprintln!(
-        "fmu-build: {} build --release --lib -p r2r-fmi2 --target {triple} -Zbuild-std (into {})",
+        "fmu-build: {} build --release --lib -p {} --target {triple} -Zbuild-std (into {})",
         tc.cargo.display(),
+        face.crate_name(),
         cross_dir.display()
     );
     let upper = triple.to_uppercase().replace('-', "_");
@@ -166,7 +250,7 @@ pub fn build(
         "--release",
         "--lib",
         "-p",
-        "r2r-fmi2",
+        face.crate_name(),
         "--target",
         triple,
     ])
@@ -213,19 +297,16 @@ pub fn build(
 fn forget_other_clones_library(
     cross_dir: &Path,
     triple: &str,
-    platform: Platform,
+    library: &str,
     root: &Path,
     relink: bool,
 ) -> Result<(), String> {
-    let stamp = cross_dir.join(format!(".{triple}.built-from"));
+    let stamp = cross_dir.join(format!(".{triple}.{library}.built-from"));
     let ours = root.to_string_lossy().into_owned();
     let last = fs::read_to_string(&stamp).unwrap_or_default();
     if last != ours || relink {
         let release = cross_dir.join(triple).join("release");
-        for f in [
-            release.join(platform.cargo_library_name()),
-            release.join("deps").join(platform.cargo_library_name()),
-        ] {
+        for f in [release.join(library), release.join("deps").join(library)] {
             match fs::remove_file(&f) {
                 Ok(()) => {}
                 Err(e) if e.kind() == std::io::ErrorKind::NotFound => {}

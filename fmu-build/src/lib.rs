@@ -7,8 +7,8 @@
 use r2r_core::{Machine, MachineError};
 use r2r_interface::component::{ComponentKind, ComponentSpec, SPEC_FILE};
 use r2r_interface::description::{
-    component_description_xml, component_documentation_html, documentation_html,
-    model_description_xml,
+    component_description_xml, component_description_xml3, component_documentation_html,
+    documentation_html, model_description_xml, model_description_xml3,
 };
 use std::fmt;
 use std::fs;
@@ -214,6 +214,62 @@ pub fn write_fmu(
     pack(&generate(&source.machine)?, source, None, binaries, out_dir)
 }
 
+/// How one FMI version names a platform's binary: its entry in the FMU
+/// (`binaries/<folder>/<id>.<ext>`) and its folder.
+type Names = (fn(Platform, &str) -> String, fn(Platform) -> &'static str);
+
+/// The binaries' entries and folders of an FMI 3.0 FMU.
+const FMI3_NAMES: Names = (Platform::fmu_entry3, Platform::fmi3_name);
+
+/// Writes the FMI 3.0 FMU of `source` (`<out_dir>/r2r_<name>.fmu`, out_dir
+/// being `target/fmu3` by default): the FMI 3.0 description
+/// (`model_description_xml3`), each platform's `r2r-fmi3` cdylib under its
+/// FMI 3.0 folder name, the same resources and documentation.
+pub fn write_fmu3(
+    source: &MachineSource,
+    binaries: &[(Platform, PathBuf)],
+    out_dir: &Path,
+) -> Result<PathBuf, BuildError> {
+    let machine = &source.machine;
+    let parts = check_parts(
+        machine,
+        machine.model_identifier(),
+        model_description_xml3(machine),
+        documentation_html(machine),
+    )?;
+    pack_as(&parts, source, None, binaries, out_dir, FMI3_NAMES)
+}
+
+/// Writes the FMI 3.0 FMU of component `kind` (beside the machines' in
+/// `target/fmu3`): [`write_component_fmu`]'s contents with the FMI 3.0
+/// description and binaries.
+pub fn write_component_fmu3(
+    source: &MachineSource,
+    kind: ComponentKind,
+    binaries: &[(Platform, PathBuf)],
+    out_dir: &Path,
+) -> Result<PathBuf, BuildError> {
+    let machine = &source.machine;
+    let bad = |reason: String| BuildError::Description {
+        machine: machine.name.clone(),
+        reason,
+    };
+    let parts = check_parts(
+        machine,
+        kind.model_identifier(machine),
+        component_description_xml3(kind, machine).map_err(bad)?,
+        component_documentation_html(kind, machine).map_err(bad)?,
+    )?;
+    pack_as(
+        &parts,
+        source,
+        Some(ComponentSpec::text(kind)),
+        binaries,
+        out_dir,
+        FMI3_NAMES,
+    )
+}
+
 /// Writes the FMU of component `kind` (`r2r_<name>_<kind>.fmu`,
 /// `r2r_drive.fmu`): the same cdylib and machine description, and
 /// `resources/component.toml` naming the component.
@@ -240,6 +296,26 @@ fn pack(
     binaries: &[(Platform, PathBuf)],
     out_dir: &Path,
 ) -> Result<PathBuf, BuildError> {
+    pack_as(
+        parts,
+        source,
+        component,
+        binaries,
+        out_dir,
+        (Platform::fmu_entry, Platform::fmi_name),
+    )
+}
+
+/// [`pack`] with the binaries' entries and the documentation's folders
+/// named by `entry` and `folder` (FMI 2.0's or 3.0's names).
+fn pack_as(
+    parts: &FmuParts,
+    source: &MachineSource,
+    component: Option<String>,
+    binaries: &[(Platform, PathBuf)],
+    out_dir: &Path,
+    (entry, folder): Names,
+) -> Result<PathBuf, BuildError> {
     if binaries.is_empty() {
         return Err(BuildError::Description {
             machine: source.machine.name.clone(),
@@ -258,10 +334,10 @@ fn pack(
                 reason: "the file is empty".into(),
             });
         }
-        libs.push((platform.fmu_entry(&parts.model_identifier), bytes));
+        libs.push((entry(*platform, &parts.model_identifier), bytes));
     }
     let platforms: Vec<Platform> = binaries.iter().map(|(p, _)| *p).collect();
-    let documentation = with_platforms(&parts.documentation, &platforms);
+    let documentation = with_platforms_in(&parts.documentation, &platforms, folder);
     fs::create_dir_all(out_dir).map_err(|e| BuildError::Write {
         path: out_dir.to_path_buf(),
         reason: e.to_string(),
@@ -314,13 +390,23 @@ fn pack(
 /// The documentation with a "Platforms" section naming the binaries this FMU
 /// carries (only fmu-build knows which were built), before `</body>`.
 pub fn with_platforms(documentation: &str, platforms: &[Platform]) -> String {
+    with_platforms_in(documentation, platforms, Platform::fmi_name)
+}
+
+/// [`with_platforms`] with the folders named by `folder` (FMI 2.0's or 3.0's).
+fn with_platforms_in(
+    documentation: &str,
+    platforms: &[Platform],
+    folder: fn(Platform) -> &'static str,
+) -> String {
     let mut section = String::from("<h2>Platforms</h2>\n<ul>\n");
     for p in platforms {
         let what = match p {
             Platform::Linux64 => "x86-64 Linux (glibc)",
             Platform::Win64 => "x86-64 Windows 10 and later",
+            Platform::Aarch64Linux => "aarch64 Linux (glibc)",
         };
-        section += &format!("<li><code>binaries/{}/</code>: {what}</li>\n", p.fmi_name());
+        section += &format!("<li><code>binaries/{}/</code>: {what}</li>\n", folder(*p));
     }
     section += "</ul>\n<p>Each binary implements every interface this modelDescription.xml \
         declares (Model Exchange and Co-Simulation for a plant FMU). The binaries compute the same \

@@ -19,6 +19,7 @@ pub mod line;
 mod line_rhs;
 mod line_span;
 mod outputs;
+mod profile;
 pub mod roll;
 pub mod scalar;
 pub mod start;
@@ -31,6 +32,7 @@ pub use keys::{DancerOutput, InputKind, LoadCellOutput, OutputKey, Owner, RollOu
 pub use layout::{StateKind, StateLayout};
 pub use line_span::LineSpans;
 pub use outputs::{DancerOutputs, LoadCellOutputs, Outputs, RollOutputs, SpanOutputs};
+pub use profile::SpanProfile;
 pub use scalar::Scalar;
 pub use start::{holding_torque, start_inputs};
 pub use switches::{LineEvent, LineSwitch};
