@@ -491,14 +491,14 @@ fn controllers_refuse_bad_measurements_by_name() {
 
 #[test]
 fn integer_modes_map_both_ways_and_name_bad_values() {
-    for m in [LoopMode::Speed, LoopMode::Tension] {
+    for m in LoopMode::ALL {
         assert_eq!(LoopMode::from_integer("x", m.to_integer()), Ok(m));
     }
     for m in [TaperMode::None, TaperMode::Linear, TaperMode::Hyperbolic] {
         assert_eq!(TaperMode::from_integer(m.to_integer()), Ok(m));
     }
     assert_eq!(
-        LoopMode::from_integer("rewinder.mode", 2)
+        LoopMode::from_integer("rewinder.mode", 3)
             .unwrap_err()
             .field,
         "rewinder.mode"

@@ -320,6 +320,7 @@ fn speed_law_output_rates_match_a_finite_difference() {
             })
             .collect(),
         T: (0..u.T.len()).map(|i| 100.0 - 30.0 * i as f64).collect(),
+        ..u.clone()
     };
     law.set_inputs(&u).unwrap();
     let rates = law.output_rates(&du).unwrap();

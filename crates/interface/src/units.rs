@@ -1,9 +1,10 @@
 //! Every unit the variable rows use, with its SI base-unit exponents.
 
 /// Unit name and exponents of (kg, m, s, rad).
-pub const UNITS: [(&str, [i32; 4]); 27] = [
+pub const UNITS: [(&str, [i32; 4]); 28] = [
     ("1", [0, 0, 0, 0]),
     ("1/s", [0, 0, -1, 0]),
+    ("1/s2", [0, 0, -2, 0]),
     ("Hz", [0, 0, -1, 0]),
     ("J", [1, 2, -2, 0]),
     ("N", [1, 1, -2, 0]),

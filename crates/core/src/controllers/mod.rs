@@ -18,6 +18,8 @@ pub mod pi;
 pub mod rows;
 pub mod speed_law;
 pub mod tension_pi;
+pub mod winder;
+pub mod winder_rows;
 
 use crate::machine::{FieldError, Machine};
 use crate::model::roll::Inertia;
@@ -55,6 +57,20 @@ pub struct LineInputs {
     /// Tension of every span `span[i].T` (N), in web order; a controller
     /// reads only the spans next to its motor rolls.
     pub T: Vec<f64>,
+    /// Measured line speed `v_line` (m/s, an idler's surface speed
+    /// `<idler>.V`): the tension PI's diameter estimator reads it.
+    pub v_line: f64,
+    /// One per dancer (`Machine::dancers`): `<dancer>.q`, `<dancer>.qdot`.
+    pub dancers: Vec<DancerMeasurement>,
+    /// One per load cell (`Machine::load_cells`): `<roll>.T_ind` (N).
+    pub T_ind: Vec<f64>,
+}
+
+/// What a controller measures of one dancer (LINES.md §2).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct DancerMeasurement {
+    pub q: f64,
+    pub qdot: f64,
 }
 
 impl LineInputs {
@@ -81,7 +97,26 @@ impl LineInputs {
                 })
                 .collect(),
             T: out.spans.iter().map(|s| s.T).collect(),
+            // The reference until `with_line_speed` names a roll to read.
+            v_line: v_ref,
+            dancers: out
+                .dancers
+                .iter()
+                .map(|d| DancerMeasurement {
+                    q: d.q,
+                    qdot: d.qdot,
+                })
+                .collect(),
+            T_ind: out.load_cells.iter().map(|c| c.T_ind).collect(),
         }
+    }
+
+    /// The same with `v_line` the surface speed of `roll` (web order).
+    pub fn with_line_speed(mut self, out: &Outputs, roll: usize) -> LineInputs {
+        if let Some(r) = out.rolls.get(roll) {
+            self.v_line = r.V;
+        }
+        self
     }
 
     /// Every value its row refuses (`rows::line_inputs`: finite, radius

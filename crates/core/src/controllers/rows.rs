@@ -28,6 +28,10 @@ pub enum Each {
     /// Each span whose tension the block reads (`span[i].T`; every span
     /// for the block's own checks).
     MeasuredSpan,
+    /// Each dancer (`<dancer>.<name>`), index in `Machine::dancers` order.
+    Dancer,
+    /// Each load cell (`<roll>.<name>`), index in `Machine::load_cells` order.
+    LoadCell,
 }
 
 impl Each {
@@ -40,6 +44,17 @@ impl Each {
                 None => format!("motor[{}].{name}", at + 1),
             },
             Each::Span | Each::MeasuredSpan => format!("{}.{name}", Machine::span_name(at)),
+            Each::Dancer | Each::LoadCell => {
+                let k = if self == Each::Dancer {
+                    machine.dancers().nth(at)
+                } else {
+                    machine.load_cells().nth(at)
+                };
+                match k.and_then(|k| machine.rolls.get(k)) {
+                    Some(r) => format!("{}.{name}", r.name),
+                    None => format!("roll[{}].{name}", at + 1),
+                }
+            }
         }
     }
 }
@@ -91,7 +106,7 @@ impl<P, I, O> Row<Item<P, I, O>> {
     }
 }
 
-const fn item<P, I, O>(each: Each, slot: Slot<P, I, O>) -> Item<P, I, O> {
+pub(super) const fn item<P, I, O>(each: Each, slot: Slot<P, I, O>) -> Item<P, I, O> {
     Item {
         each,
         slot,
@@ -135,7 +150,7 @@ pub fn check_rows<P, I, O>(
     errs
 }
 
-fn real(v: Value) -> f64 {
+pub(super) fn real(v: Value) -> f64 {
     v.to_f64()
 }
 
@@ -376,9 +391,9 @@ pub static LAW_TORQUES: [ControllerRow<Machine, LineInputs, SpeedLawOutputs>; 1]
 // Tension PI
 // ---------------------------------------------------------------------------
 
-type PiRow = ControllerRow<TensionPiParameters, LineInputs, TensionPiOutputs>;
+pub(super) type PiRow = ControllerRow<TensionPiParameters, LineInputs, TensionPiOutputs>;
 
-const fn tunable(
+pub(super) const fn tunable(
     each: Each,
     name: &'static str,
     unit: &'static str,
@@ -632,18 +647,31 @@ pub static PI_SET_POINTS_IN_EFFECT: [PiRow; 1] = [Row {
     )
 }];
 
-/// The tension PI's parameters, in table order.
-pub fn tension_pi_parameters() -> [&'static [PiRow]; 3] {
-    [&PI_SET_POINTS, &PI_LOOPS, &PI_LINE]
+/// The tension PI's parameters, in table order (the winder functions'
+/// after the loops', `winder_rows.rs`).
+pub fn tension_pi_parameters() -> [&'static [PiRow]; 7] {
+    use super::winder_rows as w;
+    [
+        &PI_SET_POINTS,
+        &PI_LOOPS,
+        &w::WINDER_LOOPS,
+        &PI_LINE,
+        &w::WINDER_LINE,
+        &w::GAIN_SCHEDULE,
+        &w::DANCER_LOOPS,
+    ]
 }
 
 /// The number of items of each kind in `machine` (every span measured).
 pub fn items(machine: &Machine, motors: &[usize]) -> impl Fn(Each) -> usize {
     let (nm, ns) = (motors.len(), machine.spans.len());
+    let (nd, nc) = (machine.dancers().count(), machine.load_cells().count());
     move |each| match each {
         Each::One => 1,
         Each::MotorRoll => nm,
         Each::Span | Each::MeasuredSpan => ns,
+        Each::Dancer => nd,
+        Each::LoadCell => nc,
     }
 }
 
@@ -658,6 +686,7 @@ pub fn causality_of<P, I, O>(slot: Slot<P, I, O>) -> Causality {
 
 #[cfg(test)]
 mod tests {
+    use super::super::winder_rows::WINDER_BOUNDED;
     use super::*;
 
     /// Each row's causality is its slot's.
@@ -725,8 +754,12 @@ mod tests {
         let motors = motor_rolls(&machine);
         let base = TensionPiParameters::for_machine(&machine).expect("tuning");
         let mut checked = 0;
+        let count = items(&machine, &motors);
         for group in tension_pi_parameters() {
             for r in group {
+                if count(r.access.each) == 0 {
+                    continue;
+                }
                 let range = r.range_in(&machine);
                 let (Some(bad), Slot::Parameter(_, set)) = (outside(range, r.ty), r.access.slot)
                 else {
@@ -750,7 +783,8 @@ mod tests {
             }
         }
         // T_ref, Kp_T, Ki_T, Kp_v, Ki_v, Tt, T_acc, taper.k, taper.R_core,
-        // taper.R_max (mode, span and taper.mode: above).
-        assert_eq!(checked, 10);
+        // taper.R_max (mode, span and taper.mode: above), and the winder
+        // functions' 18 bounded rows (winder_rows.rs; uflex has no dancer).
+        assert_eq!(checked, 10 + WINDER_BOUNDED);
     }
 }

@@ -185,6 +185,15 @@ pub(crate) fn rest_inputs(machine: &Machine, laws: &[Inertia], motors: &[usize])
             })
             .collect(),
         T: vec![p.T_init.max(0.0); machine.spans.len()],
+        v_line: p.v0,
+        dancers: machine
+            .dancers()
+            .map(|k| super::DancerMeasurement {
+                q: machine.rolls[k].initial_position(),
+                qdot: 0.0,
+            })
+            .collect(),
+        T_ind: vec![p.T_init.max(0.0); machine.load_cells().count()],
     }
 }
 

@@ -57,15 +57,18 @@ use crate::model::roll;
 
 use super::pi::Pi;
 use super::speed_law::rest_inputs;
+use super::winder::{self, BreakDetection, DancerLoop, Diameter, GainSchedule, GS_POINTS};
 use super::{
     check_step, field_error, inertia_laws, motor_rolls, Block, BlockError, LimitNotice, LineInputs,
 };
 
-/// What a motor roll's loop regulates (`<roll>.mode`: 0 speed, 1 tension).
+/// What a motor roll's loop regulates (`<roll>.mode`: 0 speed, 1 tension,
+/// 2 speed with its reference trimmed by a dancer's position, `winder.rs`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum LoopMode {
     Speed,
     Tension,
+    Dancer,
 }
 
 /// `taper.mode`: 0 none, 1 linear, 2 hyperbolic (module docs).
@@ -78,7 +81,7 @@ pub enum TaperMode {
 
 impl LoopMode {
     /// Every mode, in the order of its integer.
-    pub const ALL: [LoopMode; 2] = [LoopMode::Speed, LoopMode::Tension];
+    pub const ALL: [LoopMode; 3] = [LoopMode::Speed, LoopMode::Tension, LoopMode::Dancer];
 
     /// The Integer parameter `<roll>.mode` (docs/coupling.md): the index
     /// in [`LoopMode::ALL`] (its row's range, `rows.rs`, follows from it).
@@ -89,7 +92,10 @@ impl LoopMode {
             .ok_or_else(|| {
                 field_error(
                     field,
-                    format!("must be 0 (speed control) or 1 (tension control), got {value}"),
+                    format!(
+                        "must be 0 (speed control), 1 (tension control) or 2 (dancer \
+                         position control), got {value}"
+                    ),
                 )
             })
     }
@@ -142,6 +148,21 @@ pub struct RollLoop {
     /// Torque limits (N.m).
     pub tau_min: f64,
     pub tau_max: f64,
+    /// Dancer PI (mode 2): m/s of trim per m of position error (1/s), its
+    /// integral (1/s2), and per m/s of dancer speed (1).
+    pub Kp_x: f64,
+    pub Ki_x: f64,
+    pub Kd_x: f64,
+    /// Friction compensation: Coulomb (N.m) and viscous (N.m.s/rad).
+    pub tau_c: f64,
+    pub b_f: f64,
+    /// Start of the diameter estimate (m): the radius (R) estimate.
+    pub R_est0: f64,
+    /// A tension loop closes on the load cell's `T_ind` at an end of its span.
+    pub load_cell: bool,
+    /// Gain-schedule factors on the loop's Kp and Ki at the breakpoints.
+    pub Kp_s: [f64; GS_POINTS],
+    pub Ki_s: [f64; GS_POINTS],
 }
 
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -187,6 +208,13 @@ pub struct TensionPiParameters {
     /// Time constant of the first-order filter on the compensated
     /// acceleration `dv_ref/dt` (s); 0: no filter (module docs).
     pub T_acc: f64,
+    /// One per dancer (`Machine::dancers`), `winder.rs`.
+    pub dancers: Vec<DancerLoop>,
+    pub diameter: Diameter,
+    /// Regularisation speed of the Coulomb compensation's sign (rad/s).
+    pub friction_eps: f64,
+    pub schedule: GainSchedule,
+    pub brk: BreakDetection,
 }
 
 /// Default of [`TensionPiParameters::T_acc`] (s), tuned on the uflex
@@ -238,6 +266,15 @@ impl TensionPiParameters {
                     Tt: if speed { kp_v / ki_v } else { kp_t / ki_t },
                     tau_min: -10.0,
                     tau_max: 10.0,
+                    Kp_x: 10.0,
+                    Ki_x: 2.0,
+                    Kd_x: 0.0,
+                    tau_c: 0.0,
+                    b_f: 0.0,
+                    R_est0: r.R0,
+                    load_cell: false,
+                    Kp_s: [1.0; GS_POINTS],
+                    Ki_s: [1.0; GS_POINTS],
                 }
             })
             .collect();
@@ -263,6 +300,26 @@ impl TensionPiParameters {
             },
             inertia_compensation: true,
             T_acc: DEFAULT_T_ACC,
+            dancers: machine
+                .dancers()
+                .map(|k| DancerLoop::for_roll(machine, &machine.rolls[k]))
+                .collect(),
+            diameter: Diameter {
+                T_f: 0.05,
+                v_min: 0.05,
+                use_estimate: false,
+            },
+            friction_eps: machine.parameters.friction_eps,
+            schedule: GainSchedule {
+                v: [0.0, 1.0, 2.0, 4.0],
+            },
+            brk: BreakDetection {
+                fraction: 0.3,
+                t_detect: 0.005,
+                v_run: 0.05,
+                decel: 2.0,
+                tau_stop: 5.0,
+            },
         })
     }
 
@@ -281,6 +338,16 @@ impl TensionPiParameters {
                 ),
             ));
             return Err(errs);
+        }
+        let nd = machine.dancers().count();
+        if self.dancers.len() != nd {
+            errs.push(field_error(
+                "dancers",
+                format!(
+                    "needs one loop per dancer ({nd}), got {}",
+                    self.dancers.len()
+                ),
+            ));
         }
         if self.T_ref.len() != ns {
             errs.push(field_error(
@@ -309,12 +376,31 @@ impl TensionPiParameters {
             let name = machine.rolls[k].name.as_str();
             let f = |field: &str| format!("{name}.{field}");
             let (kp, ki) = match l.mode {
-                LoopMode::Speed => ("Kp_v", "Ki_v"),
+                LoopMode::Speed | LoopMode::Dancer => ("Kp_v", "Ki_v"),
                 LoopMode::Tension => ("Kp_T", "Ki_T"),
             };
             l.pi(l.mode)
                 .validate_limits(&f("tau_min"), &f("tau_max"), &mut errs);
-            if l.Kp_v == 0.0 && l.Ki_v == 0.0 && l.mode == LoopMode::Speed
+            if l.mode == LoopMode::Dancer && winder::dancer_of(machine, k).is_none() {
+                errs.push(field_error(
+                    f("mode"),
+                    "is 2 (dancer position control) but the machine has no dancer",
+                ));
+            }
+            if l.mode == LoopMode::Tension
+                && l.load_cell
+                && l.span < ns
+                && winder::load_cell_of(machine, l.span).is_none()
+            {
+                errs.push(field_error(
+                    f("load_cell"),
+                    format!(
+                        "is true but neither end of {} carries a load cell",
+                        Machine::span_name(l.span)
+                    ),
+                ));
+            }
+            if l.Kp_v == 0.0 && l.Ki_v == 0.0 && l.mode != LoopMode::Tension
                 || l.Kp_T == 0.0 && l.Ki_T == 0.0 && l.mode == LoopMode::Tension
             {
                 errs.push(field_error(
@@ -352,6 +438,7 @@ impl TensionPiParameters {
                 "no motor roll is in speed control (mode 0): the line speed would be undetermined",
             ));
         }
+        winder::validate_breakpoints(&self.schedule, &mut errs);
         let t = &self.taper;
         if t.R_max.is_finite() && t.R_core.is_finite() && t.R_max <= t.R_core {
             errs.push(field_error(
@@ -368,9 +455,9 @@ impl TensionPiParameters {
 
 impl RollLoop {
     /// The PI of this loop in `mode`.
-    fn pi(&self, mode: LoopMode) -> Pi {
+    pub(super) fn pi(&self, mode: LoopMode) -> Pi {
         let (kp, ki) = match mode {
-            LoopMode::Speed => (self.Kp_v, self.Ki_v),
+            LoopMode::Speed | LoopMode::Dancer => (self.Kp_v, self.Ki_v),
             LoopMode::Tension => (self.Kp_T, self.Ki_T),
         };
         Pi {
@@ -392,9 +479,19 @@ pub struct TensionPiOutputs {
     pub T_set: Vec<f64>,
     /// The roll's command is at a torque limit, `<roll>.limited`.
     pub limited: Vec<bool>,
+    /// Loading force per dancer (N; N.m for a pendulum), `<dancer>.F`.
+    pub F: Vec<f64>,
+    /// Radius estimate per motor roll (m), `<roll>.R_est`.
+    pub R_est: Vec<f64>,
+    /// A web break was detected, `web_break`.
+    pub web_break: bool,
+    /// Line speed reference in effect (m/s): `v_ref`, or the stop ramp
+    /// after a web break, `v_line_ref`.
+    pub v_line_ref: f64,
 }
 
 #[derive(Debug, Clone, PartialEq)]
+#[allow(non_snake_case)]
 pub struct TensionPiState {
     pub t: f64,
     pub inputs: LineInputs,
@@ -404,18 +501,28 @@ pub struct TensionPiState {
     pub limited: Vec<bool>,
     /// The filtered acceleration `a` of the inertia compensation (m/s2).
     pub acceleration: f64,
+    /// Dancer-PI integrator per motor roll (m/s).
+    pub integral_x: Vec<f64>,
+    /// Radius estimate per motor roll (m).
+    pub R_est: Vec<f64>,
+    /// How long a break's sign has lasted (s).
+    pub break_timer: f64,
+    /// A break was detected; the stop ramp's reference (m/s).
+    pub broken: bool,
+    pub v_stop: f64,
 }
 
 #[derive(Debug, Clone)]
 pub struct TensionPi {
-    machine: Machine,
-    motors: Vec<usize>,
-    params: TensionPiParameters,
-    state: TensionPiState,
+    pub(super) machine: Machine,
+    pub(super) motors: Vec<usize>,
+    pub(super) params: TensionPiParameters,
+    pub(super) laws: Vec<roll::Inertia>,
+    pub(super) state: TensionPiState,
 }
 
 /// One loop's terms at the current inputs.
-struct LoopTerms {
+pub(super) struct LoopTerms {
     pi: Pi,
     base: f64,
     g: f64,
@@ -438,16 +545,24 @@ impl TensionPi {
         let motors = motor_rolls(&machine);
         let inputs = rest_inputs(&machine, &laws, &motors);
         let n = motors.len();
+        let r_est = params.rolls.iter().map(|l| l.R_est0).collect();
+        let v_stop = inputs.v_ref;
         Ok(TensionPi {
             machine,
             motors,
             params,
+            laws,
             state: TensionPiState {
                 t: t0,
                 inputs,
                 integral: vec![0.0; n],
                 limited: vec![false; n],
                 acceleration: 0.0,
+                integral_x: vec![0.0; n],
+                R_est: r_est,
+                break_timer: 0.0,
+                broken: false,
+                v_stop,
             },
         })
     }
@@ -488,7 +603,7 @@ impl TensionPi {
     }
 
     /// The acceleration the inertia compensation uses (module docs).
-    fn compensated_acceleration(&self) -> f64 {
+    pub(super) fn compensated_acceleration(&self) -> f64 {
         if self.params.T_acc > 0.0 {
             self.state.acceleration
         } else {
@@ -518,32 +633,41 @@ impl TensionPi {
         let m = &self.machine;
         let ns = m.spans.len();
         let u = &self.state.inputs;
-        let accel = self.compensated_acceleration();
+        let broken = self.state.broken;
+        // After a web break every loop follows the stop ramp (winder.rs).
+        let (v, accel) = if broken {
+            (self.state.v_stop, self.stop_rate())
+        } else {
+            (u.v_ref, self.compensated_acceleration())
+        };
         self.motors
             .iter()
             .enumerate()
             .map(|(i, &k)| {
                 let l = &self.params.rolls[i];
                 let meas = u.rolls[i];
-                let r = meas.R;
+                let (r, j) = self.radius_and_inertia(i);
                 let t_down = if k < ns { t_set[k] } else { 0.0 };
                 let t_up = if k > 0 { t_set[k - 1] } else { 0.0 };
-                let mut base = r * (t_up - t_down);
+                let mut base = if broken { 0.0 } else { r * (t_up - t_down) };
                 if self.params.inertia_compensation {
                     let dr = roll::radius_rate(&m.rolls[k], m.web.h, meas.omega);
-                    base += meas.J * (accel / r - u.v_ref * dr / (r * r));
+                    base += j * (accel / r - v * dr / (r * r));
                 }
-                let (g, e) = match l.mode {
-                    LoopMode::Speed => (1.0, u.v_ref - r * meas.omega),
+                base += winder::friction(l.tau_c, l.b_f, meas.omega, self.params.friction_eps);
+                let mode = self.mode(i);
+                let (g, e) = match mode {
+                    LoopMode::Speed => (1.0, v - r * meas.omega),
+                    LoopMode::Dancer => (1.0, v + self.trim(i) - r * meas.omega),
                     LoopMode::Tension => {
                         // Pulling the upstream span raises its tension; braking
                         // the downstream one raises that.
                         let sign = if l.span + 1 == k { 1.0 } else { -1.0 };
-                        (sign * r, t_set[l.span] - u.T[l.span])
+                        (sign * r, t_set[l.span] - self.measured_tension(i))
                     }
                 };
                 LoopTerms {
-                    pi: l.pi(l.mode),
+                    pi: self.scheduled_pi(i, mode, v),
                     base,
                     g,
                     e,
@@ -566,6 +690,8 @@ impl Block for TensionPi {
         inputs
             .validate(&self.machine, &self.motors)
             .map_err(BlockError::Invalid)?;
+        winder::validate_inputs(&self.machine, &self.motors, inputs)
+            .map_err(BlockError::Invalid)?;
         self.state.inputs = inputs.clone();
         Ok(())
     }
@@ -581,7 +707,15 @@ impl Block for TensionPi {
         TensionPiOutputs {
             tau: commands.iter().map(|c| c.u).collect(),
             limited: commands.iter().map(|c| c.limited()).collect(),
+            F: self.dancer_forces(&t_set),
             T_set: t_set,
+            R_est: self.state.R_est.clone(),
+            web_break: self.state.broken,
+            v_line_ref: if self.state.broken {
+                self.state.v_stop
+            } else {
+                self.state.inputs.v_ref
+            },
         }
     }
 
@@ -601,8 +735,9 @@ impl Block for TensionPi {
                 } else {
                     ("tau_min", l.pi.u_min)
                 };
-                let what = match self.params.rolls[i].mode {
+                let what = match self.mode(i) {
                     LoopMode::Speed => "speed loop".to_string(),
+                    LoopMode::Dancer => "dancer-trimmed speed loop".to_string(),
                     LoopMode::Tension => format!(
                         "tension loop on {}",
                         Machine::span_name(self.params.rolls[i].span)
@@ -620,7 +755,10 @@ impl Block for TensionPi {
             }
             self.state.limited[i] = limited;
             self.state.integral[i] = l.pi.advance(l.base, l.g, l.e, integral, h);
+            self.advance_trim(i, limited, h);
         }
+        self.advance_estimates(h);
+        notices.extend(self.detect_break(&t_set, h));
         // The lag over the step with the rate held; with no filter the state
         // follows the rate, so that turning the filter on starts from it.
         let rate = self.state.inputs.v_ref_rate;

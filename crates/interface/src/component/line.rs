@@ -12,6 +12,7 @@ use r2r_core::controllers::rows::{
 };
 use r2r_core::controllers::speed_law::{SpeedLaw, SpeedLawOutputs};
 use r2r_core::controllers::tension_pi::{TensionPi, TensionPiOutputs, TensionPiParameters};
+use r2r_core::controllers::winder_rows;
 use r2r_core::controllers::{motor_rolls, Block, BlockError, LimitNotice, LineInputs};
 use r2r_core::machine::{
     Machine, Parameter, ParameterRow, COULOMB_FRICTION, FRICTION_EPS, INERTIA_RATE_TERM, LAMBDA,
@@ -84,8 +85,7 @@ impl Hosted for SpeedLawData {
         state::write_speed_law(w, &self.block.snapshot());
     }
     fn read_block(&mut self, r: &mut Reader) -> Result<(), CodecError> {
-        let (motors, spans) = (self.block.motors().len(), self.machine.spans.len());
-        let s = state::read_speed_law(r, motors, spans)?;
+        let s = state::read_speed_law(r, &state::Shape::of(&self.machine))?;
         // The held inputs pass the checks of fmi2SetReal.
         self.block.set_inputs(&s.inputs).map_err(held_inputs)?;
         self.block.restore(&s);
@@ -194,8 +194,7 @@ impl Hosted for TensionPiData {
         state::write_tension_pi(w, &self.block.snapshot());
     }
     fn read_block(&mut self, r: &mut Reader) -> Result<(), CodecError> {
-        let (motors, spans) = (self.block.motors().len(), self.machine.spans.len());
-        let s = state::read_tension_pi(r, motors, spans)?;
+        let s = state::read_tension_pi(r, &state::Shape::of(&self.machine))?;
         self.block.set_inputs(&s.inputs).map_err(held_inputs)?;
         self.block.restore(&s);
         Ok(())
@@ -207,18 +206,30 @@ pub fn tension_pi_table(machine: &Machine) -> Result<Table<TensionPiData>, Block
     let block = TensionPi::new(machine.clone(), params.clone(), 0.0)?;
     let motors = motor_rolls(machine);
     let spans: Vec<usize> = r2r_core::controllers::speed_law::adjacent_spans(machine, &motors);
-    let [set_points, loops, line] = tension_pi_parameters();
+    let [set_points, loops, winder_loops, line, winder_line, schedule, dancers] =
+        tension_pi_parameters();
     let inputs = PI_INPUTS.groups();
+    let [v_line, dancer_inputs, cells] = winder_rows::winder_inputs();
     let groups = [
         set_points,
         loops,
+        winder_loops,
         line,
+        winder_line,
+        schedule,
+        dancers,
         inputs[0],
+        v_line,
         inputs[1],
         inputs[2],
+        dancer_inputs,
+        cells,
         &PI_TORQUES[..],
         &PI_LIMITED[..],
+        &winder_rows::RADIUS_ESTIMATE[..],
         &PI_SET_POINTS_IN_EFFECT[..],
+        &winder_rows::DANCER_FORCE[..],
+        &winder_rows::BREAK_OUTPUTS[..],
     ];
     let mut rows = Entry::expand(&groups, Some(machine), &motors, &spans);
     super::push_parameter(&mut rows, Entry::strict_inputs());

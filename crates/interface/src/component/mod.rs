@@ -167,6 +167,8 @@ impl<S: Hosted> Entry<S> {
                 (Each::MotorRoll, _) => (0..motors.len()).collect(),
                 (Each::Span, Some(m)) => (0..m.spans.len()).collect(),
                 (Each::MeasuredSpan, _) => measured.to_vec(),
+                (Each::Dancer, Some(m)) => (0..m.dancers().count()).collect(),
+                (Each::LoadCell, Some(m)) => (0..m.load_cells().count()).collect(),
             };
             for at in items {
                 for r in group.iter() {

@@ -9,7 +9,8 @@ use r2r_core::codec::{CodecError, Reader, Writer};
 use r2r_core::controllers::drive::{DriveInputs, DriveState};
 use r2r_core::controllers::speed_law::SpeedLawState;
 use r2r_core::controllers::tension_pi::TensionPiState;
-use r2r_core::controllers::{LineInputs, RollMeasurement};
+use r2r_core::controllers::{motor_rolls, DancerMeasurement, LineInputs, RollMeasurement};
+use r2r_core::machine::Machine;
 
 /// A number read back must be finite (a time, an integrator, a torque):
 /// no writer produces another.
@@ -31,6 +32,25 @@ fn expect_len(what: &str, found: usize, expected: usize) -> Result<(), CodecErro
     }
 }
 
+/// The counts a component's state must have: its machine's.
+pub(crate) struct Shape {
+    motors: usize,
+    spans: usize,
+    dancers: usize,
+    cells: usize,
+}
+
+impl Shape {
+    pub(crate) fn of(m: &Machine) -> Shape {
+        Shape {
+            motors: motor_rolls(m).len(),
+            spans: m.spans.len(),
+            dancers: m.dancers().count(),
+            cells: m.load_cells().count(),
+        }
+    }
+}
+
 pub(crate) fn write_line_inputs(w: &mut Writer, u: &LineInputs) {
     w.f64(u.v_ref);
     w.f64(u.v_ref_rate);
@@ -40,19 +60,20 @@ pub(crate) fn write_line_inputs(w: &mut Writer, u: &LineInputs) {
         w.f64(m.R);
         w.f64(m.J);
     }
+    w.f64(u.v_line);
+    w.f64s(&u.dancers.iter().map(|d| d.q).collect::<Vec<_>>());
+    w.f64s(&u.dancers.iter().map(|d| d.qdot).collect::<Vec<_>>());
+    w.f64s(&u.T_ind);
+    // Last, where the state-corruption test writes its NaN.
     w.f64s(&u.T);
 }
 
-/// Line inputs of `motors` motor rolls and `spans` spans.
-pub(crate) fn read_line_inputs(
-    r: &mut Reader,
-    motors: usize,
-    spans: usize,
-) -> Result<LineInputs, CodecError> {
+/// Line inputs of a machine of `shape`.
+pub(crate) fn read_line_inputs(r: &mut Reader, shape: &Shape) -> Result<LineInputs, CodecError> {
     let v_ref = r.f64()?;
     let v_ref_rate = r.f64()?;
     let n = r.len(24)?;
-    expect_len("roll measurements", n, motors)?;
+    expect_len("roll measurements", n, shape.motors)?;
     let rolls = (0..n)
         .map(|_| {
             Ok(RollMeasurement {
@@ -62,13 +83,27 @@ pub(crate) fn read_line_inputs(
             })
         })
         .collect::<Result<Vec<_>, CodecError>>()?;
+    let v_line = r.f64()?;
+    let q = r.f64s()?;
+    let qdot = r.f64s()?;
+    expect_len("dancer positions", q.len(), shape.dancers)?;
+    expect_len("dancer speeds", qdot.len(), shape.dancers)?;
+    let t_ind = r.f64s()?;
+    expect_len("indicated tensions", t_ind.len(), shape.cells)?;
     let t = r.f64s()?;
-    expect_len("span tensions", t.len(), spans)?;
+    expect_len("span tensions", t.len(), shape.spans)?;
     Ok(LineInputs {
         v_ref,
         v_ref_rate,
         rolls,
         T: t,
+        v_line,
+        dancers: q
+            .into_iter()
+            .zip(qdot)
+            .map(|(q, qdot)| DancerMeasurement { q, qdot })
+            .collect(),
+        T_ind: t_ind,
     })
 }
 
@@ -77,30 +112,50 @@ pub(crate) fn write_tension_pi(w: &mut Writer, s: &TensionPiState) {
     write_line_inputs(w, &s.inputs);
     w.f64s(&s.integral);
     w.bools(&s.limited);
+    w.f64s(&s.integral_x);
+    w.f64s(&s.R_est);
+    w.f64(s.break_timer);
+    w.bool(s.broken);
+    w.f64(s.v_stop);
+    // Last, where the state-corruption test writes its NaN.
     w.f64(s.acceleration);
 }
 
-pub(crate) fn read_tension_pi(
-    r: &mut Reader,
-    motors: usize,
-    spans: usize,
-) -> Result<TensionPiState, CodecError> {
+pub(crate) fn read_tension_pi(r: &mut Reader, shape: &Shape) -> Result<TensionPiState, CodecError> {
     let t = r.f64()?;
-    let inputs = read_line_inputs(r, motors, spans)?;
+    let inputs = read_line_inputs(r, shape)?;
     let integral = r.f64s()?;
-    expect_len("integrators", integral.len(), motors)?;
+    expect_len("integrators", integral.len(), shape.motors)?;
     let limited = r.bools()?;
-    expect_len("limit flags", limited.len(), motors)?;
+    expect_len("limit flags", limited.len(), shape.motors)?;
+    let integral_x = r.f64s()?;
+    expect_len("dancer integrators", integral_x.len(), shape.motors)?;
+    let r_est = r.f64s()?;
+    expect_len("radius estimates", r_est.len(), shape.motors)?;
+    let break_timer = r.f64()?;
+    let broken = r.bool()?;
+    let v_stop = r.f64()?;
     let acceleration = r.f64()?;
     finite("time", &[t])?;
     finite("integrator", &integral)?;
+    finite("dancer integrator", &integral_x)?;
+    finite("radius estimate", &r_est)?;
+    finite("break timer or stop reference", &[break_timer, v_stop])?;
     finite("filtered acceleration", &[acceleration])?;
+    if r_est.iter().any(|&x| x <= 0.0) {
+        return Err(CodecError::Corrupted("a radius estimate <= 0".into()));
+    }
     Ok(TensionPiState {
         t,
         inputs,
         integral,
         limited,
         acceleration,
+        integral_x,
+        R_est: r_est,
+        break_timer,
+        broken,
+        v_stop,
     })
 }
 
@@ -109,16 +164,12 @@ pub(crate) fn write_speed_law(w: &mut Writer, s: &SpeedLawState) {
     write_line_inputs(w, &s.inputs);
 }
 
-pub(crate) fn read_speed_law(
-    r: &mut Reader,
-    motors: usize,
-    spans: usize,
-) -> Result<SpeedLawState, CodecError> {
+pub(crate) fn read_speed_law(r: &mut Reader, shape: &Shape) -> Result<SpeedLawState, CodecError> {
     let t = r.f64()?;
     finite("time", &[t])?;
     Ok(SpeedLawState {
         t,
-        inputs: read_line_inputs(r, motors, spans)?,
+        inputs: read_line_inputs(r, shape)?,
     })
 }
 
