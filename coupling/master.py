@@ -77,6 +77,15 @@ class Slave:
             else:
                 self.fmu.setReal([self.vr[name]], [float(value)])
 
+    def get_any(self, name):
+        """One variable of any type, as a number."""
+        ty, vr = self.vars[name].type, [self.vr[name]]
+        if ty == "Integer":
+            return self.fmu.getInteger(vr)[0]
+        if ty == "Boolean":
+            return float(self.fmu.getBoolean(vr)[0])
+        return self.fmu.getReal(vr)[0]
+
     def close(self):
         self.fmu.terminate()
         self.fmu.freeInstance()
@@ -84,8 +93,20 @@ class Slave:
 
 
 def run(fmu_dir, machine, controller, h, stop, ctrl_params=None, drive_params=None,
-        plant_params=None, drives=True, logging=False):
-    """The loop; returns (columns, data, worst status per FMU instance)."""
+        plant_params=None, drives=True, logging=False, profile=None, line_speed=None,
+        record=(), events=()):
+    """The loop; returns (columns, data, worst status per FMU instance).
+
+    `profile(t)` gives the speed reference and its rate (default `v_ref`);
+    `line_speed` names the plant output fed to the controller's `v_line`
+    (the winder functions' measured line speed, e.g. "idler1.V"; default
+    the reference); `record` names further plant or controller outputs to
+    record; `events` are `(t, "plant" or "ctrl", {name: value})` set at the
+    first communication point at or after `t`. The controller's outputs
+    that are plant inputs besides the motor torques (a dancer's loading
+    force `<dancer>.F`) go to the plant at step 3.
+    """
+    profile = profile or v_ref
     plant = Slave(os.path.join(fmu_dir, f"r2r_{machine}.fmu"), "plant")
     ctrl = Slave(os.path.join(fmu_dir, f"r2r_{machine}_{controller}.fmu"), controller, logging)
     plant.set_start(plant_params or {})
@@ -114,16 +135,28 @@ def run(fmu_dir, machine, controller, h, stop, ctrl_params=None, drive_params=No
 
     ctrl_in = set(ctrl.names("input"))
     measured = [n for n in plant.names("output") if n in ctrl_in]
+    plant_in = set(plant.names("input"))
+    torques = {f"{r}.tau" for r in motors}
+    loads = [n for n in ctrl.names("output") if n in plant_in and n not in torques]
+    plant_out = set(plant.names("output"))
+    recorded = [(plant if n in plant_out else ctrl, n) for n in record]
+    pending = sorted(events, key=lambda e: e[0])
+    by_name = {"plant": plant, "ctrl": ctrl}
     t_set = [n for n in ctrl.names("output") if n.endswith(".T_set")]
     status = {id(s): 0 for s in slaves}
     rows = []
     steps = int(round(stop / h))
     for k in range(steps + 1):
         t = k * h
-        v, rate = v_ref(t)
+        while pending and pending[0][0] <= t + 1e-9 * h:
+            _, who, values = pending.pop(0)
+            by_name[who].set_start(values)
+        v, rate = profile(t)
         # 1. plant -> controller
         ctrl.set(measured, plant.get(measured))
         ctrl.set(["v_ref", "v_ref_rate"], [v, rate])
+        if "v_line" in ctrl_in:
+            ctrl.set(["v_line"], plant.get([line_speed]) if line_speed else [v])
         commands = ctrl.get([f"{r}.tau" for r in motors])
         # 2./3. controller -> drives -> plant
         if drives:
@@ -134,10 +167,13 @@ def run(fmu_dir, machine, controller, h, stop, ctrl_params=None, drive_params=No
         else:
             shaft = commands
         plant.set([f"{r}.tau" for r in motors], shaft)
+        if loads:
+            plant.set(loads, ctrl.get(loads))
         plant.set(["v_ref"], [v])
         tensions = plant.get([f"{s}.T" for s in spans])
         speeds = plant.get([f"{r}.V" for r in motors])
-        rows.append([t, v, *tensions, *speeds, *commands, *shaft, *ctrl.get(t_set)])
+        extra = [float(s.get_any(n)) for s, n in recorded]
+        rows.append([t, v, *tensions, *speeds, *commands, *shaft, *ctrl.get(t_set), *extra])
         if k == steps:
             break
         # 4. every FMU steps over [t, t + h]
@@ -155,6 +191,7 @@ def run(fmu_dir, machine, controller, h, stop, ctrl_params=None, drive_params=No
         + [f"{r}.tau_cmd" for r in motors]
         + [f"{r}.tau" for r in motors]
         + t_set
+        + list(record)
     )
     names = {id(s): s.fmu.instanceName for s in slaves}
     return columns, np.array(rows), {names[k]: v for k, v in status.items()}

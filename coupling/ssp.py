@@ -83,8 +83,15 @@ def connector(v, kind):
     return f'        <ssd:Connector name={quoteattr(v.name)} kind="{kind}"><{kind_type}{unit}/></ssd:Connector>'
 
 
-def system(fmu_dir, machine):
-    """The SSD text, the FMU files to pack, and the drive parameters."""
+def system(fmu_dir, machine, ctrl_parameters=None, plant_parameters=None, line_speed=None):
+    """The SSD text, the FMU files to pack, and the parameters bound.
+
+    `ctrl_parameters` and `plant_parameters` ({name: value}) are bound
+    to the controller and the plant; `line_speed` names the plant output
+    connected to the controller's `v_line` (the winder functions' line
+    speed; without it the system's `v_ref` is). The controller's outputs
+    that are plant inputs besides the motor torques (a dancer's loading
+    force `<dancer>.F`) are connected to them."""
     plant_file = f"r2r_{machine}.fmu"
     ctrl_file = f"r2r_{machine}_tension_pi.fmu"
     drive_file = "r2r_drive.fmu"
@@ -110,9 +117,10 @@ def system(fmu_dir, machine):
                       "            <ssd:ParameterValues>",
                       f'              <ssv:ParameterSet version="1.0" name="{name}">',
                       "                <ssv:Parameters>"]
-            for p, value in bindings.items():
+            for p, (ty, value) in bindings.items():
+                text = str(value).lower() if ty == "Boolean" else repr(value)
                 lines.append(f'                  <ssv:Parameter name={quoteattr(p)}>'
-                             f'<ssv:Real value="{value!r}"/></ssv:Parameter>')
+                             f'<ssv:{ty} value="{text}"/></ssv:Parameter>')
             lines += ["                </ssv:Parameters>", "              </ssv:ParameterSet>",
                       "            </ssd:ParameterValues>", "          </ssd:ParameterBinding>",
                       "        </ssd:ParameterBindings>"]
@@ -123,25 +131,49 @@ def system(fmu_dir, machine):
         connections.append(f'      <ssd:Connection startElement="{a}" startConnector={quoteattr(ca)} '
                            f'endElement="{b}" endConnector={quoteattr(cb)}/>')
 
-    plant_conns = [connector(plant[f"{r}.tau"], "input") for r in motors]
-    plant_conns += [connector(plant[n], "output") for n in measured]
-    component("plant", plant_file, plant_conns)
+    def typed(fmu, values):
+        def cast(ty, v):
+            return {"Integer": int, "Boolean": bool}.get(ty, float)(v)
+        return {n: (fmu[n].type, cast(fmu[n].type, v)) for n, v in (values or {}).items()}
 
-    ctrl_conns = [connector(ctrl[n], "input") for n in measured + ["v_ref", "v_ref_rate"]]
+    torques = {f"{r}.tau" for r in motors}
+    loads = [n for n, v in ctrl.items() if v.causality == "output" and n not in torques
+             and n in plant and plant[n].causality == "input"]
+    line = [line_speed] if line_speed and line_speed not in measured else []
+    plant_conns = [connector(plant[f"{r}.tau"], "input") for r in motors]
+    plant_conns += [connector(plant[n], "input") for n in loads]
+    plant_conns += [connector(plant[n], "output") for n in measured + line]
+    component("plant", plant_file, plant_conns, typed(plant, plant_parameters))
+    for n, value in (plant_parameters or {}).items():
+        parameters[f"plant.{n}"] = value
+
+    has_v_line = "v_line" in ctrl and ctrl["v_line"].causality == "input"
+    ctrl_in = measured + ["v_ref", "v_ref_rate"] + (["v_line"] if has_v_line else [])
+    ctrl_conns = [connector(ctrl[n], "input") for n in ctrl_in]
     ctrl_conns += [connector(ctrl[f"{r}.tau"], "output") for r in motors]
-    component("controller", ctrl_file, ctrl_conns)
+    ctrl_conns += [connector(ctrl[n], "output") for n in loads]
+    component("controller", ctrl_file, ctrl_conns, typed(ctrl, ctrl_parameters))
+    for n, value in (ctrl_parameters or {}).items():
+        parameters[f"controller.{n}"] = value
     for n in measured:
         connect("plant", n, "controller", n)
+    for n in loads:
+        connect("controller", n, "plant", n)
     for n in ("v_ref", "v_ref_rate"):
         connections.append(f'      <ssd:Connection startConnector="{n}" endElement="controller" '
                            f'endConnector="{n}"/>')
+    if has_v_line and line_speed:
+        connect("plant", line_speed, "controller", "v_line")
+    elif has_v_line:
+        connections.append('      <ssd:Connection startConnector="v_ref" endElement="controller" '
+                           'endConnector="v_line"/>')
 
     for r in motors:
         d = f"drive_{r}"
         hold = float(plant[f"{r}.tau"].start)
         parameters[f"{d}.tau_start"] = hold
         component(d, drive_file, [connector(drive["tau_ref"], "input"), connector(drive["tau"], "output")],
-                  {"tau_start": hold})
+                  {"tau_start": ("Real", hold)})
         connect("controller", f"{r}.tau", d, "tau_ref")
         connect(d, "tau", "plant", f"{r}.tau")
 
@@ -170,8 +202,8 @@ def system(fmu_dir, machine):
     return ssd, [plant_file, ctrl_file, drive_file], parameters
 
 
-def write(fmu_dir, machine, out):
-    ssd, files, parameters = system(fmu_dir, machine)
+def write(fmu_dir, machine, out, **kw):
+    ssd, files, parameters = system(fmu_dir, machine, **kw)
     with zipfile.ZipFile(out, "w", zipfile.ZIP_DEFLATED) as z:
         z.writestr("SystemStructure.ssd", ssd)
         for f in files:
