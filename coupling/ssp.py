@@ -202,6 +202,13 @@ def system(fmu_dir, machine, ctrl_parameters=None, plant_parameters=None, line_s
     return ssd, [plant_file, ctrl_file, drive_file], parameters
 
 
+# The dancer line in dancer-position control (docs/coupling.md, "Winder
+# functions"): the rewinder's speed trimmed by the dancer's position, the
+# radius estimate's line speed idler1's surface speed; `write(...,
+# **DANCER_LOOP)`.
+DANCER_LOOP = {"ctrl_parameters": {"rewinder.mode": 2}, "line_speed": "idler1.V"}
+
+
 def write(fmu_dir, machine, out, **kw):
     ssd, files, parameters = system(fmu_dir, machine, **kw)
     with zipfile.ZipFile(out, "w", zipfile.ZIP_DEFLATED) as z:

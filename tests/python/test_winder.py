@@ -169,3 +169,42 @@ def test_a_web_break_is_detected_and_the_rewinder_stopped(master, capfd):
     print(f"no detection: rewinder peak {v.max():.4f} m/s, end {v[-1]:.4f} m/s")
     assert not (col(columns, data, "web_break") > 0.5).any()
     assert v.max() >= 1.1 or abs(v[-1]) >= 0.01
+
+
+def test_an_ssp_of_the_dancer_line_is_valid_and_fmpy_runs_it(master, tmp_path):
+    # coupling/ssp.py with DANCER_LOOP: plant, tension PI (rewinder in
+    # dancer control), two drives; the dancer's loading force and v_line
+    # connected. Valid SSP 1.0, every input connected, and simulate_ssp
+    # (with the FMUs' initial values, coupling.ssp.fmi_initialization) runs
+    # the benchmark ramp (0 -> 1 m/s at 0.5 m/s2) with the dancer centred.
+    # Measured: 0.0007 of the stroke; span[1] and span[4] within 2.31 % of
+    # the set-point after 0.5 s (the idlers' inertia on the ramp).
+    import os
+    import zipfile
+
+    import fmpy.ssp
+    from fmpy.ssp.ssd import find_components, get_connections, read_ssd
+    from lxml import etree
+
+    from coupling import ssp as ssp_package
+
+    path = str(tmp_path / "closed_loop_dancer_line.ssp")
+    bound = ssp_package.write(FMU_DIR, "dancer_line", path, **ssp_package.DANCER_LOOP)
+    assert bound["controller.rewinder.mode"] == 2
+    schema_dir = os.path.join(os.path.dirname(fmpy.ssp.__file__), "schema")
+    schema = etree.XMLSchema(file=os.path.join(schema_dir, "SystemStructureDescription.xsd"))
+    with zipfile.ZipFile(path) as z:
+        assert schema.validate(etree.fromstring(z.read("SystemStructure.ssd"))), schema.error_log
+    ssd = read_ssd(path)
+    ends = {(b.parent.name, b.name) for _, b in get_connections(ssd.system)}
+    for c in find_components(ssd.system):
+        for k in c.connectors:
+            if k.kind == "input":
+                assert (c.name, k.name) in ends, f"{c.name}.{k.name} is not connected"
+    assert ("plant", "dancer.F") in ends and ("controller", "v_line") in ends
+    r = ssp_package.run(path, H, 2.5)
+    t = r["time"]
+    q = np.abs(r["plant.dancer.q"][t >= 0.5]).max() / STROKE
+    err = max(np.abs(r[f"plant.span[{i}].T"][t >= 0.5] / 30.0 - 1).max() for i in (1, 4))
+    print(f"SSP: max |q|/stroke {q:.4f}, span[1], span[4] max |T/T_ref - 1| {err:.4f}")
+    assert q < 0.1 and err < 0.05, (q, err)

@@ -434,7 +434,7 @@ pub static PI_LOOPS: [PiRow; 9] = [
         ty: VarType::Integer,
         unit: None,
         range: LOOP_MODES,
-        description: "0 speed control (master), 1 tension control",
+        description: "0 speed control (master), 1 tension control, 2 speed control trimmed by the nearest dancer's position",
         ..parameter(
             "mode",
             "",
