@@ -277,3 +277,26 @@ fn a_web_break_is_detected_and_the_rewinder_stopped() {
         "{peak_off} {end_off}"
     );
 }
+
+/// `diameter.use_estimate`: the loops run on R_est (and J at it) instead of
+/// the measured radius, the unwinder's estimate started 10 % high
+/// (0.0495 m for 0.045 m). Through the same unwind the dancer's tensions
+/// stay within 2 % of the set-point after 1 s and the estimate within
+/// 0.5 %. Measured: 0.00335 of the radius, 0.0030 of the set-point.
+#[test]
+fn the_loops_run_on_the_estimate_through_an_unwind() {
+    let m = dancer_line(0.0, 0.045, None);
+    let profile = |t| s_curve(t, 2.0, 0.5);
+    let mut p = dancer_control(&m);
+    p.diameter.use_estimate = true;
+    p.rolls[0].R_est0 = 0.0495;
+    let rec = run(&m, p, 10.0, profile, None);
+    let late = rec.iter().filter(|s| s.t >= 1.0);
+    let r = late
+        .clone()
+        .map(|s| s.r_err[0].max(s.r_err[1]))
+        .fold(0.0, f64::max);
+    let (_, e) = dancer_and_tension(&rec, 1.0);
+    eprintln!("on the estimate: max |R_est - R|/R {r:.5}, max |T - T_set|/T_set {e:.4} after 1 s");
+    assert!(r < 0.005 && e < 0.02, "{r} {e}");
+}
