@@ -231,13 +231,13 @@ fn the_diameter_estimate_follows_a_whole_unwind() {
     assert!(worst_held >= 0.005, "{worst_held}");
 }
 
-/// A web break: the set-point steps from 30 to 60 N at 1.5 s, the web
+/// A web break: the set-point steps from 30 to 50 N at 1.5 s, the web
 /// (sigma_break*A = 45 N) breaks; detected within 100 ms, and the rewinder
 /// brought to rest without its surface speed exceeding 110 % of the line
 /// speed. Measured: detected 6 ms after the break (span[4].T below 0.3 of
-/// its set-point for t_detect = 5 ms), peak 1.078 m/s, at rest at the end.
-/// With detection off (`break.fraction = 0`) the rewinder runs away: 1.747
-/// m/s at the end.
+/// its set-point for t_detect = 5 ms), peak 1.066 m/s (1.078 through the
+/// FMUs with drives), at rest at the end. With detection off
+/// (`break.fraction = 0`) the rewinder runs away: 1.747 m/s at the end.
 #[test]
 fn a_web_break_is_detected_and_the_rewinder_stopped() {
     let area = 0.1 * 0.000275;
@@ -245,7 +245,7 @@ fn a_web_break_is_detected_and_the_rewinder_stopped() {
     let profile = |t| s_curve(t, 1.0, 1.0);
     let run_break = |p: TensionPiParameters| {
         let mut step = p.clone();
-        step.T_ref = vec![60.0; m.spans.len()];
+        step.T_ref = vec![50.0; m.spans.len()];
         run(&m, p, 4.0, profile, Some((1.5, step)))
     };
     let rec = run_break(dancer_control(&m));
