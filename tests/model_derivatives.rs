@@ -4,7 +4,7 @@
 //! states, against hand-derived entries of the tension and string
 //! equations, and the compressed Jacobians against column-by-column ones.
 
-use r2r_core::machine::ControlMode;
+use r2r_core::machine::{ControlMode, StringModel};
 use r2r_core::model::{Direction, InputRamp, InputValues, Model, Outputs};
 use r2r_core::solver::System;
 use r2r_core::Machine;
@@ -34,14 +34,37 @@ enum Mode {
 const MODES: [Mode; 3] = [Mode::Torques, Mode::Regulated, Mode::Prescribed];
 const PRESETS: [&str; 3] = ["one_span", "two_span", "uflex"];
 
+/// Every preset in every mode on the grid and on the modal string.
+fn cases() -> impl Iterator<Item = (&'static str, Mode, StringModel)> {
+    StringModel::ALL.into_iter().flat_map(|string| {
+        PRESETS
+            .into_iter()
+            .flat_map(move |name| MODES.into_iter().map(move |mode| (name, mode, string)))
+    })
+}
+
 /// A model at a perturbed operating point: rolls turning at about 1 m/s
 /// surface speed and at random angles (eccentric first roll), tensions
 /// 30 N +- 20 %, every string displaced and moving, air damping, boundary control on
 /// the last span, inputs with values and rates, `t0 = t` so that values
 /// and rates are independent directions.
 fn operating_point(name: &str, mode: Mode, n: i64, seed: u64) -> (Model, f64, Vec<f64>) {
+    operating_point_as(name, mode, n, seed, StringModel::Grid)
+}
+
+/// [`operating_point`] with the strings of `string_model` (`K = 6` modes
+/// for the modal string).
+fn operating_point_as(
+    name: &str,
+    mode: Mode,
+    n: i64,
+    seed: u64,
+    string_model: StringModel,
+) -> (Model, f64, Vec<f64>) {
     let mut m = Machine::preset(name).expect("preset");
     m.parameters.n = n;
+    m.parameters.string_model = string_model;
+    m.parameters.K = 6;
     m.parameters.control_mode = if matches!(mode, Mode::Regulated) {
         ControlMode::SpeedRegulation
     } else {
@@ -86,7 +109,7 @@ fn operating_point(name: &str, mode: Mode, n: i64, seed: u64) -> (Model, f64, Ve
         y[lay.tension(i)] = 30.0 * (1.0 + 0.2 * noise.next());
     }
     for b in &lay.strings {
-        for j in 0..lay.n - 1 {
+        for j in 0..lay.nodes() {
             y[b.w + j] = 1e-3 * noise.next();
             y[b.wdot + j] = 0.1 * noise.next();
         }
@@ -196,10 +219,10 @@ fn state_blocks(model: &Model) -> Vec<(String, Vec<usize>)> {
         ),
     ];
     for (i, b) in lay.strings.iter().enumerate() {
-        blocks.push((format!("span {i} w"), (b.w..b.w + lay.n - 1).collect()));
+        blocks.push((format!("span {i} w"), (b.w..b.w + lay.nodes()).collect()));
         blocks.push((
             format!("span {i} wdot"),
-            (b.wdot..b.wdot + lay.n - 1).collect(),
+            (b.wdot..b.wdot + lay.nodes()).collect(),
         ));
         if let Some(e) = b.w_end {
             blocks.push((format!("span {i} w_n"), vec![e]));
@@ -228,9 +251,9 @@ fn block_error(a: &[f64], b: &[f64], rows: &[usize]) -> f64 {
 #[test]
 fn rhs_jvp_matches_a_sixth_order_difference() {
     let mut worst: f64 = 0.0;
-    for name in PRESETS {
-        for mode in MODES {
-            let (mut model, t, y) = operating_point(name, mode, 20, 1);
+    for (name, mode, string) in cases() {
+        {
+            let (mut model, t, y) = operating_point_as(name, mode, 20, 1, string);
             let dir = random_direction(&model, &y, 7);
             let (mut dy, mut jvp) = (vec![0.0; y.len()], vec![0.0; y.len()]);
             model.rhs_jvp(t, &y, &dir, &mut dy, &mut jvp);
@@ -241,12 +264,15 @@ fn rhs_jvp_matches_a_sixth_order_difference() {
                 worst = worst.max(e);
                 assert!(
                     e <= 1e-7,
-                    "{name} {mode:?} {block}: jvp vs difference {e:e}"
+                    "{name} {mode:?} {string:?} {block}: jvp vs difference {e:e}"
                 );
                 // The dual's real part is the f64 right-hand side up to the
                 // reciprocal-based division of num-dual.
                 let e = block_error(&dy, &f64_dy, &rows);
-                assert!(e <= 1e-14, "{name} {mode:?} {block}: real part {e:e}");
+                assert!(
+                    e <= 1e-14,
+                    "{name} {mode:?} {string:?} {block}: real part {e:e}"
+                );
             }
         }
     }
@@ -256,9 +282,9 @@ fn rhs_jvp_matches_a_sixth_order_difference() {
 #[test]
 fn outputs_jvp_matches_a_sixth_order_difference() {
     let mut worst: f64 = 0.0;
-    for name in PRESETS {
-        for mode in MODES {
-            let (mut model, t, y) = operating_point(name, mode, 20, 2);
+    for (name, mode, string) in cases() {
+        {
+            let (mut model, t, y) = operating_point_as(name, mode, 20, 2, string);
             let dir = random_direction(&model, &y, 11);
             let (mut out, mut d_out) = (Outputs::default(), Outputs::default());
             model.outputs_jvp(t, &y, &dir, &mut out, &mut d_out);
@@ -275,12 +301,15 @@ fn outputs_jvp_matches_a_sixth_order_difference() {
                 worst = worst.max(e);
                 assert!(
                     e <= 1e-7,
-                    "{name} {mode:?} {label}: jvp {} vs difference {}",
+                    "{name} {mode:?} {string:?} {label}: jvp {} vs difference {}",
                     jvp[r],
                     fd[r]
                 );
                 let e = (flat[r] - value[r]).abs() / value[r].abs().max(f64::MIN_POSITIVE);
-                assert!(e <= 1e-14, "{name} {mode:?} {label}: real part {e:e}");
+                assert!(
+                    e <= 1e-14,
+                    "{name} {mode:?} {string:?} {label}: real part {e:e}"
+                );
             }
         }
     }
@@ -399,15 +428,28 @@ fn string_rows_are_the_stencil_coefficients() {
 /// the JVP against `A*dx + B*du`.
 #[test]
 fn compressed_jacobians_equal_column_by_column() {
-    for name in PRESETS {
-        for mode in MODES {
-            let (mut model, t, y) = operating_point(name, mode, 11, 5);
+    for (name, mode, string) in cases() {
+        {
+            let (mut model, t, y) = operating_point_as(name, mode, 11, 5, string);
             let len = y.len();
             let jac = model.jacobian(t, &y);
             let mut a = nalgebra::DMatrix::zeros(0, 0);
             let evaluations = model.state_jacobian(t, &y, &mut a);
             let lay = model.layout().clone();
-            assert_eq!(evaluations, 2 * lay.rolls + lay.spans + 6);
+            // The grid's stencil: 6 colours; the modal string: one per
+            // offset in the widest span block.
+            let widest = lay
+                .strings
+                .iter()
+                .map(|b| {
+                    b.w_start
+                        .or(b.w_end)
+                        .map_or(2 * lay.nodes(), |e| e + 1 - b.w)
+                })
+                .max()
+                .unwrap_or(0);
+            let colours = if lay.modes.is_some() { widest } else { 6 };
+            assert_eq!(evaluations, 2 * lay.rolls + lay.spans + colours);
             // The sparse form: each entry once, the values of the dense one.
             let mut seen = std::collections::HashSet::new();
             model.state_jacobian_entries(t, &y, |r, c, v| {
@@ -465,7 +507,7 @@ fn compressed_jacobians_equal_column_by_column() {
                 let e = block_error(product.as_slice(), &col, &rows);
                 assert!(
                     e <= 1e-13,
-                    "{name} {mode:?} {block}: A*dx + B*du vs jvp {e:e}"
+                    "{name} {mode:?} {string:?} {block}: A*dx + B*du vs jvp {e:e}"
                 );
             }
         }

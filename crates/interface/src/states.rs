@@ -4,11 +4,13 @@
 //! `state.<roll>.Omega`, `state.span[i].T_elastic`, `state.span[i].w[j]`,
 //! `state.span[i].wdot[j]`, `state.span[i].w_end`, `state.span[i].z_0`,
 //! `state.<dancer>.q`, `state.<dancer>.qdot`, `state.<roll>.F_lc` (a load
-//! cell with a lag), and `der(<state>)`.
+//! cell with a lag), and `der(<state>)`. A modal string has
+//! `state.span[i].w_mode[k]`, `state.span[i].wdot_mode[k]`, `k = 1..K`, in
+//! place of the grid nodes.
 
 use r2r_core::machine::row::parameter;
 use r2r_core::machine::{
-    Causality, DancerType, Machine, Range, Row, Value, VarType, Variability, N,
+    Causality, DancerType, Machine, Range, Row, Value, VarType, Variability, K, N,
 };
 use r2r_core::model::layout::StateLayout;
 use r2r_core::model::Owner;
@@ -51,7 +53,7 @@ const fn state(
 /// real line's (LINES.md §2, §4) follow the thesis line's, as in the layout:
 /// a dancer's coordinate in its own units (linear m, pendulum rad), a load
 /// cell's lagged force.
-pub static STATES: [Row<StateSlot>; 12] = [
+pub static STATES: [Row<StateSlot>; 14] = [
     state(
         "theta",
         "rad",
@@ -148,6 +150,22 @@ pub static STATES: [Row<StateSlot>; 12] = [
         false,
         "lagged force of the load cell on {item} (LINES.md §4)",
     ),
+    state(
+        "w_mode",
+        "m",
+        "m/s",
+        Owner::Span,
+        true,
+        "sine coefficient {node} of the transverse displacement of {item} beyond the line between its end nodes (modal string, docs/model.md)",
+    ),
+    state(
+        "wdot_mode",
+        "m/s",
+        "m/s2",
+        Owner::Span,
+        true,
+        "sine coefficient {node} of the transverse velocity of {item} (modal string, docs/model.md)",
+    ),
 ];
 
 /// One state of the layout, its row expanded: its name, the units of it
@@ -171,7 +189,9 @@ pub struct StateRow {
 pub fn layout_of(machine: &Machine) -> Option<StateLayout> {
     // The range is the `n` row's, written there once.
     let n = machine.parameters.n;
-    if N.refusal(Value::Integer(n)).is_some() {
+    if N.refusal(Value::Integer(n)).is_some()
+        || K.refusal(Value::Integer(machine.parameters.K)).is_some()
+    {
         return None;
     }
     Some(StateLayout::new(machine, usize::try_from(n).ok()?))
@@ -231,9 +251,14 @@ pub fn state_rows(machine: &Machine) -> Vec<StateRow> {
     }
     for (i, b) in l.strings.iter().enumerate() {
         put(l.tension(i), 2, i, 0);
-        for j in 1..l.n {
-            put(b.w + j - 1, 3, i, j);
-            put(b.wdot + j - 1, 4, i, j);
+        // Grid nodes 1..n-1, or modes 1..K (rows 12, 13).
+        let (w_row, nodes) = match l.modes {
+            None => (3, l.n - 1),
+            Some(k) => (12, k),
+        };
+        for j in 1..=nodes {
+            put(b.w + j - 1, w_row, i, j);
+            put(b.wdot + j - 1, w_row + 1, i, j);
         }
         if let Some(e) = b.w_end {
             put(e, 5, i, 0);

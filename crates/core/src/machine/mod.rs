@@ -20,8 +20,8 @@ pub use line::{
 };
 pub use parameters::{
     parameter_row, tolerance_refusal, Access, ParamRef, Parameter, ParameterRow, RollAccess, Rolls,
-    CONTROL_MODE, COULOMB_FRICTION, FRICTION_EPS, INERTIA_RATE_TERM, INTEGRATOR, LAMBDA, N,
-    PARAMETERS, RTOL, VISCOUS_FRICTION,
+    CONTROL_MODE, COULOMB_FRICTION, FRICTION_EPS, INERTIA_RATE_TERM, INTEGRATOR, K, LAMBDA, N,
+    PARAMETERS, RTOL, STRING_MODEL, VISCOUS_FRICTION,
 };
 pub use row::{Causality, Row};
 pub use value::{Range, Value, VarType, Variability, WrongType};
@@ -107,6 +107,50 @@ pub struct MachineParameters {
     /// dancers only).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub gravity: Option<bool>,
+    /// The strings' discretisation: the grid of MODEL.md §4 (default) or
+    /// `K` sine modes per span (docs/model.md "The modal string").
+    #[serde(default, skip_serializing_if = "StringModel::is_grid")]
+    pub string_model: StringModel,
+    /// Sine modes per span of the modal string (read only with
+    /// `string_model = "modal"`).
+    #[serde(default = "default_modes")]
+    pub K: i64,
+}
+
+/// Modes per span of the modal string when a machine does not say.
+pub const DEFAULT_MODES: i64 = 8;
+
+fn default_modes() -> i64 {
+    DEFAULT_MODES
+}
+
+/// The discretisation of every span's string: written `"grid"` or
+/// `"modal"` in the TOML files, the Integer 0 or 1 in the FMU's variable
+/// `string_model`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum StringModel {
+    /// MODEL.md §4's central differences on `n` intervals.
+    #[default]
+    Grid,
+    /// `K` sine modes on the span's current length with a linear lifting
+    /// of the end nodes (docs/model.md "The modal string").
+    Modal,
+}
+
+impl StringModel {
+    /// Every model, in the order of its integer.
+    pub const ALL: [StringModel; 2] = [StringModel::Grid, StringModel::Modal];
+
+    /// The integer of the FMU variable.
+    pub fn index(self) -> i64 {
+        // The declaration order is that of `ALL`.
+        self as i64
+    }
+
+    pub fn is_grid(&self) -> bool {
+        *self == StringModel::Grid
+    }
 }
 
 /// Who sets the motor torques (MODEL.md §5). Written as the integer 0 or 1

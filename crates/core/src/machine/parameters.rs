@@ -8,7 +8,7 @@
 use super::line_rows;
 use super::row::Row;
 use super::value::{Range, Value, VarType, Variability, WrongType};
-use super::{ControlMode, DancerType, FieldError, Machine, Roll, Span};
+use super::{ControlMode, DancerType, FieldError, Machine, Roll, Span, StringModel};
 use crate::solver::Method;
 
 /// Which rolls a roll parameter belongs to.
@@ -124,6 +124,43 @@ pub const N: ParameterRow = ParameterRow {
         Access::Machine(
             |m| Value::Integer(m.parameters.n),
             |m, v| v.integer().map(|x| m.parameters.n = x),
+        ),
+    )
+};
+
+/// `string_model`: its range is that of [`StringModel`]'s integers.
+pub const STRING_MODEL: ParameterRow = ParameterRow {
+    ty: VarType::Integer,
+    unit: None,
+    range: Range::closed(0.0, (StringModel::ALL.len() - 1) as f64),
+    description: "string discretisation: 0 the grid of n intervals per span, 1 K sine modes per span on the span's length (docs/model.md, The modal string)",
+    ..row(
+        "string_model",
+        "",
+        Access::Machine(
+            |m| Value::Integer(m.parameters.string_model.index()),
+            |m, v| {
+                // The range is checked before any write: the index exists.
+                let i = usize::try_from(v.integer()?).unwrap_or(0);
+                m.parameters.string_model = StringModel::ALL[i.min(StringModel::ALL.len() - 1)];
+                Ok(())
+            },
+        ),
+    )
+};
+
+/// `K`: its range is that of every modal string (`layout_of` in r2r-interface).
+pub const K: ParameterRow = ParameterRow {
+    ty: VarType::Integer,
+    unit: None,
+    range: Range::closed(1.0, 200.0),
+    description: "sine modes per span of the modal string (string_model = 1)",
+    ..row(
+        "K",
+        "",
+        Access::Machine(
+            |m| Value::Integer(m.parameters.K),
+            |m, v| v.integer().map(|x| m.parameters.K = x),
         ),
     )
 };
@@ -258,7 +295,7 @@ pub const VISCOUS_FRICTION: ParameterRow = ParameterRow {
 
 /// Every parameter, in the order of the variable table: machine rows, then
 /// per roll (web order) the roll rows, then per span the span rows.
-pub static PARAMETERS: [ParameterRow; 59] = [
+pub static PARAMETERS: [ParameterRow; 61] = [
     N,
     ParameterRow {
         range: NN,
@@ -327,6 +364,8 @@ pub static PARAMETERS: [ParameterRow; 59] = [
     RTOL,
     INTEGRATOR,
     line_rows::GRAVITY,
+    STRING_MODEL,
+    K,
     // The web.
     ParameterRow {
         range: P,

@@ -176,6 +176,7 @@ impl Model {
             &self.modes,
             &self.inertia,
             &self.grids,
+            self.basis.as_ref(),
             &self.layout,
             &self.inputs,
             (&dir.inputs, &dir.input_rates),
@@ -197,6 +198,7 @@ impl Model {
         derivatives_of(
             self.line.as_ref(),
             &self.layout,
+            self.basis.as_ref(),
             &sc.dual,
             &sc.dual_y,
             &mut sc.dual_dy,
@@ -224,6 +226,7 @@ impl Model {
             self.line.as_ref(),
             &self.modes,
             &self.layout,
+            self.basis.as_ref(),
             &sc.dual,
             &sc.dual_y,
             out,
@@ -255,6 +258,7 @@ impl Model {
         derivatives_of(
             self.line.as_ref(),
             &self.layout,
+            self.basis.as_ref(),
             &sc.dual,
             &sc.dual_y,
             &mut sc.dual_dy,
@@ -268,6 +272,7 @@ impl Model {
             self.line.as_ref(),
             &self.modes,
             &self.layout,
+            self.basis.as_ref(),
             &sc.dual,
             &sc.dual_y,
             out,
@@ -317,6 +322,10 @@ impl Model {
             for (r, v) in jvp.iter().enumerate() {
                 put(r, c, *v);
             }
+        }
+        if self.layout.modes.is_some() {
+            let colours = self.modal_columns(t, y, &mut dir, &mut dy, &mut jvp, &mut put);
+            return self.finish_entries(t, y, (dir, dy, jvp), &mut put, shared + colours);
         }
         // String node j (1..n-1, the controlled ends as j = n and j = 0) of a
         // displacement reaches the accelerations of nodes j-1..j+1 (and the
@@ -368,8 +377,67 @@ impl Model {
                 }
             }
         }
-        // The real line's states (dancers, lagged load cells) move the
-        // path, so every row: one evaluation each, as the rolls.
+        self.finish_entries(t, y, (dir, dy, jvp), &mut put, shared + 6)
+    }
+
+    /// The modal strings' columns of `A`: a mode reaches every state of its
+    /// own span's block (the skew matrix couples the modes), so the states
+    /// at the same offset in every span's block share an evaluation.
+    /// Returns the evaluations spent.
+    fn modal_columns(
+        &mut self,
+        t: f64,
+        y: &[f64],
+        dir: &mut Direction,
+        dy: &mut [f64],
+        jvp: &mut [f64],
+        put: &mut impl FnMut(usize, usize, f64),
+    ) -> usize {
+        let block = |lay: &super::StateLayout, i: usize| {
+            let b = lay.strings[i];
+            let len = b
+                .w_start
+                .or(b.w_end)
+                .map_or(2 * lay.nodes(), |e| e + 1 - b.w);
+            (b.w, len)
+        };
+        let spans = self.layout.spans;
+        let widest = (0..spans)
+            .map(|i| block(&self.layout, i).1)
+            .max()
+            .unwrap_or(0);
+        for q in 0..widest {
+            dir.states.fill(0.0);
+            for i in 0..spans {
+                let (w, len) = block(&self.layout, i);
+                if q < len {
+                    dir.states[w + q] = 1.0;
+                }
+            }
+            self.rhs_jvp(t, y, dir, dy, jvp);
+            for i in 0..spans {
+                let (w, len) = block(&self.layout, i);
+                if q < len {
+                    for (r, v) in jvp.iter().enumerate().skip(w).take(len) {
+                        put(r, w + q, *v);
+                    }
+                }
+            }
+        }
+        widest
+    }
+
+    /// The real line's states (dancers, lagged load cells) move the path,
+    /// so every row: one evaluation each, as the rolls. Returns
+    /// `spent` plus those evaluations.
+    fn finish_entries(
+        &mut self,
+        t: f64,
+        y: &[f64],
+        (mut dir, mut dy, mut jvp): (Direction, Vec<f64>, Vec<f64>),
+        put: &mut impl FnMut(usize, usize, f64),
+        spent: usize,
+    ) -> usize {
         let line = self.line_states();
         for &c in &line {
             dir.states.fill(0.0);
@@ -380,7 +448,7 @@ impl Model {
             }
         }
         self.scratch.columns = (dir, dy, jvp);
-        shared + 6 + line.len()
+        spent + line.len()
     }
 
     /// The states of the real line (LINES.md §2, §4): each dancer's `q`,
@@ -411,7 +479,7 @@ impl Model {
             let b = lay.strings[i];
             b.w_start
                 .or(b.w_end)
-                .map_or(2 * (lay.n - 1), |e| e + 1 - b.w)
+                .map_or(2 * lay.nodes(), |e| e + 1 - b.w)
         };
         let widest = (0..lay.spans).map(block_len).max().unwrap_or(0);
         let mut dir = self.zero_direction();

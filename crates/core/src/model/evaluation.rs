@@ -4,6 +4,7 @@
 //! `Model` runs them on `f64`, `derivatives` on dual numbers.
 
 use super::line::{LineData, Modes};
+use super::modal::{self, Basis};
 use super::scalar::Scalar;
 use super::{
     control, energy, line_rhs, ramp, roll, string, tension, Buffers, DancerOutputs, InputRamp,
@@ -36,6 +37,7 @@ pub(super) fn evaluate<T: Scalar>(
     modes: &Modes,
     inertia: &[roll::Inertia],
     grids: &[string::Grid],
+    basis: Option<&Basis>,
     lay: &StateLayout,
     inputs: &InputRamp,
     du: (&InputValues, &InputValues),
@@ -98,6 +100,7 @@ pub(super) fn evaluate<T: Scalar>(
             machine,
             line,
             modes,
+            basis,
             lay,
             inputs,
             (du, du_rate),
@@ -181,8 +184,20 @@ pub(super) fn evaluate<T: Scalar>(
                 at_down.omega,
             )
         };
-        let dx = grids[i].dx;
         let st = &mut spans[i];
+        let b = lay.strings[i];
+        let neighbours = match basis {
+            None => Neighbours::Grid {
+                first: y[b.w],
+                last: y[b.w + lay.n - 2],
+                dx: grids[i].dx,
+            },
+            Some(basis) => Neighbours::Modal {
+                basis,
+                q: &y[b.w..b.wdot],
+                length: T::cst(span.L),
+            },
+        };
         st.ends = end_nodes(
             span,
             lay,
@@ -193,8 +208,18 @@ pub(super) fn evaluate<T: Scalar>(
             source_up,
             source_down,
             disturbance(inputs, (du, du_rate), i, dt),
-            dx,
+            neighbours,
         );
+        if basis.is_some() {
+            st.modal = modal::Coefficients {
+                v: st.speed,
+                dv: st.dspeed,
+                c2: st.tension / m,
+                damping: d_over_m,
+                length: T::cst(span.L),
+            };
+            continue;
+        }
         // For every span here, before any span's nodes (`derivatives_of`):
         // the spans' divisions then overlap.
         st.stencil = string::StringCoefficients {
@@ -206,6 +231,23 @@ pub(super) fn evaluate<T: Scalar>(
         }
         .stencil();
     }
+}
+
+/// What boundary control reads next to a controlled end: the grid's first
+/// and last interior nodes and its interval (`f64` on a fixed length, `T`
+/// on a line whose spans change length), or the modal string's
+/// coefficients and length, whose end slopes are exact.
+pub(super) enum Neighbours<'a, T, D> {
+    Grid {
+        first: T,
+        last: T,
+        dx: D,
+    },
+    Modal {
+        basis: &'a Basis,
+        q: &'a [T],
+        length: T,
+    },
 }
 
 /// Span `i`'s disturbance input at `t`: its value, its rate as an input
@@ -238,8 +280,7 @@ pub(super) fn disturbance<T: Scalar>(
 /// The end nodes of span `i`'s string (MODEL.md §4): the roll-borne
 /// source upstream plus the disturbance (value, rate, given rate) plus the
 /// upstream control displacement `z_0`; downstream the control state `w_n`
-/// or the roll-borne source. `dx` is the grid interval (`f64` on a fixed
-/// length, `T` on a line whose spans change length).
+/// or the roll-borne source. Boundary control reads `neighbours`.
 #[allow(clippy::too_many_arguments)]
 pub(super) fn end_nodes<T, D>(
     span: &crate::machine::Span,
@@ -251,18 +292,29 @@ pub(super) fn end_nodes<T, D>(
     (mut w0, mut w0_rate): (T, T),
     source_down: impl FnOnce() -> (T, T),
     (dist, dist_rate, given): (T, T, T),
-    dx: D,
+    neighbours: Neighbours<'_, T, D>,
 ) -> EndNodes<T>
 where
     T: Scalar + std::ops::Div<D, Output = T>,
     D: Copy,
 {
     let zero = T::cst(0.0);
-    let n = lay.n;
     w0 += dist;
     w0_rate += dist_rate;
     w0_rate += given;
     let b = lay.strings[i];
+    // The modal string's end slopes need both ends' values (its lifting).
+    let (wn, source_rate) = match b.w_end {
+        Some(e) => (y[e], None),
+        None => {
+            let (w, rate) = source_down();
+            (w, Some(rate))
+        }
+    };
+    let slopes = |w0: T| match &neighbours {
+        Neighbours::Modal { basis, q, length } => Some(basis.end_slopes(q, w0, wn, *length)),
+        Neighbours::Grid { .. } => None,
+    };
     // Upstream control displaces the contact point from its roll-borne
     // position (MODEL.md §4): w_0 = source + disturbance + z_0.
     let mut z0_rate = zero;
@@ -270,23 +322,31 @@ where
         w0 += y[e];
         if tension.re() > 0.0 {
             let c = (tension / m).sqrt();
-            z0_rate =
-                string::upstream_control_rate(span.g_v_up, span.g_c_up, speed, c, w0, y[b.w], dx);
+            let (g_v, g_c) = (span.g_v_up, span.g_c_up);
+            z0_rate = match (&neighbours, slopes(w0)) {
+                (Neighbours::Grid { first, dx, .. }, _) => {
+                    string::upstream_control_rate(g_v, g_c, speed, c, w0, *first, *dx)
+                }
+                (_, Some((up, _))) => modal::upstream_control_rate(g_v, g_c, speed, c, up),
+                (_, None) => zero,
+            };
         }
         w0_rate += z0_rate;
     }
-    let (wn, wn_rate) = match b.w_end {
-        Some(e) => {
-            let wn = y[e];
-            let rate = if tension.re() > 0.0 {
-                let c = (tension / m).sqrt();
-                string::boundary_control_rate(span.g_v, span.g_c, speed, c, wn, y[b.w + n - 2], dx)
-            } else {
-                zero
-            };
-            (wn, rate)
+    let wn_rate = match source_rate {
+        Some(rate) => rate,
+        None if tension.re() > 0.0 => {
+            let c = (tension / m).sqrt();
+            let (g_v, g_c) = (span.g_v, span.g_c);
+            match (&neighbours, slopes(w0)) {
+                (Neighbours::Grid { last, dx, .. }, _) => {
+                    string::boundary_control_rate(g_v, g_c, speed, c, wn, *last, *dx)
+                }
+                (_, Some((_, down))) => modal::boundary_control_rate(g_v, g_c, speed, c, down),
+                (_, None) => zero,
+            }
         }
-        None => source_down(),
+        None => zero,
     };
     EndNodes {
         w0,
@@ -362,6 +422,7 @@ pub(super) fn accelerate_rolls<T: Scalar>(
 pub(super) fn derivatives_of<T: Scalar>(
     line: Option<&LineData>,
     lay: &StateLayout,
+    basis: Option<&Basis>,
     sc: &Buffers<T>,
     y: &[T],
     dy: &mut [T],
@@ -387,8 +448,9 @@ pub(super) fn derivatives_of<T: Scalar>(
     for (i, st) in sc.spans.iter().enumerate() {
         dy[lay.tension(i)] = st.dtension;
     }
-    // Interior nodes of a span: w_1..w_{n-1}, then wdot_1..wdot_{n-1}.
-    let nodes = lay.n - 1;
+    // Interior nodes of a span: w_1..w_{n-1}, then wdot_1..wdot_{n-1}
+    // (a modal string: q_1..q_K, then r_1..r_K).
+    let nodes = lay.nodes();
     for (i, st) in sc.spans.iter().enumerate() {
         let b = lay.strings[i];
         let (dw, dwdot) = dy[b.w..b.wdot + nodes].split_at_mut(b.wdot - b.w);
@@ -404,14 +466,24 @@ pub(super) fn derivatives_of<T: Scalar>(
             }
             continue;
         }
-        string::accelerations(
-            &st.stencil,
-            &y[b.w..b.w + nodes],
-            &y[b.wdot..b.wdot + nodes],
-            &st.ends,
-            dw,
-            dwdot,
-        );
+        match basis {
+            None => string::accelerations(
+                &st.stencil,
+                &y[b.w..b.w + nodes],
+                &y[b.wdot..b.wdot + nodes],
+                &st.ends,
+                dw,
+                dwdot,
+            ),
+            Some(basis) => basis.accelerations(
+                &st.modal,
+                &y[b.w..b.w + nodes],
+                &y[b.wdot..b.wdot + nodes],
+                &st.ends,
+                dw,
+                dwdot,
+            ),
+        }
         if let Some(e) = b.w_end {
             dy[e] = st.ends.wn_rate;
         }
@@ -429,6 +501,7 @@ pub(super) fn outputs_of<T: Scalar>(
     line: Option<&LineData>,
     modes: &Modes,
     lay: &StateLayout,
+    basis: Option<&Basis>,
     sc: &Buffers<T>,
     y: &[T],
     out: &mut Outputs,
@@ -459,27 +532,39 @@ pub(super) fn outputs_of<T: Scalar>(
             d.rolls[k] = RollOutputs::from_values(values.map(T::eps));
         }
     }
+    let nodes = lay.nodes();
     for i in 0..ns {
         let span = &machine.spans[i];
         let b = lay.strings[i];
-        let w = &y[b.w..b.w + n - 1];
-        let wdot = &y[b.wdot..b.wdot + n - 1];
+        let w = &y[b.w..b.w + nodes];
+        let wdot = &y[b.wdot..b.wdot + nodes];
         let st = &sc.spans[i];
         let ends = &st.ends;
         let tension = st.tension;
         let c = (tension / m).sqrt();
         let v = st.speed;
-        let at = |s: f64| string::interpolate(w, ends.w0, ends.wn, s);
-        let (energy, f1) = match line {
+        let at = |s: f64| match basis {
+            None => string::interpolate(w, ends.w0, ends.wn, s),
+            Some(basis) => basis.displacement(w, ends.w0, ends.wn, s),
+        };
+        let (energy, f1) = match (line, basis) {
+            // The modal field's own energy, on its length.
+            (_, Some(basis)) => {
+                let length = st.modal.length;
+                (
+                    basis.energy(m, tension, v, length, w, wdot, ends),
+                    energy::first_frequency(v, c, length, tension),
+                )
+            }
             // On the span's current length (LINES.md §1).
-            Some(_) => {
+            (Some(_), None) => {
                 let length = sc.paths[i].span.length;
                 (
                     energy::span_energy(m, tension, v, length / n as f64, w, wdot, ends),
                     energy::first_frequency(v, c, length, tension),
                 )
             }
-            None => (
+            (None, None) => (
                 energy::span_energy(m, tension, v, span.L / n as f64, w, wdot, ends),
                 energy::first_frequency(v, c, span.L, tension),
             ),

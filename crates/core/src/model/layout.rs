@@ -4,9 +4,12 @@
 //! elastic tension `T~_i`, then for every span its string block
 //! `w_1..w_{n-1}, wdot_1..wdot_{n-1}` followed by `w_n` when the span has
 //! boundary control, then the upstream control displacement `z_0` when the
-//! span has upstream boundary control (MODEL.md §4).
+//! span has upstream boundary control (MODEL.md §4). A modal string
+//! (`string_model = "modal"`) has the same block with the `K` sine
+//! coefficients `q_1..q_K` and the velocity's `r_1..r_K` in place of the
+//! nodes (docs/model.md "The modal string").
 
-use crate::machine::Machine;
+use crate::machine::{Machine, StringModel};
 
 /// Kind of a state, for per-kind absolute tolerances (FMU.md).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -40,8 +43,11 @@ pub struct StringBlock {
 
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct StateLayout {
-    /// Grid intervals per span.
+    /// Grid intervals per span (also the nodes a modal string's outputs
+    /// are read at).
     pub n: usize,
+    /// Sine modes per span when the strings are modal, else `None`.
+    pub modes: Option<usize>,
     pub rolls: usize,
     pub spans: usize,
     /// One block per span.
@@ -60,12 +66,18 @@ impl StateLayout {
     pub fn new(machine: &Machine, n: usize) -> StateLayout {
         let rolls = machine.rolls.len();
         let spans = machine.spans.len();
+        // `K` in [1, 200] after validation; 1 rather than a panic otherwise.
+        let modes = match machine.parameters.string_model {
+            StringModel::Grid => None,
+            StringModel::Modal => Some(usize::try_from(machine.parameters.K).unwrap_or(1).max(1)),
+        };
+        let nodes = modes.unwrap_or(n - 1);
         let mut next = 2 * rolls + spans;
         let mut strings = Vec::with_capacity(spans);
         for s in &machine.spans {
             let w = next;
-            let wdot = w + (n - 1);
-            next = wdot + (n - 1);
+            let wdot = w + nodes;
+            next = wdot + nodes;
             let w_end = if s.has_boundary_control() {
                 next += 1;
                 Some(next - 1)
@@ -103,6 +115,7 @@ impl StateLayout {
         }
         StateLayout {
             n,
+            modes,
             rolls,
             spans,
             strings,
@@ -110,6 +123,12 @@ impl StateLayout {
             cells,
             len: next,
         }
+    }
+
+    /// States in each half of a string block: the interior nodes `n - 1`,
+    /// or the modes `K`.
+    pub fn nodes(&self) -> usize {
+        self.modes.unwrap_or(self.n - 1)
     }
 
     pub fn len(&self) -> usize {
@@ -145,7 +164,7 @@ impl StateLayout {
             kinds[self.tension(i)] = StateKind::Tension;
         }
         for b in &self.strings {
-            for j in 0..self.n - 1 {
+            for j in 0..self.nodes() {
                 kinds[b.wdot + j] = StateKind::Velocity;
             }
         }

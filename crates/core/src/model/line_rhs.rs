@@ -6,8 +6,9 @@
 //! current length, and its end nodes follow the tangent points along the
 //! reference normal. The derivation is in docs/model.md, "Real lines".
 
-use super::evaluation::{accelerate_rolls, disturbance, end_nodes, input};
+use super::evaluation::{accelerate_rolls, disturbance, end_nodes, input, Neighbours};
 use super::line::{self, LineData, Modes};
+use super::modal::{self, Basis};
 use super::scalar::Scalar;
 use super::{ramp, roll, string, tension, Buffers, InputRamp, InputValues, StateLayout};
 use crate::geometry::dancer::generalised_force;
@@ -21,6 +22,7 @@ pub(super) fn evaluate_line<T: Scalar>(
     machine: &Machine,
     line: &LineData,
     modes: &Modes,
+    basis: Option<&Basis>,
     lay: &StateLayout,
     inputs: &InputRamp,
     (du, du_rate): (&InputValues, &InputValues),
@@ -198,6 +200,19 @@ pub(super) fn evaluate_line<T: Scalar>(
         let source_down = || end(i + 1, path.span.end, reference.end);
         let dx = path.span.length / n as f64;
         let st = &mut sc.spans[i];
+        let b = lay.strings[i];
+        let neighbours = match basis {
+            None => Neighbours::Grid {
+                first: y[b.w],
+                last: y[b.w + n - 2],
+                dx,
+            },
+            Some(basis) => Neighbours::Modal {
+                basis,
+                q: &y[b.w..b.wdot],
+                length: path.span.length,
+            },
+        };
         st.ends = end_nodes(
             span,
             lay,
@@ -208,11 +223,22 @@ pub(super) fn evaluate_line<T: Scalar>(
             source_up,
             source_down,
             disturbance(inputs, (du, du_rate), i, dt),
-            dx,
+            neighbours,
         );
         // The grid stretches with the span: the transport speed relative to
-        // it changes by `-u*L'/L` (docs/model.md, "Real lines").
+        // it changes by `-u*L'/L` (docs/model.md, "Real lines"); the modes
+        // live on the same stretching coordinate.
         let dv = st.dspeed - st.speed * path.length_rate / path.span.length;
+        if basis.is_some() {
+            st.modal = modal::Coefficients {
+                v: st.speed,
+                dv,
+                c2: st.tension / m,
+                damping: d_over_m,
+                length: path.span.length,
+            };
+            continue;
+        }
         st.stencil = string::Stencil::on_length(st.speed, dv, st.tension / m, d_over_m, dx);
     }
 }

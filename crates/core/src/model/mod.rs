@@ -18,6 +18,7 @@ pub mod layout;
 pub mod line;
 mod line_rhs;
 mod line_span;
+pub mod modal;
 mod outputs;
 pub mod roll;
 pub mod scalar;
@@ -150,8 +151,10 @@ struct SpanState<T> {
     speed: T,
     dspeed: T,
     ends: EndNodes<T>,
-    /// The string's stencil factors.
+    /// The string's stencil factors (grid strings).
     stencil: string::Stencil<T>,
+    /// The string's coefficients (modal strings).
+    modal: modal::Coefficients<T>,
 }
 
 /// Everything one evaluation derives from (t, y), before the string grids:
@@ -211,6 +214,7 @@ impl<T: Scalar> Buffers<T> {
                         curvature: zero,
                         damping: 0.0,
                     },
+                    modal: modal::Coefficients::zero(),
                 };
                 spans
             ],
@@ -267,6 +271,8 @@ pub struct Model {
     inertia: Vec<roll::Inertia>,
     /// Each span's string grid (its length and `n` are fixed parameters).
     grids: Vec<string::Grid>,
+    /// The modes of a modal string (`None` on the grid).
+    basis: Option<modal::Basis>,
     layout: StateLayout,
     inputs: InputRamp,
     /// The real line's fixed data (`None` without geometry) and its
@@ -338,6 +344,7 @@ impl Model {
             .collect::<Result<Vec<_>, _>>()?;
         let layout = StateLayout::new(&machine, n);
         let grids = grids(&machine, n);
+        let basis = layout.modes.map(modal::Basis::new);
         let (nr, ns) = (machine.rolls.len(), machine.spans.len());
         let inputs = InputRamp {
             t0: 0.0,
@@ -355,6 +362,7 @@ impl Model {
             machine,
             inertia,
             grids,
+            basis,
             layout,
             inputs,
             line,
@@ -395,6 +403,11 @@ impl Model {
         &self.layout
     }
 
+    /// The modes of a modal string (`None` on the grid).
+    pub fn modal_basis(&self) -> Option<&modal::Basis> {
+        self.basis.as_ref()
+    }
+
     pub fn state_len(&self) -> usize {
         self.layout.len()
     }
@@ -414,7 +427,12 @@ impl Model {
         for (i, span) in self.machine.spans.iter().enumerate() {
             y[self.layout.tension(i)] = p.T_init;
             let b = self.layout.strings[i];
-            for j in 1..n {
+            if let Some(basis) = &self.basis {
+                let k = basis.len();
+                let (q, r) = y[b.w..b.wdot + k].split_at_mut(k);
+                basis.initial(span.a0, span.a0_mode, span.b0, q, r);
+            }
+            for j in (1..n).filter(|_| self.basis.is_none()) {
                 let s = j as f64 / n as f64;
                 y[b.w + j - 1] = string::initial_displacement(span.a0, span.a0_mode, s);
                 y[b.wdot + j - 1] = string::initial_velocity(span.b0, s);
@@ -731,6 +749,7 @@ impl Model {
             &self.modes,
             &self.inertia,
             &self.grids,
+            self.basis.as_ref(),
             &self.layout,
             &self.inputs,
             (&NO_INPUT_DIRECTION, &NO_INPUT_DIRECTION),
@@ -748,6 +767,7 @@ impl Model {
             self.line.as_ref(),
             &self.modes,
             &self.layout,
+            self.basis.as_ref(),
             &self.scratch.real,
             y,
             out,
@@ -792,6 +812,13 @@ impl System for Model {
 
     fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) {
         self.evaluate(t, y);
-        derivatives_of(self.line.as_ref(), &self.layout, &self.scratch.real, y, dy);
+        derivatives_of(
+            self.line.as_ref(),
+            &self.layout,
+            self.basis.as_ref(),
+            &self.scratch.real,
+            y,
+            dy,
+        );
     }
 }

@@ -16,6 +16,7 @@ mod line_validation;
 mod model_alloc;
 mod model_both_ends;
 mod model_machine;
+mod model_modal;
 mod model_rhs;
 mod model_string;
 mod model_validation;
