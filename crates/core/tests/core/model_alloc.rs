@@ -5,7 +5,7 @@
 //! in every mode that takes a different path through the model; nor does
 //! a step of any integration method.
 
-use r2r_core::machine::ControlMode;
+use r2r_core::machine::{ControlMode, StringModel};
 use r2r_core::model::{InputRamp, InputValues, Model};
 use r2r_core::solver::{Integrator, Method, Norm, Stepper, System, Tolerances};
 use r2r_core::Machine;
@@ -45,13 +45,17 @@ static GLOBAL: Counting = Counting;
 
 #[test]
 fn rhs_does_not_allocate() {
-    for name in ["one_span", "two_span", "uflex"] {
+    for (name, string) in cases() {
         for (coupled, mode, gains) in [
             (true, ControlMode::ExternalTorque, 0.0),
             (true, ControlMode::SpeedRegulation, 1.0),
             (false, ControlMode::ExternalTorque, 1.0),
         ] {
             let mut m = Machine::preset(name).expect("preset");
+            m.parameters.string_model = string;
+            for s in &mut m.spans {
+                s.g_v_up = gains;
+            }
             m.parameters.r2r_coupled = coupled;
             m.parameters.control_mode = mode;
             m.rolls[0].e = 1e-4;
@@ -72,7 +76,7 @@ fn rhs_does_not_allocate() {
             assert_eq!(
                 allocations(),
                 0,
-                "{name} coupled={coupled} mode={mode:?}: rhs allocated"
+                "{name} {string:?} coupled={coupled} mode={mode:?}: rhs allocated"
             );
         }
     }
@@ -83,13 +87,14 @@ fn rhs_does_not_allocate() {
 /// Jacobian allocate nothing.
 #[test]
 fn rhs_jvp_does_not_allocate_after_the_first_call() {
-    for name in ["one_span", "two_span", "uflex"] {
+    for (name, string) in cases() {
         for (coupled, mode) in [
             (true, ControlMode::ExternalTorque),
             (true, ControlMode::SpeedRegulation),
             (false, ControlMode::ExternalTorque),
         ] {
             let mut m = Machine::preset(name).expect("preset");
+            m.parameters.string_model = string;
             m.parameters.r2r_coupled = coupled;
             m.parameters.control_mode = mode;
             m.spans[0].g_v = 1.0;
@@ -115,10 +120,17 @@ fn rhs_jvp_does_not_allocate_after_the_first_call() {
             assert_eq!(
                 allocations(),
                 0,
-                "{name} coupled={coupled} mode={mode:?}: rhs_jvp or state_jacobian_entries allocated"
+                "{name} {string:?} coupled={coupled} mode={mode:?}: rhs_jvp or state_jacobian_entries allocated"
             );
         }
     }
+}
+
+/// Every preset on the grid and on the modal string.
+fn cases() -> impl Iterator<Item = (&'static str, StringModel)> {
+    StringModel::ALL
+        .into_iter()
+        .flat_map(|s| ["one_span", "two_span", "uflex"].map(|name| (name, s)))
 }
 
 /// The model of `m` with `v_ref` ramping at 0.5 m/s^2 from 0, and its
