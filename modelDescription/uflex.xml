@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="r2r_uflex" guid="{653e1a50-e480-d0f8-83a6-b89e4ea0093f}" description="The uFLEX printing machine: five rolls, four spans (thesis chapter 5; the impression roll has no motor, seed 5.8)" generationTool="r2r-web 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="10">
+<fmiModelDescription fmiVersion="2.0" modelName="r2r_uflex" guid="{de5813e9-08f7-b9ea-6146-9e5aff17b156}" description="The uFLEX printing machine: five rolls, four spans (thesis chapter 5; the impression roll has no motor, seed 5.8)" generationTool="r2r-web 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="10">
   <ModelExchange modelIdentifier="r2r_uflex" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="r2r_uflex" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -120,3961 +120,3967 @@
       <Integer min="0" max="2" start="0"/>
     </ScalarVariable>
     <!-- 13 -->
-    <ScalarVariable name="web.E" valueReference="13" causality="parameter" variability="fixed" initial="exact" description="Young&apos;s modulus of the web">
-      <Real unit="Pa" min="0" start="117000000000"/>
+    <ScalarVariable name="string_model" valueReference="13" causality="parameter" variability="fixed" initial="exact" description="string discretisation: 0 the grid of n intervals per span, 1 K sine modes per span on the span&apos;s length (docs/model.md, The modal string)">
+      <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
     <!-- 14 -->
-    <ScalarVariable name="web.h" valueReference="14" causality="parameter" variability="fixed" initial="exact" description="web thickness">
-      <Real unit="m" min="0" start="0.000275"/>
+    <ScalarVariable name="K" valueReference="14" causality="parameter" variability="fixed" initial="exact" description="sine modes per span of the modal string (string_model = 1)">
+      <Integer min="1" max="200" start="8"/>
     </ScalarVariable>
     <!-- 15 -->
-    <ScalarVariable name="web.b" valueReference="15" causality="parameter" variability="fixed" initial="exact" description="web width">
-      <Real unit="m" min="0" start="0.1"/>
+    <ScalarVariable name="web.E" valueReference="15" causality="parameter" variability="fixed" initial="exact" description="Young&apos;s modulus of the web">
+      <Real unit="Pa" min="0" start="117000000000"/>
     </ScalarVariable>
     <!-- 16 -->
-    <ScalarVariable name="web.rho" valueReference="16" causality="parameter" variability="fixed" initial="exact" description="web density">
-      <Real unit="kg/m3" min="0" start="8190"/>
+    <ScalarVariable name="web.h" valueReference="16" causality="parameter" variability="fixed" initial="exact" description="web thickness">
+      <Real unit="m" min="0" start="0.000275"/>
     </ScalarVariable>
     <!-- 17 -->
-    <ScalarVariable name="web.D" valueReference="17" causality="parameter" variability="fixed" initial="exact" description="Kelvin-Voigt material damping of the web">
-      <Real unit="N.s" min="0" start="100"/>
+    <ScalarVariable name="web.b" valueReference="17" causality="parameter" variability="fixed" initial="exact" description="web width">
+      <Real unit="m" min="0" start="0.1"/>
     </ScalarVariable>
     <!-- 18 -->
-    <ScalarVariable name="web.d" valueReference="18" causality="parameter" variability="fixed" initial="exact" description="transverse air damping of the web">
-      <Real unit="N.s/m2" min="0" start="0"/>
+    <ScalarVariable name="web.rho" valueReference="18" causality="parameter" variability="fixed" initial="exact" description="web density">
+      <Real unit="kg/m3" min="0" start="8190"/>
     </ScalarVariable>
     <!-- 19 -->
-    <ScalarVariable name="unwinder.R0" valueReference="19" causality="parameter" variability="fixed" initial="exact" description="initial radius">
-      <Real unit="m" min="0" start="0.15"/>
+    <ScalarVariable name="web.D" valueReference="19" causality="parameter" variability="fixed" initial="exact" description="Kelvin-Voigt material damping of the web">
+      <Real unit="N.s" min="0" start="100"/>
     </ScalarVariable>
     <!-- 20 -->
-    <ScalarVariable name="unwinder.e" valueReference="20" causality="parameter" variability="fixed" initial="exact" description="eccentricity (out-of-roundness) of the roll">
-      <Real unit="m" min="0" start="0"/>
+    <ScalarVariable name="web.d" valueReference="20" causality="parameter" variability="fixed" initial="exact" description="transverse air damping of the web">
+      <Real unit="N.s/m2" min="0" start="0"/>
     </ScalarVariable>
     <!-- 21 -->
-    <ScalarVariable name="unwinder.C" valueReference="21" causality="parameter" variability="tunable" initial="exact" description="Coulomb friction torque">
-      <Real unit="N.m" min="0" start="0.004"/>
+    <ScalarVariable name="unwinder.R0" valueReference="21" causality="parameter" variability="fixed" initial="exact" description="initial radius">
+      <Real unit="m" min="0" start="0.15"/>
     </ScalarVariable>
     <!-- 22 -->
-    <ScalarVariable name="unwinder.b_v" valueReference="22" causality="parameter" variability="tunable" initial="exact" description="viscous friction coefficient">
-      <Real unit="N.m.s/rad" min="0" start="0"/>
+    <ScalarVariable name="unwinder.e" valueReference="22" causality="parameter" variability="fixed" initial="exact" description="eccentricity (out-of-roundness) of the roll">
+      <Real unit="m" min="0" start="0"/>
     </ScalarVariable>
     <!-- 23 -->
-    <ScalarVariable name="unwinder.Rc" valueReference="23" causality="parameter" variability="fixed" initial="exact" description="core radius">
-      <Real unit="m" min="0" start="0.04"/>
+    <ScalarVariable name="unwinder.C" valueReference="23" causality="parameter" variability="tunable" initial="exact" description="Coulomb friction torque">
+      <Real unit="N.m" min="0" start="0.004"/>
     </ScalarVariable>
     <!-- 24 -->
-    <ScalarVariable name="unwinder.rho_r" valueReference="24" causality="parameter" variability="fixed" initial="exact" description="core density">
-      <Real unit="kg/m3" min="0" start="8050"/>
+    <ScalarVariable name="unwinder.b_v" valueReference="24" causality="parameter" variability="tunable" initial="exact" description="viscous friction coefficient">
+      <Real unit="N.m.s/rad" min="0" start="0"/>
     </ScalarVariable>
     <!-- 25 -->
-    <ScalarVariable name="unwinder.W" valueReference="25" causality="parameter" variability="fixed" initial="exact" description="roll width">
-      <Real unit="m" min="0" start="0.1"/>
+    <ScalarVariable name="unwinder.Rc" valueReference="25" causality="parameter" variability="fixed" initial="exact" description="core radius">
+      <Real unit="m" min="0" start="0.04"/>
     </ScalarVariable>
     <!-- 26 -->
-    <ScalarVariable name="idler1.R0" valueReference="26" causality="parameter" variability="fixed" initial="exact" description="radius">
-      <Real unit="m" min="0" start="0.038"/>
-    </ScalarVariable>
-    <!-- 27 -->
-    <ScalarVariable name="idler1.e" valueReference="27" causality="parameter" variability="fixed" initial="exact" description="eccentricity (out-of-roundness) of the roll">
-      <Real unit="m" min="0" start="0"/>
-    </ScalarVariable>
-    <!-- 28 -->
-    <ScalarVariable name="idler1.C" valueReference="28" causality="parameter" variability="tunable" initial="exact" description="Coulomb friction torque">
-      <Real unit="N.m" min="0" start="0.004"/>
-    </ScalarVariable>
-    <!-- 29 -->
-    <ScalarVariable name="idler1.b_v" valueReference="29" causality="parameter" variability="tunable" initial="exact" description="viscous friction coefficient">
-      <Real unit="N.m.s/rad" min="0" start="0"/>
-    </ScalarVariable>
-    <!-- 30 -->
-    <ScalarVariable name="idler1.J_roll" valueReference="30" causality="parameter" variability="fixed" initial="exact" description="moment of inertia">
-      <Real unit="kg.m2" min="0" start="0.001"/>
-    </ScalarVariable>
-    <!-- 31 -->
-    <ScalarVariable name="impression.R0" valueReference="31" causality="parameter" variability="fixed" initial="exact" description="radius">
-      <Real unit="m" min="0" start="0.076"/>
-    </ScalarVariable>
-    <!-- 32 -->
-    <ScalarVariable name="impression.e" valueReference="32" causality="parameter" variability="fixed" initial="exact" description="eccentricity (out-of-roundness) of the roll">
-      <Real unit="m" min="0" start="0"/>
-    </ScalarVariable>
-    <!-- 33 -->
-    <ScalarVariable name="impression.C" valueReference="33" causality="parameter" variability="tunable" initial="exact" description="Coulomb friction torque">
-      <Real unit="N.m" min="0" start="0.004"/>
-    </ScalarVariable>
-    <!-- 34 -->
-    <ScalarVariable name="impression.b_v" valueReference="34" causality="parameter" variability="tunable" initial="exact" description="viscous friction coefficient">
-      <Real unit="N.m.s/rad" min="0" start="0"/>
-    </ScalarVariable>
-    <!-- 35 -->
-    <ScalarVariable name="impression.J_roll" valueReference="35" causality="parameter" variability="fixed" initial="exact" description="moment of inertia">
-      <Real unit="kg.m2" min="0" start="0.02443"/>
-    </ScalarVariable>
-    <!-- 36 -->
-    <ScalarVariable name="idler2.R0" valueReference="36" causality="parameter" variability="fixed" initial="exact" description="radius">
-      <Real unit="m" min="0" start="0.038"/>
-    </ScalarVariable>
-    <!-- 37 -->
-    <ScalarVariable name="idler2.e" valueReference="37" causality="parameter" variability="fixed" initial="exact" description="eccentricity (out-of-roundness) of the roll">
-      <Real unit="m" min="0" start="0"/>
-    </ScalarVariable>
-    <!-- 38 -->
-    <ScalarVariable name="idler2.C" valueReference="38" causality="parameter" variability="tunable" initial="exact" description="Coulomb friction torque">
-      <Real unit="N.m" min="0" start="0.004"/>
-    </ScalarVariable>
-    <!-- 39 -->
-    <ScalarVariable name="idler2.b_v" valueReference="39" causality="parameter" variability="tunable" initial="exact" description="viscous friction coefficient">
-      <Real unit="N.m.s/rad" min="0" start="0"/>
-    </ScalarVariable>
-    <!-- 40 -->
-    <ScalarVariable name="idler2.J_roll" valueReference="40" causality="parameter" variability="fixed" initial="exact" description="moment of inertia">
-      <Real unit="kg.m2" min="0" start="0.001"/>
-    </ScalarVariable>
-    <!-- 41 -->
-    <ScalarVariable name="rewinder.R0" valueReference="41" causality="parameter" variability="fixed" initial="exact" description="initial radius">
-      <Real unit="m" min="0" start="0.04"/>
-    </ScalarVariable>
-    <!-- 42 -->
-    <ScalarVariable name="rewinder.e" valueReference="42" causality="parameter" variability="fixed" initial="exact" description="eccentricity (out-of-roundness) of the roll">
-      <Real unit="m" min="0" start="0"/>
-    </ScalarVariable>
-    <!-- 43 -->
-    <ScalarVariable name="rewinder.C" valueReference="43" causality="parameter" variability="tunable" initial="exact" description="Coulomb friction torque">
-      <Real unit="N.m" min="0" start="0.004"/>
-    </ScalarVariable>
-    <!-- 44 -->
-    <ScalarVariable name="rewinder.b_v" valueReference="44" causality="parameter" variability="tunable" initial="exact" description="viscous friction coefficient">
-      <Real unit="N.m.s/rad" min="0" start="0"/>
-    </ScalarVariable>
-    <!-- 45 -->
-    <ScalarVariable name="rewinder.Rc" valueReference="45" causality="parameter" variability="fixed" initial="exact" description="core radius">
-      <Real unit="m" min="0" start="0.04"/>
-    </ScalarVariable>
-    <!-- 46 -->
-    <ScalarVariable name="rewinder.rho_r" valueReference="46" causality="parameter" variability="fixed" initial="exact" description="core density">
+    <ScalarVariable name="unwinder.rho_r" valueReference="26" causality="parameter" variability="fixed" initial="exact" description="core density">
       <Real unit="kg/m3" min="0" start="8050"/>
     </ScalarVariable>
-    <!-- 47 -->
-    <ScalarVariable name="rewinder.W" valueReference="47" causality="parameter" variability="fixed" initial="exact" description="roll width">
+    <!-- 27 -->
+    <ScalarVariable name="unwinder.W" valueReference="27" causality="parameter" variability="fixed" initial="exact" description="roll width">
       <Real unit="m" min="0" start="0.1"/>
     </ScalarVariable>
+    <!-- 28 -->
+    <ScalarVariable name="idler1.R0" valueReference="28" causality="parameter" variability="fixed" initial="exact" description="radius">
+      <Real unit="m" min="0" start="0.038"/>
+    </ScalarVariable>
+    <!-- 29 -->
+    <ScalarVariable name="idler1.e" valueReference="29" causality="parameter" variability="fixed" initial="exact" description="eccentricity (out-of-roundness) of the roll">
+      <Real unit="m" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- 30 -->
+    <ScalarVariable name="idler1.C" valueReference="30" causality="parameter" variability="tunable" initial="exact" description="Coulomb friction torque">
+      <Real unit="N.m" min="0" start="0.004"/>
+    </ScalarVariable>
+    <!-- 31 -->
+    <ScalarVariable name="idler1.b_v" valueReference="31" causality="parameter" variability="tunable" initial="exact" description="viscous friction coefficient">
+      <Real unit="N.m.s/rad" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- 32 -->
+    <ScalarVariable name="idler1.J_roll" valueReference="32" causality="parameter" variability="fixed" initial="exact" description="moment of inertia">
+      <Real unit="kg.m2" min="0" start="0.001"/>
+    </ScalarVariable>
+    <!-- 33 -->
+    <ScalarVariable name="impression.R0" valueReference="33" causality="parameter" variability="fixed" initial="exact" description="radius">
+      <Real unit="m" min="0" start="0.076"/>
+    </ScalarVariable>
+    <!-- 34 -->
+    <ScalarVariable name="impression.e" valueReference="34" causality="parameter" variability="fixed" initial="exact" description="eccentricity (out-of-roundness) of the roll">
+      <Real unit="m" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- 35 -->
+    <ScalarVariable name="impression.C" valueReference="35" causality="parameter" variability="tunable" initial="exact" description="Coulomb friction torque">
+      <Real unit="N.m" min="0" start="0.004"/>
+    </ScalarVariable>
+    <!-- 36 -->
+    <ScalarVariable name="impression.b_v" valueReference="36" causality="parameter" variability="tunable" initial="exact" description="viscous friction coefficient">
+      <Real unit="N.m.s/rad" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- 37 -->
+    <ScalarVariable name="impression.J_roll" valueReference="37" causality="parameter" variability="fixed" initial="exact" description="moment of inertia">
+      <Real unit="kg.m2" min="0" start="0.02443"/>
+    </ScalarVariable>
+    <!-- 38 -->
+    <ScalarVariable name="idler2.R0" valueReference="38" causality="parameter" variability="fixed" initial="exact" description="radius">
+      <Real unit="m" min="0" start="0.038"/>
+    </ScalarVariable>
+    <!-- 39 -->
+    <ScalarVariable name="idler2.e" valueReference="39" causality="parameter" variability="fixed" initial="exact" description="eccentricity (out-of-roundness) of the roll">
+      <Real unit="m" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- 40 -->
+    <ScalarVariable name="idler2.C" valueReference="40" causality="parameter" variability="tunable" initial="exact" description="Coulomb friction torque">
+      <Real unit="N.m" min="0" start="0.004"/>
+    </ScalarVariable>
+    <!-- 41 -->
+    <ScalarVariable name="idler2.b_v" valueReference="41" causality="parameter" variability="tunable" initial="exact" description="viscous friction coefficient">
+      <Real unit="N.m.s/rad" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- 42 -->
+    <ScalarVariable name="idler2.J_roll" valueReference="42" causality="parameter" variability="fixed" initial="exact" description="moment of inertia">
+      <Real unit="kg.m2" min="0" start="0.001"/>
+    </ScalarVariable>
+    <!-- 43 -->
+    <ScalarVariable name="rewinder.R0" valueReference="43" causality="parameter" variability="fixed" initial="exact" description="initial radius">
+      <Real unit="m" min="0" start="0.04"/>
+    </ScalarVariable>
+    <!-- 44 -->
+    <ScalarVariable name="rewinder.e" valueReference="44" causality="parameter" variability="fixed" initial="exact" description="eccentricity (out-of-roundness) of the roll">
+      <Real unit="m" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- 45 -->
+    <ScalarVariable name="rewinder.C" valueReference="45" causality="parameter" variability="tunable" initial="exact" description="Coulomb friction torque">
+      <Real unit="N.m" min="0" start="0.004"/>
+    </ScalarVariable>
+    <!-- 46 -->
+    <ScalarVariable name="rewinder.b_v" valueReference="46" causality="parameter" variability="tunable" initial="exact" description="viscous friction coefficient">
+      <Real unit="N.m.s/rad" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- 47 -->
+    <ScalarVariable name="rewinder.Rc" valueReference="47" causality="parameter" variability="fixed" initial="exact" description="core radius">
+      <Real unit="m" min="0" start="0.04"/>
+    </ScalarVariable>
     <!-- 48 -->
-    <ScalarVariable name="span[1].L" valueReference="48" causality="parameter" variability="fixed" initial="exact" description="free length of the span">
-      <Real unit="m" min="0" start="0.3"/>
+    <ScalarVariable name="rewinder.rho_r" valueReference="48" causality="parameter" variability="fixed" initial="exact" description="core density">
+      <Real unit="kg/m3" min="0" start="8050"/>
     </ScalarVariable>
     <!-- 49 -->
-    <ScalarVariable name="span[1].a0" valueReference="49" causality="parameter" variability="fixed" initial="exact" description="initial displacement amplitude a0*sin(a0_mode*pi*x/L)">
-      <Real unit="m" start="0"/>
+    <ScalarVariable name="rewinder.W" valueReference="49" causality="parameter" variability="fixed" initial="exact" description="roll width">
+      <Real unit="m" min="0" start="0.1"/>
     </ScalarVariable>
     <!-- 50 -->
-    <ScalarVariable name="span[1].a0_mode" valueReference="50" causality="parameter" variability="fixed" initial="exact" description="mode number of the initial displacement">
-      <Integer min="1" start="1"/>
+    <ScalarVariable name="span[1].L" valueReference="50" causality="parameter" variability="fixed" initial="exact" description="free length of the span">
+      <Real unit="m" min="0" start="0.3"/>
     </ScalarVariable>
     <!-- 51 -->
-    <ScalarVariable name="span[1].b0" valueReference="51" causality="parameter" variability="fixed" initial="exact" description="initial velocity amplitude b0*exp(x/L)*sin(pi*x/L)">
-      <Real unit="m/s" start="0"/>
+    <ScalarVariable name="span[1].a0" valueReference="51" causality="parameter" variability="fixed" initial="exact" description="initial displacement amplitude a0*sin(a0_mode*pi*x/L)">
+      <Real unit="m" start="0"/>
     </ScalarVariable>
     <!-- 52 -->
-    <ScalarVariable name="span[1].g_v" valueReference="52" causality="parameter" variability="fixed" initial="exact" description="boundary-control gain on the transport speed (downstream end)">
-      <Real unit="1" min="0" start="0"/>
+    <ScalarVariable name="span[1].a0_mode" valueReference="52" causality="parameter" variability="fixed" initial="exact" description="mode number of the initial displacement">
+      <Integer min="1" start="1"/>
     </ScalarVariable>
     <!-- 53 -->
-    <ScalarVariable name="span[1].g_c" valueReference="53" causality="parameter" variability="fixed" initial="exact" description="boundary-control gain on the wave speed (downstream end)">
-      <Real unit="1" min="0" start="0"/>
+    <ScalarVariable name="span[1].b0" valueReference="53" causality="parameter" variability="fixed" initial="exact" description="initial velocity amplitude b0*exp(x/L)*sin(pi*x/L)">
+      <Real unit="m/s" start="0"/>
     </ScalarVariable>
     <!-- 54 -->
-    <ScalarVariable name="span[1].g_v_up" valueReference="54" causality="parameter" variability="fixed" initial="exact" description="boundary-control gain on the transport speed (upstream end)">
+    <ScalarVariable name="span[1].g_v" valueReference="54" causality="parameter" variability="fixed" initial="exact" description="boundary-control gain on the transport speed (downstream end)">
       <Real unit="1" min="0" start="0"/>
     </ScalarVariable>
     <!-- 55 -->
-    <ScalarVariable name="span[1].g_c_up" valueReference="55" causality="parameter" variability="fixed" initial="exact" description="boundary-control gain on the wave speed (upstream end)">
+    <ScalarVariable name="span[1].g_c" valueReference="55" causality="parameter" variability="fixed" initial="exact" description="boundary-control gain on the wave speed (downstream end)">
       <Real unit="1" min="0" start="0"/>
     </ScalarVariable>
     <!-- 56 -->
-    <ScalarVariable name="span[1].x_probe" valueReference="56" causality="parameter" variability="tunable" initial="exact" description="position of the movable displacement sensor, fraction of L">
-      <Real unit="1" min="0" max="1" start="0.5"/>
+    <ScalarVariable name="span[1].g_v_up" valueReference="56" causality="parameter" variability="fixed" initial="exact" description="boundary-control gain on the transport speed (upstream end)">
+      <Real unit="1" min="0" start="0"/>
     </ScalarVariable>
     <!-- 57 -->
-    <ScalarVariable name="span[2].L" valueReference="57" causality="parameter" variability="fixed" initial="exact" description="free length of the span">
-      <Real unit="m" min="0" start="0.3"/>
+    <ScalarVariable name="span[1].g_c_up" valueReference="57" causality="parameter" variability="fixed" initial="exact" description="boundary-control gain on the wave speed (upstream end)">
+      <Real unit="1" min="0" start="0"/>
     </ScalarVariable>
     <!-- 58 -->
-    <ScalarVariable name="span[2].a0" valueReference="58" causality="parameter" variability="fixed" initial="exact" description="initial displacement amplitude a0*sin(a0_mode*pi*x/L)">
-      <Real unit="m" start="0"/>
+    <ScalarVariable name="span[1].x_probe" valueReference="58" causality="parameter" variability="tunable" initial="exact" description="position of the movable displacement sensor, fraction of L">
+      <Real unit="1" min="0" max="1" start="0.5"/>
     </ScalarVariable>
     <!-- 59 -->
-    <ScalarVariable name="span[2].a0_mode" valueReference="59" causality="parameter" variability="fixed" initial="exact" description="mode number of the initial displacement">
-      <Integer min="1" start="1"/>
+    <ScalarVariable name="span[2].L" valueReference="59" causality="parameter" variability="fixed" initial="exact" description="free length of the span">
+      <Real unit="m" min="0" start="0.3"/>
     </ScalarVariable>
     <!-- 60 -->
-    <ScalarVariable name="span[2].b0" valueReference="60" causality="parameter" variability="fixed" initial="exact" description="initial velocity amplitude b0*exp(x/L)*sin(pi*x/L)">
-      <Real unit="m/s" start="0"/>
+    <ScalarVariable name="span[2].a0" valueReference="60" causality="parameter" variability="fixed" initial="exact" description="initial displacement amplitude a0*sin(a0_mode*pi*x/L)">
+      <Real unit="m" start="0"/>
     </ScalarVariable>
     <!-- 61 -->
-    <ScalarVariable name="span[2].g_v" valueReference="61" causality="parameter" variability="fixed" initial="exact" description="boundary-control gain on the transport speed (downstream end)">
-      <Real unit="1" min="0" start="0"/>
+    <ScalarVariable name="span[2].a0_mode" valueReference="61" causality="parameter" variability="fixed" initial="exact" description="mode number of the initial displacement">
+      <Integer min="1" start="1"/>
     </ScalarVariable>
     <!-- 62 -->
-    <ScalarVariable name="span[2].g_c" valueReference="62" causality="parameter" variability="fixed" initial="exact" description="boundary-control gain on the wave speed (downstream end)">
-      <Real unit="1" min="0" start="0"/>
+    <ScalarVariable name="span[2].b0" valueReference="62" causality="parameter" variability="fixed" initial="exact" description="initial velocity amplitude b0*exp(x/L)*sin(pi*x/L)">
+      <Real unit="m/s" start="0"/>
     </ScalarVariable>
     <!-- 63 -->
-    <ScalarVariable name="span[2].g_v_up" valueReference="63" causality="parameter" variability="fixed" initial="exact" description="boundary-control gain on the transport speed (upstream end)">
+    <ScalarVariable name="span[2].g_v" valueReference="63" causality="parameter" variability="fixed" initial="exact" description="boundary-control gain on the transport speed (downstream end)">
       <Real unit="1" min="0" start="0"/>
     </ScalarVariable>
     <!-- 64 -->
-    <ScalarVariable name="span[2].g_c_up" valueReference="64" causality="parameter" variability="fixed" initial="exact" description="boundary-control gain on the wave speed (upstream end)">
+    <ScalarVariable name="span[2].g_c" valueReference="64" causality="parameter" variability="fixed" initial="exact" description="boundary-control gain on the wave speed (downstream end)">
       <Real unit="1" min="0" start="0"/>
     </ScalarVariable>
     <!-- 65 -->
-    <ScalarVariable name="span[2].x_probe" valueReference="65" causality="parameter" variability="tunable" initial="exact" description="position of the movable displacement sensor, fraction of L">
-      <Real unit="1" min="0" max="1" start="0.5"/>
+    <ScalarVariable name="span[2].g_v_up" valueReference="65" causality="parameter" variability="fixed" initial="exact" description="boundary-control gain on the transport speed (upstream end)">
+      <Real unit="1" min="0" start="0"/>
     </ScalarVariable>
     <!-- 66 -->
-    <ScalarVariable name="span[3].L" valueReference="66" causality="parameter" variability="fixed" initial="exact" description="free length of the span">
-      <Real unit="m" min="0" start="0.3"/>
+    <ScalarVariable name="span[2].g_c_up" valueReference="66" causality="parameter" variability="fixed" initial="exact" description="boundary-control gain on the wave speed (upstream end)">
+      <Real unit="1" min="0" start="0"/>
     </ScalarVariable>
     <!-- 67 -->
-    <ScalarVariable name="span[3].a0" valueReference="67" causality="parameter" variability="fixed" initial="exact" description="initial displacement amplitude a0*sin(a0_mode*pi*x/L)">
-      <Real unit="m" start="0"/>
+    <ScalarVariable name="span[2].x_probe" valueReference="67" causality="parameter" variability="tunable" initial="exact" description="position of the movable displacement sensor, fraction of L">
+      <Real unit="1" min="0" max="1" start="0.5"/>
     </ScalarVariable>
     <!-- 68 -->
-    <ScalarVariable name="span[3].a0_mode" valueReference="68" causality="parameter" variability="fixed" initial="exact" description="mode number of the initial displacement">
-      <Integer min="1" start="1"/>
+    <ScalarVariable name="span[3].L" valueReference="68" causality="parameter" variability="fixed" initial="exact" description="free length of the span">
+      <Real unit="m" min="0" start="0.3"/>
     </ScalarVariable>
     <!-- 69 -->
-    <ScalarVariable name="span[3].b0" valueReference="69" causality="parameter" variability="fixed" initial="exact" description="initial velocity amplitude b0*exp(x/L)*sin(pi*x/L)">
-      <Real unit="m/s" start="0"/>
+    <ScalarVariable name="span[3].a0" valueReference="69" causality="parameter" variability="fixed" initial="exact" description="initial displacement amplitude a0*sin(a0_mode*pi*x/L)">
+      <Real unit="m" start="0"/>
     </ScalarVariable>
     <!-- 70 -->
-    <ScalarVariable name="span[3].g_v" valueReference="70" causality="parameter" variability="fixed" initial="exact" description="boundary-control gain on the transport speed (downstream end)">
-      <Real unit="1" min="0" start="0"/>
+    <ScalarVariable name="span[3].a0_mode" valueReference="70" causality="parameter" variability="fixed" initial="exact" description="mode number of the initial displacement">
+      <Integer min="1" start="1"/>
     </ScalarVariable>
     <!-- 71 -->
-    <ScalarVariable name="span[3].g_c" valueReference="71" causality="parameter" variability="fixed" initial="exact" description="boundary-control gain on the wave speed (downstream end)">
-      <Real unit="1" min="0" start="0"/>
+    <ScalarVariable name="span[3].b0" valueReference="71" causality="parameter" variability="fixed" initial="exact" description="initial velocity amplitude b0*exp(x/L)*sin(pi*x/L)">
+      <Real unit="m/s" start="0"/>
     </ScalarVariable>
     <!-- 72 -->
-    <ScalarVariable name="span[3].g_v_up" valueReference="72" causality="parameter" variability="fixed" initial="exact" description="boundary-control gain on the transport speed (upstream end)">
+    <ScalarVariable name="span[3].g_v" valueReference="72" causality="parameter" variability="fixed" initial="exact" description="boundary-control gain on the transport speed (downstream end)">
       <Real unit="1" min="0" start="0"/>
     </ScalarVariable>
     <!-- 73 -->
-    <ScalarVariable name="span[3].g_c_up" valueReference="73" causality="parameter" variability="fixed" initial="exact" description="boundary-control gain on the wave speed (upstream end)">
+    <ScalarVariable name="span[3].g_c" valueReference="73" causality="parameter" variability="fixed" initial="exact" description="boundary-control gain on the wave speed (downstream end)">
       <Real unit="1" min="0" start="0"/>
     </ScalarVariable>
     <!-- 74 -->
-    <ScalarVariable name="span[3].x_probe" valueReference="74" causality="parameter" variability="tunable" initial="exact" description="position of the movable displacement sensor, fraction of L">
-      <Real unit="1" min="0" max="1" start="0.5"/>
+    <ScalarVariable name="span[3].g_v_up" valueReference="74" causality="parameter" variability="fixed" initial="exact" description="boundary-control gain on the transport speed (upstream end)">
+      <Real unit="1" min="0" start="0"/>
     </ScalarVariable>
     <!-- 75 -->
-    <ScalarVariable name="span[4].L" valueReference="75" causality="parameter" variability="fixed" initial="exact" description="free length of the span">
-      <Real unit="m" min="0" start="0.3"/>
+    <ScalarVariable name="span[3].g_c_up" valueReference="75" causality="parameter" variability="fixed" initial="exact" description="boundary-control gain on the wave speed (upstream end)">
+      <Real unit="1" min="0" start="0"/>
     </ScalarVariable>
     <!-- 76 -->
-    <ScalarVariable name="span[4].a0" valueReference="76" causality="parameter" variability="fixed" initial="exact" description="initial displacement amplitude a0*sin(a0_mode*pi*x/L)">
-      <Real unit="m" start="0"/>
+    <ScalarVariable name="span[3].x_probe" valueReference="76" causality="parameter" variability="tunable" initial="exact" description="position of the movable displacement sensor, fraction of L">
+      <Real unit="1" min="0" max="1" start="0.5"/>
     </ScalarVariable>
     <!-- 77 -->
-    <ScalarVariable name="span[4].a0_mode" valueReference="77" causality="parameter" variability="fixed" initial="exact" description="mode number of the initial displacement">
-      <Integer min="1" start="1"/>
+    <ScalarVariable name="span[4].L" valueReference="77" causality="parameter" variability="fixed" initial="exact" description="free length of the span">
+      <Real unit="m" min="0" start="0.3"/>
     </ScalarVariable>
     <!-- 78 -->
-    <ScalarVariable name="span[4].b0" valueReference="78" causality="parameter" variability="fixed" initial="exact" description="initial velocity amplitude b0*exp(x/L)*sin(pi*x/L)">
-      <Real unit="m/s" start="0"/>
+    <ScalarVariable name="span[4].a0" valueReference="78" causality="parameter" variability="fixed" initial="exact" description="initial displacement amplitude a0*sin(a0_mode*pi*x/L)">
+      <Real unit="m" start="0"/>
     </ScalarVariable>
     <!-- 79 -->
-    <ScalarVariable name="span[4].g_v" valueReference="79" causality="parameter" variability="fixed" initial="exact" description="boundary-control gain on the transport speed (downstream end)">
-      <Real unit="1" min="0" start="0"/>
+    <ScalarVariable name="span[4].a0_mode" valueReference="79" causality="parameter" variability="fixed" initial="exact" description="mode number of the initial displacement">
+      <Integer min="1" start="1"/>
     </ScalarVariable>
     <!-- 80 -->
-    <ScalarVariable name="span[4].g_c" valueReference="80" causality="parameter" variability="fixed" initial="exact" description="boundary-control gain on the wave speed (downstream end)">
-      <Real unit="1" min="0" start="0"/>
+    <ScalarVariable name="span[4].b0" valueReference="80" causality="parameter" variability="fixed" initial="exact" description="initial velocity amplitude b0*exp(x/L)*sin(pi*x/L)">
+      <Real unit="m/s" start="0"/>
     </ScalarVariable>
     <!-- 81 -->
-    <ScalarVariable name="span[4].g_v_up" valueReference="81" causality="parameter" variability="fixed" initial="exact" description="boundary-control gain on the transport speed (upstream end)">
+    <ScalarVariable name="span[4].g_v" valueReference="81" causality="parameter" variability="fixed" initial="exact" description="boundary-control gain on the transport speed (downstream end)">
       <Real unit="1" min="0" start="0"/>
     </ScalarVariable>
     <!-- 82 -->
-    <ScalarVariable name="span[4].g_c_up" valueReference="82" causality="parameter" variability="fixed" initial="exact" description="boundary-control gain on the wave speed (upstream end)">
+    <ScalarVariable name="span[4].g_c" valueReference="82" causality="parameter" variability="fixed" initial="exact" description="boundary-control gain on the wave speed (downstream end)">
       <Real unit="1" min="0" start="0"/>
     </ScalarVariable>
     <!-- 83 -->
-    <ScalarVariable name="span[4].x_probe" valueReference="83" causality="parameter" variability="tunable" initial="exact" description="position of the movable displacement sensor, fraction of L">
-      <Real unit="1" min="0" max="1" start="0.5"/>
+    <ScalarVariable name="span[4].g_v_up" valueReference="83" causality="parameter" variability="fixed" initial="exact" description="boundary-control gain on the transport speed (upstream end)">
+      <Real unit="1" min="0" start="0"/>
     </ScalarVariable>
     <!-- 84 -->
-    <ScalarVariable name="unwinder.tau" valueReference="84" causality="input" variability="continuous" description="motor torque (control_mode = 0; ignored with control_mode = 1)">
-      <Real unit="N.m" start="-4.5"/>
+    <ScalarVariable name="span[4].g_c_up" valueReference="84" causality="parameter" variability="fixed" initial="exact" description="boundary-control gain on the wave speed (upstream end)">
+      <Real unit="1" min="0" start="0"/>
     </ScalarVariable>
     <!-- 85 -->
-    <ScalarVariable name="rewinder.tau" valueReference="85" causality="input" variability="continuous" description="motor torque (control_mode = 0; ignored with control_mode = 1)">
-      <Real unit="N.m" start="1.2"/>
+    <ScalarVariable name="span[4].x_probe" valueReference="85" causality="parameter" variability="tunable" initial="exact" description="position of the movable displacement sensor, fraction of L">
+      <Real unit="1" min="0" max="1" start="0.5"/>
     </ScalarVariable>
     <!-- 86 -->
-    <ScalarVariable name="span[1].disturbance" valueReference="86" causality="input" variability="continuous" description="transverse displacement imposed at the span&apos;s upstream end">
-      <Real unit="m" start="0"/>
+    <ScalarVariable name="unwinder.tau" valueReference="86" causality="input" variability="continuous" description="motor torque (control_mode = 0; ignored with control_mode = 1)">
+      <Real unit="N.m" start="-4.5"/>
     </ScalarVariable>
     <!-- 87 -->
-    <ScalarVariable name="span[2].disturbance" valueReference="87" causality="input" variability="continuous" description="transverse displacement imposed at the span&apos;s upstream end">
-      <Real unit="m" start="0"/>
+    <ScalarVariable name="rewinder.tau" valueReference="87" causality="input" variability="continuous" description="motor torque (control_mode = 0; ignored with control_mode = 1)">
+      <Real unit="N.m" start="1.2"/>
     </ScalarVariable>
     <!-- 88 -->
-    <ScalarVariable name="span[3].disturbance" valueReference="88" causality="input" variability="continuous" description="transverse displacement imposed at the span&apos;s upstream end">
+    <ScalarVariable name="span[1].disturbance" valueReference="88" causality="input" variability="continuous" description="transverse displacement imposed at the span&apos;s upstream end">
       <Real unit="m" start="0"/>
     </ScalarVariable>
     <!-- 89 -->
-    <ScalarVariable name="span[4].disturbance" valueReference="89" causality="input" variability="continuous" description="transverse displacement imposed at the span&apos;s upstream end">
+    <ScalarVariable name="span[2].disturbance" valueReference="89" causality="input" variability="continuous" description="transverse displacement imposed at the span&apos;s upstream end">
       <Real unit="m" start="0"/>
     </ScalarVariable>
     <!-- 90 -->
-    <ScalarVariable name="v_ref" valueReference="90" causality="input" variability="continuous" description="speed set-point (control_mode = 1) or prescribed speed (r2r_coupled = false)">
-      <Real unit="m/s" start="0"/>
+    <ScalarVariable name="span[3].disturbance" valueReference="90" causality="input" variability="continuous" description="transverse displacement imposed at the span&apos;s upstream end">
+      <Real unit="m" start="0"/>
     </ScalarVariable>
     <!-- 91 -->
-    <ScalarVariable name="span[1].disturbance_rate" valueReference="91" causality="input" variability="continuous" description="rate of the disturbance, added to its input derivative (for Model Exchange, which has none)">
-      <Real unit="m/s" start="0"/>
+    <ScalarVariable name="span[4].disturbance" valueReference="91" causality="input" variability="continuous" description="transverse displacement imposed at the span&apos;s upstream end">
+      <Real unit="m" start="0"/>
     </ScalarVariable>
     <!-- 92 -->
-    <ScalarVariable name="span[2].disturbance_rate" valueReference="92" causality="input" variability="continuous" description="rate of the disturbance, added to its input derivative (for Model Exchange, which has none)">
+    <ScalarVariable name="v_ref" valueReference="92" causality="input" variability="continuous" description="speed set-point (control_mode = 1) or prescribed speed (r2r_coupled = false)">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
     <!-- 93 -->
-    <ScalarVariable name="span[3].disturbance_rate" valueReference="93" causality="input" variability="continuous" description="rate of the disturbance, added to its input derivative (for Model Exchange, which has none)">
+    <ScalarVariable name="span[1].disturbance_rate" valueReference="93" causality="input" variability="continuous" description="rate of the disturbance, added to its input derivative (for Model Exchange, which has none)">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
     <!-- 94 -->
-    <ScalarVariable name="span[4].disturbance_rate" valueReference="94" causality="input" variability="continuous" description="rate of the disturbance, added to its input derivative (for Model Exchange, which has none)">
+    <ScalarVariable name="span[2].disturbance_rate" valueReference="94" causality="input" variability="continuous" description="rate of the disturbance, added to its input derivative (for Model Exchange, which has none)">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
     <!-- 95 -->
-    <ScalarVariable name="v_ref_rate" valueReference="95" causality="input" variability="continuous" description="rate of v_ref, added to its input derivative (for Model Exchange, which has none): the speed law&apos;s feed-forward and the prescribed acceleration">
-      <Real unit="m/s2" start="0"/>
+    <ScalarVariable name="span[3].disturbance_rate" valueReference="95" causality="input" variability="continuous" description="rate of the disturbance, added to its input derivative (for Model Exchange, which has none)">
+      <Real unit="m/s" start="0"/>
     </ScalarVariable>
     <!-- 96 -->
-    <ScalarVariable name="span[1].T" valueReference="96" causality="output" variability="continuous" initial="calculated" description="transmitted tension">
-      <Real unit="N"/>
+    <ScalarVariable name="span[4].disturbance_rate" valueReference="96" causality="input" variability="continuous" description="rate of the disturbance, added to its input derivative (for Model Exchange, which has none)">
+      <Real unit="m/s" start="0"/>
     </ScalarVariable>
     <!-- 97 -->
-    <ScalarVariable name="span[1].v" valueReference="97" causality="output" variability="continuous" initial="calculated" description="transport speed">
-      <Real unit="m/s"/>
+    <ScalarVariable name="v_ref_rate" valueReference="97" causality="input" variability="continuous" description="rate of v_ref, added to its input derivative (for Model Exchange, which has none): the speed law&apos;s feed-forward and the prescribed acceleration">
+      <Real unit="m/s2" start="0"/>
     </ScalarVariable>
     <!-- 98 -->
-    <ScalarVariable name="span[1].v_star" valueReference="98" causality="output" variability="continuous" initial="calculated" description="dimensionless speed abs(v)/max(c, 1e-9 m/s); &gt;= 1 is supercritical">
-      <Real unit="1"/>
+    <ScalarVariable name="span[1].T" valueReference="98" causality="output" variability="continuous" initial="calculated" description="transmitted tension">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- 99 -->
-    <ScalarVariable name="span[1].w_25" valueReference="99" causality="output" variability="continuous" initial="calculated" description="transverse displacement at x = 0.25 L">
-      <Real unit="m"/>
+    <ScalarVariable name="span[1].v" valueReference="99" causality="output" variability="continuous" initial="calculated" description="transport speed">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 100 -->
-    <ScalarVariable name="span[1].w_50" valueReference="100" causality="output" variability="continuous" initial="calculated" description="transverse displacement at x = 0.5 L">
-      <Real unit="m"/>
+    <ScalarVariable name="span[1].v_star" valueReference="100" causality="output" variability="continuous" initial="calculated" description="dimensionless speed abs(v)/max(c, 1e-9 m/s); &gt;= 1 is supercritical">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- 101 -->
-    <ScalarVariable name="span[1].w_75" valueReference="101" causality="output" variability="continuous" initial="calculated" description="transverse displacement at x = 0.75 L">
+    <ScalarVariable name="span[1].w_25" valueReference="101" causality="output" variability="continuous" initial="calculated" description="transverse displacement at x = 0.25 L">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 102 -->
-    <ScalarVariable name="span[1].w_probe" valueReference="102" causality="output" variability="continuous" initial="calculated" description="transverse displacement at x = x_probe*L">
+    <ScalarVariable name="span[1].w_50" valueReference="102" causality="output" variability="continuous" initial="calculated" description="transverse displacement at x = 0.5 L">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 103 -->
-    <ScalarVariable name="span[1].w_50_rel" valueReference="103" causality="output" variability="continuous" initial="calculated" description="mid-span displacement relative to the chord between the contact points">
+    <ScalarVariable name="span[1].w_75" valueReference="103" causality="output" variability="continuous" initial="calculated" description="transverse displacement at x = 0.75 L">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 104 -->
-    <ScalarVariable name="span[1].E" valueReference="104" causality="output" variability="continuous" initial="calculated" description="vibration energy of the span">
-      <Real unit="J"/>
+    <ScalarVariable name="span[1].w_probe" valueReference="104" causality="output" variability="continuous" initial="calculated" description="transverse displacement at x = x_probe*L">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 105 -->
-    <ScalarVariable name="span[1].f1" valueReference="105" causality="output" variability="continuous" initial="calculated" description="first natural frequency at the current v, T (0 when slack or supercritical)">
-      <Real unit="Hz"/>
+    <ScalarVariable name="span[1].w_50_rel" valueReference="105" causality="output" variability="continuous" initial="calculated" description="mid-span displacement relative to the chord between the contact points">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 106 -->
-    <ScalarVariable name="span[1].slack" valueReference="106" causality="output" variability="discrete" initial="calculated" description="true while the span carries no tension">
-      <Boolean/>
+    <ScalarVariable name="span[1].E" valueReference="106" causality="output" variability="continuous" initial="calculated" description="vibration energy of the span">
+      <Real unit="J"/>
     </ScalarVariable>
     <!-- 107 -->
-    <ScalarVariable name="span[2].T" valueReference="107" causality="output" variability="continuous" initial="calculated" description="transmitted tension">
-      <Real unit="N"/>
+    <ScalarVariable name="span[1].f1" valueReference="107" causality="output" variability="continuous" initial="calculated" description="first natural frequency at the current v, T (0 when slack or supercritical)">
+      <Real unit="Hz"/>
     </ScalarVariable>
     <!-- 108 -->
-    <ScalarVariable name="span[2].v" valueReference="108" causality="output" variability="continuous" initial="calculated" description="transport speed">
-      <Real unit="m/s"/>
+    <ScalarVariable name="span[1].slack" valueReference="108" causality="output" variability="discrete" initial="calculated" description="true while the span carries no tension">
+      <Boolean/>
     </ScalarVariable>
     <!-- 109 -->
-    <ScalarVariable name="span[2].v_star" valueReference="109" causality="output" variability="continuous" initial="calculated" description="dimensionless speed abs(v)/max(c, 1e-9 m/s); &gt;= 1 is supercritical">
-      <Real unit="1"/>
+    <ScalarVariable name="span[2].T" valueReference="109" causality="output" variability="continuous" initial="calculated" description="transmitted tension">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- 110 -->
-    <ScalarVariable name="span[2].w_25" valueReference="110" causality="output" variability="continuous" initial="calculated" description="transverse displacement at x = 0.25 L">
-      <Real unit="m"/>
+    <ScalarVariable name="span[2].v" valueReference="110" causality="output" variability="continuous" initial="calculated" description="transport speed">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 111 -->
-    <ScalarVariable name="span[2].w_50" valueReference="111" causality="output" variability="continuous" initial="calculated" description="transverse displacement at x = 0.5 L">
-      <Real unit="m"/>
+    <ScalarVariable name="span[2].v_star" valueReference="111" causality="output" variability="continuous" initial="calculated" description="dimensionless speed abs(v)/max(c, 1e-9 m/s); &gt;= 1 is supercritical">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- 112 -->
-    <ScalarVariable name="span[2].w_75" valueReference="112" causality="output" variability="continuous" initial="calculated" description="transverse displacement at x = 0.75 L">
+    <ScalarVariable name="span[2].w_25" valueReference="112" causality="output" variability="continuous" initial="calculated" description="transverse displacement at x = 0.25 L">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 113 -->
-    <ScalarVariable name="span[2].w_probe" valueReference="113" causality="output" variability="continuous" initial="calculated" description="transverse displacement at x = x_probe*L">
+    <ScalarVariable name="span[2].w_50" valueReference="113" causality="output" variability="continuous" initial="calculated" description="transverse displacement at x = 0.5 L">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 114 -->
-    <ScalarVariable name="span[2].w_50_rel" valueReference="114" causality="output" variability="continuous" initial="calculated" description="mid-span displacement relative to the chord between the contact points">
+    <ScalarVariable name="span[2].w_75" valueReference="114" causality="output" variability="continuous" initial="calculated" description="transverse displacement at x = 0.75 L">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 115 -->
-    <ScalarVariable name="span[2].E" valueReference="115" causality="output" variability="continuous" initial="calculated" description="vibration energy of the span">
-      <Real unit="J"/>
+    <ScalarVariable name="span[2].w_probe" valueReference="115" causality="output" variability="continuous" initial="calculated" description="transverse displacement at x = x_probe*L">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 116 -->
-    <ScalarVariable name="span[2].f1" valueReference="116" causality="output" variability="continuous" initial="calculated" description="first natural frequency at the current v, T (0 when slack or supercritical)">
-      <Real unit="Hz"/>
+    <ScalarVariable name="span[2].w_50_rel" valueReference="116" causality="output" variability="continuous" initial="calculated" description="mid-span displacement relative to the chord between the contact points">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 117 -->
-    <ScalarVariable name="span[2].slack" valueReference="117" causality="output" variability="discrete" initial="calculated" description="true while the span carries no tension">
-      <Boolean/>
+    <ScalarVariable name="span[2].E" valueReference="117" causality="output" variability="continuous" initial="calculated" description="vibration energy of the span">
+      <Real unit="J"/>
     </ScalarVariable>
     <!-- 118 -->
-    <ScalarVariable name="span[3].T" valueReference="118" causality="output" variability="continuous" initial="calculated" description="transmitted tension">
-      <Real unit="N"/>
+    <ScalarVariable name="span[2].f1" valueReference="118" causality="output" variability="continuous" initial="calculated" description="first natural frequency at the current v, T (0 when slack or supercritical)">
+      <Real unit="Hz"/>
     </ScalarVariable>
     <!-- 119 -->
-    <ScalarVariable name="span[3].v" valueReference="119" causality="output" variability="continuous" initial="calculated" description="transport speed">
-      <Real unit="m/s"/>
+    <ScalarVariable name="span[2].slack" valueReference="119" causality="output" variability="discrete" initial="calculated" description="true while the span carries no tension">
+      <Boolean/>
     </ScalarVariable>
     <!-- 120 -->
-    <ScalarVariable name="span[3].v_star" valueReference="120" causality="output" variability="continuous" initial="calculated" description="dimensionless speed abs(v)/max(c, 1e-9 m/s); &gt;= 1 is supercritical">
-      <Real unit="1"/>
+    <ScalarVariable name="span[3].T" valueReference="120" causality="output" variability="continuous" initial="calculated" description="transmitted tension">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- 121 -->
-    <ScalarVariable name="span[3].w_25" valueReference="121" causality="output" variability="continuous" initial="calculated" description="transverse displacement at x = 0.25 L">
-      <Real unit="m"/>
+    <ScalarVariable name="span[3].v" valueReference="121" causality="output" variability="continuous" initial="calculated" description="transport speed">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 122 -->
-    <ScalarVariable name="span[3].w_50" valueReference="122" causality="output" variability="continuous" initial="calculated" description="transverse displacement at x = 0.5 L">
-      <Real unit="m"/>
+    <ScalarVariable name="span[3].v_star" valueReference="122" causality="output" variability="continuous" initial="calculated" description="dimensionless speed abs(v)/max(c, 1e-9 m/s); &gt;= 1 is supercritical">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- 123 -->
-    <ScalarVariable name="span[3].w_75" valueReference="123" causality="output" variability="continuous" initial="calculated" description="transverse displacement at x = 0.75 L">
+    <ScalarVariable name="span[3].w_25" valueReference="123" causality="output" variability="continuous" initial="calculated" description="transverse displacement at x = 0.25 L">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 124 -->
-    <ScalarVariable name="span[3].w_probe" valueReference="124" causality="output" variability="continuous" initial="calculated" description="transverse displacement at x = x_probe*L">
+    <ScalarVariable name="span[3].w_50" valueReference="124" causality="output" variability="continuous" initial="calculated" description="transverse displacement at x = 0.5 L">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 125 -->
-    <ScalarVariable name="span[3].w_50_rel" valueReference="125" causality="output" variability="continuous" initial="calculated" description="mid-span displacement relative to the chord between the contact points">
+    <ScalarVariable name="span[3].w_75" valueReference="125" causality="output" variability="continuous" initial="calculated" description="transverse displacement at x = 0.75 L">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 126 -->
-    <ScalarVariable name="span[3].E" valueReference="126" causality="output" variability="continuous" initial="calculated" description="vibration energy of the span">
-      <Real unit="J"/>
+    <ScalarVariable name="span[3].w_probe" valueReference="126" causality="output" variability="continuous" initial="calculated" description="transverse displacement at x = x_probe*L">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 127 -->
-    <ScalarVariable name="span[3].f1" valueReference="127" causality="output" variability="continuous" initial="calculated" description="first natural frequency at the current v, T (0 when slack or supercritical)">
-      <Real unit="Hz"/>
+    <ScalarVariable name="span[3].w_50_rel" valueReference="127" causality="output" variability="continuous" initial="calculated" description="mid-span displacement relative to the chord between the contact points">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 128 -->
-    <ScalarVariable name="span[3].slack" valueReference="128" causality="output" variability="discrete" initial="calculated" description="true while the span carries no tension">
-      <Boolean/>
+    <ScalarVariable name="span[3].E" valueReference="128" causality="output" variability="continuous" initial="calculated" description="vibration energy of the span">
+      <Real unit="J"/>
     </ScalarVariable>
     <!-- 129 -->
-    <ScalarVariable name="span[4].T" valueReference="129" causality="output" variability="continuous" initial="calculated" description="transmitted tension">
-      <Real unit="N"/>
+    <ScalarVariable name="span[3].f1" valueReference="129" causality="output" variability="continuous" initial="calculated" description="first natural frequency at the current v, T (0 when slack or supercritical)">
+      <Real unit="Hz"/>
     </ScalarVariable>
     <!-- 130 -->
-    <ScalarVariable name="span[4].v" valueReference="130" causality="output" variability="continuous" initial="calculated" description="transport speed">
-      <Real unit="m/s"/>
+    <ScalarVariable name="span[3].slack" valueReference="130" causality="output" variability="discrete" initial="calculated" description="true while the span carries no tension">
+      <Boolean/>
     </ScalarVariable>
     <!-- 131 -->
-    <ScalarVariable name="span[4].v_star" valueReference="131" causality="output" variability="continuous" initial="calculated" description="dimensionless speed abs(v)/max(c, 1e-9 m/s); &gt;= 1 is supercritical">
-      <Real unit="1"/>
+    <ScalarVariable name="span[4].T" valueReference="131" causality="output" variability="continuous" initial="calculated" description="transmitted tension">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- 132 -->
-    <ScalarVariable name="span[4].w_25" valueReference="132" causality="output" variability="continuous" initial="calculated" description="transverse displacement at x = 0.25 L">
-      <Real unit="m"/>
+    <ScalarVariable name="span[4].v" valueReference="132" causality="output" variability="continuous" initial="calculated" description="transport speed">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 133 -->
-    <ScalarVariable name="span[4].w_50" valueReference="133" causality="output" variability="continuous" initial="calculated" description="transverse displacement at x = 0.5 L">
-      <Real unit="m"/>
+    <ScalarVariable name="span[4].v_star" valueReference="133" causality="output" variability="continuous" initial="calculated" description="dimensionless speed abs(v)/max(c, 1e-9 m/s); &gt;= 1 is supercritical">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- 134 -->
-    <ScalarVariable name="span[4].w_75" valueReference="134" causality="output" variability="continuous" initial="calculated" description="transverse displacement at x = 0.75 L">
+    <ScalarVariable name="span[4].w_25" valueReference="134" causality="output" variability="continuous" initial="calculated" description="transverse displacement at x = 0.25 L">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 135 -->
-    <ScalarVariable name="span[4].w_probe" valueReference="135" causality="output" variability="continuous" initial="calculated" description="transverse displacement at x = x_probe*L">
+    <ScalarVariable name="span[4].w_50" valueReference="135" causality="output" variability="continuous" initial="calculated" description="transverse displacement at x = 0.5 L">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 136 -->
-    <ScalarVariable name="span[4].w_50_rel" valueReference="136" causality="output" variability="continuous" initial="calculated" description="mid-span displacement relative to the chord between the contact points">
+    <ScalarVariable name="span[4].w_75" valueReference="136" causality="output" variability="continuous" initial="calculated" description="transverse displacement at x = 0.75 L">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 137 -->
-    <ScalarVariable name="span[4].E" valueReference="137" causality="output" variability="continuous" initial="calculated" description="vibration energy of the span">
-      <Real unit="J"/>
+    <ScalarVariable name="span[4].w_probe" valueReference="137" causality="output" variability="continuous" initial="calculated" description="transverse displacement at x = x_probe*L">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 138 -->
-    <ScalarVariable name="span[4].f1" valueReference="138" causality="output" variability="continuous" initial="calculated" description="first natural frequency at the current v, T (0 when slack or supercritical)">
-      <Real unit="Hz"/>
+    <ScalarVariable name="span[4].w_50_rel" valueReference="138" causality="output" variability="continuous" initial="calculated" description="mid-span displacement relative to the chord between the contact points">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 139 -->
-    <ScalarVariable name="span[4].slack" valueReference="139" causality="output" variability="discrete" initial="calculated" description="true while the span carries no tension">
-      <Boolean/>
+    <ScalarVariable name="span[4].E" valueReference="139" causality="output" variability="continuous" initial="calculated" description="vibration energy of the span">
+      <Real unit="J"/>
     </ScalarVariable>
     <!-- 140 -->
-    <ScalarVariable name="unwinder.omega" valueReference="140" causality="output" variability="continuous" initial="calculated" description="angular speed">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="span[4].f1" valueReference="140" causality="output" variability="continuous" initial="calculated" description="first natural frequency at the current v, T (0 when slack or supercritical)">
+      <Real unit="Hz"/>
     </ScalarVariable>
     <!-- 141 -->
-    <ScalarVariable name="unwinder.theta" valueReference="141" causality="output" variability="continuous" initial="calculated" description="angle turned since the start">
-      <Real unit="rad"/>
+    <ScalarVariable name="span[4].slack" valueReference="141" causality="output" variability="discrete" initial="calculated" description="true while the span carries no tension">
+      <Boolean/>
     </ScalarVariable>
     <!-- 142 -->
-    <ScalarVariable name="unwinder.R" valueReference="142" causality="output" variability="continuous" initial="calculated" description="radius">
-      <Real unit="m"/>
+    <ScalarVariable name="unwinder.omega" valueReference="142" causality="output" variability="continuous" initial="calculated" description="angular speed">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- 143 -->
-    <ScalarVariable name="unwinder.J" valueReference="143" causality="output" variability="continuous" initial="calculated" description="moment of inertia">
-      <Real unit="kg.m2"/>
+    <ScalarVariable name="unwinder.theta" valueReference="143" causality="output" variability="continuous" initial="calculated" description="angle turned since the start">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- 144 -->
-    <ScalarVariable name="unwinder.V" valueReference="144" causality="output" variability="continuous" initial="calculated" description="surface speed R*omega">
-      <Real unit="m/s"/>
+    <ScalarVariable name="unwinder.R" valueReference="144" causality="output" variability="continuous" initial="calculated" description="radius">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 145 -->
-    <ScalarVariable name="unwinder.tau_motor" valueReference="145" causality="output" variability="continuous" initial="calculated" description="motor torque actually applied">
-      <Real unit="N.m"/>
+    <ScalarVariable name="unwinder.J" valueReference="145" causality="output" variability="continuous" initial="calculated" description="moment of inertia">
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <!-- 146 -->
-    <ScalarVariable name="idler1.omega" valueReference="146" causality="output" variability="continuous" initial="calculated" description="angular speed">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="unwinder.V" valueReference="146" causality="output" variability="continuous" initial="calculated" description="surface speed R*omega">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 147 -->
-    <ScalarVariable name="idler1.theta" valueReference="147" causality="output" variability="continuous" initial="calculated" description="angle turned since the start">
-      <Real unit="rad"/>
-    </ScalarVariable>
-    <!-- 148 -->
-    <ScalarVariable name="idler1.R" valueReference="148" causality="output" variability="continuous" initial="calculated" description="radius">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- 149 -->
-    <ScalarVariable name="idler1.J" valueReference="149" causality="output" variability="continuous" initial="calculated" description="moment of inertia">
-      <Real unit="kg.m2"/>
-    </ScalarVariable>
-    <!-- 150 -->
-    <ScalarVariable name="idler1.V" valueReference="150" causality="output" variability="continuous" initial="calculated" description="surface speed R*omega">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <!-- 151 -->
-    <ScalarVariable name="impression.omega" valueReference="151" causality="output" variability="continuous" initial="calculated" description="angular speed">
-      <Real unit="rad/s"/>
-    </ScalarVariable>
-    <!-- 152 -->
-    <ScalarVariable name="impression.theta" valueReference="152" causality="output" variability="continuous" initial="calculated" description="angle turned since the start">
-      <Real unit="rad"/>
-    </ScalarVariable>
-    <!-- 153 -->
-    <ScalarVariable name="impression.R" valueReference="153" causality="output" variability="continuous" initial="calculated" description="radius">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- 154 -->
-    <ScalarVariable name="impression.J" valueReference="154" causality="output" variability="continuous" initial="calculated" description="moment of inertia">
-      <Real unit="kg.m2"/>
-    </ScalarVariable>
-    <!-- 155 -->
-    <ScalarVariable name="impression.V" valueReference="155" causality="output" variability="continuous" initial="calculated" description="surface speed R*omega">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <!-- 156 -->
-    <ScalarVariable name="idler2.omega" valueReference="156" causality="output" variability="continuous" initial="calculated" description="angular speed">
-      <Real unit="rad/s"/>
-    </ScalarVariable>
-    <!-- 157 -->
-    <ScalarVariable name="idler2.theta" valueReference="157" causality="output" variability="continuous" initial="calculated" description="angle turned since the start">
-      <Real unit="rad"/>
-    </ScalarVariable>
-    <!-- 158 -->
-    <ScalarVariable name="idler2.R" valueReference="158" causality="output" variability="continuous" initial="calculated" description="radius">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- 159 -->
-    <ScalarVariable name="idler2.J" valueReference="159" causality="output" variability="continuous" initial="calculated" description="moment of inertia">
-      <Real unit="kg.m2"/>
-    </ScalarVariable>
-    <!-- 160 -->
-    <ScalarVariable name="idler2.V" valueReference="160" causality="output" variability="continuous" initial="calculated" description="surface speed R*omega">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <!-- 161 -->
-    <ScalarVariable name="rewinder.omega" valueReference="161" causality="output" variability="continuous" initial="calculated" description="angular speed">
-      <Real unit="rad/s"/>
-    </ScalarVariable>
-    <!-- 162 -->
-    <ScalarVariable name="rewinder.theta" valueReference="162" causality="output" variability="continuous" initial="calculated" description="angle turned since the start">
-      <Real unit="rad"/>
-    </ScalarVariable>
-    <!-- 163 -->
-    <ScalarVariable name="rewinder.R" valueReference="163" causality="output" variability="continuous" initial="calculated" description="radius">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- 164 -->
-    <ScalarVariable name="rewinder.J" valueReference="164" causality="output" variability="continuous" initial="calculated" description="moment of inertia">
-      <Real unit="kg.m2"/>
-    </ScalarVariable>
-    <!-- 165 -->
-    <ScalarVariable name="rewinder.V" valueReference="165" causality="output" variability="continuous" initial="calculated" description="surface speed R*omega">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <!-- 166 -->
-    <ScalarVariable name="rewinder.tau_motor" valueReference="166" causality="output" variability="continuous" initial="calculated" description="motor torque actually applied">
+    <ScalarVariable name="unwinder.tau_motor" valueReference="147" causality="output" variability="continuous" initial="calculated" description="motor torque actually applied">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- 167 -->
-    <ScalarVariable name="state.unwinder.theta" valueReference="167" causality="local" variability="continuous" initial="calculated" description="angle of roll unwinder (MODEL.md §4)">
-      <Real unit="rad"/>
-    </ScalarVariable>
-    <!-- 168 -->
-    <ScalarVariable name="state.unwinder.Omega" valueReference="168" causality="local" variability="continuous" initial="calculated" description="angular speed of roll unwinder (MODEL.md §4)">
+    <!-- 148 -->
+    <ScalarVariable name="idler1.omega" valueReference="148" causality="output" variability="continuous" initial="calculated" description="angular speed">
       <Real unit="rad/s"/>
     </ScalarVariable>
+    <!-- 149 -->
+    <ScalarVariable name="idler1.theta" valueReference="149" causality="output" variability="continuous" initial="calculated" description="angle turned since the start">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- 150 -->
+    <ScalarVariable name="idler1.R" valueReference="150" causality="output" variability="continuous" initial="calculated" description="radius">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 151 -->
+    <ScalarVariable name="idler1.J" valueReference="151" causality="output" variability="continuous" initial="calculated" description="moment of inertia">
+      <Real unit="kg.m2"/>
+    </ScalarVariable>
+    <!-- 152 -->
+    <ScalarVariable name="idler1.V" valueReference="152" causality="output" variability="continuous" initial="calculated" description="surface speed R*omega">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 153 -->
+    <ScalarVariable name="impression.omega" valueReference="153" causality="output" variability="continuous" initial="calculated" description="angular speed">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- 154 -->
+    <ScalarVariable name="impression.theta" valueReference="154" causality="output" variability="continuous" initial="calculated" description="angle turned since the start">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- 155 -->
+    <ScalarVariable name="impression.R" valueReference="155" causality="output" variability="continuous" initial="calculated" description="radius">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 156 -->
+    <ScalarVariable name="impression.J" valueReference="156" causality="output" variability="continuous" initial="calculated" description="moment of inertia">
+      <Real unit="kg.m2"/>
+    </ScalarVariable>
+    <!-- 157 -->
+    <ScalarVariable name="impression.V" valueReference="157" causality="output" variability="continuous" initial="calculated" description="surface speed R*omega">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 158 -->
+    <ScalarVariable name="idler2.omega" valueReference="158" causality="output" variability="continuous" initial="calculated" description="angular speed">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- 159 -->
+    <ScalarVariable name="idler2.theta" valueReference="159" causality="output" variability="continuous" initial="calculated" description="angle turned since the start">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- 160 -->
+    <ScalarVariable name="idler2.R" valueReference="160" causality="output" variability="continuous" initial="calculated" description="radius">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 161 -->
+    <ScalarVariable name="idler2.J" valueReference="161" causality="output" variability="continuous" initial="calculated" description="moment of inertia">
+      <Real unit="kg.m2"/>
+    </ScalarVariable>
+    <!-- 162 -->
+    <ScalarVariable name="idler2.V" valueReference="162" causality="output" variability="continuous" initial="calculated" description="surface speed R*omega">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 163 -->
+    <ScalarVariable name="rewinder.omega" valueReference="163" causality="output" variability="continuous" initial="calculated" description="angular speed">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- 164 -->
+    <ScalarVariable name="rewinder.theta" valueReference="164" causality="output" variability="continuous" initial="calculated" description="angle turned since the start">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- 165 -->
+    <ScalarVariable name="rewinder.R" valueReference="165" causality="output" variability="continuous" initial="calculated" description="radius">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 166 -->
+    <ScalarVariable name="rewinder.J" valueReference="166" causality="output" variability="continuous" initial="calculated" description="moment of inertia">
+      <Real unit="kg.m2"/>
+    </ScalarVariable>
+    <!-- 167 -->
+    <ScalarVariable name="rewinder.V" valueReference="167" causality="output" variability="continuous" initial="calculated" description="surface speed R*omega">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 168 -->
+    <ScalarVariable name="rewinder.tau_motor" valueReference="168" causality="output" variability="continuous" initial="calculated" description="motor torque actually applied">
+      <Real unit="N.m"/>
+    </ScalarVariable>
     <!-- 169 -->
-    <ScalarVariable name="state.idler1.theta" valueReference="169" causality="local" variability="continuous" initial="calculated" description="angle of roll idler1 (MODEL.md §4)">
+    <ScalarVariable name="state.unwinder.theta" valueReference="169" causality="local" variability="continuous" initial="calculated" description="angle of roll unwinder (MODEL.md §4)">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- 170 -->
-    <ScalarVariable name="state.idler1.Omega" valueReference="170" causality="local" variability="continuous" initial="calculated" description="angular speed of roll idler1 (MODEL.md §4)">
+    <ScalarVariable name="state.unwinder.Omega" valueReference="170" causality="local" variability="continuous" initial="calculated" description="angular speed of roll unwinder (MODEL.md §4)">
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- 171 -->
-    <ScalarVariable name="state.impression.theta" valueReference="171" causality="local" variability="continuous" initial="calculated" description="angle of roll impression (MODEL.md §4)">
+    <ScalarVariable name="state.idler1.theta" valueReference="171" causality="local" variability="continuous" initial="calculated" description="angle of roll idler1 (MODEL.md §4)">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- 172 -->
-    <ScalarVariable name="state.impression.Omega" valueReference="172" causality="local" variability="continuous" initial="calculated" description="angular speed of roll impression (MODEL.md §4)">
+    <ScalarVariable name="state.idler1.Omega" valueReference="172" causality="local" variability="continuous" initial="calculated" description="angular speed of roll idler1 (MODEL.md §4)">
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- 173 -->
-    <ScalarVariable name="state.idler2.theta" valueReference="173" causality="local" variability="continuous" initial="calculated" description="angle of roll idler2 (MODEL.md §4)">
+    <ScalarVariable name="state.impression.theta" valueReference="173" causality="local" variability="continuous" initial="calculated" description="angle of roll impression (MODEL.md §4)">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- 174 -->
-    <ScalarVariable name="state.idler2.Omega" valueReference="174" causality="local" variability="continuous" initial="calculated" description="angular speed of roll idler2 (MODEL.md §4)">
+    <ScalarVariable name="state.impression.Omega" valueReference="174" causality="local" variability="continuous" initial="calculated" description="angular speed of roll impression (MODEL.md §4)">
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- 175 -->
-    <ScalarVariable name="state.rewinder.theta" valueReference="175" causality="local" variability="continuous" initial="calculated" description="angle of roll rewinder (MODEL.md §4)">
+    <ScalarVariable name="state.idler2.theta" valueReference="175" causality="local" variability="continuous" initial="calculated" description="angle of roll idler2 (MODEL.md §4)">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- 176 -->
-    <ScalarVariable name="state.rewinder.Omega" valueReference="176" causality="local" variability="continuous" initial="calculated" description="angular speed of roll rewinder (MODEL.md §4)">
+    <ScalarVariable name="state.idler2.Omega" valueReference="176" causality="local" variability="continuous" initial="calculated" description="angular speed of roll idler2 (MODEL.md §4)">
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- 177 -->
-    <ScalarVariable name="state.span[1].T_elastic" valueReference="177" causality="local" variability="continuous" initial="calculated" description="elastic tension of span[1] (MODEL.md §4)">
-      <Real unit="N"/>
+    <ScalarVariable name="state.rewinder.theta" valueReference="177" causality="local" variability="continuous" initial="calculated" description="angle of roll rewinder (MODEL.md §4)">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- 178 -->
-    <ScalarVariable name="state.span[2].T_elastic" valueReference="178" causality="local" variability="continuous" initial="calculated" description="elastic tension of span[2] (MODEL.md §4)">
-      <Real unit="N"/>
+    <ScalarVariable name="state.rewinder.Omega" valueReference="178" causality="local" variability="continuous" initial="calculated" description="angular speed of roll rewinder (MODEL.md §4)">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- 179 -->
-    <ScalarVariable name="state.span[3].T_elastic" valueReference="179" causality="local" variability="continuous" initial="calculated" description="elastic tension of span[3] (MODEL.md §4)">
+    <ScalarVariable name="state.span[1].T_elastic" valueReference="179" causality="local" variability="continuous" initial="calculated" description="elastic tension of span[1] (MODEL.md §4)">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- 180 -->
-    <ScalarVariable name="state.span[4].T_elastic" valueReference="180" causality="local" variability="continuous" initial="calculated" description="elastic tension of span[4] (MODEL.md §4)">
+    <ScalarVariable name="state.span[2].T_elastic" valueReference="180" causality="local" variability="continuous" initial="calculated" description="elastic tension of span[2] (MODEL.md §4)">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- 181 -->
-    <ScalarVariable name="state.span[1].w[1]" valueReference="181" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 1">
-      <Real unit="m"/>
+    <ScalarVariable name="state.span[3].T_elastic" valueReference="181" causality="local" variability="continuous" initial="calculated" description="elastic tension of span[3] (MODEL.md §4)">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- 182 -->
-    <ScalarVariable name="state.span[1].w[2]" valueReference="182" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 2">
-      <Real unit="m"/>
+    <ScalarVariable name="state.span[4].T_elastic" valueReference="182" causality="local" variability="continuous" initial="calculated" description="elastic tension of span[4] (MODEL.md §4)">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- 183 -->
-    <ScalarVariable name="state.span[1].w[3]" valueReference="183" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 3">
+    <ScalarVariable name="state.span[1].w[1]" valueReference="183" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 1">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 184 -->
-    <ScalarVariable name="state.span[1].w[4]" valueReference="184" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 4">
+    <ScalarVariable name="state.span[1].w[2]" valueReference="184" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 2">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 185 -->
-    <ScalarVariable name="state.span[1].w[5]" valueReference="185" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 5">
+    <ScalarVariable name="state.span[1].w[3]" valueReference="185" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 3">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 186 -->
-    <ScalarVariable name="state.span[1].w[6]" valueReference="186" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 6">
+    <ScalarVariable name="state.span[1].w[4]" valueReference="186" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 4">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 187 -->
-    <ScalarVariable name="state.span[1].w[7]" valueReference="187" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 7">
+    <ScalarVariable name="state.span[1].w[5]" valueReference="187" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 5">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 188 -->
-    <ScalarVariable name="state.span[1].w[8]" valueReference="188" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 8">
+    <ScalarVariable name="state.span[1].w[6]" valueReference="188" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 6">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 189 -->
-    <ScalarVariable name="state.span[1].w[9]" valueReference="189" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 9">
+    <ScalarVariable name="state.span[1].w[7]" valueReference="189" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 7">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 190 -->
-    <ScalarVariable name="state.span[1].w[10]" valueReference="190" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 10">
+    <ScalarVariable name="state.span[1].w[8]" valueReference="190" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 8">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 191 -->
-    <ScalarVariable name="state.span[1].w[11]" valueReference="191" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 11">
+    <ScalarVariable name="state.span[1].w[9]" valueReference="191" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 9">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 192 -->
-    <ScalarVariable name="state.span[1].w[12]" valueReference="192" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 12">
+    <ScalarVariable name="state.span[1].w[10]" valueReference="192" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 10">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 193 -->
-    <ScalarVariable name="state.span[1].w[13]" valueReference="193" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 13">
+    <ScalarVariable name="state.span[1].w[11]" valueReference="193" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 11">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 194 -->
-    <ScalarVariable name="state.span[1].w[14]" valueReference="194" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 14">
+    <ScalarVariable name="state.span[1].w[12]" valueReference="194" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 12">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 195 -->
-    <ScalarVariable name="state.span[1].w[15]" valueReference="195" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 15">
+    <ScalarVariable name="state.span[1].w[13]" valueReference="195" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 13">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 196 -->
-    <ScalarVariable name="state.span[1].w[16]" valueReference="196" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 16">
+    <ScalarVariable name="state.span[1].w[14]" valueReference="196" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 14">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 197 -->
-    <ScalarVariable name="state.span[1].w[17]" valueReference="197" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 17">
+    <ScalarVariable name="state.span[1].w[15]" valueReference="197" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 15">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 198 -->
-    <ScalarVariable name="state.span[1].w[18]" valueReference="198" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 18">
+    <ScalarVariable name="state.span[1].w[16]" valueReference="198" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 16">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 199 -->
-    <ScalarVariable name="state.span[1].w[19]" valueReference="199" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 19">
+    <ScalarVariable name="state.span[1].w[17]" valueReference="199" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 17">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 200 -->
-    <ScalarVariable name="state.span[1].w[20]" valueReference="200" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 20">
+    <ScalarVariable name="state.span[1].w[18]" valueReference="200" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 18">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 201 -->
-    <ScalarVariable name="state.span[1].w[21]" valueReference="201" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 21">
+    <ScalarVariable name="state.span[1].w[19]" valueReference="201" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 19">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 202 -->
-    <ScalarVariable name="state.span[1].w[22]" valueReference="202" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 22">
+    <ScalarVariable name="state.span[1].w[20]" valueReference="202" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 20">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 203 -->
-    <ScalarVariable name="state.span[1].w[23]" valueReference="203" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 23">
+    <ScalarVariable name="state.span[1].w[21]" valueReference="203" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 21">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 204 -->
-    <ScalarVariable name="state.span[1].w[24]" valueReference="204" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 24">
+    <ScalarVariable name="state.span[1].w[22]" valueReference="204" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 22">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 205 -->
-    <ScalarVariable name="state.span[1].w[25]" valueReference="205" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 25">
+    <ScalarVariable name="state.span[1].w[23]" valueReference="205" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 23">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 206 -->
-    <ScalarVariable name="state.span[1].w[26]" valueReference="206" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 26">
+    <ScalarVariable name="state.span[1].w[24]" valueReference="206" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 24">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 207 -->
-    <ScalarVariable name="state.span[1].w[27]" valueReference="207" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 27">
+    <ScalarVariable name="state.span[1].w[25]" valueReference="207" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 25">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 208 -->
-    <ScalarVariable name="state.span[1].w[28]" valueReference="208" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 28">
+    <ScalarVariable name="state.span[1].w[26]" valueReference="208" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 26">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 209 -->
-    <ScalarVariable name="state.span[1].w[29]" valueReference="209" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 29">
+    <ScalarVariable name="state.span[1].w[27]" valueReference="209" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 27">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 210 -->
-    <ScalarVariable name="state.span[1].w[30]" valueReference="210" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 30">
+    <ScalarVariable name="state.span[1].w[28]" valueReference="210" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 28">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 211 -->
-    <ScalarVariable name="state.span[1].w[31]" valueReference="211" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 31">
+    <ScalarVariable name="state.span[1].w[29]" valueReference="211" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 29">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 212 -->
-    <ScalarVariable name="state.span[1].w[32]" valueReference="212" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 32">
+    <ScalarVariable name="state.span[1].w[30]" valueReference="212" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 30">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 213 -->
-    <ScalarVariable name="state.span[1].w[33]" valueReference="213" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 33">
+    <ScalarVariable name="state.span[1].w[31]" valueReference="213" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 31">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 214 -->
-    <ScalarVariable name="state.span[1].w[34]" valueReference="214" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 34">
+    <ScalarVariable name="state.span[1].w[32]" valueReference="214" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 32">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 215 -->
-    <ScalarVariable name="state.span[1].w[35]" valueReference="215" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 35">
+    <ScalarVariable name="state.span[1].w[33]" valueReference="215" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 33">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 216 -->
-    <ScalarVariable name="state.span[1].w[36]" valueReference="216" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 36">
+    <ScalarVariable name="state.span[1].w[34]" valueReference="216" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 34">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 217 -->
-    <ScalarVariable name="state.span[1].w[37]" valueReference="217" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 37">
+    <ScalarVariable name="state.span[1].w[35]" valueReference="217" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 35">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 218 -->
-    <ScalarVariable name="state.span[1].w[38]" valueReference="218" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 38">
+    <ScalarVariable name="state.span[1].w[36]" valueReference="218" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 36">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 219 -->
-    <ScalarVariable name="state.span[1].w[39]" valueReference="219" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 39">
+    <ScalarVariable name="state.span[1].w[37]" valueReference="219" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 37">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 220 -->
-    <ScalarVariable name="state.span[1].w[40]" valueReference="220" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 40">
+    <ScalarVariable name="state.span[1].w[38]" valueReference="220" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 38">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 221 -->
-    <ScalarVariable name="state.span[1].w[41]" valueReference="221" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 41">
+    <ScalarVariable name="state.span[1].w[39]" valueReference="221" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 39">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 222 -->
-    <ScalarVariable name="state.span[1].w[42]" valueReference="222" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 42">
+    <ScalarVariable name="state.span[1].w[40]" valueReference="222" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 40">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 223 -->
-    <ScalarVariable name="state.span[1].w[43]" valueReference="223" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 43">
+    <ScalarVariable name="state.span[1].w[41]" valueReference="223" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 41">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 224 -->
-    <ScalarVariable name="state.span[1].w[44]" valueReference="224" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 44">
+    <ScalarVariable name="state.span[1].w[42]" valueReference="224" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 42">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 225 -->
-    <ScalarVariable name="state.span[1].w[45]" valueReference="225" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 45">
+    <ScalarVariable name="state.span[1].w[43]" valueReference="225" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 43">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 226 -->
-    <ScalarVariable name="state.span[1].w[46]" valueReference="226" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 46">
+    <ScalarVariable name="state.span[1].w[44]" valueReference="226" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 44">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 227 -->
-    <ScalarVariable name="state.span[1].w[47]" valueReference="227" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 47">
+    <ScalarVariable name="state.span[1].w[45]" valueReference="227" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 45">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 228 -->
-    <ScalarVariable name="state.span[1].w[48]" valueReference="228" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 48">
+    <ScalarVariable name="state.span[1].w[46]" valueReference="228" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 46">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 229 -->
-    <ScalarVariable name="state.span[1].w[49]" valueReference="229" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 49">
+    <ScalarVariable name="state.span[1].w[47]" valueReference="229" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 47">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 230 -->
-    <ScalarVariable name="state.span[1].wdot[1]" valueReference="230" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 1">
-      <Real unit="m/s"/>
+    <ScalarVariable name="state.span[1].w[48]" valueReference="230" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 48">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 231 -->
-    <ScalarVariable name="state.span[1].wdot[2]" valueReference="231" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 2">
-      <Real unit="m/s"/>
+    <ScalarVariable name="state.span[1].w[49]" valueReference="231" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[1] at grid node 49">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 232 -->
-    <ScalarVariable name="state.span[1].wdot[3]" valueReference="232" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 3">
+    <ScalarVariable name="state.span[1].wdot[1]" valueReference="232" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 1">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 233 -->
-    <ScalarVariable name="state.span[1].wdot[4]" valueReference="233" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 4">
+    <ScalarVariable name="state.span[1].wdot[2]" valueReference="233" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 2">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 234 -->
-    <ScalarVariable name="state.span[1].wdot[5]" valueReference="234" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 5">
+    <ScalarVariable name="state.span[1].wdot[3]" valueReference="234" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 3">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 235 -->
-    <ScalarVariable name="state.span[1].wdot[6]" valueReference="235" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 6">
+    <ScalarVariable name="state.span[1].wdot[4]" valueReference="235" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 4">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 236 -->
-    <ScalarVariable name="state.span[1].wdot[7]" valueReference="236" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 7">
+    <ScalarVariable name="state.span[1].wdot[5]" valueReference="236" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 5">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 237 -->
-    <ScalarVariable name="state.span[1].wdot[8]" valueReference="237" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 8">
+    <ScalarVariable name="state.span[1].wdot[6]" valueReference="237" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 6">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 238 -->
-    <ScalarVariable name="state.span[1].wdot[9]" valueReference="238" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 9">
+    <ScalarVariable name="state.span[1].wdot[7]" valueReference="238" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 7">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 239 -->
-    <ScalarVariable name="state.span[1].wdot[10]" valueReference="239" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 10">
+    <ScalarVariable name="state.span[1].wdot[8]" valueReference="239" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 8">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 240 -->
-    <ScalarVariable name="state.span[1].wdot[11]" valueReference="240" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 11">
+    <ScalarVariable name="state.span[1].wdot[9]" valueReference="240" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 9">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 241 -->
-    <ScalarVariable name="state.span[1].wdot[12]" valueReference="241" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 12">
+    <ScalarVariable name="state.span[1].wdot[10]" valueReference="241" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 10">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 242 -->
-    <ScalarVariable name="state.span[1].wdot[13]" valueReference="242" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 13">
+    <ScalarVariable name="state.span[1].wdot[11]" valueReference="242" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 11">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 243 -->
-    <ScalarVariable name="state.span[1].wdot[14]" valueReference="243" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 14">
+    <ScalarVariable name="state.span[1].wdot[12]" valueReference="243" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 12">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 244 -->
-    <ScalarVariable name="state.span[1].wdot[15]" valueReference="244" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 15">
+    <ScalarVariable name="state.span[1].wdot[13]" valueReference="244" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 13">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 245 -->
-    <ScalarVariable name="state.span[1].wdot[16]" valueReference="245" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 16">
+    <ScalarVariable name="state.span[1].wdot[14]" valueReference="245" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 14">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 246 -->
-    <ScalarVariable name="state.span[1].wdot[17]" valueReference="246" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 17">
+    <ScalarVariable name="state.span[1].wdot[15]" valueReference="246" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 15">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 247 -->
-    <ScalarVariable name="state.span[1].wdot[18]" valueReference="247" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 18">
+    <ScalarVariable name="state.span[1].wdot[16]" valueReference="247" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 16">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 248 -->
-    <ScalarVariable name="state.span[1].wdot[19]" valueReference="248" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 19">
+    <ScalarVariable name="state.span[1].wdot[17]" valueReference="248" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 17">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 249 -->
-    <ScalarVariable name="state.span[1].wdot[20]" valueReference="249" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 20">
+    <ScalarVariable name="state.span[1].wdot[18]" valueReference="249" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 18">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 250 -->
-    <ScalarVariable name="state.span[1].wdot[21]" valueReference="250" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 21">
+    <ScalarVariable name="state.span[1].wdot[19]" valueReference="250" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 19">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 251 -->
-    <ScalarVariable name="state.span[1].wdot[22]" valueReference="251" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 22">
+    <ScalarVariable name="state.span[1].wdot[20]" valueReference="251" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 20">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 252 -->
-    <ScalarVariable name="state.span[1].wdot[23]" valueReference="252" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 23">
+    <ScalarVariable name="state.span[1].wdot[21]" valueReference="252" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 21">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 253 -->
-    <ScalarVariable name="state.span[1].wdot[24]" valueReference="253" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 24">
+    <ScalarVariable name="state.span[1].wdot[22]" valueReference="253" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 22">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 254 -->
-    <ScalarVariable name="state.span[1].wdot[25]" valueReference="254" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 25">
+    <ScalarVariable name="state.span[1].wdot[23]" valueReference="254" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 23">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 255 -->
-    <ScalarVariable name="state.span[1].wdot[26]" valueReference="255" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 26">
+    <ScalarVariable name="state.span[1].wdot[24]" valueReference="255" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 24">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 256 -->
-    <ScalarVariable name="state.span[1].wdot[27]" valueReference="256" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 27">
+    <ScalarVariable name="state.span[1].wdot[25]" valueReference="256" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 25">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 257 -->
-    <ScalarVariable name="state.span[1].wdot[28]" valueReference="257" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 28">
+    <ScalarVariable name="state.span[1].wdot[26]" valueReference="257" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 26">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 258 -->
-    <ScalarVariable name="state.span[1].wdot[29]" valueReference="258" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 29">
+    <ScalarVariable name="state.span[1].wdot[27]" valueReference="258" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 27">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 259 -->
-    <ScalarVariable name="state.span[1].wdot[30]" valueReference="259" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 30">
+    <ScalarVariable name="state.span[1].wdot[28]" valueReference="259" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 28">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 260 -->
-    <ScalarVariable name="state.span[1].wdot[31]" valueReference="260" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 31">
+    <ScalarVariable name="state.span[1].wdot[29]" valueReference="260" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 29">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 261 -->
-    <ScalarVariable name="state.span[1].wdot[32]" valueReference="261" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 32">
+    <ScalarVariable name="state.span[1].wdot[30]" valueReference="261" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 30">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 262 -->
-    <ScalarVariable name="state.span[1].wdot[33]" valueReference="262" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 33">
+    <ScalarVariable name="state.span[1].wdot[31]" valueReference="262" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 31">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 263 -->
-    <ScalarVariable name="state.span[1].wdot[34]" valueReference="263" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 34">
+    <ScalarVariable name="state.span[1].wdot[32]" valueReference="263" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 32">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 264 -->
-    <ScalarVariable name="state.span[1].wdot[35]" valueReference="264" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 35">
+    <ScalarVariable name="state.span[1].wdot[33]" valueReference="264" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 33">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 265 -->
-    <ScalarVariable name="state.span[1].wdot[36]" valueReference="265" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 36">
+    <ScalarVariable name="state.span[1].wdot[34]" valueReference="265" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 34">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 266 -->
-    <ScalarVariable name="state.span[1].wdot[37]" valueReference="266" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 37">
+    <ScalarVariable name="state.span[1].wdot[35]" valueReference="266" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 35">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 267 -->
-    <ScalarVariable name="state.span[1].wdot[38]" valueReference="267" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 38">
+    <ScalarVariable name="state.span[1].wdot[36]" valueReference="267" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 36">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 268 -->
-    <ScalarVariable name="state.span[1].wdot[39]" valueReference="268" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 39">
+    <ScalarVariable name="state.span[1].wdot[37]" valueReference="268" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 37">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 269 -->
-    <ScalarVariable name="state.span[1].wdot[40]" valueReference="269" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 40">
+    <ScalarVariable name="state.span[1].wdot[38]" valueReference="269" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 38">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 270 -->
-    <ScalarVariable name="state.span[1].wdot[41]" valueReference="270" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 41">
+    <ScalarVariable name="state.span[1].wdot[39]" valueReference="270" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 39">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 271 -->
-    <ScalarVariable name="state.span[1].wdot[42]" valueReference="271" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 42">
+    <ScalarVariable name="state.span[1].wdot[40]" valueReference="271" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 40">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 272 -->
-    <ScalarVariable name="state.span[1].wdot[43]" valueReference="272" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 43">
+    <ScalarVariable name="state.span[1].wdot[41]" valueReference="272" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 41">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 273 -->
-    <ScalarVariable name="state.span[1].wdot[44]" valueReference="273" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 44">
+    <ScalarVariable name="state.span[1].wdot[42]" valueReference="273" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 42">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 274 -->
-    <ScalarVariable name="state.span[1].wdot[45]" valueReference="274" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 45">
+    <ScalarVariable name="state.span[1].wdot[43]" valueReference="274" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 43">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 275 -->
-    <ScalarVariable name="state.span[1].wdot[46]" valueReference="275" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 46">
+    <ScalarVariable name="state.span[1].wdot[44]" valueReference="275" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 44">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 276 -->
-    <ScalarVariable name="state.span[1].wdot[47]" valueReference="276" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 47">
+    <ScalarVariable name="state.span[1].wdot[45]" valueReference="276" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 45">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 277 -->
-    <ScalarVariable name="state.span[1].wdot[48]" valueReference="277" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 48">
+    <ScalarVariable name="state.span[1].wdot[46]" valueReference="277" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 46">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 278 -->
-    <ScalarVariable name="state.span[1].wdot[49]" valueReference="278" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 49">
+    <ScalarVariable name="state.span[1].wdot[47]" valueReference="278" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 47">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 279 -->
-    <ScalarVariable name="state.span[2].w[1]" valueReference="279" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 1">
-      <Real unit="m"/>
+    <ScalarVariable name="state.span[1].wdot[48]" valueReference="279" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 48">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 280 -->
-    <ScalarVariable name="state.span[2].w[2]" valueReference="280" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 2">
-      <Real unit="m"/>
+    <ScalarVariable name="state.span[1].wdot[49]" valueReference="280" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[1] at grid node 49">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 281 -->
-    <ScalarVariable name="state.span[2].w[3]" valueReference="281" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 3">
+    <ScalarVariable name="state.span[2].w[1]" valueReference="281" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 1">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 282 -->
-    <ScalarVariable name="state.span[2].w[4]" valueReference="282" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 4">
+    <ScalarVariable name="state.span[2].w[2]" valueReference="282" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 2">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 283 -->
-    <ScalarVariable name="state.span[2].w[5]" valueReference="283" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 5">
+    <ScalarVariable name="state.span[2].w[3]" valueReference="283" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 3">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 284 -->
-    <ScalarVariable name="state.span[2].w[6]" valueReference="284" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 6">
+    <ScalarVariable name="state.span[2].w[4]" valueReference="284" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 4">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 285 -->
-    <ScalarVariable name="state.span[2].w[7]" valueReference="285" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 7">
+    <ScalarVariable name="state.span[2].w[5]" valueReference="285" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 5">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 286 -->
-    <ScalarVariable name="state.span[2].w[8]" valueReference="286" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 8">
+    <ScalarVariable name="state.span[2].w[6]" valueReference="286" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 6">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 287 -->
-    <ScalarVariable name="state.span[2].w[9]" valueReference="287" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 9">
+    <ScalarVariable name="state.span[2].w[7]" valueReference="287" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 7">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 288 -->
-    <ScalarVariable name="state.span[2].w[10]" valueReference="288" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 10">
+    <ScalarVariable name="state.span[2].w[8]" valueReference="288" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 8">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 289 -->
-    <ScalarVariable name="state.span[2].w[11]" valueReference="289" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 11">
+    <ScalarVariable name="state.span[2].w[9]" valueReference="289" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 9">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 290 -->
-    <ScalarVariable name="state.span[2].w[12]" valueReference="290" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 12">
+    <ScalarVariable name="state.span[2].w[10]" valueReference="290" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 10">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 291 -->
-    <ScalarVariable name="state.span[2].w[13]" valueReference="291" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 13">
+    <ScalarVariable name="state.span[2].w[11]" valueReference="291" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 11">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 292 -->
-    <ScalarVariable name="state.span[2].w[14]" valueReference="292" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 14">
+    <ScalarVariable name="state.span[2].w[12]" valueReference="292" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 12">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 293 -->
-    <ScalarVariable name="state.span[2].w[15]" valueReference="293" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 15">
+    <ScalarVariable name="state.span[2].w[13]" valueReference="293" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 13">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 294 -->
-    <ScalarVariable name="state.span[2].w[16]" valueReference="294" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 16">
+    <ScalarVariable name="state.span[2].w[14]" valueReference="294" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 14">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 295 -->
-    <ScalarVariable name="state.span[2].w[17]" valueReference="295" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 17">
+    <ScalarVariable name="state.span[2].w[15]" valueReference="295" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 15">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 296 -->
-    <ScalarVariable name="state.span[2].w[18]" valueReference="296" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 18">
+    <ScalarVariable name="state.span[2].w[16]" valueReference="296" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 16">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 297 -->
-    <ScalarVariable name="state.span[2].w[19]" valueReference="297" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 19">
+    <ScalarVariable name="state.span[2].w[17]" valueReference="297" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 17">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 298 -->
-    <ScalarVariable name="state.span[2].w[20]" valueReference="298" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 20">
+    <ScalarVariable name="state.span[2].w[18]" valueReference="298" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 18">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 299 -->
-    <ScalarVariable name="state.span[2].w[21]" valueReference="299" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 21">
+    <ScalarVariable name="state.span[2].w[19]" valueReference="299" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 19">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 300 -->
-    <ScalarVariable name="state.span[2].w[22]" valueReference="300" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 22">
+    <ScalarVariable name="state.span[2].w[20]" valueReference="300" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 20">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 301 -->
-    <ScalarVariable name="state.span[2].w[23]" valueReference="301" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 23">
+    <ScalarVariable name="state.span[2].w[21]" valueReference="301" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 21">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 302 -->
-    <ScalarVariable name="state.span[2].w[24]" valueReference="302" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 24">
+    <ScalarVariable name="state.span[2].w[22]" valueReference="302" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 22">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 303 -->
-    <ScalarVariable name="state.span[2].w[25]" valueReference="303" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 25">
+    <ScalarVariable name="state.span[2].w[23]" valueReference="303" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 23">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 304 -->
-    <ScalarVariable name="state.span[2].w[26]" valueReference="304" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 26">
+    <ScalarVariable name="state.span[2].w[24]" valueReference="304" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 24">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 305 -->
-    <ScalarVariable name="state.span[2].w[27]" valueReference="305" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 27">
+    <ScalarVariable name="state.span[2].w[25]" valueReference="305" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 25">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 306 -->
-    <ScalarVariable name="state.span[2].w[28]" valueReference="306" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 28">
+    <ScalarVariable name="state.span[2].w[26]" valueReference="306" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 26">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 307 -->
-    <ScalarVariable name="state.span[2].w[29]" valueReference="307" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 29">
+    <ScalarVariable name="state.span[2].w[27]" valueReference="307" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 27">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 308 -->
-    <ScalarVariable name="state.span[2].w[30]" valueReference="308" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 30">
+    <ScalarVariable name="state.span[2].w[28]" valueReference="308" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 28">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 309 -->
-    <ScalarVariable name="state.span[2].w[31]" valueReference="309" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 31">
+    <ScalarVariable name="state.span[2].w[29]" valueReference="309" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 29">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 310 -->
-    <ScalarVariable name="state.span[2].w[32]" valueReference="310" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 32">
+    <ScalarVariable name="state.span[2].w[30]" valueReference="310" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 30">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 311 -->
-    <ScalarVariable name="state.span[2].w[33]" valueReference="311" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 33">
+    <ScalarVariable name="state.span[2].w[31]" valueReference="311" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 31">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 312 -->
-    <ScalarVariable name="state.span[2].w[34]" valueReference="312" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 34">
+    <ScalarVariable name="state.span[2].w[32]" valueReference="312" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 32">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 313 -->
-    <ScalarVariable name="state.span[2].w[35]" valueReference="313" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 35">
+    <ScalarVariable name="state.span[2].w[33]" valueReference="313" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 33">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 314 -->
-    <ScalarVariable name="state.span[2].w[36]" valueReference="314" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 36">
+    <ScalarVariable name="state.span[2].w[34]" valueReference="314" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 34">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 315 -->
-    <ScalarVariable name="state.span[2].w[37]" valueReference="315" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 37">
+    <ScalarVariable name="state.span[2].w[35]" valueReference="315" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 35">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 316 -->
-    <ScalarVariable name="state.span[2].w[38]" valueReference="316" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 38">
+    <ScalarVariable name="state.span[2].w[36]" valueReference="316" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 36">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 317 -->
-    <ScalarVariable name="state.span[2].w[39]" valueReference="317" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 39">
+    <ScalarVariable name="state.span[2].w[37]" valueReference="317" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 37">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 318 -->
-    <ScalarVariable name="state.span[2].w[40]" valueReference="318" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 40">
+    <ScalarVariable name="state.span[2].w[38]" valueReference="318" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 38">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 319 -->
-    <ScalarVariable name="state.span[2].w[41]" valueReference="319" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 41">
+    <ScalarVariable name="state.span[2].w[39]" valueReference="319" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 39">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 320 -->
-    <ScalarVariable name="state.span[2].w[42]" valueReference="320" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 42">
+    <ScalarVariable name="state.span[2].w[40]" valueReference="320" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 40">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 321 -->
-    <ScalarVariable name="state.span[2].w[43]" valueReference="321" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 43">
+    <ScalarVariable name="state.span[2].w[41]" valueReference="321" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 41">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 322 -->
-    <ScalarVariable name="state.span[2].w[44]" valueReference="322" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 44">
+    <ScalarVariable name="state.span[2].w[42]" valueReference="322" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 42">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 323 -->
-    <ScalarVariable name="state.span[2].w[45]" valueReference="323" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 45">
+    <ScalarVariable name="state.span[2].w[43]" valueReference="323" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 43">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 324 -->
-    <ScalarVariable name="state.span[2].w[46]" valueReference="324" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 46">
+    <ScalarVariable name="state.span[2].w[44]" valueReference="324" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 44">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 325 -->
-    <ScalarVariable name="state.span[2].w[47]" valueReference="325" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 47">
+    <ScalarVariable name="state.span[2].w[45]" valueReference="325" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 45">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 326 -->
-    <ScalarVariable name="state.span[2].w[48]" valueReference="326" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 48">
+    <ScalarVariable name="state.span[2].w[46]" valueReference="326" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 46">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 327 -->
-    <ScalarVariable name="state.span[2].w[49]" valueReference="327" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 49">
+    <ScalarVariable name="state.span[2].w[47]" valueReference="327" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 47">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 328 -->
-    <ScalarVariable name="state.span[2].wdot[1]" valueReference="328" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 1">
-      <Real unit="m/s"/>
+    <ScalarVariable name="state.span[2].w[48]" valueReference="328" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 48">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 329 -->
-    <ScalarVariable name="state.span[2].wdot[2]" valueReference="329" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 2">
-      <Real unit="m/s"/>
+    <ScalarVariable name="state.span[2].w[49]" valueReference="329" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[2] at grid node 49">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 330 -->
-    <ScalarVariable name="state.span[2].wdot[3]" valueReference="330" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 3">
+    <ScalarVariable name="state.span[2].wdot[1]" valueReference="330" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 1">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 331 -->
-    <ScalarVariable name="state.span[2].wdot[4]" valueReference="331" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 4">
+    <ScalarVariable name="state.span[2].wdot[2]" valueReference="331" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 2">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 332 -->
-    <ScalarVariable name="state.span[2].wdot[5]" valueReference="332" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 5">
+    <ScalarVariable name="state.span[2].wdot[3]" valueReference="332" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 3">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 333 -->
-    <ScalarVariable name="state.span[2].wdot[6]" valueReference="333" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 6">
+    <ScalarVariable name="state.span[2].wdot[4]" valueReference="333" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 4">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 334 -->
-    <ScalarVariable name="state.span[2].wdot[7]" valueReference="334" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 7">
+    <ScalarVariable name="state.span[2].wdot[5]" valueReference="334" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 5">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 335 -->
-    <ScalarVariable name="state.span[2].wdot[8]" valueReference="335" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 8">
+    <ScalarVariable name="state.span[2].wdot[6]" valueReference="335" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 6">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 336 -->
-    <ScalarVariable name="state.span[2].wdot[9]" valueReference="336" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 9">
+    <ScalarVariable name="state.span[2].wdot[7]" valueReference="336" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 7">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 337 -->
-    <ScalarVariable name="state.span[2].wdot[10]" valueReference="337" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 10">
+    <ScalarVariable name="state.span[2].wdot[8]" valueReference="337" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 8">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 338 -->
-    <ScalarVariable name="state.span[2].wdot[11]" valueReference="338" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 11">
+    <ScalarVariable name="state.span[2].wdot[9]" valueReference="338" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 9">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 339 -->
-    <ScalarVariable name="state.span[2].wdot[12]" valueReference="339" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 12">
+    <ScalarVariable name="state.span[2].wdot[10]" valueReference="339" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 10">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 340 -->
-    <ScalarVariable name="state.span[2].wdot[13]" valueReference="340" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 13">
+    <ScalarVariable name="state.span[2].wdot[11]" valueReference="340" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 11">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 341 -->
-    <ScalarVariable name="state.span[2].wdot[14]" valueReference="341" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 14">
+    <ScalarVariable name="state.span[2].wdot[12]" valueReference="341" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 12">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 342 -->
-    <ScalarVariable name="state.span[2].wdot[15]" valueReference="342" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 15">
+    <ScalarVariable name="state.span[2].wdot[13]" valueReference="342" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 13">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 343 -->
-    <ScalarVariable name="state.span[2].wdot[16]" valueReference="343" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 16">
+    <ScalarVariable name="state.span[2].wdot[14]" valueReference="343" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 14">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 344 -->
-    <ScalarVariable name="state.span[2].wdot[17]" valueReference="344" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 17">
+    <ScalarVariable name="state.span[2].wdot[15]" valueReference="344" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 15">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 345 -->
-    <ScalarVariable name="state.span[2].wdot[18]" valueReference="345" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 18">
+    <ScalarVariable name="state.span[2].wdot[16]" valueReference="345" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 16">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 346 -->
-    <ScalarVariable name="state.span[2].wdot[19]" valueReference="346" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 19">
+    <ScalarVariable name="state.span[2].wdot[17]" valueReference="346" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 17">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 347 -->
-    <ScalarVariable name="state.span[2].wdot[20]" valueReference="347" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 20">
+    <ScalarVariable name="state.span[2].wdot[18]" valueReference="347" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 18">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 348 -->
-    <ScalarVariable name="state.span[2].wdot[21]" valueReference="348" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 21">
+    <ScalarVariable name="state.span[2].wdot[19]" valueReference="348" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 19">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 349 -->
-    <ScalarVariable name="state.span[2].wdot[22]" valueReference="349" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 22">
+    <ScalarVariable name="state.span[2].wdot[20]" valueReference="349" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 20">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 350 -->
-    <ScalarVariable name="state.span[2].wdot[23]" valueReference="350" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 23">
+    <ScalarVariable name="state.span[2].wdot[21]" valueReference="350" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 21">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 351 -->
-    <ScalarVariable name="state.span[2].wdot[24]" valueReference="351" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 24">
+    <ScalarVariable name="state.span[2].wdot[22]" valueReference="351" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 22">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 352 -->
-    <ScalarVariable name="state.span[2].wdot[25]" valueReference="352" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 25">
+    <ScalarVariable name="state.span[2].wdot[23]" valueReference="352" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 23">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 353 -->
-    <ScalarVariable name="state.span[2].wdot[26]" valueReference="353" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 26">
+    <ScalarVariable name="state.span[2].wdot[24]" valueReference="353" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 24">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 354 -->
-    <ScalarVariable name="state.span[2].wdot[27]" valueReference="354" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 27">
+    <ScalarVariable name="state.span[2].wdot[25]" valueReference="354" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 25">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 355 -->
-    <ScalarVariable name="state.span[2].wdot[28]" valueReference="355" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 28">
+    <ScalarVariable name="state.span[2].wdot[26]" valueReference="355" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 26">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 356 -->
-    <ScalarVariable name="state.span[2].wdot[29]" valueReference="356" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 29">
+    <ScalarVariable name="state.span[2].wdot[27]" valueReference="356" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 27">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 357 -->
-    <ScalarVariable name="state.span[2].wdot[30]" valueReference="357" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 30">
+    <ScalarVariable name="state.span[2].wdot[28]" valueReference="357" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 28">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 358 -->
-    <ScalarVariable name="state.span[2].wdot[31]" valueReference="358" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 31">
+    <ScalarVariable name="state.span[2].wdot[29]" valueReference="358" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 29">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 359 -->
-    <ScalarVariable name="state.span[2].wdot[32]" valueReference="359" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 32">
+    <ScalarVariable name="state.span[2].wdot[30]" valueReference="359" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 30">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 360 -->
-    <ScalarVariable name="state.span[2].wdot[33]" valueReference="360" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 33">
+    <ScalarVariable name="state.span[2].wdot[31]" valueReference="360" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 31">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 361 -->
-    <ScalarVariable name="state.span[2].wdot[34]" valueReference="361" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 34">
+    <ScalarVariable name="state.span[2].wdot[32]" valueReference="361" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 32">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 362 -->
-    <ScalarVariable name="state.span[2].wdot[35]" valueReference="362" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 35">
+    <ScalarVariable name="state.span[2].wdot[33]" valueReference="362" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 33">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 363 -->
-    <ScalarVariable name="state.span[2].wdot[36]" valueReference="363" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 36">
+    <ScalarVariable name="state.span[2].wdot[34]" valueReference="363" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 34">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 364 -->
-    <ScalarVariable name="state.span[2].wdot[37]" valueReference="364" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 37">
+    <ScalarVariable name="state.span[2].wdot[35]" valueReference="364" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 35">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 365 -->
-    <ScalarVariable name="state.span[2].wdot[38]" valueReference="365" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 38">
+    <ScalarVariable name="state.span[2].wdot[36]" valueReference="365" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 36">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 366 -->
-    <ScalarVariable name="state.span[2].wdot[39]" valueReference="366" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 39">
+    <ScalarVariable name="state.span[2].wdot[37]" valueReference="366" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 37">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 367 -->
-    <ScalarVariable name="state.span[2].wdot[40]" valueReference="367" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 40">
+    <ScalarVariable name="state.span[2].wdot[38]" valueReference="367" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 38">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 368 -->
-    <ScalarVariable name="state.span[2].wdot[41]" valueReference="368" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 41">
+    <ScalarVariable name="state.span[2].wdot[39]" valueReference="368" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 39">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 369 -->
-    <ScalarVariable name="state.span[2].wdot[42]" valueReference="369" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 42">
+    <ScalarVariable name="state.span[2].wdot[40]" valueReference="369" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 40">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 370 -->
-    <ScalarVariable name="state.span[2].wdot[43]" valueReference="370" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 43">
+    <ScalarVariable name="state.span[2].wdot[41]" valueReference="370" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 41">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 371 -->
-    <ScalarVariable name="state.span[2].wdot[44]" valueReference="371" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 44">
+    <ScalarVariable name="state.span[2].wdot[42]" valueReference="371" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 42">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 372 -->
-    <ScalarVariable name="state.span[2].wdot[45]" valueReference="372" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 45">
+    <ScalarVariable name="state.span[2].wdot[43]" valueReference="372" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 43">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 373 -->
-    <ScalarVariable name="state.span[2].wdot[46]" valueReference="373" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 46">
+    <ScalarVariable name="state.span[2].wdot[44]" valueReference="373" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 44">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 374 -->
-    <ScalarVariable name="state.span[2].wdot[47]" valueReference="374" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 47">
+    <ScalarVariable name="state.span[2].wdot[45]" valueReference="374" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 45">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 375 -->
-    <ScalarVariable name="state.span[2].wdot[48]" valueReference="375" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 48">
+    <ScalarVariable name="state.span[2].wdot[46]" valueReference="375" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 46">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 376 -->
-    <ScalarVariable name="state.span[2].wdot[49]" valueReference="376" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 49">
+    <ScalarVariable name="state.span[2].wdot[47]" valueReference="376" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 47">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 377 -->
-    <ScalarVariable name="state.span[3].w[1]" valueReference="377" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 1">
-      <Real unit="m"/>
+    <ScalarVariable name="state.span[2].wdot[48]" valueReference="377" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 48">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 378 -->
-    <ScalarVariable name="state.span[3].w[2]" valueReference="378" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 2">
-      <Real unit="m"/>
+    <ScalarVariable name="state.span[2].wdot[49]" valueReference="378" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[2] at grid node 49">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 379 -->
-    <ScalarVariable name="state.span[3].w[3]" valueReference="379" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 3">
+    <ScalarVariable name="state.span[3].w[1]" valueReference="379" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 1">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 380 -->
-    <ScalarVariable name="state.span[3].w[4]" valueReference="380" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 4">
+    <ScalarVariable name="state.span[3].w[2]" valueReference="380" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 2">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 381 -->
-    <ScalarVariable name="state.span[3].w[5]" valueReference="381" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 5">
+    <ScalarVariable name="state.span[3].w[3]" valueReference="381" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 3">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 382 -->
-    <ScalarVariable name="state.span[3].w[6]" valueReference="382" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 6">
+    <ScalarVariable name="state.span[3].w[4]" valueReference="382" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 4">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 383 -->
-    <ScalarVariable name="state.span[3].w[7]" valueReference="383" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 7">
+    <ScalarVariable name="state.span[3].w[5]" valueReference="383" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 5">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 384 -->
-    <ScalarVariable name="state.span[3].w[8]" valueReference="384" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 8">
+    <ScalarVariable name="state.span[3].w[6]" valueReference="384" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 6">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 385 -->
-    <ScalarVariable name="state.span[3].w[9]" valueReference="385" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 9">
+    <ScalarVariable name="state.span[3].w[7]" valueReference="385" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 7">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 386 -->
-    <ScalarVariable name="state.span[3].w[10]" valueReference="386" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 10">
+    <ScalarVariable name="state.span[3].w[8]" valueReference="386" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 8">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 387 -->
-    <ScalarVariable name="state.span[3].w[11]" valueReference="387" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 11">
+    <ScalarVariable name="state.span[3].w[9]" valueReference="387" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 9">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 388 -->
-    <ScalarVariable name="state.span[3].w[12]" valueReference="388" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 12">
+    <ScalarVariable name="state.span[3].w[10]" valueReference="388" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 10">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 389 -->
-    <ScalarVariable name="state.span[3].w[13]" valueReference="389" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 13">
+    <ScalarVariable name="state.span[3].w[11]" valueReference="389" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 11">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 390 -->
-    <ScalarVariable name="state.span[3].w[14]" valueReference="390" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 14">
+    <ScalarVariable name="state.span[3].w[12]" valueReference="390" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 12">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 391 -->
-    <ScalarVariable name="state.span[3].w[15]" valueReference="391" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 15">
+    <ScalarVariable name="state.span[3].w[13]" valueReference="391" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 13">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 392 -->
-    <ScalarVariable name="state.span[3].w[16]" valueReference="392" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 16">
+    <ScalarVariable name="state.span[3].w[14]" valueReference="392" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 14">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 393 -->
-    <ScalarVariable name="state.span[3].w[17]" valueReference="393" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 17">
+    <ScalarVariable name="state.span[3].w[15]" valueReference="393" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 15">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 394 -->
-    <ScalarVariable name="state.span[3].w[18]" valueReference="394" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 18">
+    <ScalarVariable name="state.span[3].w[16]" valueReference="394" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 16">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 395 -->
-    <ScalarVariable name="state.span[3].w[19]" valueReference="395" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 19">
+    <ScalarVariable name="state.span[3].w[17]" valueReference="395" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 17">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 396 -->
-    <ScalarVariable name="state.span[3].w[20]" valueReference="396" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 20">
+    <ScalarVariable name="state.span[3].w[18]" valueReference="396" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 18">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 397 -->
-    <ScalarVariable name="state.span[3].w[21]" valueReference="397" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 21">
+    <ScalarVariable name="state.span[3].w[19]" valueReference="397" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 19">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 398 -->
-    <ScalarVariable name="state.span[3].w[22]" valueReference="398" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 22">
+    <ScalarVariable name="state.span[3].w[20]" valueReference="398" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 20">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 399 -->
-    <ScalarVariable name="state.span[3].w[23]" valueReference="399" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 23">
+    <ScalarVariable name="state.span[3].w[21]" valueReference="399" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 21">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 400 -->
-    <ScalarVariable name="state.span[3].w[24]" valueReference="400" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 24">
+    <ScalarVariable name="state.span[3].w[22]" valueReference="400" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 22">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 401 -->
-    <ScalarVariable name="state.span[3].w[25]" valueReference="401" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 25">
+    <ScalarVariable name="state.span[3].w[23]" valueReference="401" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 23">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 402 -->
-    <ScalarVariable name="state.span[3].w[26]" valueReference="402" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 26">
+    <ScalarVariable name="state.span[3].w[24]" valueReference="402" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 24">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 403 -->
-    <ScalarVariable name="state.span[3].w[27]" valueReference="403" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 27">
+    <ScalarVariable name="state.span[3].w[25]" valueReference="403" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 25">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 404 -->
-    <ScalarVariable name="state.span[3].w[28]" valueReference="404" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 28">
+    <ScalarVariable name="state.span[3].w[26]" valueReference="404" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 26">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 405 -->
-    <ScalarVariable name="state.span[3].w[29]" valueReference="405" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 29">
+    <ScalarVariable name="state.span[3].w[27]" valueReference="405" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 27">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 406 -->
-    <ScalarVariable name="state.span[3].w[30]" valueReference="406" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 30">
+    <ScalarVariable name="state.span[3].w[28]" valueReference="406" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 28">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 407 -->
-    <ScalarVariable name="state.span[3].w[31]" valueReference="407" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 31">
+    <ScalarVariable name="state.span[3].w[29]" valueReference="407" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 29">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 408 -->
-    <ScalarVariable name="state.span[3].w[32]" valueReference="408" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 32">
+    <ScalarVariable name="state.span[3].w[30]" valueReference="408" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 30">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 409 -->
-    <ScalarVariable name="state.span[3].w[33]" valueReference="409" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 33">
+    <ScalarVariable name="state.span[3].w[31]" valueReference="409" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 31">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 410 -->
-    <ScalarVariable name="state.span[3].w[34]" valueReference="410" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 34">
+    <ScalarVariable name="state.span[3].w[32]" valueReference="410" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 32">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 411 -->
-    <ScalarVariable name="state.span[3].w[35]" valueReference="411" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 35">
+    <ScalarVariable name="state.span[3].w[33]" valueReference="411" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 33">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 412 -->
-    <ScalarVariable name="state.span[3].w[36]" valueReference="412" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 36">
+    <ScalarVariable name="state.span[3].w[34]" valueReference="412" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 34">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 413 -->
-    <ScalarVariable name="state.span[3].w[37]" valueReference="413" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 37">
+    <ScalarVariable name="state.span[3].w[35]" valueReference="413" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 35">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 414 -->
-    <ScalarVariable name="state.span[3].w[38]" valueReference="414" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 38">
+    <ScalarVariable name="state.span[3].w[36]" valueReference="414" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 36">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 415 -->
-    <ScalarVariable name="state.span[3].w[39]" valueReference="415" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 39">
+    <ScalarVariable name="state.span[3].w[37]" valueReference="415" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 37">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 416 -->
-    <ScalarVariable name="state.span[3].w[40]" valueReference="416" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 40">
+    <ScalarVariable name="state.span[3].w[38]" valueReference="416" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 38">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 417 -->
-    <ScalarVariable name="state.span[3].w[41]" valueReference="417" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 41">
+    <ScalarVariable name="state.span[3].w[39]" valueReference="417" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 39">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 418 -->
-    <ScalarVariable name="state.span[3].w[42]" valueReference="418" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 42">
+    <ScalarVariable name="state.span[3].w[40]" valueReference="418" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 40">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 419 -->
-    <ScalarVariable name="state.span[3].w[43]" valueReference="419" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 43">
+    <ScalarVariable name="state.span[3].w[41]" valueReference="419" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 41">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 420 -->
-    <ScalarVariable name="state.span[3].w[44]" valueReference="420" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 44">
+    <ScalarVariable name="state.span[3].w[42]" valueReference="420" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 42">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 421 -->
-    <ScalarVariable name="state.span[3].w[45]" valueReference="421" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 45">
+    <ScalarVariable name="state.span[3].w[43]" valueReference="421" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 43">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 422 -->
-    <ScalarVariable name="state.span[3].w[46]" valueReference="422" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 46">
+    <ScalarVariable name="state.span[3].w[44]" valueReference="422" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 44">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 423 -->
-    <ScalarVariable name="state.span[3].w[47]" valueReference="423" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 47">
+    <ScalarVariable name="state.span[3].w[45]" valueReference="423" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 45">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 424 -->
-    <ScalarVariable name="state.span[3].w[48]" valueReference="424" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 48">
+    <ScalarVariable name="state.span[3].w[46]" valueReference="424" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 46">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 425 -->
-    <ScalarVariable name="state.span[3].w[49]" valueReference="425" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 49">
+    <ScalarVariable name="state.span[3].w[47]" valueReference="425" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 47">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 426 -->
-    <ScalarVariable name="state.span[3].wdot[1]" valueReference="426" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 1">
-      <Real unit="m/s"/>
+    <ScalarVariable name="state.span[3].w[48]" valueReference="426" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 48">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 427 -->
-    <ScalarVariable name="state.span[3].wdot[2]" valueReference="427" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 2">
-      <Real unit="m/s"/>
+    <ScalarVariable name="state.span[3].w[49]" valueReference="427" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[3] at grid node 49">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 428 -->
-    <ScalarVariable name="state.span[3].wdot[3]" valueReference="428" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 3">
+    <ScalarVariable name="state.span[3].wdot[1]" valueReference="428" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 1">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 429 -->
-    <ScalarVariable name="state.span[3].wdot[4]" valueReference="429" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 4">
+    <ScalarVariable name="state.span[3].wdot[2]" valueReference="429" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 2">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 430 -->
-    <ScalarVariable name="state.span[3].wdot[5]" valueReference="430" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 5">
+    <ScalarVariable name="state.span[3].wdot[3]" valueReference="430" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 3">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 431 -->
-    <ScalarVariable name="state.span[3].wdot[6]" valueReference="431" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 6">
+    <ScalarVariable name="state.span[3].wdot[4]" valueReference="431" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 4">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 432 -->
-    <ScalarVariable name="state.span[3].wdot[7]" valueReference="432" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 7">
+    <ScalarVariable name="state.span[3].wdot[5]" valueReference="432" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 5">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 433 -->
-    <ScalarVariable name="state.span[3].wdot[8]" valueReference="433" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 8">
+    <ScalarVariable name="state.span[3].wdot[6]" valueReference="433" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 6">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 434 -->
-    <ScalarVariable name="state.span[3].wdot[9]" valueReference="434" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 9">
+    <ScalarVariable name="state.span[3].wdot[7]" valueReference="434" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 7">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 435 -->
-    <ScalarVariable name="state.span[3].wdot[10]" valueReference="435" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 10">
+    <ScalarVariable name="state.span[3].wdot[8]" valueReference="435" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 8">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 436 -->
-    <ScalarVariable name="state.span[3].wdot[11]" valueReference="436" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 11">
+    <ScalarVariable name="state.span[3].wdot[9]" valueReference="436" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 9">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 437 -->
-    <ScalarVariable name="state.span[3].wdot[12]" valueReference="437" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 12">
+    <ScalarVariable name="state.span[3].wdot[10]" valueReference="437" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 10">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 438 -->
-    <ScalarVariable name="state.span[3].wdot[13]" valueReference="438" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 13">
+    <ScalarVariable name="state.span[3].wdot[11]" valueReference="438" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 11">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 439 -->
-    <ScalarVariable name="state.span[3].wdot[14]" valueReference="439" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 14">
+    <ScalarVariable name="state.span[3].wdot[12]" valueReference="439" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 12">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 440 -->
-    <ScalarVariable name="state.span[3].wdot[15]" valueReference="440" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 15">
+    <ScalarVariable name="state.span[3].wdot[13]" valueReference="440" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 13">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 441 -->
-    <ScalarVariable name="state.span[3].wdot[16]" valueReference="441" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 16">
+    <ScalarVariable name="state.span[3].wdot[14]" valueReference="441" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 14">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 442 -->
-    <ScalarVariable name="state.span[3].wdot[17]" valueReference="442" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 17">
+    <ScalarVariable name="state.span[3].wdot[15]" valueReference="442" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 15">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 443 -->
-    <ScalarVariable name="state.span[3].wdot[18]" valueReference="443" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 18">
+    <ScalarVariable name="state.span[3].wdot[16]" valueReference="443" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 16">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 444 -->
-    <ScalarVariable name="state.span[3].wdot[19]" valueReference="444" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 19">
+    <ScalarVariable name="state.span[3].wdot[17]" valueReference="444" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 17">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 445 -->
-    <ScalarVariable name="state.span[3].wdot[20]" valueReference="445" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 20">
+    <ScalarVariable name="state.span[3].wdot[18]" valueReference="445" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 18">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 446 -->
-    <ScalarVariable name="state.span[3].wdot[21]" valueReference="446" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 21">
+    <ScalarVariable name="state.span[3].wdot[19]" valueReference="446" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 19">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 447 -->
-    <ScalarVariable name="state.span[3].wdot[22]" valueReference="447" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 22">
+    <ScalarVariable name="state.span[3].wdot[20]" valueReference="447" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 20">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 448 -->
-    <ScalarVariable name="state.span[3].wdot[23]" valueReference="448" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 23">
+    <ScalarVariable name="state.span[3].wdot[21]" valueReference="448" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 21">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 449 -->
-    <ScalarVariable name="state.span[3].wdot[24]" valueReference="449" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 24">
+    <ScalarVariable name="state.span[3].wdot[22]" valueReference="449" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 22">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 450 -->
-    <ScalarVariable name="state.span[3].wdot[25]" valueReference="450" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 25">
+    <ScalarVariable name="state.span[3].wdot[23]" valueReference="450" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 23">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 451 -->
-    <ScalarVariable name="state.span[3].wdot[26]" valueReference="451" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 26">
+    <ScalarVariable name="state.span[3].wdot[24]" valueReference="451" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 24">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 452 -->
-    <ScalarVariable name="state.span[3].wdot[27]" valueReference="452" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 27">
+    <ScalarVariable name="state.span[3].wdot[25]" valueReference="452" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 25">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 453 -->
-    <ScalarVariable name="state.span[3].wdot[28]" valueReference="453" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 28">
+    <ScalarVariable name="state.span[3].wdot[26]" valueReference="453" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 26">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 454 -->
-    <ScalarVariable name="state.span[3].wdot[29]" valueReference="454" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 29">
+    <ScalarVariable name="state.span[3].wdot[27]" valueReference="454" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 27">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 455 -->
-    <ScalarVariable name="state.span[3].wdot[30]" valueReference="455" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 30">
+    <ScalarVariable name="state.span[3].wdot[28]" valueReference="455" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 28">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 456 -->
-    <ScalarVariable name="state.span[3].wdot[31]" valueReference="456" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 31">
+    <ScalarVariable name="state.span[3].wdot[29]" valueReference="456" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 29">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 457 -->
-    <ScalarVariable name="state.span[3].wdot[32]" valueReference="457" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 32">
+    <ScalarVariable name="state.span[3].wdot[30]" valueReference="457" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 30">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 458 -->
-    <ScalarVariable name="state.span[3].wdot[33]" valueReference="458" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 33">
+    <ScalarVariable name="state.span[3].wdot[31]" valueReference="458" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 31">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 459 -->
-    <ScalarVariable name="state.span[3].wdot[34]" valueReference="459" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 34">
+    <ScalarVariable name="state.span[3].wdot[32]" valueReference="459" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 32">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 460 -->
-    <ScalarVariable name="state.span[3].wdot[35]" valueReference="460" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 35">
+    <ScalarVariable name="state.span[3].wdot[33]" valueReference="460" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 33">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 461 -->
-    <ScalarVariable name="state.span[3].wdot[36]" valueReference="461" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 36">
+    <ScalarVariable name="state.span[3].wdot[34]" valueReference="461" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 34">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 462 -->
-    <ScalarVariable name="state.span[3].wdot[37]" valueReference="462" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 37">
+    <ScalarVariable name="state.span[3].wdot[35]" valueReference="462" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 35">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 463 -->
-    <ScalarVariable name="state.span[3].wdot[38]" valueReference="463" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 38">
+    <ScalarVariable name="state.span[3].wdot[36]" valueReference="463" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 36">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 464 -->
-    <ScalarVariable name="state.span[3].wdot[39]" valueReference="464" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 39">
+    <ScalarVariable name="state.span[3].wdot[37]" valueReference="464" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 37">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 465 -->
-    <ScalarVariable name="state.span[3].wdot[40]" valueReference="465" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 40">
+    <ScalarVariable name="state.span[3].wdot[38]" valueReference="465" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 38">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 466 -->
-    <ScalarVariable name="state.span[3].wdot[41]" valueReference="466" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 41">
+    <ScalarVariable name="state.span[3].wdot[39]" valueReference="466" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 39">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 467 -->
-    <ScalarVariable name="state.span[3].wdot[42]" valueReference="467" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 42">
+    <ScalarVariable name="state.span[3].wdot[40]" valueReference="467" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 40">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 468 -->
-    <ScalarVariable name="state.span[3].wdot[43]" valueReference="468" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 43">
+    <ScalarVariable name="state.span[3].wdot[41]" valueReference="468" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 41">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 469 -->
-    <ScalarVariable name="state.span[3].wdot[44]" valueReference="469" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 44">
+    <ScalarVariable name="state.span[3].wdot[42]" valueReference="469" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 42">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 470 -->
-    <ScalarVariable name="state.span[3].wdot[45]" valueReference="470" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 45">
+    <ScalarVariable name="state.span[3].wdot[43]" valueReference="470" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 43">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 471 -->
-    <ScalarVariable name="state.span[3].wdot[46]" valueReference="471" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 46">
+    <ScalarVariable name="state.span[3].wdot[44]" valueReference="471" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 44">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 472 -->
-    <ScalarVariable name="state.span[3].wdot[47]" valueReference="472" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 47">
+    <ScalarVariable name="state.span[3].wdot[45]" valueReference="472" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 45">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 473 -->
-    <ScalarVariable name="state.span[3].wdot[48]" valueReference="473" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 48">
+    <ScalarVariable name="state.span[3].wdot[46]" valueReference="473" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 46">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 474 -->
-    <ScalarVariable name="state.span[3].wdot[49]" valueReference="474" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 49">
+    <ScalarVariable name="state.span[3].wdot[47]" valueReference="474" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 47">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 475 -->
-    <ScalarVariable name="state.span[4].w[1]" valueReference="475" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 1">
-      <Real unit="m"/>
+    <ScalarVariable name="state.span[3].wdot[48]" valueReference="475" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 48">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 476 -->
-    <ScalarVariable name="state.span[4].w[2]" valueReference="476" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 2">
-      <Real unit="m"/>
+    <ScalarVariable name="state.span[3].wdot[49]" valueReference="476" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[3] at grid node 49">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 477 -->
-    <ScalarVariable name="state.span[4].w[3]" valueReference="477" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 3">
+    <ScalarVariable name="state.span[4].w[1]" valueReference="477" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 1">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 478 -->
-    <ScalarVariable name="state.span[4].w[4]" valueReference="478" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 4">
+    <ScalarVariable name="state.span[4].w[2]" valueReference="478" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 2">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 479 -->
-    <ScalarVariable name="state.span[4].w[5]" valueReference="479" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 5">
+    <ScalarVariable name="state.span[4].w[3]" valueReference="479" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 3">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 480 -->
-    <ScalarVariable name="state.span[4].w[6]" valueReference="480" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 6">
+    <ScalarVariable name="state.span[4].w[4]" valueReference="480" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 4">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 481 -->
-    <ScalarVariable name="state.span[4].w[7]" valueReference="481" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 7">
+    <ScalarVariable name="state.span[4].w[5]" valueReference="481" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 5">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 482 -->
-    <ScalarVariable name="state.span[4].w[8]" valueReference="482" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 8">
+    <ScalarVariable name="state.span[4].w[6]" valueReference="482" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 6">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 483 -->
-    <ScalarVariable name="state.span[4].w[9]" valueReference="483" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 9">
+    <ScalarVariable name="state.span[4].w[7]" valueReference="483" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 7">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 484 -->
-    <ScalarVariable name="state.span[4].w[10]" valueReference="484" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 10">
+    <ScalarVariable name="state.span[4].w[8]" valueReference="484" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 8">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 485 -->
-    <ScalarVariable name="state.span[4].w[11]" valueReference="485" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 11">
+    <ScalarVariable name="state.span[4].w[9]" valueReference="485" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 9">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 486 -->
-    <ScalarVariable name="state.span[4].w[12]" valueReference="486" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 12">
+    <ScalarVariable name="state.span[4].w[10]" valueReference="486" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 10">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 487 -->
-    <ScalarVariable name="state.span[4].w[13]" valueReference="487" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 13">
+    <ScalarVariable name="state.span[4].w[11]" valueReference="487" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 11">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 488 -->
-    <ScalarVariable name="state.span[4].w[14]" valueReference="488" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 14">
+    <ScalarVariable name="state.span[4].w[12]" valueReference="488" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 12">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 489 -->
-    <ScalarVariable name="state.span[4].w[15]" valueReference="489" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 15">
+    <ScalarVariable name="state.span[4].w[13]" valueReference="489" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 13">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 490 -->
-    <ScalarVariable name="state.span[4].w[16]" valueReference="490" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 16">
+    <ScalarVariable name="state.span[4].w[14]" valueReference="490" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 14">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 491 -->
-    <ScalarVariable name="state.span[4].w[17]" valueReference="491" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 17">
+    <ScalarVariable name="state.span[4].w[15]" valueReference="491" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 15">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 492 -->
-    <ScalarVariable name="state.span[4].w[18]" valueReference="492" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 18">
+    <ScalarVariable name="state.span[4].w[16]" valueReference="492" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 16">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 493 -->
-    <ScalarVariable name="state.span[4].w[19]" valueReference="493" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 19">
+    <ScalarVariable name="state.span[4].w[17]" valueReference="493" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 17">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 494 -->
-    <ScalarVariable name="state.span[4].w[20]" valueReference="494" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 20">
+    <ScalarVariable name="state.span[4].w[18]" valueReference="494" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 18">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 495 -->
-    <ScalarVariable name="state.span[4].w[21]" valueReference="495" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 21">
+    <ScalarVariable name="state.span[4].w[19]" valueReference="495" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 19">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 496 -->
-    <ScalarVariable name="state.span[4].w[22]" valueReference="496" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 22">
+    <ScalarVariable name="state.span[4].w[20]" valueReference="496" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 20">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 497 -->
-    <ScalarVariable name="state.span[4].w[23]" valueReference="497" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 23">
+    <ScalarVariable name="state.span[4].w[21]" valueReference="497" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 21">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 498 -->
-    <ScalarVariable name="state.span[4].w[24]" valueReference="498" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 24">
+    <ScalarVariable name="state.span[4].w[22]" valueReference="498" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 22">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 499 -->
-    <ScalarVariable name="state.span[4].w[25]" valueReference="499" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 25">
+    <ScalarVariable name="state.span[4].w[23]" valueReference="499" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 23">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 500 -->
-    <ScalarVariable name="state.span[4].w[26]" valueReference="500" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 26">
+    <ScalarVariable name="state.span[4].w[24]" valueReference="500" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 24">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 501 -->
-    <ScalarVariable name="state.span[4].w[27]" valueReference="501" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 27">
+    <ScalarVariable name="state.span[4].w[25]" valueReference="501" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 25">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 502 -->
-    <ScalarVariable name="state.span[4].w[28]" valueReference="502" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 28">
+    <ScalarVariable name="state.span[4].w[26]" valueReference="502" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 26">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 503 -->
-    <ScalarVariable name="state.span[4].w[29]" valueReference="503" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 29">
+    <ScalarVariable name="state.span[4].w[27]" valueReference="503" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 27">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 504 -->
-    <ScalarVariable name="state.span[4].w[30]" valueReference="504" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 30">
+    <ScalarVariable name="state.span[4].w[28]" valueReference="504" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 28">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 505 -->
-    <ScalarVariable name="state.span[4].w[31]" valueReference="505" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 31">
+    <ScalarVariable name="state.span[4].w[29]" valueReference="505" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 29">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 506 -->
-    <ScalarVariable name="state.span[4].w[32]" valueReference="506" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 32">
+    <ScalarVariable name="state.span[4].w[30]" valueReference="506" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 30">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 507 -->
-    <ScalarVariable name="state.span[4].w[33]" valueReference="507" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 33">
+    <ScalarVariable name="state.span[4].w[31]" valueReference="507" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 31">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 508 -->
-    <ScalarVariable name="state.span[4].w[34]" valueReference="508" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 34">
+    <ScalarVariable name="state.span[4].w[32]" valueReference="508" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 32">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 509 -->
-    <ScalarVariable name="state.span[4].w[35]" valueReference="509" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 35">
+    <ScalarVariable name="state.span[4].w[33]" valueReference="509" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 33">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 510 -->
-    <ScalarVariable name="state.span[4].w[36]" valueReference="510" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 36">
+    <ScalarVariable name="state.span[4].w[34]" valueReference="510" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 34">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 511 -->
-    <ScalarVariable name="state.span[4].w[37]" valueReference="511" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 37">
+    <ScalarVariable name="state.span[4].w[35]" valueReference="511" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 35">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 512 -->
-    <ScalarVariable name="state.span[4].w[38]" valueReference="512" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 38">
+    <ScalarVariable name="state.span[4].w[36]" valueReference="512" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 36">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 513 -->
-    <ScalarVariable name="state.span[4].w[39]" valueReference="513" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 39">
+    <ScalarVariable name="state.span[4].w[37]" valueReference="513" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 37">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 514 -->
-    <ScalarVariable name="state.span[4].w[40]" valueReference="514" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 40">
+    <ScalarVariable name="state.span[4].w[38]" valueReference="514" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 38">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 515 -->
-    <ScalarVariable name="state.span[4].w[41]" valueReference="515" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 41">
+    <ScalarVariable name="state.span[4].w[39]" valueReference="515" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 39">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 516 -->
-    <ScalarVariable name="state.span[4].w[42]" valueReference="516" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 42">
+    <ScalarVariable name="state.span[4].w[40]" valueReference="516" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 40">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 517 -->
-    <ScalarVariable name="state.span[4].w[43]" valueReference="517" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 43">
+    <ScalarVariable name="state.span[4].w[41]" valueReference="517" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 41">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 518 -->
-    <ScalarVariable name="state.span[4].w[44]" valueReference="518" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 44">
+    <ScalarVariable name="state.span[4].w[42]" valueReference="518" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 42">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 519 -->
-    <ScalarVariable name="state.span[4].w[45]" valueReference="519" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 45">
+    <ScalarVariable name="state.span[4].w[43]" valueReference="519" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 43">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 520 -->
-    <ScalarVariable name="state.span[4].w[46]" valueReference="520" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 46">
+    <ScalarVariable name="state.span[4].w[44]" valueReference="520" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 44">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 521 -->
-    <ScalarVariable name="state.span[4].w[47]" valueReference="521" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 47">
+    <ScalarVariable name="state.span[4].w[45]" valueReference="521" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 45">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 522 -->
-    <ScalarVariable name="state.span[4].w[48]" valueReference="522" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 48">
+    <ScalarVariable name="state.span[4].w[46]" valueReference="522" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 46">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 523 -->
-    <ScalarVariable name="state.span[4].w[49]" valueReference="523" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 49">
+    <ScalarVariable name="state.span[4].w[47]" valueReference="523" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 47">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 524 -->
-    <ScalarVariable name="state.span[4].wdot[1]" valueReference="524" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 1">
-      <Real unit="m/s"/>
+    <ScalarVariable name="state.span[4].w[48]" valueReference="524" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 48">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 525 -->
-    <ScalarVariable name="state.span[4].wdot[2]" valueReference="525" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 2">
-      <Real unit="m/s"/>
+    <ScalarVariable name="state.span[4].w[49]" valueReference="525" causality="local" variability="continuous" initial="calculated" description="transverse displacement of span[4] at grid node 49">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 526 -->
-    <ScalarVariable name="state.span[4].wdot[3]" valueReference="526" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 3">
+    <ScalarVariable name="state.span[4].wdot[1]" valueReference="526" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 1">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 527 -->
-    <ScalarVariable name="state.span[4].wdot[4]" valueReference="527" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 4">
+    <ScalarVariable name="state.span[4].wdot[2]" valueReference="527" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 2">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 528 -->
-    <ScalarVariable name="state.span[4].wdot[5]" valueReference="528" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 5">
+    <ScalarVariable name="state.span[4].wdot[3]" valueReference="528" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 3">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 529 -->
-    <ScalarVariable name="state.span[4].wdot[6]" valueReference="529" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 6">
+    <ScalarVariable name="state.span[4].wdot[4]" valueReference="529" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 4">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 530 -->
-    <ScalarVariable name="state.span[4].wdot[7]" valueReference="530" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 7">
+    <ScalarVariable name="state.span[4].wdot[5]" valueReference="530" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 5">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 531 -->
-    <ScalarVariable name="state.span[4].wdot[8]" valueReference="531" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 8">
+    <ScalarVariable name="state.span[4].wdot[6]" valueReference="531" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 6">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 532 -->
-    <ScalarVariable name="state.span[4].wdot[9]" valueReference="532" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 9">
+    <ScalarVariable name="state.span[4].wdot[7]" valueReference="532" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 7">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 533 -->
-    <ScalarVariable name="state.span[4].wdot[10]" valueReference="533" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 10">
+    <ScalarVariable name="state.span[4].wdot[8]" valueReference="533" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 8">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 534 -->
-    <ScalarVariable name="state.span[4].wdot[11]" valueReference="534" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 11">
+    <ScalarVariable name="state.span[4].wdot[9]" valueReference="534" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 9">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 535 -->
-    <ScalarVariable name="state.span[4].wdot[12]" valueReference="535" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 12">
+    <ScalarVariable name="state.span[4].wdot[10]" valueReference="535" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 10">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 536 -->
-    <ScalarVariable name="state.span[4].wdot[13]" valueReference="536" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 13">
+    <ScalarVariable name="state.span[4].wdot[11]" valueReference="536" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 11">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 537 -->
-    <ScalarVariable name="state.span[4].wdot[14]" valueReference="537" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 14">
+    <ScalarVariable name="state.span[4].wdot[12]" valueReference="537" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 12">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 538 -->
-    <ScalarVariable name="state.span[4].wdot[15]" valueReference="538" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 15">
+    <ScalarVariable name="state.span[4].wdot[13]" valueReference="538" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 13">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 539 -->
-    <ScalarVariable name="state.span[4].wdot[16]" valueReference="539" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 16">
+    <ScalarVariable name="state.span[4].wdot[14]" valueReference="539" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 14">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 540 -->
-    <ScalarVariable name="state.span[4].wdot[17]" valueReference="540" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 17">
+    <ScalarVariable name="state.span[4].wdot[15]" valueReference="540" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 15">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 541 -->
-    <ScalarVariable name="state.span[4].wdot[18]" valueReference="541" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 18">
+    <ScalarVariable name="state.span[4].wdot[16]" valueReference="541" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 16">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 542 -->
-    <ScalarVariable name="state.span[4].wdot[19]" valueReference="542" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 19">
+    <ScalarVariable name="state.span[4].wdot[17]" valueReference="542" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 17">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 543 -->
-    <ScalarVariable name="state.span[4].wdot[20]" valueReference="543" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 20">
+    <ScalarVariable name="state.span[4].wdot[18]" valueReference="543" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 18">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 544 -->
-    <ScalarVariable name="state.span[4].wdot[21]" valueReference="544" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 21">
+    <ScalarVariable name="state.span[4].wdot[19]" valueReference="544" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 19">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 545 -->
-    <ScalarVariable name="state.span[4].wdot[22]" valueReference="545" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 22">
+    <ScalarVariable name="state.span[4].wdot[20]" valueReference="545" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 20">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 546 -->
-    <ScalarVariable name="state.span[4].wdot[23]" valueReference="546" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 23">
+    <ScalarVariable name="state.span[4].wdot[21]" valueReference="546" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 21">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 547 -->
-    <ScalarVariable name="state.span[4].wdot[24]" valueReference="547" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 24">
+    <ScalarVariable name="state.span[4].wdot[22]" valueReference="547" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 22">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 548 -->
-    <ScalarVariable name="state.span[4].wdot[25]" valueReference="548" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 25">
+    <ScalarVariable name="state.span[4].wdot[23]" valueReference="548" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 23">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 549 -->
-    <ScalarVariable name="state.span[4].wdot[26]" valueReference="549" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 26">
+    <ScalarVariable name="state.span[4].wdot[24]" valueReference="549" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 24">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 550 -->
-    <ScalarVariable name="state.span[4].wdot[27]" valueReference="550" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 27">
+    <ScalarVariable name="state.span[4].wdot[25]" valueReference="550" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 25">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 551 -->
-    <ScalarVariable name="state.span[4].wdot[28]" valueReference="551" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 28">
+    <ScalarVariable name="state.span[4].wdot[26]" valueReference="551" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 26">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 552 -->
-    <ScalarVariable name="state.span[4].wdot[29]" valueReference="552" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 29">
+    <ScalarVariable name="state.span[4].wdot[27]" valueReference="552" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 27">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 553 -->
-    <ScalarVariable name="state.span[4].wdot[30]" valueReference="553" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 30">
+    <ScalarVariable name="state.span[4].wdot[28]" valueReference="553" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 28">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 554 -->
-    <ScalarVariable name="state.span[4].wdot[31]" valueReference="554" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 31">
+    <ScalarVariable name="state.span[4].wdot[29]" valueReference="554" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 29">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 555 -->
-    <ScalarVariable name="state.span[4].wdot[32]" valueReference="555" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 32">
+    <ScalarVariable name="state.span[4].wdot[30]" valueReference="555" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 30">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 556 -->
-    <ScalarVariable name="state.span[4].wdot[33]" valueReference="556" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 33">
+    <ScalarVariable name="state.span[4].wdot[31]" valueReference="556" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 31">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 557 -->
-    <ScalarVariable name="state.span[4].wdot[34]" valueReference="557" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 34">
+    <ScalarVariable name="state.span[4].wdot[32]" valueReference="557" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 32">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 558 -->
-    <ScalarVariable name="state.span[4].wdot[35]" valueReference="558" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 35">
+    <ScalarVariable name="state.span[4].wdot[33]" valueReference="558" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 33">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 559 -->
-    <ScalarVariable name="state.span[4].wdot[36]" valueReference="559" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 36">
+    <ScalarVariable name="state.span[4].wdot[34]" valueReference="559" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 34">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 560 -->
-    <ScalarVariable name="state.span[4].wdot[37]" valueReference="560" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 37">
+    <ScalarVariable name="state.span[4].wdot[35]" valueReference="560" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 35">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 561 -->
-    <ScalarVariable name="state.span[4].wdot[38]" valueReference="561" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 38">
+    <ScalarVariable name="state.span[4].wdot[36]" valueReference="561" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 36">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 562 -->
-    <ScalarVariable name="state.span[4].wdot[39]" valueReference="562" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 39">
+    <ScalarVariable name="state.span[4].wdot[37]" valueReference="562" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 37">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 563 -->
-    <ScalarVariable name="state.span[4].wdot[40]" valueReference="563" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 40">
+    <ScalarVariable name="state.span[4].wdot[38]" valueReference="563" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 38">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 564 -->
-    <ScalarVariable name="state.span[4].wdot[41]" valueReference="564" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 41">
+    <ScalarVariable name="state.span[4].wdot[39]" valueReference="564" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 39">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 565 -->
-    <ScalarVariable name="state.span[4].wdot[42]" valueReference="565" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 42">
+    <ScalarVariable name="state.span[4].wdot[40]" valueReference="565" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 40">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 566 -->
-    <ScalarVariable name="state.span[4].wdot[43]" valueReference="566" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 43">
+    <ScalarVariable name="state.span[4].wdot[41]" valueReference="566" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 41">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 567 -->
-    <ScalarVariable name="state.span[4].wdot[44]" valueReference="567" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 44">
+    <ScalarVariable name="state.span[4].wdot[42]" valueReference="567" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 42">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 568 -->
-    <ScalarVariable name="state.span[4].wdot[45]" valueReference="568" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 45">
+    <ScalarVariable name="state.span[4].wdot[43]" valueReference="568" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 43">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 569 -->
-    <ScalarVariable name="state.span[4].wdot[46]" valueReference="569" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 46">
+    <ScalarVariable name="state.span[4].wdot[44]" valueReference="569" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 44">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 570 -->
-    <ScalarVariable name="state.span[4].wdot[47]" valueReference="570" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 47">
+    <ScalarVariable name="state.span[4].wdot[45]" valueReference="570" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 45">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 571 -->
-    <ScalarVariable name="state.span[4].wdot[48]" valueReference="571" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 48">
+    <ScalarVariable name="state.span[4].wdot[46]" valueReference="571" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 46">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 572 -->
-    <ScalarVariable name="state.span[4].wdot[49]" valueReference="572" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 49">
+    <ScalarVariable name="state.span[4].wdot[47]" valueReference="572" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 47">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 573 -->
-    <ScalarVariable name="der(state.unwinder.theta)" valueReference="573" causality="local" variability="continuous" initial="calculated" description="time derivative of state.unwinder.theta">
-      <Real unit="rad/s" derivative="167"/>
+    <ScalarVariable name="state.span[4].wdot[48]" valueReference="573" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 48">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 574 -->
-    <ScalarVariable name="der(state.unwinder.Omega)" valueReference="574" causality="local" variability="continuous" initial="calculated" description="time derivative of state.unwinder.Omega">
-      <Real unit="rad/s2" derivative="168"/>
+    <ScalarVariable name="state.span[4].wdot[49]" valueReference="574" causality="local" variability="continuous" initial="calculated" description="transverse velocity of span[4] at grid node 49">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 575 -->
-    <ScalarVariable name="der(state.idler1.theta)" valueReference="575" causality="local" variability="continuous" initial="calculated" description="time derivative of state.idler1.theta">
+    <ScalarVariable name="der(state.unwinder.theta)" valueReference="575" causality="local" variability="continuous" initial="calculated" description="time derivative of state.unwinder.theta">
       <Real unit="rad/s" derivative="169"/>
     </ScalarVariable>
     <!-- 576 -->
-    <ScalarVariable name="der(state.idler1.Omega)" valueReference="576" causality="local" variability="continuous" initial="calculated" description="time derivative of state.idler1.Omega">
+    <ScalarVariable name="der(state.unwinder.Omega)" valueReference="576" causality="local" variability="continuous" initial="calculated" description="time derivative of state.unwinder.Omega">
       <Real unit="rad/s2" derivative="170"/>
     </ScalarVariable>
     <!-- 577 -->
-    <ScalarVariable name="der(state.impression.theta)" valueReference="577" causality="local" variability="continuous" initial="calculated" description="time derivative of state.impression.theta">
+    <ScalarVariable name="der(state.idler1.theta)" valueReference="577" causality="local" variability="continuous" initial="calculated" description="time derivative of state.idler1.theta">
       <Real unit="rad/s" derivative="171"/>
     </ScalarVariable>
     <!-- 578 -->
-    <ScalarVariable name="der(state.impression.Omega)" valueReference="578" causality="local" variability="continuous" initial="calculated" description="time derivative of state.impression.Omega">
+    <ScalarVariable name="der(state.idler1.Omega)" valueReference="578" causality="local" variability="continuous" initial="calculated" description="time derivative of state.idler1.Omega">
       <Real unit="rad/s2" derivative="172"/>
     </ScalarVariable>
     <!-- 579 -->
-    <ScalarVariable name="der(state.idler2.theta)" valueReference="579" causality="local" variability="continuous" initial="calculated" description="time derivative of state.idler2.theta">
+    <ScalarVariable name="der(state.impression.theta)" valueReference="579" causality="local" variability="continuous" initial="calculated" description="time derivative of state.impression.theta">
       <Real unit="rad/s" derivative="173"/>
     </ScalarVariable>
     <!-- 580 -->
-    <ScalarVariable name="der(state.idler2.Omega)" valueReference="580" causality="local" variability="continuous" initial="calculated" description="time derivative of state.idler2.Omega">
+    <ScalarVariable name="der(state.impression.Omega)" valueReference="580" causality="local" variability="continuous" initial="calculated" description="time derivative of state.impression.Omega">
       <Real unit="rad/s2" derivative="174"/>
     </ScalarVariable>
     <!-- 581 -->
-    <ScalarVariable name="der(state.rewinder.theta)" valueReference="581" causality="local" variability="continuous" initial="calculated" description="time derivative of state.rewinder.theta">
+    <ScalarVariable name="der(state.idler2.theta)" valueReference="581" causality="local" variability="continuous" initial="calculated" description="time derivative of state.idler2.theta">
       <Real unit="rad/s" derivative="175"/>
     </ScalarVariable>
     <!-- 582 -->
-    <ScalarVariable name="der(state.rewinder.Omega)" valueReference="582" causality="local" variability="continuous" initial="calculated" description="time derivative of state.rewinder.Omega">
+    <ScalarVariable name="der(state.idler2.Omega)" valueReference="582" causality="local" variability="continuous" initial="calculated" description="time derivative of state.idler2.Omega">
       <Real unit="rad/s2" derivative="176"/>
     </ScalarVariable>
     <!-- 583 -->
-    <ScalarVariable name="der(state.span[1].T_elastic)" valueReference="583" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].T_elastic">
-      <Real unit="N/s" derivative="177"/>
+    <ScalarVariable name="der(state.rewinder.theta)" valueReference="583" causality="local" variability="continuous" initial="calculated" description="time derivative of state.rewinder.theta">
+      <Real unit="rad/s" derivative="177"/>
     </ScalarVariable>
     <!-- 584 -->
-    <ScalarVariable name="der(state.span[2].T_elastic)" valueReference="584" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].T_elastic">
-      <Real unit="N/s" derivative="178"/>
+    <ScalarVariable name="der(state.rewinder.Omega)" valueReference="584" causality="local" variability="continuous" initial="calculated" description="time derivative of state.rewinder.Omega">
+      <Real unit="rad/s2" derivative="178"/>
     </ScalarVariable>
     <!-- 585 -->
-    <ScalarVariable name="der(state.span[3].T_elastic)" valueReference="585" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].T_elastic">
+    <ScalarVariable name="der(state.span[1].T_elastic)" valueReference="585" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].T_elastic">
       <Real unit="N/s" derivative="179"/>
     </ScalarVariable>
     <!-- 586 -->
-    <ScalarVariable name="der(state.span[4].T_elastic)" valueReference="586" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].T_elastic">
+    <ScalarVariable name="der(state.span[2].T_elastic)" valueReference="586" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].T_elastic">
       <Real unit="N/s" derivative="180"/>
     </ScalarVariable>
     <!-- 587 -->
-    <ScalarVariable name="der(state.span[1].w[1])" valueReference="587" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[1]">
-      <Real unit="m/s" derivative="181"/>
+    <ScalarVariable name="der(state.span[3].T_elastic)" valueReference="587" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].T_elastic">
+      <Real unit="N/s" derivative="181"/>
     </ScalarVariable>
     <!-- 588 -->
-    <ScalarVariable name="der(state.span[1].w[2])" valueReference="588" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[2]">
-      <Real unit="m/s" derivative="182"/>
+    <ScalarVariable name="der(state.span[4].T_elastic)" valueReference="588" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].T_elastic">
+      <Real unit="N/s" derivative="182"/>
     </ScalarVariable>
     <!-- 589 -->
-    <ScalarVariable name="der(state.span[1].w[3])" valueReference="589" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[3]">
+    <ScalarVariable name="der(state.span[1].w[1])" valueReference="589" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[1]">
       <Real unit="m/s" derivative="183"/>
     </ScalarVariable>
     <!-- 590 -->
-    <ScalarVariable name="der(state.span[1].w[4])" valueReference="590" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[4]">
+    <ScalarVariable name="der(state.span[1].w[2])" valueReference="590" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[2]">
       <Real unit="m/s" derivative="184"/>
     </ScalarVariable>
     <!-- 591 -->
-    <ScalarVariable name="der(state.span[1].w[5])" valueReference="591" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[5]">
+    <ScalarVariable name="der(state.span[1].w[3])" valueReference="591" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[3]">
       <Real unit="m/s" derivative="185"/>
     </ScalarVariable>
     <!-- 592 -->
-    <ScalarVariable name="der(state.span[1].w[6])" valueReference="592" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[6]">
+    <ScalarVariable name="der(state.span[1].w[4])" valueReference="592" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[4]">
       <Real unit="m/s" derivative="186"/>
     </ScalarVariable>
     <!-- 593 -->
-    <ScalarVariable name="der(state.span[1].w[7])" valueReference="593" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[7]">
+    <ScalarVariable name="der(state.span[1].w[5])" valueReference="593" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[5]">
       <Real unit="m/s" derivative="187"/>
     </ScalarVariable>
     <!-- 594 -->
-    <ScalarVariable name="der(state.span[1].w[8])" valueReference="594" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[8]">
+    <ScalarVariable name="der(state.span[1].w[6])" valueReference="594" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[6]">
       <Real unit="m/s" derivative="188"/>
     </ScalarVariable>
     <!-- 595 -->
-    <ScalarVariable name="der(state.span[1].w[9])" valueReference="595" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[9]">
+    <ScalarVariable name="der(state.span[1].w[7])" valueReference="595" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[7]">
       <Real unit="m/s" derivative="189"/>
     </ScalarVariable>
     <!-- 596 -->
-    <ScalarVariable name="der(state.span[1].w[10])" valueReference="596" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[10]">
+    <ScalarVariable name="der(state.span[1].w[8])" valueReference="596" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[8]">
       <Real unit="m/s" derivative="190"/>
     </ScalarVariable>
     <!-- 597 -->
-    <ScalarVariable name="der(state.span[1].w[11])" valueReference="597" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[11]">
+    <ScalarVariable name="der(state.span[1].w[9])" valueReference="597" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[9]">
       <Real unit="m/s" derivative="191"/>
     </ScalarVariable>
     <!-- 598 -->
-    <ScalarVariable name="der(state.span[1].w[12])" valueReference="598" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[12]">
+    <ScalarVariable name="der(state.span[1].w[10])" valueReference="598" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[10]">
       <Real unit="m/s" derivative="192"/>
     </ScalarVariable>
     <!-- 599 -->
-    <ScalarVariable name="der(state.span[1].w[13])" valueReference="599" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[13]">
+    <ScalarVariable name="der(state.span[1].w[11])" valueReference="599" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[11]">
       <Real unit="m/s" derivative="193"/>
     </ScalarVariable>
     <!-- 600 -->
-    <ScalarVariable name="der(state.span[1].w[14])" valueReference="600" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[14]">
+    <ScalarVariable name="der(state.span[1].w[12])" valueReference="600" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[12]">
       <Real unit="m/s" derivative="194"/>
     </ScalarVariable>
     <!-- 601 -->
-    <ScalarVariable name="der(state.span[1].w[15])" valueReference="601" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[15]">
+    <ScalarVariable name="der(state.span[1].w[13])" valueReference="601" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[13]">
       <Real unit="m/s" derivative="195"/>
     </ScalarVariable>
     <!-- 602 -->
-    <ScalarVariable name="der(state.span[1].w[16])" valueReference="602" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[16]">
+    <ScalarVariable name="der(state.span[1].w[14])" valueReference="602" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[14]">
       <Real unit="m/s" derivative="196"/>
     </ScalarVariable>
     <!-- 603 -->
-    <ScalarVariable name="der(state.span[1].w[17])" valueReference="603" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[17]">
+    <ScalarVariable name="der(state.span[1].w[15])" valueReference="603" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[15]">
       <Real unit="m/s" derivative="197"/>
     </ScalarVariable>
     <!-- 604 -->
-    <ScalarVariable name="der(state.span[1].w[18])" valueReference="604" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[18]">
+    <ScalarVariable name="der(state.span[1].w[16])" valueReference="604" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[16]">
       <Real unit="m/s" derivative="198"/>
     </ScalarVariable>
     <!-- 605 -->
-    <ScalarVariable name="der(state.span[1].w[19])" valueReference="605" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[19]">
+    <ScalarVariable name="der(state.span[1].w[17])" valueReference="605" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[17]">
       <Real unit="m/s" derivative="199"/>
     </ScalarVariable>
     <!-- 606 -->
-    <ScalarVariable name="der(state.span[1].w[20])" valueReference="606" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[20]">
+    <ScalarVariable name="der(state.span[1].w[18])" valueReference="606" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[18]">
       <Real unit="m/s" derivative="200"/>
     </ScalarVariable>
     <!-- 607 -->
-    <ScalarVariable name="der(state.span[1].w[21])" valueReference="607" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[21]">
+    <ScalarVariable name="der(state.span[1].w[19])" valueReference="607" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[19]">
       <Real unit="m/s" derivative="201"/>
     </ScalarVariable>
     <!-- 608 -->
-    <ScalarVariable name="der(state.span[1].w[22])" valueReference="608" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[22]">
+    <ScalarVariable name="der(state.span[1].w[20])" valueReference="608" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[20]">
       <Real unit="m/s" derivative="202"/>
     </ScalarVariable>
     <!-- 609 -->
-    <ScalarVariable name="der(state.span[1].w[23])" valueReference="609" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[23]">
+    <ScalarVariable name="der(state.span[1].w[21])" valueReference="609" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[21]">
       <Real unit="m/s" derivative="203"/>
     </ScalarVariable>
     <!-- 610 -->
-    <ScalarVariable name="der(state.span[1].w[24])" valueReference="610" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[24]">
+    <ScalarVariable name="der(state.span[1].w[22])" valueReference="610" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[22]">
       <Real unit="m/s" derivative="204"/>
     </ScalarVariable>
     <!-- 611 -->
-    <ScalarVariable name="der(state.span[1].w[25])" valueReference="611" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[25]">
+    <ScalarVariable name="der(state.span[1].w[23])" valueReference="611" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[23]">
       <Real unit="m/s" derivative="205"/>
     </ScalarVariable>
     <!-- 612 -->
-    <ScalarVariable name="der(state.span[1].w[26])" valueReference="612" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[26]">
+    <ScalarVariable name="der(state.span[1].w[24])" valueReference="612" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[24]">
       <Real unit="m/s" derivative="206"/>
     </ScalarVariable>
     <!-- 613 -->
-    <ScalarVariable name="der(state.span[1].w[27])" valueReference="613" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[27]">
+    <ScalarVariable name="der(state.span[1].w[25])" valueReference="613" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[25]">
       <Real unit="m/s" derivative="207"/>
     </ScalarVariable>
     <!-- 614 -->
-    <ScalarVariable name="der(state.span[1].w[28])" valueReference="614" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[28]">
+    <ScalarVariable name="der(state.span[1].w[26])" valueReference="614" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[26]">
       <Real unit="m/s" derivative="208"/>
     </ScalarVariable>
     <!-- 615 -->
-    <ScalarVariable name="der(state.span[1].w[29])" valueReference="615" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[29]">
+    <ScalarVariable name="der(state.span[1].w[27])" valueReference="615" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[27]">
       <Real unit="m/s" derivative="209"/>
     </ScalarVariable>
     <!-- 616 -->
-    <ScalarVariable name="der(state.span[1].w[30])" valueReference="616" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[30]">
+    <ScalarVariable name="der(state.span[1].w[28])" valueReference="616" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[28]">
       <Real unit="m/s" derivative="210"/>
     </ScalarVariable>
     <!-- 617 -->
-    <ScalarVariable name="der(state.span[1].w[31])" valueReference="617" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[31]">
+    <ScalarVariable name="der(state.span[1].w[29])" valueReference="617" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[29]">
       <Real unit="m/s" derivative="211"/>
     </ScalarVariable>
     <!-- 618 -->
-    <ScalarVariable name="der(state.span[1].w[32])" valueReference="618" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[32]">
+    <ScalarVariable name="der(state.span[1].w[30])" valueReference="618" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[30]">
       <Real unit="m/s" derivative="212"/>
     </ScalarVariable>
     <!-- 619 -->
-    <ScalarVariable name="der(state.span[1].w[33])" valueReference="619" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[33]">
+    <ScalarVariable name="der(state.span[1].w[31])" valueReference="619" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[31]">
       <Real unit="m/s" derivative="213"/>
     </ScalarVariable>
     <!-- 620 -->
-    <ScalarVariable name="der(state.span[1].w[34])" valueReference="620" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[34]">
+    <ScalarVariable name="der(state.span[1].w[32])" valueReference="620" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[32]">
       <Real unit="m/s" derivative="214"/>
     </ScalarVariable>
     <!-- 621 -->
-    <ScalarVariable name="der(state.span[1].w[35])" valueReference="621" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[35]">
+    <ScalarVariable name="der(state.span[1].w[33])" valueReference="621" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[33]">
       <Real unit="m/s" derivative="215"/>
     </ScalarVariable>
     <!-- 622 -->
-    <ScalarVariable name="der(state.span[1].w[36])" valueReference="622" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[36]">
+    <ScalarVariable name="der(state.span[1].w[34])" valueReference="622" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[34]">
       <Real unit="m/s" derivative="216"/>
     </ScalarVariable>
     <!-- 623 -->
-    <ScalarVariable name="der(state.span[1].w[37])" valueReference="623" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[37]">
+    <ScalarVariable name="der(state.span[1].w[35])" valueReference="623" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[35]">
       <Real unit="m/s" derivative="217"/>
     </ScalarVariable>
     <!-- 624 -->
-    <ScalarVariable name="der(state.span[1].w[38])" valueReference="624" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[38]">
+    <ScalarVariable name="der(state.span[1].w[36])" valueReference="624" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[36]">
       <Real unit="m/s" derivative="218"/>
     </ScalarVariable>
     <!-- 625 -->
-    <ScalarVariable name="der(state.span[1].w[39])" valueReference="625" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[39]">
+    <ScalarVariable name="der(state.span[1].w[37])" valueReference="625" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[37]">
       <Real unit="m/s" derivative="219"/>
     </ScalarVariable>
     <!-- 626 -->
-    <ScalarVariable name="der(state.span[1].w[40])" valueReference="626" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[40]">
+    <ScalarVariable name="der(state.span[1].w[38])" valueReference="626" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[38]">
       <Real unit="m/s" derivative="220"/>
     </ScalarVariable>
     <!-- 627 -->
-    <ScalarVariable name="der(state.span[1].w[41])" valueReference="627" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[41]">
+    <ScalarVariable name="der(state.span[1].w[39])" valueReference="627" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[39]">
       <Real unit="m/s" derivative="221"/>
     </ScalarVariable>
     <!-- 628 -->
-    <ScalarVariable name="der(state.span[1].w[42])" valueReference="628" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[42]">
+    <ScalarVariable name="der(state.span[1].w[40])" valueReference="628" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[40]">
       <Real unit="m/s" derivative="222"/>
     </ScalarVariable>
     <!-- 629 -->
-    <ScalarVariable name="der(state.span[1].w[43])" valueReference="629" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[43]">
+    <ScalarVariable name="der(state.span[1].w[41])" valueReference="629" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[41]">
       <Real unit="m/s" derivative="223"/>
     </ScalarVariable>
     <!-- 630 -->
-    <ScalarVariable name="der(state.span[1].w[44])" valueReference="630" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[44]">
+    <ScalarVariable name="der(state.span[1].w[42])" valueReference="630" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[42]">
       <Real unit="m/s" derivative="224"/>
     </ScalarVariable>
     <!-- 631 -->
-    <ScalarVariable name="der(state.span[1].w[45])" valueReference="631" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[45]">
+    <ScalarVariable name="der(state.span[1].w[43])" valueReference="631" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[43]">
       <Real unit="m/s" derivative="225"/>
     </ScalarVariable>
     <!-- 632 -->
-    <ScalarVariable name="der(state.span[1].w[46])" valueReference="632" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[46]">
+    <ScalarVariable name="der(state.span[1].w[44])" valueReference="632" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[44]">
       <Real unit="m/s" derivative="226"/>
     </ScalarVariable>
     <!-- 633 -->
-    <ScalarVariable name="der(state.span[1].w[47])" valueReference="633" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[47]">
+    <ScalarVariable name="der(state.span[1].w[45])" valueReference="633" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[45]">
       <Real unit="m/s" derivative="227"/>
     </ScalarVariable>
     <!-- 634 -->
-    <ScalarVariable name="der(state.span[1].w[48])" valueReference="634" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[48]">
+    <ScalarVariable name="der(state.span[1].w[46])" valueReference="634" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[46]">
       <Real unit="m/s" derivative="228"/>
     </ScalarVariable>
     <!-- 635 -->
-    <ScalarVariable name="der(state.span[1].w[49])" valueReference="635" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[49]">
+    <ScalarVariable name="der(state.span[1].w[47])" valueReference="635" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[47]">
       <Real unit="m/s" derivative="229"/>
     </ScalarVariable>
     <!-- 636 -->
-    <ScalarVariable name="der(state.span[1].wdot[1])" valueReference="636" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[1]">
-      <Real unit="m/s2" derivative="230"/>
+    <ScalarVariable name="der(state.span[1].w[48])" valueReference="636" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[48]">
+      <Real unit="m/s" derivative="230"/>
     </ScalarVariable>
     <!-- 637 -->
-    <ScalarVariable name="der(state.span[1].wdot[2])" valueReference="637" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[2]">
-      <Real unit="m/s2" derivative="231"/>
+    <ScalarVariable name="der(state.span[1].w[49])" valueReference="637" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].w[49]">
+      <Real unit="m/s" derivative="231"/>
     </ScalarVariable>
     <!-- 638 -->
-    <ScalarVariable name="der(state.span[1].wdot[3])" valueReference="638" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[3]">
+    <ScalarVariable name="der(state.span[1].wdot[1])" valueReference="638" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[1]">
       <Real unit="m/s2" derivative="232"/>
     </ScalarVariable>
     <!-- 639 -->
-    <ScalarVariable name="der(state.span[1].wdot[4])" valueReference="639" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[4]">
+    <ScalarVariable name="der(state.span[1].wdot[2])" valueReference="639" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[2]">
       <Real unit="m/s2" derivative="233"/>
     </ScalarVariable>
     <!-- 640 -->
-    <ScalarVariable name="der(state.span[1].wdot[5])" valueReference="640" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[5]">
+    <ScalarVariable name="der(state.span[1].wdot[3])" valueReference="640" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[3]">
       <Real unit="m/s2" derivative="234"/>
     </ScalarVariable>
     <!-- 641 -->
-    <ScalarVariable name="der(state.span[1].wdot[6])" valueReference="641" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[6]">
+    <ScalarVariable name="der(state.span[1].wdot[4])" valueReference="641" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[4]">
       <Real unit="m/s2" derivative="235"/>
     </ScalarVariable>
     <!-- 642 -->
-    <ScalarVariable name="der(state.span[1].wdot[7])" valueReference="642" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[7]">
+    <ScalarVariable name="der(state.span[1].wdot[5])" valueReference="642" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[5]">
       <Real unit="m/s2" derivative="236"/>
     </ScalarVariable>
     <!-- 643 -->
-    <ScalarVariable name="der(state.span[1].wdot[8])" valueReference="643" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[8]">
+    <ScalarVariable name="der(state.span[1].wdot[6])" valueReference="643" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[6]">
       <Real unit="m/s2" derivative="237"/>
     </ScalarVariable>
     <!-- 644 -->
-    <ScalarVariable name="der(state.span[1].wdot[9])" valueReference="644" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[9]">
+    <ScalarVariable name="der(state.span[1].wdot[7])" valueReference="644" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[7]">
       <Real unit="m/s2" derivative="238"/>
     </ScalarVariable>
     <!-- 645 -->
-    <ScalarVariable name="der(state.span[1].wdot[10])" valueReference="645" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[10]">
+    <ScalarVariable name="der(state.span[1].wdot[8])" valueReference="645" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[8]">
       <Real unit="m/s2" derivative="239"/>
     </ScalarVariable>
     <!-- 646 -->
-    <ScalarVariable name="der(state.span[1].wdot[11])" valueReference="646" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[11]">
+    <ScalarVariable name="der(state.span[1].wdot[9])" valueReference="646" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[9]">
       <Real unit="m/s2" derivative="240"/>
     </ScalarVariable>
     <!-- 647 -->
-    <ScalarVariable name="der(state.span[1].wdot[12])" valueReference="647" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[12]">
+    <ScalarVariable name="der(state.span[1].wdot[10])" valueReference="647" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[10]">
       <Real unit="m/s2" derivative="241"/>
     </ScalarVariable>
     <!-- 648 -->
-    <ScalarVariable name="der(state.span[1].wdot[13])" valueReference="648" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[13]">
+    <ScalarVariable name="der(state.span[1].wdot[11])" valueReference="648" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[11]">
       <Real unit="m/s2" derivative="242"/>
     </ScalarVariable>
     <!-- 649 -->
-    <ScalarVariable name="der(state.span[1].wdot[14])" valueReference="649" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[14]">
+    <ScalarVariable name="der(state.span[1].wdot[12])" valueReference="649" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[12]">
       <Real unit="m/s2" derivative="243"/>
     </ScalarVariable>
     <!-- 650 -->
-    <ScalarVariable name="der(state.span[1].wdot[15])" valueReference="650" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[15]">
+    <ScalarVariable name="der(state.span[1].wdot[13])" valueReference="650" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[13]">
       <Real unit="m/s2" derivative="244"/>
     </ScalarVariable>
     <!-- 651 -->
-    <ScalarVariable name="der(state.span[1].wdot[16])" valueReference="651" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[16]">
+    <ScalarVariable name="der(state.span[1].wdot[14])" valueReference="651" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[14]">
       <Real unit="m/s2" derivative="245"/>
     </ScalarVariable>
     <!-- 652 -->
-    <ScalarVariable name="der(state.span[1].wdot[17])" valueReference="652" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[17]">
+    <ScalarVariable name="der(state.span[1].wdot[15])" valueReference="652" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[15]">
       <Real unit="m/s2" derivative="246"/>
     </ScalarVariable>
     <!-- 653 -->
-    <ScalarVariable name="der(state.span[1].wdot[18])" valueReference="653" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[18]">
+    <ScalarVariable name="der(state.span[1].wdot[16])" valueReference="653" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[16]">
       <Real unit="m/s2" derivative="247"/>
     </ScalarVariable>
     <!-- 654 -->
-    <ScalarVariable name="der(state.span[1].wdot[19])" valueReference="654" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[19]">
+    <ScalarVariable name="der(state.span[1].wdot[17])" valueReference="654" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[17]">
       <Real unit="m/s2" derivative="248"/>
     </ScalarVariable>
     <!-- 655 -->
-    <ScalarVariable name="der(state.span[1].wdot[20])" valueReference="655" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[20]">
+    <ScalarVariable name="der(state.span[1].wdot[18])" valueReference="655" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[18]">
       <Real unit="m/s2" derivative="249"/>
     </ScalarVariable>
     <!-- 656 -->
-    <ScalarVariable name="der(state.span[1].wdot[21])" valueReference="656" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[21]">
+    <ScalarVariable name="der(state.span[1].wdot[19])" valueReference="656" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[19]">
       <Real unit="m/s2" derivative="250"/>
     </ScalarVariable>
     <!-- 657 -->
-    <ScalarVariable name="der(state.span[1].wdot[22])" valueReference="657" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[22]">
+    <ScalarVariable name="der(state.span[1].wdot[20])" valueReference="657" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[20]">
       <Real unit="m/s2" derivative="251"/>
     </ScalarVariable>
     <!-- 658 -->
-    <ScalarVariable name="der(state.span[1].wdot[23])" valueReference="658" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[23]">
+    <ScalarVariable name="der(state.span[1].wdot[21])" valueReference="658" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[21]">
       <Real unit="m/s2" derivative="252"/>
     </ScalarVariable>
     <!-- 659 -->
-    <ScalarVariable name="der(state.span[1].wdot[24])" valueReference="659" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[24]">
+    <ScalarVariable name="der(state.span[1].wdot[22])" valueReference="659" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[22]">
       <Real unit="m/s2" derivative="253"/>
     </ScalarVariable>
     <!-- 660 -->
-    <ScalarVariable name="der(state.span[1].wdot[25])" valueReference="660" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[25]">
+    <ScalarVariable name="der(state.span[1].wdot[23])" valueReference="660" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[23]">
       <Real unit="m/s2" derivative="254"/>
     </ScalarVariable>
     <!-- 661 -->
-    <ScalarVariable name="der(state.span[1].wdot[26])" valueReference="661" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[26]">
+    <ScalarVariable name="der(state.span[1].wdot[24])" valueReference="661" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[24]">
       <Real unit="m/s2" derivative="255"/>
     </ScalarVariable>
     <!-- 662 -->
-    <ScalarVariable name="der(state.span[1].wdot[27])" valueReference="662" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[27]">
+    <ScalarVariable name="der(state.span[1].wdot[25])" valueReference="662" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[25]">
       <Real unit="m/s2" derivative="256"/>
     </ScalarVariable>
     <!-- 663 -->
-    <ScalarVariable name="der(state.span[1].wdot[28])" valueReference="663" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[28]">
+    <ScalarVariable name="der(state.span[1].wdot[26])" valueReference="663" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[26]">
       <Real unit="m/s2" derivative="257"/>
     </ScalarVariable>
     <!-- 664 -->
-    <ScalarVariable name="der(state.span[1].wdot[29])" valueReference="664" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[29]">
+    <ScalarVariable name="der(state.span[1].wdot[27])" valueReference="664" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[27]">
       <Real unit="m/s2" derivative="258"/>
     </ScalarVariable>
     <!-- 665 -->
-    <ScalarVariable name="der(state.span[1].wdot[30])" valueReference="665" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[30]">
+    <ScalarVariable name="der(state.span[1].wdot[28])" valueReference="665" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[28]">
       <Real unit="m/s2" derivative="259"/>
     </ScalarVariable>
     <!-- 666 -->
-    <ScalarVariable name="der(state.span[1].wdot[31])" valueReference="666" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[31]">
+    <ScalarVariable name="der(state.span[1].wdot[29])" valueReference="666" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[29]">
       <Real unit="m/s2" derivative="260"/>
     </ScalarVariable>
     <!-- 667 -->
-    <ScalarVariable name="der(state.span[1].wdot[32])" valueReference="667" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[32]">
+    <ScalarVariable name="der(state.span[1].wdot[30])" valueReference="667" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[30]">
       <Real unit="m/s2" derivative="261"/>
     </ScalarVariable>
     <!-- 668 -->
-    <ScalarVariable name="der(state.span[1].wdot[33])" valueReference="668" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[33]">
+    <ScalarVariable name="der(state.span[1].wdot[31])" valueReference="668" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[31]">
       <Real unit="m/s2" derivative="262"/>
     </ScalarVariable>
     <!-- 669 -->
-    <ScalarVariable name="der(state.span[1].wdot[34])" valueReference="669" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[34]">
+    <ScalarVariable name="der(state.span[1].wdot[32])" valueReference="669" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[32]">
       <Real unit="m/s2" derivative="263"/>
     </ScalarVariable>
     <!-- 670 -->
-    <ScalarVariable name="der(state.span[1].wdot[35])" valueReference="670" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[35]">
+    <ScalarVariable name="der(state.span[1].wdot[33])" valueReference="670" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[33]">
       <Real unit="m/s2" derivative="264"/>
     </ScalarVariable>
     <!-- 671 -->
-    <ScalarVariable name="der(state.span[1].wdot[36])" valueReference="671" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[36]">
+    <ScalarVariable name="der(state.span[1].wdot[34])" valueReference="671" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[34]">
       <Real unit="m/s2" derivative="265"/>
     </ScalarVariable>
     <!-- 672 -->
-    <ScalarVariable name="der(state.span[1].wdot[37])" valueReference="672" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[37]">
+    <ScalarVariable name="der(state.span[1].wdot[35])" valueReference="672" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[35]">
       <Real unit="m/s2" derivative="266"/>
     </ScalarVariable>
     <!-- 673 -->
-    <ScalarVariable name="der(state.span[1].wdot[38])" valueReference="673" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[38]">
+    <ScalarVariable name="der(state.span[1].wdot[36])" valueReference="673" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[36]">
       <Real unit="m/s2" derivative="267"/>
     </ScalarVariable>
     <!-- 674 -->
-    <ScalarVariable name="der(state.span[1].wdot[39])" valueReference="674" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[39]">
+    <ScalarVariable name="der(state.span[1].wdot[37])" valueReference="674" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[37]">
       <Real unit="m/s2" derivative="268"/>
     </ScalarVariable>
     <!-- 675 -->
-    <ScalarVariable name="der(state.span[1].wdot[40])" valueReference="675" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[40]">
+    <ScalarVariable name="der(state.span[1].wdot[38])" valueReference="675" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[38]">
       <Real unit="m/s2" derivative="269"/>
     </ScalarVariable>
     <!-- 676 -->
-    <ScalarVariable name="der(state.span[1].wdot[41])" valueReference="676" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[41]">
+    <ScalarVariable name="der(state.span[1].wdot[39])" valueReference="676" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[39]">
       <Real unit="m/s2" derivative="270"/>
     </ScalarVariable>
     <!-- 677 -->
-    <ScalarVariable name="der(state.span[1].wdot[42])" valueReference="677" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[42]">
+    <ScalarVariable name="der(state.span[1].wdot[40])" valueReference="677" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[40]">
       <Real unit="m/s2" derivative="271"/>
     </ScalarVariable>
     <!-- 678 -->
-    <ScalarVariable name="der(state.span[1].wdot[43])" valueReference="678" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[43]">
+    <ScalarVariable name="der(state.span[1].wdot[41])" valueReference="678" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[41]">
       <Real unit="m/s2" derivative="272"/>
     </ScalarVariable>
     <!-- 679 -->
-    <ScalarVariable name="der(state.span[1].wdot[44])" valueReference="679" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[44]">
+    <ScalarVariable name="der(state.span[1].wdot[42])" valueReference="679" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[42]">
       <Real unit="m/s2" derivative="273"/>
     </ScalarVariable>
     <!-- 680 -->
-    <ScalarVariable name="der(state.span[1].wdot[45])" valueReference="680" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[45]">
+    <ScalarVariable name="der(state.span[1].wdot[43])" valueReference="680" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[43]">
       <Real unit="m/s2" derivative="274"/>
     </ScalarVariable>
     <!-- 681 -->
-    <ScalarVariable name="der(state.span[1].wdot[46])" valueReference="681" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[46]">
+    <ScalarVariable name="der(state.span[1].wdot[44])" valueReference="681" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[44]">
       <Real unit="m/s2" derivative="275"/>
     </ScalarVariable>
     <!-- 682 -->
-    <ScalarVariable name="der(state.span[1].wdot[47])" valueReference="682" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[47]">
+    <ScalarVariable name="der(state.span[1].wdot[45])" valueReference="682" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[45]">
       <Real unit="m/s2" derivative="276"/>
     </ScalarVariable>
     <!-- 683 -->
-    <ScalarVariable name="der(state.span[1].wdot[48])" valueReference="683" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[48]">
+    <ScalarVariable name="der(state.span[1].wdot[46])" valueReference="683" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[46]">
       <Real unit="m/s2" derivative="277"/>
     </ScalarVariable>
     <!-- 684 -->
-    <ScalarVariable name="der(state.span[1].wdot[49])" valueReference="684" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[49]">
+    <ScalarVariable name="der(state.span[1].wdot[47])" valueReference="684" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[47]">
       <Real unit="m/s2" derivative="278"/>
     </ScalarVariable>
     <!-- 685 -->
-    <ScalarVariable name="der(state.span[2].w[1])" valueReference="685" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[1]">
-      <Real unit="m/s" derivative="279"/>
+    <ScalarVariable name="der(state.span[1].wdot[48])" valueReference="685" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[48]">
+      <Real unit="m/s2" derivative="279"/>
     </ScalarVariable>
     <!-- 686 -->
-    <ScalarVariable name="der(state.span[2].w[2])" valueReference="686" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[2]">
-      <Real unit="m/s" derivative="280"/>
+    <ScalarVariable name="der(state.span[1].wdot[49])" valueReference="686" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[1].wdot[49]">
+      <Real unit="m/s2" derivative="280"/>
     </ScalarVariable>
     <!-- 687 -->
-    <ScalarVariable name="der(state.span[2].w[3])" valueReference="687" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[3]">
+    <ScalarVariable name="der(state.span[2].w[1])" valueReference="687" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[1]">
       <Real unit="m/s" derivative="281"/>
     </ScalarVariable>
     <!-- 688 -->
-    <ScalarVariable name="der(state.span[2].w[4])" valueReference="688" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[4]">
+    <ScalarVariable name="der(state.span[2].w[2])" valueReference="688" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[2]">
       <Real unit="m/s" derivative="282"/>
     </ScalarVariable>
     <!-- 689 -->
-    <ScalarVariable name="der(state.span[2].w[5])" valueReference="689" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[5]">
+    <ScalarVariable name="der(state.span[2].w[3])" valueReference="689" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[3]">
       <Real unit="m/s" derivative="283"/>
     </ScalarVariable>
     <!-- 690 -->
-    <ScalarVariable name="der(state.span[2].w[6])" valueReference="690" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[6]">
+    <ScalarVariable name="der(state.span[2].w[4])" valueReference="690" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[4]">
       <Real unit="m/s" derivative="284"/>
     </ScalarVariable>
     <!-- 691 -->
-    <ScalarVariable name="der(state.span[2].w[7])" valueReference="691" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[7]">
+    <ScalarVariable name="der(state.span[2].w[5])" valueReference="691" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[5]">
       <Real unit="m/s" derivative="285"/>
     </ScalarVariable>
     <!-- 692 -->
-    <ScalarVariable name="der(state.span[2].w[8])" valueReference="692" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[8]">
+    <ScalarVariable name="der(state.span[2].w[6])" valueReference="692" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[6]">
       <Real unit="m/s" derivative="286"/>
     </ScalarVariable>
     <!-- 693 -->
-    <ScalarVariable name="der(state.span[2].w[9])" valueReference="693" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[9]">
+    <ScalarVariable name="der(state.span[2].w[7])" valueReference="693" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[7]">
       <Real unit="m/s" derivative="287"/>
     </ScalarVariable>
     <!-- 694 -->
-    <ScalarVariable name="der(state.span[2].w[10])" valueReference="694" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[10]">
+    <ScalarVariable name="der(state.span[2].w[8])" valueReference="694" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[8]">
       <Real unit="m/s" derivative="288"/>
     </ScalarVariable>
     <!-- 695 -->
-    <ScalarVariable name="der(state.span[2].w[11])" valueReference="695" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[11]">
+    <ScalarVariable name="der(state.span[2].w[9])" valueReference="695" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[9]">
       <Real unit="m/s" derivative="289"/>
     </ScalarVariable>
     <!-- 696 -->
-    <ScalarVariable name="der(state.span[2].w[12])" valueReference="696" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[12]">
+    <ScalarVariable name="der(state.span[2].w[10])" valueReference="696" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[10]">
       <Real unit="m/s" derivative="290"/>
     </ScalarVariable>
     <!-- 697 -->
-    <ScalarVariable name="der(state.span[2].w[13])" valueReference="697" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[13]">
+    <ScalarVariable name="der(state.span[2].w[11])" valueReference="697" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[11]">
       <Real unit="m/s" derivative="291"/>
     </ScalarVariable>
     <!-- 698 -->
-    <ScalarVariable name="der(state.span[2].w[14])" valueReference="698" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[14]">
+    <ScalarVariable name="der(state.span[2].w[12])" valueReference="698" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[12]">
       <Real unit="m/s" derivative="292"/>
     </ScalarVariable>
     <!-- 699 -->
-    <ScalarVariable name="der(state.span[2].w[15])" valueReference="699" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[15]">
+    <ScalarVariable name="der(state.span[2].w[13])" valueReference="699" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[13]">
       <Real unit="m/s" derivative="293"/>
     </ScalarVariable>
     <!-- 700 -->
-    <ScalarVariable name="der(state.span[2].w[16])" valueReference="700" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[16]">
+    <ScalarVariable name="der(state.span[2].w[14])" valueReference="700" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[14]">
       <Real unit="m/s" derivative="294"/>
     </ScalarVariable>
     <!-- 701 -->
-    <ScalarVariable name="der(state.span[2].w[17])" valueReference="701" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[17]">
+    <ScalarVariable name="der(state.span[2].w[15])" valueReference="701" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[15]">
       <Real unit="m/s" derivative="295"/>
     </ScalarVariable>
     <!-- 702 -->
-    <ScalarVariable name="der(state.span[2].w[18])" valueReference="702" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[18]">
+    <ScalarVariable name="der(state.span[2].w[16])" valueReference="702" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[16]">
       <Real unit="m/s" derivative="296"/>
     </ScalarVariable>
     <!-- 703 -->
-    <ScalarVariable name="der(state.span[2].w[19])" valueReference="703" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[19]">
+    <ScalarVariable name="der(state.span[2].w[17])" valueReference="703" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[17]">
       <Real unit="m/s" derivative="297"/>
     </ScalarVariable>
     <!-- 704 -->
-    <ScalarVariable name="der(state.span[2].w[20])" valueReference="704" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[20]">
+    <ScalarVariable name="der(state.span[2].w[18])" valueReference="704" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[18]">
       <Real unit="m/s" derivative="298"/>
     </ScalarVariable>
     <!-- 705 -->
-    <ScalarVariable name="der(state.span[2].w[21])" valueReference="705" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[21]">
+    <ScalarVariable name="der(state.span[2].w[19])" valueReference="705" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[19]">
       <Real unit="m/s" derivative="299"/>
     </ScalarVariable>
     <!-- 706 -->
-    <ScalarVariable name="der(state.span[2].w[22])" valueReference="706" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[22]">
+    <ScalarVariable name="der(state.span[2].w[20])" valueReference="706" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[20]">
       <Real unit="m/s" derivative="300"/>
     </ScalarVariable>
     <!-- 707 -->
-    <ScalarVariable name="der(state.span[2].w[23])" valueReference="707" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[23]">
+    <ScalarVariable name="der(state.span[2].w[21])" valueReference="707" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[21]">
       <Real unit="m/s" derivative="301"/>
     </ScalarVariable>
     <!-- 708 -->
-    <ScalarVariable name="der(state.span[2].w[24])" valueReference="708" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[24]">
+    <ScalarVariable name="der(state.span[2].w[22])" valueReference="708" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[22]">
       <Real unit="m/s" derivative="302"/>
     </ScalarVariable>
     <!-- 709 -->
-    <ScalarVariable name="der(state.span[2].w[25])" valueReference="709" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[25]">
+    <ScalarVariable name="der(state.span[2].w[23])" valueReference="709" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[23]">
       <Real unit="m/s" derivative="303"/>
     </ScalarVariable>
     <!-- 710 -->
-    <ScalarVariable name="der(state.span[2].w[26])" valueReference="710" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[26]">
+    <ScalarVariable name="der(state.span[2].w[24])" valueReference="710" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[24]">
       <Real unit="m/s" derivative="304"/>
     </ScalarVariable>
     <!-- 711 -->
-    <ScalarVariable name="der(state.span[2].w[27])" valueReference="711" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[27]">
+    <ScalarVariable name="der(state.span[2].w[25])" valueReference="711" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[25]">
       <Real unit="m/s" derivative="305"/>
     </ScalarVariable>
     <!-- 712 -->
-    <ScalarVariable name="der(state.span[2].w[28])" valueReference="712" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[28]">
+    <ScalarVariable name="der(state.span[2].w[26])" valueReference="712" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[26]">
       <Real unit="m/s" derivative="306"/>
     </ScalarVariable>
     <!-- 713 -->
-    <ScalarVariable name="der(state.span[2].w[29])" valueReference="713" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[29]">
+    <ScalarVariable name="der(state.span[2].w[27])" valueReference="713" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[27]">
       <Real unit="m/s" derivative="307"/>
     </ScalarVariable>
     <!-- 714 -->
-    <ScalarVariable name="der(state.span[2].w[30])" valueReference="714" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[30]">
+    <ScalarVariable name="der(state.span[2].w[28])" valueReference="714" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[28]">
       <Real unit="m/s" derivative="308"/>
     </ScalarVariable>
     <!-- 715 -->
-    <ScalarVariable name="der(state.span[2].w[31])" valueReference="715" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[31]">
+    <ScalarVariable name="der(state.span[2].w[29])" valueReference="715" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[29]">
       <Real unit="m/s" derivative="309"/>
     </ScalarVariable>
     <!-- 716 -->
-    <ScalarVariable name="der(state.span[2].w[32])" valueReference="716" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[32]">
+    <ScalarVariable name="der(state.span[2].w[30])" valueReference="716" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[30]">
       <Real unit="m/s" derivative="310"/>
     </ScalarVariable>
     <!-- 717 -->
-    <ScalarVariable name="der(state.span[2].w[33])" valueReference="717" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[33]">
+    <ScalarVariable name="der(state.span[2].w[31])" valueReference="717" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[31]">
       <Real unit="m/s" derivative="311"/>
     </ScalarVariable>
     <!-- 718 -->
-    <ScalarVariable name="der(state.span[2].w[34])" valueReference="718" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[34]">
+    <ScalarVariable name="der(state.span[2].w[32])" valueReference="718" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[32]">
       <Real unit="m/s" derivative="312"/>
     </ScalarVariable>
     <!-- 719 -->
-    <ScalarVariable name="der(state.span[2].w[35])" valueReference="719" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[35]">
+    <ScalarVariable name="der(state.span[2].w[33])" valueReference="719" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[33]">
       <Real unit="m/s" derivative="313"/>
     </ScalarVariable>
     <!-- 720 -->
-    <ScalarVariable name="der(state.span[2].w[36])" valueReference="720" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[36]">
+    <ScalarVariable name="der(state.span[2].w[34])" valueReference="720" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[34]">
       <Real unit="m/s" derivative="314"/>
     </ScalarVariable>
     <!-- 721 -->
-    <ScalarVariable name="der(state.span[2].w[37])" valueReference="721" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[37]">
+    <ScalarVariable name="der(state.span[2].w[35])" valueReference="721" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[35]">
       <Real unit="m/s" derivative="315"/>
     </ScalarVariable>
     <!-- 722 -->
-    <ScalarVariable name="der(state.span[2].w[38])" valueReference="722" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[38]">
+    <ScalarVariable name="der(state.span[2].w[36])" valueReference="722" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[36]">
       <Real unit="m/s" derivative="316"/>
     </ScalarVariable>
     <!-- 723 -->
-    <ScalarVariable name="der(state.span[2].w[39])" valueReference="723" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[39]">
+    <ScalarVariable name="der(state.span[2].w[37])" valueReference="723" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[37]">
       <Real unit="m/s" derivative="317"/>
     </ScalarVariable>
     <!-- 724 -->
-    <ScalarVariable name="der(state.span[2].w[40])" valueReference="724" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[40]">
+    <ScalarVariable name="der(state.span[2].w[38])" valueReference="724" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[38]">
       <Real unit="m/s" derivative="318"/>
     </ScalarVariable>
     <!-- 725 -->
-    <ScalarVariable name="der(state.span[2].w[41])" valueReference="725" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[41]">
+    <ScalarVariable name="der(state.span[2].w[39])" valueReference="725" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[39]">
       <Real unit="m/s" derivative="319"/>
     </ScalarVariable>
     <!-- 726 -->
-    <ScalarVariable name="der(state.span[2].w[42])" valueReference="726" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[42]">
+    <ScalarVariable name="der(state.span[2].w[40])" valueReference="726" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[40]">
       <Real unit="m/s" derivative="320"/>
     </ScalarVariable>
     <!-- 727 -->
-    <ScalarVariable name="der(state.span[2].w[43])" valueReference="727" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[43]">
+    <ScalarVariable name="der(state.span[2].w[41])" valueReference="727" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[41]">
       <Real unit="m/s" derivative="321"/>
     </ScalarVariable>
     <!-- 728 -->
-    <ScalarVariable name="der(state.span[2].w[44])" valueReference="728" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[44]">
+    <ScalarVariable name="der(state.span[2].w[42])" valueReference="728" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[42]">
       <Real unit="m/s" derivative="322"/>
     </ScalarVariable>
     <!-- 729 -->
-    <ScalarVariable name="der(state.span[2].w[45])" valueReference="729" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[45]">
+    <ScalarVariable name="der(state.span[2].w[43])" valueReference="729" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[43]">
       <Real unit="m/s" derivative="323"/>
     </ScalarVariable>
     <!-- 730 -->
-    <ScalarVariable name="der(state.span[2].w[46])" valueReference="730" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[46]">
+    <ScalarVariable name="der(state.span[2].w[44])" valueReference="730" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[44]">
       <Real unit="m/s" derivative="324"/>
     </ScalarVariable>
     <!-- 731 -->
-    <ScalarVariable name="der(state.span[2].w[47])" valueReference="731" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[47]">
+    <ScalarVariable name="der(state.span[2].w[45])" valueReference="731" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[45]">
       <Real unit="m/s" derivative="325"/>
     </ScalarVariable>
     <!-- 732 -->
-    <ScalarVariable name="der(state.span[2].w[48])" valueReference="732" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[48]">
+    <ScalarVariable name="der(state.span[2].w[46])" valueReference="732" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[46]">
       <Real unit="m/s" derivative="326"/>
     </ScalarVariable>
     <!-- 733 -->
-    <ScalarVariable name="der(state.span[2].w[49])" valueReference="733" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[49]">
+    <ScalarVariable name="der(state.span[2].w[47])" valueReference="733" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[47]">
       <Real unit="m/s" derivative="327"/>
     </ScalarVariable>
     <!-- 734 -->
-    <ScalarVariable name="der(state.span[2].wdot[1])" valueReference="734" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[1]">
-      <Real unit="m/s2" derivative="328"/>
+    <ScalarVariable name="der(state.span[2].w[48])" valueReference="734" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[48]">
+      <Real unit="m/s" derivative="328"/>
     </ScalarVariable>
     <!-- 735 -->
-    <ScalarVariable name="der(state.span[2].wdot[2])" valueReference="735" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[2]">
-      <Real unit="m/s2" derivative="329"/>
+    <ScalarVariable name="der(state.span[2].w[49])" valueReference="735" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].w[49]">
+      <Real unit="m/s" derivative="329"/>
     </ScalarVariable>
     <!-- 736 -->
-    <ScalarVariable name="der(state.span[2].wdot[3])" valueReference="736" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[3]">
+    <ScalarVariable name="der(state.span[2].wdot[1])" valueReference="736" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[1]">
       <Real unit="m/s2" derivative="330"/>
     </ScalarVariable>
     <!-- 737 -->
-    <ScalarVariable name="der(state.span[2].wdot[4])" valueReference="737" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[4]">
+    <ScalarVariable name="der(state.span[2].wdot[2])" valueReference="737" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[2]">
       <Real unit="m/s2" derivative="331"/>
     </ScalarVariable>
     <!-- 738 -->
-    <ScalarVariable name="der(state.span[2].wdot[5])" valueReference="738" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[5]">
+    <ScalarVariable name="der(state.span[2].wdot[3])" valueReference="738" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[3]">
       <Real unit="m/s2" derivative="332"/>
     </ScalarVariable>
     <!-- 739 -->
-    <ScalarVariable name="der(state.span[2].wdot[6])" valueReference="739" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[6]">
+    <ScalarVariable name="der(state.span[2].wdot[4])" valueReference="739" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[4]">
       <Real unit="m/s2" derivative="333"/>
     </ScalarVariable>
     <!-- 740 -->
-    <ScalarVariable name="der(state.span[2].wdot[7])" valueReference="740" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[7]">
+    <ScalarVariable name="der(state.span[2].wdot[5])" valueReference="740" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[5]">
       <Real unit="m/s2" derivative="334"/>
     </ScalarVariable>
     <!-- 741 -->
-    <ScalarVariable name="der(state.span[2].wdot[8])" valueReference="741" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[8]">
+    <ScalarVariable name="der(state.span[2].wdot[6])" valueReference="741" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[6]">
       <Real unit="m/s2" derivative="335"/>
     </ScalarVariable>
     <!-- 742 -->
-    <ScalarVariable name="der(state.span[2].wdot[9])" valueReference="742" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[9]">
+    <ScalarVariable name="der(state.span[2].wdot[7])" valueReference="742" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[7]">
       <Real unit="m/s2" derivative="336"/>
     </ScalarVariable>
     <!-- 743 -->
-    <ScalarVariable name="der(state.span[2].wdot[10])" valueReference="743" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[10]">
+    <ScalarVariable name="der(state.span[2].wdot[8])" valueReference="743" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[8]">
       <Real unit="m/s2" derivative="337"/>
     </ScalarVariable>
     <!-- 744 -->
-    <ScalarVariable name="der(state.span[2].wdot[11])" valueReference="744" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[11]">
+    <ScalarVariable name="der(state.span[2].wdot[9])" valueReference="744" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[9]">
       <Real unit="m/s2" derivative="338"/>
     </ScalarVariable>
     <!-- 745 -->
-    <ScalarVariable name="der(state.span[2].wdot[12])" valueReference="745" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[12]">
+    <ScalarVariable name="der(state.span[2].wdot[10])" valueReference="745" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[10]">
       <Real unit="m/s2" derivative="339"/>
     </ScalarVariable>
     <!-- 746 -->
-    <ScalarVariable name="der(state.span[2].wdot[13])" valueReference="746" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[13]">
+    <ScalarVariable name="der(state.span[2].wdot[11])" valueReference="746" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[11]">
       <Real unit="m/s2" derivative="340"/>
     </ScalarVariable>
     <!-- 747 -->
-    <ScalarVariable name="der(state.span[2].wdot[14])" valueReference="747" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[14]">
+    <ScalarVariable name="der(state.span[2].wdot[12])" valueReference="747" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[12]">
       <Real unit="m/s2" derivative="341"/>
     </ScalarVariable>
     <!-- 748 -->
-    <ScalarVariable name="der(state.span[2].wdot[15])" valueReference="748" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[15]">
+    <ScalarVariable name="der(state.span[2].wdot[13])" valueReference="748" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[13]">
       <Real unit="m/s2" derivative="342"/>
     </ScalarVariable>
     <!-- 749 -->
-    <ScalarVariable name="der(state.span[2].wdot[16])" valueReference="749" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[16]">
+    <ScalarVariable name="der(state.span[2].wdot[14])" valueReference="749" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[14]">
       <Real unit="m/s2" derivative="343"/>
     </ScalarVariable>
     <!-- 750 -->
-    <ScalarVariable name="der(state.span[2].wdot[17])" valueReference="750" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[17]">
+    <ScalarVariable name="der(state.span[2].wdot[15])" valueReference="750" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[15]">
       <Real unit="m/s2" derivative="344"/>
     </ScalarVariable>
     <!-- 751 -->
-    <ScalarVariable name="der(state.span[2].wdot[18])" valueReference="751" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[18]">
+    <ScalarVariable name="der(state.span[2].wdot[16])" valueReference="751" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[16]">
       <Real unit="m/s2" derivative="345"/>
     </ScalarVariable>
     <!-- 752 -->
-    <ScalarVariable name="der(state.span[2].wdot[19])" valueReference="752" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[19]">
+    <ScalarVariable name="der(state.span[2].wdot[17])" valueReference="752" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[17]">
       <Real unit="m/s2" derivative="346"/>
     </ScalarVariable>
     <!-- 753 -->
-    <ScalarVariable name="der(state.span[2].wdot[20])" valueReference="753" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[20]">
+    <ScalarVariable name="der(state.span[2].wdot[18])" valueReference="753" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[18]">
       <Real unit="m/s2" derivative="347"/>
     </ScalarVariable>
     <!-- 754 -->
-    <ScalarVariable name="der(state.span[2].wdot[21])" valueReference="754" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[21]">
+    <ScalarVariable name="der(state.span[2].wdot[19])" valueReference="754" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[19]">
       <Real unit="m/s2" derivative="348"/>
     </ScalarVariable>
     <!-- 755 -->
-    <ScalarVariable name="der(state.span[2].wdot[22])" valueReference="755" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[22]">
+    <ScalarVariable name="der(state.span[2].wdot[20])" valueReference="755" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[20]">
       <Real unit="m/s2" derivative="349"/>
     </ScalarVariable>
     <!-- 756 -->
-    <ScalarVariable name="der(state.span[2].wdot[23])" valueReference="756" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[23]">
+    <ScalarVariable name="der(state.span[2].wdot[21])" valueReference="756" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[21]">
       <Real unit="m/s2" derivative="350"/>
     </ScalarVariable>
     <!-- 757 -->
-    <ScalarVariable name="der(state.span[2].wdot[24])" valueReference="757" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[24]">
+    <ScalarVariable name="der(state.span[2].wdot[22])" valueReference="757" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[22]">
       <Real unit="m/s2" derivative="351"/>
     </ScalarVariable>
     <!-- 758 -->
-    <ScalarVariable name="der(state.span[2].wdot[25])" valueReference="758" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[25]">
+    <ScalarVariable name="der(state.span[2].wdot[23])" valueReference="758" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[23]">
       <Real unit="m/s2" derivative="352"/>
     </ScalarVariable>
     <!-- 759 -->
-    <ScalarVariable name="der(state.span[2].wdot[26])" valueReference="759" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[26]">
+    <ScalarVariable name="der(state.span[2].wdot[24])" valueReference="759" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[24]">
       <Real unit="m/s2" derivative="353"/>
     </ScalarVariable>
     <!-- 760 -->
-    <ScalarVariable name="der(state.span[2].wdot[27])" valueReference="760" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[27]">
+    <ScalarVariable name="der(state.span[2].wdot[25])" valueReference="760" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[25]">
       <Real unit="m/s2" derivative="354"/>
     </ScalarVariable>
     <!-- 761 -->
-    <ScalarVariable name="der(state.span[2].wdot[28])" valueReference="761" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[28]">
+    <ScalarVariable name="der(state.span[2].wdot[26])" valueReference="761" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[26]">
       <Real unit="m/s2" derivative="355"/>
     </ScalarVariable>
     <!-- 762 -->
-    <ScalarVariable name="der(state.span[2].wdot[29])" valueReference="762" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[29]">
+    <ScalarVariable name="der(state.span[2].wdot[27])" valueReference="762" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[27]">
       <Real unit="m/s2" derivative="356"/>
     </ScalarVariable>
     <!-- 763 -->
-    <ScalarVariable name="der(state.span[2].wdot[30])" valueReference="763" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[30]">
+    <ScalarVariable name="der(state.span[2].wdot[28])" valueReference="763" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[28]">
       <Real unit="m/s2" derivative="357"/>
     </ScalarVariable>
     <!-- 764 -->
-    <ScalarVariable name="der(state.span[2].wdot[31])" valueReference="764" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[31]">
+    <ScalarVariable name="der(state.span[2].wdot[29])" valueReference="764" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[29]">
       <Real unit="m/s2" derivative="358"/>
     </ScalarVariable>
     <!-- 765 -->
-    <ScalarVariable name="der(state.span[2].wdot[32])" valueReference="765" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[32]">
+    <ScalarVariable name="der(state.span[2].wdot[30])" valueReference="765" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[30]">
       <Real unit="m/s2" derivative="359"/>
     </ScalarVariable>
     <!-- 766 -->
-    <ScalarVariable name="der(state.span[2].wdot[33])" valueReference="766" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[33]">
+    <ScalarVariable name="der(state.span[2].wdot[31])" valueReference="766" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[31]">
       <Real unit="m/s2" derivative="360"/>
     </ScalarVariable>
     <!-- 767 -->
-    <ScalarVariable name="der(state.span[2].wdot[34])" valueReference="767" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[34]">
+    <ScalarVariable name="der(state.span[2].wdot[32])" valueReference="767" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[32]">
       <Real unit="m/s2" derivative="361"/>
     </ScalarVariable>
     <!-- 768 -->
-    <ScalarVariable name="der(state.span[2].wdot[35])" valueReference="768" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[35]">
+    <ScalarVariable name="der(state.span[2].wdot[33])" valueReference="768" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[33]">
       <Real unit="m/s2" derivative="362"/>
     </ScalarVariable>
     <!-- 769 -->
-    <ScalarVariable name="der(state.span[2].wdot[36])" valueReference="769" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[36]">
+    <ScalarVariable name="der(state.span[2].wdot[34])" valueReference="769" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[34]">
       <Real unit="m/s2" derivative="363"/>
     </ScalarVariable>
     <!-- 770 -->
-    <ScalarVariable name="der(state.span[2].wdot[37])" valueReference="770" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[37]">
+    <ScalarVariable name="der(state.span[2].wdot[35])" valueReference="770" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[35]">
       <Real unit="m/s2" derivative="364"/>
     </ScalarVariable>
     <!-- 771 -->
-    <ScalarVariable name="der(state.span[2].wdot[38])" valueReference="771" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[38]">
+    <ScalarVariable name="der(state.span[2].wdot[36])" valueReference="771" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[36]">
       <Real unit="m/s2" derivative="365"/>
     </ScalarVariable>
     <!-- 772 -->
-    <ScalarVariable name="der(state.span[2].wdot[39])" valueReference="772" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[39]">
+    <ScalarVariable name="der(state.span[2].wdot[37])" valueReference="772" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[37]">
       <Real unit="m/s2" derivative="366"/>
     </ScalarVariable>
     <!-- 773 -->
-    <ScalarVariable name="der(state.span[2].wdot[40])" valueReference="773" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[40]">
+    <ScalarVariable name="der(state.span[2].wdot[38])" valueReference="773" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[38]">
       <Real unit="m/s2" derivative="367"/>
     </ScalarVariable>
     <!-- 774 -->
-    <ScalarVariable name="der(state.span[2].wdot[41])" valueReference="774" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[41]">
+    <ScalarVariable name="der(state.span[2].wdot[39])" valueReference="774" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[39]">
       <Real unit="m/s2" derivative="368"/>
     </ScalarVariable>
     <!-- 775 -->
-    <ScalarVariable name="der(state.span[2].wdot[42])" valueReference="775" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[42]">
+    <ScalarVariable name="der(state.span[2].wdot[40])" valueReference="775" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[40]">
       <Real unit="m/s2" derivative="369"/>
     </ScalarVariable>
     <!-- 776 -->
-    <ScalarVariable name="der(state.span[2].wdot[43])" valueReference="776" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[43]">
+    <ScalarVariable name="der(state.span[2].wdot[41])" valueReference="776" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[41]">
       <Real unit="m/s2" derivative="370"/>
     </ScalarVariable>
     <!-- 777 -->
-    <ScalarVariable name="der(state.span[2].wdot[44])" valueReference="777" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[44]">
+    <ScalarVariable name="der(state.span[2].wdot[42])" valueReference="777" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[42]">
       <Real unit="m/s2" derivative="371"/>
     </ScalarVariable>
     <!-- 778 -->
-    <ScalarVariable name="der(state.span[2].wdot[45])" valueReference="778" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[45]">
+    <ScalarVariable name="der(state.span[2].wdot[43])" valueReference="778" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[43]">
       <Real unit="m/s2" derivative="372"/>
     </ScalarVariable>
     <!-- 779 -->
-    <ScalarVariable name="der(state.span[2].wdot[46])" valueReference="779" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[46]">
+    <ScalarVariable name="der(state.span[2].wdot[44])" valueReference="779" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[44]">
       <Real unit="m/s2" derivative="373"/>
     </ScalarVariable>
     <!-- 780 -->
-    <ScalarVariable name="der(state.span[2].wdot[47])" valueReference="780" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[47]">
+    <ScalarVariable name="der(state.span[2].wdot[45])" valueReference="780" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[45]">
       <Real unit="m/s2" derivative="374"/>
     </ScalarVariable>
     <!-- 781 -->
-    <ScalarVariable name="der(state.span[2].wdot[48])" valueReference="781" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[48]">
+    <ScalarVariable name="der(state.span[2].wdot[46])" valueReference="781" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[46]">
       <Real unit="m/s2" derivative="375"/>
     </ScalarVariable>
     <!-- 782 -->
-    <ScalarVariable name="der(state.span[2].wdot[49])" valueReference="782" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[49]">
+    <ScalarVariable name="der(state.span[2].wdot[47])" valueReference="782" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[47]">
       <Real unit="m/s2" derivative="376"/>
     </ScalarVariable>
     <!-- 783 -->
-    <ScalarVariable name="der(state.span[3].w[1])" valueReference="783" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[1]">
-      <Real unit="m/s" derivative="377"/>
+    <ScalarVariable name="der(state.span[2].wdot[48])" valueReference="783" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[48]">
+      <Real unit="m/s2" derivative="377"/>
     </ScalarVariable>
     <!-- 784 -->
-    <ScalarVariable name="der(state.span[3].w[2])" valueReference="784" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[2]">
-      <Real unit="m/s" derivative="378"/>
+    <ScalarVariable name="der(state.span[2].wdot[49])" valueReference="784" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[2].wdot[49]">
+      <Real unit="m/s2" derivative="378"/>
     </ScalarVariable>
     <!-- 785 -->
-    <ScalarVariable name="der(state.span[3].w[3])" valueReference="785" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[3]">
+    <ScalarVariable name="der(state.span[3].w[1])" valueReference="785" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[1]">
       <Real unit="m/s" derivative="379"/>
     </ScalarVariable>
     <!-- 786 -->
-    <ScalarVariable name="der(state.span[3].w[4])" valueReference="786" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[4]">
+    <ScalarVariable name="der(state.span[3].w[2])" valueReference="786" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[2]">
       <Real unit="m/s" derivative="380"/>
     </ScalarVariable>
     <!-- 787 -->
-    <ScalarVariable name="der(state.span[3].w[5])" valueReference="787" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[5]">
+    <ScalarVariable name="der(state.span[3].w[3])" valueReference="787" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[3]">
       <Real unit="m/s" derivative="381"/>
     </ScalarVariable>
     <!-- 788 -->
-    <ScalarVariable name="der(state.span[3].w[6])" valueReference="788" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[6]">
+    <ScalarVariable name="der(state.span[3].w[4])" valueReference="788" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[4]">
       <Real unit="m/s" derivative="382"/>
     </ScalarVariable>
     <!-- 789 -->
-    <ScalarVariable name="der(state.span[3].w[7])" valueReference="789" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[7]">
+    <ScalarVariable name="der(state.span[3].w[5])" valueReference="789" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[5]">
       <Real unit="m/s" derivative="383"/>
     </ScalarVariable>
     <!-- 790 -->
-    <ScalarVariable name="der(state.span[3].w[8])" valueReference="790" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[8]">
+    <ScalarVariable name="der(state.span[3].w[6])" valueReference="790" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[6]">
       <Real unit="m/s" derivative="384"/>
     </ScalarVariable>
     <!-- 791 -->
-    <ScalarVariable name="der(state.span[3].w[9])" valueReference="791" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[9]">
+    <ScalarVariable name="der(state.span[3].w[7])" valueReference="791" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[7]">
       <Real unit="m/s" derivative="385"/>
     </ScalarVariable>
     <!-- 792 -->
-    <ScalarVariable name="der(state.span[3].w[10])" valueReference="792" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[10]">
+    <ScalarVariable name="der(state.span[3].w[8])" valueReference="792" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[8]">
       <Real unit="m/s" derivative="386"/>
     </ScalarVariable>
     <!-- 793 -->
-    <ScalarVariable name="der(state.span[3].w[11])" valueReference="793" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[11]">
+    <ScalarVariable name="der(state.span[3].w[9])" valueReference="793" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[9]">
       <Real unit="m/s" derivative="387"/>
     </ScalarVariable>
     <!-- 794 -->
-    <ScalarVariable name="der(state.span[3].w[12])" valueReference="794" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[12]">
+    <ScalarVariable name="der(state.span[3].w[10])" valueReference="794" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[10]">
       <Real unit="m/s" derivative="388"/>
     </ScalarVariable>
     <!-- 795 -->
-    <ScalarVariable name="der(state.span[3].w[13])" valueReference="795" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[13]">
+    <ScalarVariable name="der(state.span[3].w[11])" valueReference="795" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[11]">
       <Real unit="m/s" derivative="389"/>
     </ScalarVariable>
     <!-- 796 -->
-    <ScalarVariable name="der(state.span[3].w[14])" valueReference="796" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[14]">
+    <ScalarVariable name="der(state.span[3].w[12])" valueReference="796" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[12]">
       <Real unit="m/s" derivative="390"/>
     </ScalarVariable>
     <!-- 797 -->
-    <ScalarVariable name="der(state.span[3].w[15])" valueReference="797" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[15]">
+    <ScalarVariable name="der(state.span[3].w[13])" valueReference="797" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[13]">
       <Real unit="m/s" derivative="391"/>
     </ScalarVariable>
     <!-- 798 -->
-    <ScalarVariable name="der(state.span[3].w[16])" valueReference="798" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[16]">
+    <ScalarVariable name="der(state.span[3].w[14])" valueReference="798" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[14]">
       <Real unit="m/s" derivative="392"/>
     </ScalarVariable>
     <!-- 799 -->
-    <ScalarVariable name="der(state.span[3].w[17])" valueReference="799" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[17]">
+    <ScalarVariable name="der(state.span[3].w[15])" valueReference="799" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[15]">
       <Real unit="m/s" derivative="393"/>
     </ScalarVariable>
     <!-- 800 -->
-    <ScalarVariable name="der(state.span[3].w[18])" valueReference="800" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[18]">
+    <ScalarVariable name="der(state.span[3].w[16])" valueReference="800" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[16]">
       <Real unit="m/s" derivative="394"/>
     </ScalarVariable>
     <!-- 801 -->
-    <ScalarVariable name="der(state.span[3].w[19])" valueReference="801" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[19]">
+    <ScalarVariable name="der(state.span[3].w[17])" valueReference="801" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[17]">
       <Real unit="m/s" derivative="395"/>
     </ScalarVariable>
     <!-- 802 -->
-    <ScalarVariable name="der(state.span[3].w[20])" valueReference="802" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[20]">
+    <ScalarVariable name="der(state.span[3].w[18])" valueReference="802" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[18]">
       <Real unit="m/s" derivative="396"/>
     </ScalarVariable>
     <!-- 803 -->
-    <ScalarVariable name="der(state.span[3].w[21])" valueReference="803" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[21]">
+    <ScalarVariable name="der(state.span[3].w[19])" valueReference="803" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[19]">
       <Real unit="m/s" derivative="397"/>
     </ScalarVariable>
     <!-- 804 -->
-    <ScalarVariable name="der(state.span[3].w[22])" valueReference="804" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[22]">
+    <ScalarVariable name="der(state.span[3].w[20])" valueReference="804" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[20]">
       <Real unit="m/s" derivative="398"/>
     </ScalarVariable>
     <!-- 805 -->
-    <ScalarVariable name="der(state.span[3].w[23])" valueReference="805" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[23]">
+    <ScalarVariable name="der(state.span[3].w[21])" valueReference="805" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[21]">
       <Real unit="m/s" derivative="399"/>
     </ScalarVariable>
     <!-- 806 -->
-    <ScalarVariable name="der(state.span[3].w[24])" valueReference="806" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[24]">
+    <ScalarVariable name="der(state.span[3].w[22])" valueReference="806" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[22]">
       <Real unit="m/s" derivative="400"/>
     </ScalarVariable>
     <!-- 807 -->
-    <ScalarVariable name="der(state.span[3].w[25])" valueReference="807" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[25]">
+    <ScalarVariable name="der(state.span[3].w[23])" valueReference="807" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[23]">
       <Real unit="m/s" derivative="401"/>
     </ScalarVariable>
     <!-- 808 -->
-    <ScalarVariable name="der(state.span[3].w[26])" valueReference="808" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[26]">
+    <ScalarVariable name="der(state.span[3].w[24])" valueReference="808" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[24]">
       <Real unit="m/s" derivative="402"/>
     </ScalarVariable>
     <!-- 809 -->
-    <ScalarVariable name="der(state.span[3].w[27])" valueReference="809" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[27]">
+    <ScalarVariable name="der(state.span[3].w[25])" valueReference="809" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[25]">
       <Real unit="m/s" derivative="403"/>
     </ScalarVariable>
     <!-- 810 -->
-    <ScalarVariable name="der(state.span[3].w[28])" valueReference="810" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[28]">
+    <ScalarVariable name="der(state.span[3].w[26])" valueReference="810" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[26]">
       <Real unit="m/s" derivative="404"/>
     </ScalarVariable>
     <!-- 811 -->
-    <ScalarVariable name="der(state.span[3].w[29])" valueReference="811" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[29]">
+    <ScalarVariable name="der(state.span[3].w[27])" valueReference="811" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[27]">
       <Real unit="m/s" derivative="405"/>
     </ScalarVariable>
     <!-- 812 -->
-    <ScalarVariable name="der(state.span[3].w[30])" valueReference="812" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[30]">
+    <ScalarVariable name="der(state.span[3].w[28])" valueReference="812" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[28]">
       <Real unit="m/s" derivative="406"/>
     </ScalarVariable>
     <!-- 813 -->
-    <ScalarVariable name="der(state.span[3].w[31])" valueReference="813" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[31]">
+    <ScalarVariable name="der(state.span[3].w[29])" valueReference="813" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[29]">
       <Real unit="m/s" derivative="407"/>
     </ScalarVariable>
     <!-- 814 -->
-    <ScalarVariable name="der(state.span[3].w[32])" valueReference="814" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[32]">
+    <ScalarVariable name="der(state.span[3].w[30])" valueReference="814" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[30]">
       <Real unit="m/s" derivative="408"/>
     </ScalarVariable>
     <!-- 815 -->
-    <ScalarVariable name="der(state.span[3].w[33])" valueReference="815" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[33]">
+    <ScalarVariable name="der(state.span[3].w[31])" valueReference="815" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[31]">
       <Real unit="m/s" derivative="409"/>
     </ScalarVariable>
     <!-- 816 -->
-    <ScalarVariable name="der(state.span[3].w[34])" valueReference="816" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[34]">
+    <ScalarVariable name="der(state.span[3].w[32])" valueReference="816" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[32]">
       <Real unit="m/s" derivative="410"/>
     </ScalarVariable>
     <!-- 817 -->
-    <ScalarVariable name="der(state.span[3].w[35])" valueReference="817" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[35]">
+    <ScalarVariable name="der(state.span[3].w[33])" valueReference="817" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[33]">
       <Real unit="m/s" derivative="411"/>
     </ScalarVariable>
     <!-- 818 -->
-    <ScalarVariable name="der(state.span[3].w[36])" valueReference="818" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[36]">
+    <ScalarVariable name="der(state.span[3].w[34])" valueReference="818" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[34]">
       <Real unit="m/s" derivative="412"/>
     </ScalarVariable>
     <!-- 819 -->
-    <ScalarVariable name="der(state.span[3].w[37])" valueReference="819" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[37]">
+    <ScalarVariable name="der(state.span[3].w[35])" valueReference="819" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[35]">
       <Real unit="m/s" derivative="413"/>
     </ScalarVariable>
     <!-- 820 -->
-    <ScalarVariable name="der(state.span[3].w[38])" valueReference="820" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[38]">
+    <ScalarVariable name="der(state.span[3].w[36])" valueReference="820" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[36]">
       <Real unit="m/s" derivative="414"/>
     </ScalarVariable>
     <!-- 821 -->
-    <ScalarVariable name="der(state.span[3].w[39])" valueReference="821" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[39]">
+    <ScalarVariable name="der(state.span[3].w[37])" valueReference="821" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[37]">
       <Real unit="m/s" derivative="415"/>
     </ScalarVariable>
     <!-- 822 -->
-    <ScalarVariable name="der(state.span[3].w[40])" valueReference="822" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[40]">
+    <ScalarVariable name="der(state.span[3].w[38])" valueReference="822" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[38]">
       <Real unit="m/s" derivative="416"/>
     </ScalarVariable>
     <!-- 823 -->
-    <ScalarVariable name="der(state.span[3].w[41])" valueReference="823" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[41]">
+    <ScalarVariable name="der(state.span[3].w[39])" valueReference="823" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[39]">
       <Real unit="m/s" derivative="417"/>
     </ScalarVariable>
     <!-- 824 -->
-    <ScalarVariable name="der(state.span[3].w[42])" valueReference="824" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[42]">
+    <ScalarVariable name="der(state.span[3].w[40])" valueReference="824" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[40]">
       <Real unit="m/s" derivative="418"/>
     </ScalarVariable>
     <!-- 825 -->
-    <ScalarVariable name="der(state.span[3].w[43])" valueReference="825" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[43]">
+    <ScalarVariable name="der(state.span[3].w[41])" valueReference="825" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[41]">
       <Real unit="m/s" derivative="419"/>
     </ScalarVariable>
     <!-- 826 -->
-    <ScalarVariable name="der(state.span[3].w[44])" valueReference="826" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[44]">
+    <ScalarVariable name="der(state.span[3].w[42])" valueReference="826" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[42]">
       <Real unit="m/s" derivative="420"/>
     </ScalarVariable>
     <!-- 827 -->
-    <ScalarVariable name="der(state.span[3].w[45])" valueReference="827" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[45]">
+    <ScalarVariable name="der(state.span[3].w[43])" valueReference="827" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[43]">
       <Real unit="m/s" derivative="421"/>
     </ScalarVariable>
     <!-- 828 -->
-    <ScalarVariable name="der(state.span[3].w[46])" valueReference="828" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[46]">
+    <ScalarVariable name="der(state.span[3].w[44])" valueReference="828" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[44]">
       <Real unit="m/s" derivative="422"/>
     </ScalarVariable>
     <!-- 829 -->
-    <ScalarVariable name="der(state.span[3].w[47])" valueReference="829" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[47]">
+    <ScalarVariable name="der(state.span[3].w[45])" valueReference="829" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[45]">
       <Real unit="m/s" derivative="423"/>
     </ScalarVariable>
     <!-- 830 -->
-    <ScalarVariable name="der(state.span[3].w[48])" valueReference="830" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[48]">
+    <ScalarVariable name="der(state.span[3].w[46])" valueReference="830" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[46]">
       <Real unit="m/s" derivative="424"/>
     </ScalarVariable>
     <!-- 831 -->
-    <ScalarVariable name="der(state.span[3].w[49])" valueReference="831" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[49]">
+    <ScalarVariable name="der(state.span[3].w[47])" valueReference="831" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[47]">
       <Real unit="m/s" derivative="425"/>
     </ScalarVariable>
     <!-- 832 -->
-    <ScalarVariable name="der(state.span[3].wdot[1])" valueReference="832" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[1]">
-      <Real unit="m/s2" derivative="426"/>
+    <ScalarVariable name="der(state.span[3].w[48])" valueReference="832" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[48]">
+      <Real unit="m/s" derivative="426"/>
     </ScalarVariable>
     <!-- 833 -->
-    <ScalarVariable name="der(state.span[3].wdot[2])" valueReference="833" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[2]">
-      <Real unit="m/s2" derivative="427"/>
+    <ScalarVariable name="der(state.span[3].w[49])" valueReference="833" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].w[49]">
+      <Real unit="m/s" derivative="427"/>
     </ScalarVariable>
     <!-- 834 -->
-    <ScalarVariable name="der(state.span[3].wdot[3])" valueReference="834" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[3]">
+    <ScalarVariable name="der(state.span[3].wdot[1])" valueReference="834" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[1]">
       <Real unit="m/s2" derivative="428"/>
     </ScalarVariable>
     <!-- 835 -->
-    <ScalarVariable name="der(state.span[3].wdot[4])" valueReference="835" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[4]">
+    <ScalarVariable name="der(state.span[3].wdot[2])" valueReference="835" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[2]">
       <Real unit="m/s2" derivative="429"/>
     </ScalarVariable>
     <!-- 836 -->
-    <ScalarVariable name="der(state.span[3].wdot[5])" valueReference="836" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[5]">
+    <ScalarVariable name="der(state.span[3].wdot[3])" valueReference="836" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[3]">
       <Real unit="m/s2" derivative="430"/>
     </ScalarVariable>
     <!-- 837 -->
-    <ScalarVariable name="der(state.span[3].wdot[6])" valueReference="837" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[6]">
+    <ScalarVariable name="der(state.span[3].wdot[4])" valueReference="837" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[4]">
       <Real unit="m/s2" derivative="431"/>
     </ScalarVariable>
     <!-- 838 -->
-    <ScalarVariable name="der(state.span[3].wdot[7])" valueReference="838" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[7]">
+    <ScalarVariable name="der(state.span[3].wdot[5])" valueReference="838" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[5]">
       <Real unit="m/s2" derivative="432"/>
     </ScalarVariable>
     <!-- 839 -->
-    <ScalarVariable name="der(state.span[3].wdot[8])" valueReference="839" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[8]">
+    <ScalarVariable name="der(state.span[3].wdot[6])" valueReference="839" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[6]">
       <Real unit="m/s2" derivative="433"/>
     </ScalarVariable>
     <!-- 840 -->
-    <ScalarVariable name="der(state.span[3].wdot[9])" valueReference="840" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[9]">
+    <ScalarVariable name="der(state.span[3].wdot[7])" valueReference="840" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[7]">
       <Real unit="m/s2" derivative="434"/>
     </ScalarVariable>
     <!-- 841 -->
-    <ScalarVariable name="der(state.span[3].wdot[10])" valueReference="841" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[10]">
+    <ScalarVariable name="der(state.span[3].wdot[8])" valueReference="841" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[8]">
       <Real unit="m/s2" derivative="435"/>
     </ScalarVariable>
     <!-- 842 -->
-    <ScalarVariable name="der(state.span[3].wdot[11])" valueReference="842" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[11]">
+    <ScalarVariable name="der(state.span[3].wdot[9])" valueReference="842" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[9]">
       <Real unit="m/s2" derivative="436"/>
     </ScalarVariable>
     <!-- 843 -->
-    <ScalarVariable name="der(state.span[3].wdot[12])" valueReference="843" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[12]">
+    <ScalarVariable name="der(state.span[3].wdot[10])" valueReference="843" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[10]">
       <Real unit="m/s2" derivative="437"/>
     </ScalarVariable>
     <!-- 844 -->
-    <ScalarVariable name="der(state.span[3].wdot[13])" valueReference="844" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[13]">
+    <ScalarVariable name="der(state.span[3].wdot[11])" valueReference="844" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[11]">
       <Real unit="m/s2" derivative="438"/>
     </ScalarVariable>
     <!-- 845 -->
-    <ScalarVariable name="der(state.span[3].wdot[14])" valueReference="845" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[14]">
+    <ScalarVariable name="der(state.span[3].wdot[12])" valueReference="845" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[12]">
       <Real unit="m/s2" derivative="439"/>
     </ScalarVariable>
     <!-- 846 -->
-    <ScalarVariable name="der(state.span[3].wdot[15])" valueReference="846" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[15]">
+    <ScalarVariable name="der(state.span[3].wdot[13])" valueReference="846" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[13]">
       <Real unit="m/s2" derivative="440"/>
     </ScalarVariable>
     <!-- 847 -->
-    <ScalarVariable name="der(state.span[3].wdot[16])" valueReference="847" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[16]">
+    <ScalarVariable name="der(state.span[3].wdot[14])" valueReference="847" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[14]">
       <Real unit="m/s2" derivative="441"/>
     </ScalarVariable>
     <!-- 848 -->
-    <ScalarVariable name="der(state.span[3].wdot[17])" valueReference="848" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[17]">
+    <ScalarVariable name="der(state.span[3].wdot[15])" valueReference="848" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[15]">
       <Real unit="m/s2" derivative="442"/>
     </ScalarVariable>
     <!-- 849 -->
-    <ScalarVariable name="der(state.span[3].wdot[18])" valueReference="849" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[18]">
+    <ScalarVariable name="der(state.span[3].wdot[16])" valueReference="849" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[16]">
       <Real unit="m/s2" derivative="443"/>
     </ScalarVariable>
     <!-- 850 -->
-    <ScalarVariable name="der(state.span[3].wdot[19])" valueReference="850" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[19]">
+    <ScalarVariable name="der(state.span[3].wdot[17])" valueReference="850" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[17]">
       <Real unit="m/s2" derivative="444"/>
     </ScalarVariable>
     <!-- 851 -->
-    <ScalarVariable name="der(state.span[3].wdot[20])" valueReference="851" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[20]">
+    <ScalarVariable name="der(state.span[3].wdot[18])" valueReference="851" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[18]">
       <Real unit="m/s2" derivative="445"/>
     </ScalarVariable>
     <!-- 852 -->
-    <ScalarVariable name="der(state.span[3].wdot[21])" valueReference="852" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[21]">
+    <ScalarVariable name="der(state.span[3].wdot[19])" valueReference="852" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[19]">
       <Real unit="m/s2" derivative="446"/>
     </ScalarVariable>
     <!-- 853 -->
-    <ScalarVariable name="der(state.span[3].wdot[22])" valueReference="853" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[22]">
+    <ScalarVariable name="der(state.span[3].wdot[20])" valueReference="853" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[20]">
       <Real unit="m/s2" derivative="447"/>
     </ScalarVariable>
     <!-- 854 -->
-    <ScalarVariable name="der(state.span[3].wdot[23])" valueReference="854" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[23]">
+    <ScalarVariable name="der(state.span[3].wdot[21])" valueReference="854" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[21]">
       <Real unit="m/s2" derivative="448"/>
     </ScalarVariable>
     <!-- 855 -->
-    <ScalarVariable name="der(state.span[3].wdot[24])" valueReference="855" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[24]">
+    <ScalarVariable name="der(state.span[3].wdot[22])" valueReference="855" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[22]">
       <Real unit="m/s2" derivative="449"/>
     </ScalarVariable>
     <!-- 856 -->
-    <ScalarVariable name="der(state.span[3].wdot[25])" valueReference="856" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[25]">
+    <ScalarVariable name="der(state.span[3].wdot[23])" valueReference="856" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[23]">
       <Real unit="m/s2" derivative="450"/>
     </ScalarVariable>
     <!-- 857 -->
-    <ScalarVariable name="der(state.span[3].wdot[26])" valueReference="857" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[26]">
+    <ScalarVariable name="der(state.span[3].wdot[24])" valueReference="857" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[24]">
       <Real unit="m/s2" derivative="451"/>
     </ScalarVariable>
     <!-- 858 -->
-    <ScalarVariable name="der(state.span[3].wdot[27])" valueReference="858" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[27]">
+    <ScalarVariable name="der(state.span[3].wdot[25])" valueReference="858" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[25]">
       <Real unit="m/s2" derivative="452"/>
     </ScalarVariable>
     <!-- 859 -->
-    <ScalarVariable name="der(state.span[3].wdot[28])" valueReference="859" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[28]">
+    <ScalarVariable name="der(state.span[3].wdot[26])" valueReference="859" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[26]">
       <Real unit="m/s2" derivative="453"/>
     </ScalarVariable>
     <!-- 860 -->
-    <ScalarVariable name="der(state.span[3].wdot[29])" valueReference="860" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[29]">
+    <ScalarVariable name="der(state.span[3].wdot[27])" valueReference="860" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[27]">
       <Real unit="m/s2" derivative="454"/>
     </ScalarVariable>
     <!-- 861 -->
-    <ScalarVariable name="der(state.span[3].wdot[30])" valueReference="861" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[30]">
+    <ScalarVariable name="der(state.span[3].wdot[28])" valueReference="861" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[28]">
       <Real unit="m/s2" derivative="455"/>
     </ScalarVariable>
     <!-- 862 -->
-    <ScalarVariable name="der(state.span[3].wdot[31])" valueReference="862" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[31]">
+    <ScalarVariable name="der(state.span[3].wdot[29])" valueReference="862" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[29]">
       <Real unit="m/s2" derivative="456"/>
     </ScalarVariable>
     <!-- 863 -->
-    <ScalarVariable name="der(state.span[3].wdot[32])" valueReference="863" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[32]">
+    <ScalarVariable name="der(state.span[3].wdot[30])" valueReference="863" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[30]">
       <Real unit="m/s2" derivative="457"/>
     </ScalarVariable>
     <!-- 864 -->
-    <ScalarVariable name="der(state.span[3].wdot[33])" valueReference="864" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[33]">
+    <ScalarVariable name="der(state.span[3].wdot[31])" valueReference="864" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[31]">
       <Real unit="m/s2" derivative="458"/>
     </ScalarVariable>
     <!-- 865 -->
-    <ScalarVariable name="der(state.span[3].wdot[34])" valueReference="865" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[34]">
+    <ScalarVariable name="der(state.span[3].wdot[32])" valueReference="865" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[32]">
       <Real unit="m/s2" derivative="459"/>
     </ScalarVariable>
     <!-- 866 -->
-    <ScalarVariable name="der(state.span[3].wdot[35])" valueReference="866" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[35]">
+    <ScalarVariable name="der(state.span[3].wdot[33])" valueReference="866" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[33]">
       <Real unit="m/s2" derivative="460"/>
     </ScalarVariable>
     <!-- 867 -->
-    <ScalarVariable name="der(state.span[3].wdot[36])" valueReference="867" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[36]">
+    <ScalarVariable name="der(state.span[3].wdot[34])" valueReference="867" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[34]">
       <Real unit="m/s2" derivative="461"/>
     </ScalarVariable>
     <!-- 868 -->
-    <ScalarVariable name="der(state.span[3].wdot[37])" valueReference="868" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[37]">
+    <ScalarVariable name="der(state.span[3].wdot[35])" valueReference="868" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[35]">
       <Real unit="m/s2" derivative="462"/>
     </ScalarVariable>
     <!-- 869 -->
-    <ScalarVariable name="der(state.span[3].wdot[38])" valueReference="869" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[38]">
+    <ScalarVariable name="der(state.span[3].wdot[36])" valueReference="869" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[36]">
       <Real unit="m/s2" derivative="463"/>
     </ScalarVariable>
     <!-- 870 -->
-    <ScalarVariable name="der(state.span[3].wdot[39])" valueReference="870" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[39]">
+    <ScalarVariable name="der(state.span[3].wdot[37])" valueReference="870" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[37]">
       <Real unit="m/s2" derivative="464"/>
     </ScalarVariable>
     <!-- 871 -->
-    <ScalarVariable name="der(state.span[3].wdot[40])" valueReference="871" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[40]">
+    <ScalarVariable name="der(state.span[3].wdot[38])" valueReference="871" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[38]">
       <Real unit="m/s2" derivative="465"/>
     </ScalarVariable>
     <!-- 872 -->
-    <ScalarVariable name="der(state.span[3].wdot[41])" valueReference="872" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[41]">
+    <ScalarVariable name="der(state.span[3].wdot[39])" valueReference="872" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[39]">
       <Real unit="m/s2" derivative="466"/>
     </ScalarVariable>
     <!-- 873 -->
-    <ScalarVariable name="der(state.span[3].wdot[42])" valueReference="873" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[42]">
+    <ScalarVariable name="der(state.span[3].wdot[40])" valueReference="873" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[40]">
       <Real unit="m/s2" derivative="467"/>
     </ScalarVariable>
     <!-- 874 -->
-    <ScalarVariable name="der(state.span[3].wdot[43])" valueReference="874" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[43]">
+    <ScalarVariable name="der(state.span[3].wdot[41])" valueReference="874" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[41]">
       <Real unit="m/s2" derivative="468"/>
     </ScalarVariable>
     <!-- 875 -->
-    <ScalarVariable name="der(state.span[3].wdot[44])" valueReference="875" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[44]">
+    <ScalarVariable name="der(state.span[3].wdot[42])" valueReference="875" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[42]">
       <Real unit="m/s2" derivative="469"/>
     </ScalarVariable>
     <!-- 876 -->
-    <ScalarVariable name="der(state.span[3].wdot[45])" valueReference="876" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[45]">
+    <ScalarVariable name="der(state.span[3].wdot[43])" valueReference="876" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[43]">
       <Real unit="m/s2" derivative="470"/>
     </ScalarVariable>
     <!-- 877 -->
-    <ScalarVariable name="der(state.span[3].wdot[46])" valueReference="877" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[46]">
+    <ScalarVariable name="der(state.span[3].wdot[44])" valueReference="877" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[44]">
       <Real unit="m/s2" derivative="471"/>
     </ScalarVariable>
     <!-- 878 -->
-    <ScalarVariable name="der(state.span[3].wdot[47])" valueReference="878" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[47]">
+    <ScalarVariable name="der(state.span[3].wdot[45])" valueReference="878" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[45]">
       <Real unit="m/s2" derivative="472"/>
     </ScalarVariable>
     <!-- 879 -->
-    <ScalarVariable name="der(state.span[3].wdot[48])" valueReference="879" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[48]">
+    <ScalarVariable name="der(state.span[3].wdot[46])" valueReference="879" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[46]">
       <Real unit="m/s2" derivative="473"/>
     </ScalarVariable>
     <!-- 880 -->
-    <ScalarVariable name="der(state.span[3].wdot[49])" valueReference="880" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[49]">
+    <ScalarVariable name="der(state.span[3].wdot[47])" valueReference="880" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[47]">
       <Real unit="m/s2" derivative="474"/>
     </ScalarVariable>
     <!-- 881 -->
-    <ScalarVariable name="der(state.span[4].w[1])" valueReference="881" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[1]">
-      <Real unit="m/s" derivative="475"/>
+    <ScalarVariable name="der(state.span[3].wdot[48])" valueReference="881" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[48]">
+      <Real unit="m/s2" derivative="475"/>
     </ScalarVariable>
     <!-- 882 -->
-    <ScalarVariable name="der(state.span[4].w[2])" valueReference="882" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[2]">
-      <Real unit="m/s" derivative="476"/>
+    <ScalarVariable name="der(state.span[3].wdot[49])" valueReference="882" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[3].wdot[49]">
+      <Real unit="m/s2" derivative="476"/>
     </ScalarVariable>
     <!-- 883 -->
-    <ScalarVariable name="der(state.span[4].w[3])" valueReference="883" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[3]">
+    <ScalarVariable name="der(state.span[4].w[1])" valueReference="883" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[1]">
       <Real unit="m/s" derivative="477"/>
     </ScalarVariable>
     <!-- 884 -->
-    <ScalarVariable name="der(state.span[4].w[4])" valueReference="884" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[4]">
+    <ScalarVariable name="der(state.span[4].w[2])" valueReference="884" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[2]">
       <Real unit="m/s" derivative="478"/>
     </ScalarVariable>
     <!-- 885 -->
-    <ScalarVariable name="der(state.span[4].w[5])" valueReference="885" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[5]">
+    <ScalarVariable name="der(state.span[4].w[3])" valueReference="885" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[3]">
       <Real unit="m/s" derivative="479"/>
     </ScalarVariable>
     <!-- 886 -->
-    <ScalarVariable name="der(state.span[4].w[6])" valueReference="886" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[6]">
+    <ScalarVariable name="der(state.span[4].w[4])" valueReference="886" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[4]">
       <Real unit="m/s" derivative="480"/>
     </ScalarVariable>
     <!-- 887 -->
-    <ScalarVariable name="der(state.span[4].w[7])" valueReference="887" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[7]">
+    <ScalarVariable name="der(state.span[4].w[5])" valueReference="887" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[5]">
       <Real unit="m/s" derivative="481"/>
     </ScalarVariable>
     <!-- 888 -->
-    <ScalarVariable name="der(state.span[4].w[8])" valueReference="888" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[8]">
+    <ScalarVariable name="der(state.span[4].w[6])" valueReference="888" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[6]">
       <Real unit="m/s" derivative="482"/>
     </ScalarVariable>
     <!-- 889 -->
-    <ScalarVariable name="der(state.span[4].w[9])" valueReference="889" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[9]">
+    <ScalarVariable name="der(state.span[4].w[7])" valueReference="889" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[7]">
       <Real unit="m/s" derivative="483"/>
     </ScalarVariable>
     <!-- 890 -->
-    <ScalarVariable name="der(state.span[4].w[10])" valueReference="890" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[10]">
+    <ScalarVariable name="der(state.span[4].w[8])" valueReference="890" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[8]">
       <Real unit="m/s" derivative="484"/>
     </ScalarVariable>
     <!-- 891 -->
-    <ScalarVariable name="der(state.span[4].w[11])" valueReference="891" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[11]">
+    <ScalarVariable name="der(state.span[4].w[9])" valueReference="891" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[9]">
       <Real unit="m/s" derivative="485"/>
     </ScalarVariable>
     <!-- 892 -->
-    <ScalarVariable name="der(state.span[4].w[12])" valueReference="892" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[12]">
+    <ScalarVariable name="der(state.span[4].w[10])" valueReference="892" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[10]">
       <Real unit="m/s" derivative="486"/>
     </ScalarVariable>
     <!-- 893 -->
-    <ScalarVariable name="der(state.span[4].w[13])" valueReference="893" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[13]">
+    <ScalarVariable name="der(state.span[4].w[11])" valueReference="893" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[11]">
       <Real unit="m/s" derivative="487"/>
     </ScalarVariable>
     <!-- 894 -->
-    <ScalarVariable name="der(state.span[4].w[14])" valueReference="894" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[14]">
+    <ScalarVariable name="der(state.span[4].w[12])" valueReference="894" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[12]">
       <Real unit="m/s" derivative="488"/>
     </ScalarVariable>
     <!-- 895 -->
-    <ScalarVariable name="der(state.span[4].w[15])" valueReference="895" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[15]">
+    <ScalarVariable name="der(state.span[4].w[13])" valueReference="895" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[13]">
       <Real unit="m/s" derivative="489"/>
     </ScalarVariable>
     <!-- 896 -->
-    <ScalarVariable name="der(state.span[4].w[16])" valueReference="896" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[16]">
+    <ScalarVariable name="der(state.span[4].w[14])" valueReference="896" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[14]">
       <Real unit="m/s" derivative="490"/>
     </ScalarVariable>
     <!-- 897 -->
-    <ScalarVariable name="der(state.span[4].w[17])" valueReference="897" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[17]">
+    <ScalarVariable name="der(state.span[4].w[15])" valueReference="897" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[15]">
       <Real unit="m/s" derivative="491"/>
     </ScalarVariable>
     <!-- 898 -->
-    <ScalarVariable name="der(state.span[4].w[18])" valueReference="898" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[18]">
+    <ScalarVariable name="der(state.span[4].w[16])" valueReference="898" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[16]">
       <Real unit="m/s" derivative="492"/>
     </ScalarVariable>
     <!-- 899 -->
-    <ScalarVariable name="der(state.span[4].w[19])" valueReference="899" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[19]">
+    <ScalarVariable name="der(state.span[4].w[17])" valueReference="899" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[17]">
       <Real unit="m/s" derivative="493"/>
     </ScalarVariable>
     <!-- 900 -->
-    <ScalarVariable name="der(state.span[4].w[20])" valueReference="900" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[20]">
+    <ScalarVariable name="der(state.span[4].w[18])" valueReference="900" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[18]">
       <Real unit="m/s" derivative="494"/>
     </ScalarVariable>
     <!-- 901 -->
-    <ScalarVariable name="der(state.span[4].w[21])" valueReference="901" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[21]">
+    <ScalarVariable name="der(state.span[4].w[19])" valueReference="901" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[19]">
       <Real unit="m/s" derivative="495"/>
     </ScalarVariable>
     <!-- 902 -->
-    <ScalarVariable name="der(state.span[4].w[22])" valueReference="902" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[22]">
+    <ScalarVariable name="der(state.span[4].w[20])" valueReference="902" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[20]">
       <Real unit="m/s" derivative="496"/>
     </ScalarVariable>
     <!-- 903 -->
-    <ScalarVariable name="der(state.span[4].w[23])" valueReference="903" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[23]">
+    <ScalarVariable name="der(state.span[4].w[21])" valueReference="903" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[21]">
       <Real unit="m/s" derivative="497"/>
     </ScalarVariable>
     <!-- 904 -->
-    <ScalarVariable name="der(state.span[4].w[24])" valueReference="904" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[24]">
+    <ScalarVariable name="der(state.span[4].w[22])" valueReference="904" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[22]">
       <Real unit="m/s" derivative="498"/>
     </ScalarVariable>
     <!-- 905 -->
-    <ScalarVariable name="der(state.span[4].w[25])" valueReference="905" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[25]">
+    <ScalarVariable name="der(state.span[4].w[23])" valueReference="905" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[23]">
       <Real unit="m/s" derivative="499"/>
     </ScalarVariable>
     <!-- 906 -->
-    <ScalarVariable name="der(state.span[4].w[26])" valueReference="906" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[26]">
+    <ScalarVariable name="der(state.span[4].w[24])" valueReference="906" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[24]">
       <Real unit="m/s" derivative="500"/>
     </ScalarVariable>
     <!-- 907 -->
-    <ScalarVariable name="der(state.span[4].w[27])" valueReference="907" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[27]">
+    <ScalarVariable name="der(state.span[4].w[25])" valueReference="907" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[25]">
       <Real unit="m/s" derivative="501"/>
     </ScalarVariable>
     <!-- 908 -->
-    <ScalarVariable name="der(state.span[4].w[28])" valueReference="908" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[28]">
+    <ScalarVariable name="der(state.span[4].w[26])" valueReference="908" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[26]">
       <Real unit="m/s" derivative="502"/>
     </ScalarVariable>
     <!-- 909 -->
-    <ScalarVariable name="der(state.span[4].w[29])" valueReference="909" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[29]">
+    <ScalarVariable name="der(state.span[4].w[27])" valueReference="909" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[27]">
       <Real unit="m/s" derivative="503"/>
     </ScalarVariable>
     <!-- 910 -->
-    <ScalarVariable name="der(state.span[4].w[30])" valueReference="910" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[30]">
+    <ScalarVariable name="der(state.span[4].w[28])" valueReference="910" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[28]">
       <Real unit="m/s" derivative="504"/>
     </ScalarVariable>
     <!-- 911 -->
-    <ScalarVariable name="der(state.span[4].w[31])" valueReference="911" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[31]">
+    <ScalarVariable name="der(state.span[4].w[29])" valueReference="911" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[29]">
       <Real unit="m/s" derivative="505"/>
     </ScalarVariable>
     <!-- 912 -->
-    <ScalarVariable name="der(state.span[4].w[32])" valueReference="912" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[32]">
+    <ScalarVariable name="der(state.span[4].w[30])" valueReference="912" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[30]">
       <Real unit="m/s" derivative="506"/>
     </ScalarVariable>
     <!-- 913 -->
-    <ScalarVariable name="der(state.span[4].w[33])" valueReference="913" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[33]">
+    <ScalarVariable name="der(state.span[4].w[31])" valueReference="913" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[31]">
       <Real unit="m/s" derivative="507"/>
     </ScalarVariable>
     <!-- 914 -->
-    <ScalarVariable name="der(state.span[4].w[34])" valueReference="914" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[34]">
+    <ScalarVariable name="der(state.span[4].w[32])" valueReference="914" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[32]">
       <Real unit="m/s" derivative="508"/>
     </ScalarVariable>
     <!-- 915 -->
-    <ScalarVariable name="der(state.span[4].w[35])" valueReference="915" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[35]">
+    <ScalarVariable name="der(state.span[4].w[33])" valueReference="915" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[33]">
       <Real unit="m/s" derivative="509"/>
     </ScalarVariable>
     <!-- 916 -->
-    <ScalarVariable name="der(state.span[4].w[36])" valueReference="916" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[36]">
+    <ScalarVariable name="der(state.span[4].w[34])" valueReference="916" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[34]">
       <Real unit="m/s" derivative="510"/>
     </ScalarVariable>
     <!-- 917 -->
-    <ScalarVariable name="der(state.span[4].w[37])" valueReference="917" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[37]">
+    <ScalarVariable name="der(state.span[4].w[35])" valueReference="917" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[35]">
       <Real unit="m/s" derivative="511"/>
     </ScalarVariable>
     <!-- 918 -->
-    <ScalarVariable name="der(state.span[4].w[38])" valueReference="918" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[38]">
+    <ScalarVariable name="der(state.span[4].w[36])" valueReference="918" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[36]">
       <Real unit="m/s" derivative="512"/>
     </ScalarVariable>
     <!-- 919 -->
-    <ScalarVariable name="der(state.span[4].w[39])" valueReference="919" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[39]">
+    <ScalarVariable name="der(state.span[4].w[37])" valueReference="919" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[37]">
       <Real unit="m/s" derivative="513"/>
     </ScalarVariable>
     <!-- 920 -->
-    <ScalarVariable name="der(state.span[4].w[40])" valueReference="920" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[40]">
+    <ScalarVariable name="der(state.span[4].w[38])" valueReference="920" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[38]">
       <Real unit="m/s" derivative="514"/>
     </ScalarVariable>
     <!-- 921 -->
-    <ScalarVariable name="der(state.span[4].w[41])" valueReference="921" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[41]">
+    <ScalarVariable name="der(state.span[4].w[39])" valueReference="921" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[39]">
       <Real unit="m/s" derivative="515"/>
     </ScalarVariable>
     <!-- 922 -->
-    <ScalarVariable name="der(state.span[4].w[42])" valueReference="922" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[42]">
+    <ScalarVariable name="der(state.span[4].w[40])" valueReference="922" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[40]">
       <Real unit="m/s" derivative="516"/>
     </ScalarVariable>
     <!-- 923 -->
-    <ScalarVariable name="der(state.span[4].w[43])" valueReference="923" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[43]">
+    <ScalarVariable name="der(state.span[4].w[41])" valueReference="923" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[41]">
       <Real unit="m/s" derivative="517"/>
     </ScalarVariable>
     <!-- 924 -->
-    <ScalarVariable name="der(state.span[4].w[44])" valueReference="924" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[44]">
+    <ScalarVariable name="der(state.span[4].w[42])" valueReference="924" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[42]">
       <Real unit="m/s" derivative="518"/>
     </ScalarVariable>
     <!-- 925 -->
-    <ScalarVariable name="der(state.span[4].w[45])" valueReference="925" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[45]">
+    <ScalarVariable name="der(state.span[4].w[43])" valueReference="925" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[43]">
       <Real unit="m/s" derivative="519"/>
     </ScalarVariable>
     <!-- 926 -->
-    <ScalarVariable name="der(state.span[4].w[46])" valueReference="926" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[46]">
+    <ScalarVariable name="der(state.span[4].w[44])" valueReference="926" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[44]">
       <Real unit="m/s" derivative="520"/>
     </ScalarVariable>
     <!-- 927 -->
-    <ScalarVariable name="der(state.span[4].w[47])" valueReference="927" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[47]">
+    <ScalarVariable name="der(state.span[4].w[45])" valueReference="927" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[45]">
       <Real unit="m/s" derivative="521"/>
     </ScalarVariable>
     <!-- 928 -->
-    <ScalarVariable name="der(state.span[4].w[48])" valueReference="928" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[48]">
+    <ScalarVariable name="der(state.span[4].w[46])" valueReference="928" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[46]">
       <Real unit="m/s" derivative="522"/>
     </ScalarVariable>
     <!-- 929 -->
-    <ScalarVariable name="der(state.span[4].w[49])" valueReference="929" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[49]">
+    <ScalarVariable name="der(state.span[4].w[47])" valueReference="929" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[47]">
       <Real unit="m/s" derivative="523"/>
     </ScalarVariable>
     <!-- 930 -->
-    <ScalarVariable name="der(state.span[4].wdot[1])" valueReference="930" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[1]">
-      <Real unit="m/s2" derivative="524"/>
+    <ScalarVariable name="der(state.span[4].w[48])" valueReference="930" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[48]">
+      <Real unit="m/s" derivative="524"/>
     </ScalarVariable>
     <!-- 931 -->
-    <ScalarVariable name="der(state.span[4].wdot[2])" valueReference="931" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[2]">
-      <Real unit="m/s2" derivative="525"/>
+    <ScalarVariable name="der(state.span[4].w[49])" valueReference="931" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].w[49]">
+      <Real unit="m/s" derivative="525"/>
     </ScalarVariable>
     <!-- 932 -->
-    <ScalarVariable name="der(state.span[4].wdot[3])" valueReference="932" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[3]">
+    <ScalarVariable name="der(state.span[4].wdot[1])" valueReference="932" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[1]">
       <Real unit="m/s2" derivative="526"/>
     </ScalarVariable>
     <!-- 933 -->
-    <ScalarVariable name="der(state.span[4].wdot[4])" valueReference="933" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[4]">
+    <ScalarVariable name="der(state.span[4].wdot[2])" valueReference="933" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[2]">
       <Real unit="m/s2" derivative="527"/>
     </ScalarVariable>
     <!-- 934 -->
-    <ScalarVariable name="der(state.span[4].wdot[5])" valueReference="934" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[5]">
+    <ScalarVariable name="der(state.span[4].wdot[3])" valueReference="934" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[3]">
       <Real unit="m/s2" derivative="528"/>
     </ScalarVariable>
     <!-- 935 -->
-    <ScalarVariable name="der(state.span[4].wdot[6])" valueReference="935" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[6]">
+    <ScalarVariable name="der(state.span[4].wdot[4])" valueReference="935" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[4]">
       <Real unit="m/s2" derivative="529"/>
     </ScalarVariable>
     <!-- 936 -->
-    <ScalarVariable name="der(state.span[4].wdot[7])" valueReference="936" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[7]">
+    <ScalarVariable name="der(state.span[4].wdot[5])" valueReference="936" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[5]">
       <Real unit="m/s2" derivative="530"/>
     </ScalarVariable>
     <!-- 937 -->
-    <ScalarVariable name="der(state.span[4].wdot[8])" valueReference="937" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[8]">
+    <ScalarVariable name="der(state.span[4].wdot[6])" valueReference="937" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[6]">
       <Real unit="m/s2" derivative="531"/>
     </ScalarVariable>
     <!-- 938 -->
-    <ScalarVariable name="der(state.span[4].wdot[9])" valueReference="938" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[9]">
+    <ScalarVariable name="der(state.span[4].wdot[7])" valueReference="938" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[7]">
       <Real unit="m/s2" derivative="532"/>
     </ScalarVariable>
     <!-- 939 -->
-    <ScalarVariable name="der(state.span[4].wdot[10])" valueReference="939" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[10]">
+    <ScalarVariable name="der(state.span[4].wdot[8])" valueReference="939" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[8]">
       <Real unit="m/s2" derivative="533"/>
     </ScalarVariable>
     <!-- 940 -->
-    <ScalarVariable name="der(state.span[4].wdot[11])" valueReference="940" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[11]">
+    <ScalarVariable name="der(state.span[4].wdot[9])" valueReference="940" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[9]">
       <Real unit="m/s2" derivative="534"/>
     </ScalarVariable>
     <!-- 941 -->
-    <ScalarVariable name="der(state.span[4].wdot[12])" valueReference="941" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[12]">
+    <ScalarVariable name="der(state.span[4].wdot[10])" valueReference="941" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[10]">
       <Real unit="m/s2" derivative="535"/>
     </ScalarVariable>
     <!-- 942 -->
-    <ScalarVariable name="der(state.span[4].wdot[13])" valueReference="942" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[13]">
+    <ScalarVariable name="der(state.span[4].wdot[11])" valueReference="942" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[11]">
       <Real unit="m/s2" derivative="536"/>
     </ScalarVariable>
     <!-- 943 -->
-    <ScalarVariable name="der(state.span[4].wdot[14])" valueReference="943" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[14]">
+    <ScalarVariable name="der(state.span[4].wdot[12])" valueReference="943" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[12]">
       <Real unit="m/s2" derivative="537"/>
     </ScalarVariable>
     <!-- 944 -->
-    <ScalarVariable name="der(state.span[4].wdot[15])" valueReference="944" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[15]">
+    <ScalarVariable name="der(state.span[4].wdot[13])" valueReference="944" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[13]">
       <Real unit="m/s2" derivative="538"/>
     </ScalarVariable>
     <!-- 945 -->
-    <ScalarVariable name="der(state.span[4].wdot[16])" valueReference="945" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[16]">
+    <ScalarVariable name="der(state.span[4].wdot[14])" valueReference="945" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[14]">
       <Real unit="m/s2" derivative="539"/>
     </ScalarVariable>
     <!-- 946 -->
-    <ScalarVariable name="der(state.span[4].wdot[17])" valueReference="946" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[17]">
+    <ScalarVariable name="der(state.span[4].wdot[15])" valueReference="946" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[15]">
       <Real unit="m/s2" derivative="540"/>
     </ScalarVariable>
     <!-- 947 -->
-    <ScalarVariable name="der(state.span[4].wdot[18])" valueReference="947" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[18]">
+    <ScalarVariable name="der(state.span[4].wdot[16])" valueReference="947" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[16]">
       <Real unit="m/s2" derivative="541"/>
     </ScalarVariable>
     <!-- 948 -->
-    <ScalarVariable name="der(state.span[4].wdot[19])" valueReference="948" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[19]">
+    <ScalarVariable name="der(state.span[4].wdot[17])" valueReference="948" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[17]">
       <Real unit="m/s2" derivative="542"/>
     </ScalarVariable>
     <!-- 949 -->
-    <ScalarVariable name="der(state.span[4].wdot[20])" valueReference="949" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[20]">
+    <ScalarVariable name="der(state.span[4].wdot[18])" valueReference="949" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[18]">
       <Real unit="m/s2" derivative="543"/>
     </ScalarVariable>
     <!-- 950 -->
-    <ScalarVariable name="der(state.span[4].wdot[21])" valueReference="950" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[21]">
+    <ScalarVariable name="der(state.span[4].wdot[19])" valueReference="950" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[19]">
       <Real unit="m/s2" derivative="544"/>
     </ScalarVariable>
     <!-- 951 -->
-    <ScalarVariable name="der(state.span[4].wdot[22])" valueReference="951" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[22]">
+    <ScalarVariable name="der(state.span[4].wdot[20])" valueReference="951" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[20]">
       <Real unit="m/s2" derivative="545"/>
     </ScalarVariable>
     <!-- 952 -->
-    <ScalarVariable name="der(state.span[4].wdot[23])" valueReference="952" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[23]">
+    <ScalarVariable name="der(state.span[4].wdot[21])" valueReference="952" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[21]">
       <Real unit="m/s2" derivative="546"/>
     </ScalarVariable>
     <!-- 953 -->
-    <ScalarVariable name="der(state.span[4].wdot[24])" valueReference="953" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[24]">
+    <ScalarVariable name="der(state.span[4].wdot[22])" valueReference="953" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[22]">
       <Real unit="m/s2" derivative="547"/>
     </ScalarVariable>
     <!-- 954 -->
-    <ScalarVariable name="der(state.span[4].wdot[25])" valueReference="954" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[25]">
+    <ScalarVariable name="der(state.span[4].wdot[23])" valueReference="954" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[23]">
       <Real unit="m/s2" derivative="548"/>
     </ScalarVariable>
     <!-- 955 -->
-    <ScalarVariable name="der(state.span[4].wdot[26])" valueReference="955" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[26]">
+    <ScalarVariable name="der(state.span[4].wdot[24])" valueReference="955" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[24]">
       <Real unit="m/s2" derivative="549"/>
     </ScalarVariable>
     <!-- 956 -->
-    <ScalarVariable name="der(state.span[4].wdot[27])" valueReference="956" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[27]">
+    <ScalarVariable name="der(state.span[4].wdot[25])" valueReference="956" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[25]">
       <Real unit="m/s2" derivative="550"/>
     </ScalarVariable>
     <!-- 957 -->
-    <ScalarVariable name="der(state.span[4].wdot[28])" valueReference="957" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[28]">
+    <ScalarVariable name="der(state.span[4].wdot[26])" valueReference="957" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[26]">
       <Real unit="m/s2" derivative="551"/>
     </ScalarVariable>
     <!-- 958 -->
-    <ScalarVariable name="der(state.span[4].wdot[29])" valueReference="958" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[29]">
+    <ScalarVariable name="der(state.span[4].wdot[27])" valueReference="958" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[27]">
       <Real unit="m/s2" derivative="552"/>
     </ScalarVariable>
     <!-- 959 -->
-    <ScalarVariable name="der(state.span[4].wdot[30])" valueReference="959" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[30]">
+    <ScalarVariable name="der(state.span[4].wdot[28])" valueReference="959" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[28]">
       <Real unit="m/s2" derivative="553"/>
     </ScalarVariable>
     <!-- 960 -->
-    <ScalarVariable name="der(state.span[4].wdot[31])" valueReference="960" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[31]">
+    <ScalarVariable name="der(state.span[4].wdot[29])" valueReference="960" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[29]">
       <Real unit="m/s2" derivative="554"/>
     </ScalarVariable>
     <!-- 961 -->
-    <ScalarVariable name="der(state.span[4].wdot[32])" valueReference="961" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[32]">
+    <ScalarVariable name="der(state.span[4].wdot[30])" valueReference="961" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[30]">
       <Real unit="m/s2" derivative="555"/>
     </ScalarVariable>
     <!-- 962 -->
-    <ScalarVariable name="der(state.span[4].wdot[33])" valueReference="962" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[33]">
+    <ScalarVariable name="der(state.span[4].wdot[31])" valueReference="962" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[31]">
       <Real unit="m/s2" derivative="556"/>
     </ScalarVariable>
     <!-- 963 -->
-    <ScalarVariable name="der(state.span[4].wdot[34])" valueReference="963" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[34]">
+    <ScalarVariable name="der(state.span[4].wdot[32])" valueReference="963" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[32]">
       <Real unit="m/s2" derivative="557"/>
     </ScalarVariable>
     <!-- 964 -->
-    <ScalarVariable name="der(state.span[4].wdot[35])" valueReference="964" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[35]">
+    <ScalarVariable name="der(state.span[4].wdot[33])" valueReference="964" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[33]">
       <Real unit="m/s2" derivative="558"/>
     </ScalarVariable>
     <!-- 965 -->
-    <ScalarVariable name="der(state.span[4].wdot[36])" valueReference="965" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[36]">
+    <ScalarVariable name="der(state.span[4].wdot[34])" valueReference="965" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[34]">
       <Real unit="m/s2" derivative="559"/>
     </ScalarVariable>
     <!-- 966 -->
-    <ScalarVariable name="der(state.span[4].wdot[37])" valueReference="966" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[37]">
+    <ScalarVariable name="der(state.span[4].wdot[35])" valueReference="966" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[35]">
       <Real unit="m/s2" derivative="560"/>
     </ScalarVariable>
     <!-- 967 -->
-    <ScalarVariable name="der(state.span[4].wdot[38])" valueReference="967" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[38]">
+    <ScalarVariable name="der(state.span[4].wdot[36])" valueReference="967" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[36]">
       <Real unit="m/s2" derivative="561"/>
     </ScalarVariable>
     <!-- 968 -->
-    <ScalarVariable name="der(state.span[4].wdot[39])" valueReference="968" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[39]">
+    <ScalarVariable name="der(state.span[4].wdot[37])" valueReference="968" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[37]">
       <Real unit="m/s2" derivative="562"/>
     </ScalarVariable>
     <!-- 969 -->
-    <ScalarVariable name="der(state.span[4].wdot[40])" valueReference="969" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[40]">
+    <ScalarVariable name="der(state.span[4].wdot[38])" valueReference="969" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[38]">
       <Real unit="m/s2" derivative="563"/>
     </ScalarVariable>
     <!-- 970 -->
-    <ScalarVariable name="der(state.span[4].wdot[41])" valueReference="970" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[41]">
+    <ScalarVariable name="der(state.span[4].wdot[39])" valueReference="970" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[39]">
       <Real unit="m/s2" derivative="564"/>
     </ScalarVariable>
     <!-- 971 -->
-    <ScalarVariable name="der(state.span[4].wdot[42])" valueReference="971" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[42]">
+    <ScalarVariable name="der(state.span[4].wdot[40])" valueReference="971" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[40]">
       <Real unit="m/s2" derivative="565"/>
     </ScalarVariable>
     <!-- 972 -->
-    <ScalarVariable name="der(state.span[4].wdot[43])" valueReference="972" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[43]">
+    <ScalarVariable name="der(state.span[4].wdot[41])" valueReference="972" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[41]">
       <Real unit="m/s2" derivative="566"/>
     </ScalarVariable>
     <!-- 973 -->
-    <ScalarVariable name="der(state.span[4].wdot[44])" valueReference="973" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[44]">
+    <ScalarVariable name="der(state.span[4].wdot[42])" valueReference="973" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[42]">
       <Real unit="m/s2" derivative="567"/>
     </ScalarVariable>
     <!-- 974 -->
-    <ScalarVariable name="der(state.span[4].wdot[45])" valueReference="974" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[45]">
+    <ScalarVariable name="der(state.span[4].wdot[43])" valueReference="974" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[43]">
       <Real unit="m/s2" derivative="568"/>
     </ScalarVariable>
     <!-- 975 -->
-    <ScalarVariable name="der(state.span[4].wdot[46])" valueReference="975" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[46]">
+    <ScalarVariable name="der(state.span[4].wdot[44])" valueReference="975" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[44]">
       <Real unit="m/s2" derivative="569"/>
     </ScalarVariable>
     <!-- 976 -->
-    <ScalarVariable name="der(state.span[4].wdot[47])" valueReference="976" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[47]">
+    <ScalarVariable name="der(state.span[4].wdot[45])" valueReference="976" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[45]">
       <Real unit="m/s2" derivative="570"/>
     </ScalarVariable>
     <!-- 977 -->
-    <ScalarVariable name="der(state.span[4].wdot[48])" valueReference="977" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[48]">
+    <ScalarVariable name="der(state.span[4].wdot[46])" valueReference="977" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[46]">
       <Real unit="m/s2" derivative="571"/>
     </ScalarVariable>
     <!-- 978 -->
-    <ScalarVariable name="der(state.span[4].wdot[49])" valueReference="978" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[49]">
+    <ScalarVariable name="der(state.span[4].wdot[47])" valueReference="978" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[47]">
       <Real unit="m/s2" derivative="572"/>
+    </ScalarVariable>
+    <!-- 979 -->
+    <ScalarVariable name="der(state.span[4].wdot[48])" valueReference="979" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[48]">
+      <Real unit="m/s2" derivative="573"/>
+    </ScalarVariable>
+    <!-- 980 -->
+    <ScalarVariable name="der(state.span[4].wdot[49])" valueReference="980" causality="local" variability="continuous" initial="calculated" description="time derivative of state.span[4].wdot[49]">
+      <Real unit="m/s2" derivative="574"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="96" dependencies="167 168 170 177"/>
-      <Unknown index="97" dependencies="90 167 168 170"/>
-      <Unknown index="98" dependencies="90 167 168 170 177"/>
-      <Unknown index="99" dependencies="86 192 193"/>
-      <Unknown index="100" dependencies="205"/>
-      <Unknown index="101" dependencies="217 218"/>
-      <Unknown index="102" dependencies="86 205"/>
-      <Unknown index="103" dependencies="86 167 205"/>
-      <Unknown index="104" dependencies="86 90 91 167 168 170 177 181 182 183 184 185 186 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278"/>
-      <Unknown index="105" dependencies="90 167 168 170 177"/>
-      <Unknown index="106"/>
-      <Unknown index="107" dependencies="170 172 178"/>
-      <Unknown index="108" dependencies="90 170 172"/>
-      <Unknown index="109" dependencies="90 170 172 178"/>
-      <Unknown index="110" dependencies="87 290 291"/>
-      <Unknown index="111" dependencies="303"/>
-      <Unknown index="112" dependencies="315 316"/>
-      <Unknown index="113" dependencies="87 303"/>
-      <Unknown index="114" dependencies="87 303"/>
-      <Unknown index="115" dependencies="87 90 92 170 172 178 279 280 281 282 283 284 285 286 287 288 289 290 291 292 293 294 295 296 297 298 299 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 327 328 329 330 331 332 333 334 335 336 337 338 339 340 341 342 343 344 345 346 347 348 349 350 351 352 353 354 355 356 357 358 359 360 361 362 363 364 365 366 367 368 369 370 371 372 373 374 375 376"/>
-      <Unknown index="116" dependencies="90 170 172 178"/>
-      <Unknown index="117"/>
-      <Unknown index="118" dependencies="172 174 179"/>
-      <Unknown index="119" dependencies="90 172 174"/>
-      <Unknown index="120" dependencies="90 172 174 179"/>
-      <Unknown index="121" dependencies="88 388 389"/>
-      <Unknown index="122" dependencies="401"/>
-      <Unknown index="123" dependencies="413 414"/>
-      <Unknown index="124" dependencies="88 401"/>
-      <Unknown index="125" dependencies="88 401"/>
-      <Unknown index="126" dependencies="88 90 93 172 174 179 377 378 379 380 381 382 383 384 385 386 387 388 389 390 391 392 393 394 395 396 397 398 399 400 401 402 403 404 405 406 407 408 409 410 411 412 413 414 415 416 417 418 419 420 421 422 423 424 425 426 427 428 429 430 431 432 433 434 435 436 437 438 439 440 441 442 443 444 445 446 447 448 449 450 451 452 453 454 455 456 457 458 459 460 461 462 463 464 465 466 467 468 469 470 471 472 473 474"/>
-      <Unknown index="127" dependencies="90 172 174 179"/>
-      <Unknown index="128"/>
-      <Unknown index="129" dependencies="174 175 176 180"/>
-      <Unknown index="130" dependencies="90 174 175 176"/>
-      <Unknown index="131" dependencies="90 174 175 176 180"/>
-      <Unknown index="132" dependencies="89 486 487"/>
-      <Unknown index="133" dependencies="499"/>
-      <Unknown index="134" dependencies="511 512"/>
-      <Unknown index="135" dependencies="89 499"/>
-      <Unknown index="136" dependencies="89 175 499"/>
-      <Unknown index="137" dependencies="89 90 94 174 175 176 180 475 476 477 478 479 480 481 482 483 484 485 486 487 488 489 490 491 492 493 494 495 496 497 498 499 500 501 502 503 504 505 506 507 508 509 510 511 512 513 514 515 516 517 518 519 520 521 522 523 524 525 526 527 528 529 530 531 532 533 534 535 536 537 538 539 540 541 542 543 544 545 546 547 548 549 550 551 552 553 554 555 556 557 558 559 560 561 562 563 564 565 566 567 568 569 570 571 572"/>
-      <Unknown index="138" dependencies="90 174 175 176 180"/>
-      <Unknown index="139"/>
-      <Unknown index="140" dependencies="90 167 168"/>
-      <Unknown index="141" dependencies="167"/>
-      <Unknown index="142" dependencies="167"/>
-      <Unknown index="143" dependencies="167"/>
-      <Unknown index="144" dependencies="90 167 168"/>
-      <Unknown index="145" dependencies="84 90 95 167 168 170 177"/>
-      <Unknown index="146" dependencies="90 170"/>
-      <Unknown index="147" dependencies="169"/>
-      <Unknown index="148" dependencies=""/>
-      <Unknown index="149" dependencies=""/>
-      <Unknown index="150" dependencies="90 170"/>
-      <Unknown index="151" dependencies="90 172"/>
-      <Unknown index="152" dependencies="171"/>
-      <Unknown index="153" dependencies=""/>
-      <Unknown index="154" dependencies=""/>
-      <Unknown index="155" dependencies="90 172"/>
-      <Unknown index="156" dependencies="90 174"/>
-      <Unknown index="157" dependencies="173"/>
-      <Unknown index="158" dependencies=""/>
-      <Unknown index="159" dependencies=""/>
-      <Unknown index="160" dependencies="90 174"/>
-      <Unknown index="161" dependencies="90 175 176"/>
-      <Unknown index="162" dependencies="175"/>
-      <Unknown index="163" dependencies="175"/>
-      <Unknown index="164" dependencies="175"/>
-      <Unknown index="165" dependencies="90 175 176"/>
-      <Unknown index="166" dependencies="85 90 95 174 175 176 180"/>
+      <Unknown index="98" dependencies="169 170 172 179"/>
+      <Unknown index="99" dependencies="92 169 170 172"/>
+      <Unknown index="100" dependencies="92 169 170 172 179"/>
+      <Unknown index="101" dependencies="88 194 195"/>
+      <Unknown index="102" dependencies="207"/>
+      <Unknown index="103" dependencies="219 220"/>
+      <Unknown index="104" dependencies="88 207"/>
+      <Unknown index="105" dependencies="88 169 207"/>
+      <Unknown index="106" dependencies="88 92 93 169 170 172 179 183 184 185 186 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280"/>
+      <Unknown index="107" dependencies="92 169 170 172 179"/>
+      <Unknown index="108"/>
+      <Unknown index="109" dependencies="172 174 180"/>
+      <Unknown index="110" dependencies="92 172 174"/>
+      <Unknown index="111" dependencies="92 172 174 180"/>
+      <Unknown index="112" dependencies="89 292 293"/>
+      <Unknown index="113" dependencies="305"/>
+      <Unknown index="114" dependencies="317 318"/>
+      <Unknown index="115" dependencies="89 305"/>
+      <Unknown index="116" dependencies="89 305"/>
+      <Unknown index="117" dependencies="89 92 94 172 174 180 281 282 283 284 285 286 287 288 289 290 291 292 293 294 295 296 297 298 299 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 327 328 329 330 331 332 333 334 335 336 337 338 339 340 341 342 343 344 345 346 347 348 349 350 351 352 353 354 355 356 357 358 359 360 361 362 363 364 365 366 367 368 369 370 371 372 373 374 375 376 377 378"/>
+      <Unknown index="118" dependencies="92 172 174 180"/>
+      <Unknown index="119"/>
+      <Unknown index="120" dependencies="174 176 181"/>
+      <Unknown index="121" dependencies="92 174 176"/>
+      <Unknown index="122" dependencies="92 174 176 181"/>
+      <Unknown index="123" dependencies="90 390 391"/>
+      <Unknown index="124" dependencies="403"/>
+      <Unknown index="125" dependencies="415 416"/>
+      <Unknown index="126" dependencies="90 403"/>
+      <Unknown index="127" dependencies="90 403"/>
+      <Unknown index="128" dependencies="90 92 95 174 176 181 379 380 381 382 383 384 385 386 387 388 389 390 391 392 393 394 395 396 397 398 399 400 401 402 403 404 405 406 407 408 409 410 411 412 413 414 415 416 417 418 419 420 421 422 423 424 425 426 427 428 429 430 431 432 433 434 435 436 437 438 439 440 441 442 443 444 445 446 447 448 449 450 451 452 453 454 455 456 457 458 459 460 461 462 463 464 465 466 467 468 469 470 471 472 473 474 475 476"/>
+      <Unknown index="129" dependencies="92 174 176 181"/>
+      <Unknown index="130"/>
+      <Unknown index="131" dependencies="176 177 178 182"/>
+      <Unknown index="132" dependencies="92 176 177 178"/>
+      <Unknown index="133" dependencies="92 176 177 178 182"/>
+      <Unknown index="134" dependencies="91 488 489"/>
+      <Unknown index="135" dependencies="501"/>
+      <Unknown index="136" dependencies="513 514"/>
+      <Unknown index="137" dependencies="91 501"/>
+      <Unknown index="138" dependencies="91 177 501"/>
+      <Unknown index="139" dependencies="91 92 96 176 177 178 182 477 478 479 480 481 482 483 484 485 486 487 488 489 490 491 492 493 494 495 496 497 498 499 500 501 502 503 504 505 506 507 508 509 510 511 512 513 514 515 516 517 518 519 520 521 522 523 524 525 526 527 528 529 530 531 532 533 534 535 536 537 538 539 540 541 542 543 544 545 546 547 548 549 550 551 552 553 554 555 556 557 558 559 560 561 562 563 564 565 566 567 568 569 570 571 572 573 574"/>
+      <Unknown index="140" dependencies="92 176 177 178 182"/>
+      <Unknown index="141"/>
+      <Unknown index="142" dependencies="92 169 170"/>
+      <Unknown index="143" dependencies="169"/>
+      <Unknown index="144" dependencies="169"/>
+      <Unknown index="145" dependencies="169"/>
+      <Unknown index="146" dependencies="92 169 170"/>
+      <Unknown index="147" dependencies="86 92 97 169 170 172 179"/>
+      <Unknown index="148" dependencies="92 172"/>
+      <Unknown index="149" dependencies="171"/>
+      <Unknown index="150" dependencies=""/>
+      <Unknown index="151" dependencies=""/>
+      <Unknown index="152" dependencies="92 172"/>
+      <Unknown index="153" dependencies="92 174"/>
+      <Unknown index="154" dependencies="173"/>
+      <Unknown index="155" dependencies=""/>
+      <Unknown index="156" dependencies=""/>
+      <Unknown index="157" dependencies="92 174"/>
+      <Unknown index="158" dependencies="92 176"/>
+      <Unknown index="159" dependencies="175"/>
+      <Unknown index="160" dependencies=""/>
+      <Unknown index="161" dependencies=""/>
+      <Unknown index="162" dependencies="92 176"/>
+      <Unknown index="163" dependencies="92 177 178"/>
+      <Unknown index="164" dependencies="177"/>
+      <Unknown index="165" dependencies="177"/>
+      <Unknown index="166" dependencies="177"/>
+      <Unknown index="167" dependencies="92 177 178"/>
+      <Unknown index="168" dependencies="87 92 97 176 177 178 182"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="573" dependencies="90 167 168"/>
-      <Unknown index="574" dependencies="84 90 95 167 168 170 177"/>
-      <Unknown index="575" dependencies="90 170"/>
-      <Unknown index="576" dependencies="95 167 168 170 172 177 178"/>
-      <Unknown index="577" dependencies="90 172"/>
-      <Unknown index="578" dependencies="95 170 172 174 178 179"/>
-      <Unknown index="579" dependencies="90 174"/>
-      <Unknown index="580" dependencies="95 172 174 175 176 179 180"/>
-      <Unknown index="581" dependencies="90 175 176"/>
-      <Unknown index="582" dependencies="85 90 95 174 175 176 180"/>
-      <Unknown index="583" dependencies="167 168 170 177"/>
-      <Unknown index="584" dependencies="167 168 170 172 177 178"/>
-      <Unknown index="585" dependencies="170 172 174 178 179"/>
-      <Unknown index="586" dependencies="172 174 175 176 179 180"/>
-      <Unknown index="587" dependencies="230"/>
-      <Unknown index="588" dependencies="231"/>
+      <Unknown index="575" dependencies="92 169 170"/>
+      <Unknown index="576" dependencies="86 92 97 169 170 172 179"/>
+      <Unknown index="577" dependencies="92 172"/>
+      <Unknown index="578" dependencies="97 169 170 172 174 179 180"/>
+      <Unknown index="579" dependencies="92 174"/>
+      <Unknown index="580" dependencies="97 172 174 176 180 181"/>
+      <Unknown index="581" dependencies="92 176"/>
+      <Unknown index="582" dependencies="97 174 176 177 178 181 182"/>
+      <Unknown index="583" dependencies="92 177 178"/>
+      <Unknown index="584" dependencies="87 92 97 176 177 178 182"/>
+      <Unknown index="585" dependencies="169 170 172 179"/>
+      <Unknown index="586" dependencies="169 170 172 174 179 180"/>
+      <Unknown index="587" dependencies="172 174 176 180 181"/>
+      <Unknown index="588" dependencies="174 176 177 178 181 182"/>
       <Unknown index="589" dependencies="232"/>
       <Unknown index="590" dependencies="233"/>
       <Unknown index="591" dependencies="234"/>
@@ -4122,57 +4128,57 @@
       <Unknown index="633" dependencies="276"/>
       <Unknown index="634" dependencies="277"/>
       <Unknown index="635" dependencies="278"/>
-      <Unknown index="636" dependencies="84 86 90 91 95 167 168 170 172 177 178 181 182 231"/>
-      <Unknown index="637" dependencies="84 90 95 167 168 170 172 177 178 181 182 183 230 232"/>
-      <Unknown index="638" dependencies="84 90 95 167 168 170 172 177 178 182 183 184 231 233"/>
-      <Unknown index="639" dependencies="84 90 95 167 168 170 172 177 178 183 184 185 232 234"/>
-      <Unknown index="640" dependencies="84 90 95 167 168 170 172 177 178 184 185 186 233 235"/>
-      <Unknown index="641" dependencies="84 90 95 167 168 170 172 177 178 185 186 187 234 236"/>
-      <Unknown index="642" dependencies="84 90 95 167 168 170 172 177 178 186 187 188 235 237"/>
-      <Unknown index="643" dependencies="84 90 95 167 168 170 172 177 178 187 188 189 236 238"/>
-      <Unknown index="644" dependencies="84 90 95 167 168 170 172 177 178 188 189 190 237 239"/>
-      <Unknown index="645" dependencies="84 90 95 167 168 170 172 177 178 189 190 191 238 240"/>
-      <Unknown index="646" dependencies="84 90 95 167 168 170 172 177 178 190 191 192 239 241"/>
-      <Unknown index="647" dependencies="84 90 95 167 168 170 172 177 178 191 192 193 240 242"/>
-      <Unknown index="648" dependencies="84 90 95 167 168 170 172 177 178 192 193 194 241 243"/>
-      <Unknown index="649" dependencies="84 90 95 167 168 170 172 177 178 193 194 195 242 244"/>
-      <Unknown index="650" dependencies="84 90 95 167 168 170 172 177 178 194 195 196 243 245"/>
-      <Unknown index="651" dependencies="84 90 95 167 168 170 172 177 178 195 196 197 244 246"/>
-      <Unknown index="652" dependencies="84 90 95 167 168 170 172 177 178 196 197 198 245 247"/>
-      <Unknown index="653" dependencies="84 90 95 167 168 170 172 177 178 197 198 199 246 248"/>
-      <Unknown index="654" dependencies="84 90 95 167 168 170 172 177 178 198 199 200 247 249"/>
-      <Unknown index="655" dependencies="84 90 95 167 168 170 172 177 178 199 200 201 248 250"/>
-      <Unknown index="656" dependencies="84 90 95 167 168 170 172 177 178 200 201 202 249 251"/>
-      <Unknown index="657" dependencies="84 90 95 167 168 170 172 177 178 201 202 203 250 252"/>
-      <Unknown index="658" dependencies="84 90 95 167 168 170 172 177 178 202 203 204 251 253"/>
-      <Unknown index="659" dependencies="84 90 95 167 168 170 172 177 178 203 204 205 252 254"/>
-      <Unknown index="660" dependencies="84 90 95 167 168 170 172 177 178 204 205 206 253 255"/>
-      <Unknown index="661" dependencies="84 90 95 167 168 170 172 177 178 205 206 207 254 256"/>
-      <Unknown index="662" dependencies="84 90 95 167 168 170 172 177 178 206 207 208 255 257"/>
-      <Unknown index="663" dependencies="84 90 95 167 168 170 172 177 178 207 208 209 256 258"/>
-      <Unknown index="664" dependencies="84 90 95 167 168 170 172 177 178 208 209 210 257 259"/>
-      <Unknown index="665" dependencies="84 90 95 167 168 170 172 177 178 209 210 211 258 260"/>
-      <Unknown index="666" dependencies="84 90 95 167 168 170 172 177 178 210 211 212 259 261"/>
-      <Unknown index="667" dependencies="84 90 95 167 168 170 172 177 178 211 212 213 260 262"/>
-      <Unknown index="668" dependencies="84 90 95 167 168 170 172 177 178 212 213 214 261 263"/>
-      <Unknown index="669" dependencies="84 90 95 167 168 170 172 177 178 213 214 215 262 264"/>
-      <Unknown index="670" dependencies="84 90 95 167 168 170 172 177 178 214 215 216 263 265"/>
-      <Unknown index="671" dependencies="84 90 95 167 168 170 172 177 178 215 216 217 264 266"/>
-      <Unknown index="672" dependencies="84 90 95 167 168 170 172 177 178 216 217 218 265 267"/>
-      <Unknown index="673" dependencies="84 90 95 167 168 170 172 177 178 217 218 219 266 268"/>
-      <Unknown index="674" dependencies="84 90 95 167 168 170 172 177 178 218 219 220 267 269"/>
-      <Unknown index="675" dependencies="84 90 95 167 168 170 172 177 178 219 220 221 268 270"/>
-      <Unknown index="676" dependencies="84 90 95 167 168 170 172 177 178 220 221 222 269 271"/>
-      <Unknown index="677" dependencies="84 90 95 167 168 170 172 177 178 221 222 223 270 272"/>
-      <Unknown index="678" dependencies="84 90 95 167 168 170 172 177 178 222 223 224 271 273"/>
-      <Unknown index="679" dependencies="84 90 95 167 168 170 172 177 178 223 224 225 272 274"/>
-      <Unknown index="680" dependencies="84 90 95 167 168 170 172 177 178 224 225 226 273 275"/>
-      <Unknown index="681" dependencies="84 90 95 167 168 170 172 177 178 225 226 227 274 276"/>
-      <Unknown index="682" dependencies="84 90 95 167 168 170 172 177 178 226 227 228 275 277"/>
-      <Unknown index="683" dependencies="84 90 95 167 168 170 172 177 178 227 228 229 276 278"/>
-      <Unknown index="684" dependencies="84 90 95 167 168 170 172 177 178 228 229 277"/>
-      <Unknown index="685" dependencies="328"/>
-      <Unknown index="686" dependencies="329"/>
+      <Unknown index="636" dependencies="279"/>
+      <Unknown index="637" dependencies="280"/>
+      <Unknown index="638" dependencies="86 88 92 93 97 169 170 172 174 179 180 183 184 233"/>
+      <Unknown index="639" dependencies="86 92 97 169 170 172 174 179 180 183 184 185 232 234"/>
+      <Unknown index="640" dependencies="86 92 97 169 170 172 174 179 180 184 185 186 233 235"/>
+      <Unknown index="641" dependencies="86 92 97 169 170 172 174 179 180 185 186 187 234 236"/>
+      <Unknown index="642" dependencies="86 92 97 169 170 172 174 179 180 186 187 188 235 237"/>
+      <Unknown index="643" dependencies="86 92 97 169 170 172 174 179 180 187 188 189 236 238"/>
+      <Unknown index="644" dependencies="86 92 97 169 170 172 174 179 180 188 189 190 237 239"/>
+      <Unknown index="645" dependencies="86 92 97 169 170 172 174 179 180 189 190 191 238 240"/>
+      <Unknown index="646" dependencies="86 92 97 169 170 172 174 179 180 190 191 192 239 241"/>
+      <Unknown index="647" dependencies="86 92 97 169 170 172 174 179 180 191 192 193 240 242"/>
+      <Unknown index="648" dependencies="86 92 97 169 170 172 174 179 180 192 193 194 241 243"/>
+      <Unknown index="649" dependencies="86 92 97 169 170 172 174 179 180 193 194 195 242 244"/>
+      <Unknown index="650" dependencies="86 92 97 169 170 172 174 179 180 194 195 196 243 245"/>
+      <Unknown index="651" dependencies="86 92 97 169 170 172 174 179 180 195 196 197 244 246"/>
+      <Unknown index="652" dependencies="86 92 97 169 170 172 174 179 180 196 197 198 245 247"/>
+      <Unknown index="653" dependencies="86 92 97 169 170 172 174 179 180 197 198 199 246 248"/>
+      <Unknown index="654" dependencies="86 92 97 169 170 172 174 179 180 198 199 200 247 249"/>
+      <Unknown index="655" dependencies="86 92 97 169 170 172 174 179 180 199 200 201 248 250"/>
+      <Unknown index="656" dependencies="86 92 97 169 170 172 174 179 180 200 201 202 249 251"/>
+      <Unknown index="657" dependencies="86 92 97 169 170 172 174 179 180 201 202 203 250 252"/>
+      <Unknown index="658" dependencies="86 92 97 169 170 172 174 179 180 202 203 204 251 253"/>
+      <Unknown index="659" dependencies="86 92 97 169 170 172 174 179 180 203 204 205 252 254"/>
+      <Unknown index="660" dependencies="86 92 97 169 170 172 174 179 180 204 205 206 253 255"/>
+      <Unknown index="661" dependencies="86 92 97 169 170 172 174 179 180 205 206 207 254 256"/>
+      <Unknown index="662" dependencies="86 92 97 169 170 172 174 179 180 206 207 208 255 257"/>
+      <Unknown index="663" dependencies="86 92 97 169 170 172 174 179 180 207 208 209 256 258"/>
+      <Unknown index="664" dependencies="86 92 97 169 170 172 174 179 180 208 209 210 257 259"/>
+      <Unknown index="665" dependencies="86 92 97 169 170 172 174 179 180 209 210 211 258 260"/>
+      <Unknown index="666" dependencies="86 92 97 169 170 172 174 179 180 210 211 212 259 261"/>
+      <Unknown index="667" dependencies="86 92 97 169 170 172 174 179 180 211 212 213 260 262"/>
+      <Unknown index="668" dependencies="86 92 97 169 170 172 174 179 180 212 213 214 261 263"/>
+      <Unknown index="669" dependencies="86 92 97 169 170 172 174 179 180 213 214 215 262 264"/>
+      <Unknown index="670" dependencies="86 92 97 169 170 172 174 179 180 214 215 216 263 265"/>
+      <Unknown index="671" dependencies="86 92 97 169 170 172 174 179 180 215 216 217 264 266"/>
+      <Unknown index="672" dependencies="86 92 97 169 170 172 174 179 180 216 217 218 265 267"/>
+      <Unknown index="673" dependencies="86 92 97 169 170 172 174 179 180 217 218 219 266 268"/>
+      <Unknown index="674" dependencies="86 92 97 169 170 172 174 179 180 218 219 220 267 269"/>
+      <Unknown index="675" dependencies="86 92 97 169 170 172 174 179 180 219 220 221 268 270"/>
+      <Unknown index="676" dependencies="86 92 97 169 170 172 174 179 180 220 221 222 269 271"/>
+      <Unknown index="677" dependencies="86 92 97 169 170 172 174 179 180 221 222 223 270 272"/>
+      <Unknown index="678" dependencies="86 92 97 169 170 172 174 179 180 222 223 224 271 273"/>
+      <Unknown index="679" dependencies="86 92 97 169 170 172 174 179 180 223 224 225 272 274"/>
+      <Unknown index="680" dependencies="86 92 97 169 170 172 174 179 180 224 225 226 273 275"/>
+      <Unknown index="681" dependencies="86 92 97 169 170 172 174 179 180 225 226 227 274 276"/>
+      <Unknown index="682" dependencies="86 92 97 169 170 172 174 179 180 226 227 228 275 277"/>
+      <Unknown index="683" dependencies="86 92 97 169 170 172 174 179 180 227 228 229 276 278"/>
+      <Unknown index="684" dependencies="86 92 97 169 170 172 174 179 180 228 229 230 277 279"/>
+      <Unknown index="685" dependencies="86 92 97 169 170 172 174 179 180 229 230 231 278 280"/>
+      <Unknown index="686" dependencies="86 92 97 169 170 172 174 179 180 230 231 279"/>
       <Unknown index="687" dependencies="330"/>
       <Unknown index="688" dependencies="331"/>
       <Unknown index="689" dependencies="332"/>
@@ -4220,57 +4226,57 @@
       <Unknown index="731" dependencies="374"/>
       <Unknown index="732" dependencies="375"/>
       <Unknown index="733" dependencies="376"/>
-      <Unknown index="734" dependencies="87 90 92 95 167 168 170 172 174 177 178 179 279 280 329"/>
-      <Unknown index="735" dependencies="90 95 167 168 170 172 174 177 178 179 279 280 281 328 330"/>
-      <Unknown index="736" dependencies="90 95 167 168 170 172 174 177 178 179 280 281 282 329 331"/>
-      <Unknown index="737" dependencies="90 95 167 168 170 172 174 177 178 179 281 282 283 330 332"/>
-      <Unknown index="738" dependencies="90 95 167 168 170 172 174 177 178 179 282 283 284 331 333"/>
-      <Unknown index="739" dependencies="90 95 167 168 170 172 174 177 178 179 283 284 285 332 334"/>
-      <Unknown index="740" dependencies="90 95 167 168 170 172 174 177 178 179 284 285 286 333 335"/>
-      <Unknown index="741" dependencies="90 95 167 168 170 172 174 177 178 179 285 286 287 334 336"/>
-      <Unknown index="742" dependencies="90 95 167 168 170 172 174 177 178 179 286 287 288 335 337"/>
-      <Unknown index="743" dependencies="90 95 167 168 170 172 174 177 178 179 287 288 289 336 338"/>
-      <Unknown index="744" dependencies="90 95 167 168 170 172 174 177 178 179 288 289 290 337 339"/>
-      <Unknown index="745" dependencies="90 95 167 168 170 172 174 177 178 179 289 290 291 338 340"/>
-      <Unknown index="746" dependencies="90 95 167 168 170 172 174 177 178 179 290 291 292 339 341"/>
-      <Unknown index="747" dependencies="90 95 167 168 170 172 174 177 178 179 291 292 293 340 342"/>
-      <Unknown index="748" dependencies="90 95 167 168 170 172 174 177 178 179 292 293 294 341 343"/>
-      <Unknown index="749" dependencies="90 95 167 168 170 172 174 177 178 179 293 294 295 342 344"/>
-      <Unknown index="750" dependencies="90 95 167 168 170 172 174 177 178 179 294 295 296 343 345"/>
-      <Unknown index="751" dependencies="90 95 167 168 170 172 174 177 178 179 295 296 297 344 346"/>
-      <Unknown index="752" dependencies="90 95 167 168 170 172 174 177 178 179 296 297 298 345 347"/>
-      <Unknown index="753" dependencies="90 95 167 168 170 172 174 177 178 179 297 298 299 346 348"/>
-      <Unknown index="754" dependencies="90 95 167 168 170 172 174 177 178 179 298 299 300 347 349"/>
-      <Unknown index="755" dependencies="90 95 167 168 170 172 174 177 178 179 299 300 301 348 350"/>
-      <Unknown index="756" dependencies="90 95 167 168 170 172 174 177 178 179 300 301 302 349 351"/>
-      <Unknown index="757" dependencies="90 95 167 168 170 172 174 177 178 179 301 302 303 350 352"/>
-      <Unknown index="758" dependencies="90 95 167 168 170 172 174 177 178 179 302 303 304 351 353"/>
-      <Unknown index="759" dependencies="90 95 167 168 170 172 174 177 178 179 303 304 305 352 354"/>
-      <Unknown index="760" dependencies="90 95 167 168 170 172 174 177 178 179 304 305 306 353 355"/>
-      <Unknown index="761" dependencies="90 95 167 168 170 172 174 177 178 179 305 306 307 354 356"/>
-      <Unknown index="762" dependencies="90 95 167 168 170 172 174 177 178 179 306 307 308 355 357"/>
-      <Unknown index="763" dependencies="90 95 167 168 170 172 174 177 178 179 307 308 309 356 358"/>
-      <Unknown index="764" dependencies="90 95 167 168 170 172 174 177 178 179 308 309 310 357 359"/>
-      <Unknown index="765" dependencies="90 95 167 168 170 172 174 177 178 179 309 310 311 358 360"/>
-      <Unknown index="766" dependencies="90 95 167 168 170 172 174 177 178 179 310 311 312 359 361"/>
-      <Unknown index="767" dependencies="90 95 167 168 170 172 174 177 178 179 311 312 313 360 362"/>
-      <Unknown index="768" dependencies="90 95 167 168 170 172 174 177 178 179 312 313 314 361 363"/>
-      <Unknown index="769" dependencies="90 95 167 168 170 172 174 177 178 179 313 314 315 362 364"/>
-      <Unknown index="770" dependencies="90 95 167 168 170 172 174 177 178 179 314 315 316 363 365"/>
-      <Unknown index="771" dependencies="90 95 167 168 170 172 174 177 178 179 315 316 317 364 366"/>
-      <Unknown index="772" dependencies="90 95 167 168 170 172 174 177 178 179 316 317 318 365 367"/>
-      <Unknown index="773" dependencies="90 95 167 168 170 172 174 177 178 179 317 318 319 366 368"/>
-      <Unknown index="774" dependencies="90 95 167 168 170 172 174 177 178 179 318 319 320 367 369"/>
-      <Unknown index="775" dependencies="90 95 167 168 170 172 174 177 178 179 319 320 321 368 370"/>
-      <Unknown index="776" dependencies="90 95 167 168 170 172 174 177 178 179 320 321 322 369 371"/>
-      <Unknown index="777" dependencies="90 95 167 168 170 172 174 177 178 179 321 322 323 370 372"/>
-      <Unknown index="778" dependencies="90 95 167 168 170 172 174 177 178 179 322 323 324 371 373"/>
-      <Unknown index="779" dependencies="90 95 167 168 170 172 174 177 178 179 323 324 325 372 374"/>
-      <Unknown index="780" dependencies="90 95 167 168 170 172 174 177 178 179 324 325 326 373 375"/>
-      <Unknown index="781" dependencies="90 95 167 168 170 172 174 177 178 179 325 326 327 374 376"/>
-      <Unknown index="782" dependencies="90 95 167 168 170 172 174 177 178 179 326 327 375"/>
-      <Unknown index="783" dependencies="426"/>
-      <Unknown index="784" dependencies="427"/>
+      <Unknown index="734" dependencies="377"/>
+      <Unknown index="735" dependencies="378"/>
+      <Unknown index="736" dependencies="89 92 94 97 169 170 172 174 176 179 180 181 281 282 331"/>
+      <Unknown index="737" dependencies="92 97 169 170 172 174 176 179 180 181 281 282 283 330 332"/>
+      <Unknown index="738" dependencies="92 97 169 170 172 174 176 179 180 181 282 283 284 331 333"/>
+      <Unknown index="739" dependencies="92 97 169 170 172 174 176 179 180 181 283 284 285 332 334"/>
+      <Unknown index="740" dependencies="92 97 169 170 172 174 176 179 180 181 284 285 286 333 335"/>
+      <Unknown index="741" dependencies="92 97 169 170 172 174 176 179 180 181 285 286 287 334 336"/>
+      <Unknown index="742" dependencies="92 97 169 170 172 174 176 179 180 181 286 287 288 335 337"/>
+      <Unknown index="743" dependencies="92 97 169 170 172 174 176 179 180 181 287 288 289 336 338"/>
+      <Unknown index="744" dependencies="92 97 169 170 172 174 176 179 180 181 288 289 290 337 339"/>
+      <Unknown index="745" dependencies="92 97 169 170 172 174 176 179 180 181 289 290 291 338 340"/>
+      <Unknown index="746" dependencies="92 97 169 170 172 174 176 179 180 181 290 291 292 339 341"/>
+      <Unknown index="747" dependencies="92 97 169 170 172 174 176 179 180 181 291 292 293 340 342"/>
+      <Unknown index="748" dependencies="92 97 169 170 172 174 176 179 180 181 292 293 294 341 343"/>
+      <Unknown index="749" dependencies="92 97 169 170 172 174 176 179 180 181 293 294 295 342 344"/>
+      <Unknown index="750" dependencies="92 97 169 170 172 174 176 179 180 181 294 295 296 343 345"/>
+      <Unknown index="751" dependencies="92 97 169 170 172 174 176 179 180 181 295 296 297 344 346"/>
+      <Unknown index="752" dependencies="92 97 169 170 172 174 176 179 180 181 296 297 298 345 347"/>
+      <Unknown index="753" dependencies="92 97 169 170 172 174 176 179 180 181 297 298 299 346 348"/>
+      <Unknown index="754" dependencies="92 97 169 170 172 174 176 179 180 181 298 299 300 347 349"/>
+      <Unknown index="755" dependencies="92 97 169 170 172 174 176 179 180 181 299 300 301 348 350"/>
+      <Unknown index="756" dependencies="92 97 169 170 172 174 176 179 180 181 300 301 302 349 351"/>
+      <Unknown index="757" dependencies="92 97 169 170 172 174 176 179 180 181 301 302 303 350 352"/>
+      <Unknown index="758" dependencies="92 97 169 170 172 174 176 179 180 181 302 303 304 351 353"/>
+      <Unknown index="759" dependencies="92 97 169 170 172 174 176 179 180 181 303 304 305 352 354"/>
+      <Unknown index="760" dependencies="92 97 169 170 172 174 176 179 180 181 304 305 306 353 355"/>
+      <Unknown index="761" dependencies="92 97 169 170 172 174 176 179 180 181 305 306 307 354 356"/>
+      <Unknown index="762" dependencies="92 97 169 170 172 174 176 179 180 181 306 307 308 355 357"/>
+      <Unknown index="763" dependencies="92 97 169 170 172 174 176 179 180 181 307 308 309 356 358"/>
+      <Unknown index="764" dependencies="92 97 169 170 172 174 176 179 180 181 308 309 310 357 359"/>
+      <Unknown index="765" dependencies="92 97 169 170 172 174 176 179 180 181 309 310 311 358 360"/>
+      <Unknown index="766" dependencies="92 97 169 170 172 174 176 179 180 181 310 311 312 359 361"/>
+      <Unknown index="767" dependencies="92 97 169 170 172 174 176 179 180 181 311 312 313 360 362"/>
+      <Unknown index="768" dependencies="92 97 169 170 172 174 176 179 180 181 312 313 314 361 363"/>
+      <Unknown index="769" dependencies="92 97 169 170 172 174 176 179 180 181 313 314 315 362 364"/>
+      <Unknown index="770" dependencies="92 97 169 170 172 174 176 179 180 181 314 315 316 363 365"/>
+      <Unknown index="771" dependencies="92 97 169 170 172 174 176 179 180 181 315 316 317 364 366"/>
+      <Unknown index="772" dependencies="92 97 169 170 172 174 176 179 180 181 316 317 318 365 367"/>
+      <Unknown index="773" dependencies="92 97 169 170 172 174 176 179 180 181 317 318 319 366 368"/>
+      <Unknown index="774" dependencies="92 97 169 170 172 174 176 179 180 181 318 319 320 367 369"/>
+      <Unknown index="775" dependencies="92 97 169 170 172 174 176 179 180 181 319 320 321 368 370"/>
+      <Unknown index="776" dependencies="92 97 169 170 172 174 176 179 180 181 320 321 322 369 371"/>
+      <Unknown index="777" dependencies="92 97 169 170 172 174 176 179 180 181 321 322 323 370 372"/>
+      <Unknown index="778" dependencies="92 97 169 170 172 174 176 179 180 181 322 323 324 371 373"/>
+      <Unknown index="779" dependencies="92 97 169 170 172 174 176 179 180 181 323 324 325 372 374"/>
+      <Unknown index="780" dependencies="92 97 169 170 172 174 176 179 180 181 324 325 326 373 375"/>
+      <Unknown index="781" dependencies="92 97 169 170 172 174 176 179 180 181 325 326 327 374 376"/>
+      <Unknown index="782" dependencies="92 97 169 170 172 174 176 179 180 181 326 327 328 375 377"/>
+      <Unknown index="783" dependencies="92 97 169 170 172 174 176 179 180 181 327 328 329 376 378"/>
+      <Unknown index="784" dependencies="92 97 169 170 172 174 176 179 180 181 328 329 377"/>
       <Unknown index="785" dependencies="428"/>
       <Unknown index="786" dependencies="429"/>
       <Unknown index="787" dependencies="430"/>
@@ -4318,57 +4324,57 @@
       <Unknown index="829" dependencies="472"/>
       <Unknown index="830" dependencies="473"/>
       <Unknown index="831" dependencies="474"/>
-      <Unknown index="832" dependencies="88 90 93 95 170 172 174 175 176 178 179 180 377 378 427"/>
-      <Unknown index="833" dependencies="90 95 170 172 174 175 176 178 179 180 377 378 379 426 428"/>
-      <Unknown index="834" dependencies="90 95 170 172 174 175 176 178 179 180 378 379 380 427 429"/>
-      <Unknown index="835" dependencies="90 95 170 172 174 175 176 178 179 180 379 380 381 428 430"/>
-      <Unknown index="836" dependencies="90 95 170 172 174 175 176 178 179 180 380 381 382 429 431"/>
-      <Unknown index="837" dependencies="90 95 170 172 174 175 176 178 179 180 381 382 383 430 432"/>
-      <Unknown index="838" dependencies="90 95 170 172 174 175 176 178 179 180 382 383 384 431 433"/>
-      <Unknown index="839" dependencies="90 95 170 172 174 175 176 178 179 180 383 384 385 432 434"/>
-      <Unknown index="840" dependencies="90 95 170 172 174 175 176 178 179 180 384 385 386 433 435"/>
-      <Unknown index="841" dependencies="90 95 170 172 174 175 176 178 179 180 385 386 387 434 436"/>
-      <Unknown index="842" dependencies="90 95 170 172 174 175 176 178 179 180 386 387 388 435 437"/>
-      <Unknown index="843" dependencies="90 95 170 172 174 175 176 178 179 180 387 388 389 436 438"/>
-      <Unknown index="844" dependencies="90 95 170 172 174 175 176 178 179 180 388 389 390 437 439"/>
-      <Unknown index="845" dependencies="90 95 170 172 174 175 176 178 179 180 389 390 391 438 440"/>
-      <Unknown index="846" dependencies="90 95 170 172 174 175 176 178 179 180 390 391 392 439 441"/>
-      <Unknown index="847" dependencies="90 95 170 172 174 175 176 178 179 180 391 392 393 440 442"/>
-      <Unknown index="848" dependencies="90 95 170 172 174 175 176 178 179 180 392 393 394 441 443"/>
-      <Unknown index="849" dependencies="90 95 170 172 174 175 176 178 179 180 393 394 395 442 444"/>
-      <Unknown index="850" dependencies="90 95 170 172 174 175 176 178 179 180 394 395 396 443 445"/>
-      <Unknown index="851" dependencies="90 95 170 172 174 175 176 178 179 180 395 396 397 444 446"/>
-      <Unknown index="852" dependencies="90 95 170 172 174 175 176 178 179 180 396 397 398 445 447"/>
-      <Unknown index="853" dependencies="90 95 170 172 174 175 176 178 179 180 397 398 399 446 448"/>
-      <Unknown index="854" dependencies="90 95 170 172 174 175 176 178 179 180 398 399 400 447 449"/>
-      <Unknown index="855" dependencies="90 95 170 172 174 175 176 178 179 180 399 400 401 448 450"/>
-      <Unknown index="856" dependencies="90 95 170 172 174 175 176 178 179 180 400 401 402 449 451"/>
-      <Unknown index="857" dependencies="90 95 170 172 174 175 176 178 179 180 401 402 403 450 452"/>
-      <Unknown index="858" dependencies="90 95 170 172 174 175 176 178 179 180 402 403 404 451 453"/>
-      <Unknown index="859" dependencies="90 95 170 172 174 175 176 178 179 180 403 404 405 452 454"/>
-      <Unknown index="860" dependencies="90 95 170 172 174 175 176 178 179 180 404 405 406 453 455"/>
-      <Unknown index="861" dependencies="90 95 170 172 174 175 176 178 179 180 405 406 407 454 456"/>
-      <Unknown index="862" dependencies="90 95 170 172 174 175 176 178 179 180 406 407 408 455 457"/>
-      <Unknown index="863" dependencies="90 95 170 172 174 175 176 178 179 180 407 408 409 456 458"/>
-      <Unknown index="864" dependencies="90 95 170 172 174 175 176 178 179 180 408 409 410 457 459"/>
-      <Unknown index="865" dependencies="90 95 170 172 174 175 176 178 179 180 409 410 411 458 460"/>
-      <Unknown index="866" dependencies="90 95 170 172 174 175 176 178 179 180 410 411 412 459 461"/>
-      <Unknown index="867" dependencies="90 95 170 172 174 175 176 178 179 180 411 412 413 460 462"/>
-      <Unknown index="868" dependencies="90 95 170 172 174 175 176 178 179 180 412 413 414 461 463"/>
-      <Unknown index="869" dependencies="90 95 170 172 174 175 176 178 179 180 413 414 415 462 464"/>
-      <Unknown index="870" dependencies="90 95 170 172 174 175 176 178 179 180 414 415 416 463 465"/>
-      <Unknown index="871" dependencies="90 95 170 172 174 175 176 178 179 180 415 416 417 464 466"/>
-      <Unknown index="872" dependencies="90 95 170 172 174 175 176 178 179 180 416 417 418 465 467"/>
-      <Unknown index="873" dependencies="90 95 170 172 174 175 176 178 179 180 417 418 419 466 468"/>
-      <Unknown index="874" dependencies="90 95 170 172 174 175 176 178 179 180 418 419 420 467 469"/>
-      <Unknown index="875" dependencies="90 95 170 172 174 175 176 178 179 180 419 420 421 468 470"/>
-      <Unknown index="876" dependencies="90 95 170 172 174 175 176 178 179 180 420 421 422 469 471"/>
-      <Unknown index="877" dependencies="90 95 170 172 174 175 176 178 179 180 421 422 423 470 472"/>
-      <Unknown index="878" dependencies="90 95 170 172 174 175 176 178 179 180 422 423 424 471 473"/>
-      <Unknown index="879" dependencies="90 95 170 172 174 175 176 178 179 180 423 424 425 472 474"/>
-      <Unknown index="880" dependencies="90 95 170 172 174 175 176 178 179 180 424 425 473"/>
-      <Unknown index="881" dependencies="524"/>
-      <Unknown index="882" dependencies="525"/>
+      <Unknown index="832" dependencies="475"/>
+      <Unknown index="833" dependencies="476"/>
+      <Unknown index="834" dependencies="90 92 95 97 172 174 176 177 178 180 181 182 379 380 429"/>
+      <Unknown index="835" dependencies="92 97 172 174 176 177 178 180 181 182 379 380 381 428 430"/>
+      <Unknown index="836" dependencies="92 97 172 174 176 177 178 180 181 182 380 381 382 429 431"/>
+      <Unknown index="837" dependencies="92 97 172 174 176 177 178 180 181 182 381 382 383 430 432"/>
+      <Unknown index="838" dependencies="92 97 172 174 176 177 178 180 181 182 382 383 384 431 433"/>
+      <Unknown index="839" dependencies="92 97 172 174 176 177 178 180 181 182 383 384 385 432 434"/>
+      <Unknown index="840" dependencies="92 97 172 174 176 177 178 180 181 182 384 385 386 433 435"/>
+      <Unknown index="841" dependencies="92 97 172 174 176 177 178 180 181 182 385 386 387 434 436"/>
+      <Unknown index="842" dependencies="92 97 172 174 176 177 178 180 181 182 386 387 388 435 437"/>
+      <Unknown index="843" dependencies="92 97 172 174 176 177 178 180 181 182 387 388 389 436 438"/>
+      <Unknown index="844" dependencies="92 97 172 174 176 177 178 180 181 182 388 389 390 437 439"/>
+      <Unknown index="845" dependencies="92 97 172 174 176 177 178 180 181 182 389 390 391 438 440"/>
+      <Unknown index="846" dependencies="92 97 172 174 176 177 178 180 181 182 390 391 392 439 441"/>
+      <Unknown index="847" dependencies="92 97 172 174 176 177 178 180 181 182 391 392 393 440 442"/>
+      <Unknown index="848" dependencies="92 97 172 174 176 177 178 180 181 182 392 393 394 441 443"/>
+      <Unknown index="849" dependencies="92 97 172 174 176 177 178 180 181 182 393 394 395 442 444"/>
+      <Unknown index="850" dependencies="92 97 172 174 176 177 178 180 181 182 394 395 396 443 445"/>
+      <Unknown index="851" dependencies="92 97 172 174 176 177 178 180 181 182 395 396 397 444 446"/>
+      <Unknown index="852" dependencies="92 97 172 174 176 177 178 180 181 182 396 397 398 445 447"/>
+      <Unknown index="853" dependencies="92 97 172 174 176 177 178 180 181 182 397 398 399 446 448"/>
+      <Unknown index="854" dependencies="92 97 172 174 176 177 178 180 181 182 398 399 400 447 449"/>
+      <Unknown index="855" dependencies="92 97 172 174 176 177 178 180 181 182 399 400 401 448 450"/>
+      <Unknown index="856" dependencies="92 97 172 174 176 177 178 180 181 182 400 401 402 449 451"/>
+      <Unknown index="857" dependencies="92 97 172 174 176 177 178 180 181 182 401 402 403 450 452"/>
+      <Unknown index="858" dependencies="92 97 172 174 176 177 178 180 181 182 402 403 404 451 453"/>
+      <Unknown index="859" dependencies="92 97 172 174 176 177 178 180 181 182 403 404 405 452 454"/>
+      <Unknown index="860" dependencies="92 97 172 174 176 177 178 180 181 182 404 405 406 453 455"/>
+      <Unknown index="861" dependencies="92 97 172 174 176 177 178 180 181 182 405 406 407 454 456"/>
+      <Unknown index="862" dependencies="92 97 172 174 176 177 178 180 181 182 406 407 408 455 457"/>
+      <Unknown index="863" dependencies="92 97 172 174 176 177 178 180 181 182 407 408 409 456 458"/>
+      <Unknown index="864" dependencies="92 97 172 174 176 177 178 180 181 182 408 409 410 457 459"/>
+      <Unknown index="865" dependencies="92 97 172 174 176 177 178 180 181 182 409 410 411 458 460"/>
+      <Unknown index="866" dependencies="92 97 172 174 176 177 178 180 181 182 410 411 412 459 461"/>
+      <Unknown index="867" dependencies="92 97 172 174 176 177 178 180 181 182 411 412 413 460 462"/>
+      <Unknown index="868" dependencies="92 97 172 174 176 177 178 180 181 182 412 413 414 461 463"/>
+      <Unknown index="869" dependencies="92 97 172 174 176 177 178 180 181 182 413 414 415 462 464"/>
+      <Unknown index="870" dependencies="92 97 172 174 176 177 178 180 181 182 414 415 416 463 465"/>
+      <Unknown index="871" dependencies="92 97 172 174 176 177 178 180 181 182 415 416 417 464 466"/>
+      <Unknown index="872" dependencies="92 97 172 174 176 177 178 180 181 182 416 417 418 465 467"/>
+      <Unknown index="873" dependencies="92 97 172 174 176 177 178 180 181 182 417 418 419 466 468"/>
+      <Unknown index="874" dependencies="92 97 172 174 176 177 178 180 181 182 418 419 420 467 469"/>
+      <Unknown index="875" dependencies="92 97 172 174 176 177 178 180 181 182 419 420 421 468 470"/>
+      <Unknown index="876" dependencies="92 97 172 174 176 177 178 180 181 182 420 421 422 469 471"/>
+      <Unknown index="877" dependencies="92 97 172 174 176 177 178 180 181 182 421 422 423 470 472"/>
+      <Unknown index="878" dependencies="92 97 172 174 176 177 178 180 181 182 422 423 424 471 473"/>
+      <Unknown index="879" dependencies="92 97 172 174 176 177 178 180 181 182 423 424 425 472 474"/>
+      <Unknown index="880" dependencies="92 97 172 174 176 177 178 180 181 182 424 425 426 473 475"/>
+      <Unknown index="881" dependencies="92 97 172 174 176 177 178 180 181 182 425 426 427 474 476"/>
+      <Unknown index="882" dependencies="92 97 172 174 176 177 178 180 181 182 426 427 475"/>
       <Unknown index="883" dependencies="526"/>
       <Unknown index="884" dependencies="527"/>
       <Unknown index="885" dependencies="528"/>
@@ -4416,59 +4422,59 @@
       <Unknown index="927" dependencies="570"/>
       <Unknown index="928" dependencies="571"/>
       <Unknown index="929" dependencies="572"/>
-      <Unknown index="930" dependencies="85 89 90 94 95 172 174 175 176 179 180 475 476 525"/>
-      <Unknown index="931" dependencies="85 90 95 172 174 175 176 179 180 475 476 477 524 526"/>
-      <Unknown index="932" dependencies="85 90 95 172 174 175 176 179 180 476 477 478 525 527"/>
-      <Unknown index="933" dependencies="85 90 95 172 174 175 176 179 180 477 478 479 526 528"/>
-      <Unknown index="934" dependencies="85 90 95 172 174 175 176 179 180 478 479 480 527 529"/>
-      <Unknown index="935" dependencies="85 90 95 172 174 175 176 179 180 479 480 481 528 530"/>
-      <Unknown index="936" dependencies="85 90 95 172 174 175 176 179 180 480 481 482 529 531"/>
-      <Unknown index="937" dependencies="85 90 95 172 174 175 176 179 180 481 482 483 530 532"/>
-      <Unknown index="938" dependencies="85 90 95 172 174 175 176 179 180 482 483 484 531 533"/>
-      <Unknown index="939" dependencies="85 90 95 172 174 175 176 179 180 483 484 485 532 534"/>
-      <Unknown index="940" dependencies="85 90 95 172 174 175 176 179 180 484 485 486 533 535"/>
-      <Unknown index="941" dependencies="85 90 95 172 174 175 176 179 180 485 486 487 534 536"/>
-      <Unknown index="942" dependencies="85 90 95 172 174 175 176 179 180 486 487 488 535 537"/>
-      <Unknown index="943" dependencies="85 90 95 172 174 175 176 179 180 487 488 489 536 538"/>
-      <Unknown index="944" dependencies="85 90 95 172 174 175 176 179 180 488 489 490 537 539"/>
-      <Unknown index="945" dependencies="85 90 95 172 174 175 176 179 180 489 490 491 538 540"/>
-      <Unknown index="946" dependencies="85 90 95 172 174 175 176 179 180 490 491 492 539 541"/>
-      <Unknown index="947" dependencies="85 90 95 172 174 175 176 179 180 491 492 493 540 542"/>
-      <Unknown index="948" dependencies="85 90 95 172 174 175 176 179 180 492 493 494 541 543"/>
-      <Unknown index="949" dependencies="85 90 95 172 174 175 176 179 180 493 494 495 542 544"/>
-      <Unknown index="950" dependencies="85 90 95 172 174 175 176 179 180 494 495 496 543 545"/>
-      <Unknown index="951" dependencies="85 90 95 172 174 175 176 179 180 495 496 497 544 546"/>
-      <Unknown index="952" dependencies="85 90 95 172 174 175 176 179 180 496 497 498 545 547"/>
-      <Unknown index="953" dependencies="85 90 95 172 174 175 176 179 180 497 498 499 546 548"/>
-      <Unknown index="954" dependencies="85 90 95 172 174 175 176 179 180 498 499 500 547 549"/>
-      <Unknown index="955" dependencies="85 90 95 172 174 175 176 179 180 499 500 501 548 550"/>
-      <Unknown index="956" dependencies="85 90 95 172 174 175 176 179 180 500 501 502 549 551"/>
-      <Unknown index="957" dependencies="85 90 95 172 174 175 176 179 180 501 502 503 550 552"/>
-      <Unknown index="958" dependencies="85 90 95 172 174 175 176 179 180 502 503 504 551 553"/>
-      <Unknown index="959" dependencies="85 90 95 172 174 175 176 179 180 503 504 505 552 554"/>
-      <Unknown index="960" dependencies="85 90 95 172 174 175 176 179 180 504 505 506 553 555"/>
-      <Unknown index="961" dependencies="85 90 95 172 174 175 176 179 180 505 506 507 554 556"/>
-      <Unknown index="962" dependencies="85 90 95 172 174 175 176 179 180 506 507 508 555 557"/>
-      <Unknown index="963" dependencies="85 90 95 172 174 175 176 179 180 507 508 509 556 558"/>
-      <Unknown index="964" dependencies="85 90 95 172 174 175 176 179 180 508 509 510 557 559"/>
-      <Unknown index="965" dependencies="85 90 95 172 174 175 176 179 180 509 510 511 558 560"/>
-      <Unknown index="966" dependencies="85 90 95 172 174 175 176 179 180 510 511 512 559 561"/>
-      <Unknown index="967" dependencies="85 90 95 172 174 175 176 179 180 511 512 513 560 562"/>
-      <Unknown index="968" dependencies="85 90 95 172 174 175 176 179 180 512 513 514 561 563"/>
-      <Unknown index="969" dependencies="85 90 95 172 174 175 176 179 180 513 514 515 562 564"/>
-      <Unknown index="970" dependencies="85 90 95 172 174 175 176 179 180 514 515 516 563 565"/>
-      <Unknown index="971" dependencies="85 90 95 172 174 175 176 179 180 515 516 517 564 566"/>
-      <Unknown index="972" dependencies="85 90 95 172 174 175 176 179 180 516 517 518 565 567"/>
-      <Unknown index="973" dependencies="85 90 95 172 174 175 176 179 180 517 518 519 566 568"/>
-      <Unknown index="974" dependencies="85 90 95 172 174 175 176 179 180 518 519 520 567 569"/>
-      <Unknown index="975" dependencies="85 90 95 172 174 175 176 179 180 519 520 521 568 570"/>
-      <Unknown index="976" dependencies="85 90 95 172 174 175 176 179 180 520 521 522 569 571"/>
-      <Unknown index="977" dependencies="85 90 95 172 174 175 176 179 180 521 522 523 570 572"/>
-      <Unknown index="978" dependencies="85 90 95 172 174 175 176 179 180 522 523 571"/>
+      <Unknown index="930" dependencies="573"/>
+      <Unknown index="931" dependencies="574"/>
+      <Unknown index="932" dependencies="87 91 92 96 97 174 176 177 178 181 182 477 478 527"/>
+      <Unknown index="933" dependencies="87 92 97 174 176 177 178 181 182 477 478 479 526 528"/>
+      <Unknown index="934" dependencies="87 92 97 174 176 177 178 181 182 478 479 480 527 529"/>
+      <Unknown index="935" dependencies="87 92 97 174 176 177 178 181 182 479 480 481 528 530"/>
+      <Unknown index="936" dependencies="87 92 97 174 176 177 178 181 182 480 481 482 529 531"/>
+      <Unknown index="937" dependencies="87 92 97 174 176 177 178 181 182 481 482 483 530 532"/>
+      <Unknown index="938" dependencies="87 92 97 174 176 177 178 181 182 482 483 484 531 533"/>
+      <Unknown index="939" dependencies="87 92 97 174 176 177 178 181 182 483 484 485 532 534"/>
+      <Unknown index="940" dependencies="87 92 97 174 176 177 178 181 182 484 485 486 533 535"/>
+      <Unknown index="941" dependencies="87 92 97 174 176 177 178 181 182 485 486 487 534 536"/>
+      <Unknown index="942" dependencies="87 92 97 174 176 177 178 181 182 486 487 488 535 537"/>
+      <Unknown index="943" dependencies="87 92 97 174 176 177 178 181 182 487 488 489 536 538"/>
+      <Unknown index="944" dependencies="87 92 97 174 176 177 178 181 182 488 489 490 537 539"/>
+      <Unknown index="945" dependencies="87 92 97 174 176 177 178 181 182 489 490 491 538 540"/>
+      <Unknown index="946" dependencies="87 92 97 174 176 177 178 181 182 490 491 492 539 541"/>
+      <Unknown index="947" dependencies="87 92 97 174 176 177 178 181 182 491 492 493 540 542"/>
+      <Unknown index="948" dependencies="87 92 97 174 176 177 178 181 182 492 493 494 541 543"/>
+      <Unknown index="949" dependencies="87 92 97 174 176 177 178 181 182 493 494 495 542 544"/>
+      <Unknown index="950" dependencies="87 92 97 174 176 177 178 181 182 494 495 496 543 545"/>
+      <Unknown index="951" dependencies="87 92 97 174 176 177 178 181 182 495 496 497 544 546"/>
+      <Unknown index="952" dependencies="87 92 97 174 176 177 178 181 182 496 497 498 545 547"/>
+      <Unknown index="953" dependencies="87 92 97 174 176 177 178 181 182 497 498 499 546 548"/>
+      <Unknown index="954" dependencies="87 92 97 174 176 177 178 181 182 498 499 500 547 549"/>
+      <Unknown index="955" dependencies="87 92 97 174 176 177 178 181 182 499 500 501 548 550"/>
+      <Unknown index="956" dependencies="87 92 97 174 176 177 178 181 182 500 501 502 549 551"/>
+      <Unknown index="957" dependencies="87 92 97 174 176 177 178 181 182 501 502 503 550 552"/>
+      <Unknown index="958" dependencies="87 92 97 174 176 177 178 181 182 502 503 504 551 553"/>
+      <Unknown index="959" dependencies="87 92 97 174 176 177 178 181 182 503 504 505 552 554"/>
+      <Unknown index="960" dependencies="87 92 97 174 176 177 178 181 182 504 505 506 553 555"/>
+      <Unknown index="961" dependencies="87 92 97 174 176 177 178 181 182 505 506 507 554 556"/>
+      <Unknown index="962" dependencies="87 92 97 174 176 177 178 181 182 506 507 508 555 557"/>
+      <Unknown index="963" dependencies="87 92 97 174 176 177 178 181 182 507 508 509 556 558"/>
+      <Unknown index="964" dependencies="87 92 97 174 176 177 178 181 182 508 509 510 557 559"/>
+      <Unknown index="965" dependencies="87 92 97 174 176 177 178 181 182 509 510 511 558 560"/>
+      <Unknown index="966" dependencies="87 92 97 174 176 177 178 181 182 510 511 512 559 561"/>
+      <Unknown index="967" dependencies="87 92 97 174 176 177 178 181 182 511 512 513 560 562"/>
+      <Unknown index="968" dependencies="87 92 97 174 176 177 178 181 182 512 513 514 561 563"/>
+      <Unknown index="969" dependencies="87 92 97 174 176 177 178 181 182 513 514 515 562 564"/>
+      <Unknown index="970" dependencies="87 92 97 174 176 177 178 181 182 514 515 516 563 565"/>
+      <Unknown index="971" dependencies="87 92 97 174 176 177 178 181 182 515 516 517 564 566"/>
+      <Unknown index="972" dependencies="87 92 97 174 176 177 178 181 182 516 517 518 565 567"/>
+      <Unknown index="973" dependencies="87 92 97 174 176 177 178 181 182 517 518 519 566 568"/>
+      <Unknown index="974" dependencies="87 92 97 174 176 177 178 181 182 518 519 520 567 569"/>
+      <Unknown index="975" dependencies="87 92 97 174 176 177 178 181 182 519 520 521 568 570"/>
+      <Unknown index="976" dependencies="87 92 97 174 176 177 178 181 182 520 521 522 569 571"/>
+      <Unknown index="977" dependencies="87 92 97 174 176 177 178 181 182 521 522 523 570 572"/>
+      <Unknown index="978" dependencies="87 92 97 174 176 177 178 181 182 522 523 524 571 573"/>
+      <Unknown index="979" dependencies="87 92 97 174 176 177 178 181 182 523 524 525 572 574"/>
+      <Unknown index="980" dependencies="87 92 97 174 176 177 178 181 182 524 525 573"/>
     </Derivatives>
     <InitialUnknowns>
-      <Unknown index="96"/>
-      <Unknown index="97"/>
       <Unknown index="98"/>
       <Unknown index="99"/>
       <Unknown index="100"/>
@@ -5350,6 +5356,8 @@
       <Unknown index="976"/>
       <Unknown index="977"/>
       <Unknown index="978"/>
+      <Unknown index="979"/>
+      <Unknown index="980"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

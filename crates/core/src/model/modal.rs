@@ -2,16 +2,20 @@
 //! equation projected on `K` sine modes of the span's current length, the
 //! end nodes carried by a linear lifting,
 //!
-//!     w(s, t) = a(t)*(1 - s) + b(t)*s + sum_k q_k(t)*sin(k*pi*s),   s = x/L,
+//! ```text
+//! w(s, t) = a(t)*(1 - s) + b(t)*s + sum_k q_k(t)*sin(k*pi*s),   s = x/L,
+//! ```
 //!
 //! `a = w_0`, `b = w_n` (MODEL.md §4's end nodes: radius term,
 //! eccentricity, disturbance, boundary control). The velocity state is the
 //! sine coefficient of `w_t` itself, `r_k = 2*Int_0^1 w_t*sin(k*pi*s) ds`,
 //! so that no boundary acceleration is needed:
 //!
-//!     q_k' = r_k - (2/(k*pi))*(a' - (-1)^k*b')
-//!     r_k' = -(4v/L)*I1_k - (c^2 - v^2)*(k*pi/L)^2*q_k
-//!            - (2/L)*(v' + (d/m)*v)*I3_k - (d/m)*r_k
+//! ```text
+//! q_k' = r_k - (2/(k*pi))*(a' - (-1)^k*b')
+//! r_k' = -(4v/L)*I1_k - (c^2 - v^2)*(k*pi/L)^2*q_k
+//!        - (2/L)*(v' + (d/m)*v)*I3_k - (d/m)*r_k
+//! ```
 //!
 //! with `I3_k = Int_0^L w_x*sin(k*pi*x/L) dx` and `I1_k` the same of
 //! `w_xt`, both exact on the lifting plus the modes through the matrix
@@ -79,13 +83,14 @@ impl Basis {
         self.k == 0
     }
 
-    /// `sum_j G_kj*x_j` over the `j` of parity opposite to `k` (the others are 0).
+    /// `start + sum_j G_kj*x_j` (the zeros of `G` add exactly 0 to a
+    /// finite sum: a dense row is cheaper than skipping them).
     #[inline]
     fn skew<T: Scalar>(&self, k: usize, x: &[T], start: T) -> T {
         let row = &self.g[k * self.k..(k + 1) * self.k];
         let mut sum = start;
-        for j in ((k + 1) % 2..self.k).step_by(2) {
-            sum += x[j] * row[j];
+        for (&g, &xj) in row.iter().zip(x) {
+            sum += xj * g;
         }
         sum
     }
@@ -114,19 +119,26 @@ impl Basis {
     ) {
         let k = self.k;
         let (q, r, dq, dr) = (&q[..k], &r[..k], &mut dq[..k], &mut dr[..k]);
+        let (sign, lift) = (&self.sign[..k], &self.lift[..k]);
+        let (mean, kpi2) = (&self.mean[..k], &self.kpi2[..k]);
         let (a, b, da, db) = (ends.w0, ends.wn, ends.w0_rate, ends.wn_rate);
-        for j in 0..k {
-            dq[j] = r[j] - (da - db * self.sign[j]) * self.lift[j];
+        for ((d, &rj), (&s, &l)) in dq.iter_mut().zip(r).zip(sign.iter().zip(lift)) {
+            *d = rj - (da - db * s) * l;
         }
         let inv_l = T::cst(1.0) / co.length;
         let mixed = co.v * inv_l * -4.0;
         let slope = -(co.dv + co.v * co.damping) * inv_l * 2.0;
         let stiffness = (co.c2 - co.v * co.v) * inv_l * inv_l;
         let (chord, chord_rate) = (b - a, db - da);
-        for j in 0..k {
-            let i3 = self.skew(j, q, chord * self.mean[j]);
-            let i1 = self.skew(j, dq, chord_rate * self.mean[j]);
-            dr[j] = mixed * i1 - stiffness * q[j] * self.kpi2[j] + slope * i3 - r[j] * co.damping;
+        let dq = &*dq;
+        // One pass over each row of G for both sums (the zeros add 0).
+        for (j, row) in self.g.chunks_exact(k).enumerate().take(k) {
+            let (mut i3, mut i1) = (chord * mean[j], chord_rate * mean[j]);
+            for ((&g, &qi), &pi) in row.iter().zip(q).zip(dq) {
+                i3 += qi * g;
+                i1 += pi * g;
+            }
+            dr[j] = mixed * i1 - stiffness * q[j] * kpi2[j] + slope * i3 - r[j] * co.damping;
         }
     }
 

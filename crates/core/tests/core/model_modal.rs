@@ -5,9 +5,9 @@
 //! grows, and a controlled end drains the energy as the grid's does.
 
 use r2r_core::analysis::{DimensionalWickertMote, SpanParameters};
-use r2r_core::machine::StringModel;
+use r2r_core::machine::{ControlMode, StringModel};
 use r2r_core::model::InputValues;
-use r2r_core::simulation::Simulation;
+use r2r_core::simulation::{Simulation, StepOutcome};
 use r2r_core::Machine;
 use std::f64::consts::PI;
 
@@ -200,4 +200,69 @@ fn modal_controlled_end_drains_the_energy() {
     assert!(rise < 0.0, "E rose by {:e} of E0", rise / e0);
     assert!((end_v - 0.111).abs() < 0.02, "g_v = 1 leaves {end_v:e}");
     assert!(end_vc < 5e-4, "g_v = g_c = 1 leaves {end_vc:e}");
+}
+
+/// On a line with geometry the modes live on the moving span (docs/model.md
+/// "The modal string"): dancer_line with its dancer pushed and every span
+/// vibrating follows the fine grid, as the coarse grid does.
+#[test]
+fn modal_string_on_a_real_line_follows_the_fine_grid() {
+    const DANCER_LINE: &str = include_str!("../../../../modelDescription/dancer_line.toml");
+    let run = |string: StringModel, n: i64, k: i64| -> Vec<Vec<f64>> {
+        let mut m = Machine::from_toml(DANCER_LINE).expect("machine");
+        // Running forward under speed regulation, so that the rewinder
+        // winds on while the dancer moves.
+        m.parameters.control_mode = ControlMode::SpeedRegulation;
+        m.parameters.v0 = 0.5;
+        m.parameters.n = n;
+        m.parameters.string_model = string;
+        m.parameters.K = k;
+        for s in &mut m.spans {
+            s.b0 = 0.05;
+        }
+        let mut sim = Simulation::new(m, 0.0, 1e-9).expect("sim");
+        let mut u = sim.model().inputs().value.clone();
+        u.v_ref = 0.5;
+        let kd = sim.model().machine().dancers().next().expect("dancer");
+        u.load[kd] += 10.0;
+        let rate = InputValues::zeros(u.tau.len(), u.disturbance.len());
+        sim.set_inputs(u, rate).expect("inputs");
+        (0..100)
+            .map(|_| {
+                let outcome = sim.do_step(2e-3);
+                assert!(
+                    matches!(outcome, Ok(StepOutcome::Ok | StepOutcome::Warning(_))),
+                    "{string:?} n = {n} K = {k} at t = {}: {outcome:?}",
+                    sim.time()
+                );
+                let o = sim.outputs();
+                o.spans
+                    .iter()
+                    .map(|s| s.w_50)
+                    .chain([o.dancers[0].q])
+                    .collect()
+            })
+            .collect()
+    };
+    let error = |a: &[Vec<f64>], r: &[Vec<f64>]| -> f64 {
+        (0..r[0].len())
+            .map(|s| {
+                let peak = r.iter().map(|x| x[s].abs()).fold(0.0, f64::max);
+                let d = a.iter().zip(r).map(|(x, y)| (x[s] - y[s]).abs());
+                d.fold(0.0, f64::max) / peak
+            })
+            .fold(0.0, f64::max)
+    };
+    let fine = run(StringModel::Grid, 400, 8);
+    let coarse = error(&run(StringModel::Grid, 50, 8), &fine);
+    let modal = error(&run(StringModel::Modal, 50, 16), &fine);
+    eprintln!(
+        "dancer_line against grid n = 400: grid n = 50 {coarse:.2e}, modal K = 16 {modal:.2e}"
+    );
+    // measured: grid n = 50 1.9e-3, modal K = 16 1.2e-4 (of the order of
+    // the fine grid's own error, about 1/64 of n = 50's)
+    assert!(
+        modal < 0.2 * coarse,
+        "modal {modal:e}, grid n = 50 {coarse:e}"
+    );
 }
