@@ -125,3 +125,18 @@ fn switching_a_grid_instance_to_modes_in_model_exchange_is_refused() {
     assert_eq!(f.exit_init(), ERROR);
     assert!(f.logged(&["continuous states"]), "{:?}", f.take_log());
 }
+
+#[test]
+fn as_many_modes_as_grid_nodes_are_refused_in_model_exchange_too() {
+    // one_span at n = 50 has 49 interior nodes: K = 49 modes give the same
+    // number of states, with other meanings.
+    let m = Machine::preset("one_span").expect("preset");
+    let r = Resources::new(&m);
+    let f = Fmu::instantiate_me(&r.uri(), &r.guid(), &m).expect("ME instance");
+    assert_eq!(f.setup(None, 0.0), OK);
+    assert_eq!(f.set_integer("string_model", 1), OK);
+    assert_eq!(f.set_integer("K", 49), OK);
+    assert_eq!(f.enter_init(), OK);
+    assert_eq!(f.exit_init(), ERROR);
+    assert!(f.logged(&["string_model and K"]), "{:?}", f.take_log());
+}

@@ -117,7 +117,28 @@ impl Basis {
         dq: &mut [T],
         dr: &mut [T],
     ) {
-        let k = self.k;
+        // The usual sizes with `k` a constant, so that the small loops
+        // unroll (the same operations in the same order: the same bits).
+        match self.k {
+            4 => self.accelerations_of(4, co, q, r, ends, dq, dr),
+            8 => self.accelerations_of(8, co, q, r, ends, dq, dr),
+            16 => self.accelerations_of(16, co, q, r, ends, dq, dr),
+            k => self.accelerations_of(k, co, q, r, ends, dq, dr),
+        }
+    }
+
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
+    fn accelerations_of<T: Scalar>(
+        &self,
+        k: usize,
+        co: &Coefficients<T>,
+        q: &[T],
+        r: &[T],
+        ends: &EndNodes<T>,
+        dq: &mut [T],
+        dr: &mut [T],
+    ) {
         let (q, r, dq, dr) = (&q[..k], &r[..k], &mut dq[..k], &mut dr[..k]);
         let (sign, lift) = (&self.sign[..k], &self.lift[..k]);
         let (mean, kpi2) = (&self.mean[..k], &self.kpi2[..k]);
@@ -132,7 +153,7 @@ impl Basis {
         let (chord, chord_rate) = (b - a, db - da);
         let dq = &*dq;
         // One pass over each row of G for both sums (the zeros add 0).
-        for (j, row) in self.g.chunks_exact(k).enumerate().take(k) {
+        for (j, row) in self.g[..k * k].chunks_exact(k).enumerate() {
             let (mut i3, mut i1) = (chord * mean[j], chord_rate * mean[j]);
             for ((&g, &qi), &pi) in row.iter().zip(q).zip(dq) {
                 i3 += qi * g;

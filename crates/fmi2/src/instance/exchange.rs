@@ -114,6 +114,15 @@ impl Instance {
                         ex.model().machine().parameters.n
                     ));
                 }
+                // The same count can hold other states (a grid's nodes as
+                // as many modes, string_model and K): the names must agree.
+                let built = self.table.states().map(|v| v.name.as_str());
+                let now = r2r_interface::state_rows(ex.model().machine());
+                if !built.eq(now.iter().map(|r| r.name.as_str())) {
+                    return self.error(&format!(
+                        "{F}: the parameters set give other continuous states than this FMU declares in modelDescription.xml (string_model and K fix them, as n does; in Model Exchange they must stay as built)"
+                    ));
+                }
                 if let Err(e) = ex.set_inputs(self.inputs.clone()) {
                     return self.error(&format!("{F}: {e}"));
                 }
