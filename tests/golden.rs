@@ -122,6 +122,12 @@ fn column_tolerance(name: &str) -> f64 {
 /// to its tolerance (pass: every value <= 1).
 /// `extra`: parameters set after the scenario's own (the integrator).
 fn run(stem: &str, extra: &[(&str, &str)]) -> Vec<(String, f64, f64)> {
+    run_with_series(stem, extra).0
+}
+
+/// [`run`], and every column's value at every communication point.
+type Series = Vec<Vec<f64>>;
+fn run_with_series(stem: &str, extra: &[(&str, &str)]) -> (Vec<(String, f64, f64)>, Series) {
     let sc = read_scenario(&format!("{stem}.json"));
     let preset = sc
         .field("fmu")
@@ -151,6 +157,7 @@ fn run(stem: &str, extra: &[(&str, &str)]) -> Vec<(String, f64, f64)> {
         .map(|(i, h)| (i, h.clone()))
         .collect();
     let mut worst = vec![0.0f64; columns.len()];
+    let mut series = Vec::new();
     let scale: Vec<f64> = columns
         .iter()
         .map(|(c, _)| golden.rows.iter().map(|r| r[*c].abs()).fold(0.0, f64::max))
@@ -164,8 +171,10 @@ fn run(stem: &str, extra: &[(&str, &str)]) -> Vec<(String, f64, f64)> {
             sim.time()
         );
         let out = sim.outputs().clone();
+        series.push(vec![0.0; columns.len()]);
         for (ci, (c, name)) in columns.iter().enumerate() {
             let ours = output(&table, &out, name);
+            series[row][ci] = ours;
             let err = (ours - g[*c]).abs();
             let tol = column_tolerance(name) * scale[ci];
             let rel = if tol > 0.0 {
@@ -202,12 +211,13 @@ fn run(stem: &str, extra: &[(&str, &str)]) -> Vec<(String, f64, f64)> {
             sim.time()
         );
     }
-    columns
+    let errors = columns
         .into_iter()
         .zip(worst)
         .zip(scale)
         .map(|(((_, n), w), s)| (n, w, s))
-        .collect()
+        .collect();
+    (errors, series)
 }
 
 fn check(stem: &str) {
@@ -248,5 +258,47 @@ fn g3_prescribed_wm() {
 fn golden_runs_with_verner() {
     for stem in ["g1_one_span_ramp", "g2_uflex_torques", "g3_prescribed_wm"] {
         check_with(stem, &[("integrator", "2")]);
+    }
+}
+
+/// The golden scenarios on the grid at n = 50..400 and on the modal string
+/// at K = 4..32, against the modal string at K = 96 (docs/PERFORMANCE.md
+/// "The modal string against the grid"): the worst displacement or energy
+/// column's largest difference relative to its largest magnitude. Prints;
+/// run with `cargo test --test golden -- --ignored --nocapture`.
+#[test]
+#[ignore]
+fn golden_scenarios_grid_and_modal_side_by_side() {
+    for stem in ["g1_one_span_ramp", "g2_uflex_torques", "g3_prescribed_wm"] {
+        let (names, reference) = {
+            let (e, s) = run_with_series(stem, &[("string_model", "1"), ("K", "96")]);
+            (e.into_iter().map(|x| x.0).collect::<Vec<_>>(), s)
+        };
+        let strings = names
+            .iter()
+            .enumerate()
+            .filter(|(_, n)| column_tolerance(n) == 1e-4)
+            .map(|(i, _)| i)
+            .collect::<Vec<_>>();
+        let error = |s: &Series| {
+            strings
+                .iter()
+                .map(|&c| {
+                    let peak = reference.iter().map(|r| r[c].abs()).fold(0.0, f64::max);
+                    let d = s.iter().zip(&reference).map(|(a, r)| (a[c] - r[c]).abs());
+                    d.fold(0.0, f64::max) / peak
+                })
+                .fold(0.0, f64::max)
+        };
+        let mut line = format!("{stem}:");
+        for n in ["50", "100", "200", "400"] {
+            let (_, s) = run_with_series(stem, &[("n", n)]);
+            line += &format!(" grid n = {n} {:.2e};", error(&s));
+        }
+        for k in ["4", "8", "16", "32"] {
+            let (_, s) = run_with_series(stem, &[("string_model", "1"), ("K", k)]);
+            line += &format!(" modal K = {k} {:.2e};", error(&s));
+        }
+        eprintln!("{line}");
     }
 }
