@@ -179,6 +179,18 @@ impl Basis {
         w
     }
 
+    /// `w_t` at `s = x/L`: the lifting's rate plus the modes' rates
+    /// `q_k' = r_k - (2/(k*pi))*(a' - (-1)^k*b')` (the module's equations),
+    /// the sines as in [`Basis::displacement`].
+    pub fn velocity(&self, r: &[f64], a_rate: f64, b_rate: f64, s: f64) -> f64 {
+        let q_rate: Vec<f64> = r
+            .iter()
+            .enumerate()
+            .map(|(j, &rk)| rk - self.lift[j] * (a_rate - self.sign[j] * b_rate))
+            .collect();
+        self.displacement(&q_rate, a_rate, b_rate, s)
+    }
+
     /// MODEL.md §4's energy `E = 0.5*m*Int (w_t + v*w_x)^2 dx + 0.5*T*Int w_x^2 dx`
     /// of the modal field, exactly (docs/model.md "The modal string").
     #[allow(clippy::too_many_arguments)]

@@ -2,7 +2,8 @@
 //! the end nodes (MODEL.md §4: roll-borne source, disturbance, boundary
 //! control), their rates, and the nodes' positions. The FMI 3.0 face's
 //! array variables read it; the right-hand side does not (it keeps the
-//! interior nodes only, in the state vector).
+//! interior nodes only, in the state vector). With the modal string the
+//! profile is its field at the same `n + 1` points.
 
 use super::Model;
 
@@ -30,6 +31,7 @@ impl Model {
             &self.modes,
             &self.inertia,
             &self.grids,
+            self.basis.as_ref(),
             &self.layout,
             &self.inputs,
             (&super::NO_INPUT_DIRECTION, &super::NO_INPUT_DIRECTION),
@@ -45,6 +47,18 @@ impl Model {
             .map(|(i, span)| {
                 let b = self.layout.strings[i];
                 let ends = &real.spans[i].ends;
+                let x = (0..=n).map(|j| span.L * j as f64 / n as f64).collect();
+                if let Some(basis) = &self.basis {
+                    let (q, r) = (&y[b.w..b.w + basis.len()], &y[b.wdot..b.wdot + basis.len()]);
+                    let at = |j: usize| j as f64 / n as f64;
+                    let w = (0..=n)
+                        .map(|j| basis.displacement(q, ends.w0, ends.wn, at(j)))
+                        .collect();
+                    let wdot = (0..=n)
+                        .map(|j| basis.velocity(r, ends.w0_rate, ends.wn_rate, at(j)))
+                        .collect();
+                    return SpanProfile { w, wdot, x };
+                }
                 let mut w = Vec::with_capacity(n + 1);
                 w.push(ends.w0);
                 w.extend_from_slice(&y[b.w..b.w + n - 1]);
@@ -53,7 +67,6 @@ impl Model {
                 wdot.push(ends.w0_rate);
                 wdot.extend_from_slice(&y[b.wdot..b.wdot + n - 1]);
                 wdot.push(ends.wn_rate);
-                let x = (0..=n).map(|j| span.L * j as f64 / n as f64).collect();
                 SpanProfile { w, wdot, x }
             })
             .collect()

@@ -266,3 +266,36 @@ fn modal_string_on_a_real_line_follows_the_fine_grid() {
         "modal {modal:e}, grid n = 50 {coarse:e}"
     );
 }
+
+/// The profile the FMI 3.0 arrays read (`Model::span_profiles`) of the
+/// modal string: its field at the `n + 1` points, the middle one the
+/// `w_50` output to the bit, and its rate the field's time derivative
+/// (against a central difference over 2 us of the run, with g_v = 0.5
+/// moving the downstream end).
+#[test]
+fn modal_profile_is_the_field_and_its_rate() {
+    let (m, _, _) = string_machine(0.3, 8, 0.5, 0.0);
+    let n = m.parameters.n as usize;
+    let mut sim = simulation(m, 1e-10);
+    sim.do_step(0.013).expect("step");
+    let h = 1e-6;
+    let mut profiles = Vec::new();
+    for _ in 0..3 {
+        profiles.push(sim.model().span_profiles(sim.time(), sim.state()).remove(0));
+        sim.do_step(h).expect("step");
+    }
+    let (p1, p2, p3) = (&profiles[0], &profiles[1], &profiles[2]);
+    assert_eq!(p2.w.len(), n + 1);
+    let mut sim_outputs = simulation(string_machine(0.3, 8, 0.5, 0.0).0, 1e-10);
+    sim_outputs.do_step(0.013).expect("step");
+    let w50 = sim_outputs.outputs().spans[0].w_50;
+    assert_eq!(p1.w[n / 2].to_bits(), w50.to_bits());
+    let largest = p2.wdot.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+    assert!(largest > 0.0);
+    let worst = (0..=n)
+        .map(|j| ((p3.w[j] - p1.w[j]) / (2.0 * h) - p2.wdot[j]).abs() / largest)
+        .fold(0.0f64, f64::max);
+    // Measured 5.5e-10 of the largest rate (0.18 m/s): the difference's
+    // own error, of order h^2 times the third derivative.
+    assert!(worst < 5e-9, "rate off by {worst:e} of {largest:e}");
+}
