@@ -302,7 +302,7 @@ impl TensionPiParameters {
             T_acc: DEFAULT_T_ACC,
             dancers: machine
                 .dancers()
-                .map(|k| DancerLoop::for_roll(machine, &machine.rolls[k]))
+                .map(|k| DancerLoop::for_roll(machine, k))
                 .collect(),
             diameter: Diameter {
                 T_f: 0.05,

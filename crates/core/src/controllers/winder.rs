@@ -32,6 +32,7 @@
 
 use crate::machine::{FieldError, Machine, Roll};
 use crate::math;
+use crate::model::line::{holding_input, LineData};
 use crate::model::roll;
 
 use super::pi::Pi;
@@ -40,9 +41,6 @@ use super::{field_error, require_len, LimitNotice, LineInputs};
 
 /// Breakpoints of the gain schedule.
 pub const GS_POINTS: usize = 4;
-
-/// Standard gravity (m/s2), as the plant's LINES.md §2.
-const G_N: f64 = 9.81;
 
 /// A dancer's loading and position set-point (`<dancer>.G`, `.F_0`, `.q_ref`).
 #[derive(Debug, Clone, PartialEq)]
@@ -57,19 +55,25 @@ pub struct DancerLoop {
 }
 
 impl DancerLoop {
-    /// `G = 2`, `q_ref` the centre of the stroke, `F_0` the weight along a
-    /// linear guide (`m_g*g*(-sin(angle))`, with `gravity`) less the spring
-    /// at `q_ref`.
-    pub fn for_roll(machine: &Machine, r: &Roll) -> DancerLoop {
+    /// `q_ref` the centre of the stroke; `G` and `F_0` from the plant's
+    /// own dancer equation (`model::line::holding_input`, LINES.md §2):
+    /// the input that holds the dancer at `q_ref` with tension `T` in both
+    /// spans is affine in `T`, `G*T - F_0`, its wrap's geometry (2 for a
+    /// 180 degree wrap along the guide), weight and spring included, on the
+    /// start path. Roll `k` of `machine`, a dancer (else `G = 2`, `F_0 = 0`).
+    pub fn for_roll(machine: &Machine, k: usize) -> DancerLoop {
+        let r = &machine.rolls[k];
         let q_ref = r.stops().map_or(0.0, |(a, b)| 0.5 * (a + b));
-        let weight = match (machine.gravity_on(), r.angle) {
-            (true, Some(a)) => r.gravity_mass() * G_N * -(a.to_radians().sin()),
-            _ => 0.0,
-        };
-        let spring = r.k_d.unwrap_or(0.0) * (q_ref - r.q_0.unwrap_or(0.0));
+        let holding = LineData::of(machine).and_then(|line| {
+            let mut data = line.dancers.iter().find(|d| d.roll == k)?.clone();
+            data.q_init = q_ref;
+            let at = |t: f64| holding_input(&line, &data, t);
+            Some((at(1.0) - at(0.0), -at(0.0)))
+        });
+        let (g, f_0) = holding.unwrap_or((2.0, 0.0));
         DancerLoop {
-            G: 2.0,
-            F_0: weight - spring,
+            G: g,
+            F_0: f_0,
             q_ref,
         }
     }
@@ -600,7 +604,7 @@ mod tests {
     fn the_dancer_line_defaults_hold_its_set_point_at_the_centre() {
         let m = Machine::preset("dancer_line").expect("preset");
         let k = m.dancers().next().expect("a dancer");
-        let d = DancerLoop::for_roll(&m, &m.rolls[k]);
+        let d = DancerLoop::for_roll(&m, k);
         // The preset's comment: F = 60 - 24.525 = 35.475 N holds 30 N at q = 0.
         assert!((d.force(30.0) - 35.475).abs() < 1e-9, "{}", d.force(30.0));
         assert_eq!(d.q_ref, 0.0);
