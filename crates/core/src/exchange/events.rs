@@ -20,6 +20,11 @@
 //! - a span breaking (LINES.md §5), only where `web.sigma_break` is given:
 //!   indicator `span[i].intact`, `sigma_break*A - T` while intact, a
 //!   negative constant once broken (never undone).
+//! - the web starting to slip on a roll with `mu`, or gripping it again
+//!   (LINES.md §3): indicator `<roll>.grip`, sticking the margin
+//!   `F_max(mu) - |T_down - T_up|`, slipping the web's speed less the
+//!   roll's in the slip's sense. The equations change (the web's speed
+//!   over the roll, and with `web.D = 0, mu_k < mu` the tensions jump).
 //!
 //! At the last two the continuous states change (the dancer's `q`, `q'`;
 //! the broken span's `T~ := 0`): `Exchange::update_discrete_states` says
@@ -51,6 +56,8 @@ pub enum IndicatorKind {
     Stop,
     /// One per span where the web can break: `span[i].intact`.
     Break,
+    /// One per roll with traction: `<roll>.grip`.
+    Slip,
 }
 
 const fn indicator(
@@ -70,7 +77,7 @@ const fn indicator(
 /// The event indicators' rows (the same row type as every variable's,
 /// `crate::machine::row`): FMI 2.0 declares only their number; a face
 /// that declares them as variables names them `span[i].taut`, ...
-pub static INDICATORS: [Row<IndicatorKind>; 5] = [
+pub static INDICATORS: [Row<IndicatorKind>; 6] = [
     indicator(
         "taut",
         "N",
@@ -103,6 +110,13 @@ pub static INDICATORS: [Row<IndicatorKind>; 5] = [
         "sigma_break*A - T while intact, negative once broken: the span breaks where it is <= 0",
         IndicatorKind::Break,
     ),
+    // Sticking a force (N), slipping a speed (m/s): the sign alone matters.
+    indicator(
+        "grip",
+        "",
+        "sticking: F_max(mu) - |T_down - T_up|; slipping: the web's speed less the roll's, in the slip's sense; the web starts to slip or grips again where it is <= 0",
+        IndicatorKind::Slip,
+    ),
 ];
 
 /// What one indicator watches.
@@ -119,6 +133,9 @@ pub enum Indicator {
     Stop { dancer: usize, roll: usize },
     /// Span (0-based) is intact while positive.
     Break { span: usize },
+    /// The web keeps its mode (stick or slip) on roll `roll` (0-based;
+    /// `traction` among the rolls with `mu`) while positive.
+    Slip { traction: usize, roll: usize },
 }
 
 impl Indicator {
@@ -130,6 +147,7 @@ impl Indicator {
             Indicator::WebLeft { .. } => IndicatorKind::WebLeft,
             Indicator::Stop { .. } => IndicatorKind::Stop,
             Indicator::Break { .. } => IndicatorKind::Break,
+            Indicator::Slip { .. } => IndicatorKind::Slip,
         };
         // Every kind has its row (`indicators_follow_their_rows`).
         INDICATORS
@@ -145,7 +163,9 @@ impl Indicator {
             Indicator::Taut { span }
             | Indicator::Subcritical { span }
             | Indicator::Break { span } => Owner::Span.variable_name(model.machine(), span, name),
-            Indicator::WebLeft { roll } | Indicator::Stop { roll, .. } => {
+            Indicator::WebLeft { roll }
+            | Indicator::Stop { roll, .. }
+            | Indicator::Slip { roll, .. } => {
                 Owner::Roll.variable_name(model.machine(), roll, name)
             }
         }
@@ -185,11 +205,18 @@ pub fn indicators(model: &Model) -> Vec<Indicator> {
                     dancer,
                     roll: model.line().map_or(0, |l| l.dancers[dancer].roll),
                 }),
-                LineSwitch::Break { .. } => None,
+                _ => None,
             })),
             IndicatorKind::Break => list.extend(switches.iter().filter_map(|w| match *w {
                 LineSwitch::Break { span } => Some(Indicator::Break { span }),
-                LineSwitch::Stop { .. } => None,
+                _ => None,
+            })),
+            IndicatorKind::Slip => list.extend(switches.iter().filter_map(|w| match *w {
+                LineSwitch::Slip { traction } => Some(Indicator::Slip {
+                    traction,
+                    roll: model.traction().map_or(0, |t| t.rolls[traction].roll),
+                }),
+                _ => None,
             })),
         }
     }
@@ -212,6 +239,9 @@ pub fn value(model: &Model, which: Indicator, t: f64, y: &[f64]) -> f64 {
         }
         Indicator::Stop { dancer, .. } => model.line_indicator(t, LineSwitch::Stop { dancer }, y),
         Indicator::Break { span } => model.line_indicator(t, LineSwitch::Break { span }, y),
+        Indicator::Slip { traction, .. } => {
+            model.line_indicator(t, LineSwitch::Slip { traction }, y)
+        }
     }
 }
 
@@ -221,6 +251,7 @@ impl Indicator {
         match *self {
             Indicator::Stop { dancer, .. } => Some(LineSwitch::Stop { dancer }),
             Indicator::Break { span } => Some(LineSwitch::Break { span }),
+            Indicator::Slip { traction, .. } => Some(LineSwitch::Slip { traction }),
             _ => None,
         }
     }
@@ -258,7 +289,8 @@ mod tests {
                 IndicatorKind::Subcritical,
                 IndicatorKind::WebLeft,
                 IndicatorKind::Stop,
-                IndicatorKind::Break
+                IndicatorKind::Break,
+                IndicatorKind::Slip
             ]
         );
         let n = names.len();

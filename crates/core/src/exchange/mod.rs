@@ -228,6 +228,19 @@ impl Exchange {
         if let Some(v) = value.all().find(|v| !v.is_finite()) {
             return Err(invalid("inputs", format!("input value {v} is not finite")));
         }
+        // LINES.md §3: a nip presses, it cannot pull.
+        for k in self.model.machine().traction_rolls() {
+            let r = &self.model.machine().rolls[k];
+            if r.has_nip() && value.load[k] < 0.0 {
+                return Err(invalid(
+                    &format!("{}.N_nip", r.name),
+                    format!(
+                        "{} N: a nip's load must be >= 0",
+                        crate::numbers::Short(value.load[k])
+                    ),
+                ));
+            }
+        }
         self.apply_inputs(value);
         Ok(())
     }
@@ -341,7 +354,15 @@ impl Exchange {
             // changes the mode only.
             states_changed |= events
                 .iter()
-                .any(|e| !matches!(e, crate::model::LineEvent::Released { .. }));
+                .any(|e| !matches!(e, crate::model::LineEvent::Released { .. }))
+                // The web's speed over a roll jumps at a slip onset or a grip:
+                // no state, but the derivatives do, and D = 0 moves T~.
+                || events.iter().any(|e| {
+                    matches!(
+                        e,
+                        crate::model::LineEvent::Slipped { .. } | crate::model::LineEvent::Gripped { .. }
+                    )
+                });
             notices.extend(line_notices(&self.model, &events));
             let (mut begun, changed) = self.update_episodes();
             notices.append(&mut begun);
@@ -384,7 +405,7 @@ impl Exchange {
             if let Some(w) = which.line_switch() {
                 let broken = match w {
                     crate::model::LineSwitch::Break { span } => self.model.modes().broken[span],
-                    crate::model::LineSwitch::Stop { .. } => false,
+                    _ => false,
                 };
                 stale |= !broken && self.model.line_indicator(self.t, w, &self.y) < 0.0;
             }

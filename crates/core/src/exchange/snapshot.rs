@@ -28,8 +28,9 @@ pub struct ExchangeSnapshot {
 
 /// Distinguishes an ME snapshot from a CS one (whose stream starts with
 /// its version, a small integer); the last byte is the ME version (2: the
-/// rate inputs; 3: the dancers' loads and the line's modes).
-const MAGIC: u64 = u64::from_le_bytes(*b"r2r-ME\0\x03");
+/// rate inputs; 3: the dancers' loads and the line's modes; 4: the traction
+/// rolls' slips among the modes).
+const MAGIC: u64 = u64::from_le_bytes(*b"r2r-ME\0\x04");
 
 impl ExchangeSnapshot {
     pub fn time(&self) -> f64 {

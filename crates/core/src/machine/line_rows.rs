@@ -9,11 +9,11 @@
 use super::parameters::{Access, ParameterRow, RollAccess, Rolls};
 use super::value::{Range, Value, VarType, Variability};
 
-const fn row(name: &'static str, unit: &'static str, access: Access) -> ParameterRow {
+pub(super) const fn row(name: &'static str, unit: &'static str, access: Access) -> ParameterRow {
     super::row::parameter(name, unit, access)
 }
 
-const fn on(
+pub(super) const fn on(
     rolls: Rolls,
     get: fn(&super::Roll) -> Option<Value>,
     set: super::parameters::SetRoll,

@@ -11,6 +11,7 @@ mod line;
 mod line_rows;
 mod parameters;
 pub mod row;
+mod traction;
 mod validate;
 mod value;
 
@@ -24,6 +25,7 @@ pub use parameters::{
     PARAMETERS, RTOL, VISCOUS_FRICTION,
 };
 pub use row::{Causality, Row};
+pub use traction::ETA_AIR;
 pub use value::{Range, Value, VarType, Variability, WrongType};
 
 use serde::{Deserialize, Serialize};
@@ -172,6 +174,13 @@ pub struct Web {
     /// Breaking stress (Pa; LINES.md §5): absent, the web never breaks.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub sigma_break: Option<f64>,
+    /// Combined rms roughness of web and rolls (m; LINES.md §3): absent,
+    /// no air entrainment.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub sigma_air: Option<f64>,
+    /// Air viscosity (Pa.s), default [`ETA_AIR`].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub eta_air: Option<f64>,
 }
 
 impl Web {
@@ -304,6 +313,20 @@ pub struct Roll {
     /// The load cell's first-order lag (s), default 0 = none.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub tau_lc: Option<f64>,
+    // Traction (LINES.md §3); `machine/traction.rs` has the rules.
+    /// Static friction coefficient between web and roll: absent, the web
+    /// never slips on it.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub mu: Option<f64>,
+    /// Kinetic coefficient, default `mu`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub mu_k: Option<f64>,
+    /// Wrap angle (rad) of a machine without geometry.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub beta: Option<f64>,
+    /// A nip roll presses the web on this roll with the input `<name>.N_nip`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub nip: Option<bool>,
 }
 
 /// One free span between roll `i` and roll `i+1`.

@@ -5,9 +5,9 @@
 //! and documentation/index.html all derive from [`PARAMETERS`]; a range
 //! lives here and nowhere else. docs/architecture.md shows how to add one.
 
-use super::line_rows;
 use super::row::Row;
 use super::value::{Range, Value, VarType, Variability, WrongType};
+use super::{line_rows, traction};
 use super::{ControlMode, DancerType, FieldError, Machine, Roll, Span};
 use crate::solver::Method;
 
@@ -27,6 +27,10 @@ pub enum Rolls {
     PendulumDancers,
     /// Rolls with a load cell (LINES.md §4).
     LoadCells,
+    /// Rolls with a friction coefficient `mu` (LINES.md §3).
+    Traction,
+    /// Rolls that give `beta` (traction without geometry).
+    WrapAngle,
 }
 
 impl Rolls {
@@ -41,6 +45,8 @@ impl Rolls {
             Rolls::LinearDancers => roll.dancer_type() == Some(DancerType::Linear),
             Rolls::PendulumDancers => roll.dancer_type() == Some(DancerType::Pendulum),
             Rolls::LoadCells => roll.has_load_cell(),
+            Rolls::Traction => roll.has_traction(),
+            Rolls::WrapAngle => roll.beta.is_some(),
         }
     }
 }
@@ -258,7 +264,7 @@ pub const VISCOUS_FRICTION: ParameterRow = ParameterRow {
 
 /// Every parameter, in the order of the variable table: machine rows, then
 /// per roll (web order) the roll rows, then per span the span rows.
-pub static PARAMETERS: [ParameterRow; 59] = [
+pub static PARAMETERS: [ParameterRow; 64] = [
     N,
     ParameterRow {
         range: NN,
@@ -401,6 +407,8 @@ pub static PARAMETERS: [ParameterRow; 59] = [
         )
     },
     line_rows::SIGMA_BREAK,
+    traction::SIGMA_AIR,
+    traction::ETA_AIR_ROW,
     // Per roll.
     ParameterRow {
         range: P,
@@ -506,6 +514,9 @@ pub static PARAMETERS: [ParameterRow; 59] = [
     line_rows::Q_INIT_PENDULUM,
     line_rows::LOAD_CELL_ANGLE,
     line_rows::TAU_LC,
+    traction::MU,
+    traction::MU_K,
+    traction::BETA,
     // Per span.
     ParameterRow {
         range: P,

@@ -148,6 +148,11 @@ impl Model {
             match linear
                 .map(|r| (InputKind::DancerForce, r))
                 .chain(pendulum.map(|r| (InputKind::DancerTorque, r)))
+                .chain(
+                    m.traction_rolls()
+                        .filter(|&r| InputKind::NipLoad.applies(m, r))
+                        .map(|r| (InputKind::NipLoad, r)),
+                )
                 .nth(j)
             {
                 Some(key) => key,
@@ -172,7 +177,7 @@ impl Model {
         );
         evaluate(
             &self.machine,
-            self.line.as_ref(),
+            (self.line.as_ref(), self.traction.as_ref()),
             &self.modes,
             &self.inertia,
             &self.grids,
@@ -221,7 +226,7 @@ impl Model {
         let sc = &self.scratch;
         outputs_of(
             &self.machine,
-            self.line.as_ref(),
+            (self.line.as_ref(), self.traction.as_ref()),
             &self.modes,
             &self.layout,
             &sc.dual,
@@ -265,7 +270,7 @@ impl Model {
         let (out, d_out) = &mut sc.dual_outputs;
         outputs_of(
             &self.machine,
-            self.line.as_ref(),
+            (self.line.as_ref(), self.traction.as_ref()),
             &self.modes,
             &self.layout,
             &sc.dual,

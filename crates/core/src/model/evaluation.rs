@@ -5,10 +5,11 @@
 
 use super::line::{LineData, Modes};
 use super::scalar::Scalar;
+use super::traction::{self, SpanLinear, TractionData};
 use super::{
     control, energy, line_rhs, ramp, roll, string, tension, Buffers, DancerOutputs, InputRamp,
     InputValues, LoadCellOutputs, Outputs, RollOutputs, RollState, SpanOutputs, SpanState,
-    StateLayout,
+    StateLayout, TractionOutputs,
 };
 use crate::geometry::Vec2;
 use crate::machine::{ControlMode, Machine};
@@ -32,7 +33,7 @@ pub(super) fn direction(du: &[f64], k: usize) -> f64 {
 #[allow(clippy::too_many_arguments)]
 pub(super) fn evaluate<T: Scalar>(
     machine: &Machine,
-    line: Option<&LineData>,
+    (line, grip): (Option<&LineData>, Option<&TractionData>),
     modes: &Modes,
     inertia: &[roll::Inertia],
     grids: &[string::Grid],
@@ -90,13 +91,14 @@ pub(super) fn evaluate<T: Scalar>(
             v: r * omega,
             dv: zero,
             tau: zero,
+            vw: r * omega,
         };
     }
 
     if let Some(line) = line {
         line_rhs::evaluate_line(
             machine,
-            line,
+            (line, grip),
             modes,
             lay,
             inputs,
@@ -110,11 +112,39 @@ pub(super) fn evaluate<T: Scalar>(
     }
 
     if p.r2r_coupled {
-        // Transmitted tensions (§3).
-        for (i, span) in machine.spans.iter().enumerate() {
-            spans[i].tension =
-                tension::transmitted(y[lay.tension(i)], web.D, rolls[i].v, rolls[i + 1].v, span.L);
+        // Transmitted tensions (§3) at the web's speeds over the rolls.
+        let tensions = |spans: &mut [SpanState<T>], rolls: &[RollState<T>]| {
+            for (i, span) in machine.spans.iter().enumerate() {
+                spans[i].tension = tension::transmitted(
+                    y[lay.tension(i)],
+                    web.D,
+                    rolls[i].vw,
+                    rolls[i + 1].vw,
+                    span.L,
+                );
+            }
+        };
+        tensions(&mut sc.spans[..ns], &sc.rolls[..nr]);
+        // Traction (LINES.md §3): the web's speed over each slipping roll.
+        if let Some(grip) = grip {
+            let rate_form = web.D == 0.0;
+            let slipping = traction::traction_pass(
+                grip,
+                modes,
+                inputs,
+                (du, du_rate),
+                dt,
+                rate_form,
+                sc,
+                |_, _| zero,
+                |i, sc| thesis_linear(machine, y, lay, sc, i, rate_form),
+            );
+            if slipping {
+                tensions(&mut sc.spans[..ns], &sc.rolls[..nr]);
+            }
         }
+        let rolls = &mut sc.rolls[..nr];
+        let spans = &mut sc.spans[..ns];
         accelerate_rolls(machine, rolls, spans, inputs, du, dt, (v_ref, v_ref_rate));
         // Span tension rates with upwind transport (§3).
         for (i, span) in machine.spans.iter().enumerate() {
@@ -131,10 +161,10 @@ pub(super) fn evaluate<T: Scalar>(
             };
             let (up, down) = (&rolls[i], &rolls[i + 1]);
             let st = &mut spans[i];
-            let flux_in = tension::transport_flux(up.v, t_in, st.tension);
-            let flux_out = tension::transport_flux(down.v, st.tension, t_next);
-            st.dtension = tension::tension_rate(span.L, ea, up.v, down.v, flux_in, flux_out);
-            st.speed = (up.v + down.v) * 0.5;
+            let flux_in = tension::transport_flux(up.vw, t_in, st.tension);
+            let flux_out = tension::transport_flux(down.vw, st.tension, t_next);
+            st.dtension = tension::tension_rate(span.L, ea, up.vw, down.vw, flux_in, flux_out);
+            st.speed = (up.vw + down.vw) * 0.5;
             st.dspeed = (up.dv + down.dv) * 0.5;
         }
     } else {
@@ -154,6 +184,8 @@ pub(super) fn evaluate<T: Scalar>(
         }
     }
 
+    let rolls = &sc.rolls[..nr];
+    let spans = &mut sc.spans[..ns];
     // End nodes of every string (§4): roll-borne sources, the
     // disturbance input upstream, boundary control at either end.
     for (i, span) in machine.spans.iter().enumerate() {
@@ -205,6 +237,98 @@ pub(super) fn evaluate<T: Scalar>(
             grid: grids[i],
         }
         .stencil();
+    }
+}
+
+/// Span `i`'s transmitted tension (`rate_form`: its rate, `web.D = 0`) on
+/// a line without geometry as a linear function of the slip speeds at its
+/// ends (LINES.md §3; docs/model.md, "Traction"). A slack span's is 0.
+fn thesis_linear<T: Scalar>(
+    machine: &Machine,
+    y: &[T],
+    lay: &StateLayout,
+    sc: &Buffers<T>,
+    i: usize,
+    rate_form: bool,
+) -> SpanLinear<T> {
+    let zero = T::cst(0.0);
+    let st = &sc.spans[i];
+    let slack = SpanLinear {
+        base: zero,
+        up: zero,
+        down: zero,
+    };
+    let elastic = y[lay.tension(i)];
+    if elastic.re() <= 0.0 {
+        return slack;
+    }
+    let l = machine.spans[i].L;
+    let (up, down) = (&sc.rolls[i], &sc.rolls[i + 1]);
+    if !rate_form {
+        // Kelvin-Voigt before the clamp at 0 of `tension::transmitted`: at
+        // the surface speeds the damped tension may be below 0, and the web
+        // slipping over the roll is what brings it back.
+        let g = machine.web.D / l;
+        return SpanLinear {
+            base: elastic + (down.vw - up.vw) * g,
+            up: T::cst(-g),
+            down: T::cst(g),
+        };
+    }
+    if st.tension.re() <= 0.0 {
+        return slack;
+    }
+    let ea = machine.web.ea();
+    let (t_in, t_next) = neighbour_tensions(machine, &sc.spans, i);
+    let t = st.tension;
+    let flux_in = tension::transport_flux(up.vw, t_in, t);
+    let flux_out = tension::transport_flux(down.vw, t, t_next);
+    rate_linear(
+        tension::tension_rate(l, ea, up.vw, down.vw, flux_in, flux_out),
+        ea,
+        (up.vw, down.vw),
+        (t_in, t, t_next),
+        T::cst(l),
+    )
+}
+
+/// The tension arriving at span `i` (`T_unwind` for the first) and the one
+/// after it (its own for the last: web unwound from the rewinder).
+pub(super) fn neighbour_tensions<T: Scalar>(
+    machine: &Machine,
+    spans: &[SpanState<T>],
+    i: usize,
+) -> (T, T) {
+    let ns = spans.len();
+    let t_in = if i == 0 {
+        T::cst(machine.parameters.T_unwind)
+    } else {
+        spans[i - 1].tension
+    };
+    let t_next = if i + 1 < ns {
+        spans[i + 1].tension
+    } else {
+        spans[i].tension
+    };
+    (t_in, t_next)
+}
+
+/// A tension rate `base` as a linear form in its ends' speeds: from
+/// `L*dT~/dt = EA*(V_d - V_u) + flux(V_u) - flux(V_d) + ...`, the upwind
+/// fluxes carrying the tension behind each end (MODEL.md §3).
+pub(super) fn rate_linear<T: Scalar>(
+    base: T,
+    ea: f64,
+    (v_up, v_down): (T, T),
+    (t_in, t, t_next): (T, T, T),
+    length: T,
+) -> SpanLinear<T> {
+    let carried_in = if v_up.re() >= 0.0 { t_in } else { t };
+    let carried_out = if v_down.re() >= 0.0 { t } else { t_next };
+    SpanLinear {
+        base,
+        up: (carried_in - ea) / length,
+        down: (-carried_out + ea) / length,
     }
 }
 
@@ -426,7 +550,7 @@ pub(super) fn derivatives_of<T: Scalar>(
 #[allow(clippy::too_many_arguments)]
 pub(super) fn outputs_of<T: Scalar>(
     machine: &Machine,
-    line: Option<&LineData>,
+    (line, grip): (Option<&LineData>, Option<&TractionData>),
     modes: &Modes,
     lay: &StateLayout,
     sc: &Buffers<T>,
@@ -448,6 +572,19 @@ pub(super) fn outputs_of<T: Scalar>(
         }
         if o.load_cells.len() != nc {
             o.load_cells = vec![LoadCellOutputs::default(); nc];
+        }
+        if o.traction.len() != sc.traction.len() {
+            o.traction = vec![TractionOutputs::default(); sc.traction.len()];
+        }
+    }
+    // LINES.md §3: each traction roll's web speed, mode, coefficient, film.
+    for (j, st) in sc.traction.iter().enumerate() {
+        let k = grip.map_or(0, |g| g.rolls[j].roll);
+        let values = [sc.rolls[k].vw, st.mu_eff, st.h_air];
+        let slip = i32::from(modes.slip.get(j).copied().unwrap_or(0));
+        out.traction[j] = TractionOutputs::from_values(values.map(T::re), slip);
+        if let Some(d) = d_out.as_deref_mut() {
+            d.traction[j] = TractionOutputs::from_values(values.map(T::eps), 0);
         }
     }
     let m = machine.web.mass_per_length();

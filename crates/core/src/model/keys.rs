@@ -245,6 +245,9 @@ pub enum InputKind {
     /// `<roll>.tau`, the loading torque of each pendulum dancer (a dancer
     /// has no motor, so the name is free).
     DancerTorque,
+    /// `<roll>.N_nip`, the load of each nip (LINES.md §3), `>= 0`; in the
+    /// loads' slot (a nip's roll is no dancer).
+    NipLoad,
 }
 
 /// Whose an input (or any per-item variable) is: the machine's (one), each
@@ -257,7 +260,7 @@ pub enum Owner {
 }
 
 impl InputKind {
-    pub const ALL: [InputKind; 7] = [
+    pub const ALL: [InputKind; 8] = [
         InputKind::Torque,
         InputKind::Disturbance,
         InputKind::SpeedReference,
@@ -265,6 +268,7 @@ impl InputKind {
         InputKind::SpeedReferenceRate,
         InputKind::DancerForce,
         InputKind::DancerTorque,
+        InputKind::NipLoad,
     ];
 
     /// Whether item `at` of `machine` has this input: every roll has a
@@ -275,6 +279,7 @@ impl InputKind {
         match self {
             InputKind::DancerForce => dancer() == Some(DancerType::Linear),
             InputKind::DancerTorque => dancer() == Some(DancerType::Pendulum),
+            InputKind::NipLoad => machine.rolls.get(at).is_some_and(|r| r.has_nip()),
             _ => true,
         }
     }
@@ -289,12 +294,16 @@ impl InputKind {
             InputKind::SpeedReferenceRate => "v_ref_rate",
             InputKind::DancerForce => "F",
             InputKind::DancerTorque => "tau",
+            InputKind::NipLoad => "N_nip",
         }
     }
 
     pub const fn owner(self) -> Owner {
         match self {
-            InputKind::Torque | InputKind::DancerForce | InputKind::DancerTorque => Owner::Roll,
+            InputKind::Torque
+            | InputKind::DancerForce
+            | InputKind::DancerTorque
+            | InputKind::NipLoad => Owner::Roll,
             InputKind::Disturbance | InputKind::DisturbanceRate => Owner::Span,
             InputKind::SpeedReference | InputKind::SpeedReferenceRate => Owner::Machine,
         }
@@ -336,7 +345,9 @@ impl InputValues {
             InputKind::SpeedReference => Some(self.v_ref),
             InputKind::DisturbanceRate => self.disturbance_rate.get(at).copied(),
             InputKind::SpeedReferenceRate => Some(self.v_ref_rate),
-            InputKind::DancerForce | InputKind::DancerTorque => self.load.get(at).copied(),
+            InputKind::DancerForce | InputKind::DancerTorque | InputKind::NipLoad => {
+                self.load.get(at).copied()
+            }
         }
     }
 
@@ -348,7 +359,9 @@ impl InputValues {
             InputKind::SpeedReference => Some(&mut self.v_ref),
             InputKind::DisturbanceRate => self.disturbance_rate.get_mut(at),
             InputKind::SpeedReferenceRate => Some(&mut self.v_ref_rate),
-            InputKind::DancerForce | InputKind::DancerTorque => self.load.get_mut(at),
+            InputKind::DancerForce | InputKind::DancerTorque | InputKind::NipLoad => {
+                self.load.get_mut(at)
+            }
         }
     }
 }

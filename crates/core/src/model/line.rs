@@ -60,7 +60,7 @@ pub struct LineData {
 }
 
 /// The discrete state of a line: each dancer's stop (-1 at `q_min`, 0
-/// free, +1 at `q_max`) and each span's break. Kept in the FMU state; a
+/// free, +1 at `q_max`), each span's break and each traction roll's slip. Kept in the FMU state; a
 /// machine without dancers or breaks has empty or all-false vectors.
 #[derive(Debug, Clone, PartialEq, Eq, Default)]
 pub struct Modes {
@@ -68,13 +68,17 @@ pub struct Modes {
     pub stops: Vec<i8>,
     /// One per span.
     pub broken: Vec<bool>,
+    /// One per roll with traction (LINES.md §3), in web order: 0 sticking,
+    /// +1 the roll faster than the web, -1 slower.
+    pub slip: Vec<i8>,
 }
 
 impl Modes {
-    pub fn new(dancers: usize, spans: usize) -> Modes {
+    pub fn new(dancers: usize, spans: usize, traction: usize) -> Modes {
         Modes {
             stops: vec![0; dancers],
             broken: vec![false; spans],
+            slip: vec![0; traction],
         }
     }
 }

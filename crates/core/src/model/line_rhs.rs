@@ -7,8 +7,10 @@
 //! reference normal. The derivation is in docs/model.md, "Real lines".
 
 use super::evaluation::{accelerate_rolls, disturbance, end_nodes, input};
+use super::evaluation::{neighbour_tensions, rate_linear};
 use super::line::{self, LineData, Modes};
 use super::scalar::Scalar;
+use super::traction::{self, SpanLinear, TractionData};
 use super::{ramp, roll, string, tension, Buffers, InputRamp, InputValues, StateLayout};
 use crate::geometry::dancer::generalised_force;
 use crate::geometry::Vec2;
@@ -19,7 +21,7 @@ use crate::machine::Machine;
 #[allow(clippy::too_many_arguments)]
 pub(super) fn evaluate_line<T: Scalar>(
     machine: &Machine,
-    line: &LineData,
+    (line, grip): (&LineData, Option<&TractionData>),
     modes: &Modes,
     lay: &StateLayout,
     inputs: &InputRamp,
@@ -52,26 +54,50 @@ pub(super) fn evaluate_line<T: Scalar>(
         &sc.dancers,
         &mut sc.paths,
     );
-    for (i, path) in sc.paths.iter_mut().enumerate() {
-        // `geometry::rates::relative_end_speed`, operation for operation.
-        let (a, b) = (&sc.rolls[i], &sc.rolls[i + 1]);
-        path.v_up = a.v - a.r * path.angle_rate * sign(i);
-        path.v_down = b.v - b.r * path.angle_rate * sign(i + 1);
-    }
-
-    // Transmitted tensions on the moving ends; a broken span carries none (§5).
-    for (i, st) in sc.spans.iter_mut().enumerate() {
-        let path = &sc.paths[i];
-        st.tension = if modes.broken[i] {
-            zero
-        } else {
-            tension::transmitted_stretching(
-                y[lay.tension(i)],
-                web.D,
-                path.stretching_speed(),
-                path.span.length,
-            )
-        };
+    // The web's speeds relative to the moving ends, and the transmitted
+    // tensions there; a broken span carries none (§5).
+    let ends = |sc: &mut Buffers<T>| {
+        for (i, path) in sc.paths.iter_mut().enumerate() {
+            // `geometry::rates::relative_end_speed`, operation for operation.
+            let (a, b) = (&sc.rolls[i], &sc.rolls[i + 1]);
+            path.v_up = a.vw - a.r * path.angle_rate * sign(i);
+            path.v_down = b.vw - b.r * path.angle_rate * sign(i + 1);
+        }
+        for (i, st) in sc.spans.iter_mut().enumerate() {
+            let path = &sc.paths[i];
+            st.tension = if modes.broken[i] {
+                zero
+            } else {
+                tension::transmitted_stretching(
+                    y[lay.tension(i)],
+                    web.D,
+                    path.stretching_speed(),
+                    path.span.length,
+                )
+            };
+        }
+    };
+    ends(sc);
+    // Traction (LINES.md §3): the web's speed over each slipping roll.
+    if let Some(grip) = grip {
+        let rate_form = web.D == 0.0;
+        let slipping = traction::traction_pass(
+            grip,
+            modes,
+            inputs,
+            (du, du_rate),
+            dt,
+            rate_form,
+            sc,
+            |k, sc| {
+                let (d_in, d_out) = line::roll_directions(&sc.paths, k);
+                traction::path_wrap(d_in, d_out, sign(k))
+            },
+            |i, sc| path_linear(machine, y, lay, modes, sc, i, rate_form),
+        );
+        if slipping {
+            ends(sc);
+        }
     }
 
     if p.r2r_coupled {
@@ -215,6 +241,55 @@ pub(super) fn evaluate_line<T: Scalar>(
         let dv = st.dspeed - st.speed * path.length_rate / path.span.length;
         st.stencil = string::Stencil::on_length(st.speed, dv, st.tension / m, d_over_m, dx);
     }
+}
+
+/// Span `i`'s transmitted tension (`rate_form`: its rate, `web.D = 0`) on
+/// a line with geometry as a linear function of the slip speeds at its ends
+/// (LINES.md §3; docs/model.md, "Traction"): the relative end speeds move
+/// with the web's. A slack or broken span's is 0.
+fn path_linear<T: Scalar>(
+    machine: &Machine,
+    y: &[T],
+    lay: &StateLayout,
+    modes: &Modes,
+    sc: &Buffers<T>,
+    i: usize,
+    rate_form: bool,
+) -> SpanLinear<T> {
+    let zero = T::cst(0.0);
+    let st = &sc.spans[i];
+    let elastic = y[lay.tension(i)];
+    let slack = SpanLinear {
+        base: zero,
+        up: zero,
+        down: zero,
+    };
+    if modes.broken[i] || elastic.re() <= 0.0 {
+        return slack;
+    }
+    let path = &sc.paths[i];
+    let l = path.span.length;
+    if !rate_form {
+        // Before the clamp at 0 (as on a line without geometry).
+        let g = T::cst(machine.web.D) / l;
+        return SpanLinear {
+            base: elastic + path.stretching_speed() * g,
+            up: -g,
+            down: g,
+        };
+    }
+    if st.tension.re() <= 0.0 {
+        return slack;
+    }
+    let ea = machine.web.ea();
+    let (t_in, t_next) = neighbour_tensions(machine, &sc.spans, i);
+    let t = st.tension;
+    let flux_in = tension::transport_flux(path.v_up, t_in, t);
+    let flux_out = tension::transport_flux(path.v_down, t, t_next);
+    let base = ((path.v_down - path.v_up) * ea + flux_in - flux_out
+        + (-elastic + ea) * path.length_rate)
+        / l;
+    rate_linear(base, ea, (path.v_up, path.v_down), (t_in, t, t_next), l)
 }
 
 /// The transmitted tensions of the spans either side of roll `k` (a

@@ -80,8 +80,13 @@ impl Model {
             };
             (circle, motion, v)
         };
-        let (a, ma, va) = roll_at(i);
-        let (b, mb, vb) = roll_at(i + 1);
+        let (a, ma, mut va) = roll_at(i);
+        let (b, mb, mut vb) = roll_at(i + 1);
+        if self.any_slip() {
+            // Over a slipping roll the web moves at its own speed (LINES.md §3).
+            let sc = self.evaluated(t, y);
+            (va, vb) = (sc.rolls[i].vw, sc.rolls[i + 1].vw);
+        }
         let span = geometry::tangent_span(&a, &b, i).unwrap_or(line.reference[i]);
         let rates = geometry::rates::span_rates(&span, &a, &b, &ma, &mb);
         Some(LineSpan {

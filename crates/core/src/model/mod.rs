@@ -25,14 +25,19 @@ pub mod start;
 pub mod string;
 mod switches;
 pub mod tension;
+pub mod traction;
+mod traction_switches;
 
 pub use derivatives::{Direction, Jacobian};
 pub use keys::{DancerOutput, InputKind, LoadCellOutput, OutputKey, Owner, RollOutput, SpanOutput};
 pub use layout::{StateKind, StateLayout};
-pub use outputs::{DancerOutputs, LoadCellOutputs, Outputs, RollOutputs, SpanOutputs};
+pub use outputs::{
+    DancerOutputs, LoadCellOutputs, Outputs, RollOutputs, SpanOutputs, TractionOutputs,
+};
 pub use scalar::Scalar;
 pub use start::{holding_torque, start_inputs};
 pub use switches::{LineEvent, LineSwitch};
+pub use traction_switches::TractionReading;
 
 use crate::geometry;
 use crate::machine::{
@@ -140,6 +145,8 @@ struct RollState<T> {
     dv: T,
     /// Motor torque applied (0 for idlers and under prescribed transport).
     tau: T,
+    /// The web's speed over the roll: `v` where the web sticks (LINES.md §3).
+    vw: T,
 }
 
 /// One span's quantities at one instant (MODEL.md §3, §4).
@@ -168,11 +175,27 @@ struct Buffers<T> {
     paths: Vec<line::PathState<T>>,
     dancers: Vec<line::DancerState<T>>,
     cells: Vec<geometry::Vec2<T>>,
+    /// Traction (empty without): each traction roll's quantities, each
+    /// span's linear form in the slip speeds, the elimination's factors
+    /// and each roll's slip speed `V_web - R*Omega`.
+    traction: Vec<traction::TractionState<T>>,
+    linear: Vec<traction::SpanLinear<T>>,
+    solve: Vec<(T, T)>,
+    slip_dv: Vec<T>,
 }
 
 impl<T: Scalar> Buffers<T> {
-    fn new(rolls: usize, spans: usize, line: Option<&line::LineData>) -> Buffers<T> {
+    fn new(
+        rolls: usize,
+        spans: usize,
+        line: Option<&line::LineData>,
+        grip: Option<&traction::TractionData>,
+    ) -> Buffers<T> {
         let zero = T::cst(0.0);
+        let (nt, sl, sr) = match grip {
+            Some(g) => (g.rolls.len(), spans, rolls),
+            None => (0, 0, 0),
+        };
         let (paths, dancers, cells) = match line {
             Some(l) => (spans, l.dancers.len(), l.cells.len()),
             None => (0, 0, 0),
@@ -189,6 +212,7 @@ impl<T: Scalar> Buffers<T> {
                     v: zero,
                     dv: zero,
                     tau: zero,
+                    vw: zero,
                 };
                 rolls
             ],
@@ -217,6 +241,17 @@ impl<T: Scalar> Buffers<T> {
             paths: vec![line::PathState::zero(); paths],
             dancers: vec![line::DancerState::zero(); dancers],
             cells: vec![geometry::Vec2::new(zero, zero); cells],
+            traction: vec![traction::TractionState::zero(); nt],
+            linear: vec![
+                traction::SpanLinear {
+                    base: zero,
+                    up: zero,
+                    down: zero
+                };
+                sl
+            ],
+            solve: vec![(zero, zero); sr],
+            slip_dv: vec![zero; sr],
         }
     }
 }
@@ -236,10 +271,15 @@ struct Scratch {
 }
 
 impl Scratch {
-    fn new(rolls: usize, spans: usize, line: Option<&line::LineData>) -> Scratch {
+    fn new(
+        rolls: usize,
+        spans: usize,
+        line: Option<&line::LineData>,
+        grip: Option<&traction::TractionData>,
+    ) -> Scratch {
         Scratch {
-            real: Buffers::new(rolls, spans, line),
-            dual: Buffers::new(rolls, spans, line),
+            real: Buffers::new(rolls, spans, line, grip),
+            dual: Buffers::new(rolls, spans, line, grip),
             dual_y: Vec::new(),
             dual_dy: Vec::new(),
             dual_outputs: Default::default(),
@@ -272,6 +312,8 @@ pub struct Model {
     /// The real line's fixed data (`None` without geometry) and its
     /// discrete state (dancer stops, breaks), which events change.
     line: Option<line::LineData>,
+    /// Traction on the rolls (`None` where no roll gives `mu`).
+    traction: Option<traction::TractionData>,
     modes: line::Modes,
     scratch: Scratch,
 }
@@ -349,8 +391,10 @@ impl Model {
             // Validation has checked every key LineData reads.
             return Err(FieldError::new("x", "the line's geometry could not be formed").into());
         }
-        let modes = line::Modes::new(layout.dancers.len(), ns);
-        let scratch = Scratch::new(nr, ns, line.as_ref());
+        let traction = traction::TractionData::of(&machine);
+        let nt = traction.as_ref().map_or(0, |t| t.rolls.len());
+        let modes = line::Modes::new(layout.dancers.len(), ns, nt);
+        let scratch = Scratch::new(nr, ns, line.as_ref(), traction.as_ref());
         Ok(Model {
             machine,
             inertia,
@@ -358,6 +402,7 @@ impl Model {
             layout,
             inputs,
             line,
+            traction,
             modes,
             scratch,
         })
@@ -446,7 +491,12 @@ impl Model {
         self.line.as_ref()
     }
 
-    /// The discrete state of the real line: dancer stops, breaks.
+    /// The machine's traction, if any roll gives `mu`.
+    pub fn traction(&self) -> Option<&traction::TractionData> {
+        self.traction.as_ref()
+    }
+
+    /// The discrete state of the real line: dancer stops, breaks, slips.
     pub fn modes(&self) -> &line::Modes {
         &self.modes
     }
@@ -456,7 +506,12 @@ impl Model {
     pub fn set_modes(&mut self, modes: line::Modes) -> Result<(), InputShapeError> {
         if modes.stops.len() != self.modes.stops.len()
             || modes.broken.len() != self.modes.broken.len()
-            || modes.stops.iter().any(|s| !(-1..=1).contains(s))
+            || modes.slip.len() != self.modes.slip.len()
+            || modes
+                .stops
+                .iter()
+                .chain(&modes.slip)
+                .any(|s| !(-1..=1).contains(s))
         {
             return Err(InputShapeError {
                 rolls: self.machine.rolls.len(),
@@ -631,12 +686,23 @@ impl Model {
         }
     }
 
+    /// The web's speeds at span `i`'s ends on a line without geometry: the
+    /// rolls' surface speeds, or over a slipping roll the web's own
+    /// (LINES.md §3, from an evaluation).
+    fn end_speeds(&self, t: f64, i: usize, y: &[f64]) -> (f64, f64) {
+        if self.any_slip() {
+            let sc = self.evaluated(t, y);
+            return (sc.rolls[i].vw, sc.rolls[i + 1].vw);
+        }
+        (self.surface_speed(t, i, y), self.surface_speed(t, i + 1, y))
+    }
+
     /// Transmitted tension of span `i` (MODEL.md §3) at (t, y).
     pub fn span_tension(&self, t: f64, i: usize, y: &[f64]) -> f64 {
         if let Some(e) = self.line_span(t, i, y) {
             return e.tension(y[self.layout.tension(i)], self.machine.web.D);
         }
-        let (v_up, v_down) = (self.surface_speed(t, i, y), self.surface_speed(t, i + 1, y));
+        let (v_up, v_down) = self.end_speeds(t, i, y);
         self.tension_between(i, y, v_up, v_down)
     }
 
@@ -667,7 +733,7 @@ impl Model {
         if let Some(e) = self.line_span(t, i, y) {
             return e.taut_margin(y[self.layout.tension(i)], self.machine.web.D);
         }
-        let (v_up, v_down) = (self.surface_speed(t, i, y), self.surface_speed(t, i + 1, y));
+        let (v_up, v_down) = self.end_speeds(t, i, y);
         self.margin_between(i, y, v_up, v_down)
     }
 
@@ -684,7 +750,8 @@ impl Model {
         if let Some(e) = self.line_span(t, i, y) {
             return 0.5 * (e.v_up + e.v_down);
         }
-        0.5 * (self.surface_speed(t, i, y) + self.surface_speed(t, i + 1, y))
+        let (v_up, v_down) = self.end_speeds(t, i, y);
+        0.5 * (v_up + v_down)
     }
 
     /// `v* = |v|/max(c, 1e-9 m/s)` of span `i` at (t, y).
@@ -692,7 +759,7 @@ impl Model {
         if let Some(e) = self.line_span(t, i, y) {
             return e.v_star(y[self.layout.tension(i)], &self.machine.web);
         }
-        let (v_up, v_down) = (self.surface_speed(t, i, y), self.surface_speed(t, i + 1, y));
+        let (v_up, v_down) = self.end_speeds(t, i, y);
         self.v_star_between(i, y, v_up, v_down)
     }
 
@@ -715,7 +782,7 @@ impl Model {
                 v_star: e.v_star(elastic, &self.machine.web),
             };
         }
-        let (v_up, v_down) = (self.surface_speed(t, i, y), self.surface_speed(t, i + 1, y));
+        let (v_up, v_down) = self.end_speeds(t, i, y);
         SpanCondition {
             taut_margin: self.margin_between(i, y, v_up, v_down),
             v_star: self.v_star_between(i, y, v_up, v_down),
@@ -727,7 +794,7 @@ impl Model {
     fn evaluate(&mut self, t: f64, y: &[f64]) {
         evaluate(
             &self.machine,
-            self.line.as_ref(),
+            (self.line.as_ref(), self.traction.as_ref()),
             &self.modes,
             &self.inertia,
             &self.grids,
@@ -745,7 +812,7 @@ impl Model {
         self.evaluate(t, y);
         outputs_of(
             &self.machine,
-            self.line.as_ref(),
+            (self.line.as_ref(), self.traction.as_ref()),
             &self.modes,
             &self.layout,
             &self.scratch.real,

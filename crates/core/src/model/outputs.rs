@@ -99,6 +99,33 @@ pub struct Outputs {
     pub dancers: Vec<DancerOutputs>,
     /// One per load cell, in web order.
     pub load_cells: Vec<LoadCellOutputs>,
+    /// One per roll with traction, in web order (LINES.md §3).
+    pub traction: Vec<TractionOutputs>,
+}
+
+/// Outputs of one roll with traction (LINES.md §3).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[allow(non_snake_case)]
+pub struct TractionOutputs {
+    /// The web's speed over the roll (its surface speed while sticking).
+    pub V_web: f64,
+    /// 0 sticking, +1 the roll faster than the web, -1 slower.
+    pub slip: i32,
+    /// The coefficient in use (`mu` sticking, `mu_k` slipping, air-scaled).
+    pub mu_eff: f64,
+    /// The air film's thickness (0 without air entrainment).
+    pub h_air: f64,
+}
+
+impl TractionOutputs {
+    pub(super) fn from_values(v: [f64; 3], slip: i32) -> TractionOutputs {
+        TractionOutputs {
+            V_web: v[0],
+            slip,
+            mu_eff: v[1],
+            h_air: v[2],
+        }
+    }
 }
 
 impl SpanOutputs {

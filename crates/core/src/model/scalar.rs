@@ -54,6 +54,10 @@ pub trait Scalar:
     /// `max(x, floor)`: `x` while `x > floor`, else the constant `floor`, as
     /// `f64::max` decides (a NaN gives `floor`).
     fn max(self, floor: f64) -> Self;
+    /// `e^x` (`crate::math::exp`).
+    fn exp(self) -> Self;
+    /// `x^y` for a constant real `y` and `x > 0` (`crate::math::powf`).
+    fn powf(self, y: f64) -> Self;
 }
 
 impl Scalar for f64 {
@@ -92,6 +96,14 @@ impl Scalar for f64 {
     #[inline(always)]
     fn max(self, floor: f64) -> f64 {
         f64::max(self, floor)
+    }
+    #[inline(always)]
+    fn exp(self) -> f64 {
+        math::exp(self)
+    }
+    #[inline(always)]
+    fn powf(self, y: f64) -> f64 {
+        math::powf(self, y)
     }
 }
 
@@ -145,6 +157,17 @@ impl Scalar for Dual64 {
         } else {
             Dual64::new(floor, 0.0)
         }
+    }
+    #[inline]
+    fn exp(self) -> Dual64 {
+        let e = math::exp(self.re);
+        Dual64::new(e, self.eps * e)
+    }
+    #[inline]
+    fn powf(self, y: f64) -> Dual64 {
+        let p = math::powf(self.re, y);
+        // d(x^y) = y*x^(y-1)*dx, formed from x^y itself (x > 0).
+        Dual64::new(p, self.eps * y * p / self.re)
     }
 }
 

@@ -21,6 +21,10 @@ pub enum LineSwitch {
     /// Span `span` while intact: `sigma_break*A - T` (LINES.md §5); once
     /// broken a negative constant.
     Break { span: usize },
+    /// Traction roll `traction` (index in web order among the rolls with
+    /// `mu`, LINES.md §3): sticking, `F_max(mu) - |T_down - T_up|`;
+    /// slipping, `sgn(V_web - R*Omega)*(V_web - R*Omega)` in its mode's sign.
+    Slip { traction: usize },
 }
 
 /// What [`Model::apply_line_switches`] changed.
@@ -32,6 +36,11 @@ pub enum LineEvent {
     Released { dancer: usize },
     /// The span broke: it carries no tension from now on.
     Broke { span: usize },
+    /// The web started to slip on roll `roll` (machine index): `slip` +1
+    /// the roll faster than the web, -1 slower.
+    Slipped { roll: usize, slip: i8 },
+    /// The web gripped roll `roll` again.
+    Gripped { roll: usize },
 }
 
 /// A dancer within this fraction of its stroke beyond a stop is at it:
@@ -41,10 +50,13 @@ const AT_STOP: f64 = 1e-9;
 
 impl Model {
     /// Every switch of the machine: each dancer's, then each span's break
-    /// when the web can break (empty for a machine without them).
+    /// when the web can break, then each traction roll's slip (empty for a
+    /// machine without them).
     pub fn line_switches(&self) -> Vec<LineSwitch> {
+        let slips = self.modes.slip.len();
+        let slips = (0..slips).map(|traction| LineSwitch::Slip { traction });
         let Some(line) = &self.line else {
-            return Vec::new();
+            return slips.collect();
         };
         let stops = (0..line.dancers.len()).map(|dancer| LineSwitch::Stop { dancer });
         let breaks = line
@@ -53,11 +65,15 @@ impl Model {
             .unwrap_or(0);
         stops
             .chain((0..breaks).map(|span| LineSwitch::Break { span }))
+            .chain(slips)
             .collect()
     }
 
     /// The value of `which` at (t, y): its sign changes where it switches.
     pub fn line_indicator(&self, t: f64, which: LineSwitch, y: &[f64]) -> f64 {
+        if let LineSwitch::Slip { traction } = which {
+            return self.traction_indicator(t, traction, y);
+        }
         let Some(line) = &self.line else {
             return 1.0;
         };
@@ -103,6 +119,7 @@ impl Model {
                     limit - self.span_tension(t, span, y)
                 }
             }
+            LineSwitch::Slip { .. } => 1.0,
         }
     }
 
@@ -140,6 +157,13 @@ impl Model {
     /// the integrator must restart after any event.
     pub fn apply_line_switches(&mut self, t: f64, y: &mut [f64]) -> Vec<LineEvent> {
         let mut events = Vec::new();
+        for (roll, slip) in self.apply_traction_switches(t, y) {
+            events.push(if slip == 0 {
+                LineEvent::Gripped { roll }
+            } else {
+                LineEvent::Slipped { roll, slip }
+            });
+        }
         // A copy, not `take`: the tensions and net forces read below go
         // through `self.line` (`line_span`), and without it would be those
         // of a line without geometry. Only at a switch, so the copy is cheap.

@@ -45,15 +45,24 @@ pub enum NoticeKind {
     AtStop { roll: usize, stop: i8 },
     /// The dancer on roll `roll` left its stop.
     OffStop { roll: usize },
+    /// The web started to slip on roll `roll` (LINES.md §3; `slip` +1 the
+    /// roll faster than the web, -1 slower).
+    Slip { roll: usize, slip: i8 },
+    /// The web gripped roll `roll` again.
+    Grip { roll: usize },
 }
 
 impl NoticeKind {
-    /// Whether the notice is a warning (`fmi2Warning`): the episodes and a
-    /// break are; a dancer's stop and release are the line working.
+    /// Whether the notice is a warning (`fmi2Warning`): the episodes, a
+    /// break and a slip onset are; a dancer's stop and release and a grip
+    /// are the line working.
     pub fn is_warning(&self) -> bool {
         match self {
             NoticeKind::Slack | NoticeKind::Supercritical | NoticeKind::Break => true,
-            NoticeKind::AtStop { .. } | NoticeKind::OffStop { .. } => false,
+            NoticeKind::Slip { .. } => true,
+            NoticeKind::AtStop { .. } | NoticeKind::OffStop { .. } | NoticeKind::Grip { .. } => {
+                false
+            }
         }
     }
 }
@@ -92,6 +101,9 @@ pub enum SimError {
     /// its core (`Model::winder_at_core`): the two queries disagree, which
     /// is a bug, reported rather than blamed on some roll.
     EndOfWebNotLocated { t_old: f64, t_new: f64, t: f64 },
+    /// A nip's load input (LINES.md §3) would be negative in the step: the
+    /// input's name and its value there.
+    NegativeNipLoad { input: String, value: f64 },
 }
 
 impl fmt::Display for SimError {
@@ -106,6 +118,11 @@ impl fmt::Display for SimError {
                 Short(*t_old),
                 Short(*t_new),
                 Short(*t)
+            ),
+            SimError::NegativeNipLoad { input, value } => write!(
+                f,
+                "{input} = {} N: a nip's load must be >= 0 (the step is not taken)",
+                Short(*value)
             ),
         }
     }
@@ -358,6 +375,10 @@ impl Simulation {
             return Err(SimError::InvalidStep(h));
         }
         let t_target = self.t + h;
+        // The ramp is linear: its values at the step's ends bound it.
+        if let Some((input, value)) = self.model.negative_nip_load(&[self.t, t_target]) {
+            return Err(SimError::NegativeNipLoad { input, value });
+        }
         self.solver.set_stop_time(t_target);
         let mut notices = Vec::new();
         while self.t < t_target {

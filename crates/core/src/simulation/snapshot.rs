@@ -74,8 +74,9 @@ impl From<CodecError> for SnapshotError {
 /// Version 2: the method and the tolerances are part of the snapshot;
 /// version 3: the rate inputs (`disturbance_rate`, `v_ref_rate`);
 /// version 4: the dancers' loading inputs and the line's modes (dancer
-/// stops, breaks: LINES.md §2, §5).
-pub const SNAPSHOT_VERSION: u64 = 4;
+/// stops, breaks: LINES.md §2, §5); version 5: the traction rolls' slips
+/// among the modes (LINES.md §3).
+pub const SNAPSHOT_VERSION: u64 = 5;
 
 pub(crate) fn write_inputs(w: &mut Writer, v: &InputValues) {
     w.f64s(&v.tau);
@@ -98,25 +99,34 @@ pub(crate) fn read_inputs(r: &mut Reader) -> Result<InputValues, CodecError> {
 }
 
 /// The line's modes: each dancer's stop as a byte (its `i8`), then the
-/// breaks.
+/// breaks, then each traction roll's slip as a byte.
 pub(crate) fn write_modes(w: &mut Writer, m: &Modes) {
     let stops: Vec<u8> = m.stops.iter().map(|&s| s as u8).collect();
     w.bytes(&stops);
     w.bools(&m.broken);
+    let slip: Vec<u8> = m.slip.iter().map(|&s| s as u8).collect();
+    w.bytes(&slip);
 }
 
-pub(crate) fn read_modes(r: &mut Reader) -> Result<Modes, CodecError> {
-    let stops = r
-        .bytes()?
+/// Signed bytes each -1, 0 or +1 (`what` names them in the error).
+fn signs(bytes: &[u8], what: &str) -> Result<Vec<i8>, CodecError> {
+    bytes
         .iter()
         .map(|&b| match b as i8 {
             s @ -1..=1 => Ok(s),
-            _ => Err(CodecError::Corrupted("dancer stop".into())),
+            _ => Err(CodecError::Corrupted(what.into())),
         })
-        .collect::<Result<Vec<i8>, _>>()?;
+        .collect()
+}
+
+pub(crate) fn read_modes(r: &mut Reader) -> Result<Modes, CodecError> {
+    let stops = signs(r.bytes()?, "dancer stop")?;
+    let broken = r.bools()?;
+    let slip = signs(r.bytes()?, "roll slip")?;
     Ok(Modes {
         stops,
-        broken: r.bools()?,
+        broken,
+        slip,
     })
 }
 

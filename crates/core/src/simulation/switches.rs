@@ -43,6 +43,15 @@ pub(crate) fn line_notices(model: &Model, events: &[LineEvent]) -> Vec<Notice> {
                 span,
                 kind: NoticeKind::Break,
             },
+            // The span arriving at the roll (a traction roll is never a winder).
+            LineEvent::Slipped { roll, slip } => Notice {
+                span: roll.saturating_sub(1),
+                kind: NoticeKind::Slip { roll, slip },
+            },
+            LineEvent::Gripped { roll } => Notice {
+                span: roll.saturating_sub(1),
+                kind: NoticeKind::Grip { roll },
+            },
         })
         .collect()
 }

@@ -12,6 +12,7 @@ mod geometry_span;
 mod geometry_span_equation;
 mod line_events;
 mod line_model;
+mod line_traction;
 mod line_validation;
 mod model_alloc;
 mod model_both_ends;

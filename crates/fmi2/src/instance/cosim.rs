@@ -170,7 +170,7 @@ impl Instance {
             self.base
                 .rolls
                 .get(k)
-                .map_or("a dancer", |r| r.name.as_str())
+                .map_or("a roll", |r| r.name.as_str())
                 .to_string()
         };
         let span = || Machine::span_name(n.span);
@@ -187,6 +187,12 @@ impl Instance {
                 if stop < 0 { "q_min" } else { "q_max" }
             ),
             NoticeKind::OffStop { roll: k } => format!("dancer '{}' left its stop", roll(k)),
+            NoticeKind::Slip { roll: k, slip } => format!(
+                "the web started to slip on '{}' (the roll {} than the web: the tension difference reached the traction limit)",
+                roll(k),
+                if slip > 0 { "faster" } else { "slower" }
+            ),
+            NoticeKind::Grip { roll: k } => format!("the web gripped '{}' again", roll(k)),
         };
         let msg = format!("{fname}: {msg} {when}");
         if !n.kind.is_warning() {
