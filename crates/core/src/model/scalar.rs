@@ -55,9 +55,9 @@ pub trait Scalar:
     /// `f64::max` decides (a NaN gives `floor`).
     fn max(self, floor: f64) -> Self;
     /// `e^x` (`crate::math::exp`).
-    fn exp(self) -> Self;
+    fn exp_m(self) -> Self;
     /// `x^y` for a constant real `y` and `x > 0` (`crate::math::powf`).
-    fn powf(self, y: f64) -> Self;
+    fn pow_m(self, y: f64) -> Self;
 }
 
 impl Scalar for f64 {
@@ -98,11 +98,11 @@ impl Scalar for f64 {
         f64::max(self, floor)
     }
     #[inline(always)]
-    fn exp(self) -> f64 {
+    fn exp_m(self) -> f64 {
         math::exp(self)
     }
     #[inline(always)]
-    fn powf(self, y: f64) -> f64 {
+    fn pow_m(self, y: f64) -> f64 {
         math::powf(self, y)
     }
 }
@@ -159,12 +159,12 @@ impl Scalar for Dual64 {
         }
     }
     #[inline]
-    fn exp(self) -> Dual64 {
+    fn exp_m(self) -> Dual64 {
         let e = math::exp(self.re);
         Dual64::new(e, self.eps * e)
     }
     #[inline]
-    fn powf(self, y: f64) -> Dual64 {
+    fn pow_m(self, y: f64) -> Dual64 {
         let p = math::powf(self.re, y);
         // d(x^y) = y*x^(y-1)*dx, formed from x^y itself (x > 0).
         Dual64::new(p, self.eps * y * p / self.re)

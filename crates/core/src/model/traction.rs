@@ -120,17 +120,17 @@ impl<T: Scalar> TractionState<T> {
 /// `h = 0.643*R*(6*eta*U/T_w)^(2/3)`, `U` the mean of the web's and the
 /// roll's surface speeds, `T_w = T_mean/b`; the factor
 /// `clamp((3*sigma - h)/(2*sigma), 0, 1)`. No tension to press the web
-/// down: the film is unbounded (factor 0) as soon as anything moves.
+/// down: the film is far thicker than any roughness (factor 0) as soon as
+/// anything moves.
 pub fn air_film<T: Scalar>(air: &Air, radius: T, speed: T, tension: T) -> (T, T) {
     let u = speed.abs();
-    let per_width = tension / air.width;
     if u.re() == 0.0 {
         return (T::cst(0.0), T::cst(1.0));
     }
-    if per_width.re() <= 0.0 {
-        return (T::cst(f64::INFINITY), T::cst(0.0));
-    }
-    let h = radius * 0.643 * (u * (6.0 * air.viscosity) / per_width).powf(2.0 / 3.0);
+    // A floor of 1e-12 N/m keeps the film finite (and far beyond any
+    // roughness) where no tension presses the web down.
+    let per_width = (tension / air.width).max(1e-12);
+    let h = radius * 0.643 * (u * (6.0 * air.viscosity) / per_width).pow_m(2.0 / 3.0);
     let s = air.roughness;
     let f = (-h + 3.0 * s) / (2.0 * s);
     let factor = if f.re() >= 1.0 {
@@ -150,7 +150,7 @@ pub fn traction_limit<T: Scalar>(mu: T, beta: T, nip: T, t_up: T, t_down: T) -> 
     } else {
         t_down
     };
-    lower * ((mu * beta).exp() - 1.0) + mu * nip * 2.0
+    lower * ((mu * beta).exp_m() - 1.0) + mu * nip * 2.0
 }
 
 /// The wrap angle of roll `k` between the directions arriving and leaving.
@@ -199,7 +199,7 @@ pub fn slip_speeds<T: Scalar>(
                 return None;
             }
             let st = &states[j];
-            let e = (st.mu_eff * st.beta).exp();
+            let e = (st.mu_eff * st.beta).exp_m();
             // s = +1: T_down - e*T_up = c; s = -1: T_up - e*T_down = c.
             let (p, q) = if s > 0 {
                 (T::cst(1.0), -e)

@@ -378,3 +378,107 @@ fn derivatives_are_exact_while_slipping() {
     // Measured 1e-9 of the largest entry (the differences' truncation).
     assert!(worst < 1e-6 * scale, "{worst:e} of {scale:e}");
 }
+
+/// Air entrainment: an idler braked by viscous friction (`b_v`, so that
+/// the tension difference grows smoothly with the speed) that sticks at
+/// low speed slips where
+/// the air film has taken enough traction away, at the line speed the
+/// film's formula gives for the tensions there (LINES.md §3, Knox and
+/// Sweeney, Ducotey and Good), within 1 %.
+#[test]
+fn air_entrainment_slip_onset_speed_matches_the_formula() {
+    let (mu, beta, sigma, eta) = (0.3, std::f64::consts::PI, 2e-6, 1.8e-5);
+    let (r, b) = (0.038, 0.1);
+    let mut text = TWO_SPAN.replacen("n = 50", "n = 8", 1);
+    text = text.replacen("control_mode = 0", "control_mode = 1", 1);
+    text = text.replacen("d = 0.0", &format!("d = 0.0\nsigma_air = {sigma:e}"), 1);
+
+    text = text.replacen(
+        "J_roll = 0.001\nC = 0.004\nb_v = 0.0",
+        &format!("J_roll = 0.001\nC = 0.004\nb_v = 0.0022\nmu = {mu}\nbeta = {beta:e}"),
+        1,
+    );
+    let m = Machine::from_toml(&text).expect("machine");
+    let mut sim = Simulation::new(m.clone(), 0.0, 1e-6).expect("sim");
+    let a = 10.0;
+    let mut before = None;
+    let mut onset = None;
+    for _ in 0..1500 {
+        let mut u = start_inputs(&m);
+        let mut rate = r2r_core::model::InputValues::zeros(3, 2);
+        u.v_ref = a * sim.time();
+        rate.v_ref = a;
+        sim.set_inputs(u, rate).expect("inputs");
+        let o = sim.outputs().clone();
+        let seen = slip_notices(&sim.do_step(1e-3).expect("step"));
+        if !seen.is_empty() {
+            onset = Some((sim.outputs().clone(), o));
+            break;
+        }
+        before = Some(o);
+    }
+    let (at, _) = onset.expect("the idler slips");
+    let before = before.expect("a step before");
+    // The formula, from the tensions just before the onset.
+    let (t_up, t_down) = (before.spans[0].T, before.spans[1].T);
+    let f = (1.0 + (t_down - t_up).abs() / t_up.min(t_down)).ln() / (mu * beta);
+    let h = 3.0 * sigma - 2.0 * sigma * f;
+    let t_w = 0.5 * (t_up + t_down) / b;
+    let u = (h / (0.643 * r)).powf(1.5) * t_w / (6.0 * eta);
+    let v = at.rolls[1].V;
+    // Measured: 4.7600 m/s against 4.7693 m/s, 0.2 % (the 1 ms step's
+    // resolution of the speed, 0.01 m/s).
+    assert!(
+        (v / u - 1.0).abs() < 0.01,
+        "onset at {v} m/s, formula {u} m/s"
+    );
+    assert!(at.traction[0].h_air > 0.0 && at.traction[0].mu_eff < mu);
+}
+
+/// Under Model Exchange the onset is an event that changes the equations:
+/// the update says so, and the mode is kept in the ME snapshot.
+#[test]
+fn a_slip_onset_is_an_event_under_model_exchange() {
+    let m = two_span(1.0, 2.0, "mu = 0.3\nmu_k = 0.2\nbeta = 1.5");
+    let mut ex = Exchange::new(m, 0.0).expect("exchange");
+    ex.update_discrete_states().expect("initial");
+    let names: Vec<String> = ex
+        .indicator_list()
+        .iter()
+        .map(|i| i.name(ex.model()))
+        .collect();
+    assert!(names.contains(&"idler.grip".to_string()), "{names:?}");
+    // Explicit Euler to the first sign change of any indicator.
+    let n = ex.states().len();
+    let mut z0 = vec![0.0; names.len()];
+    ex.event_indicators(&mut z0).expect("z");
+    let (mut t, h) = (0.0, 1e-6);
+    let mut dx = vec![0.0; n];
+    for _ in 0..5000 {
+        ex.derivatives(&mut dx).expect("dx");
+        let y: Vec<f64> = ex
+            .states()
+            .iter()
+            .zip(&dx)
+            .map(|(y, d)| y + h * d)
+            .collect();
+        t += h;
+        ex.set_time(t).expect("t");
+        ex.set_states(&y).expect("y");
+        let mut z = vec![0.0; names.len()];
+        ex.event_indicators(&mut z).expect("z");
+        if z.iter().zip(&z0).any(|(a, b)| (*a > 0.0) != (*b > 0.0)) {
+            break;
+        }
+        z0 = z;
+    }
+    let u = ex.update_discrete_states().expect("event");
+    assert!(u.states_changed);
+    assert!(u
+        .notices
+        .iter()
+        .any(|n| n.kind == NoticeKind::Slip { roll: 1, slip: -1 }));
+    assert_eq!(ex.model().modes().slip, [-1]);
+    // Measured: onset near 0.26 ms at this explicit step.
+    assert!(t > 1e-5 && t < 4e-3, "{t}");
+}
