@@ -21,7 +21,7 @@ usage: fmu-build [--platforms LIST] [--no-build] [--lib [PLATFORM=]PATH] [--out 
 Builds the r2r-web release library for each platform and writes
 target/fmu/r2r_<name>.fmu for each machine description
 (default: the presets, modelDescription/{one_span,two_span,uflex,
-dancer_line,pendulum_dancer}.toml).
+dancer_line,pendulum_dancer,pull_roll}.toml).
 
   --platforms LIST  comma-separated, of linux64 and win64; a platform that
                     cannot be built is an error. Default: linux64 and win64,

@@ -19,19 +19,61 @@
 //!   w_75 lie at or beyond node 1 for every n >= 2. E also reads the
 //!   node's rate, so it depends on `disturbance_rate` too.
 //!
+//! - a nip's load `N_nip` (LINES.md §3) enters the kinetic relation of a
+//!   slipping roll, so the web's speed over it and the tensions: every
+//!   output that reads a tension (span T, v, v_star, f1, E; tau_motor;
+//!   V_web, mu_eff, h_air; a dancer's F_web; a load cell's forces)
+//!   depends on every nip of the machine (only while some roll slips: a
+//!   sticking line does not read it). A machine with `mu` refuses
+//!   prescribed transport too.
+//!
 //! tests/interface_dependencies.rs checks every declaration numerically,
 //! perturbing each input in turn.
 
 use super::table::Binding;
 use r2r_core::machine::Machine;
-use r2r_core::model::{InputKind, RollOutput, SpanOutput};
+use r2r_core::model::{InputKind, RollOutput, SpanOutput, TractionOutput};
 
 /// The inputs output `binding` of `machine` depends on directly (none for
 /// other bindings).
 pub fn direct_dependencies(machine: &Machine, binding: Binding) -> Vec<Binding> {
     let v_ref = Binding::Input(InputKind::SpeedReference, 0);
     // Whether an importer may choose prescribed transport.
-    let prescribable = machine.dancers().next().is_none();
+    let prescribable =
+        machine.dancers().next().is_none() && machine.traction_rolls().next().is_none();
+    // A nip's load enters the kinetic relation of a slipping roll, and so
+    // the web's speed over it and every tension (LINES.md §3): each output
+    // that reads a tension depends on every nip.
+    let nips: Vec<Binding> = machine
+        .traction_rolls()
+        .filter(|&k| machine.rolls[k].has_nip())
+        .map(|k| Binding::Input(InputKind::NipLoad, k))
+        .collect();
+    let mut d = direct_without_nips(machine, binding, prescribable, v_ref);
+    let reads_tension = match binding {
+        Binding::SpanOut(_, o) => matches!(
+            o,
+            SpanOutput::T | SpanOutput::V | SpanOutput::VStar | SpanOutput::F1 | SpanOutput::E
+        ),
+        Binding::RollOut(_, o) => o == RollOutput::TauMotor,
+        Binding::TractionOut(_, o) => o != TractionOutput::Slip,
+        Binding::DancerOut(_, o) => o == r2r_core::model::DancerOutput::FWeb,
+        Binding::CellOut(..) => true,
+        _ => false,
+    };
+    if reads_tension {
+        d.extend(nips);
+    }
+    d
+}
+
+fn direct_without_nips(
+    machine: &Machine,
+    binding: Binding,
+    prescribable: bool,
+    v_ref: Binding,
+) -> Vec<Binding> {
+    let _ = machine;
     match binding {
         Binding::RollOut(k, RollOutput::TauMotor) => vec![
             Binding::Input(InputKind::Torque, k),

@@ -22,7 +22,7 @@ const fn row(kind: InputKind, unit: &'static str, description: &'static str) -> 
 /// "the rate"; see docs/contract-notes.md): Model Exchange has no input
 /// derivatives, so an importer ramping `v_ref` or moving a disturbance
 /// gives the rate here.
-pub static INPUTS: [Row<InputKind>; 7] = [
+pub static INPUTS: [Row<InputKind>; 8] = [
     row(
         InputKind::Torque,
         "N.m",
@@ -58,6 +58,14 @@ pub static INPUTS: [Row<InputKind>; 7] = [
         "N.m",
         "loading torque on the pendulum dancer's arm about its pivot, ccw positive; starts at the torque that holds the dancer at q_init under T_init",
     ),
+    Row {
+        range: r2r_core::machine::Range::NON_NEGATIVE,
+        ..row(
+            InputKind::NipLoad,
+            "N",
+            "load of the nip roll pressing the web on this roll (>= 0): adds 2*mu*N_nip to the traction limit (LINES.md §3)",
+        )
+    },
 ];
 
 /// Current value of an input binding.

@@ -7,7 +7,9 @@
 use super::table::Binding;
 use r2r_core::machine::row::{flag, output};
 use r2r_core::machine::{DancerType, Range, Row, Value, VarType, Variability};
-use r2r_core::model::{DancerOutput, LoadCellOutput, Outputs, RollOutput, SpanOutput};
+use r2r_core::model::{
+    DancerOutput, LoadCellOutput, Outputs, RollOutput, SpanOutput, TractionOutput,
+};
 
 /// Where a roll output lives: its key, and whether only rolls with a motor
 /// have it (`tau_motor`).
@@ -206,6 +208,31 @@ pub static LOAD_CELL_OUTPUTS: [Row<LoadCellOutput>; 4] = [
     ),
 ];
 
+/// Every output of a roll with traction (LINES.md §3), in table order
+/// (that of [`TractionOutput::ALL`]; `h_air` only with air entrainment).
+pub static TRACTION_OUTPUTS: [Row<TractionOutput>; 4] = [
+    Row {
+        description: "the web's speed over the roll: its surface speed R*omega while the web sticks",
+        ..output(TractionOutput::VWeb.name(), "m/s", TractionOutput::VWeb)
+    },
+    Row {
+        ty: VarType::Integer,
+        unit: None,
+        range: Range::closed(-1.0, 1.0),
+        variability: Variability::Discrete,
+        description: "0 the web sticks, +1 it slips with the roll faster than the web, -1 slower (a braked idler)",
+        ..output(TractionOutput::Slip.name(), "", TractionOutput::Slip)
+    },
+    Row {
+        description: "the friction coefficient in use: mu sticking, mu_k slipping, scaled by the air film where air entrainment is on",
+        ..output(TractionOutput::MuEff.name(), "1", TractionOutput::MuEff)
+    },
+    Row {
+        description: "thickness of the entrained air film 0.643*R*(6*eta_air*U/T_w)^(2/3) (Knox and Sweeney)",
+        ..output(TractionOutput::HAir.name(), "m", TractionOutput::HAir)
+    },
+];
+
 /// Current value of an output binding; `dancers` and `cells` are the roll
 /// indices of the machine's dancers and load cells in web order (its
 /// [`crate::VariableTable`] keeps them), since [`Outputs`] keeps their
@@ -215,6 +242,7 @@ pub(crate) fn read_output(
     binding: Binding,
     dancers: &[usize],
     cells: &[usize],
+    traction: &[usize],
 ) -> Option<Value> {
     match binding {
         Binding::SpanOut(i, o) => Some(o.get(out.spans.get(i)?)),
@@ -226,6 +254,10 @@ pub(crate) fn read_output(
         Binding::CellOut(k, o) => {
             let c = cells.iter().position(|&j| j == k)?;
             Some(o.get(out.load_cells.get(c)?))
+        }
+        Binding::TractionOut(k, o) => {
+            let j = traction.iter().position(|&j| j == k)?;
+            Some(o.get(out.traction.get(j)?))
         }
         _ => None,
     }
@@ -255,5 +287,8 @@ mod tests {
             assert_eq!((r.access, r.name), (k, k.name()));
         }
         assert_eq!(SPAN_BROKEN.name, SpanOutput::Broken.name());
+        for (r, k) in TRACTION_OUTPUTS.iter().zip(TractionOutput::ALL) {
+            assert_eq!((r.access, r.name), (k, k.name()));
+        }
     }
 }

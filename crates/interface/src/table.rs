@@ -5,12 +5,14 @@
 
 use super::dependencies::direct_dependencies;
 use super::inputs::INPUTS;
-use super::outputs::{dancer_outputs, LOAD_CELL_OUTPUTS, ROLL_OUTPUTS, SPAN_BROKEN, SPAN_OUTPUTS};
+use super::outputs::{
+    dancer_outputs, LOAD_CELL_OUTPUTS, ROLL_OUTPUTS, SPAN_BROKEN, SPAN_OUTPUTS, TRACTION_OUTPUTS,
+};
 pub use r2r_core::machine::Causality;
 use r2r_core::machine::{Machine, ParamRef, Range, Value, VarType, Variability};
 use r2r_core::model::{
     start_inputs, DancerOutput, InputKind, LoadCellOutput, OutputKey, Outputs, Owner, RollOutput,
-    SpanOutput,
+    SpanOutput, TractionOutput,
 };
 
 /// Where a variable's value lives.
@@ -25,6 +27,8 @@ pub enum Binding {
     /// An output of the dancer or the load cell on roll `k` (LINES.md §2, §4).
     DancerOut(usize, DancerOutput),
     CellOut(usize, LoadCellOutput),
+    /// An output of the traction roll `k` (LINES.md §3).
+    TractionOut(usize, TractionOutput),
     /// A variable of a hosted component (`crate::component`): its row.
     Component(usize),
     /// Entry of the state vector (`r2r_core::model::layout`).
@@ -40,6 +44,7 @@ impl From<OutputKey> for Binding {
             OutputKey::Roll(k, o) => Binding::RollOut(k, o),
             OutputKey::Dancer(k, o) => Binding::DancerOut(k, o),
             OutputKey::LoadCell(k, o) => Binding::CellOut(k, o),
+            OutputKey::Traction(k, o) => Binding::TractionOut(k, o),
         }
     }
 }
@@ -72,6 +77,8 @@ pub struct VariableTable {
     /// order: where their outputs sit in `Outputs` ([`Self::read_output`]).
     dancers: Vec<usize>,
     cells: Vec<usize>,
+    /// The traction rolls' indices, in web order.
+    traction: Vec<usize>,
 }
 
 impl VariableTable {
@@ -225,6 +232,26 @@ impl VariableTable {
             }
         }
 
+        // Traction (LINES.md §3), after them: every traction roll's.
+        for k in machine.traction_rolls() {
+            for row in TRACTION_OUTPUTS
+                .iter()
+                .filter(|r| r.access.applies(machine))
+            {
+                push(
+                    Owner::Roll.variable_name(machine, k, row.name),
+                    row.ty,
+                    row.causality,
+                    row.variability,
+                    row.unit,
+                    None,
+                    row.range,
+                    row.description,
+                    Binding::TractionOut(k, row.access),
+                );
+            }
+        }
+
         // The continuous states, then their derivatives (Model Exchange).
         let states = super::states::state_rows(machine);
         for (j, s) in states.iter().enumerate() {
@@ -288,6 +315,7 @@ impl VariableTable {
             vars,
             dancers: machine.dancers().collect(),
             cells: machine.load_cells().collect(),
+            traction: machine.traction_rolls().collect(),
         }
     }
 
@@ -298,13 +326,14 @@ impl VariableTable {
             vars,
             dancers: Vec::new(),
             cells: Vec::new(),
+            traction: Vec::new(),
         }
     }
 
     /// The value of output `binding` in `out` (the outputs of this table's
     /// machine, or their derivatives); None for any other binding.
     pub fn read_output(&self, out: &Outputs, binding: Binding) -> Option<Value> {
-        super::outputs::read_output(out, binding, &self.dancers, &self.cells)
+        super::outputs::read_output(out, binding, &self.dancers, &self.cells, &self.traction)
     }
 
     /// Sets every variable's direct dependencies to `deps(variable)`.

@@ -33,7 +33,7 @@ use sha2::{Digest, Sha256};
 
 /// The machines of `modelDescription/`, by name, with their TOML text: the
 /// three thesis machines first, then the real lines of LINES.md §6.
-pub const PRESETS: [(&str, &str); 5] = [
+pub const PRESETS: [(&str, &str); 6] = [
     (
         "one_span",
         include_str!("../../../../modelDescription/one_span.toml"),
@@ -53,6 +53,10 @@ pub const PRESETS: [(&str, &str); 5] = [
     (
         "pendulum_dancer",
         include_str!("../../../../modelDescription/pendulum_dancer.toml"),
+    ),
+    (
+        "pull_roll",
+        include_str!("../../../../modelDescription/pull_roll.toml"),
     ),
 ];
 

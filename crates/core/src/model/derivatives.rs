@@ -25,7 +25,7 @@
 //! (`2*rolls + spans + 2n - 1` evaluations).
 
 use super::evaluation::{derivatives_of, evaluate, outputs_of};
-use super::keys::{DancerOutput, LoadCellOutput};
+use super::keys::{DancerOutput, LoadCellOutput, TractionOutput};
 use super::scalar::Scalar;
 use super::{InputKind, InputValues, Model, Outputs, RollOutput, SpanOutput};
 use crate::machine::Machine;
@@ -97,6 +97,11 @@ impl Model {
             + nr * RollOutput::ALL.len()
             + self.layout.dancers.len() * DancerOutput::REAL.len()
             + self.layout.cells.len() * LoadCellOutput::ALL.len()
+            + self.modes.slip.len()
+                * TractionOutput::REAL
+                    .iter()
+                    .filter(|o| o.applies(&self.machine))
+                    .count()
     }
 
     /// Names of the real outputs of [`Model::output_keys`] as in FMU.md.
@@ -114,7 +119,13 @@ impl Model {
         let rolls = out.rolls.iter().flat_map(|r| r.values());
         let dancers = out.dancers.iter().flat_map(|d| d.values());
         let cells = out.load_cells.iter().flat_map(|c| c.values());
-        for (slot, v) in (&mut it).zip(spans.chain(rolls).chain(dancers).chain(cells)) {
+        let traction = out.traction.iter().flat_map(|t| t.values());
+        let all = spans
+            .chain(rolls)
+            .chain(dancers)
+            .chain(cells)
+            .chain(traction);
+        for (slot, v) in (&mut it).zip(all) {
             *slot = v;
         }
     }

@@ -582,9 +582,10 @@ pub(super) fn outputs_of<T: Scalar>(
         let k = grip.map_or(0, |g| g.rolls[j].roll);
         let values = [sc.rolls[k].vw, st.mu_eff, st.h_air];
         let slip = i32::from(modes.slip.get(j).copied().unwrap_or(0));
-        out.traction[j] = TractionOutputs::from_values(values.map(T::re), slip);
+        let air = grip.is_some_and(|g| g.air.is_some());
+        out.traction[j] = TractionOutputs::from_values(values.map(T::re), slip, air);
         if let Some(d) = d_out.as_deref_mut() {
-            d.traction[j] = TractionOutputs::from_values(values.map(T::eps), 0);
+            d.traction[j] = TractionOutputs::from_values(values.map(T::eps), 0, air);
         }
     }
     let m = machine.web.mass_per_length();

@@ -5,7 +5,9 @@
 //! its ModelStructure all address them by key, so a rename changes every
 //! user at once and a missing or extra key is a compile error in a `match`.
 
-use super::{DancerOutputs, InputValues, LoadCellOutputs, Model, RollOutputs, SpanOutputs};
+use super::{
+    DancerOutputs, InputValues, LoadCellOutputs, Model, RollOutputs, SpanOutputs, TractionOutputs,
+};
 use crate::machine::{DancerType, Machine, Value};
 
 /// The outputs of a span, in FMU.md order; the Real ones first, in the
@@ -100,6 +102,56 @@ impl LoadCellOutput {
             LoadCellOutput::Flc => c.F_lc,
             LoadCellOutput::TInd => c.T_ind,
         })
+    }
+}
+
+/// The outputs of a roll with traction (LINES.md §3), in FMU.md order.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum TractionOutput {
+    VWeb,
+    /// Integer -1, 0, +1.
+    Slip,
+    MuEff,
+    /// Only with air entrainment.
+    HAir,
+}
+
+impl TractionOutput {
+    pub const ALL: [TractionOutput; 4] = [
+        TractionOutput::VWeb,
+        TractionOutput::Slip,
+        TractionOutput::MuEff,
+        TractionOutput::HAir,
+    ];
+    /// The Real ones: the Jacobian's rows of one traction roll (`h_air`
+    /// only with air entrainment).
+    pub const REAL: [TractionOutput; 3] = [
+        TractionOutput::VWeb,
+        TractionOutput::MuEff,
+        TractionOutput::HAir,
+    ];
+
+    pub const fn name(self) -> &'static str {
+        match self {
+            TractionOutput::VWeb => "V_web",
+            TractionOutput::Slip => "slip",
+            TractionOutput::MuEff => "mu_eff",
+            TractionOutput::HAir => "h_air",
+        }
+    }
+
+    pub fn get(self, t: &TractionOutputs) -> Value {
+        Value::Real(match self {
+            TractionOutput::VWeb => t.V_web,
+            TractionOutput::Slip => return Value::Integer(i64::from(t.slip)),
+            TractionOutput::MuEff => t.mu_eff,
+            TractionOutput::HAir => t.h_air,
+        })
+    }
+
+    /// Whether a machine has it on each traction roll.
+    pub fn applies(self, machine: &Machine) -> bool {
+        self != TractionOutput::HAir || machine.web.sigma_air.is_some()
     }
 }
 
@@ -223,6 +275,8 @@ pub enum OutputKey {
     Dancer(usize, DancerOutput),
     /// Of the load cell on roll `k` (named `<roll>.F_x`).
     LoadCell(usize, LoadCellOutput),
+    /// Of the traction roll `k` (named `<roll>.V_web`).
+    Traction(usize, TractionOutput),
 }
 
 /// The kinds of input (FMU.md "Inputs"), in the order of the variable
@@ -332,6 +386,7 @@ impl OutputKey {
             OutputKey::Roll(k, o) => Owner::Roll.variable_name(machine, k, o.name()),
             OutputKey::Dancer(k, o) => Owner::Roll.variable_name(machine, k, o.name()),
             OutputKey::LoadCell(k, o) => Owner::Roll.variable_name(machine, k, o.name()),
+            OutputKey::Traction(k, o) => Owner::Roll.variable_name(machine, k, o.name()),
         }
     }
 }
@@ -405,7 +460,19 @@ impl Model {
             .machine
             .load_cells()
             .flat_map(|k| LoadCellOutput::ALL.map(|o| OutputKey::LoadCell(k, o)));
-        spans.chain(rolls).chain(dancers).chain(cells).collect()
+        let m = &self.machine;
+        let traction = m.traction_rolls().flat_map(move |k| {
+            TractionOutput::REAL
+                .into_iter()
+                .filter(move |o| o.applies(m))
+                .map(move |o| OutputKey::Traction(k, o))
+        });
+        spans
+            .chain(rolls)
+            .chain(dancers)
+            .chain(cells)
+            .chain(traction)
+            .collect()
     }
 }
 

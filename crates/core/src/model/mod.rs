@@ -29,7 +29,10 @@ pub mod traction;
 mod traction_switches;
 
 pub use derivatives::{Direction, Jacobian};
-pub use keys::{DancerOutput, InputKind, LoadCellOutput, OutputKey, Owner, RollOutput, SpanOutput};
+pub use keys::{
+    DancerOutput, InputKind, LoadCellOutput, OutputKey, Owner, RollOutput, SpanOutput,
+    TractionOutput,
+};
 pub use layout::{StateKind, StateLayout};
 pub use outputs::{
     DancerOutputs, LoadCellOutputs, Outputs, RollOutputs, SpanOutputs, TractionOutputs,

@@ -115,16 +115,26 @@ pub struct TractionOutputs {
     pub mu_eff: f64,
     /// The air film's thickness (0 without air entrainment).
     pub h_air: f64,
+    /// Air entrainment is on: `h_air` is one of the outputs.
+    pub air: bool,
 }
 
 impl TractionOutputs {
-    pub(super) fn from_values(v: [f64; 3], slip: i32) -> TractionOutputs {
+    pub(super) fn from_values(v: [f64; 3], slip: i32, air: bool) -> TractionOutputs {
         TractionOutputs {
             V_web: v[0],
             slip,
             mu_eff: v[1],
             h_air: v[2],
+            air,
         }
+    }
+
+    /// The real outputs in the order of [`TractionOutput::REAL`] (`h_air`
+    /// only with air entrainment).
+    pub fn values(&self) -> impl Iterator<Item = f64> {
+        let n = if self.air { 3 } else { 2 };
+        [self.V_web, self.mu_eff, self.h_air].into_iter().take(n)
     }
 }
 

@@ -4,7 +4,7 @@
 use super::{xml_escape, DEFAULT_TOLERANCE};
 use crate::{Binding, Value, VariableTable, LOG_CATEGORIES};
 use r2r_core::machine::{DancerType, Machine};
-use r2r_core::model::{DancerOutput, InputKind, LoadCellOutput, Model, StateKind};
+use r2r_core::model::{DancerOutput, InputKind, LoadCellOutput, Model, StateKind, TractionOutput};
 use r2r_core::numbers::{short, significant};
 use std::fmt::Write;
 
@@ -112,6 +112,33 @@ fn real_line(h: &mut String, machine: &Machine, table: &VariableTable) {
                 e(&r.name),
                 r.load_cell_angle.map(short).unwrap_or_default(),
                 short(r.tau_lc.unwrap_or(0.0))
+            );
+        }
+        h.push_str("</table>\n");
+    }
+    if machine.traction_rolls().next().is_some() {
+        h.push_str("<h3>Traction</h3>\n<p>The web sticks to a roll with mu while |T_down - T_up| &lt;= F_max(mu) = min(T_up, T_down)*(exp(mu*beta) - 1) + 2*mu*N_nip, and slips over it at its own speed V_web with T_down - T_up = sgn(V_web - R*omega)*F_max(mu_k) until V_web comes back to R*omega (state events). With web.sigma_air the air film h_air = 0.643*R*(6*eta_air*U/T_w)^(2/3) scales mu by clamp((3*sigma_air - h_air)/(2*sigma_air), 0, 1).</p>\n<table>\n<tr><th>roll</th><th>mu</th><th>mu_k</th><th>wrap</th><th>nip input</th><th>outputs</th></tr>\n");
+        for k in machine.traction_rolls() {
+            let r = &machine.rolls[k];
+            let wrap = r
+                .beta
+                .map(|b| format!("beta = {} rad", short(b)))
+                .unwrap_or_else(|| "from the geometry".into());
+            let nip = table
+                .by_binding(Binding::Input(InputKind::NipLoad, k))
+                .map(|v| format!("<code>{}</code> (0 N)", e(&v.name)))
+                .unwrap_or_else(|| "none".into());
+            let outputs = names(
+                &mut TractionOutput::ALL
+                    .iter()
+                    .map(|&o| Binding::TractionOut(k, o)),
+            );
+            let _ = writeln!(
+                h,
+                "<tr><td>{}</td><td>{}</td><td>{}</td><td>{wrap}</td><td>{nip}</td><td>{outputs}</td></tr>",
+                e(&r.name),
+                r.mu.map(short).unwrap_or_default(),
+                r.kinetic_friction().map(short).unwrap_or_default(),
             );
         }
         h.push_str("</table>\n");
