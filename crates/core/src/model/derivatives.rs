@@ -78,7 +78,9 @@ impl Model {
     /// Number of inputs of [`Model::input_keys`].
     pub fn input_len(&self) -> usize {
         let (nr, ns) = (self.machine.rolls.len(), self.machine.spans.len());
-        nr + 2 * ns + 2 + self.machine.dancers().count()
+        let m = &self.machine;
+        let nips = m.traction_rolls().filter(|&k| m.rolls[k].has_nip()).count();
+        nr + 2 * ns + 2 + m.dancers().count() + nips
     }
 
     /// Names of the inputs of [`Model::input_keys`] as in FMU.md
