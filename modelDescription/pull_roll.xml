@@ -5084,16 +5084,16 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="135" dependencies="134 238 239 241 250"/>
-      <Unknown index="136" dependencies="134 238 239 241"/>
-      <Unknown index="137" dependencies="134 238 239 241 250"/>
+      <Unknown index="135" dependencies="238 239 241 250"/>
+      <Unknown index="136" dependencies="238 239 241"/>
+      <Unknown index="137" dependencies="238 239 241 250"/>
       <Unknown index="138" dependencies="122 266 267"/>
       <Unknown index="139" dependencies="279"/>
       <Unknown index="140" dependencies="291 292"/>
       <Unknown index="141" dependencies="122 279"/>
       <Unknown index="142" dependencies="122 238 279"/>
-      <Unknown index="143" dependencies="122 128 134 238 239 241 250 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 289 290 291 292 293 294 295 296 297 298 299 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 327 328 329 330 331 332 333 334 335 336 337 338 339 340 341 342 343 344 345 346 347 348 349 350 351 352"/>
-      <Unknown index="144" dependencies="134 238 239 241 250"/>
+      <Unknown index="143" dependencies="122 128 238 239 241 250 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 289 290 291 292 293 294 295 296 297 298 299 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 327 328 329 330 331 332 333 334 335 336 337 338 339 340 341 342 343 344 345 346 347 348 349 350 351 352"/>
+      <Unknown index="144" dependencies="238 239 241 250"/>
       <Unknown index="145"/>
       <Unknown index="146" dependencies="134 241 243 251"/>
       <Unknown index="147" dependencies="134 241 243"/>
@@ -5128,23 +5128,23 @@
       <Unknown index="176" dependencies="125 131 134 245 247 253 549 550 551 552 553 554 555 556 557 558 559 560 561 562 563 564 565 566 567 568 569 570 571 572 573 574 575 576 577 578 579 580 581 582 583 584 585 586 587 588 589 590 591 592 593 594 595 596 597 598 599 600 601 602 603 604 605 606 607 608 609 610 611 612 613 614 615 616 617 618 619 620 621 622 623 624 625 626 627 628 629 630 631 632 633 634 635 636 637 638 639 640 641 642 643 644 645 646"/>
       <Unknown index="177" dependencies="134 245 247 253"/>
       <Unknown index="178"/>
-      <Unknown index="179" dependencies="134 247 248 249 254"/>
-      <Unknown index="180" dependencies="134 247 248 249"/>
-      <Unknown index="181" dependencies="134 247 248 249 254"/>
+      <Unknown index="179" dependencies="247 248 249 254"/>
+      <Unknown index="180" dependencies="247 248 249"/>
+      <Unknown index="181" dependencies="247 248 249 254"/>
       <Unknown index="182" dependencies="126 658 659"/>
       <Unknown index="183" dependencies="671"/>
       <Unknown index="184" dependencies="683 684"/>
       <Unknown index="185" dependencies="126 671"/>
       <Unknown index="186" dependencies="126 248 671"/>
-      <Unknown index="187" dependencies="126 132 134 247 248 249 254 647 648 649 650 651 652 653 654 655 656 657 658 659 660 661 662 663 664 665 666 667 668 669 670 671 672 673 674 675 676 677 678 679 680 681 682 683 684 685 686 687 688 689 690 691 692 693 694 695 696 697 698 699 700 701 702 703 704 705 706 707 708 709 710 711 712 713 714 715 716 717 718 719 720 721 722 723 724 725 726 727 728 729 730 731 732 733 734 735 736 737 738 739 740 741 742 743 744"/>
-      <Unknown index="188" dependencies="134 247 248 249 254"/>
+      <Unknown index="187" dependencies="126 132 247 248 249 254 647 648 649 650 651 652 653 654 655 656 657 658 659 660 661 662 663 664 665 666 667 668 669 670 671 672 673 674 675 676 677 678 679 680 681 682 683 684 685 686 687 688 689 690 691 692 693 694 695 696 697 698 699 700 701 702 703 704 705 706 707 708 709 710 711 712 713 714 715 716 717 718 719 720 721 722 723 724 725 726 727 728 729 730 731 732 733 734 735 736 737 738 739 740 741 742 743 744"/>
+      <Unknown index="188" dependencies="247 248 249 254"/>
       <Unknown index="189"/>
       <Unknown index="190" dependencies="239"/>
       <Unknown index="191" dependencies="238"/>
       <Unknown index="192" dependencies="238"/>
       <Unknown index="193" dependencies="238"/>
       <Unknown index="194" dependencies="238 239"/>
-      <Unknown index="195" dependencies="118 127 133 134 238 239 241 250"/>
+      <Unknown index="195" dependencies="118 127 133 238 239 241 250"/>
       <Unknown index="196" dependencies="241"/>
       <Unknown index="197" dependencies="240"/>
       <Unknown index="198" dependencies=""/>
@@ -5172,7 +5172,7 @@
       <Unknown index="220" dependencies="248"/>
       <Unknown index="221" dependencies="248"/>
       <Unknown index="222" dependencies="248 249"/>
-      <Unknown index="223" dependencies="121 127 133 134 247 248 249 254"/>
+      <Unknown index="223" dependencies="121 127 133 247 248 249 254"/>
       <Unknown index="224" dependencies="134 238 239 241 243 250 251"/>
       <Unknown index="225" dependencies="134 238 239 241 243 250 251"/>
       <Unknown index="226" dependencies="134 238 239 241 243 250 251"/>
@@ -5183,10 +5183,10 @@
       <Unknown index="231" dependencies="134 245 247 248 249 253 254"/>
       <Unknown index="232" dependencies="134 243"/>
       <Unknown index="233"/>
-      <Unknown index="234" dependencies="134"/>
+      <Unknown index="234" dependencies=""/>
       <Unknown index="235" dependencies="134 245"/>
       <Unknown index="236"/>
-      <Unknown index="237" dependencies="134"/>
+      <Unknown index="237" dependencies=""/>
     </Outputs>
     <Derivatives>
       <Unknown index="745" dependencies="239"/>

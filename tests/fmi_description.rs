@@ -90,16 +90,9 @@ fn model_structure_lists_every_output_once_in_order() {
         let tau = table.by_name("unwinder.tau").expect("tau");
         let v_ref = table.by_name("v_ref").expect("v_ref");
         let v_ref_rate = table.by_name("v_ref_rate").expect("v_ref_rate");
-        // And on every nip (MODEL.md §16: through a slipping roll's tensions).
-        let mut expected = vec![tau.vr, v_ref.vr, v_ref_rate.vr];
-        expected.extend(
-            table
-                .inputs()
-                .filter(|v| v.name.ends_with(".N_nip"))
-                .map(|v| v.vr),
-        );
-        expected.sort_unstable();
-        assert_eq!(tm.depends_on, expected);
+        // (A nip would add itself through a slipping roll next to the
+        // unwinder: MODEL.md §16; no preset has one there.)
+        assert_eq!(tm.depends_on, vec![tau.vr, v_ref.vr, v_ref_rate.vr]);
         // In the XML also on the states it reads (Model Exchange).
         let line = xml
             .lines()

@@ -61,9 +61,19 @@ fn declared_dependencies_match_perturbed_inputs() {
             .flat_map(|o| o.depends_on.iter().map(move |&i| (o.vr, i)))
             .collect();
         let mut seen = BTreeSet::new();
-        for (what, machine) in configurations(&base) {
+        // With traction (MODEL.md §16) also every roll slipping: a nip's
+        // load moves the tensions only there.
+        let slips = base.traction_rolls().count();
+        let modes = if slips == 0 { vec![0] } else { vec![0, -1] };
+        for ((what, machine), slip) in configurations(&base)
+            .into_iter()
+            .flat_map(|c| modes.iter().map(move |&s| (c.clone(), s)))
+        {
             let table = VariableTable::new(&machine);
             let mut model = Model::new(machine.clone()).expect("valid");
+            let mut m = model.modes().clone();
+            m.slip = vec![slip; slips];
+            model.set_modes(m).expect("modes");
             // A generic state: every state moved off its symmetric start.
             let mut y = vec![0.0; model.state_len()];
             model.initial_state(&mut y);

@@ -20,12 +20,13 @@
 //!   node's rate, so it depends on `disturbance_rate` too.
 //!
 //! - a nip's load `N_nip` (LINES.md §3) enters the kinetic relation of a
-//!   slipping roll, so the web's speed over it and the tensions: every
-//!   output that reads a tension (span T, v, v_star, f1, E; tau_motor;
-//!   V_web, mu_eff, h_air; a dancer's F_web; a load cell's forces)
-//!   depends on every nip of the machine (only while some roll slips: a
-//!   sticking line does not read it). A machine with `mu` refuses
-//!   prescribed transport too.
+//!   slipping roll, so the web's speed over the run of consecutive rolls
+//!   with `mu` it belongs to and the tensions of the spans at that run:
+//!   the outputs that read those tensions (span T, v, v_star, f1, E;
+//!   tau_motor; V_web; a dancer's F_web; a load cell's forces, F_lc and
+//!   T_ind only without a lag) depend on the run's nips (only while a roll
+//!   slips: tests/interface_dependencies.rs sees them with every roll
+//!   slipping). A machine with `mu` refuses prescribed transport too.
 //!
 //! tests/interface_dependencies.rs checks every declaration numerically,
 //! perturbing each input in turn.
@@ -41,30 +42,75 @@ pub fn direct_dependencies(machine: &Machine, binding: Binding) -> Vec<Binding> 
     // Whether an importer may choose prescribed transport.
     let prescribable =
         machine.dancers().next().is_none() && machine.traction_rolls().next().is_none();
-    // A nip's load enters the kinetic relation of a slipping roll, and so
-    // the web's speed over it and every tension (LINES.md §3): each output
-    // that reads a tension depends on every nip.
-    let nips: Vec<Binding> = machine
-        .traction_rolls()
-        .filter(|&k| machine.rolls[k].has_nip())
-        .map(|k| Binding::Input(InputKind::NipLoad, k))
-        .collect();
     let mut d = direct_without_nips(machine, binding, prescribable, v_ref);
-    let reads_tension = match binding {
-        Binding::SpanOut(_, o) => matches!(
-            o,
-            SpanOutput::T | SpanOutput::V | SpanOutput::VStar | SpanOutput::F1 | SpanOutput::E
-        ),
-        Binding::RollOut(_, o) => o == RollOutput::TauMotor,
-        Binding::TractionOut(_, o) => o != TractionOutput::Slip,
-        Binding::DancerOut(_, o) => o == r2r_core::model::DancerOutput::FWeb,
-        Binding::CellOut(..) => true,
-        _ => false,
+    // A nip's load enters the kinetic relation of a slipping roll, and so
+    // the web's speed over the chain of traction rolls it belongs to and
+    // the tensions of the spans at that chain (MODEL.md §16).
+    let spans: Vec<usize> = match binding {
+        Binding::SpanOut(
+            i,
+            SpanOutput::T | SpanOutput::V | SpanOutput::VStar | SpanOutput::F1 | SpanOutput::E,
+        ) => vec![i],
+        Binding::RollOut(k, RollOutput::TauMotor) => roll_spans(machine, k),
+        Binding::TractionOut(k, TractionOutput::VWeb) => roll_spans(machine, k),
+        Binding::DancerOut(k, r2r_core::model::DancerOutput::FWeb) => roll_spans(machine, k),
+        Binding::CellOut(k, o) => {
+            // A lagged cell's F_lc (and T_ind from it) is a state.
+            let lagged = machine.rolls[k].tau_lc.is_some_and(|l| l > 0.0);
+            let force = matches!(
+                o,
+                r2r_core::model::LoadCellOutput::Fx | r2r_core::model::LoadCellOutput::Fy
+            );
+            if !lagged || force {
+                roll_spans(machine, k)
+            } else {
+                Vec::new()
+            }
+        }
+        _ => Vec::new(),
     };
-    if reads_tension {
-        d.extend(nips);
+    for i in spans {
+        for k in chain_at_span(machine, i) {
+            let nip = Binding::Input(InputKind::NipLoad, k);
+            if machine.rolls[k].has_nip() && !d.contains(&nip) {
+                d.push(nip);
+            }
+        }
     }
     d
+}
+
+/// The spans either side of roll `k`.
+fn roll_spans(machine: &Machine, k: usize) -> Vec<usize> {
+    [
+        k.checked_sub(1),
+        Some(k).filter(|&k| k < machine.spans.len()),
+    ]
+    .into_iter()
+    .flatten()
+    .collect()
+}
+
+/// The traction rolls whose slip speeds reach span `i`'s tension: the run
+/// of consecutive rolls with `mu` through either of its ends (the
+/// tridiagonal system of the slip speeds couples along such a run).
+fn chain_at_span(machine: &Machine, i: usize) -> Vec<usize> {
+    let has = |k: usize| machine.rolls.get(k).is_some_and(|r| r.has_traction());
+    let mut out = Vec::new();
+    let mut k = i;
+    while has(k) {
+        out.push(k);
+        match k.checked_sub(1) {
+            Some(j) => k = j,
+            None => break,
+        }
+    }
+    let mut k = i + 1;
+    while has(k) {
+        out.push(k);
+        k += 1;
+    }
+    out
 }
 
 fn direct_without_nips(
