@@ -362,3 +362,69 @@ fn instantiate_names_the_real_lines_bad_keys() {
         );
     }
 }
+
+/// pull_roll through the C ABI (MODEL.md §16): a torque on pull2 beyond
+/// the traction limit makes the web slip there (a warning, `pull2.slip`
+/// an Integer, `V_web` off the roll's speed); an FMU state taken before
+/// the onset replays across it bit for bit; a nip raises the limit; a
+/// negative nip load is refused by name.
+#[test]
+fn pull_roll_slips_through_fmi2_and_its_state_replays() {
+    let m = machine("pull_roll");
+    let r = Resources::new(&m);
+    let f = r.instantiate();
+    f.initialize();
+    assert_eq!(f.get_real("pull2.N_nip"), 0.0);
+    // 10 N m on pull2 (R = 0.1 m): 100 N of tension difference against a
+    // limit of 30*(exp(0.2*2.67) - 1) = 21 N.
+    assert_eq!(f.set_real("pull2.tau", 10.0), OK, "{:?}", f.take_log());
+    let mut state: fmi2FMUstate = std::ptr::null_mut();
+    assert_eq!(f.get_state(&mut state), OK);
+    let vrs = f.real_outputs();
+    let run = |f: &Fmu| {
+        let mut statuses = Vec::new();
+        let mut t = 0.0;
+        for _ in 0..20 {
+            statuses.push(f.do_step(t, 1e-3));
+            t += 1e-3;
+        }
+        let (s, y) = f.get_reals(&vrs);
+        assert_eq!(s, OK);
+        (statuses, y.iter().map(|v| v.to_bits()).collect::<Vec<_>>())
+    };
+    let first = run(&f);
+    assert!(first.0.contains(&WARNING), "{:?}", first.0);
+    assert!(f.logged(&["slip", "pull2"]), "{:?}", f.take_log());
+    let (s, slip) = f.get_integers(&[f.vr("pull2.slip")]);
+    assert_eq!((s, slip[0]), (OK, 1));
+    assert!(f.get_real("pull2.V_web") < f.get_real("pull2.V"));
+    // Back to before the onset: the same run, bit for bit.
+    assert_eq!(f.set_state(state), OK);
+    let (_, slip) = f.get_integers(&[f.vr("pull2.slip")]);
+    assert_eq!(slip[0], 0);
+    let again = {
+        let mut statuses = Vec::new();
+        let mut t = 0.0;
+        for _ in 0..20 {
+            statuses.push(f.do_step(t, 1e-3));
+            t += 1e-3;
+        }
+        let (_, y) = f.get_reals(&vrs);
+        (statuses, y.iter().map(|v| v.to_bits()).collect::<Vec<_>>())
+    };
+    assert_eq!(again, first);
+    assert_eq!(f.free_state(&mut state), OK);
+    // A nip of 1 kN (2*0.2*1000 = 400 N more) holds the web.
+    let g = r.instantiate();
+    g.initialize();
+    assert_eq!(g.set_real("pull2.tau", 10.0), OK);
+    assert_eq!(g.set_real("pull2.N_nip", 1000.0), OK);
+    step_to(&g, 0.02, 1e-3);
+    let (_, slip) = g.get_integers(&[g.vr("pull2.slip")]);
+    assert_eq!(slip[0], 0);
+    // A nip cannot pull: refused by name, nothing applied.
+    let h = r.instantiate();
+    h.initialize();
+    assert_eq!(h.set_real("pull2.N_nip", -1.0), ERROR);
+    assert!(h.logged(&["pull2.N_nip", "-1"]), "{:?}", h.take_log());
+}
