@@ -1,7 +1,7 @@
 //! Every unit the variable rows use, with its SI base-unit exponents.
 
 /// Unit name and exponents of (kg, m, s, rad).
-pub const UNITS: [(&str, [i32; 4]); 27] = [
+pub const UNITS: [(&str, [i32; 4]); 28] = [
     ("1", [0, 0, 0, 0]),
     ("1/s", [0, 0, -1, 0]),
     ("Hz", [0, 0, -1, 0]),
@@ -18,6 +18,7 @@ pub const UNITS: [(&str, [i32; 4]); 27] = [
     ("N/s", [1, 1, -3, 0]),
     ("N.s/m2", [1, -1, -1, 0]),
     ("Pa", [1, -1, -2, 0]),
+    ("Pa.s", [1, -1, -1, 0]),
     ("kg", [1, 0, 0, 0]),
     ("kg.m2", [1, 2, 0, 0]),
     ("kg/m3", [1, -3, 0, 0]),
