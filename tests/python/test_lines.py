@@ -78,3 +78,30 @@ def test_span_breaks_once_and_the_line_runs_on(slaves):
     breaks = [line for line in log.splitlines() if "broke" in line.lower() or "break" in line.lower()]
     print(log)
     assert len(breaks) == 1, breaks
+
+
+def test_pull_roll_slip_onset_agrees_in_cs_and_me():
+    """pull_roll (MODEL.md §16) at 2 m/s, pull2 pushed 10 N m beyond its
+    holding torque (0): 100 N of tension difference against a capstan limit
+    near 21 N, so the web slips on pull2 with the roll faster than the web
+    (pull2.slip = +1) and stays slipping; the onset comes at the same time
+    in CS and through fmpy's CVode on ME (a state event that changes the
+    equations), and while slipping V_web is below the roll's speed."""
+    name = "pull_roll"
+    sv = {"v0": 2.0, "pull2.tau": 10.0, "n": 4}
+    runs = {
+        kind: simulate_fmu(
+            str(r2r.fmu_path(name)), fmi_type=kind, solver="CVode", relative_tolerance=1e-8,
+            stop_time=0.05, output_interval=1e-4, start_values=sv,
+            output=["pull2.slip", "pull2.V", "pull2.V_web"],
+        )
+        for kind in ("CoSimulation", "ModelExchange")
+    }
+    onsets = {}
+    for kind, r in runs.items():
+        slipping = r["pull2.slip"] == 1
+        assert np.any(slipping), kind
+        assert np.all(r["pull2.V_web"][slipping] < r["pull2.V"][slipping]), kind
+        onsets[kind] = r["time"][np.flatnonzero(slipping)[0]]
+    print("onsets", onsets)
+    assert abs(onsets["CoSimulation"] - onsets["ModelExchange"]) < 3e-4, onsets
