@@ -88,7 +88,7 @@ def test_pull_roll_slip_onset_agrees_in_cs_and_me():
     in CS and through fmpy's CVode on ME (a state event that changes the
     equations), and while slipping V_web is below the roll's speed."""
     name = "pull_roll"
-    sv = {"v0": 2.0, "pull2.tau": 10.0, "n": 4}
+    sv = {"v0": 2.0, "pull2.tau": 10.0}
     runs = {
         kind: simulate_fmu(
             str(r2r.fmu_path(name)), fmi_type=kind, solver="CVode", relative_tolerance=1e-8,
@@ -104,4 +104,6 @@ def test_pull_roll_slip_onset_agrees_in_cs_and_me():
         assert np.all(r["pull2.V_web"][slipping] < r["pull2.V"][slipping]), kind
         onsets[kind] = r["time"][np.flatnonzero(slipping)[0]]
     print("onsets", onsets)
+    # Measured: CS's first slipping row at 0.1 ms (the 0.1 ms output grid),
+    # ME's event at 0.075 ms.
     assert abs(onsets["CoSimulation"] - onsets["ModelExchange"]) < 3e-4, onsets
