@@ -363,6 +363,34 @@ fn instantiate_names_the_real_lines_bad_keys() {
     }
 }
 
+/// pull_roll's bad traction keys (MODEL.md §16) are named by
+/// fmi2Instantiate with their values: a kinetic coefficient above the
+/// static one, `beta` where the geometry gives the wrap.
+#[test]
+fn instantiate_names_the_bad_traction_keys() {
+    let good = Resources::preset("pull_roll");
+    let text = good.machine.to_toml();
+    let cases = [
+        ("mu_k = 0.15\nnip", "mu_k = 0.3\nnip", ["pull2.mu_k", "0.3", "0.2"]),
+        ("mu_k = 0.15\nnip", "mu_k = 0.15\nbeta = 1.0\nnip", ["pull2.beta", "geometry"]),
+    ];
+    for (from, to, words) in cases {
+        assert_eq!(text.matches(from).count(), 1, "{from}");
+        let bad = text.replacen(from, to, 1);
+        let dir = tempfile::tempdir().expect("tempdir");
+        std::fs::write(dir.path().join("pull_roll.toml"), &bad).expect("write");
+        let uri = format!("file://{}", dir.path().display()).replace(' ', "%20");
+        let (c, log, _l, _e) =
+            try_instantiate(Some(&uri), Some(&good.guid()), fmi2Type_fmi2CoSimulation);
+        assert!(c.is_null(), "{from} -> {to}: instantiated");
+        assert!(
+            log.iter()
+                .any(|l| words.iter().all(|w| l.message.contains(w))),
+            "{words:?} not in {log:?}"
+        );
+    }
+}
+
 /// pull_roll through the C ABI (MODEL.md §16): a torque on pull2 beyond
 /// the traction limit makes the web slip there (a warning, `pull2.slip`
 /// an Integer, `V_web` off the roll's speed); an FMU state taken before
