@@ -371,8 +371,16 @@ fn instantiate_names_the_bad_traction_keys() {
     let good = Resources::preset("pull_roll");
     let text = good.machine.to_toml();
     let cases = [
-        ("mu_k = 0.15\nnip", "mu_k = 0.3\nnip", ["pull2.mu_k", "0.3", "0.2"]),
-        ("mu_k = 0.15\nnip", "mu_k = 0.15\nbeta = 1.0\nnip", ["pull2.beta", "geometry"]),
+        (
+            "mu_k = 0.15\nnip",
+            "mu_k = 0.3\nnip",
+            ["pull2.mu_k", "0.3", "0.2"],
+        ),
+        (
+            "mu_k = 0.15\nnip",
+            "mu_k = 0.15\nbeta = 1.0\nnip",
+            ["pull2.beta", "geometry", "beta"],
+        ),
     ];
     for (from, to, words) in cases {
         assert_eq!(text.matches(from).count(), 1, "{from}");
