@@ -483,24 +483,22 @@ fn a_slip_onset_is_an_event_under_model_exchange() {
     assert!(t > 1e-5 && t < 4e-3, "{t}");
 }
 
-/// The preset's path: every wrap angle (printed with --nocapture).
+/// The preset pull_roll wraps its pull rolls as an S-wrap: each more than
+/// 140 degrees, the first clockwise and the second anticlockwise.
 #[test]
-fn pull_roll_path() {
+fn pull_roll_is_an_s_wrap() {
     let m = Machine::from_toml(include_str!("../../../../modelDescription/pull_roll.toml"))
         .expect("machine");
     let model = r2r_core::model::Model::new(m.clone()).expect("model");
-    let mut y = vec![0.0; model.state_len()];
-    model.initial_state(&mut y);
     let line = model.line().expect("line");
-    for (i, s) in line.reference.iter().enumerate() {
-        eprintln!(
-            "span {i}: L {:.4} d ({:.3}, {:.3})",
-            s.length, s.direction.x, s.direction.y
-        );
-    }
-    for k in 1..m.rolls.len() - 1 {
+    let wrap = |k: usize| {
         let (a, b) = (line.reference[k - 1].direction, line.reference[k].direction);
-        let w = r2r_core::geometry::wrap_angle(a, b, line.senses[k].sign());
-        eprintln!("{}: wrap {:.1} deg", m.rolls[k].name, w.to_degrees());
+        r2r_core::geometry::wrap_angle(a, b, line.senses[k].sign()).to_degrees()
+    };
+    // Measured: 145.4 and 153.0 degrees.
+    for name in ["pull1", "pull2"] {
+        let k = m.rolls.iter().position(|r| r.name == name).expect(name);
+        assert!(wrap(k) > 140.0 && wrap(k) < 180.0, "{name}: {}", wrap(k));
     }
+    assert_ne!(line.senses[2], line.senses[3]);
 }
