@@ -54,7 +54,7 @@ fn a_braked_idler_slips_on_the_capstan_relation() {
     assert_eq!(out.traction[0].mu_eff, mu_k);
     let ratio = out.spans[1].T / out.spans[0].T;
     let expected = (mu_k * beta).exp();
-    // Measured 2e-16: the relation is solved exactly at every instant.
+    // Measured -6.7e-16: the relation is solved exactly at every instant.
     assert!((ratio / expected - 1.0).abs() < 1e-6, "{ratio} {expected}");
     assert!(out.traction[0].V_web > out.rolls[1].V);
 }
