@@ -22,7 +22,7 @@ usage: fmu-build [--fmi 2|3] [--platforms LIST] [--no-build] [--lib [PLATFORM=]P
 Builds the r2r-web release library for each platform and writes
 target/fmu/r2r_<name>.fmu for each machine description
 (default: the presets, modelDescription/{one_span,two_span,uflex,
-dancer_line,pendulum_dancer}.toml).
+dancer_line,pendulum_dancer,pull_roll}.toml).
 
   --fmi 2|3         the FMI version to pack: 2 writes target/fmu/ (the
                     machines and their controllers and drive), 3 writes

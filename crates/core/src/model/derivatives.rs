@@ -25,7 +25,7 @@
 //! (`2*rolls + spans + 2n - 1` evaluations).
 
 use super::evaluation::{derivatives_of, evaluate, outputs_of};
-use super::keys::{DancerOutput, LoadCellOutput};
+use super::keys::{DancerOutput, LoadCellOutput, TractionOutput};
 use super::scalar::Scalar;
 use super::{InputKind, InputValues, Model, Outputs, RollOutput, SpanOutput};
 use crate::machine::Machine;
@@ -78,7 +78,9 @@ impl Model {
     /// Number of inputs of [`Model::input_keys`].
     pub fn input_len(&self) -> usize {
         let (nr, ns) = (self.machine.rolls.len(), self.machine.spans.len());
-        nr + 2 * ns + 2 + self.machine.dancers().count()
+        let m = &self.machine;
+        let nips = m.traction_rolls().filter(|&k| m.rolls[k].has_nip()).count();
+        nr + 2 * ns + 2 + m.dancers().count() + nips
     }
 
     /// Names of the inputs of [`Model::input_keys`] as in FMU.md
@@ -97,6 +99,11 @@ impl Model {
             + nr * RollOutput::ALL.len()
             + self.layout.dancers.len() * DancerOutput::REAL.len()
             + self.layout.cells.len() * LoadCellOutput::ALL.len()
+            + self.modes.slip.len()
+                * TractionOutput::REAL
+                    .iter()
+                    .filter(|o| o.applies(&self.machine))
+                    .count()
     }
 
     /// Names of the real outputs of [`Model::output_keys`] as in FMU.md.
@@ -114,7 +121,13 @@ impl Model {
         let rolls = out.rolls.iter().flat_map(|r| r.values());
         let dancers = out.dancers.iter().flat_map(|d| d.values());
         let cells = out.load_cells.iter().flat_map(|c| c.values());
-        for (slot, v) in (&mut it).zip(spans.chain(rolls).chain(dancers).chain(cells)) {
+        let traction = out.traction.iter().flat_map(|t| t.values());
+        let all = spans
+            .chain(rolls)
+            .chain(dancers)
+            .chain(cells)
+            .chain(traction);
+        for (slot, v) in (&mut it).zip(all) {
             *slot = v;
         }
     }
@@ -148,6 +161,11 @@ impl Model {
             match linear
                 .map(|r| (InputKind::DancerForce, r))
                 .chain(pendulum.map(|r| (InputKind::DancerTorque, r)))
+                .chain(
+                    m.traction_rolls()
+                        .filter(|&r| InputKind::NipLoad.applies(m, r))
+                        .map(|r| (InputKind::NipLoad, r)),
+                )
                 .nth(j)
             {
                 Some(key) => key,
@@ -172,7 +190,7 @@ impl Model {
         );
         evaluate(
             &self.machine,
-            self.line.as_ref(),
+            (self.line.as_ref(), self.traction.as_ref()),
             &self.modes,
             &self.inertia,
             &self.grids,
@@ -223,7 +241,7 @@ impl Model {
         let sc = &self.scratch;
         outputs_of(
             &self.machine,
-            self.line.as_ref(),
+            (self.line.as_ref(), self.traction.as_ref()),
             &self.modes,
             &self.layout,
             self.basis.as_ref(),
@@ -269,7 +287,7 @@ impl Model {
         let (out, d_out) = &mut sc.dual_outputs;
         outputs_of(
             &self.machine,
-            self.line.as_ref(),
+            (self.line.as_ref(), self.traction.as_ref()),
             &self.modes,
             &self.layout,
             self.basis.as_ref(),

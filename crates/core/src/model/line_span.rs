@@ -78,8 +78,13 @@ impl Model {
     /// length's rate, at (t, y). `None` without geometry.
     pub(super) fn line_span(&self, t: f64, i: usize, y: &[f64]) -> Option<LineSpan> {
         let line = self.line.as_ref()?;
-        let a = self.line_roll(line, t, i, y);
-        let b = self.line_roll(line, t, i + 1, y);
+        let mut a = self.line_roll(line, t, i, y);
+        let mut b = self.line_roll(line, t, i + 1, y);
+        if self.any_slip() {
+            // Over a slipping roll the web moves at its own speed (LINES.md §3).
+            let sc = self.evaluated(t, y);
+            (a.2, b.2) = (sc.rolls[i].vw, sc.rolls[i + 1].vw);
+        }
         Some(self.span_between(line, i, &a, &b))
     }
 
@@ -92,9 +97,19 @@ impl Model {
         let Some(line) = self.line.as_ref() else {
             return;
         };
-        let mut upstream = self.line_roll(line, t, 0, y);
+        // Over a slipping roll the web moves at its own speed (LINES.md §3):
+        // one evaluation gives every roll's.
+        let web_speeds = self.any_slip().then(|| self.evaluated(t, y));
+        let roll = |k: usize| {
+            let mut r = self.line_roll(line, t, k, y);
+            if let Some(sc) = &web_speeds {
+                r.2 = sc.rolls[k].vw;
+            }
+            r
+        };
+        let mut upstream = roll(0);
         for i in 0..self.machine.spans.len() {
-            let downstream = self.line_roll(line, t, i + 1, y);
+            let downstream = roll(i + 1);
             out.spans
                 .push(self.span_between(line, i, &upstream, &downstream));
             upstream = downstream;

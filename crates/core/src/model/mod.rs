@@ -27,16 +27,24 @@ pub mod start;
 pub mod string;
 mod switches;
 pub mod tension;
+pub mod traction;
+mod traction_switches;
 
 pub use derivatives::{Direction, Jacobian};
-pub use keys::{DancerOutput, InputKind, LoadCellOutput, OutputKey, Owner, RollOutput, SpanOutput};
+pub use keys::{
+    DancerOutput, InputKind, LoadCellOutput, OutputKey, Owner, RollOutput, SpanOutput,
+    TractionOutput,
+};
 pub use layout::{StateKind, StateLayout};
 pub use line_span::LineSpans;
-pub use outputs::{DancerOutputs, LoadCellOutputs, Outputs, RollOutputs, SpanOutputs};
+pub use outputs::{
+    DancerOutputs, LoadCellOutputs, Outputs, RollOutputs, SpanOutputs, TractionOutputs,
+};
 pub use profile::SpanProfile;
 pub use scalar::Scalar;
 pub use start::{holding_torque, start_inputs};
 pub use switches::{LineEvent, LineSwitch};
+pub use traction_switches::TractionReading;
 
 use crate::geometry;
 use crate::machine::{
@@ -144,6 +152,8 @@ struct RollState<T> {
     dv: T,
     /// Motor torque applied (0 for idlers and under prescribed transport).
     tau: T,
+    /// The web's speed over the roll: `v` where the web sticks (LINES.md §3).
+    vw: T,
 }
 
 /// One span's quantities at one instant (MODEL.md §3, §4).
@@ -174,11 +184,27 @@ struct Buffers<T> {
     paths: Vec<line::PathState<T>>,
     dancers: Vec<line::DancerState<T>>,
     cells: Vec<geometry::Vec2<T>>,
+    /// Traction (empty without): each traction roll's quantities, each
+    /// span's linear form in the slip speeds, the elimination's factors
+    /// and each roll's slip speed `V_web - R*Omega`.
+    traction: Vec<traction::TractionState<T>>,
+    linear: Vec<traction::SpanLinear<T>>,
+    solve: Vec<(T, T)>,
+    slip_dv: Vec<T>,
 }
 
 impl<T: Scalar> Buffers<T> {
-    fn new(rolls: usize, spans: usize, line: Option<&line::LineData>) -> Buffers<T> {
+    fn new(
+        rolls: usize,
+        spans: usize,
+        line: Option<&line::LineData>,
+        grip: Option<&traction::TractionData>,
+    ) -> Buffers<T> {
         let zero = T::cst(0.0);
+        let (nt, sl, sr) = match grip {
+            Some(g) => (g.rolls.len(), spans, rolls),
+            None => (0, 0, 0),
+        };
         let (paths, dancers, cells) = match line {
             Some(l) => (spans, l.dancers.len(), l.cells.len()),
             None => (0, 0, 0),
@@ -195,6 +221,7 @@ impl<T: Scalar> Buffers<T> {
                     v: zero,
                     dv: zero,
                     tau: zero,
+                    vw: zero,
                 };
                 rolls
             ],
@@ -224,6 +251,17 @@ impl<T: Scalar> Buffers<T> {
             paths: vec![line::PathState::zero(); paths],
             dancers: vec![line::DancerState::zero(); dancers],
             cells: vec![geometry::Vec2::new(zero, zero); cells],
+            traction: vec![traction::TractionState::zero(); nt],
+            linear: vec![
+                traction::SpanLinear {
+                    base: zero,
+                    up: zero,
+                    down: zero
+                };
+                sl
+            ],
+            solve: vec![(zero, zero); sr],
+            slip_dv: vec![zero; sr],
         }
     }
 }
@@ -243,10 +281,15 @@ struct Scratch {
 }
 
 impl Scratch {
-    fn new(rolls: usize, spans: usize, line: Option<&line::LineData>) -> Scratch {
+    fn new(
+        rolls: usize,
+        spans: usize,
+        line: Option<&line::LineData>,
+        grip: Option<&traction::TractionData>,
+    ) -> Scratch {
         Scratch {
-            real: Buffers::new(rolls, spans, line),
-            dual: Buffers::new(rolls, spans, line),
+            real: Buffers::new(rolls, spans, line, grip),
+            dual: Buffers::new(rolls, spans, line, grip),
             dual_y: Vec::new(),
             dual_dy: Vec::new(),
             dual_outputs: Default::default(),
@@ -281,6 +324,8 @@ pub struct Model {
     /// The real line's fixed data (`None` without geometry) and its
     /// discrete state (dancer stops, breaks), which events change.
     line: Option<line::LineData>,
+    /// Traction on the rolls (`None` where no roll gives `mu`).
+    traction: Option<traction::TractionData>,
     modes: line::Modes,
     scratch: Scratch,
 }
@@ -359,8 +404,10 @@ impl Model {
             // Validation has checked every key LineData reads.
             return Err(FieldError::new("x", "the line's geometry could not be formed").into());
         }
-        let modes = line::Modes::new(layout.dancers.len(), ns);
-        let scratch = Scratch::new(nr, ns, line.as_ref());
+        let traction = traction::TractionData::of(&machine);
+        let nt = traction.as_ref().map_or(0, |t| t.rolls.len());
+        let modes = line::Modes::new(layout.dancers.len(), ns, nt);
+        let scratch = Scratch::new(nr, ns, line.as_ref(), traction.as_ref());
         Ok(Model {
             machine,
             inertia,
@@ -369,6 +416,7 @@ impl Model {
             layout,
             inputs,
             line,
+            traction,
             modes,
             scratch,
         })
@@ -467,7 +515,12 @@ impl Model {
         self.line.as_ref()
     }
 
-    /// The discrete state of the real line: dancer stops, breaks.
+    /// The machine's traction, if any roll gives `mu`.
+    pub fn traction(&self) -> Option<&traction::TractionData> {
+        self.traction.as_ref()
+    }
+
+    /// The discrete state of the real line: dancer stops, breaks, slips.
     pub fn modes(&self) -> &line::Modes {
         &self.modes
     }
@@ -477,7 +530,12 @@ impl Model {
     pub fn set_modes(&mut self, modes: line::Modes) -> Result<(), InputShapeError> {
         if modes.stops.len() != self.modes.stops.len()
             || modes.broken.len() != self.modes.broken.len()
-            || modes.stops.iter().any(|s| !(-1..=1).contains(s))
+            || modes.slip.len() != self.modes.slip.len()
+            || modes
+                .stops
+                .iter()
+                .chain(&modes.slip)
+                .any(|s| !(-1..=1).contains(s))
         {
             return Err(InputShapeError {
                 rolls: self.machine.rolls.len(),
@@ -652,6 +710,17 @@ impl Model {
         }
     }
 
+    /// The web's speeds at span `i`'s ends on a line without geometry: the
+    /// rolls' surface speeds, or over a slipping roll the web's own
+    /// (LINES.md §3, from an evaluation).
+    fn end_speeds(&self, t: f64, i: usize, y: &[f64]) -> (f64, f64) {
+        if self.any_slip() {
+            let sc = self.evaluated(t, y);
+            return (sc.rolls[i].vw, sc.rolls[i + 1].vw);
+        }
+        (self.surface_speed(t, i, y), self.surface_speed(t, i + 1, y))
+    }
+
     /// Transmitted tension of span `i` (MODEL.md §3) at (t, y).
     pub fn span_tension(&self, t: f64, i: usize, y: &[f64]) -> f64 {
         self.tension_with(t, i, y, self.line_span(t, i, y))
@@ -668,7 +737,7 @@ impl Model {
         if let Some(e) = line_span {
             return e.tension(y[self.layout.tension(i)], self.machine.web.D);
         }
-        let (v_up, v_down) = (self.surface_speed(t, i, y), self.surface_speed(t, i + 1, y));
+        let (v_up, v_down) = self.end_speeds(t, i, y);
         self.tension_between(i, y, v_up, v_down)
     }
 
@@ -699,7 +768,7 @@ impl Model {
         if let Some(e) = self.line_span(t, i, y) {
             return e.taut_margin(y[self.layout.tension(i)], self.machine.web.D);
         }
-        let (v_up, v_down) = (self.surface_speed(t, i, y), self.surface_speed(t, i + 1, y));
+        let (v_up, v_down) = self.end_speeds(t, i, y);
         self.margin_between(i, y, v_up, v_down)
     }
 
@@ -716,7 +785,8 @@ impl Model {
         if let Some(e) = self.line_span(t, i, y) {
             return 0.5 * (e.v_up + e.v_down);
         }
-        0.5 * (self.surface_speed(t, i, y) + self.surface_speed(t, i + 1, y))
+        let (v_up, v_down) = self.end_speeds(t, i, y);
+        0.5 * (v_up + v_down)
     }
 
     /// `v* = |v|/max(c, 1e-9 m/s)` of span `i` at (t, y).
@@ -724,7 +794,7 @@ impl Model {
         if let Some(e) = self.line_span(t, i, y) {
             return e.v_star(y[self.layout.tension(i)], &self.machine.web);
         }
-        let (v_up, v_down) = (self.surface_speed(t, i, y), self.surface_speed(t, i + 1, y));
+        let (v_up, v_down) = self.end_speeds(t, i, y);
         self.v_star_between(i, y, v_up, v_down)
     }
 
@@ -769,7 +839,7 @@ impl Model {
                 v_star: e.v_star(elastic, &self.machine.web),
             };
         }
-        let (v_up, v_down) = (self.surface_speed(t, i, y), self.surface_speed(t, i + 1, y));
+        let (v_up, v_down) = self.end_speeds(t, i, y);
         SpanCondition {
             taut_margin: self.margin_between(i, y, v_up, v_down),
             v_star: self.v_star_between(i, y, v_up, v_down),
@@ -781,7 +851,7 @@ impl Model {
     fn evaluate(&mut self, t: f64, y: &[f64]) {
         evaluate(
             &self.machine,
-            self.line.as_ref(),
+            (self.line.as_ref(), self.traction.as_ref()),
             &self.modes,
             &self.inertia,
             &self.grids,
@@ -800,7 +870,7 @@ impl Model {
         self.evaluate(t, y);
         outputs_of(
             &self.machine,
-            self.line.as_ref(),
+            (self.line.as_ref(), self.traction.as_ref()),
             &self.modes,
             &self.layout,
             self.basis.as_ref(),

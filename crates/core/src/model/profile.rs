@@ -27,7 +27,7 @@ impl Model {
         let mut real = self.scratch.real.clone();
         super::evaluation::evaluate(
             &self.machine,
-            self.line.as_ref(),
+            (self.line.as_ref(), self.traction.as_ref()),
             &self.modes,
             &self.inertia,
             &self.grids,
