@@ -231,6 +231,28 @@ def check_dancer_vibration(n, quick):
     assert abs(n["chord_vs_w50_rel@0"]) < 0.1  # measured -1.7 %, -3.1 % (quick)
 
 
+def check_traction_map(n, quick):
+    assert n["points_air0"] == n["points_air1"] == (9 if quick else 35)
+    # The film only takes traction away: every point that slips without it slips with it.
+    assert n["slipping_points_air1"] >= n["slipping_points_air0"]  # measured 33 >= 18
+    assert n["mu_min_air"] < 0.05  # measured 0: at 16 m/s the film is thicker than 3 sigma_air
+    if not quick:
+        assert 12 <= n["slipping_points_air0"] <= 24  # measured 18 of 35
+        assert 1.5 <= n["ratio_slipping_low_speed_air0"] <= 2.5  # measured 2.0
+        assert n["onset_speed_low_ratio_air_m_s"] <= 4.0  # measured 2.0
+
+
+def check_slip_episode(n, quick):
+    # While it slips, T_down/T_up = exp(mu_k*beta): mu_k = 0.15 and pull2's 153 degree wrap
+    # give 1.4926; measured 1.49246 (the wrap of the current path), both runs.
+    assert abs(n["ratio_in_slip"] / 1.4926 - 1) < 1e-3
+    assert 0.05 <= n["onset_s"] < 0.06  # measured 0.0505: the push starts at 0.05 s
+    assert n["max_speed_gap_m_s"] > 0.05  # measured 0.626
+    if not quick:
+        assert 0.1 < n["grip_s"] < 0.3  # measured 0.1835: after the push ends at 0.1 s
+        assert 0.05 < n["slip_time_s"] < 0.25  # measured 0.1335
+
+
 CHECKS = {name[len("check_"):]: f for name, f in globals().items() if name.startswith("check_")}
 
 
