@@ -502,3 +502,35 @@ fn pull_roll_is_an_s_wrap() {
     }
     assert_ne!(line.senses[2], line.senses[3]);
 }
+
+/// With `web.D = 0` the kinetic relation is held through its rate (and the
+/// tensions jump onto it at the onset, the web length between them kept):
+/// the braked idler of the test above slips once and then holds
+/// `T_down/T_up = exp(mu_k*beta)` to the integration tolerance.
+#[test]
+fn without_damping_the_capstan_relation_holds_through_its_rate() {
+    let (mu, mu_k, beta) = (0.3, 0.2, std::f64::consts::FRAC_PI_2);
+    let mut m = two_span(
+        1.0,
+        2.0,
+        &format!("mu = {mu}\nmu_k = {mu_k}\nbeta = {beta:e}"),
+    );
+    m.web.D = 0.0;
+    let mut sim = Simulation::new(m, 0.0, 1e-6).expect("sim");
+    let mut onsets: Vec<NoticeKind> = Vec::new();
+    let mut worst = 0.0f64;
+    let expected = (mu_k * beta).exp();
+    for _ in 0..40 {
+        let outcome = sim.do_step(1e-3).expect("step");
+        onsets.extend(slip_notices(&outcome));
+        let out = sim.outputs().clone();
+        if out.traction[0].slip != 0 {
+            worst = worst.max((out.spans[1].T / out.spans[0].T / expected - 1.0).abs());
+        }
+    }
+    assert_eq!(onsets, [NoticeKind::Slip { roll: 1, slip: -1 }]);
+    // Measured 2.0e-14 over the 40 ms after the onset: with a constant
+    // wrap and no air film the rate form leaves out nothing, and the jump
+    // at the onset put the tensions on the relation.
+    assert!(worst < 2e-13, "{worst}");
+}
