@@ -122,11 +122,12 @@ pub(super) unsafe fn dispatch(
     }
 }
 
-/// `n` values at `p`, or None for a NULL pointer with `n > 0`.
+/// `n` values at `p`, or None for a NULL pointer with `n > 0` (the FMI
+/// 3.0 face's too: its pointers follow the same contract).
 ///
 /// # Safety
 /// `p` is NULL or points to `n` valid values.
-pub(super) unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
+pub unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
     if n == 0 {
         Some(&[])
     } else if p.is_null() {
@@ -139,7 +140,7 @@ pub(super) unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
 
 /// # Safety
 /// `p` is NULL or points to `n` writable values.
-pub(super) unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
+pub unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
     if n == 0 {
         Some(&mut [])
     } else if p.is_null() {
@@ -152,7 +153,7 @@ pub(super) unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]
 
 /// # Safety
 /// `s` is NULL or a NUL-terminated string.
-pub(super) unsafe fn text(s: fmi2String) -> Option<String> {
+pub unsafe fn text(s: fmi2String) -> Option<String> {
     // SAFETY: guaranteed by the caller.
     (!s.is_null()).then(|| unsafe { CStr::from_ptr(s) }.to_string_lossy().into_owned())
 }

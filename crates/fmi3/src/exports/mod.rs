@@ -14,7 +14,6 @@ use crate::instance::{Instance, Status};
 use crate::state_machine::{self as sm, Call, State};
 use fmi_sys::fmi3::*;
 use r2r_fmi2::logger::Category;
-use std::ffi::CStr;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
 mod common;
@@ -101,40 +100,8 @@ pub(crate) unsafe fn dispatch(
     }
 }
 
-/// `n` values at `p`, or None for a NULL pointer with `n > 0`.
-///
-/// # Safety
-/// `p` is NULL or points to `n` valid values.
-pub(crate) unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
-    if n == 0 {
-        Some(&[])
-    } else if p.is_null() {
-        None
-    } else {
-        // SAFETY: guaranteed by the caller.
-        Some(unsafe { std::slice::from_raw_parts(p, n) })
-    }
-}
-
-/// # Safety
-/// `p` is NULL or points to `n` writable values.
-pub(crate) unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
-    if n == 0 {
-        Some(&mut [])
-    } else if p.is_null() {
-        None
-    } else {
-        // SAFETY: guaranteed by the caller.
-        Some(unsafe { std::slice::from_raw_parts_mut(p, n) })
-    }
-}
-
-/// # Safety
-/// `s` is NULL or a NUL-terminated string.
-pub(crate) unsafe fn text(s: fmi3String) -> Option<String> {
-    // SAFETY: guaranteed by the caller.
-    (!s.is_null()).then(|| unsafe { CStr::from_ptr(s) }.to_string_lossy().into_owned())
-}
+// The pointer helpers of the FMI 2.0 face: the same C contract.
+pub(crate) use r2r_fmi2::exports::{slice, slice_mut, text};
 
 /// Writes `value` through `p` when it is not NULL.
 ///
