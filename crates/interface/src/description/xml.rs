@@ -38,6 +38,14 @@ pub(super) fn variable_xml(out: &mut String, v: &Variable) {
         xml_escape(&v.description),
         v.ty.name()
     );
+    type_attributes(out, v);
+    out.push_str("/>\n    </ScalarVariable>\n");
+}
+
+/// A variable's unit, bounds, start and the state it is the derivative of
+/// (the state's index in ModelVariables, equal to its value reference):
+/// the same attributes in FMI 2.0's type element and FMI 3.0's variable.
+pub(super) fn type_attributes(out: &mut String, v: &Variable) {
     if let Some(u) = v.unit {
         let _ = write!(out, " unit=\"{}\"", xml_escape(u));
     }
@@ -52,11 +60,9 @@ pub(super) fn variable_xml(out: &mut String, v: &Variable) {
     if let Some(s) = &v.start {
         let _ = write!(out, " start=\"{}\"", fmt_value(s));
     }
-    // The state's index in ModelVariables (equal to its value reference).
     if let Some(state) = v.derivative_of {
         let _ = write!(out, " derivative=\"{state}\"");
     }
-    out.push_str("/>\n    </ScalarVariable>\n");
 }
 
 /// The complete modelDescription.xml of the FMU built from `machine`.

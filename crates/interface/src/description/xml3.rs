@@ -6,7 +6,8 @@
 //! Value references are the FMI 2.0 FMU's, and FMI 3.0's dependencies are
 //! value references where FMI 2.0's are indices (the two are equal here).
 
-use super::{fmt_bound, fmt_value, xml_escape};
+use super::xml::type_attributes;
+use super::xml_escape;
 use crate::fmi3::{nodes_of, ArrayKind, Fmi3Layout, NODES_NAME, TIME_VR};
 use crate::{model_structure, Causality, VarType, Variable, VariableTable};
 use r2r_core::machine::Machine;
@@ -55,23 +56,7 @@ pub(super) fn variable_xml3(out: &mut String, v: &Variable) {
         let _ = write!(out, " initial=\"{i}\"");
     }
     let _ = write!(out, " description=\"{}\"", xml_escape(&v.description));
-    if let Some(u) = v.unit {
-        let _ = write!(out, " unit=\"{}\"", xml_escape(u));
-    }
-    if v.ty != VarType::Boolean {
-        if let Some(m) = v.range.min {
-            let _ = write!(out, " min=\"{}\"", fmt_bound(v.ty, m));
-        }
-        if let Some(m) = v.range.max {
-            let _ = write!(out, " max=\"{}\"", fmt_bound(v.ty, m));
-        }
-    }
-    if let Some(s) = &v.start {
-        let _ = write!(out, " start=\"{}\"", fmt_value(s));
-    }
-    if let Some(state) = v.derivative_of {
-        let _ = write!(out, " derivative=\"{state}\"");
-    }
+    type_attributes(out, v);
     out.push_str("/>\n");
 }
 
