@@ -180,7 +180,7 @@ impl Model {
     /// Evaluates the model on dual numbers along `dir` at (t, y): the dual
     /// scratch then holds everything the right-hand side and the outputs
     /// need. Allocates only at the first call (the dual state vectors).
-    fn evaluate_dual(&mut self, t: f64, y: &[f64], dir: &Direction) {
+    pub(super) fn evaluate_dual(&mut self, t: f64, y: &[f64], dir: &Direction) {
         let sc = &mut self.scratch;
         sc.dual_y.clear();
         sc.dual_y.extend(

@@ -182,11 +182,14 @@ impl Basis {
     /// `w_t` at `s = x/L`: the lifting's rate plus the modes' rates
     /// `q_k' = r_k - (2/(k*pi))*(a' - (-1)^k*b')` (the module's equations),
     /// the sines as in [`Basis::displacement`].
-    pub fn velocity(&self, r: &[f64], a_rate: f64, b_rate: f64, s: f64) -> f64 {
-        let q_rate: Vec<f64> = r
+    /// Generic so that the profile's directional derivative is exact
+    /// (`model/profile.rs`); on `f64` the same bits as before (the factors
+    /// only commute).
+    pub fn velocity<T: Scalar>(&self, r: &[T], a_rate: T, b_rate: T, s: f64) -> T {
+        let q_rate: Vec<T> = r
             .iter()
             .enumerate()
-            .map(|(j, &rk)| rk - self.lift[j] * (a_rate - self.sign[j] * b_rate))
+            .map(|(j, &rk)| rk - (a_rate - b_rate * self.sign[j]) * self.lift[j])
             .collect();
         self.displacement(&q_rate, a_rate, b_rate, s)
     }
