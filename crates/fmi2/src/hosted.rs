@@ -118,12 +118,13 @@ fn warn_once(inst: &mut Instance, fname: &str, vr: u32, v: Value, kept: Value) {
     };
     let msg = format!(
         "{fname}: {} = {} is outside its range ({}): the controller uses {which}, {}{unit}, \
-         until a value in range arrives (logged once per input until fmi2Reset; \
+         until a value in range arrives (logged once per input until {}; \
          {} = true refuses such values)",
         var.name,
         shown(v),
         var.range.rule(var.ty),
         shown(kept),
+        inst.api.reset,
         STRICT_INPUTS.name,
     );
     inst.logger
@@ -131,6 +132,7 @@ fn warn_once(inst: &mut Instance, fname: &str, vr: u32, v: Value, kept: Value) {
 }
 
 pub(super) fn exit_initialization_mode(inst: &mut Instance) -> fmi2_status::Status {
+    let f = inst.api.exit_initialization_mode;
     let t0 = inst.start_time;
     let result = inst.component.as_deref_mut().map(|c| c.start(t0));
     match result {
@@ -141,26 +143,24 @@ pub(super) fn exit_initialization_mode(inst: &mut Instance) -> fmi2_status::Stat
         }
         Some(Err(BlockError::Invalid(errs))) => {
             for e in errs {
-                inst.error(&format!(
-                    "fmi2ExitInitializationMode: invalid parameter {}: {}",
-                    e.field, e.reason
-                ));
+                inst.error(&format!("{f}: invalid parameter {}: {}", e.field, e.reason));
             }
             ERROR
         }
-        Some(Err(e)) => inst.error(&format!("fmi2ExitInitializationMode: {e}")),
-        None => inst.error("fmi2ExitInitializationMode: no component"),
+        Some(Err(e)) => inst.error(&format!("{f}: {e}")),
+        None => inst.error(&format!("{f}: no component")),
     }
 }
 
 pub(super) fn do_step(inst: &mut Instance, t_c: f64, h: f64) -> fmi2_status::Status {
-    const F: &str = "fmi2DoStep";
+    let f = inst.api.do_step;
     let t = inst.component.as_deref().map_or(t_c, |c| c.time());
     if let Some(stop) = inst.stop_time {
         if t + h > stop + time_slack(stop) {
             return inst.error(&format!(
-                "{F}: the step to t = {} s passes the stop time {stop} s set by fmi2SetupExperiment",
-                t + h
+                "{f}: the step to t = {} s passes the stop time {stop} s set by {}",
+                t + h,
+                inst.api.setup_experiment
             ));
         }
     }
@@ -172,13 +172,13 @@ pub(super) fn do_step(inst: &mut Instance, t_c: f64, h: f64) -> fmi2_status::Sta
                 inst.logger.log(
                     WARNING,
                     Category::StatusWarning,
-                    &format!("{F}: {}: {}", n.variable, n.message),
+                    &format!("{f}: {}: {}", n.variable, n.message),
                 );
             }
             WARNING
         }
-        Some(Err(e)) => inst.error(&format!("{F}: {e}")),
-        None => inst.error(&format!("{F}: no component")),
+        Some(Err(e)) => inst.error(&format!("{f}: {e}")),
+        None => inst.error(&format!("{f}: no component")),
     };
     if status != ERROR {
         inst.last_successful_time = inst.component.as_deref().map_or(t_c, |c| c.time());
@@ -199,14 +199,14 @@ fn component_bytes(s: &FmuState) -> Result<&[u8], String> {
 /// rebuilds the block of a state taken after initialization); a plant's
 /// state is refused.
 pub(super) fn set_fmu_state(inst: &mut Instance, s: &FmuState) -> fmi2_status::Status {
-    const F: &str = "fmi2SetFMUstate";
+    let f = inst.api.set_fmu_state;
     let running = s.fmi_state.initialized();
     let loaded = match inst.component.as_deref_mut() {
         Some(c) => component_bytes(s).and_then(|bytes| c.load(bytes, running)),
         None => Err("no component".into()),
     };
     if let Err(why) = loaded {
-        return inst.error(&format!("{F}: {why}"));
+        return inst.error(&format!("{f}: {why}"));
     }
     inst.restore_fmi_record(s);
     OK
@@ -216,13 +216,13 @@ pub(super) fn set_fmu_state(inst: &mut Instance, s: &FmuState) -> fmi2_status::S
 /// so that a state that cannot be set is refused here rather than at
 /// fmi2SetFMUstate.
 pub(super) fn check_state(inst: &Instance, s: &FmuState) -> Result<(), fmi2_status::Status> {
-    const F: &str = "fmi2DeSerializeFMUstate";
+    let f = inst.api.deserialize_fmu_state;
     let running = s.fmi_state.initialized();
     let checked = match inst.component.as_deref() {
         Some(c) => component_bytes(s).and_then(|bytes| c.boxed_clone().load(bytes, running)),
         None => Err("no component".into()),
     };
-    checked.map_err(|why| inst.error(&format!("{F}: {why}")))
+    checked.map_err(|why| inst.error(&format!("{f}: {why}")))
 }
 
 pub(super) fn reset(inst: &mut Instance) {

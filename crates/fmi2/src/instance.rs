@@ -35,6 +35,7 @@ pub fn time_slack(t: f64) -> f64 {
     TIME_MATCH * t.abs().max(1.0)
 }
 
+mod api;
 mod cosim;
 mod directional;
 mod exchange;
@@ -42,6 +43,7 @@ mod output_rates;
 mod state;
 mod values;
 
+pub use api::{Api, FMI2};
 pub(crate) use values::wrong_type;
 
 /// Which interface the importer instantiated (fmi2Instantiate's fmuType):
@@ -94,6 +96,9 @@ pub struct Instance {
     pub(super) last_step_status: fmi2Status,
     /// A hosted component's out-of-range measurements this episode.
     pub(super) input_notices: super::hosted::InputNotices,
+    /// The names the messages give the functions: the face's (FMI 2.0's
+    /// unless the FMI 3.0 face sets its own).
+    pub api: &'static Api,
 }
 
 impl Instance {
@@ -129,6 +134,7 @@ impl Instance {
             last_successful_time: 0.0,
             last_step_status: OK,
             input_notices: Default::default(),
+            api: &FMI2,
         }
     }
 
@@ -194,7 +200,8 @@ impl Instance {
         match self.logger.set_debug_logging(on, names) {
             Ok(()) => OK,
             Err(unknown) => self.error(&format!(
-                "fmi2SetDebugLogging: unknown log categor{} {}; known: logEvents, logStatusWarning, logStatusDiscard, logStatusError, logStatusFatal, logAll",
+                "{}: unknown log categor{} {}; known: logEvents, logStatusWarning, logStatusDiscard, logStatusError, logStatusFatal, logAll",
+                self.api.set_debug_logging,
                 if unknown.len() == 1 { "y" } else { "ies" },
                 unknown.join(", ")
             )),
@@ -207,24 +214,20 @@ impl Instance {
         start: f64,
         stop: Option<f64>,
     ) -> fmi2Status {
+        let f = self.api.setup_experiment;
         if let Some(tol) = tolerance {
             // The importer's tolerance replaces `rtol`: the same rule.
             if let Some(why) = r2r_core::machine::tolerance_refusal(tol) {
-                return self.error(&format!(
-                    "fmi2SetupExperiment: tolerance = {} {why}",
-                    Short(tol)
-                ));
+                return self.error(&format!("{f}: tolerance = {} {why}", Short(tol)));
             }
         }
         if !start.is_finite() {
-            return self.error(&format!(
-                "fmi2SetupExperiment: startTime = {start} is not finite"
-            ));
+            return self.error(&format!("{f}: startTime = {start} is not finite"));
         }
         if let Some(stop) = stop {
             if !(stop.is_finite() && stop >= start) {
                 return self.error(&format!(
-                    "fmi2SetupExperiment: stopTime = {} must be finite and >= startTime = {}",
+                    "{f}: stopTime = {} must be finite and >= startTime = {}",
                     Short(stop),
                     Short(start)
                 ));
@@ -255,7 +258,7 @@ impl Instance {
     }
 
     pub fn exit_initialization_mode(&mut self) -> fmi2Status {
-        const F: &str = "fmi2ExitInitializationMode";
+        let f = self.api.exit_initialization_mode;
         if self.component.is_some() {
             return super::hosted::exit_initialization_mode(self);
         }
@@ -272,8 +275,8 @@ impl Instance {
                 self.inputs_changed();
                 OK
             }
-            Err(r2r_core::simulation::SetupError::Machine(errs)) => self.log_field_errors(F, &errs),
-            Err(e) => self.error(&format!("{F}: {e}")),
+            Err(r2r_core::simulation::SetupError::Machine(errs)) => self.log_field_errors(f, &errs),
+            Err(e) => self.error(&format!("{f}: {e}")),
         }
     }
 

@@ -3,14 +3,17 @@
 //! it) with what FMI 3.0 adds: its own state (`crate::state_machine`), the
 //! structural parameters `n` and `nodes` of Configuration Mode, the array
 //! variables and the event indicators as variables
-//! (`r2r_interface::fmi3::Fmi3Layout`). No `unsafe` here.
+//! (`r2r_interface::fmi3::Fmi3Layout`). No `unsafe` here. The derivatives
+//! over scalars and arrays are in `derivatives.rs`.
 
 use crate::state_machine::{Kind, State};
-use r2r_fmi2::instance::{Instance as Core, ERROR, OK};
+use r2r_fmi2::instance::{Api, Instance as Core, ERROR, OK};
 use r2r_fmi2::state_machine::MeState;
 use r2r_interface::description::is_structural;
 use r2r_interface::fmi3::{nodes_of, ArrayKind, Fmi3Layout, TIME_VR};
 use r2r_interface::{Value, VarType, VariableTable};
+
+mod derivatives;
 
 /// Statuses: FMI 3.0's numbers are FMI 2.0's (OK 0 .. Fatal 4).
 pub type Status = fmi_sys::fmi3::fmi3Status;
@@ -61,8 +64,33 @@ enum Target {
     Indicator(usize),
 }
 
+/// The FMI 3.0 functions the core's messages name (FMI 2.0's
+/// fmi2SetupExperiment is part of fmi3EnterInitializationMode; DoStep's
+/// end of run is its `terminateSimulation`).
+pub static FMI3: Api = Api {
+    set_debug_logging: "fmi3SetDebugLogging",
+    setup_experiment: "fmi3EnterInitializationMode",
+    exit_initialization_mode: "fmi3ExitInitializationMode",
+    do_step: "fmi3DoStep",
+    reset: "fmi3Reset",
+    terminated_flag: "terminateSimulation",
+    set_time: "fmi3SetTime",
+    set_continuous_states: "fmi3SetContinuousStates",
+    get_continuous_states: "fmi3GetContinuousStates",
+    get_derivatives: "fmi3GetContinuousStateDerivatives",
+    get_event_indicators: "fmi3GetEventIndicators",
+    get_nominals: "fmi3GetNominalsOfContinuousStates",
+    new_discrete_states: "fmi3UpdateDiscreteStates",
+    completed_integrator_step: "fmi3CompletedIntegratorStep",
+    set_fmu_state: "fmi3SetFMUState",
+    deserialize_fmu_state: "fmi3DeserializeFMUState",
+    directional_derivative: "fmi3GetDirectionalDerivative",
+    output_derivatives: "fmi3GetOutputDerivatives",
+};
+
 impl Instance {
-    pub fn new(core: Core, kind: Kind) -> Instance {
+    pub fn new(mut core: Core, kind: Kind) -> Instance {
+        core.api = &FMI3;
         let machine = core.current_machine().clone();
         let layout = Fmi3Layout::new(&machine, core.table());
         let n_vr = core
@@ -85,9 +113,10 @@ impl Instance {
     /// An instance hosting component `kind` (Co-Simulation only): its
     /// rows alone, no arrays.
     pub fn hosting(
-        core: Core,
+        mut core: Core,
         kind: r2r_interface::component::ComponentKind,
     ) -> Result<Instance, String> {
+        core.api = &FMI3;
         let machine = core.current_machine().clone();
         let token = r2r_interface::description::component_token3(kind, &machine)?;
         Ok(Instance {

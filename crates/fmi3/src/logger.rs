@@ -6,14 +6,13 @@
 use fmi_sys::fmi3::{fmi3InstanceEnvironment, fmi3LogMessageCallback};
 use r2r_fmi2::logger::{c_text, Sink};
 
-/// The sink calling `callback` with `env`. The shared core names the FMI
-/// 2.0 functions in a few messages (it serves both faces): they are
-/// renamed to FMI 3.0's here, so the log names the function called.
+/// The sink calling `callback` with `env`. The messages name FMI 3.0's
+/// functions: the core takes their names from `crate::instance::FMI3`.
 pub fn sink(callback: fmi3LogMessageCallback, env: fmi3InstanceEnvironment) -> Sink {
     Box::new(move |status, category, message| {
         let Some(f) = callback else { return };
         let category = c_text(category);
-        let message = c_text(&message.replace("fmi2", "fmi3"));
+        let message = c_text(message);
         // SAFETY: the importer's callback and environment, given together
         // to fmi3Instantiate* for the instance's lifetime; the strings are
         // NUL-terminated and outlive the call.

@@ -89,21 +89,21 @@ impl Instance {
         early: bool,
         returned_early: &mut bool,
     ) -> fmi2Status {
-        const F: &str = "fmi2DoStep";
+        let f = self.api.do_step;
         let stop_time = self.stop_time;
         let Phase::Running(sim) = &mut self.phase else {
-            return self.error(&format!("{F}: internal: no simulation"));
+            return self.error(&format!("{f}: internal: no simulation"));
         };
         let t = sim.time();
         if !(h.is_finite() && h > 0.0) {
             return self.error(&format!(
-                "{F}: communicationStepSize = {} must be finite and > 0",
+                "{f}: communicationStepSize = {} must be finite and > 0",
                 Short(h)
             ));
         }
         if !t_c.is_finite() || (t_c - t).abs() > time_slack(t) {
             return self.error(&format!(
-                "{F}: currentCommunicationPoint = {} does not match the FMU's time {}",
+                "{f}: currentCommunicationPoint = {} does not match the FMU's time {}",
                 Short(t_c),
                 Short(t)
             ));
@@ -113,9 +113,10 @@ impl Instance {
         if let Some(stop) = stop_time {
             if t + h > stop + time_slack(stop) {
                 let msg = format!(
-                    "{F}: the step to t = {} s passes the stop time {} s set by fmi2SetupExperiment",
+                    "{f}: the step to t = {} s passes the stop time {} s set by {}",
                     Short(t + h),
-                    Short(stop)
+                    Short(stop),
+                    self.api.setup_experiment
                 );
                 return self.error(&msg);
             }
@@ -124,7 +125,7 @@ impl Instance {
         let zero = InputValues::zeros(self.base.rolls.len(), self.base.spans.len());
         let rates = std::mem::replace(&mut self.rates, zero);
         if let Err(e) = sim.set_inputs(self.inputs.clone(), rates) {
-            let msg = format!("{F}: {e}");
+            let msg = format!("{f}: {e}");
             return self.error(&msg);
         }
         let outcome = if early {
@@ -145,7 +146,7 @@ impl Instance {
                 self.last_successful_time = t_end;
                 let when = format!("in the step ending at t = {} s", Short(t_end));
                 for n in &notices {
-                    self.log_notice(F, n, &when);
+                    self.log_notice(f, n, &when);
                 }
                 // A dancer at or off its stop is the line working: news.
                 if notices.iter().any(|n| n.kind.is_warning()) {
@@ -176,14 +177,15 @@ impl Instance {
                     DISCARD,
                     Category::StatusDiscard,
                     &format!(
-                        "{F}: the run ended at t = {} s: {why}; fmi2Terminated is now true",
-                        Short(t_end)
+                        "{f}: the run ended at t = {} s: {why}; {} is now true",
+                        Short(t_end),
+                        self.api.terminated_flag
                     ),
                 );
                 DISCARD
             }
-            Err(SimError::Terminated) => self.error(&format!("{F}: the run has already ended")),
-            Err(e) => self.error(&format!("{F}: {e}")),
+            Err(SimError::Terminated) => self.error(&format!("{f}: the run has already ended")),
+            Err(e) => self.error(&format!("{f}: {e}")),
         };
         self.last_step_status = status;
         status
@@ -205,8 +207,9 @@ impl Instance {
             NoticeKind::Slack => format!("{} went slack (it carries no tension)", span()),
             NoticeKind::Supercritical => format!("{} became supercritical (v* >= 1)", span()),
             NoticeKind::Break => format!(
-                "{} broke: its tension reached sigma_break*A; it carries no tension for the rest of the run (only fmi2Reset undoes it)",
-                span()
+                "{} broke: its tension reached sigma_break*A; it carries no tension for the rest of the run (only {} undoes it)",
+                span(),
+                self.api.reset
             ),
             NoticeKind::AtStop { roll: k, stop } => format!(
                 "dancer '{}' reached its stop at {}",

@@ -6,10 +6,8 @@
 
 use super::{Instance, Kind, Phase, OK};
 use fmi_sys::fmi2::fmi2Status;
-use r2r_core::model::{Model, Outputs};
+use r2r_core::model::{Direction, Model, Outputs, SpanProfile};
 use r2r_interface::{input_slot, Binding, Causality, Value, VarType};
-
-const F: &str = "fmi2GetDirectionalDerivative";
 
 impl Instance {
     /// The model at the current point: (model, time, states).
@@ -24,16 +22,17 @@ impl Instance {
         }
     }
 
-    pub fn directional_derivative(
+    /// The model here and the direction of the knowns `knowns` (value
+    /// references) seeded with `dv_known`, or the refusal (logged).
+    fn known_direction(
         &mut self,
-        unknowns: &[u32],
         knowns: &[u32],
         dv_known: &[f64],
-        dv_unknown: &mut [f64],
-    ) -> fmi2Status {
-        let (mut model, t, y) = match self.model_here() {
+    ) -> Result<(Model, f64, Vec<f64>, Direction), fmi2Status> {
+        let f = self.api.directional_derivative;
+        let (model, t, y) = match self.model_here() {
             Ok(m) => m,
-            Err(msg) => return self.error(&format!("{F}: {msg}")),
+            Err(msg) => return Err(self.error(&format!("{f}: {msg}"))),
         };
         let me = self.kind == Kind::ModelExchange;
         let mut dir = model.zero_direction();
@@ -41,13 +40,15 @@ impl Instance {
             let v = match self.table.get(vr) {
                 Some(v) if v.ty == VarType::Real => v,
                 _ => {
-                    return self.error(&format!(
-                        "{F}: known value reference {vr} is not a Real variable of this FMU"
-                    ))
+                    return Err(self.error(&format!(
+                        "{f}: known value reference {vr} is not a Real variable of this FMU"
+                    )))
                 }
             };
             if !dv.is_finite() {
-                return self.error(&format!("{F}: dvKnown for {} = {dv} is not finite", v.name));
+                return Err(
+                    self.error(&format!("{f}: dvKnown for {} = {dv} is not finite", v.name))
+                );
             }
             match v.binding {
                 Binding::State(j) if me && j < dir.states.len() => dir.states[j] += dv,
@@ -57,18 +58,46 @@ impl Instance {
                     }
                 }
                 _ => {
-                    return self.error(&format!(
-                        "{F}: {} is not a known: knowns are the inputs{}",
+                    return Err(self.error(&format!(
+                        "{f}: {} is not a known: knowns are the inputs{}",
                         v.name,
                         if me {
                             " and the continuous states"
                         } else {
                             " (Co-Simulation)"
                         }
-                    ))
+                    )))
                 }
             }
         }
+        Ok((model, t, y, dir))
+    }
+
+    /// Every span's profile's directional derivative along the knowns
+    /// (the FMI 3.0 arrays' derivatives; the knowns as for
+    /// [`Instance::directional_derivative`]).
+    pub fn profiles_directional(
+        &mut self,
+        knowns: &[u32],
+        dv_known: &[f64],
+    ) -> Result<Vec<SpanProfile>, fmi2Status> {
+        let (mut model, t, y, dir) = self.known_direction(knowns, dv_known)?;
+        Ok(model.span_profiles_jvp(t, &y, &dir).1)
+    }
+
+    pub fn directional_derivative(
+        &mut self,
+        unknowns: &[u32],
+        knowns: &[u32],
+        dv_known: &[f64],
+        dv_unknown: &mut [f64],
+    ) -> fmi2Status {
+        let f = self.api.directional_derivative;
+        let me = self.kind == Kind::ModelExchange;
+        let (mut model, t, y, dir) = match self.known_direction(knowns, dv_known) {
+            Ok(d) => d,
+            Err(s) => return s,
+        };
         let mut need_rhs = false;
         let mut need_outputs = false;
         for &vr in unknowns {
@@ -79,7 +108,7 @@ impl Instance {
                 }
                 Some(v) => {
                     return self.error(&format!(
-                        "{F}: {} is not an unknown: unknowns are the Real outputs{}",
+                        "{f}: {} is not an unknown: unknowns are the Real outputs{}",
                         v.name,
                         if me {
                             " and the state derivatives"
@@ -89,7 +118,7 @@ impl Instance {
                     ))
                 }
                 None => {
-                    return self.error(&format!("{F}: unknown value reference {vr}"));
+                    return self.error(&format!("{f}: unknown value reference {vr}"));
                 }
             }
         }
@@ -110,7 +139,7 @@ impl Instance {
                 Binding::Derivative(j) => jvp.get(j).copied().unwrap_or(0.0),
                 b => match self.table.read_output(&d_out, b) {
                     Some(Value::Real(x)) => x,
-                    _ => return self.error(&format!("{F}: internal: no derivative of {}", v.name)),
+                    _ => return self.error(&format!("{f}: internal: no derivative of {}", v.name)),
                 },
             };
         }

@@ -102,14 +102,14 @@ impl Instance {
     /// Event Mode. The parameters must give the declared state layout
     /// (n and the boundary-control gains fix the number of states).
     pub(super) fn exit_to_exchange(&mut self) -> fmi2Status {
-        const F: &str = "fmi2ExitInitializationMode";
+        let f = self.api.exit_initialization_mode;
         let machine = self.machine().clone();
         match Exchange::new(machine, self.start_time) {
             Ok(mut ex) => {
                 let declared = self.declared_states();
                 if ex.state_len() != declared {
                     return self.error(&format!(
-                        "{F}: the parameters set give {} continuous states, but this FMU declares {declared} in modelDescription.xml (n = {} and boundary control fix the state layout; in Model Exchange they must stay as built)",
+                        "{f}: the parameters set give {} continuous states, but this FMU declares {declared} in modelDescription.xml (n = {} and boundary control fix the state layout; in Model Exchange they must stay as built)",
                         ex.state_len(),
                         ex.model().machine().parameters.n
                     ));
@@ -120,19 +120,19 @@ impl Instance {
                 let now = r2r_interface::state_rows(ex.model().machine());
                 if !built.eq(now.iter().map(|r| r.name.as_str())) {
                     return self.error(&format!(
-                        "{F}: the parameters set give other continuous states than this FMU declares in modelDescription.xml (string_model and K fix them, as n does; in Model Exchange they must stay as built)"
+                        "{f}: the parameters set give other continuous states than this FMU declares in modelDescription.xml (string_model and K fix them, as n does; in Model Exchange they must stay as built)"
                     ));
                 }
                 if let Err(e) = ex.set_inputs(self.inputs.clone()) {
-                    return self.error(&format!("{F}: {e}"));
+                    return self.error(&format!("{f}: {e}"));
                 }
                 self.phase = Phase::Exchange(ex);
                 self.state = crate::state_machine::FmiState::StepComplete;
                 self.last_successful_time = self.start_time;
                 OK
             }
-            Err(SetupError::Machine(errs)) => self.log_field_errors(F, &errs.0),
-            Err(e) => self.error(&format!("{F}: {e}")),
+            Err(SetupError::Machine(errs)) => self.log_field_errors(f, &errs.0),
+            Err(e) => self.error(&format!("{f}: {e}")),
         }
     }
 
@@ -177,21 +177,21 @@ impl Instance {
     }
 
     pub fn set_time(&mut self, t: f64) -> fmi2Status {
-        self.on_exchange("fmi2SetTime", |ex| ex.set_time(t))
+        self.on_exchange(self.api.set_time, |ex| ex.set_time(t))
     }
 
     pub fn set_continuous_states(&mut self, x: &[f64]) -> fmi2Status {
-        const F: &str = "fmi2SetContinuousStates";
-        let st = self.check_len(F, "nx", x.len(), self.declared_states());
+        let f = self.api.set_continuous_states;
+        let st = self.check_len(f, "nx", x.len(), self.declared_states());
         if st != OK {
             return st;
         }
-        self.on_exchange(F, |ex| ex.set_states(x))
+        self.on_exchange(f, |ex| ex.set_states(x))
     }
 
     pub fn get_continuous_states(&mut self, x: &mut [f64]) -> fmi2Status {
-        const F: &str = "fmi2GetContinuousStates";
-        let st = self.check_len(F, "nx", x.len(), self.declared_states());
+        let f = self.api.get_continuous_states;
+        let st = self.check_len(f, "nx", x.len(), self.declared_states());
         if st != OK {
             return st;
         }
@@ -199,24 +199,24 @@ impl Instance {
             Phase::Exchange(ex) => ex.states().to_vec(),
             Phase::Setup { .. } => match self.setup_model() {
                 Ok((_, y)) => y,
-                Err(msg) => return self.error(&format!("{F}: {msg}")),
+                Err(msg) => return self.error(&format!("{f}: {msg}")),
             },
             Phase::Running(sim) => sim.state().to_vec(),
         };
         if y.len() != x.len() {
-            return self.check_len(F, "the states of the parameters set", y.len(), x.len());
+            return self.check_len(f, "the states of the parameters set", y.len(), x.len());
         }
         x.copy_from_slice(&y);
         OK
     }
 
     pub fn get_derivatives(&mut self, dx: &mut [f64]) -> fmi2Status {
-        const F: &str = "fmi2GetDerivatives";
-        let st = self.check_len(F, "nx", dx.len(), self.declared_states());
+        let f = self.api.get_derivatives;
+        let st = self.check_len(f, "nx", dx.len(), self.declared_states());
         if st != OK {
             return st;
         }
-        self.on_exchange(F, |ex| ex.derivatives(dx))
+        self.on_exchange(f, |ex| ex.derivatives(dx))
     }
 
     /// The number of event indicators (numberOfEventIndicators).
@@ -225,8 +225,8 @@ impl Instance {
     }
 
     pub fn get_event_indicators(&mut self, z: &mut [f64]) -> fmi2Status {
-        const F: &str = "fmi2GetEventIndicators";
-        let st = self.check_len(F, "ni", z.len(), self.declared_indicators());
+        let f = self.api.get_event_indicators;
+        let st = self.check_len(f, "ni", z.len(), self.declared_indicators());
         if st != OK {
             return st;
         }
@@ -248,13 +248,13 @@ impl Instance {
         };
         match result {
             Ok(()) => OK,
-            Err(msg) => self.error(&format!("{F}: {msg}")),
+            Err(msg) => self.error(&format!("{f}: {msg}")),
         }
     }
 
     pub fn get_nominals(&mut self, x: &mut [f64]) -> fmi2Status {
-        const F: &str = "fmi2GetNominalsOfContinuousStates";
-        let st = self.check_len(F, "nx", x.len(), self.declared_states());
+        let f = self.api.get_nominals;
+        let st = self.check_len(f, "nx", x.len(), self.declared_states());
         if st != OK {
             return st;
         }
@@ -287,8 +287,8 @@ impl Instance {
     /// settles here (the core iterates itself), so newDiscreteStatesNeeded
     /// is always false; the end of the web sets terminateSimulation.
     pub fn new_discrete_states(&mut self) -> (fmi2Status, EventFlags) {
-        const F: &str = "fmi2NewDiscreteStates";
-        let ex = match self.exchange(F) {
+        let f = self.api.new_discrete_states;
+        let ex = match self.exchange(f) {
             Ok(ex) => ex,
             Err(s) => return (s, EventFlags::default()),
         };
@@ -298,7 +298,7 @@ impl Instance {
             Err(ExchangeError::Terminated(reason)) => {
                 let msg = ex.end_message(reason);
                 self.logger
-                    .log(DISCARD, Category::StatusDiscard, &format!("{F}: {msg}"));
+                    .log(DISCARD, Category::StatusDiscard, &format!("{f}: {msg}"));
                 return (
                     OK,
                     EventFlags {
@@ -307,12 +307,12 @@ impl Instance {
                     },
                 );
             }
-            Err(e) => return (self.exchange_error(F, e), EventFlags::default()),
+            Err(e) => return (self.exchange_error(f, e), EventFlags::default()),
         };
         let end_msg = update.end.map(|r| ex.end_message(r));
         let mut status = OK;
         for n in &update.notices {
-            self.log_notice(F, n, &format!("at t = {} s", Short(t)));
+            self.log_notice(f, n, &format!("at t = {} s", Short(t)));
             if n.kind.is_warning() {
                 status = WARNING;
             }
@@ -320,7 +320,7 @@ impl Instance {
         if let Some(msg) = &end_msg {
             self.terminated = true;
             self.logger
-                .log(DISCARD, Category::StatusDiscard, &format!("{F}: {msg}"));
+                .log(DISCARD, Category::StatusDiscard, &format!("{f}: {msg}"));
         }
         (
             status,
@@ -332,8 +332,8 @@ impl Instance {
     }
 
     pub fn completed_integrator_step(&mut self) -> (fmi2Status, StepFlags) {
-        const F: &str = "fmi2CompletedIntegratorStep";
-        let ex = match self.exchange(F) {
+        let f = self.api.completed_integrator_step;
+        let ex = match self.exchange(f) {
             Ok(ex) => ex,
             Err(s) => return (s, StepFlags::default()),
         };
@@ -343,7 +343,7 @@ impl Instance {
         if hook.terminate {
             self.terminated = true;
             return (
-                self.error(&format!("{F}: a state is not finite at t = {t} s")),
+                self.error(&format!("{f}: a state is not finite at t = {t} s")),
                 StepFlags {
                     enter_event_mode: false,
                     terminate_simulation: true,

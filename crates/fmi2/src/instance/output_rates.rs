@@ -14,9 +14,8 @@
 
 use super::{Instance, Phase, OK};
 use fmi_sys::fmi2::fmi2Status;
+use r2r_core::model::SpanProfile;
 use r2r_interface::{Causality, Value, VarType, OUTPUT_DERIVATIVE_ORDER};
-
-const F: &str = "fmi2GetRealOutputDerivatives";
 
 impl Instance {
     /// Writes the derivative of order `orders[i]` of output `vrs[i]` into
@@ -28,31 +27,32 @@ impl Instance {
         orders: &[i32],
         values: &mut [f64],
     ) -> fmi2Status {
+        let f = self.api.output_derivatives;
         if self.component.is_some() {
             return self.error(&format!(
-                "{F}: not provided by this component FMU (maxOutputDerivativeOrder = 0)"
+                "{f}: not provided by this component FMU (maxOutputDerivativeOrder = 0)"
             ));
         }
         let mut refusals = Vec::new();
         let mut bindings = Vec::with_capacity(vrs.len());
         for (&vr, &order) in vrs.iter().zip(orders) {
             let Some(v) = self.table.get(vr) else {
-                refusals.push(format!("{F}: unknown value reference {vr}"));
+                refusals.push(format!("{f}: unknown value reference {vr}"));
                 continue;
             };
             let name = &v.name;
             if v.causality != Causality::Output {
                 refusals.push(format!(
-                    "{F}: {name} is not an output; derivatives are given for outputs only"
+                    "{f}: {name} is not an output; derivatives are given for outputs only"
                 ));
             } else if v.ty != VarType::Real {
                 refusals.push(format!(
-                    "{F}: {name} is a {} output; derivatives are given for Real outputs only",
+                    "{f}: {name} is a {} output; derivatives are given for Real outputs only",
                     v.ty.name()
                 ));
             } else if !(1..=OUTPUT_DERIVATIVE_ORDER).contains(&order) {
                 refusals.push(format!(
-                    "{F}: {name}: derivative order {order} refused; this FMU gives order 1 only (maxOutputDerivativeOrder = {OUTPUT_DERIVATIVE_ORDER})"
+                    "{f}: {name}: derivative order {order} refused; this FMU gives order 1 only (maxOutputDerivativeOrder = {OUTPUT_DERIVATIVE_ORDER})"
                 ));
             } else {
                 bindings.push(v.binding);
@@ -69,16 +69,32 @@ impl Instance {
         // fmi2ExitInitializationMode leaves no run to differentiate.
         let Phase::Running(sim) = &mut self.phase else {
             return self.error(&format!(
-                "{F}: there is no run yet (fmi2ExitInitializationMode did not succeed)"
+                "{f}: there is no run yet ({} did not succeed)",
+                self.api.exit_initialization_mode
             ));
         };
         let rates = sim.output_rates();
         for (slot, binding) in values.iter_mut().zip(bindings) {
             match self.table.read_output(&rates, binding) {
                 Some(Value::Real(x)) => *slot = x,
-                _ => return self.error(&format!("{F}: internal: no rate for {binding:?}")),
+                _ => return self.error(&format!("{f}: internal: no rate for {binding:?}")),
             }
         }
         OK
+    }
+
+    /// Every span's profile's first time derivative now, as
+    /// [`Instance::output_derivatives`] takes the outputs' (the FMI 3.0
+    /// arrays' fmi3GetOutputDerivatives): `Model::span_profile_rates`.
+    pub fn span_profile_rates(&mut self) -> Result<Vec<SpanProfile>, fmi2Status> {
+        let f = self.api.output_derivatives;
+        let Phase::Running(sim) = &self.phase else {
+            return Err(self.error(&format!(
+                "{f}: there is no run yet ({} did not succeed)",
+                self.api.exit_initialization_mode
+            )));
+        };
+        let mut model = sim.model().clone();
+        Ok(model.span_profile_rates(sim.time(), sim.state()))
     }
 }

@@ -44,10 +44,10 @@ impl Instance {
     }
 
     pub fn set_fmu_state(&mut self, s: &FmuState) -> fmi2Status {
-        const F: &str = "fmi2SetFMUstate";
+        let f = self.api.set_fmu_state;
         if matches!(s.fmi_state, FmiState::Error | FmiState::Fatal) {
             return self.error(&format!(
-                "{F}: the state was taken in state {:?}",
+                "{f}: the state was taken in state {:?}",
                 s.fmi_state
             ));
         }
@@ -59,7 +59,7 @@ impl Instance {
             && me_core != (self.kind == Kind::ModelExchange)
         {
             return self.error(&format!(
-                "{F}: the state was taken from an instance of the other kind (Model Exchange / Co-Simulation) than this one ({:?})",
+                "{f}: the state was taken from an instance of the other kind (Model Exchange / Co-Simulation) than this one ({:?})",
                 self.kind
             ));
         }
@@ -71,17 +71,17 @@ impl Instance {
             // The snapshot carries machine, method and tolerances.
             Core::Running(snap) => match Simulation::from_snapshot(snap) {
                 Ok(sim) => Phase::Running(sim),
-                Err(e) => return self.error(&format!("{F}: {e}")),
+                Err(e) => return self.error(&format!("{f}: {e}")),
             },
             Core::Component(_) => {
-                return self.error(&format!("{F}: the state is a component's, not the plant's"))
+                return self.error(&format!("{f}: the state is a component's, not the plant's"))
             }
             Core::Exchange(snap, _) => match Exchange::new(snap.machine().clone(), snap.time()) {
                 Ok(mut ex) => match ex.restore(snap) {
                     Ok(()) => Phase::Exchange(ex),
-                    Err(e) => return self.error(&format!("{F}: {e}")),
+                    Err(e) => return self.error(&format!("{f}: {e}")),
                 },
-                Err(e) => return self.error(&format!("{F}: {e}")),
+                Err(e) => return self.error(&format!("{f}: {e}")),
             },
         };
         self.me_state = match &s.core {
@@ -105,9 +105,9 @@ impl Instance {
     }
 
     pub fn deserialize(&self, bytes: &[u8]) -> Result<FmuState, fmi2Status> {
-        const F: &str = "fmi2DeSerializeFMUstate";
+        let f = self.api.deserialize_fmu_state;
         let s = FmuState::from_bytes(bytes, &self.guid, &self.base)
-            .map_err(|msg| self.error(&format!("{F}: {msg}")))?;
+            .map_err(|msg| self.error(&format!("{f}: {msg}")))?;
         if self.component.is_some() {
             crate::hosted::check_state(self, &s)?;
         }

@@ -111,12 +111,14 @@ impl Instance {
         }
         if v.causality == Causality::Local {
             return Some(format!(
-                "{fname}: {name} is a continuous state or derivative; states are set with fmi2SetContinuousStates (Model Exchange)"
+                "{fname}: {name} is a continuous state or derivative; states are set with {} (Model Exchange)",
+                self.api.set_continuous_states
             ));
         }
         if v.variability == Variability::Fixed && self.state.initialized() {
             return Some(format!(
-                "{fname}: {name} is a fixed parameter and cannot be set after fmi2ExitInitializationMode"
+                "{fname}: {name} is a fixed parameter and cannot be set after {}",
+                self.api.exit_initialization_mode
             ));
         }
         let x = match *value {

@@ -114,12 +114,7 @@ pub unsafe extern "C" fn fmi3GetOutputDerivatives(
             ) else {
                 return null_arg(inst, F, "valueReferences, orders or values");
             };
-            if nValues != nValueReferences {
-                return inst.error(&format!(
-                    "{F}: nValues = {nValues}: the output derivatives are of scalar outputs, one value each ({nValueReferences})"
-                ));
-            }
-            inst.core.output_derivatives(vrs, ords, out) as fmi3Status
+            inst.output_derivatives(F, vrs, ords, out)
         })
     }
 }

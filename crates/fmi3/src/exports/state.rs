@@ -265,19 +265,15 @@ pub unsafe extern "C" fn fmi3GetDirectionalDerivative(
             ) else {
                 return null_arg(inst, F, "unknowns, knowns, seed or sensitivity");
             };
-            if nSeed != nKnowns || nSensitivity != nUnknowns {
-                return inst.error(&format!(
-                    "{F}: nSeed = {nSeed} and nSensitivity = {nSensitivity} must equal nKnowns = {nKnowns} and nUnknowns = {nUnknowns} (scalar variables)"
-                ));
-            }
-            inst.core.directional_derivative(u, k, s, out) as fmi3Status
+            inst.directional(F, u, k, s, out)
         })
     }
 }
 
-/// `sensitivity[j] = sum_i seed[i] * d unknown_i / d known_j`: one exact
-/// directional derivative per known (the Jacobian's column), so the
-/// adjoint is exact as the directional derivative is.
+/// `sensitivity[j] = sum_i seed[i] * d unknown_i / d known_j`, arrays
+/// serialized: one exact directional derivative per known (the Jacobian's
+/// column), so the adjoint is exact as the directional derivative is
+/// (`crate::instance`'s `derivatives`).
 ///
 /// # Safety
 /// FMI 3.0 calling contract.
@@ -306,23 +302,7 @@ pub unsafe extern "C" fn fmi3GetAdjointDerivative(
             ) else {
                 return null_arg(inst, F, "unknowns, knowns, seed or sensitivity");
             };
-            if nSeed != nUnknowns || nSensitivity != nKnowns {
-                return inst.error(&format!(
-                    "{F}: nSeed = {nSeed} and nSensitivity = {nSensitivity} must equal nUnknowns = {nUnknowns} and nKnowns = {nKnowns} (scalar variables)"
-                ));
-            }
-            let mut column = vec![0.0; u.len()];
-            for (j, &known) in k.iter().enumerate() {
-                let st = inst
-                    .core
-                    .directional_derivative(u, &[known], &[1.0], &mut column)
-                    as fmi3Status;
-                if st != OK {
-                    return st;
-                }
-                out[j] = column.iter().zip(s).map(|(d, w)| d * w).sum();
-            }
-            OK
+            inst.adjoint(F, u, k, s, out)
         })
     }
 }
