@@ -4,7 +4,8 @@
 //! structural parameters `n` and `nodes` of Configuration Mode, the array
 //! variables and the event indicators as variables
 //! (`r2r_interface::fmi3::Fmi3Layout`). No `unsafe` here. The derivatives
-//! over scalars and arrays are in `derivatives.rs`.
+//! over scalars and arrays are in `derivatives.rs`, the variable
+//! dependencies in `dependencies.rs`.
 
 use crate::state_machine::{Kind, State};
 use r2r_fmi2::instance::{Api, Instance as Core, ERROR, OK};
@@ -13,7 +14,10 @@ use r2r_interface::description::is_structural;
 use r2r_interface::fmi3::{nodes_of, ArrayKind, Fmi3Layout, TIME_VR};
 use r2r_interface::{Value, VarType, VariableTable};
 
+mod dependencies;
 mod derivatives;
+
+pub use dependencies::Entry;
 
 /// Statuses: FMI 3.0's numbers are FMI 2.0's (OK 0 .. Fatal 4).
 pub type Status = fmi_sys::fmi3::fmi3Status;
@@ -52,6 +56,12 @@ pub struct Instance {
     /// Value reference of `n` in the table.
     n_vr: Option<u32>,
     token: String,
+    /// The machine as packed: what the XML's ModelStructure is of.
+    packed: r2r_core::machine::Machine,
+    /// Its dependencies (`dependencies.rs`), computed when first asked.
+    dependencies: Option<r2r_interface::dependencies3::Dependencies3>,
+    /// A hosted component's FMU (no arrays, no dependencies given).
+    hosted: bool,
 }
 
 /// Where one value reference of a get or set points.
@@ -107,6 +117,9 @@ impl Instance {
             layout,
             n_vr,
             token: r2r_interface::fmu_token3(&machine),
+            packed: machine,
+            dependencies: None,
+            hosted: false,
         }
     }
 
@@ -127,6 +140,9 @@ impl Instance {
             layout: Fmi3Layout::none(),
             n_vr: None,
             token,
+            packed: machine,
+            dependencies: None,
+            hosted: true,
         })
     }
 

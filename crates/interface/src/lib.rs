@@ -31,6 +31,7 @@
 
 pub mod component;
 mod dependencies;
+pub mod dependencies3;
 pub mod description;
 pub mod fmi3;
 mod inputs;

@@ -54,20 +54,21 @@ fn perturbed(x: f64, k: usize, eps: f64, floor: f64) -> f64 {
     x + eps * w * x.abs().max(floor)
 }
 
-/// The dependencies of `machine`'s derivatives and outputs (empty when the
-/// machine is invalid: the FMU cannot be built from it then).
-pub fn model_structure(machine: &Machine, table: &VariableTable) -> Structure {
-    let states: Vec<u32> = table.states().map(|v| v.vr).collect();
-    let mut a: BTreeSet<(usize, usize)> = BTreeSet::new();
-    let mut b: BTreeSet<(usize, usize)> = BTreeSet::new();
-    let mut c: BTreeSet<(usize, usize)> = BTreeSet::new();
-    let mut d: BTreeSet<(usize, usize)> = BTreeSet::new();
-    let mut keys: Option<JacobianKeys> = None;
+/// Calls `visit` with the model of every variant of `machine` (the
+/// switches an importer may set, keeping `n_states` states) at each of the
+/// points the declared patterns are the union over: the start state and
+/// inputs, then both perturbed. `model_structure` and the FMI 3.0 arrays'
+/// pattern (`crate::fmi3::dependencies3`) take the same points.
+pub(crate) fn for_each_point(
+    machine: &Machine,
+    n_states: usize,
+    mut visit: impl FnMut(&mut Model, &[f64]),
+) {
     for m in variants(machine) {
         let Ok(mut model) = Model::new(m) else {
             continue;
         };
-        if model.state_len() != states.len() {
+        if model.state_len() != n_states {
             continue;
         }
         let mut y0 = vec![0.0; model.state_len()];
@@ -110,23 +111,37 @@ pub fn model_structure(machine: &Machine, table: &VariableTable) -> Structure {
                 })
                 // The start inputs of this very model, perturbed: its shape.
                 .expect("inputs shaped by the machine");
-            let jac = model.jacobian(0.0, &y);
-            let nz = |m: &nalgebra::DMatrix<f64>, set: &mut BTreeSet<(usize, usize)>| {
-                for r in 0..m.nrows() {
-                    for col in 0..m.ncols() {
-                        if m[(r, col)] != 0.0 {
-                            set.insert((r, col));
-                        }
+            visit(&mut model, &y);
+        }
+    }
+}
+
+/// The dependencies of `machine`'s derivatives and outputs (empty when the
+/// machine is invalid: the FMU cannot be built from it then).
+pub fn model_structure(machine: &Machine, table: &VariableTable) -> Structure {
+    let states: Vec<u32> = table.states().map(|v| v.vr).collect();
+    let mut a: BTreeSet<(usize, usize)> = BTreeSet::new();
+    let mut b: BTreeSet<(usize, usize)> = BTreeSet::new();
+    let mut c: BTreeSet<(usize, usize)> = BTreeSet::new();
+    let mut d: BTreeSet<(usize, usize)> = BTreeSet::new();
+    let mut keys: Option<JacobianKeys> = None;
+    for_each_point(machine, states.len(), |model, y| {
+        let jac = model.jacobian(0.0, y);
+        let nz = |m: &nalgebra::DMatrix<f64>, set: &mut BTreeSet<(usize, usize)>| {
+            for r in 0..m.nrows() {
+                for col in 0..m.ncols() {
+                    if m[(r, col)] != 0.0 {
+                        set.insert((r, col));
                     }
                 }
-            };
-            nz(&jac.a, &mut a);
-            nz(&jac.b, &mut b);
-            nz(&jac.c, &mut c);
-            nz(&jac.d, &mut d);
-        }
+            }
+        };
+        nz(&jac.a, &mut a);
+        nz(&jac.b, &mut b);
+        nz(&jac.c, &mut c);
+        nz(&jac.d, &mut d);
         keys.get_or_insert_with(|| (model.input_keys(), model.output_keys()));
-    }
+    });
     let Some((input_keys, output_keys)) = keys else {
         return Structure::default();
     };

@@ -5,7 +5,7 @@
 //! FMI 3.0 types of `fmi-sys` a compile error. Split by job: `common`
 //! (instantiation, modes, reset), `getset` (values), `me` (Model
 //! Exchange), `cosim` (stepping), `state` (FMU states and derivatives),
-//! `unsupported` (clocks, strings, binaries: this FMU has none).
+//! `dependencies` (per-element variable dependencies), `unsupported` (clocks, strings, binaries: this FMU has none).
 
 // Function and parameter names are the standard's.
 #![allow(non_snake_case)]
@@ -18,6 +18,7 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 
 mod common;
 mod cosim;
+mod dependencies;
 mod getset;
 mod me;
 mod state;
@@ -25,6 +26,7 @@ mod unsupported;
 
 pub use common::*;
 pub use cosim::*;
+pub use dependencies::*;
 pub use getset::*;
 pub use me::*;
 pub use state::*;

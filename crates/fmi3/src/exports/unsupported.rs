@@ -1,8 +1,8 @@
 //! The functions for variable types and features this FMU does not have
 //! (Float32, the 8/16/32/64-bit integers but Int32 and UInt64, String,
-//! Binary, clocks, intervals, shifts, Scheduled Execution, variable
-//! dependencies): each exists, as FMI 3.0 requires of every binary, and
-//! refuses with fmi3Error and a message naming itself.
+//! Binary, clocks, intervals, shifts, Scheduled Execution): each exists,
+//! as FMI 3.0 requires of every binary, and refuses with fmi3Error and a
+//! message naming itself.
 
 use super::{dispatch, ERROR};
 use crate::state_machine::Call;
@@ -68,8 +68,6 @@ no_variables_of! {
     fmi3SetIntervalFraction: fmi3SetIntervalFractionTYPE = (vr: Vr, nvr: usize, c: *const fmi3UInt64, r: *const fmi3UInt64);
     fmi3SetShiftDecimal: fmi3SetShiftDecimalTYPE = (vr: Vr, nvr: usize, v: *const fmi3Float64);
     fmi3SetShiftFraction: fmi3SetShiftFractionTYPE = (vr: Vr, nvr: usize, c: *const fmi3UInt64, r: *const fmi3UInt64);
-    fmi3GetNumberOfVariableDependencies: fmi3GetNumberOfVariableDependenciesTYPE = (vr: fmi3ValueReference, n: *mut usize);
-    fmi3GetVariableDependencies: fmi3GetVariableDependenciesTYPE = (dep: fmi3ValueReference, ei: *mut usize, ind: *mut fmi3ValueReference, eii: *mut usize, kinds: *mut fmi3DependencyKind, n: usize);
     fmi3EvaluateDiscreteStates: fmi3EvaluateDiscreteStatesTYPE = ();
     fmi3ActivateModelPartition: fmi3ActivateModelPartitionTYPE = (clock: fmi3ValueReference, t: fmi3Float64);
 }

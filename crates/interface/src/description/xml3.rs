@@ -8,8 +8,9 @@
 
 use super::xml::type_attributes;
 use super::xml_escape;
+use crate::dependencies3::dependencies3;
 use crate::fmi3::{nodes_of, ArrayKind, Fmi3Layout, NODES_NAME, TIME_VR};
-use crate::{model_structure, Causality, VarType, Variable, VariableTable};
+use crate::{Causality, VarType, Variable, VariableTable};
 use r2r_core::machine::Machine;
 use std::fmt::Write;
 
@@ -88,12 +89,12 @@ pub fn model_description_xml3(machine: &Machine) -> String {
     );
     let _ = writeln!(
         x,
-        "  <ModelExchange modelIdentifier=\"{}\" needsCompletedIntegratorStep=\"true\" canGetAndSetFMUState=\"true\" canSerializeFMUState=\"true\" providesDirectionalDerivatives=\"true\" providesAdjointDerivatives=\"true\"/>",
+        "  <ModelExchange modelIdentifier=\"{}\" needsCompletedIntegratorStep=\"true\" canGetAndSetFMUState=\"true\" canSerializeFMUState=\"true\" providesDirectionalDerivatives=\"true\" providesAdjointDerivatives=\"true\" providesPerElementDependencies=\"true\"/>",
         xml_escape(&id)
     );
     let _ = writeln!(
         x,
-        "  <CoSimulation modelIdentifier=\"{}\" canHandleVariableCommunicationStepSize=\"true\" hasEventMode=\"true\" providesIntermediateUpdate=\"true\" canReturnEarlyAfterIntermediateUpdate=\"true\" maxOutputDerivativeOrder=\"{}\" canGetAndSetFMUState=\"true\" canSerializeFMUState=\"true\" providesDirectionalDerivatives=\"true\" providesAdjointDerivatives=\"true\"/>",
+        "  <CoSimulation modelIdentifier=\"{}\" canHandleVariableCommunicationStepSize=\"true\" hasEventMode=\"true\" providesIntermediateUpdate=\"true\" canReturnEarlyAfterIntermediateUpdate=\"true\" maxOutputDerivativeOrder=\"{}\" canGetAndSetFMUState=\"true\" canSerializeFMUState=\"true\" providesDirectionalDerivatives=\"true\" providesAdjointDerivatives=\"true\" providesPerElementDependencies=\"true\"/>",
         xml_escape(&id),
         crate::OUTPUT_DERIVATIVE_ORDER
     );
@@ -141,7 +142,7 @@ pub fn model_description_xml3(machine: &Machine) -> String {
     }
     x.push_str("  </ModelVariables>\n");
 
-    let structure = model_structure(machine, &table);
+    let structure = dependencies3(machine, &table, &layout);
     let list = |deps: &[u32]| -> String {
         let v: Vec<String> = deps.iter().map(|vr| vr.to_string()).collect();
         v.join(" ")
@@ -167,10 +168,20 @@ pub fn model_description_xml3(machine: &Machine) -> String {
             }
         }
     }
-    // The profiles depend on everything (their end nodes on the
-    // disturbance and the rolls): no dependencies attribute.
-    for a in layout.arrays.iter().filter(|a| a.kind != ArrayKind::X) {
-        let _ = writeln!(x, "    <Output valueReference=\"{}\"/>", a.vr);
+    // An array's dependencies are the union of its elements' (FMI 3.0
+    // declares whole variables here; fmi3GetVariableDependencies gives
+    // each element's). None known (an invalid machine): no attribute.
+    for a in &structure.arrays {
+        if a.elements.is_empty() {
+            let _ = writeln!(x, "    <Output valueReference=\"{}\"/>", a.vr);
+        } else {
+            let _ = writeln!(
+                x,
+                "    <Output valueReference=\"{}\" dependencies=\"{}\"/>",
+                a.vr,
+                list(&a.union())
+            );
+        }
     }
     for (vr, d) in &structure.derivatives {
         let _ = writeln!(
