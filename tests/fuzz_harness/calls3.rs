@@ -3,7 +3,9 @@
 //! (`r2r_fmi3::fmi3Xxx`, as an importer calls them): Configuration Mode
 //! and the structural parameters with any value, values of any reference
 //! and any count (arrays included), steps of any size, event mode, FMU
-//! states got, set, serialized (whole or cut) and deserialized, reset.
+//! states got, set, serialized (whole or cut) and deserialized, reset;
+//! directional and adjoint derivatives of any reference (arrays included)
+//! with any count, and variable dependencies of any reference.
 //!
 //! The oracle is FMI 3.0's state machine as FMU.md and
 //! crates/fmi3/src/state_machine.rs state it, kept here independently:
@@ -58,6 +60,20 @@ pub enum Op {
     },
     Terminate,
     Reset,
+    /// One unknown along one known, any count of sensitivities (directional)
+    /// or seeds (adjoint).
+    Derivative {
+        unknown: u16,
+        known: u16,
+        extra: i8,
+        adjoint: bool,
+    },
+    /// fmi3GetNumberOfVariableDependencies, then fmi3GetVariableDependencies
+    /// with that count (or one more).
+    Dependencies {
+        vr: u16,
+        off: bool,
+    },
 }
 
 #[derive(Arbitrary, Debug)]
@@ -219,6 +235,75 @@ pub fn run(data: &[u8]) {
                 }
                 Op::Terminate => fmi3::fmi3Terminate(c),
                 Op::Reset => fmi3::fmi3Reset(c),
+                Op::Derivative {
+                    unknown,
+                    known,
+                    extra,
+                    adjoint,
+                } => {
+                    let (u, k) = (
+                        u32::from(unknown) % (vars + 64),
+                        u32::from(known) % (vars + 64),
+                    );
+                    n = (1 + i64::from(extra)).clamp(0, 6000) as usize;
+                    let mut many = vec![1.0; n];
+                    let mut one = [1.0];
+                    if adjoint {
+                        fmi3::fmi3GetAdjointDerivative(
+                            c,
+                            &u,
+                            1,
+                            &k,
+                            1,
+                            many.as_ptr(),
+                            n,
+                            one.as_mut_ptr(),
+                            1,
+                        )
+                    } else {
+                        fmi3::fmi3GetDirectionalDerivative(
+                            c,
+                            &u,
+                            1,
+                            &k,
+                            1,
+                            one.as_ptr(),
+                            1,
+                            many.as_mut_ptr(),
+                            n,
+                        )
+                    }
+                }
+                Op::Dependencies { vr, off } => {
+                    let vr = u32::from(vr) % (vars + 64);
+                    let mut count = 0usize;
+                    let s = fmi3::fmi3GetNumberOfVariableDependencies(c, vr, &mut count);
+                    if s != OK3 {
+                        s
+                    } else {
+                        let m = count + usize::from(off);
+                        let (mut e, mut i, mut ei) =
+                            (vec![0usize; m], vec![0u32; m], vec![0usize; m]);
+                        let mut kinds = vec![0; m];
+                        let g = fmi3::fmi3GetVariableDependencies(
+                            c,
+                            vr,
+                            e.as_mut_ptr(),
+                            i.as_mut_ptr(),
+                            ei.as_mut_ptr(),
+                            kinds.as_mut_ptr(),
+                            m,
+                        );
+                        // The count just given is the one taken.
+                        if !off && !error {
+                            assert_eq!(
+                                g, OK3,
+                                "{name}: the dependencies of {vr} as counted refused"
+                            );
+                        }
+                        g
+                    }
+                }
             }
         };
         assert_ne!(status, FATAL3, "{name}: {op:?} returned fmi3Fatal");
@@ -238,7 +323,12 @@ pub fn run(data: &[u8]) {
         } else if error
             && !matches!(
                 op,
-                Op::GetF64 { .. } | Op::GetState | Op::SetState | Op::Serialize { .. }
+                Op::GetF64 { .. }
+                    | Op::GetState
+                    | Op::SetState
+                    | Op::Serialize { .. }
+                    | Op::Derivative { .. }
+                    | Op::Dependencies { .. }
             )
         {
             panic!(
