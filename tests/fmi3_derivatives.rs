@@ -332,6 +332,16 @@ fn wrong_sizes_and_misplaced_arrays_are_refused() {
         "{:?}",
         f.log()
     );
+    // An output as a known: refused in the call's own name.
+    let f = Fmu3::cs(&machine);
+    f.initialize(Some(1e-6));
+    let (s, _) = adjoint(&f, &[w], &[f.vr("span[1].T")], &vec![1.0; nodes], 1);
+    assert_eq!(s, ERROR as i32);
+    assert!(
+        f.logged(&["fmi3GetAdjointDerivative: span[1].T is not a known"]),
+        "{:?}",
+        f.log()
+    );
     let f = Fmu3::cs(&machine);
     f.initialize(Some(1e-6));
     let mut out = [0.0];

@@ -13,7 +13,7 @@ use super::{Instance, Status, Target};
 use r2r_core::model::SpanProfile;
 use r2r_fmi2::instance::OK;
 use r2r_interface::fmi3::ArrayKind;
-use r2r_interface::{VarType, OUTPUT_DERIVATIVE_ORDER};
+use r2r_interface::{Binding, Causality, VarType, OUTPUT_DERIVATIVE_ORDER};
 
 /// Where the values of one unknown come from.
 #[derive(Clone, Copy)]
@@ -72,18 +72,21 @@ impl Instance {
         Ok(sizes)
     }
 
-    /// The knowns are the core's scalar ones; anything else is refused.
+    /// The knowns are the core's (the inputs; in Model Exchange the
+    /// states too), refused here so that the message names the call.
     fn check_knowns(&self, f: &str, knowns: &[u32]) -> Result<(), String> {
+        let me = self.kind == crate::state_machine::Kind::ModelExchange;
         for &vr in knowns {
-            if !matches!(self.target(vr), Some(Target::Scalar)) {
+            let known = matches!(self.target(vr), Some(Target::Scalar))
+                && self.table().get(vr).is_some_and(|v| {
+                    v.causality == Causality::Input
+                        || (me && matches!(v.binding, Binding::State(_)))
+                });
+            if !known {
                 return Err(format!(
                     "{f}: {} is not a known: the knowns are the inputs{} (scalar variables)",
                     self.name_of(vr),
-                    if self.kind == crate::state_machine::Kind::ModelExchange {
-                        " and the continuous states"
-                    } else {
-                        ""
-                    }
+                    if me { " and the continuous states" } else { "" }
                 ));
             }
         }
