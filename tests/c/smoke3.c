@@ -109,6 +109,8 @@ int main(int argc, char **argv) {
     LOAD(fmi3GetNumberOfContinuousStates) LOAD(fmi3GetContinuousStates)
     LOAD(fmi3SetContinuousStates) LOAD(fmi3GetContinuousStateDerivatives)
     LOAD(fmi3CompletedIntegratorStep) LOAD(fmi3SetTime)
+    LOAD(fmi3GetDirectionalDerivative) LOAD(fmi3GetNumberOfVariableDependencies)
+    LOAD(fmi3GetVariableDependencies)
 
     char token[128], resources[4096];
     attr(NULL, "instantiationToken", token, sizeof token);
@@ -151,6 +153,25 @@ int main(int argc, char **argv) {
     }
     CHECK(fmi3GetFloat64(c, &w, 1, profile, nodes));
     bits("w", profile, nodes);
+    /* The array's derivative along the disturbance, serialized (its
+       upstream node is the disturbance: 1), and its dependencies. */
+    {
+        double one = 1.0, *dw = calloc(nodes, sizeof(double));
+        CHECK(fmi3GetDirectionalDerivative(c, &w, 1, &dist, 1, &one, 1, dw, nodes));
+        if (dw[0] != 1.0) { fprintf(stderr, "d w[1] / d disturbance = %g\n", dw[0]); failed = 1; }
+        size_t nd = 0;
+        CHECK(fmi3GetNumberOfVariableDependencies(c, w, &nd));
+        if (nd == 0) { fprintf(stderr, "span[1].w: no dependencies\n"); failed = 1; }
+        size_t *ed = calloc(nd + 1, sizeof(size_t)), *ei = calloc(nd + 1, sizeof(size_t));
+        fmi3ValueReference *ind = calloc(nd + 1, sizeof(fmi3ValueReference));
+        fmi3DependencyKind *kinds = calloc(nd + 1, sizeof(fmi3DependencyKind));
+        CHECK(fmi3GetVariableDependencies(c, w, ed, ind, ei, kinds, nd));
+        free(dw);
+        free(ed);
+        free(ei);
+        free(ind);
+        free(kinds);
+    }
     /* Back to step 5 through a serialized copy: step 6 again, same bits. */
     size_t size = 0;
     CHECK(fmi3SerializedFMUStateSize(c, state, &size));

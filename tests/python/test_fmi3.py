@@ -90,3 +90,34 @@ def test_fmi3_archive_layout(name):
         files = [f for f in files if not f.startswith("binaries/x86_64-windows/")]
         expected.remove(f"binaries/x86_64-windows/r2r_{name}.dll")
     assert files == sorted(expected)
+
+
+def test_fmpy_directional_derivative_of_an_array():
+    """fmi3GetDirectionalDerivative with an array unknown (span[1].w)
+    through fmpy: nSensitivity counts its elements, the upstream node is
+    the disturbance itself (derivative 1), and the scalar count refused."""
+    import shutil
+    from fmpy.fmi3 import FMU3Slave
+    from fmpy.fmi1 import FMICallException
+    path = fmu3_path("two_span")
+    md = fmpy.read_model_description(str(path))
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    unzipdir = fmpy.extract(str(path))
+    fmu = FMU3Slave(guid=md.guid, unzipDirectory=unzipdir,
+                    modelIdentifier=md.coSimulation.modelIdentifier, instanceName="dd")
+    try:
+        fmu.instantiate()
+        fmu.enterInitializationMode()
+        fmu.exitInitializationMode()
+        fmu.doStep(0.0, 0.01)
+        n = 50  # the preset's grid (modelDescription/two_span.toml)
+        d = fmu.getDirectionalDerivative([vr["span[1].w"], vr["span[1].T"]],
+                                         [vr["span[1].disturbance"]], [1.0], nSensitivity=n + 2)
+        assert len(d) == n + 2
+        assert d[0] == 1.0
+        assert all(np.isfinite(d))
+        with pytest.raises(FMICallException):
+            fmu.getDirectionalDerivative([vr["span[1].w"]], [vr["span[1].disturbance"]], [1.0])
+    finally:
+        fmu.freeInstance()
+        shutil.rmtree(unzipdir, ignore_errors=True)
