@@ -33,7 +33,7 @@ pub type Entry = (usize, u32, usize, fmi3DependencyKind);
 
 impl Instance {
     /// The lists, computed at the first call (a dual evaluation per known
-    /// and sample point: milliseconds).
+    /// and sample point: 7 to 70 ms on the presets, measured).
     fn dependency_lists(&mut self) -> &Dependencies3 {
         if self.dependencies.is_none() {
             let lists = dependencies3(&self.packed, self.core.table(), &self.layout);
