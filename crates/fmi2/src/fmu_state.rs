@@ -91,8 +91,9 @@ pub const MAGIC: &[u8; 8] = b"R2RWSTAT";
 /// tolerances (no separate origin machine); version 3: the rate inputs;
 /// version 4: the dancers' loads and the line's modes (dancer stops,
 /// breaks: LINES.md §2, §5), inside the core's snapshots; version 5: the
-/// traction rolls' slips among those modes (LINES.md §3).
-pub const FORMAT_VERSION: u32 = 5;
+/// traction rolls' slips among those modes (LINES.md §3); version 6: the
+/// braked rolls' modes (held or turning, MODEL.md §2).
+pub const FORMAT_VERSION: u32 = 6;
 
 /// The stepping core, or before it exists the parameters set so far.
 // One value per fmi2GetFMUstate, not per step: the machine's size does not matter.

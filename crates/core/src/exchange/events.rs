@@ -30,7 +30,14 @@
 //! the broken span's `T~ := 0`): `Exchange::update_discrete_states` says
 //! so, and the importer takes them again.
 //!
-//! Not events: the friction sign is regularised (§2, smooth); the upwind
+//! - a braked idler (`C_static`, MODEL.md §2) coming to rest and held, or
+//!   breaking away: indicator `<roll>.brake`, held the margin
+//!   `C_static - |torque|`, turning `Omega` in the turning sense. The
+//!   equations change (`Omega' = 0` held, `-C*sign` turning), and at a hold
+//!   `Omega := 0`.
+//!
+//! Not events: the friction sign of a roll without `C_static` is
+//! regularised (§2, smooth); the upwind
 //! switch of the transport terms (§3, at `V_k = 0`) and the `max(.., 0)` of
 //! boundary control (§4) are continuous, so an integrator passes them
 //! without restarting, and a roll at rest (the default `v0 = 0`) would sit
@@ -58,6 +65,8 @@ pub enum IndicatorKind {
     Break,
     /// One per roll with traction: `<roll>.grip`.
     Slip,
+    /// One per roll with a breakaway torque: `<roll>.brake`.
+    Brake,
 }
 
 const fn indicator(
@@ -77,7 +86,7 @@ const fn indicator(
 /// The event indicators' rows (the same row type as every variable's,
 /// `crate::machine::row`): FMI 2.0 declares only their number; a face
 /// that declares them as variables names them `span[i].taut`, ...
-pub static INDICATORS: [Row<IndicatorKind>; 6] = [
+pub static INDICATORS: [Row<IndicatorKind>; 7] = [
     indicator(
         "taut",
         "N",
@@ -117,6 +126,13 @@ pub static INDICATORS: [Row<IndicatorKind>; 6] = [
         "sticking: F_max(mu) - |T_down - T_up|; slipping: the web's speed less the roll's, in the slip's sense; the web starts to slip or grips again where it is <= 0",
         IndicatorKind::Slip,
     ),
+    // Held a torque (N m), turning a speed (rad/s): the sign alone matters.
+    indicator(
+        "brake",
+        "",
+        "held: C_static - |R*(T_down - T_up) - b_v*Omega|; turning: Omega in the turning sense; the braked roll is held or breaks away where it is <= 0",
+        IndicatorKind::Brake,
+    ),
 ];
 
 /// What one indicator watches.
@@ -136,6 +152,9 @@ pub enum Indicator {
     /// The web keeps its mode (stick or slip) on roll `roll` (0-based;
     /// `traction` among the rolls with `mu`) while positive.
     Slip { traction: usize, roll: usize },
+    /// Braked roll `roll` (0-based; `brake` among the rolls with
+    /// `C_static`) keeps its mode (held or turning) while positive.
+    Brake { brake: usize, roll: usize },
 }
 
 impl Indicator {
@@ -148,6 +167,7 @@ impl Indicator {
             Indicator::Stop { .. } => IndicatorKind::Stop,
             Indicator::Break { .. } => IndicatorKind::Break,
             Indicator::Slip { .. } => IndicatorKind::Slip,
+            Indicator::Brake { .. } => IndicatorKind::Brake,
         };
         // Every kind has its row (`indicators_follow_their_rows`).
         INDICATORS
@@ -165,7 +185,8 @@ impl Indicator {
             | Indicator::Break { span } => Owner::Span.variable_name(model.machine(), span, name),
             Indicator::WebLeft { roll }
             | Indicator::Stop { roll, .. }
-            | Indicator::Slip { roll, .. } => {
+            | Indicator::Slip { roll, .. }
+            | Indicator::Brake { roll, .. } => {
                 Owner::Roll.variable_name(model.machine(), roll, name)
             }
         }
@@ -218,6 +239,16 @@ pub fn indicators(model: &Model) -> Vec<Indicator> {
                 }),
                 _ => None,
             })),
+            IndicatorKind::Brake => {
+                let mut rolls = machine.braked_rolls();
+                list.extend(switches.iter().filter_map(|w| match *w {
+                    LineSwitch::Brake { brake } => Some(Indicator::Brake {
+                        brake,
+                        roll: rolls.next().unwrap_or(0),
+                    }),
+                    _ => None,
+                }))
+            }
         }
     }
     list
@@ -242,6 +273,7 @@ pub fn value(model: &Model, which: Indicator, t: f64, y: &[f64]) -> f64 {
         Indicator::Slip { traction, .. } => {
             model.line_indicator(t, LineSwitch::Slip { traction }, y)
         }
+        Indicator::Brake { brake, .. } => model.line_indicator(t, LineSwitch::Brake { brake }, y),
     }
 }
 
@@ -252,6 +284,7 @@ impl Indicator {
             Indicator::Stop { dancer, .. } => Some(LineSwitch::Stop { dancer }),
             Indicator::Break { span } => Some(LineSwitch::Break { span }),
             Indicator::Slip { traction, .. } => Some(LineSwitch::Slip { traction }),
+            Indicator::Brake { brake, .. } => Some(LineSwitch::Brake { brake }),
             _ => None,
         }
     }
@@ -290,7 +323,8 @@ mod tests {
                 IndicatorKind::WebLeft,
                 IndicatorKind::Stop,
                 IndicatorKind::Break,
-                IndicatorKind::Slip
+                IndicatorKind::Slip,
+                IndicatorKind::Brake
             ]
         );
         let n = names.len();

@@ -29,8 +29,8 @@ pub struct ExchangeSnapshot {
 /// Distinguishes an ME snapshot from a CS one (whose stream starts with
 /// its version, a small integer); the last byte is the ME version (2: the
 /// rate inputs; 3: the dancers' loads and the line's modes; 4: the traction
-/// rolls' slips among the modes).
-const MAGIC: u64 = u64::from_le_bytes(*b"r2r-ME\0\x04");
+/// rolls' slips among the modes; 5: the braked rolls' modes).
+const MAGIC: u64 = u64::from_le_bytes(*b"r2r-ME\0\x05");
 
 impl ExchangeSnapshot {
     pub fn time(&self) -> f64 {

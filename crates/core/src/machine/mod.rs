@@ -6,6 +6,7 @@
 //! instantiation. Field names are those of MODEL.md and FMU.md so that a
 //! validation message names the same thing the importer sees.
 
+mod brake;
 mod error;
 mod line;
 mod line_rows;
@@ -375,6 +376,11 @@ pub struct Roll {
     /// A nip roll presses the web on this roll with the input `<name>.N_nip`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub nip: Option<bool>,
+    /// Breakaway torque (N m) of an idler's brake, at least `C`: with it the
+    /// friction is exact Coulomb with stiction (MODEL.md §2; the rules in
+    /// `machine/brake.rs`); absent, the regularised `C*sgn(Omega)`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub C_static: Option<f64>,
 }
 
 /// One free span between roll `i` and roll `i+1`.

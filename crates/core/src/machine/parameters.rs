@@ -7,7 +7,7 @@
 
 use super::row::Row;
 use super::value::{Range, Value, VarType, Variability, WrongType};
-use super::{line_rows, traction};
+use super::{brake, line_rows, traction};
 use super::{ControlMode, DancerType, FieldError, Machine, Roll, Span, StringModel};
 use crate::solver::Method;
 
@@ -31,6 +31,8 @@ pub enum Rolls {
     Traction,
     /// Rolls that give `beta` (traction without geometry).
     WrapAngle,
+    /// Rolls with a breakaway torque `C_static` (MODEL.md §2).
+    Braked,
 }
 
 impl Rolls {
@@ -47,6 +49,7 @@ impl Rolls {
             Rolls::LoadCells => roll.has_load_cell(),
             Rolls::Traction => roll.has_traction(),
             Rolls::WrapAngle => roll.beta.is_some(),
+            Rolls::Braked => roll.has_brake(),
         }
     }
 }
@@ -301,7 +304,7 @@ pub const VISCOUS_FRICTION: ParameterRow = ParameterRow {
 
 /// Every parameter, in the order of the variable table: machine rows, then
 /// per roll (web order) the roll rows, then per span the span rows.
-pub static PARAMETERS: [ParameterRow; 66] = [
+pub static PARAMETERS: [ParameterRow; 67] = [
     N,
     ParameterRow {
         range: NN,
@@ -556,6 +559,7 @@ pub static PARAMETERS: [ParameterRow; 66] = [
     traction::MU,
     traction::MU_K,
     traction::BETA,
+    brake::C_STATIC,
     // Per span.
     ParameterRow {
         range: P,

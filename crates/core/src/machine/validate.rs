@@ -109,6 +109,9 @@ impl Machine {
         self.validate_traction(&mut |field, reason| {
             errs.push(super::line::field_error(field, reason))
         });
+        self.validate_brake(&mut |field, reason| {
+            errs.push(super::line::field_error(field, reason))
+        });
         // A span length left to a geometry that has no web path is NaN, and
         // the path's own error says why; only that NaN is passed over (any
         // other NaN, a dancer's M or a roll's x, its row refuses).

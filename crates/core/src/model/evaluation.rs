@@ -148,7 +148,16 @@ pub(super) fn evaluate<T: Scalar>(
         }
         let rolls = &mut sc.rolls[..nr];
         let spans = &mut sc.spans[..ns];
-        accelerate_rolls(machine, rolls, spans, inputs, du, dt, (v_ref, v_ref_rate));
+        accelerate_rolls(
+            machine,
+            &modes.brake,
+            rolls,
+            spans,
+            inputs,
+            du,
+            dt,
+            (v_ref, v_ref_rate),
+        );
         // Span tension rates with upwind transport (§3).
         for (i, span) in machine.spans.iter().enumerate() {
             let t_in = if i == 0 {
@@ -483,8 +492,10 @@ where
 
 /// Roll accelerations (MODEL.md §2) from the spans' transmitted tensions,
 /// the torque from §5 or the input.
+#[allow(clippy::too_many_arguments)]
 pub(super) fn accelerate_rolls<T: Scalar>(
     machine: &Machine,
+    brake: &[i8],
     rolls: &mut [RollState<T>],
     spans: &[SpanState<T>],
     inputs: &InputRamp,
@@ -495,11 +506,21 @@ pub(super) fn accelerate_rolls<T: Scalar>(
     let p = &machine.parameters;
     let ns = spans.len();
     let zero = T::cst(0.0);
+    // The braked rolls' modes in web order (MODEL.md §2).
+    let mut braked = brake.iter();
     for (k, roll) in machine.rolls.iter().enumerate() {
         let t_down = if k < ns { spans[k].tension } else { zero };
         let t_up = if k > 0 { spans[k - 1].tension } else { zero };
         let st = &mut rolls[k];
-        let friction = roll::friction_torque(roll, st.omega, p.friction_eps);
+        let mode = if roll.has_brake() {
+            braked.next().copied()
+        } else {
+            None
+        };
+        let friction = match mode {
+            None => roll::friction_torque(roll, st.omega, p.friction_eps),
+            Some(m) => roll::brake_torque(roll, m, st.omega),
+        };
         let tau = if !roll.kind.has_motor() {
             zero
         } else if p.control_mode == ControlMode::SpeedRegulation {
@@ -527,17 +548,22 @@ pub(super) fn accelerate_rolls<T: Scalar>(
             )
         };
         st.tau = tau;
-        st.domega = roll::acceleration(
-            st.j,
-            st.r,
-            t_down,
-            t_up,
-            tau,
-            friction,
-            st.dj,
-            st.omega,
-            p.inertia_rate_term,
-        );
+        // Held: `Omega' = 0` exactly, so its rows of the Jacobian are zero.
+        st.domega = if mode == Some(0) {
+            zero
+        } else {
+            roll::acceleration(
+                st.j,
+                st.r,
+                t_down,
+                t_up,
+                tau,
+                friction,
+                st.dj,
+                st.omega,
+                p.inertia_rate_term,
+            )
+        };
         st.dv = st.r * st.domega + st.omega * st.dr;
     }
 }

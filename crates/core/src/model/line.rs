@@ -71,6 +71,9 @@ pub struct Modes {
     /// One per roll with traction (LINES.md §3), in web order: 0 sticking,
     /// +1 the roll faster than the web, -1 slower.
     pub slip: Vec<i8>,
+    /// One per roll with a breakaway torque `C_static` (MODEL.md §2), in
+    /// web order: +1 turning forward, -1 backward, 0 held at rest.
+    pub brake: Vec<i8>,
 }
 
 impl Modes {
@@ -79,6 +82,7 @@ impl Modes {
             stops: vec![0; dancers],
             broken: vec![false; spans],
             slip: vec![0; traction],
+            brake: Vec::new(),
         }
     }
 }

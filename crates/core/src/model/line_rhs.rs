@@ -105,6 +105,7 @@ pub(super) fn evaluate_line<T: Scalar>(
     if p.r2r_coupled {
         accelerate_rolls(
             machine,
+            &modes.brake,
             &mut sc.rolls,
             &sc.spans,
             inputs,

@@ -9,6 +9,7 @@
 //! This module knows nothing of FMI: the FMI layer and the tests drive it
 //! through [`crate::simulation::Simulation`].
 
+mod brake;
 pub mod control;
 pub mod derivatives;
 pub mod energy;
@@ -406,7 +407,18 @@ impl Model {
         }
         let traction = traction::TractionData::of(&machine);
         let nt = traction.as_ref().map_or(0, |t| t.rolls.len());
-        let modes = line::Modes::new(layout.dancers.len(), ns, nt);
+        let mut modes = line::Modes::new(layout.dancers.len(), ns, nt);
+        // A braked roll starts turning with the line (`Omega = v0/R0`), or
+        // held where the line starts at rest (MODEL.md §2).
+        let start = machine.parameters.v0;
+        let turning = if start > 0.0 {
+            1
+        } else if start < 0.0 {
+            -1
+        } else {
+            0
+        };
+        modes.brake = machine.braked_rolls().map(|_| turning).collect();
         let scratch = Scratch::new(nr, ns, line.as_ref(), traction.as_ref());
         Ok(Model {
             machine,
@@ -531,10 +543,12 @@ impl Model {
         if modes.stops.len() != self.modes.stops.len()
             || modes.broken.len() != self.modes.broken.len()
             || modes.slip.len() != self.modes.slip.len()
+            || modes.brake.len() != self.modes.brake.len()
             || modes
                 .stops
                 .iter()
                 .chain(&modes.slip)
+                .chain(&modes.brake)
                 .any(|s| !(-1..=1).contains(s))
         {
             return Err(InputShapeError {

@@ -86,6 +86,17 @@ pub fn friction_torque<T: Scalar>(roll: &Roll, omega: T, eps: f64) -> T {
     friction_sign(omega, eps) * roll.C + omega * roll.b_v
 }
 
+/// A braked roll's friction in its mode (MODEL.md §2): turning (`mode`
+/// +1 or -1) exact Coulomb `C*mode + b_v*Omega`, no regularisation (the
+/// stiction's events take the place of the smooth sign); held (0) none
+/// here, since the held roll's equation is `Omega' = 0`.
+pub fn brake_torque<T: Scalar>(roll: &Roll, mode: i8, omega: T) -> T {
+    if mode == 0 {
+        return T::cst(0.0);
+    }
+    omega * roll.b_v + f64::from(mode) * roll.C
+}
+
 /// Angular acceleration from the roll equation:
 /// `J*dOmega/dt = R*(T_down - T_up) + tau - friction [- dJ/dt*Omega]`, the
 /// last term only with `inertia_rate_term` (the seed's d(J*Omega)/dt form).

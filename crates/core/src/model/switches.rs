@@ -26,6 +26,10 @@ pub enum LineSwitch {
     /// `mu`, LINES.md §3): sticking, `F_max(mu) - |T_down - T_up|`;
     /// slipping, `sgn(V_web - R*Omega)*(V_web - R*Omega)` in its mode's sign.
     Slip { traction: usize },
+    /// Braked roll `brake` (index in web order among the rolls with
+    /// `C_static`, MODEL.md §2): held, `C_static - |torque|`; turning,
+    /// `Omega` in its mode's sense.
+    Brake { brake: usize },
 }
 
 /// What [`Model::apply_line_switches`] changed.
@@ -42,6 +46,10 @@ pub enum LineEvent {
     Slipped { roll: usize, slip: i8 },
     /// The web gripped roll `roll` again.
     Gripped { roll: usize },
+    /// Braked roll `roll` (machine index) came to rest and is held.
+    Held { roll: usize },
+    /// Braked roll `roll` broke away: `turning` +1 forward, -1 backward.
+    BrokeAway { roll: usize, turning: i8 },
 }
 
 /// A dancer within this fraction of its stroke beyond a stop is at it:
@@ -51,11 +59,14 @@ const AT_STOP: f64 = 1e-9;
 
 impl Model {
     /// Every switch of the machine: each dancer's, then each span's break
-    /// when the web can break, then each traction roll's slip (empty for a
-    /// machine without them).
+    /// when the web can break, then each traction roll's slip, then each
+    /// braked roll's stiction (empty for a machine without them).
     pub fn line_switches(&self) -> Vec<LineSwitch> {
         let slips = self.modes.slip.len();
-        let slips = (0..slips).map(|traction| LineSwitch::Slip { traction });
+        let brakes = (0..self.modes.brake.len()).map(|brake| LineSwitch::Brake { brake });
+        let slips = (0..slips)
+            .map(|traction| LineSwitch::Slip { traction })
+            .chain(brakes);
         let Some(line) = &self.line else {
             return slips.collect();
         };
@@ -90,6 +101,9 @@ impl Model {
     ) -> f64 {
         if let LineSwitch::Slip { traction } = which {
             return self.traction_indicator(t, traction, y);
+        }
+        if let LineSwitch::Brake { brake } = which {
+            return self.brake_indicator(t, brake, y);
         }
         let Some(line) = &self.line else {
             return 1.0;
@@ -136,7 +150,7 @@ impl Model {
                     limit - self.tension_with(t, i, y, span(i))
                 }
             }
-            LineSwitch::Slip { .. } => 1.0,
+            LineSwitch::Slip { .. } | LineSwitch::Brake { .. } => 1.0,
         }
     }
 
@@ -192,6 +206,7 @@ impl Model {
                 LineEvent::Slipped { roll, slip }
             });
         }
+        events.extend(self.apply_brake_switches(t, y));
         // A copy, not `take`: the tensions and net forces read below go
         // through `self.line` (`line_span`), and without it would be those
         // of a line without geometry. Only at a switch, so the copy is cheap.

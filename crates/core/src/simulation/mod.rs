@@ -50,6 +50,11 @@ pub enum NoticeKind {
     Slip { roll: usize, slip: i8 },
     /// The web gripped roll `roll` again.
     Grip { roll: usize },
+    /// Braked roll `roll` came to rest and its brake holds it (MODEL.md §2).
+    Held { roll: usize },
+    /// Braked roll `roll` broke away from rest: `turning` +1 forward, -1
+    /// backward.
+    BreakAway { roll: usize, turning: i8 },
 }
 
 impl NoticeKind {
@@ -60,9 +65,11 @@ impl NoticeKind {
         match self {
             NoticeKind::Slack | NoticeKind::Supercritical | NoticeKind::Break => true,
             NoticeKind::Slip { .. } => true,
-            NoticeKind::AtStop { .. } | NoticeKind::OffStop { .. } | NoticeKind::Grip { .. } => {
-                false
-            }
+            NoticeKind::AtStop { .. }
+            | NoticeKind::OffStop { .. }
+            | NoticeKind::Grip { .. }
+            | NoticeKind::Held { .. }
+            | NoticeKind::BreakAway { .. } => false,
         }
     }
 }

@@ -75,8 +75,9 @@ impl From<CodecError> for SnapshotError {
 /// version 3: the rate inputs (`disturbance_rate`, `v_ref_rate`);
 /// version 4: the dancers' loading inputs and the line's modes (dancer
 /// stops, breaks: LINES.md §2, §5); version 5: the traction rolls' slips
-/// among the modes (LINES.md §3).
-pub const SNAPSHOT_VERSION: u64 = 5;
+/// among the modes (LINES.md §3); version 6: the braked rolls' modes (held
+/// or turning, MODEL.md §2).
+pub const SNAPSHOT_VERSION: u64 = 6;
 
 pub(crate) fn write_inputs(w: &mut Writer, v: &InputValues) {
     w.f64s(&v.tau);
@@ -99,13 +100,16 @@ pub(crate) fn read_inputs(r: &mut Reader) -> Result<InputValues, CodecError> {
 }
 
 /// The line's modes: each dancer's stop as a byte (its `i8`), then the
-/// breaks, then each traction roll's slip as a byte.
+/// breaks, then each traction roll's slip as a byte, then each braked
+/// roll's mode as a byte.
 pub(crate) fn write_modes(w: &mut Writer, m: &Modes) {
     let stops: Vec<u8> = m.stops.iter().map(|&s| s as u8).collect();
     w.bytes(&stops);
     w.bools(&m.broken);
     let slip: Vec<u8> = m.slip.iter().map(|&s| s as u8).collect();
     w.bytes(&slip);
+    let brake: Vec<u8> = m.brake.iter().map(|&s| s as u8).collect();
+    w.bytes(&brake);
 }
 
 /// Signed bytes each -1, 0 or +1 (`what` names them in the error).
@@ -123,10 +127,12 @@ pub(crate) fn read_modes(r: &mut Reader) -> Result<Modes, CodecError> {
     let stops = signs(r.bytes()?, "dancer stop")?;
     let broken = r.bools()?;
     let slip = signs(r.bytes()?, "roll slip")?;
+    let brake = signs(r.bytes()?, "roll brake")?;
     Ok(Modes {
         stops,
         broken,
         slip,
+        brake,
     })
 }
 

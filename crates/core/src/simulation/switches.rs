@@ -52,6 +52,15 @@ pub(crate) fn line_notices(model: &Model, events: &[LineEvent]) -> Vec<Notice> {
                 span: roll.saturating_sub(1),
                 kind: NoticeKind::Grip { roll },
             },
+            // A braked roll is an idler: span `roll - 1` arrives at it.
+            LineEvent::Held { roll } => Notice {
+                span: roll.saturating_sub(1),
+                kind: NoticeKind::Held { roll },
+            },
+            LineEvent::BrokeAway { roll, turning } => Notice {
+                span: roll.saturating_sub(1),
+                kind: NoticeKind::BreakAway { roll, turning },
+            },
         })
         .collect()
 }

@@ -10,6 +10,7 @@ mod analysis_wickert_mote;
 mod geometry_dancer;
 mod geometry_span;
 mod geometry_span_equation;
+mod line_brake;
 mod line_events;
 mod line_model;
 mod line_traction;

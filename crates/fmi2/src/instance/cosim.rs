@@ -220,6 +220,15 @@ impl Instance {
                 if slip > 0 { "faster" } else { "slower" }
             ),
             NoticeKind::Grip { roll: k } => format!("the web gripped '{}' again", roll(k)),
+            NoticeKind::Held { roll: k } => format!(
+                "'{}' came to rest and its brake holds it (the torque on it within C_static)",
+                roll(k)
+            ),
+            NoticeKind::BreakAway { roll: k, turning } => format!(
+                "'{}' broke away {} (the torque on it reached C_static)",
+                roll(k),
+                if turning > 0 { "forward" } else { "backward" }
+            ),
         };
         let msg = format!("{fname}: {msg} {when}");
         if !n.kind.is_warning() {

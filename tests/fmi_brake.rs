@@ -1,0 +1,88 @@
+//! A braked idler's stiction (MODEL.md §2, `C_static`) through the C ABI:
+//! the parameter in the table, its holds and breakaways located inside
+//! Co-Simulation steps and logged once each, an FMU state taken while
+//! turning replaying across them bit for bit, and a breakaway torque
+//! below the running one refused by fmi2Instantiate by name.
+
+mod fmi_support;
+use fmi_support::*;
+use fmi_sys::fmi2::*;
+use r2r_core::machine::Machine;
+
+const TWO_SPAN: &str = include_str!("../modelDescription/two_span.toml");
+
+/// two_span (n = 8), its winders regulated to 2 mm/s, the idler braked
+/// with `C = 0.4 N m` and the key `c_static`.
+fn braked_text(c_static: &str) -> String {
+    TWO_SPAN
+        .replacen("n = 50", "n = 8", 1)
+        .replacen("v0 = 0.0", "v0 = 2e-3", 1)
+        .replacen("control_mode = 0", "control_mode = 1", 1)
+        .replacen(
+            "J_roll = 0.001\nC = 0.004",
+            &format!("J_roll = 0.001\nC = 0.4\nC_static = {c_static}"),
+            1,
+        )
+}
+
+/// The log's holds and breakaways, in order (`H`, `B`).
+fn brake_log(f: &Fmu) -> String {
+    f.take_log()
+        .iter()
+        .filter_map(|l| {
+            if l.message.contains("'idler' came to rest") {
+                Some('H')
+            } else if l.message.contains("'idler' broke away forward") {
+                Some('B')
+            } else {
+                None
+            }
+        })
+        .collect()
+}
+
+/// 30 ms in 1 ms steps: 12 holds and 11 breakaways alternating, as the
+/// core's run (`line_brake.rs`); each logged once, in logEvents with
+/// status OK (the line working). The FMU state from 1 ms replays the rest
+/// bit for bit, events and all.
+#[test]
+fn a_braked_idler_cycles_through_fmi2() {
+    let m = Machine::from_toml(&braked_text("0.8")).expect("machine");
+    let r = Resources::new(&m);
+    let f = r.instantiate();
+    f.initialize();
+    assert_eq!(f.get_real("idler.C_static"), 0.8);
+    assert_eq!(f.do_step(0.0, 1e-3), OK);
+    let mut state: fmi2FMUstate = std::ptr::null_mut();
+    assert_eq!(f.get_state(&mut state), OK);
+    let before = brake_log(&f);
+    let first = f.record(1e-3, 1e-3, 29);
+    let log = before + &brake_log(&f);
+    // Measured: the first hold at 0.139 ms, then a cycle every 2.65 ms.
+    assert_eq!(log, "HBHBHBHBHBHBHBHBHBHBHBH", "{log}");
+    assert_eq!(f.set_state(state), OK);
+    let again = f.record(1e-3, 1e-3, 29);
+    assert_eq!(again, first);
+    assert_eq!(brake_log(&f), &log[1..]);
+    assert_eq!(f.free_state(&mut state), OK);
+}
+
+/// `C_static` below `C`: fmi2Instantiate refuses, naming the roll's key
+/// and both values.
+#[test]
+fn instantiate_names_a_breakaway_torque_below_the_running_one() {
+    let good = Machine::from_toml(&braked_text("0.8")).expect("machine");
+    let bad = braked_text("0.3");
+    let dir = tempfile::tempdir().expect("tempdir");
+    std::fs::write(dir.path().join(format!("{}.toml", good.name)), &bad).expect("write");
+    let uri = format!("file://{}", dir.path().display()).replace(' ', "%20");
+    let guid = r2r_interface::fmu_guid(&good);
+    let (c, log, _l, _e) = try_instantiate(Some(&uri), Some(&guid), fmi2Type_fmi2CoSimulation);
+    assert!(c.is_null(), "instantiated");
+    let words = ["idler.C_static", "0.3", "C = 0.4"];
+    assert!(
+        log.iter()
+            .any(|l| words.iter().all(|w| l.message.contains(w))),
+        "{words:?} not in {log:?}"
+    );
+}
