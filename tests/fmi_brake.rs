@@ -86,3 +86,102 @@ fn instantiate_names_a_breakaway_torque_below_the_running_one() {
         "{words:?} not in {log:?}"
     );
 }
+
+/// The library's symbol `name` as the function type `T`.
+fn symbol<T: Copy>(lib: &libloading::Library, name: &[u8]) -> T {
+    // SAFETY: the library the tests load; each caller names the symbol's
+    // FMI 2.0 type.
+    unsafe { *lib.get::<T>(name).expect("symbol") }
+}
+
+/// Model Exchange through the C ABI: explicit Euler (0.1 us) over the
+/// first 6 ms, an event wherever the indicator `idler.brake` changes
+/// side; each event's fmi2NewDiscreteStates holds or releases the idler
+/// (the states changed at a hold, `Omega := 0`), and the events come in the
+/// order and number the Co-Simulation run has by then.
+#[test]
+fn a_braked_idler_cycles_under_model_exchange() {
+    type Call = unsafe extern "C" fn(fmi2Component) -> fmi2Status;
+    type Vector = unsafe extern "C" fn(fmi2Component, *mut fmi2Real, usize) -> fmi2Status;
+    type SetVector = unsafe extern "C" fn(fmi2Component, *const fmi2Real, usize) -> fmi2Status;
+    type SetTime = unsafe extern "C" fn(fmi2Component, fmi2Real) -> fmi2Status;
+    type Discrete = unsafe extern "C" fn(fmi2Component, *mut fmi2EventInfo) -> fmi2Status;
+    let lib = unsafe { libloading::Library::new(library_path()) }.expect("library");
+    let enter_ct: Call = symbol(&lib, b"fmi2EnterContinuousTimeMode\0");
+    let enter_event: Call = symbol(&lib, b"fmi2EnterEventMode\0");
+    let derivatives: Vector = symbol(&lib, b"fmi2GetDerivatives\0");
+    let states: Vector = symbol(&lib, b"fmi2GetContinuousStates\0");
+    let indicators: Vector = symbol(&lib, b"fmi2GetEventIndicators\0");
+    let set_states: SetVector = symbol(&lib, b"fmi2SetContinuousStates\0");
+    let set_time: SetTime = symbol(&lib, b"fmi2SetTime\0");
+    let discrete: Discrete = symbol(&lib, b"fmi2NewDiscreteStates\0");
+    let m = Machine::from_toml(&braked_text("0.8")).expect("machine");
+    let ex = r2r_core::exchange::Exchange::new(m.clone(), 0.0).expect("exchange");
+    let names: Vec<String> = ex
+        .indicator_list()
+        .iter()
+        .map(|i| i.name(ex.model()))
+        .collect();
+    let at = names
+        .iter()
+        .position(|n| n == "idler.brake")
+        .expect("indicator");
+    let (n, ni) = (ex.states().len(), names.len());
+    let r = Resources::new(&m);
+    let f = Fmu::instantiate_me(&r.uri(), &r.guid(), &m).expect("ME instance");
+    f.initialize();
+    // SAFETY (every call below): FMI contract; the buffers outlive the calls.
+    let update = |f: &Fmu| {
+        let mut changed = false;
+        loop {
+            let mut info = fmi2EventInfo {
+                newDiscreteStatesNeeded: 0,
+                terminateSimulation: 0,
+                nominalsOfContinuousStatesChanged: 0,
+                valuesOfContinuousStatesChanged: 0,
+                nextEventTimeDefined: 0,
+                nextEventTime: 0.0,
+            };
+            assert_eq!(
+                unsafe { discrete(f.c, &mut info) },
+                OK,
+                "{:?}",
+                f.take_log()
+            );
+            changed |= info.valuesOfContinuousStatesChanged != 0;
+            if info.newDiscreteStatesNeeded == 0 {
+                return changed;
+            }
+        }
+    };
+    update(&f);
+    assert_eq!(unsafe { enter_ct(f.c) }, OK);
+    let read = |f: &Fmu, get: Vector, len: usize| {
+        let mut v = vec![f64::NAN; len];
+        assert_eq!(unsafe { get(f.c, v.as_mut_ptr(), len) }, OK);
+        v
+    };
+    let (mut t, h) = (0.0, 1e-7);
+    let mut x = read(&f, states, n);
+    let mut side = read(&f, indicators, ni)[at] >= 0.0;
+    let mut changes = 0;
+    for _ in 0..60_000 {
+        let dx = read(&f, derivatives, n);
+        x.iter_mut().zip(&dx).for_each(|(x, d)| *x += h * d);
+        t += h;
+        assert_eq!(unsafe { set_time(f.c, t) }, OK);
+        assert_eq!(unsafe { set_states(f.c, x.as_ptr(), n) }, OK);
+        if (read(&f, indicators, ni)[at] >= 0.0) == side {
+            continue;
+        }
+        assert_eq!(unsafe { enter_event(f.c) }, OK);
+        changes += usize::from(update(&f));
+        assert_eq!(unsafe { enter_ct(f.c) }, OK);
+        x = read(&f, states, n);
+        side = read(&f, indicators, ni)[at] >= 0.0;
+    }
+    let log = brake_log(&f);
+    // The CS run's events to 6 ms: holds at 0.14, 2.88, 5.53 ms.
+    assert_eq!(log, "HBHBH", "{log}");
+    assert_eq!(changes, 5);
+}
