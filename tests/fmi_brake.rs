@@ -67,6 +67,20 @@ fn a_braked_idler_cycles_through_fmi2() {
     assert_eq!(f.free_state(&mut state), OK);
 }
 
+/// The FMU's page names the braked idler with both torques, and its
+/// variable table has the parameter.
+#[test]
+fn the_documentation_names_the_braked_idler() {
+    let m = Machine::from_toml(&braked_text("0.8")).expect("machine");
+    let page = r2r_interface::description::documentation_html(&m);
+    assert!(page.contains("Braked idlers"), "no section");
+    assert!(
+        page.contains("idler (C = 0.4 N m, C_static = 0.8 N m)"),
+        "no torques"
+    );
+    assert!(page.contains("idler.C_static"), "no parameter row");
+}
+
 /// `C_static` below `C`: fmi2Instantiate refuses, naming the roll's key
 /// and both values.
 #[test]

@@ -143,6 +143,25 @@ fn real_line(h: &mut String, machine: &Machine, table: &VariableTable) {
         }
         h.push_str("</table>\n");
     }
+    let braked: Vec<String> = machine
+        .braked_rolls()
+        .map(|k| {
+            let r = &machine.rolls[k];
+            format!(
+                "{} (C = {} N m, C_static = {} N m)",
+                e(&r.name),
+                short(r.C),
+                r.C_static.map(short).unwrap_or_default()
+            )
+        })
+        .collect();
+    if !braked.is_empty() {
+        let _ = writeln!(
+            h,
+            "<h3>Braked idlers</h3>\n<p>{}: exact Coulomb friction with stiction. The roll turns against C (no regularisation) and is held at rest (omega' = 0) while |R*(T_down - T_up)| &lt;= C_static; it is held where omega crosses 0 and breaks away where the torque reaches C_static (state events, indicator &lt;roll&gt;.brake).</p>",
+            braked.join(", ")
+        );
+    }
 }
 
 fn start_text(v: &Value) -> String {
