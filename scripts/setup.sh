@@ -59,6 +59,25 @@ ensure_windows_toolchain() {
     export R2R_CROSS_TARGET_DIR="${R2R_CROSS_TARGET_DIR:-${XDG_CACHE_HOME:-$HOME/.cache}/r2r-web/cross-target}"
 }
 
+# The FMI 3.0 FMUs' third platform, aarch64-linux (docs/platforms.md): the
+# same rustc-web and std source as win64's, Debian's aarch64 gcc (linker and
+# the sysroot bindgen reads), and qemu-user to run the C driver on the
+# binary (tests/fmi3_platforms.rs). Returns non-zero if apt cannot install them.
+AARCH64_TOOLCHAIN_PACKAGES=(crossbuild-essential-arm64 qemu-user)
+ensure_aarch64_toolchain() {
+    ensure_windows_toolchain || return 1
+    local missing=() p
+    for p in "${AARCH64_TOOLCHAIN_PACKAGES[@]}"; do
+        dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+    done
+    if [ "${#missing[@]}" != 0 ]; then
+        apt_install "${missing[@]}" || {
+            echo "[setup] could not install ${missing[*]}: FMI 3.0 FMUs get no aarch64-linux binary" >&2
+            return 1
+        }
+    fi
+}
+
 ensure_cargo() {
     if ! command -v cargo >/dev/null; then
         [ -f "$HOME/.cargo/env" ] && . "$HOME/.cargo/env"

@@ -9,9 +9,12 @@ cd "$ROOT"
 setup_start=$SECONDS
 setup_build || { echo "setup failed"; exit 1; }
 echo "==== setup: $((SECONDS - setup_start)) s"
-# win64 is checked too: fmu-build is asked for it below, so a missing cross
-# toolchain fails that step (and tests/fmu_platforms.rs) rather than passing quietly.
+# win64 and aarch64-linux are checked too: fmu-build is asked for them below, so a
+# missing cross toolchain fails that step (and tests/fmu_platforms.rs,
+# tests/fmi3_platforms.rs) rather than passing quietly.
 ensure_windows_toolchain || echo "[setup] the win64 cross toolchain is missing"
+# aarch64-linux likewise (the FMI 3.0 FMUs, tests/fmi3_platforms.rs).
+ensure_aarch64_toolchain || echo "[setup] the aarch64-linux cross toolchain is missing"
 
 # Two cores on CI; do not let one cargo invocation starve the machine.
 export CARGO_BUILD_JOBS="${CARGO_BUILD_JOBS:-2}"
@@ -91,7 +94,7 @@ step main-job scripts/main.sh --host-only
 # the Python tests and the documentation test (tests/python/test_docs.py) use them.
 # (The examples and bench/ are not built here: clippy --all-targets compiles them, and a
 # release build of them would compile the dev-dependencies once more.)
-step fmu-build cargo run --release -q -p fmu-build -- --platforms linux64,win64
+step fmu-build cargo run --release -q -p fmu-build -- --platforms linux64,win64,aarch64-linux
 # On CI the machine is thrown away after the run: the cross build's target
 # directory (about 0.5 GB, kept for later runs elsewhere) only takes the
 # space the tests need. Nothing after this step reads it.

@@ -21,24 +21,21 @@ use fmi::schema::fmi2::{Causality, ScalarVariableElement};
 use fmi::traits::FmiImport;
 use std::collections::{BTreeSet, HashMap};
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::process::Command;
 use std::sync::OnceLock;
 
+mod platform_support;
+use platform_support::{
+    fmi_headers, have, root, run, skip, stdout_of, tmp_root, unpack, wine, wine_path, wine_prefix,
+    MINGW_GCC,
+};
+
 const PRESETS: [&str; 3] = ["one_span", "two_span", "uflex"];
-const MINGW_GCC: &str = "x86_64-w64-mingw32-gcc";
 const MINGW_OBJDUMP: &str = "x86_64-w64-mingw32-objdump";
 const MINGW_NM: &str = "x86_64-w64-mingw32-nm";
 
-fn root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-}
-
-fn tmp_root() -> PathBuf {
-    PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
-}
-
 fn skip_win64() -> bool {
-    std::env::var_os("R2R_SKIP_WIN64").is_some_and(|v| v != "0" && !v.is_empty())
+    skip("R2R_SKIP_WIN64")
 }
 
 fn fmu_path(name: &str) -> PathBuf {
@@ -50,31 +47,6 @@ fn fmu_path(name: &str) -> PathBuf {
         p.display()
     );
     p
-}
-
-fn run(cmd: &mut Command) -> Output {
-    let out = cmd
-        .output()
-        .unwrap_or_else(|e| panic!("cannot run {:?}: {e}", cmd.get_program()));
-    assert!(
-        out.status.success(),
-        "{cmd:?} failed ({}):\n{}{}",
-        out.status,
-        String::from_utf8_lossy(&out.stdout),
-        String::from_utf8_lossy(&out.stderr)
-    );
-    out
-}
-
-fn stdout_of(cmd: &mut Command) -> String {
-    String::from_utf8_lossy(&run(cmd).stdout).into_owned()
-}
-
-fn have(program: &str) -> bool {
-    Command::new(program)
-        .arg("--version")
-        .output()
-        .is_ok_and(|o| o.status.success())
 }
 
 /// The win64 tools, or a skip when `R2R_SKIP_WIN64` says so.
@@ -92,15 +64,6 @@ fn require_win64_tools() -> bool {
         );
     }
     true
-}
-
-/// Unpacks `fmu` into `dir`.
-fn unpack(fmu: &Path, dir: &Path) {
-    let file = std::fs::File::open(fmu).expect("open FMU");
-    zip::ZipArchive::new(file)
-        .expect("FMU is a zip")
-        .extract(dir)
-        .expect("unpack FMU");
 }
 
 /// The FMI functions r2r-web exports: those declared in include/r2r_web.h
@@ -269,28 +232,6 @@ fn uri_escape(path: &str) -> String {
     out
 }
 
-/// What Wine calls a Linux path: its drive Z: is the root.
-fn wine_path(p: &Path) -> String {
-    format!("Z:{}", p.display()).replace('/', "\\")
-}
-
-/// The FMI 2.0 headers shipped with the fmi-sys crate.
-fn fmi_headers() -> PathBuf {
-    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
-    let text = stdout_of(
-        Command::new(cargo)
-            .args(["metadata", "--format-version", "1"])
-            .current_dir(root()),
-    );
-    text.split("\"manifest_path\":\"")
-        .skip(1)
-        .filter_map(|part| part.split('"').next())
-        .filter(|p| p.contains("/fmi-sys-"))
-        .map(|p| Path::new(p).parent().unwrap().join("fmi-standard2/headers"))
-        .find(|d| d.join("fmi2FunctionTypes.h").exists())
-        .expect("FMI 2.0 headers of fmi-sys")
-}
-
 struct Drivers {
     linux: PathBuf,
     /// The Windows driver and the Wine prefix it runs in.
@@ -305,7 +246,7 @@ fn drivers() -> &'static Drivers {
         let dir = tmp_root().join("fmi-driver");
         std::fs::create_dir_all(&dir).expect("driver dir");
         let src = root().join("tests/c/fmi_driver.c");
-        let headers = fmi_headers();
+        let headers = fmi_headers("fmi-standard2");
         let flags = ["-std=c99", "-O2", "-Wall", "-Wextra", "-Werror"];
         let linux = dir.join("fmi_driver");
         run(Command::new("gcc")
@@ -331,42 +272,6 @@ fn drivers() -> &'static Drivers {
         });
         Drivers { linux, windows }
     })
-}
-
-fn wine(prefix: &Path) -> Command {
-    let mut cmd = Command::new("wine");
-    cmd.env("WINEPREFIX", prefix)
-        .env("WINEARCH", "win64")
-        .env("WINEDEBUG", "-all")
-        // No Mono or Gecko installer dialogs; no display needed.
-        .env("WINEDLLOVERRIDES", "mscoree,mshtml=")
-        .env_remove("DISPLAY");
-    cmd
-}
-
-/// The tests' Wine prefix: created once (wineboot), then the ProcessPrng shim
-/// goes into its system32, where Windows 10 has bcryptprimitives.dll.
-fn wine_prefix() -> PathBuf {
-    let prefix = tmp_root().join("wine-prefix");
-    let system32 = prefix.join("drive_c/windows/system32");
-    if !system32.join("kernel32.dll").exists() {
-        let start = std::time::Instant::now();
-        run(wine(&prefix).args(["wineboot", "--init"]));
-        run(Command::new("wineserver")
-            .arg("-w")
-            .env("WINEPREFIX", &prefix));
-        eprintln!(
-            "Wine prefix {} created in {:.0} s",
-            prefix.display(),
-            start.elapsed().as_secs_f64()
-        );
-    }
-    run(Command::new(MINGW_GCC)
-        .args(["-O2", "-Wall", "-Werror", "-shared", "-s", "-o"])
-        .arg(system32.join("bcryptprimitives.dll"))
-        .arg(root().join("tests/c/wine_process_prng.c"))
-        .arg("-ladvapi32"));
-    prefix
 }
 
 /// The interface a scenario drives.

@@ -166,22 +166,8 @@ pub fn cross_target_dir(target: &Path) -> PathBuf {
         .unwrap_or_else(|| target.join("cross"))
 }
 
-/// Builds the release cdylib for `platform` with the cross toolchain and
-/// copies it to `dest`. The target directory may be shared by several clones:
-/// a lock held from the build to the copy keeps another clone's build from
-/// replacing the DLL in between (cargo's own lock covers only the build).
-pub fn build(
-    tc: &CrossToolchain,
-    platform: Platform,
-    root: &Path,
-    cross_dir: &Path,
-    dest: &Path,
-) -> Result<(), String> {
-    build_crate(tc, platform, Face::Fmi2, root, cross_dir, dest)
-}
-
 /// Which FMI face's cdylib a cross build makes.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
 pub enum Face {
     Fmi2,
     Fmi3,
@@ -203,87 +189,121 @@ impl Face {
     }
 }
 
-/// [`build`] of either face's cdylib.
-pub fn build_crate(
-    tc: &CrossToolchain,
-    platform: Platform,
-    face: Face,
+/// One cross-built library: `face`'s cdylib for `platform`, copied to `dest`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Job {
+    pub platform: Platform,
+    pub face: Face,
+    pub dest: PathBuf,
+}
+
+/// Builds every job in one cargo run, a `--target` per platform (each with
+/// its toolchain's linker and bindgen arguments; one cargo and rustc, the
+/// first's), and copies each library to its `dest`. One run, not one per
+/// platform: each target's std build is mostly one long serial compile of
+/// `core`, which cargo then overlaps with the other target's, and the host's
+/// build scripts and proc macros are built once. Every package asked for is
+/// built for every target (the FMI 2.0 cdylib for aarch64-linux too: one
+/// link more, its rlib is built for the FMI 3.0 one anyway).
+pub fn build_many(
+    toolchains: &[(Platform, CrossToolchain)],
+    jobs: &[Job],
     root: &Path,
     cross_dir: &Path,
-    dest: &Path,
 ) -> Result<(), String> {
-    let triple = platform.target_triple();
+    let Some((_, tc)) = toolchains.first() else {
+        return Ok(());
+    };
     fs::create_dir_all(cross_dir).map_err(|e| format!("{}: {e}", cross_dir.display()))?;
     let lock_path = cross_dir.join(".fmu-build.lock");
     let lock = fs::File::create(&lock_path).map_err(|e| format!("{}: {e}", lock_path.display()))?;
     lock.lock()
         .map_err(|e| format!("cannot lock {}: {e}", lock_path.display()))?;
 
-    let built = cross_dir
-        .join(triple)
-        .join("release")
-        .join(face.library_name(platform));
-    // win64 links through the export filter; aarch64 Linux with its gcc
-    // (the crate's build script keeps the dependencies' symbols out).
-    let (linker, new_script) = match platform {
-        Platform::Win64 => install_linker_script(cross_dir)?,
-        _ => (PathBuf::from(AARCH64_LINKER), false),
-    };
-    forget_other_clones_library(
-        cross_dir,
-        triple,
-        face.library_name(platform),
-        root,
-        new_script,
-    )?;
-
+    let mut cmd = Command::new(&tc.cargo);
+    cmd.args(["build", "--release", "--lib"]);
+    let mut crates: Vec<&str> = jobs.iter().map(|j| j.face.crate_name()).collect();
+    crates.sort_unstable();
+    crates.dedup();
+    for c in &crates {
+        cmd.args(["-p", c]);
+    }
+    let mut triples = Vec::new();
+    for (platform, tc) in toolchains {
+        let triple = platform.target_triple();
+        triples.push(triple);
+        cmd.args(["--target", triple]);
+        // win64 links through the export filter; aarch64 Linux with its gcc
+        // (the crate's build script keeps the dependencies' symbols out).
+        let (linker, new_script) = match platform {
+            Platform::Win64 => install_linker_script(cross_dir)?,
+            _ => (PathBuf::from(AARCH64_LINKER), false),
+        };
+        for face in [Face::Fmi2, Face::Fmi3] {
+            if crates.contains(&face.crate_name()) {
+                forget_other_clones_library(
+                    cross_dir,
+                    triple,
+                    face.library_name(*platform),
+                    root,
+                    new_script,
+                )?;
+            }
+        }
+        let upper = triple.to_uppercase().replace('-', "_");
+        cmd.env(format!("CARGO_TARGET_{upper}_LINKER"), &linker);
+        if let Some(args) = &tc.bindgen_args {
+            cmd.env(
+                format!("BINDGEN_EXTRA_CLANG_ARGS_{}", triple.replace('-', "_")),
+                args,
+            );
+        }
+    }
     eprintln!(
-        "fmu-build: {} build --release --lib -p {} --target {triple} -Zbuild-std (into {})",
+        "fmu-build: {} build --release --lib -p {} --target {} -Zbuild-std (into {})",
         tc.cargo.display(),
-        face.crate_name(),
+        crates.join(" -p "),
+        triples.join(" --target "),
         cross_dir.display()
     );
-    let upper = triple.to_uppercase().replace('-', "_");
-    let mut cmd = Command::new(&tc.cargo);
-    cmd.args([
-        "build",
-        "--release",
-        "--lib",
-        "-p",
-        face.crate_name(),
-        "--target",
-        triple,
-    ])
-    .args(["-Zbuild-std=std,panic_unwind", "--target-dir"])
-    .arg(cross_dir)
-    .current_dir(root)
-    // -Z flags on a stable compiler; the std source matches it exactly.
-    .env("RUSTC_BOOTSTRAP", "1")
-    .env("RUSTC", &tc.rustc)
-    // mingw's gcc behind a filter of rustc's export list (the script says why).
-    .env(format!("CARGO_TARGET_{upper}_LINKER"), &linker)
-    .env("R2R_MINGW_GCC", LINKER)
-    // Inherited from `cargo run`: they name rustup's tools, not Debian's.
-    .env_remove("CARGO_TARGET_DIR")
-    .env_remove("RUSTC_WRAPPER")
-    .env_remove("RUSTDOC");
-    if let Some(args) = &tc.bindgen_args {
-        cmd.env(
-            format!("BINDGEN_EXTRA_CLANG_ARGS_{}", triple.replace('-', "_")),
-            args,
-        );
-    }
+    cmd.args(["-Zbuild-std=std,panic_unwind", "--target-dir"])
+        .arg(cross_dir)
+        .current_dir(root)
+        // -Z flags on a stable compiler; the std source matches it exactly.
+        .env("RUSTC_BOOTSTRAP", "1")
+        .env("RUSTC", &tc.rustc)
+        // mingw's gcc behind a filter of rustc's export list (the script says why).
+        .env("R2R_MINGW_GCC", LINKER)
+        // Inherited from `cargo run`: they name rustup's tools, not Debian's.
+        .env_remove("CARGO_TARGET_DIR")
+        .env_remove("RUSTC_WRAPPER")
+        .env_remove("RUSTDOC");
     let status = cmd
         .status()
         .map_err(|e| format!("cannot run {}: {e}", tc.cargo.display()))?;
     if !status.success() {
-        return Err(format!("the {platform} cross build failed ({status})"));
+        let names: Vec<String> = toolchains.iter().map(|(p, _)| p.to_string()).collect();
+        return Err(format!(
+            "the {} cross build failed ({status})",
+            names.join(" and ")
+        ));
     }
-    if let Some(parent) = dest.parent() {
-        fs::create_dir_all(parent).map_err(|e| format!("{}: {e}", parent.display()))?;
+    for job in jobs {
+        let built = cross_dir
+            .join(job.platform.target_triple())
+            .join("release")
+            .join(job.face.library_name(job.platform));
+        if let Some(parent) = job.dest.parent() {
+            fs::create_dir_all(parent).map_err(|e| format!("{}: {e}", parent.display()))?;
+        }
+        fs::copy(&built, &job.dest).map_err(|e| {
+            format!(
+                "cannot copy {} to {}: {e}",
+                built.display(),
+                job.dest.display()
+            )
+        })?;
     }
-    fs::copy(&built, dest)
-        .map_err(|e| format!("cannot copy {} to {}: {e}", built.display(), dest.display()))?;
     Ok(())
 }
 

@@ -6,7 +6,7 @@
 //! `r2r_core::machine::PRESETS`, read from its file in `modelDescription/`). Every machine is read and validated before anything
 //! is built, so a typo costs no compile time, and all errors are reported.
 
-use fmu_build::cross::{self, CrossToolchain};
+use fmu_build::cross::{self, Face};
 use fmu_build::{
     load_machine, write_component_fmu, write_component_fmu3, write_fmu, write_fmu3, BuildError,
     MachineSource, Platform,
@@ -30,10 +30,10 @@ dancer_line,pendulum_dancer,pull_roll}.toml).
                     FMI 3.0's x86_64-linux, x86_64-windows, aarch64-linux).
                     Default: both
   --platforms LIST  comma-separated, of linux64, win64 and aarch64-linux (FMI
-                    3.0 only, asked for by name); a platform that
-                    cannot be built is an error. Default: linux64 and win64,
-                    where win64 is left out, with a message, when its cross
-                    toolchain is missing (scripts/setup.sh installs it)
+                    3.0 only); a platform that cannot be built is an error.
+                    Default: linux64, win64 and (FMI 3.0) aarch64-linux, where
+                    a cross platform is left out, with a message, when its
+                    cross toolchain is missing (scripts/setup.sh installs them)
   --no-build        do not run cargo (pack the libraries already built:
                     <target>/release/libr2r_fmi2.so, <target>/win64/r2r_fmi2.dll)
   --lib [PLATFORM=]PATH
@@ -143,8 +143,8 @@ fn platform_binaries(
     args: &Args,
     root: &Path,
     target: &Path,
+    cross: &CrossBinaries,
 ) -> Result<Vec<(Platform, PathBuf)>, String> {
-    let explicit = args.platforms.is_some();
     // aarch64-linux is an FMI 3.0 platform only.
     let wanted: Vec<Platform> = args
         .platforms
@@ -164,35 +164,15 @@ fn platform_binaries(
             }
             out.push((p, target.join("release").join(p.cargo_library_name())));
         } else if p == Platform::Win64 && host == Some(Platform::Linux64) {
-            let dest = target.join(p.fmi_name()).join(p.cargo_library_name());
-            let skip = |why: String| -> Result<(), String> {
-                if explicit {
-                    Err(format!("{p}: {why}"))
-                } else {
-                    eprintln!(
-                        "fmu-build: note: {p} left out: {why}.\n\
-                         fmu-build: the FMUs carry binaries/linux64 only (--platforms linux64 silences this)."
-                    );
-                    Ok(())
-                }
-            };
-            if !args.build {
-                if dest.exists() || explicit {
-                    out.push((p, dest));
-                } else {
-                    skip(format!("{} is not built", dest.display()))?;
-                }
-                continue;
-            }
-            match cross::find_windows_toolchain() {
-                Ok(tc) => {
-                    build_cross(&tc, p, root, target, &dest)?;
-                    out.push((p, dest));
-                }
-                Err(why) => skip(format!(
-                    "its cross toolchain is missing: {why}; {}",
-                    cross::INSTALL_HINT
-                ))?,
+            match cross.get(&(p, Face::Fmi2)) {
+                Some(dest) => out.push((p, dest.clone())),
+                // Built: cross_binaries said why not; else say it here.
+                None if !args.build => eprintln!(
+                    "fmu-build: note: {p} left out: {} is not built.\n\
+                     fmu-build: the FMUs carry binaries/linux64 only (--platforms linux64 silences this).",
+                    cross_dest(target, p, Face::Fmi2).display()
+                ),
+                None => {}
             }
         } else {
             return Err(format!(
@@ -208,20 +188,95 @@ fn platform_binaries(
     Ok(out)
 }
 
-fn build_cross(
-    tc: &CrossToolchain,
-    p: Platform,
-    root: &Path,
-    target: &Path,
-    dest: &Path,
-) -> Result<(), String> {
+/// The cross-built libraries at hand, by platform and face.
+type CrossBinaries = BTreeMap<(Platform, Face), PathBuf>;
+
+/// Where a cross-built library is kept for packing: `<target>/<platform>/`.
+fn cross_dest(target: &Path, p: Platform, face: Face) -> PathBuf {
+    let name = match face {
+        Face::Fmi2 => p.cargo_library_name(),
+        Face::Fmi3 => p.cargo_library_name3(),
+    };
+    target.join(p.fmi_name()).join(name)
+}
+
+/// The cross platforms' libraries: win64's for each FMI version packed (FMI
+/// 2.0's unless `--lib win64=`), aarch64-linux's for FMI 3.0; each wanted
+/// when `--platforms` names it, or by default where its toolchain is found
+/// (left out with a note otherwise; named, a missing toolchain is an error).
+/// Built in one cargo run ([`cross::build_many`]) unless `--no-build`, which
+/// takes those already built.
+fn cross_binaries(args: &Args, root: &Path, target: &Path) -> Result<CrossBinaries, String> {
+    let mut jobs: Vec<cross::Job> = Vec::new();
+    if Platform::host() == Some(Platform::Linux64) {
+        for (p, face) in [
+            (Platform::Win64, Face::Fmi2),
+            (Platform::Win64, Face::Fmi3),
+            (Platform::Aarch64Linux, Face::Fmi3),
+        ] {
+            let version = if face == Face::Fmi2 { 2 } else { 3 };
+            let wanted = args.platforms.as_ref().is_none_or(|l| l.contains(&p));
+            let given = face == Face::Fmi2 && args.libs.contains_key(&p);
+            if wanted && !given && args.fmi.contains(&version) {
+                let dest = cross_dest(target, p, face);
+                jobs.push(cross::Job {
+                    platform: p,
+                    face,
+                    dest,
+                });
+            }
+        }
+    }
+    let explicit = |p: Platform| args.platforms.as_ref().is_some_and(|l| l.contains(&p));
+    if !args.build {
+        return Ok(jobs
+            .into_iter()
+            .filter(|j| j.dest.exists() || explicit(j.platform))
+            .map(|j| ((j.platform, j.face), j.dest))
+            .collect());
+    }
+    let mut toolchains = Vec::new();
+    for p in [Platform::Win64, Platform::Aarch64Linux] {
+        if !jobs.iter().any(|j| j.platform == p) {
+            continue;
+        }
+        let found = match p {
+            Platform::Win64 => cross::find_windows_toolchain(),
+            _ => cross::find_aarch64_toolchain(),
+        };
+        match found {
+            Ok(tc) => toolchains.push((p, tc)),
+            Err(why) if explicit(p) => {
+                return Err(format!("{p}: its cross toolchain is missing: {why}"))
+            }
+            Err(why) => {
+                let hint = match p {
+                    Platform::Win64 => cross::INSTALL_HINT,
+                    _ => "apt-get install crossbuild-essential-arm64 qemu-user adds it",
+                };
+                eprintln!(
+                    "fmu-build: note: {p} left out: its cross toolchain is missing: {why}; {hint}.\n\
+                     fmu-build: (--platforms without {p} silences this)"
+                );
+                jobs.retain(|j| j.platform != p);
+            }
+        }
+    }
+    if jobs.is_empty() {
+        return Ok(CrossBinaries::new());
+    }
     let start = std::time::Instant::now();
-    cross::build(tc, p, root, &cross::cross_target_dir(target), dest)?;
+    cross::build_many(&toolchains, &jobs, root, &cross::cross_target_dir(target))?;
+    let names: Vec<String> = toolchains.iter().map(|(p, _)| p.to_string()).collect();
     eprintln!(
-        "fmu-build: {p} built in {:.0} s",
+        "fmu-build: {} built in {:.0} s",
+        names.join(" and "),
         start.elapsed().as_secs_f64()
     );
-    Ok(())
+    Ok(jobs
+        .into_iter()
+        .map(|j| ((j.platform, j.face), j.dest))
+        .collect())
 }
 
 /// The FMI 3.0 FMUs of the machines and components in `<target>/fmu3` (or
@@ -233,6 +288,7 @@ fn pack_fmi3(
     root: &Path,
     target: &Path,
     sources: &[MachineSource],
+    cross: &CrossBinaries,
 ) -> Result<Vec<PathBuf>, Vec<String>> {
     let host = Platform::Linux64;
     if Platform::host() != Some(host) {
@@ -258,66 +314,10 @@ fn pack_fmi3(
         };
         binaries.push((host, lib));
     }
-    if wanted.contains(&Platform::Win64) {
-        let p = Platform::Win64;
-        let dest = target.join(p.fmi_name()).join(p.cargo_library_name3());
-        if !args.build {
-            if dest.exists() {
-                binaries.push((p, dest));
-            }
-        } else {
-            match cross::find_windows_toolchain() {
-                Ok(tc) => {
-                    let start = std::time::Instant::now();
-                    cross::build_crate(
-                        &tc,
-                        p,
-                        cross::Face::Fmi3,
-                        root,
-                        &cross::cross_target_dir(target),
-                        &dest,
-                    )
-                    .map_err(|e| vec![e])?;
-                    eprintln!(
-                        "fmu-build: {p} (FMI 3.0) built in {:.0} s",
-                        start.elapsed().as_secs_f64()
-                    );
-                    binaries.push((p, dest));
-                }
-                Err(why) if args.platforms.is_some() => {
-                    return Err(vec![format!("{p}: its cross toolchain is missing: {why}")])
-                }
-                Err(_) => {}
-            }
+    for p in [Platform::Win64, Platform::Aarch64Linux] {
+        if let Some(dest) = cross.get(&(p, Face::Fmi3)) {
+            binaries.push((p, dest.clone()));
         }
-    }
-    // aarch64 only when asked for: its cross build takes minutes of its own
-    // (std and every dependency for one more target).
-    if args
-        .platforms
-        .as_ref()
-        .is_some_and(|l| l.contains(&Platform::Aarch64Linux))
-    {
-        let p = Platform::Aarch64Linux;
-        let dest = target.join(p.fmi_name()).join(p.cargo_library_name3());
-        if args.build {
-            let tc = cross::find_aarch64_toolchain().map_err(|e| vec![format!("{p}: {e}")])?;
-            let start = std::time::Instant::now();
-            cross::build_crate(
-                &tc,
-                p,
-                cross::Face::Fmi3,
-                root,
-                &cross::cross_target_dir(target),
-                &dest,
-            )
-            .map_err(|e| vec![e])?;
-            eprintln!(
-                "fmu-build: {p} (FMI 3.0) built in {:.0} s",
-                start.elapsed().as_secs_f64()
-            );
-        }
-        binaries.push((p, dest));
     }
     if binaries.is_empty() {
         return Err(vec!["--fmi 3: no platform left to pack".into()]);
@@ -391,14 +391,15 @@ fn run(args: Args) -> Result<Vec<PathBuf>, Vec<String>> {
     }
 
     let target = target_dir(&root);
+    let cross = cross_binaries(&args, &root, &target).map_err(|e| vec![e])?;
     let mut written = Vec::new();
     if args.fmi.contains(&3) {
-        written.extend(pack_fmi3(&args, &root, &target, &sources)?);
+        written.extend(pack_fmi3(&args, &root, &target, &sources, &cross)?);
     }
     if !args.fmi.contains(&2) {
         return Ok(written);
     }
-    let binaries = platform_binaries(&args, &root, &target).map_err(|e| vec![e])?;
+    let binaries = platform_binaries(&args, &root, &target, &cross).map_err(|e| vec![e])?;
     let out = args.out.clone().unwrap_or_else(|| target.join("fmu"));
     let names: Vec<&str> = binaries.iter().map(|(p, _)| p.fmi_name()).collect();
     eprintln!("fmu-build: binaries for {}", names.join(", "));

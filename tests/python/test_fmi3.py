@@ -82,13 +82,19 @@ def test_fmi3_archive_layout(name):
         "modelDescription.xml",
         f"binaries/x86_64-linux/r2r_{name}.so",
         f"binaries/x86_64-windows/r2r_{name}.dll",
+        f"binaries/aarch64-linux/r2r_{name}.so",
         f"resources/{name}.toml",
         "documentation/index.html",
     ]
-    # As test_validation.py: without the cross toolchain no win64 binary.
-    if os.environ.get("R2R_SKIP_WIN64", "0") not in ("", "0"):
-        files = [f for f in files if not f.startswith("binaries/x86_64-windows/")]
-        expected.remove(f"binaries/x86_64-windows/r2r_{name}.dll")
+    # As test_validation.py: without a cross toolchain no binary of its
+    # platform (R2R_SKIP_WIN64, R2R_SKIP_AARCH64 as in tests/fmi3_platforms.rs).
+    for var, binary in [
+        ("R2R_SKIP_WIN64", f"binaries/x86_64-windows/r2r_{name}.dll"),
+        ("R2R_SKIP_AARCH64", f"binaries/aarch64-linux/r2r_{name}.so"),
+    ]:
+        if os.environ.get(var, "0") not in ("", "0"):
+            files = [f for f in files if f != binary]
+            expected.remove(binary)
     assert files == sorted(expected)
 
 
