@@ -415,6 +415,7 @@ pub(super) fn disturbance<T: Scalar>(
 /// upstream control displacement `z_0`; downstream the control state `w_n`
 /// or the roll-borne source. Boundary control reads `neighbours`.
 #[allow(clippy::too_many_arguments)]
+#[inline(always)]
 pub(super) fn end_nodes<T, D>(
     span: &crate::machine::Span,
     lay: &StateLayout,
@@ -493,6 +494,7 @@ where
 /// Roll accelerations (MODEL.md §2) from the spans' transmitted tensions,
 /// the torque from §5 or the input.
 #[allow(clippy::too_many_arguments)]
+#[inline(always)]
 pub(super) fn accelerate_rolls<T: Scalar>(
     machine: &Machine,
     brake: &[i8],

@@ -393,7 +393,13 @@ impl Model {
             .collect::<Result<Vec<_>, _>>()?;
         let layout = StateLayout::new(&machine, n);
         let grids = grids(&machine, n);
-        let basis = layout.modes.map(modal::Basis::new);
+        let basis = layout.modes.map(|k| {
+            let mut basis = modal::Basis::new(k);
+            // The fractions `outputs_of` reads at every output evaluation.
+            let probes = machine.spans.iter().map(|s| s.x_probe);
+            basis.cache_fractions([0.25, 0.5, 0.75].into_iter().chain(probes));
+            basis
+        });
         let (nr, ns) = (machine.rolls.len(), machine.spans.len());
         let inputs = InputRamp {
             t0: 0.0,

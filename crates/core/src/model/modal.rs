@@ -46,6 +46,12 @@ pub struct Basis {
     /// `k*pi` and its square.
     kpi: Vec<f64>,
     kpi2: Vec<f64>,
+    /// The sines `sin(k*pi*s)`, `k = 1..K`, at the fractions `s` (its
+    /// bits) the outputs read at every communication point (`w_25`,
+    /// `w_50`, `w_75`, each span's `x_probe`): formed once by the
+    /// recurrence of [`Basis::displacement`], so a cached fraction gives
+    /// the same bits without its `sin_cos` (`cached_sines_are_the_recurrence`).
+    sines: Vec<(u64, Vec<f64>)>,
 }
 
 impl Basis {
@@ -71,6 +77,34 @@ impl Basis {
             sign,
             kpi2: kpi.iter().map(|x| x * x).collect(),
             kpi,
+            sines: Vec::new(),
+        }
+    }
+
+    /// Caches the sines at `fractions` (clamped to [0, 1] as
+    /// [`Basis::displacement`] clamps them; repeats are kept once).
+    pub fn cache_fractions(&mut self, fractions: impl IntoIterator<Item = f64>) {
+        for s in fractions {
+            let s = s.clamp(0.0, 1.0);
+            if self.sines.iter().any(|(bits, _)| *bits == s.to_bits()) {
+                continue;
+            }
+            let mut sines = Vec::with_capacity(self.k);
+            Self::recurrence(self.k, s, |sine| sines.push(sine));
+            self.sines.push((s.to_bits(), sines));
+        }
+    }
+
+    /// `sin(k*pi*s)` for `k = 1..=count`, in order, to `each`: the
+    /// recurrence `sin((k+1)x) = 2*cos(x)*sin(kx) - sin((k-1)x)` from one
+    /// [`math::sin_cos`] (the same bits on every platform).
+    fn recurrence(count: usize, s: f64, mut each: impl FnMut(f64)) {
+        let (s1, c1) = math::sin_cos(PI * s);
+        let (mut prev, mut cur) = (0.0, s1);
+        for _ in 0..count {
+            each(cur);
+            let next = 2.0 * c1 * cur - prev;
+            (prev, cur) = (cur, next);
         }
     }
 
@@ -108,6 +142,7 @@ impl Basis {
 
     /// The displacement's rates `dq = q'` and the velocity coefficients'
     /// `dr = r'` (module doc). Allocation-free.
+    #[inline(always)]
     pub fn accelerations<T: Scalar>(
         &self,
         co: &Coefficients<T>,
@@ -152,46 +187,63 @@ impl Basis {
         let stiffness = (co.c2 - co.v * co.v) * inv_l * inv_l;
         let (chord, chord_rate) = (b - a, db - da);
         let dq = &*dq;
-        // One pass over each row of G for both sums (the zeros add 0).
+        // One pass over each row of G for both sums, over its nonzero half
+        // only: `G_ji` is 0 unless `i + j` is odd (the same parity 0- or
+        // 1-based), and adding those zeros changed at most the sign of a
+        // zero sum. The nonzeros in the same order: the same bits
+        // (`sparse_rows_are_the_dense_sums` below).
         for (j, row) in self.g[..k * k].chunks_exact(k).enumerate() {
             let (mut i3, mut i1) = (chord * mean[j], chord_rate * mean[j]);
-            for ((&g, &qi), &pi) in row.iter().zip(q).zip(dq) {
-                i3 += qi * g;
-                i1 += pi * g;
+            let mut i = (j + 1) % 2;
+            while i < k {
+                i3 += q[i] * row[i];
+                i1 += dq[i] * row[i];
+                i += 2;
             }
             dr[j] = mixed * i1 - stiffness * q[j] * kpi2[j] + slope * i3 - r[j] * co.damping;
         }
     }
 
-    /// `w` at `s = x/L` in [0, 1]: the lifting plus the modes, the sines by
-    /// the recurrence `sin((k+1)x) = 2*cos(x)*sin(kx) - sin((k-1)x)` from
-    /// one [`math::sin_cos`] (the same bits on every platform).
+    /// `w` at `s = x/L` in [0, 1]: the lifting plus the modes, the sines
+    /// from the cache ([`Basis::cache_fractions`]) or by the recurrence of
+    /// [`Basis::recurrence`].
     pub fn displacement<T: Scalar>(&self, q: &[T], a: T, b: T, s: f64) -> T {
+        self.field(q.iter().copied(), a, b, s)
+    }
+
+    /// The lifting `a*(1 - s) + b*s` plus `sum_k c_k*sin(k*pi*s)`.
+    fn field<T: Scalar>(&self, c: impl Iterator<Item = T>, a: T, b: T, s: f64) -> T {
         let s = s.clamp(0.0, 1.0);
-        let (s1, c1) = math::sin_cos(PI * s);
         let mut w = a * (1.0 - s) + b * s;
-        let (mut prev, mut cur) = (0.0, s1);
-        for &qk in q {
-            w += qk * cur;
-            let next = 2.0 * c1 * cur - prev;
-            (prev, cur) = (cur, next);
+        match self.sines.iter().find(|(bits, _)| *bits == s.to_bits()) {
+            Some((_, sines)) => {
+                for (ck, &sine) in c.zip(sines) {
+                    w += ck * sine;
+                }
+            }
+            None => {
+                let mut c = c;
+                Self::recurrence(self.k, s, |sine| {
+                    if let Some(ck) = c.next() {
+                        w += ck * sine;
+                    }
+                });
+            }
         }
         w
     }
 
     /// `w_t` at `s = x/L`: the lifting's rate plus the modes' rates
     /// `q_k' = r_k - (2/(k*pi))*(a' - (-1)^k*b')` (the module's equations),
-    /// the sines as in [`Basis::displacement`].
-    /// Generic so that the profile's directional derivative is exact
-    /// (`model/profile.rs`); on `f64` the same bits as before (the factors
-    /// only commute).
+    /// the sines as in [`Basis::displacement`]; no allocation. Generic so
+    /// that the profile's directional derivative is exact
+    /// (`model/profile.rs`).
     pub fn velocity<T: Scalar>(&self, r: &[T], a_rate: T, b_rate: T, s: f64) -> T {
-        let q_rate: Vec<T> = r
+        let rates = r
             .iter()
             .enumerate()
-            .map(|(j, &rk)| rk - (a_rate - b_rate * self.sign[j]) * self.lift[j])
-            .collect();
-        self.displacement(&q_rate, a_rate, b_rate, s)
+            .map(|(j, &rk)| rk - (a_rate - b_rate * self.sign[j]) * self.lift[j]);
+        self.field(rates, a_rate, b_rate, s)
     }
 
     /// MODEL.md §4's energy `E = 0.5*m*Int (w_t + v*w_x)^2 dx + 0.5*T*Int w_x^2 dx`
@@ -331,6 +383,102 @@ mod tests {
         let direct = 0.5 * 0.7 - 0.3 + 0.1 * (PI * 0.3).sin() - 0.2 * (3.0 * PI * 0.3).sin()
             + 0.3 * (6.0 * PI * 0.3).sin();
         assert!((w - direct).abs() < 1e-14);
+    }
+
+    /// The accelerations over the nonzero half of `G` against the dense
+    /// row sums they replace (every `G_ji` with `i + j` even is 0): the
+    /// same bits, for the unrolled sizes and the generic one.
+    #[test]
+    fn sparse_rows_are_the_dense_sums() {
+        for k in [3, 4, 5, 8, 16, 17] {
+            let basis = Basis::new(k);
+            for (row, j) in (0..k * k).map(|x| (x / k, x % k)) {
+                if (row + j) % 2 == 0 {
+                    assert_eq!(basis.g[row * k + j], 0.0, "G {row} {j}");
+                }
+            }
+            // Values of both signs and mixed magnitudes, no zeros.
+            let value = |i: usize, scale: f64| scale * (1.0 + i as f64 * 0.37).sin() + 1e-3;
+            let q: Vec<f64> = (0..k).map(|i| value(i, 1e-3)).collect();
+            let r: Vec<f64> = (0..k).map(|i| value(i + 7, 0.2)).collect();
+            let ends = EndNodes {
+                w0: 0.002,
+                w0_rate: -0.1,
+                wn: -0.001,
+                wn_rate: 0.2,
+                z0_rate: 0.0,
+            };
+            let co = Coefficients {
+                v: 1.3,
+                dv: 0.4,
+                c2: 900.0,
+                damping: 0.05,
+                length: 0.7,
+            };
+            let (mut dq, mut dr) = (vec![0.0; k], vec![0.0; k]);
+            basis.accelerations(&co, &q, &r, &ends, &mut dq, &mut dr);
+            // The dense form, as `accelerations_of` was written before.
+            let (a, b, da, db) = (ends.w0, ends.wn, ends.w0_rate, ends.wn_rate);
+            let inv_l = 1.0 / co.length;
+            let mixed = co.v * inv_l * -4.0;
+            let slope = -(co.dv + co.v * co.damping) * inv_l * 2.0;
+            let stiffness = (co.c2 - co.v * co.v) * inv_l * inv_l;
+            for j in 0..k {
+                let dense_dq = r[j] - (da - db * basis.sign[j]) * basis.lift[j];
+                assert_eq!(dq[j].to_bits(), dense_dq.to_bits(), "K {k} dq {j}");
+            }
+            for j in 0..k {
+                let (mut i3, mut i1) = ((b - a) * basis.mean[j], (db - da) * basis.mean[j]);
+                for i in 0..k {
+                    i3 += q[i] * basis.g[j * k + i];
+                    i1 += dq[i] * basis.g[j * k + i];
+                }
+                let dense =
+                    mixed * i1 - stiffness * q[j] * basis.kpi2[j] + slope * i3 - r[j] * co.damping;
+                assert_eq!(dr[j].to_bits(), dense.to_bits(), "K {k} dr {j}");
+            }
+        }
+    }
+
+    /// A cached fraction gives the bits of the recurrence it replaces
+    /// (displacement and velocity), and the recurrence stays within 5e-15
+    /// of direct sines relative to the field's scale (measured 4.6e-16,
+    /// K = 16 at s = 1).
+    #[test]
+    fn cached_sines_are_the_recurrence() {
+        for k in [1, 4, 8, 16] {
+            let plain = Basis::new(k);
+            let mut cached = Basis::new(k);
+            let fractions = [0.25, 0.5, 0.75, 0.3, 1.2];
+            cached.cache_fractions(fractions);
+            // 1.2 is cached as 1.0 (clamped), repeats once.
+            assert_eq!(cached.sines.len(), 5);
+            let q: Vec<f64> = (0..k).map(|i| 1e-3 * (0.7 + i as f64).cos()).collect();
+            let r: Vec<f64> = (0..k).map(|i| 0.2 * (1.3 + i as f64).sin()).collect();
+            for s in fractions.into_iter().chain([0.1, -0.5]) {
+                let (w, wc) = (
+                    plain.displacement(&q, 0.002, -0.001, s),
+                    cached.displacement(&q, 0.002, -0.001, s),
+                );
+                assert_eq!(w.to_bits(), wc.to_bits(), "K {k} w at {s}");
+                let (v, vc) = (
+                    plain.velocity(&r, -0.1, 0.2, s),
+                    cached.velocity(&r, -0.1, 0.2, s),
+                );
+                assert_eq!(v.to_bits(), vc.to_bits(), "K {k} w_t at {s}");
+                let sc = s.clamp(0.0, 1.0);
+                let direct: f64 = 0.002 * (1.0 - sc) - 0.001 * sc
+                    + q.iter()
+                        .enumerate()
+                        .map(|(j, qj)| qj * ((j + 1) as f64 * PI * sc).sin())
+                        .sum::<f64>();
+                let scale: f64 = 0.003 + q.iter().map(|x| x.abs()).sum::<f64>();
+                assert!(
+                    (w - direct).abs() <= 5e-15 * scale,
+                    "K {k} at {s}: {w} {direct}"
+                );
+            }
+        }
     }
 
     /// The exact energy against a midpoint sum of MODEL.md §4's integrand.
