@@ -86,7 +86,7 @@ fn run(preset: &str, strings: Strings, method: Method, rtol: f64) -> Result<Run,
     let steps = (DURATION / STEP).round() as usize;
     for k in 0..steps {
         (value.v_ref, rate.v_ref) = scenario::v_ref(k as f64 * STEP);
-        sim.set_inputs(value.clone(), rate.clone())
+        sim.set_inputs_from(&value, &rate)
             .map_err(|e| e.to_string())?;
         if let StepOutcome::Discard(why) = sim.do_step(STEP).map_err(|e| e.to_string())? {
             return Err(format!("{strings}: ended at t = {}: {why:?}", sim.time()));

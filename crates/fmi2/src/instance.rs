@@ -183,7 +183,7 @@ impl Instance {
                 Ok(())
             }
             Phase::Running(sim) => sim
-                .set_inputs(self.inputs.clone(), self.rates.clone())
+                .set_inputs_from(&self.inputs, &self.rates)
                 .map_err(|e| e.to_string()),
             Phase::Exchange(ex) => ex
                 .set_inputs(self.inputs.clone())

@@ -97,6 +97,42 @@ impl InputValues {
             && self.load.len() == rolls
     }
 
+    /// Becomes a copy of `other` in its own vectors (`Vec::clone_from`):
+    /// no allocation when the shapes agree, as they do step after step.
+    pub fn copy_from(&mut self, other: &InputValues) {
+        // Destructured, so that a new field cannot be forgotten here.
+        let InputValues {
+            tau,
+            disturbance,
+            v_ref,
+            disturbance_rate,
+            v_ref_rate,
+            load,
+        } = other;
+        self.tau.clone_from(tau);
+        self.disturbance.clone_from(disturbance);
+        self.v_ref = *v_ref;
+        self.disturbance_rate.clone_from(disturbance_rate);
+        self.v_ref_rate = *v_ref_rate;
+        self.load.clone_from(load);
+    }
+
+    /// Every value set to 0, the shape kept.
+    pub fn clear(&mut self) {
+        let InputValues {
+            tau,
+            disturbance,
+            v_ref,
+            disturbance_rate,
+            v_ref_rate,
+            load,
+        } = self;
+        for v in [tau, disturbance, disturbance_rate, load] {
+            v.fill(0.0);
+        }
+        (*v_ref, *v_ref_rate) = (0.0, 0.0);
+    }
+
     /// Every value, for finiteness checks.
     pub fn all(&self) -> impl Iterator<Item = &f64> {
         self.tau
@@ -665,15 +701,40 @@ impl Model {
         Ok(())
     }
 
+    /// [`Model::set_inputs`] of the ramp `(t0, value, rate)` copied into the
+    /// model's own vectors (no allocation, for a step loop), returning
+    /// [`Model::inputs_agree_at_start`] of it.
+    pub fn copy_inputs(
+        &mut self,
+        t0: f64,
+        value: &InputValues,
+        rate: &InputValues,
+    ) -> Result<bool, InputShapeError> {
+        let (rolls, spans) = (self.machine.rolls.len(), self.machine.spans.len());
+        if !(value.fits(rolls, spans) && rate.fits(rolls, spans)) {
+            return Err(InputShapeError { rolls, spans });
+        }
+        let unchanged = self.inputs_agree_at(t0, value, rate);
+        self.inputs.t0 = t0;
+        self.inputs.value.copy_from(value);
+        self.inputs.rate.copy_from(rate);
+        Ok(unchanged)
+    }
+
     /// Whether `ramp` gives every input, at its start time `ramp.t0`, the
     /// same value and rate, bit for bit, as the current inputs do there: the
     /// right-hand side at that time is then unchanged. The values are formed
     /// as the evaluation forms them (`value + rate*(t - t0)`), so "the same"
     /// is exact. Inputs of another shape never agree.
     pub fn inputs_agree_at_start(&self, ramp: &InputRamp) -> bool {
+        self.inputs_agree_at(ramp.t0, &ramp.value, &ramp.rate)
+    }
+
+    /// [`Model::inputs_agree_at_start`] of the ramp `(t0, value, rate)`.
+    fn inputs_agree_at(&self, t0: f64, nv: &InputValues, nr: &InputValues) -> bool {
         let old = &self.inputs;
         // The new ramp's `t - t0` at its own start is +0 (t0 is finite).
-        let (dt_old, dt_new) = (ramp.t0 - old.t0, 0.0);
+        let (dt_old, dt_new) = (t0 - old.t0, 0.0);
         let same = |v_new: f64, r_new: f64, v_old: f64, r_old: f64| {
             (v_new + r_new * dt_new).to_bits() == (v_old + r_old * dt_old).to_bits()
                 && r_new.to_bits() == r_old.to_bits()
@@ -685,7 +746,6 @@ impl Model {
                 && old_r.len() == n
                 && (0..n).all(|k| same(new_v[k], new_r[k], old_v[k], old_r[k]))
         };
-        let (nv, nr) = (&ramp.value, &ramp.rate);
         let (ov, or) = (&old.value, &old.rate);
         same(nv.v_ref, nr.v_ref, ov.v_ref, or.v_ref)
             && all_same(&nv.tau, &nr.tau, &ov.tau, &or.tau)

@@ -356,6 +356,22 @@ impl Simulation {
         Ok(())
     }
 
+    /// [`Simulation::set_inputs`] from borrowed values, copied into the
+    /// model's own vectors: the same ramp without an allocation, for an
+    /// importer that keeps its inputs between steps (the FMU's fmi2DoStep).
+    pub fn set_inputs_from(
+        &mut self,
+        value: &InputValues,
+        rate: &InputValues,
+    ) -> Result<(), InputShapeError> {
+        let unchanged = self.model.copy_inputs(self.t, value, rate)?;
+        if !unchanged {
+            self.solver.invalidate_derivative();
+        }
+        self.outputs_current = false;
+        Ok(())
+    }
+
     /// Every output at the current time.
     pub fn outputs(&mut self) -> &Outputs {
         if !self.outputs_current {

@@ -7,7 +7,6 @@ use crate::logger::Category;
 use crate::state_machine::FmiState;
 use fmi_sys::fmi2::fmi2Status;
 use r2r_core::machine::Machine;
-use r2r_core::model::InputValues;
 use r2r_core::numbers::Short;
 use r2r_core::simulation::{EndReason, Notice, NoticeKind, SimError, StepOutcome};
 use r2r_interface::{input_slot, Causality, VarType};
@@ -121,10 +120,11 @@ impl Instance {
                 return self.error(&msg);
             }
         }
-        // The derivatives hold for this step only.
-        let zero = InputValues::zeros(self.base.rolls.len(), self.base.spans.len());
-        let rates = std::mem::replace(&mut self.rates, zero);
-        if let Err(e) = sim.set_inputs(self.inputs.clone(), rates) {
+        // The derivatives hold for this step only (copied, then cleared in
+        // place: a step allocates nothing for its inputs).
+        let held = sim.set_inputs_from(&self.inputs, &self.rates);
+        self.rates.clear();
+        if let Err(e) = held {
             let msg = format!("{f}: {e}");
             return self.error(&msg);
         }
