@@ -27,6 +27,7 @@ pub struct RollDynamics<T = f64> {
 ///
 /// with `d/dt(J*v_d/R) = (dJ/dt*v_d + J*dv_d/dt)/R - J*v_d*(dR/dt)/R^2`; the
 /// `dJ/dt*v_d/R` term only with `inertia_rate_term`, to match the roll equation.
+#[inline(always)]
 pub fn computed_torque<T: Scalar>(
     roll: &RollDynamics<T>,
     v_d: T,

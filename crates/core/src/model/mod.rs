@@ -793,6 +793,7 @@ impl Model {
     /// The web's speeds at span `i`'s ends on a line without geometry: the
     /// rolls' surface speeds, or over a slipping roll the web's own
     /// (LINES.md §3, from an evaluation).
+    #[inline(always)]
     fn end_speeds(&self, t: f64, i: usize, y: &[f64]) -> (f64, f64) {
         if self.any_slip() {
             let sc = self.evaluated(t, y);
