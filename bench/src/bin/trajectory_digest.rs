@@ -6,11 +6,13 @@
 //!
 //!     cargo run --release -p r2r-bench --bin trajectory_digest
 //!
-//! Each line: preset, n, method, the work counters and a 64-bit digest of
-//! every span's `T`, `w_50` and `E` every 10th communication point and of
-//! the final state (their bit patterns, FNV-style).
+//! Each line: preset, n (or the modal string's K), method, the work
+//! counters and a 64-bit digest of every span's `T`, `w_50` and `E` every
+//! 10th communication point and of the final state (their bit patterns,
+//! FNV-style).
 use r2r_bench::scenario;
 
+use r2r_core::machine::StringModel;
 use r2r_core::model::InputValues;
 use r2r_core::simulation::Simulation;
 use r2r_core::solver::Method;
@@ -24,16 +26,23 @@ fn mix(h: &mut u64, x: f64) {
 
 fn main() -> Result<(), String> {
     // Dormand-Prince for 1 s only: its steps at n = 50 are the grid's
-    // stability limit, and 1 s covers the ramp's start.
+    // stability limit, and 1 s covers the ramp's start. `Some(K)`: the
+    // modal string with K modes instead of the grid.
     let runs = [
-        ("uflex", 50, Method::Rk43, 5000),
-        ("uflex", 200, Method::Rk43, 5000),
-        ("two_span", 50, Method::Rk43, 5000),
-        ("uflex", 50, Method::DormandPrince54, 1000),
-        ("uflex", 50, Method::Verner65, 1000),
+        ("uflex", 50, None, Method::Rk43, 5000),
+        ("uflex", 200, None, Method::Rk43, 5000),
+        ("two_span", 50, None, Method::Rk43, 5000),
+        ("uflex", 50, None, Method::DormandPrince54, 1000),
+        ("uflex", 50, None, Method::Verner65, 1000),
+        ("uflex", 50, Some(4), Method::Rk43, 5000),
+        ("uflex", 50, Some(8), Method::Rk43, 5000),
     ];
-    for (preset, n, method, steps) in runs {
-        let machine = scenario::machine(preset, Some(n))?;
+    for (preset, n, modes, method, steps) in runs {
+        let mut machine = scenario::machine(preset, Some(n))?;
+        if let Some(k) = modes {
+            machine.parameters.string_model = StringModel::Modal;
+            machine.parameters.K = k;
+        }
         let (rolls, spans) = (machine.rolls.len(), machine.spans.len());
         let mut sim =
             Simulation::with_method(machine, 0.0, 1e-6, method).map_err(|e| e.to_string())?;
@@ -58,8 +67,12 @@ fn main() -> Result<(), String> {
             mix(&mut h, x);
         }
         let s = sim.stats();
+        let strings = match modes {
+            Some(k) => format!("K = {k}"),
+            None => format!("n = {n}"),
+        };
         println!(
-            "{preset} n = {n} {method:?}: {} rhs, {} accepted, {} rejected, digest {h:016x}",
+            "{preset} {strings} {method:?}: {} rhs, {} accepted, {} rejected, digest {h:016x}",
             s.rhs_evals, s.accepted, s.rejected
         );
     }
