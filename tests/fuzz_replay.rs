@@ -83,7 +83,8 @@ fn machine_toml_corpus() {
 /// and ends with the spans' slack and supercritical flags (u64 count + one
 /// byte each), the end code and roll (u64 each), then the line's modes
 /// (u64 count + a byte per dancer, none here; u64 count + a byte per span;
-/// u64 count + a byte per traction roll, none here) and the line switches'
+/// u64 count + a byte per traction roll, none here; u64 count + a byte per
+/// braked roll, none here) and the line switches'
 /// sides (u64 count, none here). `edits` gets the
 /// offset of the supercritical count and the number of spans; the header's
 /// payload length and checksum are made to match by the harness.
@@ -94,7 +95,7 @@ fn snapshot_tail_input(
     use fuzz_harness::state_bytes::{payload_len, Input, Mode};
     let spans = [1u32, 2, 4][usize::from(p)];
     let len = payload_len(usize::from(p), 2).expect("payload found");
-    let modes = 8 + (8 + spans) + 8 + 8;
+    let modes = 8 + (8 + spans) + 8 + 8 + 8;
     let count_at = len as u32 - modes - 16 - spans - 8;
     Input {
         preset: p,
