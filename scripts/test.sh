@@ -68,6 +68,34 @@ step() {
     echo "==== $name: exit $rc ($((SECONDS - start)) s, CPU $((CPU_NOW - cpu_start)) s)"
 }
 
+# A step run beside the next ones: pytest, the wheel's test and memcheck
+# each keep one core busy (fmpy runs, pip, valgrind), so on CI's two cores
+# two of them side by side take the time of one. Its output goes to its
+# log and is printed when collect_step waits for it.
+declare -A BG_PIDS=()
+bg_step() {
+    local name="$1"; shift
+    echo
+    echo "==== $name: $* (beside the next steps; its output follows when it ends)"
+    (
+        start=$SECONDS
+        "$@" >"$LOGS/$name.log" 2>&1
+        rc=$?
+        echo "$rc $((SECONDS - start))" >"$LOGS/.$name.status"
+    ) </dev/null &
+    BG_PIDS[$name]=$!
+}
+collect_step() {
+    local name="$1" rc secs
+    wait "${BG_PIDS[$name]}"
+    read -r rc secs <"$LOGS/.$name.status" || { rc=1; secs="?"; }
+    echo
+    echo "==== $name (ran beside the steps above):"
+    cat "$LOGS/$name.log"
+    STEPS+=("$name"); RESULTS+=("$rc")
+    echo "==== $name: exit $rc ($secs s)"
+}
+
 pytest_step() {
     "$VENV/bin/python" -m pytest tests/python -q -rfEs "$@"
     local rc=$?
@@ -104,13 +132,15 @@ if [ "${CI:-}" = true ] && [ -n "${R2R_CROSS_TARGET_DIR:-}" ]; then
 fi
 step cli cargo build --release -q -p r2r-cli
 step cargo-test cargo test --workspace --no-fail-fast
-step pytest pytest_step
 # The Python wheel (docs/python.md): built from the binaries fmu-build packed,
-# installed in a fresh venv without Rust, compared with fmu-build and r2r.
-step wheel bash tests/wheel/test_wheel.sh --no-build
+# installed in a fresh venv without Rust, compared with fmu-build and r2r;
+# beside pytest and memcheck (nothing of theirs is written by the other).
+bg_step wheel bash tests/wheel/test_wheel.sh --no-build
+step pytest pytest_step
 # Valgrind memcheck of one FMU (C driver and one fmpy run, ~20 s; every
 # preset: scripts/memcheck.sh without --ci).
 step memcheck scripts/memcheck.sh --ci
+collect_step wheel
 
 # Summary: each step, then the tests counted from the runners' own lines.
 echo
