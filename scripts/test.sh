@@ -105,7 +105,6 @@ pytest_step() {
 }
 
 step fmt cargo fmt --all -- --check
-step clippy cargo clippy --workspace --all-targets -- -D warnings
 # The layers: the core, the interface and fmu-build need no FMI bindings
 # (no fmi-sys, no libclang); the core forbids unsafe (scripts/check_layers.sh).
 step layers scripts/check_layers.sh
@@ -120,7 +119,7 @@ STEPS+=(venv); RESULTS+=("$venv_rc")
 step main-job scripts/main.sh --host-only
 # The FMUs and the command line (r2r, run_core) first: tests/fmi_import.rs,
 # the Python tests and the documentation test (tests/python/test_docs.py) use them.
-# (The examples and bench/ are not built here: clippy --all-targets compiles them, and a
+# (The examples and bench/ are not built here: the tests' build compiles and lints them, and a
 # release build of them would compile the dev-dependencies once more.)
 step fmu-build cargo run --release -q -p fmu-build -- --platforms linux64,win64,aarch64-linux
 # On CI the machine is thrown away after the run: the cross build's target
@@ -131,7 +130,28 @@ if [ "${CI:-}" = true ] && [ -n "${R2R_CROSS_TARGET_DIR:-}" ]; then
     echo "[disk] CI: removed the cross build's target directory after packaging"
 fi
 step cli cargo build --release -q -p r2r-cli
-step cargo-test cargo test --workspace --no-fail-fast
+# Clippy lints the workspace in the tests' own build: clippy-driver is the
+# workspace crates' compiler there (RUSTC_WORKSPACE_WRAPPER, as `cargo
+# clippy` sets it; the dependencies compile with rustc as before), so the
+# workspace is compiled once for both instead of checked once more (a
+# separate `cargo clippy --workspace --all-targets` took 230 s of CPU, the
+# dependencies' check included). The targets are --all-targets' (lib, bins,
+# tests, examples; the workspace has no benches). The tests run whatever the
+# lints say; the clippy step after them fails on any warning of that build,
+# as `-D warnings` would.
+CLIPPY_DRIVER="$(rustup which clippy-driver 2>/dev/null || command -v clippy-driver)"
+step cargo-test env RUSTC_WORKSPACE_WRAPPER="$CLIPPY_DRIVER" cargo test --workspace --no-fail-fast
+clippy_of_the_test_build() {
+    [ -x "$CLIPPY_DRIVER" ] || { echo "clippy-driver not found (rustup component add clippy)"; return 1; }
+    # cargo's summary line of each unit with warnings (replayed from its
+    # cache when the unit is fresh, so a warm run says the same).
+    if grep -E '^warning: .*generated [0-9]+ warnings?|^error: could not compile' "$LOGS/cargo-test.log"; then
+        echo "clippy: the lines above (their lints are in cargo-test's log)"
+        return 1
+    fi
+    echo "clippy: no warning in the workspace's build (clippy-driver $("$CLIPPY_DRIVER" --version 2>/dev/null))"
+}
+step clippy clippy_of_the_test_build
 # The Python wheel (docs/python.md): built from the binaries fmu-build packed,
 # installed in a fresh venv without Rust, compared with fmu-build and r2r;
 # beside pytest and memcheck (nothing of theirs is written by the other).
