@@ -30,6 +30,8 @@ done
 if grep -rnE '/ *"examples"|examples/[a-z_]+\.py.*(import|spec_from)|#\[path = "[^"]*examples/' tests/; then
     echo "layers: tests/ must not import from examples/ (shared code goes to coupling/ or bench/)"; status=1
 fi
-# The core builds and its unit tests compile on their own.
-cargo check -q -p r2r-core -p r2r-interface -p fmu-build --all-targets || status=1
+# The three build on their own, without the FMI faces (the release build
+# the main job's fmu-build is; their tests compile in the workspace's test
+# build).
+cargo build --release -q -p r2r-core -p r2r-interface -p fmu-build || status=1
 exit "$status"

@@ -106,7 +106,9 @@ pytest_step() {
 
 step fmt cargo fmt --all -- --check
 # The layers: the core, the interface and fmu-build need no FMI bindings
-# (no fmi-sys, no libclang); the core forbids unsafe (scripts/check_layers.sh).
+# (no fmi-sys, no libclang) and build on their own (the release build the
+# main job's fmu-build then reuses, made while the venv installs); the core
+# forbids unsafe (scripts/check_layers.sh).
 step layers scripts/check_layers.sh
 wait "$VENV_PID"
 venv_rc=$?
