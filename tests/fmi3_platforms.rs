@@ -21,8 +21,8 @@ use std::sync::OnceLock;
 
 mod platform_support;
 use platform_support::{
-    fmi_headers, have, root, run, skip, stdout_of, tmp_root, unpack, wine, wine_path, wine_prefix,
-    MINGW_GCC,
+    fmi_headers, have, pe_exports, root, run, skip, stdout_of, tmp_root, unpack, wine, wine_path,
+    wine_prefix, MINGW_GCC,
 };
 
 const AARCH64_GCC: &str = "aarch64-linux-gnu-gcc";
@@ -114,17 +114,7 @@ fn exports(p: Platform, lib: &Path) -> BTreeSet<String> {
                     .arg("-p")
                     .arg(lib),
             );
-            header
-                .split("[Ordinal/Name Pointer] Table")
-                .nth(1)
-                .unwrap_or_else(|| panic!("{}: no export table", lib.display()))
-                .lines()
-                .map(str::trim)
-                .take_while(|l| l.is_empty() || l.starts_with('['))
-                .filter_map(|l| l.split(']').nth(1))
-                .map(|n| n.trim().to_string())
-                .filter(|n| !n.is_empty())
-                .collect()
+            pe_exports(&header, lib)
         }
         _ => {
             let nm = if p == Platform::Aarch64Linux {

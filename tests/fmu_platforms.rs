@@ -26,8 +26,8 @@ use std::sync::OnceLock;
 
 mod platform_support;
 use platform_support::{
-    fmi_headers, have, root, run, skip, stdout_of, tmp_root, unpack, wine, wine_path, wine_prefix,
-    MINGW_GCC,
+    fmi_headers, have, pe_exports, root, run, skip, stdout_of, tmp_root, unpack, wine, wine_path,
+    wine_prefix, MINGW_GCC,
 };
 
 const PRESETS: [&str; 3] = ["one_span", "two_span", "uflex"];
@@ -149,18 +149,7 @@ fn linux64_checks(so: &Path, want: &BTreeSet<String>) {
 
 fn win64_checks(dll: &Path, want: &BTreeSet<String>) {
     let header = stdout_of(Command::new(MINGW_OBJDUMP).arg("-p").arg(dll));
-    // The export name table: lines "\t[   3] fmi2DoStep" after its heading.
-    let exported: BTreeSet<String> = header
-        .split("[Ordinal/Name Pointer] Table")
-        .nth(1)
-        .unwrap_or_else(|| panic!("{}: no export table", dll.display()))
-        .lines()
-        .map(str::trim)
-        .take_while(|l| l.is_empty() || l.starts_with('['))
-        .filter_map(|l| l.split(']').nth(1))
-        .map(|n| n.trim().to_string())
-        .filter(|n| !n.is_empty())
-        .collect();
+    let exported = pe_exports(&header, dll);
     assert_eq!(&exported, want, "{}: export table", dll.display());
 
     let dlls: Vec<String> = header

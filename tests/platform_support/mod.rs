@@ -3,6 +3,7 @@
 //! FMU, and the tests' own Wine prefix.
 #![allow(dead_code)] // each test binary uses its own part
 
+use std::collections::BTreeSet;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
@@ -74,6 +75,22 @@ pub fn fmi_headers(standard: &str) -> PathBuf {
         .map(|d| d.join(standard).join("headers"))
         .find(|d| d.is_dir())
         .unwrap_or_else(|| panic!("the {standard} headers of fmi-sys"))
+}
+
+/// The names in a Windows DLL's export table (mingw's `objdump -p`: the
+/// lines "\t[   3] fmi2DoStep" after its heading).
+pub fn pe_exports(objdump_output: &str, dll: &Path) -> BTreeSet<String> {
+    objdump_output
+        .split("[Ordinal/Name Pointer] Table")
+        .nth(1)
+        .unwrap_or_else(|| panic!("{}: no export table", dll.display()))
+        .lines()
+        .map(str::trim)
+        .take_while(|l| l.is_empty() || l.starts_with('['))
+        .filter_map(|l| l.split(']').nth(1))
+        .map(|n| n.trim().to_string())
+        .filter(|n| !n.is_empty())
+        .collect()
 }
 
 /// What Wine calls a Linux path: its drive Z: is the root.

@@ -33,6 +33,10 @@ fn profile(p: &SpanProfile, kind: ArrayKind) -> &[f64] {
     }
 }
 
+/// Why a variable is refused as an unknown of a derivative.
+const NOT_AN_UNKNOWN: &str =
+    "is not an unknown: the unknowns are the Float64 outputs (arrays included) and the state derivatives";
+
 impl Instance {
     /// A variable's name for a message.
     fn name_of(&self, vr: u32) -> String {
@@ -157,13 +161,7 @@ impl Instance {
             .counted(f, knowns, "nSeed", seed.len(), "knowns")
             .and_then(|_| self.counted(f, unknowns, "nSensitivity", sensitivity.len(), "unknowns"))
             .and_then(|_| self.check_knowns(f, knowns))
-            .and_then(|()| {
-                self.sources(
-                    f,
-                    unknowns,
-                    "is not an unknown: the unknowns are the Float64 outputs (arrays included) and the state derivatives",
-                )
-            });
+            .and_then(|()| self.sources(f, unknowns, NOT_AN_UNKNOWN));
         let sources = match checked {
             Ok(s) => s,
             Err(m) => return self.error(&m),
@@ -225,13 +223,7 @@ impl Instance {
             .counted(f, unknowns, "nSeed", seed.len(), "unknowns")
             .and_then(|_| self.counted(f, knowns, "nSensitivity", sensitivity.len(), "knowns"))
             .and_then(|_| self.check_knowns(f, knowns))
-            .and_then(|()| {
-                self.sources(
-                    f,
-                    unknowns,
-                    "is not an unknown: the unknowns are the Float64 outputs (arrays included) and the state derivatives",
-                )
-            });
+            .and_then(|()| self.sources(f, unknowns, NOT_AN_UNKNOWN));
         let sources = match checked {
             Ok(s) => s,
             Err(m) => return self.error(&m),
