@@ -16,8 +16,7 @@ use r2r_core::model::InputValues;
 use r2r_core::simulation::{Simulation, StepOutcome};
 use r2r_core::Machine;
 
-#[path = "support/speed_loop.rs"]
-mod speed_loop;
+use crate::speed_loop;
 use speed_loop::{builtin_run, max_difference, tensions, v_ref, Tensions};
 
 /// The speed reference of the tension-control runs: 0 to 1 m/s in 2 s as

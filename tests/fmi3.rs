@@ -5,8 +5,8 @@
 //! out of sequence are refused. fmpy's validation and runs are in
 //! tests/python/test_fmi3.py.
 
-mod fmi3_support;
-mod fmi_support;
+use crate::fmi3_support;
+use crate::fmi_support;
 
 use fmi3_support::{Fmu3, ERROR as ERROR3, OK as OK3, WARNING as WARNING3};
 use r2r_core::machine::{Machine, PRESETS};

@@ -2,7 +2,7 @@
 //! a switch, the adjoint derivative against the directional one, FMU
 //! states that give the same run twice.
 
-mod fmi3_support;
+use crate::fmi3_support;
 
 use fmi3_support::{Fmu3, OK, WARNING};
 use r2r_core::machine::Machine;

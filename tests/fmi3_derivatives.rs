@@ -5,7 +5,7 @@
 //! wrong sizes and of arrays that are no known or no unknown; and the
 //! core's messages naming FMI 3.0's functions.
 
-mod fmi3_support;
+use crate::fmi3_support;
 
 use fmi3_support::{Fmu3, ERROR, OK};
 use r2r_core::machine::Machine;

@@ -19,7 +19,7 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::sync::OnceLock;
 
-mod platform_support;
+use crate::platform_support;
 use platform_support::{
     fmi_headers, have, pe_exports, root, run, skip, stdout_of, tmp_root, unpack, wine, wine_path,
     wine_prefix, MINGW_GCC,

@@ -4,7 +4,7 @@
 //! turning replaying across them bit for bit, and a breakaway torque
 //! below the running one refused by fmi2Instantiate by name.
 
-mod fmi_support;
+use crate::fmi_support;
 use fmi_support::*;
 use fmi_sys::fmi2::*;
 use r2r_core::machine::Machine;

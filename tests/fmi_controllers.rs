@@ -3,7 +3,7 @@
 //! component named by `resources/component.toml`; the loop of
 //! examples/closed_loop_fmpy.py, with the same numbers.
 
-mod fmi_support;
+use crate::fmi_support;
 use fmi_support::*;
 
 use r2r_core::Machine;

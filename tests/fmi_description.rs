@@ -2,7 +2,7 @@
 //! generator writes. After a deliberate change of the variable table,
 //! regenerate them with
 //!
-//!     REGENERATE=1 cargo test --test fmi_description
+//!     REGENERATE=1 cargo test --test integration fmi_description
 //!
 //! which writes the files and then fails on purpose (a run that regenerates
 //! proves nothing); review the diff and run the test again without it.
@@ -43,7 +43,7 @@ fn checked_in_model_descriptions_match_the_generator() {
     assert!(
         stale.is_empty(),
         "generated modelDescription differs from {stale:?}; regenerate with \
-         `REGENERATE=1 cargo test --test fmi_description` and review the diff"
+         `REGENERATE=1 cargo test --test integration fmi_description` and review the diff"
     );
 }
 

@@ -1,7 +1,7 @@
 //! End of run (fmi2Discard) and slack / supercritical episodes
 //! (fmi2Warning with one log line) through the C ABI.
 
-mod fmi_support;
+use crate::fmi_support;
 use fmi_support::*;
 use r2r_core::machine::{Machine, CORE_RADIUS_MARGIN};
 

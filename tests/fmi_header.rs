@@ -2,9 +2,9 @@
 //! program compiled against it and the built library runs an FMU. After a
 //! deliberate change of the exports, regenerate the header with
 //!
-//!     REGENERATE=1 cargo test --test fmi_header
+//!     REGENERATE=1 cargo test --test integration fmi_header
 
-mod fmi_support;
+use crate::fmi_support;
 use fmi_support::{library_path, Resources};
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -56,7 +56,7 @@ fn checked_in_header_matches_cbindgen() {
     assert!(
         on_disk == header,
         "include/r2r_web.h differs from cbindgen's output; regenerate with \
-         `REGENERATE=1 cargo test --test fmi_header` and review the diff"
+         `REGENERATE=1 cargo test --test integration fmi_header` and review the diff"
     );
     for f in [
         "fmi2Instantiate",

@@ -2,7 +2,7 @@
 //! people (src/numbers.rs): no binary tails such as `0.10999999999999999`
 //! or `2.9999999999999997e-5`; the modelDescription.xml keeps exact text.
 
-mod fmi_support;
+use crate::fmi_support;
 use fmi_support::*;
 use r2r_core::machine::Machine;
 use r2r_interface::description::documentation_html;

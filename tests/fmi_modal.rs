@@ -6,7 +6,7 @@
 //! derivatives are the core's; switching a grid instance to the modal
 //! string in Model Exchange is refused (it changes the states).
 
-mod fmi_support;
+use crate::fmi_support;
 use fmi_support::*;
 use fmi_sys::fmi2::*;
 use r2r_core::machine::StringModel;

@@ -4,7 +4,7 @@
 //! `span[i].broken` as a Boolean, the load cell's forces as Reals; a bad
 //! loading value is refused by name.
 
-mod fmi_support;
+use crate::fmi_support;
 use fmi_support::*;
 use fmi_sys::fmi2::*;
 use r2r_core::machine::Machine;

@@ -1,7 +1,7 @@
 //! The FMI 2.0 CS runtime through the C ABI of the built cdylib: state
 //! machine, value checks, logging, instantiation refusals, reset.
 
-mod fmi_support;
+use crate::fmi_support;
 use fmi_support::*;
 use fmi_sys::fmi2::*;
 use std::ffi::{CStr, CString};

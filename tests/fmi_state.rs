@@ -1,7 +1,7 @@
 //! FMU state through the C ABI: get/set replay, serialization round trip
 //! across instances, and refusal of foreign or damaged buffers.
 
-mod fmi_support;
+use crate::fmi_support;
 use fmi_support::*;
 use fmi_sys::fmi2::fmi2FMUstate;
 use std::ptr::null_mut;

@@ -4,7 +4,7 @@
 //! target is in its corpus; the named tests below pin those found by
 //! fuzzing (docs/fuzzing.md).
 
-mod fuzz_harness;
+use crate::fuzz_harness;
 
 use libloading::Library;
 use std::path::{Path, PathBuf};

@@ -5,8 +5,7 @@
 //! roll geometry) to 1e-6 of each signal's largest magnitude, displacements
 //! and energies to 1e-4, booleans exactly.
 
-#[path = "support/data.rs"]
-mod data;
+use crate::data;
 
 use data::golden_text;
 use r2r_core::model::{InputValues, Outputs};
@@ -265,7 +264,7 @@ fn golden_runs_with_verner() {
 /// at K = 4..32, against the modal string at K = 96 (docs/PERFORMANCE.md
 /// "The modal string against the grid"): the worst displacement or energy
 /// column's largest difference relative to its largest magnitude. Prints;
-/// run with `cargo test --test golden -- --ignored --nocapture`.
+/// run with `cargo test --test integration golden:: -- --ignored --nocapture`.
 #[test]
 #[ignore]
 fn golden_scenarios_grid_and_modal_side_by_side() {

@@ -17,8 +17,7 @@ use r2r_core::model::{InputValues, Outputs};
 use r2r_core::simulation::{EndReason, Simulation, StepOutcome};
 use r2r_core::Machine;
 
-#[path = "support/speed_loop.rs"]
-mod speed_loop;
+use crate::speed_loop;
 use speed_loop::{builtin_run, max_difference, tensions, v_ref, Tensions};
 
 const T_END: f64 = 3.0;
