@@ -36,6 +36,8 @@ fn main() -> Result<(), String> {
         ("uflex", 50, None, Method::Verner65, 1000),
         ("uflex", 50, Some(4), Method::Rk43, 5000),
         ("uflex", 50, Some(8), Method::Rk43, 5000),
+        ("dancer_line", 50, None, Method::Rk43, 5000),
+        ("pull_roll", 50, None, Method::Rk43, 5000),
     ];
     for (preset, n, modes, method, steps) in runs {
         let mut machine = scenario::machine(preset, Some(n))?;

@@ -6,7 +6,7 @@
 //! tensions exactly as the right-hand side does.
 
 use super::switches::LineEvent;
-use super::Model;
+use super::{Buffers, Model};
 
 impl Model {
     /// Brake `j`'s roll (machine index) and its breakaway torque.
@@ -19,7 +19,11 @@ impl Model {
     /// `R*(T_down - T_up) + tau - b_v*Omega` (an idler has no `dJ/dt`).
     /// A braked roll is an idler (validation): both spans exist.
     pub fn brake_torque_at(&self, t: f64, k: usize, y: &[f64]) -> f64 {
-        let sc = self.evaluated(t, y);
+        self.brake_torque_in(k, &self.evaluated(t, y))
+    }
+
+    /// [`Model::brake_torque_at`] from the evaluation `sc` at (t, y).
+    fn brake_torque_in(&self, k: usize, sc: &Buffers<f64>) -> f64 {
         let st = &sc.rolls[k];
         let (t_up, t_down) = (sc.spans[k - 1].tension, sc.spans[k].tension);
         st.r * (t_down - t_up) + st.tau - self.machine.rolls[k].b_v * st.omega
@@ -29,19 +33,30 @@ impl Model {
     /// turning in sense `s`, `s*Omega`, or where the roll is exactly at
     /// rest (just broken away) `s*torque - C`, the side its acceleration
     /// takes it to. Both `>= 0` while the mode holds.
-    pub(super) fn brake_indicator(&self, t: f64, j: usize, y: &[f64]) -> f64 {
+    /// `evaluation`: the one at (t, y), if at hand.
+    pub(super) fn brake_indicator(
+        &self,
+        t: f64,
+        j: usize,
+        y: &[f64],
+        evaluation: Option<&Buffers<f64>>,
+    ) -> f64 {
         let Some((k, c_static)) = self.brake_roll(j) else {
             return 1.0;
         };
+        let torque = || match evaluation {
+            Some(sc) => self.brake_torque_in(k, sc),
+            None => self.brake_torque_at(t, k, y),
+        };
         match self.modes.brake[j] {
-            0 => c_static - self.brake_torque_at(t, k, y).abs(),
+            0 => c_static - torque().abs(),
             s => {
                 let s = f64::from(s);
                 let omega = y[self.layout.omega(k)];
                 if omega != 0.0 {
                     s * omega
                 } else {
-                    s * self.brake_torque_at(t, k, y) - self.machine.rolls[k].C
+                    s * torque() - self.machine.rolls[k].C
                 }
             }
         }
@@ -70,7 +85,7 @@ impl Model {
                 events.push(LineEvent::BrokeAway { roll: k, turning });
                 continue;
             }
-            if self.brake_indicator(t, j, y) >= 0.0 {
+            if self.brake_indicator(t, j, y, None) >= 0.0 {
                 continue;
             }
             y[self.layout.omega(k)] = 0.0;

@@ -4,7 +4,7 @@
 //! expressions as the evaluation (`line_rhs.rs`).
 
 use super::line::LineData;
-use super::{energy, roll, tension, Model};
+use super::{energy, roll, tension, Buffers, Model};
 use crate::geometry;
 
 /// One span's ends on a line with geometry ([`Model::line_span`]).
@@ -56,12 +56,24 @@ impl LineSpan {
 #[derive(Debug, Clone, Default)]
 pub struct LineSpans {
     spans: Vec<LineSpan>,
+    /// The evaluation at the same (t, y) on a machine with traction or
+    /// braked rolls: each of their indicators, and every span's ends while
+    /// a roll slips, read it (each formed its own before: pull_roll's two
+    /// traction rolls cost two evaluations after every step, and a slip
+    /// one more per span).
+    evaluation: Option<Buffers<f64>>,
 }
 
 impl LineSpans {
     /// Span `i`'s ends, `None` without geometry.
     pub(super) fn get(&self, i: usize) -> Option<LineSpan> {
         self.spans.get(i).copied()
+    }
+
+    /// The evaluation at the spans' (t, y), where the machine has traction
+    /// or braked rolls.
+    pub(super) fn evaluation(&self) -> Option<&Buffers<f64>> {
+        self.evaluation.as_ref()
     }
 }
 
@@ -94,15 +106,21 @@ impl Model {
     /// each span's ends twice (its condition, its break).
     pub fn look_at_line(&self, t: f64, y: &[f64], out: &mut LineSpans) {
         out.spans.clear();
+        let switches_read_it = self.traction.is_some() || !self.modes.brake.is_empty();
+        out.evaluation = switches_read_it.then(|| self.evaluated(t, y));
         let Some(line) = self.line.as_ref() else {
             return;
         };
         // Over a slipping roll the web moves at its own speed (LINES.md §3):
         // one evaluation gives every roll's.
-        let web_speeds = self.any_slip().then(|| self.evaluated(t, y));
+        let web_speeds = if self.any_slip() {
+            out.evaluation.as_ref()
+        } else {
+            None
+        };
         let roll = |k: usize| {
             let mut r = self.line_roll(line, t, k, y);
-            if let Some(sc) = &web_speeds {
+            if let Some(sc) = web_speeds {
                 r.2 = sc.rolls[k].vw;
             }
             r

@@ -795,9 +795,25 @@ impl Model {
     /// (LINES.md §3, from an evaluation).
     #[inline(always)]
     fn end_speeds(&self, t: f64, i: usize, y: &[f64]) -> (f64, f64) {
+        self.end_speeds_from(t, i, y, None)
+    }
+
+    /// [`Model::end_speeds`] with the evaluation at (t, y) given, if one is
+    /// at hand ([`LineSpans::evaluation`]).
+    #[inline(always)]
+    fn end_speeds_from(
+        &self,
+        t: f64,
+        i: usize,
+        y: &[f64],
+        evaluation: Option<&Buffers<f64>>,
+    ) -> (f64, f64) {
         if self.any_slip() {
-            let sc = self.evaluated(t, y);
-            return (sc.rolls[i].vw, sc.rolls[i + 1].vw);
+            let speeds = |sc: &Buffers<f64>| (sc.rolls[i].vw, sc.rolls[i + 1].vw);
+            return match evaluation {
+                Some(sc) => speeds(sc),
+                None => speeds(&self.evaluated(t, y)),
+            };
         }
         (self.surface_speed(t, i, y), self.surface_speed(t, i + 1, y))
     }
@@ -891,7 +907,7 @@ impl Model {
     /// [`Model::v_star`], bit for bit. What Co-Simulation checks after
     /// every step.
     pub fn span_condition(&self, t: f64, i: usize, y: &[f64]) -> SpanCondition {
-        self.condition_with(t, i, y, self.line_span(t, i, y))
+        self.condition_with(t, i, y, self.line_span(t, i, y), None)
     }
 
     /// [`Model::span_condition`] with the line's spans from
@@ -903,7 +919,7 @@ impl Model {
         y: &[f64],
         ends: &line_span::LineSpans,
     ) -> SpanCondition {
-        self.condition_with(t, i, y, ends.get(i))
+        self.condition_with(t, i, y, ends.get(i), ends.evaluation())
     }
 
     fn condition_with(
@@ -912,6 +928,7 @@ impl Model {
         i: usize,
         y: &[f64],
         line_span: Option<line_span::LineSpan>,
+        evaluation: Option<&Buffers<f64>>,
     ) -> SpanCondition {
         if let Some(e) = line_span {
             let elastic = y[self.layout.tension(i)];
@@ -920,7 +937,7 @@ impl Model {
                 v_star: e.v_star(elastic, &self.machine.web),
             };
         }
-        let (v_up, v_down) = self.end_speeds(t, i, y);
+        let (v_up, v_down) = self.end_speeds_from(t, i, y, evaluation);
         SpanCondition {
             taut_margin: self.margin_between(i, y, v_up, v_down),
             v_star: self.v_star_between(i, y, v_up, v_down),

@@ -7,7 +7,7 @@
 
 use super::line::LineData;
 use super::line_span::{LineSpan, LineSpans};
-use super::{ramp, Model};
+use super::{ramp, Buffers, Model};
 use crate::geometry::dancer::{generalised_force, web_force};
 use crate::geometry::Vec2;
 
@@ -83,27 +83,30 @@ impl Model {
 
     /// The value of `which` at (t, y): its sign changes where it switches.
     pub fn line_indicator(&self, t: f64, which: LineSwitch, y: &[f64]) -> f64 {
-        self.indicator_with(t, which, y, |i| self.line_span(t, i, y))
+        self.indicator_with(t, which, y, |i| self.line_span(t, i, y), None)
     }
 
     /// [`Model::line_indicator`] with the spans from [`Model::look_at_line`]
     /// at the same (t, y): the same value, bit for bit.
     pub fn line_indicator_on(&self, t: f64, which: LineSwitch, y: &[f64], ends: &LineSpans) -> f64 {
-        self.indicator_with(t, which, y, |i| ends.get(i))
+        self.indicator_with(t, which, y, |i| ends.get(i), ends.evaluation())
     }
 
+    /// `evaluation`: the one at (t, y), if at hand (the traction and brake
+    /// switches read one).
     fn indicator_with(
         &self,
         t: f64,
         which: LineSwitch,
         y: &[f64],
         span: impl Fn(usize) -> Option<LineSpan>,
+        evaluation: Option<&Buffers<f64>>,
     ) -> f64 {
         if let LineSwitch::Slip { traction } = which {
-            return self.traction_indicator(t, traction, y);
+            return self.traction_indicator(t, traction, y, evaluation);
         }
         if let LineSwitch::Brake { brake } = which {
-            return self.brake_indicator(t, brake, y);
+            return self.brake_indicator(t, brake, y, evaluation);
         }
         let Some(line) = &self.line else {
             return 1.0;

@@ -55,8 +55,17 @@ impl Model {
 
     /// Traction roll `j`'s reading at (t, y).
     pub fn traction_reading(&self, t: f64, j: usize, y: &[f64]) -> Option<TractionReading> {
+        self.traction.as_ref()?.rolls.get(j)?;
+        self.traction_reading_in(j, &self.evaluated(t, y))
+    }
+
+    /// [`Model::traction_reading`] from the evaluation `sc` at (t, y).
+    pub(super) fn traction_reading_in(
+        &self,
+        j: usize,
+        sc: &Buffers<f64>,
+    ) -> Option<TractionReading> {
         let tr = self.traction.as_ref()?.rolls.get(j)?;
-        let sc = self.evaluated(t, y);
         let k = tr.roll;
         let st = &sc.traction[j];
         let (t_up, t_down) = (sc.spans[k - 1].tension, sc.spans[k].tension);
@@ -74,8 +83,19 @@ impl Model {
     /// The switch of traction roll `j` at (t, y): sticking,
     /// `F_max(mu) - |T_down - T_up|`; slipping, `sgn*(V_web - R*Omega)`
     /// with the sign of the slip (both > 0 while the mode holds).
-    pub(super) fn traction_indicator(&self, t: f64, j: usize, y: &[f64]) -> f64 {
-        let Some(r) = self.traction_reading(t, j, y) else {
+    /// `evaluation`: the one at (t, y), if at hand.
+    pub(super) fn traction_indicator(
+        &self,
+        t: f64,
+        j: usize,
+        y: &[f64],
+        evaluation: Option<&Buffers<f64>>,
+    ) -> f64 {
+        let reading = match evaluation {
+            Some(sc) => self.traction_reading_in(j, sc),
+            None => self.traction_reading(t, j, y),
+        };
+        let Some(r) = reading else {
             return 1.0;
         };
         match self.modes.slip[j] {

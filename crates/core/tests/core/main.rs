@@ -13,6 +13,7 @@ mod geometry_span_equation;
 mod line_brake;
 mod line_events;
 mod line_model;
+mod line_step_checks;
 mod line_traction;
 mod line_validation;
 mod model_alloc;
