@@ -34,4 +34,7 @@ cargo run --release -q -p fmu-build -- --fmi 2 --platforms linux64 --out "$work"
 echo "== Co-Simulation, the FMU's RK4(3) (uptime: $(cut -d' ' -f1-3 /proc/loadavg))"
 "$target/release/modal" speed
 echo "== Model Exchange, fmpy's CVode"
-"${PYTHON:-.venv/bin/python}" bench/modal_me.py "$work/r2r_uflex.fmu" "$work/r2r_uflex_modal.fmu"
+# fmpy warns of every input the table leaves at its start value (the
+# torques, the disturbances): by design here, so those lines are dropped.
+"${PYTHON:-.venv/bin/python}" bench/modal_me.py "$work/r2r_uflex.fmu" "$work/r2r_uflex_modal.fmu" 2>&1 |
+    grep -v '^Warning: missing input for variable'
