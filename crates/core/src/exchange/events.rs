@@ -47,7 +47,7 @@ use crate::machine::row::parameter;
 use crate::machine::{Causality, Row, Variability, CORE_RADIUS_MARGIN};
 use crate::model::energy::MIN_WAVE_SPEED;
 use crate::model::Owner;
-use crate::model::{roll, LineSwitch, Model};
+use crate::model::{roll, LineSpans, LineSwitch, Model};
 
 /// The kinds of indicator, in the order of [`indicators`]: the access of
 /// their rows ([`INDICATORS`]).
@@ -259,10 +259,11 @@ pub fn value(model: &Model, which: Indicator, t: f64, y: &[f64]) -> f64 {
     let machine = model.machine();
     match which {
         Indicator::Taut { span } => model.taut_margin(t, span, y),
-        Indicator::Subcritical { span } => {
-            let c = (model.span_tension(t, span, y) / machine.web.mass_per_length()).sqrt();
-            c.max(MIN_WAVE_SPEED) - model.span_speed(t, span, y).abs()
-        }
+        Indicator::Subcritical { span } => subcritical_margin(
+            model,
+            model.span_tension(t, span, y),
+            model.span_speed(t, span, y),
+        ),
         Indicator::WebLeft { roll: k } => {
             let r = &machine.rolls[k];
             let rc = r.Rc.unwrap_or(0.0);
@@ -275,6 +276,13 @@ pub fn value(model: &Model, which: Indicator, t: f64, y: &[f64]) -> f64 {
         }
         Indicator::Brake { brake, .. } => model.line_indicator(t, LineSwitch::Brake { brake }, y),
     }
+}
+
+/// The `Subcritical` indicator of a span with transmitted tension
+/// `tension` and transport speed `speed`: `max(c, MIN_WAVE_SPEED) - |v|`.
+fn subcritical_margin(model: &Model, tension: f64, speed: f64) -> f64 {
+    let c = (tension / model.machine().web.mass_per_length()).sqrt();
+    c.max(MIN_WAVE_SPEED) - speed.abs()
 }
 
 impl Indicator {
@@ -291,9 +299,28 @@ impl Indicator {
 }
 
 /// Every indicator at (t, y) into `z` (same order as [`indicators`]).
+///
+/// Every indicator reads one look at the line at (t, y) (the spans' ends
+/// and, on a machine with traction or braked rolls, one evaluation): the
+/// values of [`value`], bit for bit, where each of pull_roll's traction
+/// indicators, and each span's two while a roll slipped, formed an
+/// evaluation of its own.
 pub fn values(model: &Model, list: &[Indicator], t: f64, y: &[f64], z: &mut [f64]) {
+    let mut look = LineSpans::default();
+    model.look_at_line(t, y, &mut look);
     for (zi, which) in z.iter_mut().zip(list) {
-        *zi = value(model, *which, t, y);
+        *zi = match *which {
+            Indicator::Taut { span } => model.taut_margin_on(t, span, y, &look),
+            Indicator::Subcritical { span } => subcritical_margin(
+                model,
+                model.span_tension_on(t, span, y, &look),
+                model.span_speed_on(t, span, y, &look),
+            ),
+            other => match other.line_switch() {
+                Some(w) => model.line_indicator_on(t, w, y, &look),
+                None => value(model, other, t, y),
+            },
+        };
     }
 }
 

@@ -1,13 +1,15 @@
-//! The checks after every Co-Simulation step read one look at the line
+//! The checks after every Co-Simulation step and Model Exchange's event
+//! indicators (`exchange::events::values`) read one look at the line
 //! (`Model::look_at_line`), with one evaluation where rolls have traction
-//! or a brake; they must give the span conditions and the switch
-//! indicators of the per-span and per-switch functions bit for bit, or
-//! Co-Simulation's switches would land where Model Exchange's indicators
-//! do not. Checked through a slip on a line without geometry, through holds
+//! or a brake; they must give the values of the per-span and per-switch
+//! functions bit for bit, or Co-Simulation's switches would land where
+//! Model Exchange's indicators do not, and an indicator asked alone would
+//! differ from the same one asked with the others. Checked through a slip on a line without geometry, through holds
 //! and breakaways of a braked idler, and through a slip episode on the
 //! preset pull_roll (geometry, two traction rolls). The dancer's stop and
 //! the break are checked the same way in line_events.rs.
 
+use r2r_core::exchange::events;
 use r2r_core::machine::Machine;
 use r2r_core::model::{start_inputs, InputValues, LineSpans};
 use r2r_core::simulation::{NoticeKind, Simulation, StepOutcome};
@@ -61,6 +63,13 @@ fn compare_each_step(
             );
             assert_eq!(one.to_bits(), each.to_bits(), "t = {t}, {w:?}");
             compared += 1;
+        }
+        let list = events::indicators(model);
+        let mut all = vec![0.0; list.len()];
+        events::values(model, &list, t, y, &mut all);
+        for (z, &which) in all.iter().zip(&list) {
+            let alone = events::value(model, which, t, y);
+            assert_eq!(z.to_bits(), alone.to_bits(), "t = {t}, {which:?}");
         }
     }
     (seen, compared)
