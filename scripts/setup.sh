@@ -25,12 +25,23 @@ apt_install() {
     as_root apt-get install -y -qq --no-install-recommends "$@"
 }
 
+# Installs those of the packages "$@" that are not installed yet; says which
+# could not be, and returns non-zero, if apt fails.
+ensure_packages() {
+    local missing=() p
+    for p in "$@"; do
+        dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+    done
+    [ "${#missing[@]}" = 0 ] && return 0
+    apt_install "${missing[@]}" || {
+        echo "[setup] could not install ${missing[*]}" >&2
+        return 1
+    }
+}
+
 # fmi-sys runs bindgen, which needs libclang.
 ensure_libclang() {
-    if dpkg-query -W -f='${Status}' libclang-dev 2>/dev/null | grep -q "install ok installed"; then
-        return 0
-    fi
-    apt_install libclang-dev
+    ensure_packages libclang-dev
 }
 
 # The win64 binaries (fmu-build --platforms win64) and their test under Wine:
@@ -43,16 +54,10 @@ ensure_libclang() {
 WINDOWS_TOOLCHAIN_PACKAGES=(rustc-web cargo-web rust-web-src libstd-rust-web-dev
     gcc-mingw-w64-x86-64 wine wine64)
 ensure_windows_toolchain() {
-    local missing=() p
-    for p in "${WINDOWS_TOOLCHAIN_PACKAGES[@]}"; do
-        dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-    done
-    if [ "${#missing[@]}" != 0 ]; then
-        apt_install "${missing[@]}" || {
-            echo "[setup] could not install ${missing[*]}: FMUs get binaries/linux64 only" >&2
-            return 1
-        }
-    fi
+    ensure_packages "${WINDOWS_TOOLCHAIN_PACKAGES[@]}" || {
+        echo "[setup] FMUs get binaries/linux64 only" >&2
+        return 1
+    }
     # The std build for the target takes minutes: keep the cross build's
     # target directory outside the clone, so fresh clones reuse it (fmu-build
     # locks it and rebuilds only the workspace crates after another clone's build).
@@ -66,16 +71,10 @@ ensure_windows_toolchain() {
 AARCH64_TOOLCHAIN_PACKAGES=(crossbuild-essential-arm64 qemu-user)
 ensure_aarch64_toolchain() {
     ensure_windows_toolchain || return 1
-    local missing=() p
-    for p in "${AARCH64_TOOLCHAIN_PACKAGES[@]}"; do
-        dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-    done
-    if [ "${#missing[@]}" != 0 ]; then
-        apt_install "${missing[@]}" || {
-            echo "[setup] could not install ${missing[*]}: FMI 3.0 FMUs get no aarch64-linux binary" >&2
-            return 1
-        }
-    fi
+    ensure_packages "${AARCH64_TOOLCHAIN_PACKAGES[@]}" || {
+        echo "[setup] FMI 3.0 FMUs get no aarch64-linux binary" >&2
+        return 1
+    }
 }
 
 ensure_cargo() {

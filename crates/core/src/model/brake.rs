@@ -44,10 +44,7 @@ impl Model {
         let Some((k, c_static)) = self.brake_roll(j) else {
             return 1.0;
         };
-        let torque = || match evaluation {
-            Some(sc) => self.brake_torque_in(k, sc),
-            None => self.brake_torque_at(t, k, y),
-        };
+        let torque = || self.evaluated_or(t, y, evaluation, |sc| self.brake_torque_in(k, sc));
         match self.modes.brake[j] {
             0 => c_static - torque().abs(),
             s => {

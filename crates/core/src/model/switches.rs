@@ -150,7 +150,7 @@ impl Model {
                 if self.modes.broken[i] {
                     -limit
                 } else {
-                    limit - self.tension_with(t, i, y, span(i), evaluation)
+                    limit - self.tension_of(i, y, self.ends_with(t, i, y, span(i), evaluation))
                 }
             }
             LineSwitch::Slip { .. } | LineSwitch::Brake { .. } => 1.0,

@@ -47,6 +47,21 @@ impl Model {
         sc
     }
 
+    /// `f` of the evaluation at (t, y): `evaluation` where one is at hand
+    /// (a look at the line's, `LineSpans::evaluation`), else a fresh one.
+    pub(super) fn evaluated_or<R>(
+        &self,
+        t: f64,
+        y: &[f64],
+        evaluation: Option<&Buffers<f64>>,
+        f: impl FnOnce(&Buffers<f64>) -> R,
+    ) -> R {
+        match evaluation {
+            Some(sc) => f(sc),
+            None => f(&self.evaluated(t, y)),
+        }
+    }
+
     /// Some roll slips: the spans' tensions then depend on the web's speed
     /// over it, which only an evaluation gives.
     pub(super) fn any_slip(&self) -> bool {
@@ -91,10 +106,7 @@ impl Model {
         y: &[f64],
         evaluation: Option<&Buffers<f64>>,
     ) -> f64 {
-        let reading = match evaluation {
-            Some(sc) => self.traction_reading_in(j, sc),
-            None => self.traction_reading(t, j, y),
-        };
+        let reading = self.evaluated_or(t, y, evaluation, |sc| self.traction_reading_in(j, sc));
         let Some(r) = reading else {
             return 1.0;
         };

@@ -216,8 +216,9 @@ fn cs_span_breaks_where_its_tension_reaches_the_limit() {
 /// the rolls (`Model::look_at_line`); they must give the span conditions
 /// and switch indicators of the per-span functions (`Model::line_span`)
 /// bit for bit, or Co-Simulation's switches would land where Model
-/// Exchange's indicators do not: checked along a run whose dancer moves
-/// onto its stop, stays there and is released, and whose last span breaks.
+/// Exchange's indicators do not (line_step_checks.rs's comparison):
+/// checked along a run whose dancer moves onto its stop, stays there and
+/// is released, and whose last span breaks.
 #[test]
 fn step_checks_from_one_pass_equal_the_per_span_values() {
     let m = breaking_line();
@@ -232,32 +233,7 @@ fn step_checks_from_one_pass_equal_the_per_span_values() {
                     .iter()
                     .map(|n| n.kind),
             );
-            let (t, y, model) = (sim.time(), sim.state(), sim.model());
-            model.look_at_line(t, y, &mut spans);
-            for i in 0..m.spans.len() {
-                let (one, each) = (
-                    model.span_condition_on(t, i, y, &spans),
-                    model.span_condition(t, i, y),
-                );
-                assert_eq!(
-                    one.taut_margin.to_bits(),
-                    each.taut_margin.to_bits(),
-                    "t = {t}, span {i}"
-                );
-                assert_eq!(
-                    one.v_star.to_bits(),
-                    each.v_star.to_bits(),
-                    "t = {t}, span {i}"
-                );
-            }
-            for w in model.line_switches() {
-                let (one, each) = (
-                    model.line_indicator_on(t, w, y, &spans),
-                    model.line_indicator(t, w, y),
-                );
-                assert_eq!(one.to_bits(), each.to_bits(), "t = {t}, {w:?}");
-                compared += 1;
-            }
+            compared += crate::line_step_checks::assert_one_look_agrees(&sim, &mut spans);
         }
     }
     // One stop and four breaks at each of the 50 steps; the run passed

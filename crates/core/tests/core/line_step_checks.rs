@@ -17,9 +17,52 @@ use r2r_core::simulation::{NoticeKind, Simulation, StepOutcome};
 const TWO_SPAN: &str = include_str!("../../../../modelDescription/two_span.toml");
 const PULL_ROLL: &str = include_str!("../../../../modelDescription/pull_roll.toml");
 
-/// Compares the one-look checks with the per-span and per-switch ones at
-/// the end of every step; returns the notices seen and how many indicator
-/// values were compared.
+/// At the simulation's (t, y): every span condition and line indicator
+/// from one look at the line (into `spans`) against the per-span and
+/// per-switch functions, and every event indicator from
+/// `events::values` against the same one asked alone, bit for bit.
+/// Returns how many line indicators were compared. line_events.rs runs it
+/// through a dancer's stop and a break.
+pub fn assert_one_look_agrees(sim: &Simulation, spans: &mut LineSpans) -> usize {
+    let (t, y, model) = (sim.time(), sim.state(), sim.model());
+    let mut compared = 0;
+    model.look_at_line(t, y, spans);
+    for i in 0..model.machine().spans.len() {
+        let (one, each) = (
+            model.span_condition_on(t, i, y, spans),
+            model.span_condition(t, i, y),
+        );
+        assert_eq!(
+            one.taut_margin.to_bits(),
+            each.taut_margin.to_bits(),
+            "t = {t}, span {i}"
+        );
+        assert_eq!(
+            one.v_star.to_bits(),
+            each.v_star.to_bits(),
+            "t = {t}, span {i}"
+        );
+    }
+    for w in model.line_switches() {
+        let (one, each) = (
+            model.line_indicator_on(t, w, y, spans),
+            model.line_indicator(t, w, y),
+        );
+        assert_eq!(one.to_bits(), each.to_bits(), "t = {t}, {w:?}");
+        compared += 1;
+    }
+    let list = events::indicators(model);
+    let mut all = vec![0.0; list.len()];
+    events::values(model, &list, t, y, &mut all);
+    for (z, &which) in all.iter().zip(&list) {
+        let alone = events::value(model, which, t, y);
+        assert_eq!(z.to_bits(), alone.to_bits(), "t = {t}, {which:?}");
+    }
+    compared
+}
+
+/// [`assert_one_look_agrees`] at the end of every step; returns the
+/// notices seen and how many line indicators were compared.
 fn compare_each_step(
     sim: &mut Simulation,
     steps: usize,
@@ -38,39 +81,7 @@ fn compare_each_step(
             StepOutcome::Ok => {}
             StepOutcome::Discard(r) => panic!("run ended: {r:?}"),
         }
-        let (t, y, model) = (sim.time(), sim.state(), sim.model());
-        model.look_at_line(t, y, &mut spans);
-        for i in 0..m.spans.len() {
-            let (one, each) = (
-                model.span_condition_on(t, i, y, &spans),
-                model.span_condition(t, i, y),
-            );
-            assert_eq!(
-                one.taut_margin.to_bits(),
-                each.taut_margin.to_bits(),
-                "t = {t}, span {i}"
-            );
-            assert_eq!(
-                one.v_star.to_bits(),
-                each.v_star.to_bits(),
-                "t = {t}, span {i}"
-            );
-        }
-        for w in model.line_switches() {
-            let (one, each) = (
-                model.line_indicator_on(t, w, y, &spans),
-                model.line_indicator(t, w, y),
-            );
-            assert_eq!(one.to_bits(), each.to_bits(), "t = {t}, {w:?}");
-            compared += 1;
-        }
-        let list = events::indicators(model);
-        let mut all = vec![0.0; list.len()];
-        events::values(model, &list, t, y, &mut all);
-        for (z, &which) in all.iter().zip(&list) {
-            let alone = events::value(model, which, t, y);
-            assert_eq!(z.to_bits(), alone.to_bits(), "t = {t}, {which:?}");
-        }
+        compared += assert_one_look_agrees(sim, &mut spans);
     }
     (seen, compared)
 }
