@@ -112,7 +112,15 @@ pub fn wine(prefix: &Path) -> Command {
 /// The tests' Wine prefix: created once (wineboot), then the ProcessPrng shim
 /// goes into its system32, where Windows 10 has bcryptprimitives.dll (Rust's
 /// std calls ProcessPrng, which this Wine lacks: tests/c/wine_process_prng.c).
+/// Once per test process: the FMI 2.0 and FMI 3.0 platform tests run side by
+/// side in one binary, and a shim rewritten while the other's Wine loads an
+/// FMU made its LoadLibrary fail (error 126, seen once in a fresh clone).
 pub fn wine_prefix() -> PathBuf {
+    static PREFIX: std::sync::OnceLock<PathBuf> = std::sync::OnceLock::new();
+    PREFIX.get_or_init(make_wine_prefix).clone()
+}
+
+fn make_wine_prefix() -> PathBuf {
     let prefix = tmp_root().join("wine-prefix");
     let system32 = prefix.join("drive_c/windows/system32");
     if !system32.join("kernel32.dll").exists() {
